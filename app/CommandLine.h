@@ -1,0 +1,32 @@
+#pragma once
+
+#include "Subcommand.h"
+
+#include <memory>
+#include <vector>
+
+namespace ssl::app {
+
+// The top level of `ssl-station`: no subcommand opens the main window, a
+// subcommand runs headless. Decides that before any QApplication exists, so
+// headless runs never need a display.
+class CommandLine
+{
+public:
+    CommandLine();
+
+    // True when the arguments ask for a subcommand, --help or --version.
+    bool isHeadless(const QStringList &args) const;
+    // Runs the headless part; returns the exit code.
+    int runHeadless(const QStringList &args, QTextStream &out, QTextStream &err) const;
+    // Options of the GUI itself (after parsing args): a motor config to open.
+    QString topLevelHelp() const;
+
+    const std::vector<std::unique_ptr<Subcommand>> &subcommands() const { return m_subcommands; }
+
+private:
+    Subcommand *find(const QString &name) const;
+    std::vector<std::unique_ptr<Subcommand>> m_subcommands;
+};
+
+} // namespace ssl::app

@@ -1,0 +1,16 @@
+# ssl_engine: everything that computes. Qt Core/Gui/Network/SerialPort, OpenCV,
+# Eigen, protobuf and the firmware's protocol/core — never Qt Widgets or Qwt
+# (enforced by ssl_forbid_links in the top-level CMakeLists.txt).
+add_library(ssl_engine STATIC "${PROJECT_SOURCE_DIR}/resources/resources.qrc")
+foreach(module core control)
+    file(GLOB module_sources CONFIGURE_DEPENDS
+         "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp"
+         "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.h")
+    target_sources(ssl_engine PRIVATE ${module_sources})
+endforeach()
+target_include_directories(ssl_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(ssl_engine PUBLIC Qt5::Core Qt5::Gui Eigen3::Eigen)
+target_compile_options(ssl_engine PRIVATE ${SSL_WARNINGS})
+target_compile_definitions(ssl_engine PUBLIC
+    SSL_STATION_VERSION="${PROJECT_VERSION}"
+    SSL_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

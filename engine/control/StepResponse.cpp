@@ -1,0 +1,39 @@
+#include "control/StepResponse.h"
+
+#include "control/Discretization.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ssl::control {
+
+TimeSeries simulateDiscreteStep(const StateSpace &ss, double amplitude, int samples)
+{
+    TimeSeries out;
+    out.reserve(static_cast<size_t>(std::max(samples, 0)));
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(ss.order());
+    for (int k = 0; k < samples; ++k) {
+        out.append(k * ss.ts_s, ss.c.dot(x) + ss.d * amplitude);
+        x = ss.a * x + ss.b * amplitude;
+    }
+    return out;
+}
+
+TimeSeries stepResponse(const TransferFunction &g, double amplitude, double duration_s, double dt_s,
+                        double delay_s)
+{
+    if (!(duration_s > 0.0))
+        throw std::invalid_argument("step response needs a positive duration");
+    if (g.isDiscrete()) {
+        const int samples = static_cast<int>(std::floor(duration_s / g.sampleTime() + 1e-9)) + 1;
+        StateSpace ss = StateSpace::fromTransferFunction(g);
+        return simulateDiscreteStep(ss, amplitude, samples);
+    }
+    if (!(dt_s > 0.0))
+        throw std::invalid_argument("step response needs a positive time step");
+    const int samples = static_cast<int>(std::floor(duration_s / dt_s + 1e-9)) + 1;
+    const StateSpace fine = zohDiscretize(StateSpace::fromTransferFunction(g), dt_s, delay_s);
+    return simulateDiscreteStep(fine, amplitude, samples);
+}
+
+} // namespace ssl::control

@@ -1,0 +1,7 @@
+# Tests mirror the source tree; each folder registers its own executables
+# with ssl_add_test (cmake/SslTesting.cmake).
+foreach(dir engine widgets app firmware e2e fuzz bench)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+        add_subdirectory(${dir})
+    endif()
+endforeach()
