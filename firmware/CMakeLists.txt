@@ -1,0 +1,130 @@
+# ssl-station robot firmware. Two ways in:
+#
+#  * its own project, cross-compiled for the MCU (the QEMU-bootable image):
+#      cmake -S firmware -B build-mcu -DCMAKE_TOOLCHAIN_FILE=firmware/cmake/arm-none-eabi.cmake
+#  * add_subdirectory(firmware) from the station: host libraries
+#      ssl_fw_protocol (INTERFACE, header-only wire format)
+#      ssl_fw_core     (control code: Hall, speed loop, mixing, failsafe, radio)
+#      ssl_fw_host     (ports/host: simulated wheel plant, HostWheel, HostRobot)
+#    and, if arm-none-eabi-gcc and qemu-system-arm are installed, the MCU image
+#    through ExternalProject (SSL_FW_MPS2_ELF, target ssl_fw_mps2_image).
+cmake_minimum_required(VERSION 3.16)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+    project(ssl-firmware VERSION 0.1.0 LANGUAGES C CXX)
+    set(CMAKE_CXX_STANDARD 17)
+    set(CMAKE_CXX_STANDARD_REQUIRED ON)
+    set(CMAKE_CXX_EXTENSIONS OFF)
+    if(NOT CMAKE_BUILD_TYPE)
+        set(CMAKE_BUILD_TYPE MinSizeRel CACHE STRING "Build type" FORCE)
+    endif()
+    set(SSL_FW_STANDALONE ON)
+else()
+    set(SSL_FW_STANDALONE OFF)
+endif()
+
+if(DEFINED SSL_WARNINGS)
+    set(SSL_FW_WARNINGS ${SSL_WARNINGS})
+else()
+    set(SSL_FW_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion
+                        -Wno-sign-conversion -Werror)
+endif()
+# The firmware subset of C++: no exceptions, no RTTI.
+set(SSL_FW_CXX_FLAGS -fno-exceptions -fno-rtti)
+
+set(SSL_FW_CORE_SOURCES
+    core/HallSpeedEstimator.cpp
+    core/RadioLink.cpp
+    core/RobotFirmware.cpp
+    core/SpeedController.cpp
+    core/StepTest.cpp
+    core/WheelMixer.cpp)
+# The plant model runs on the host and, on-chip, in the QEMU image.
+set(SSL_FW_SIM_SOURCES
+    ports/host/SimulatedDrive.cpp
+    ports/host/SimulatedPower.cpp
+    ports/host/WheelPlant.cpp)
+
+if(CMAKE_CROSSCOMPILING)
+    # ---------------------------------------------------------------- MCU image
+    set(SSL_FW_ROBOT_ID 0 CACHE STRING "Robot id (0..15) baked into the image")
+    set(SSL_FW_TEAM 0 CACHE STRING "Team (0 blue, 1 yellow) baked into the image")
+    set(ld "${CMAKE_CURRENT_SOURCE_DIR}/ports/mps2-an386/mps2-an386.ld")
+    add_executable(ssl_fw_mps2
+        ${SSL_FW_CORE_SOURCES}
+        ${SSL_FW_SIM_SOURCES}
+        ports/mps2-an386/CmsdkUart.cpp
+        ports/mps2-an386/CmsdkWatchdog.cpp
+        ports/mps2-an386/SysTickSource.cpp
+        ports/mps2-an386/main.cpp
+        ports/mps2-an386/startup.cpp)
+    # Linked by the C driver: Debian ships no libstdc++ for arm-none-eabi by
+    # default, and the firmware uses none of it (startup.cpp supplies the two
+    # ABI hooks C++ needs).
+    set_target_properties(ssl_fw_mps2 PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${ld}" LINKER_LANGUAGE C)
+    target_include_directories(ssl_fw_mps2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(ssl_fw_mps2 PRIVATE
+        SSL_FW_ROBOT_ID=${SSL_FW_ROBOT_ID} SSL_FW_TEAM=${SSL_FW_TEAM})
+    target_compile_options(ssl_fw_mps2 PRIVATE ${SSL_FW_WARNINGS} -Wdouble-promotion)
+    # No heap: any use of malloc & co. fails the link ("undefined __wrap_malloc").
+    target_link_options(ssl_fw_mps2 PRIVATE
+        -T${ld}
+        -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=_malloc_r,--wrap=_free_r
+        -Wl,-Map=$<TARGET_FILE_DIR:ssl_fw_mps2>/ssl_fw_mps2.map
+        -Wl,--print-memory-usage)
+    target_link_libraries(ssl_fw_mps2 PRIVATE m)
+    add_custom_command(TARGET ssl_fw_mps2 POST_BUILD
+        COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:ssl_fw_mps2> $<TARGET_FILE_DIR:ssl_fw_mps2>/ssl_fw_mps2.bin
+        COMMAND ${CMAKE_COMMAND} -E echo "ssl_fw_mps2 flash = text + data, RAM = data + bss (incl. 8 KiB stack):"
+        COMMAND ${CMAKE_SIZE} $<TARGET_FILE:ssl_fw_mps2>
+        VERBATIM)
+    return()
+endif()
+
+# -------------------------------------------------------------- host libraries
+add_library(ssl_fw_protocol INTERFACE)
+target_include_directories(ssl_fw_protocol INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(ssl_fw_protocol INTERFACE cxx_std_17)
+
+add_library(ssl_fw_core STATIC ${SSL_FW_CORE_SOURCES})
+target_link_libraries(ssl_fw_core PUBLIC ssl_fw_protocol)
+target_compile_options(ssl_fw_core PRIVATE ${SSL_FW_WARNINGS} ${SSL_FW_CXX_FLAGS})
+set_target_properties(ssl_fw_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(ssl_fw_host STATIC
+    ${SSL_FW_SIM_SOURCES}
+    ports/host/HostRobot.cpp
+    ports/host/HostWheel.cpp)
+target_link_libraries(ssl_fw_host PUBLIC ssl_fw_core)
+target_compile_options(ssl_fw_host PRIVATE ${SSL_FW_WARNINGS} ${SSL_FW_CXX_FLAGS})
+set_target_properties(ssl_fw_host PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(SSL_FW_STANDALONE)
+    return()
+endif()
+
+# ------------------------------------------- MCU image from the station build
+find_program(SSL_ARM_GCC arm-none-eabi-gcc)
+find_program(SSL_QEMU_ARM qemu-system-arm)
+set(SSL_FW_MPS2_ELF "" PARENT_SCOPE)
+if(SSL_ARM_GCC AND SSL_QEMU_ARM)
+    include(ExternalProject)
+    set(mcu_dir "${CMAKE_BINARY_DIR}/firmware-mps2")
+    ExternalProject_Add(ssl_fw_mps2_image
+        SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}"
+        BINARY_DIR "${mcu_dir}"
+        PREFIX "${CMAKE_BINARY_DIR}/firmware-mps2-ep"
+        CMAKE_ARGS
+            -DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
+            -DCMAKE_BUILD_TYPE=MinSizeRel
+            -DSSL_FW_ROBOT_ID=3
+        BUILD_ALWAYS ON
+        INSTALL_COMMAND ""
+        BUILD_BYPRODUCTS "${mcu_dir}/ssl_fw_mps2.elf"
+        USES_TERMINAL_BUILD ON)
+    set(SSL_FW_MPS2_ELF "${mcu_dir}/ssl_fw_mps2.elf" PARENT_SCOPE)
+    set(SSL_QEMU_ARM "${SSL_QEMU_ARM}" PARENT_SCOPE)
+    message(STATUS "firmware: MCU image for mps2-an386 will be built (QEMU test enabled)")
+else()
+    message(STATUS "firmware: arm-none-eabi-gcc or qemu-system-arm not found; no MCU image, no QEMU test")
+endif()

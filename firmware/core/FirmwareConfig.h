@@ -1,0 +1,35 @@
+#pragma once
+// Everything a robot's firmware is configured with, in one struct.
+#include "core/CommandFailsafe.h"
+#include "core/HallSpeedEstimator.h"
+#include "core/LoopWatchdog.h"
+#include "core/RobotGeometry.h"
+#include "core/SpeedController.h"
+#include "protocol/RobotAddress.h"
+
+#include <stdint.h>
+
+namespace ssl::fw {
+
+struct FirmwareConfig
+{
+    RobotAddress address;
+    RobotGeometry geometry;
+    HallConfig hall;
+    SpeedControllerGains gains;
+    uint32_t failsafeTimeoutMs = CommandFailsafe::kDefaultTimeoutMs;
+    uint32_t watchdogTimeoutMs = LoopWatchdog::kDefaultTimeoutMs;
+    uint32_t telemetryPeriodMs = 10;
+    // Telemetry is thinned out while a step test streams its samples, so
+    // both fit into a 115200 baud link.
+    uint32_t telemetryPeriodDuringStepTestMs = 100;
+    // Dribbler: open-loop duty proportional to the commanded rpm.
+    uint16_t dribblerMaxRpm = 10000;
+    // Kicker: fires only above this capacitor voltage [V] ...
+    uint16_t kickerReadyVolts = 180;
+    // ... with a solenoid pulse of kickPulseUsPerMmPerS x kick speed [us].
+    float kickPulseUsPerMmPerS = 1.0f;
+    uint16_t kickMaxPulseUs = 10000;
+};
+
+} // namespace ssl::fw

@@ -1,0 +1,20 @@
+#pragma once
+#include "protocol/RadioCommand.h"
+#include "protocol/SetGains.h"
+#include "protocol/StepTestRequest.h"
+
+namespace ssl::fw {
+
+// What RadioLink delivers: messages that passed framing, CRC and field checks.
+class RadioLinkListener
+{
+public:
+    virtual void onRadioCommand(const RadioCommand& command) = 0;
+    virtual void onSetGains(const SetGains& gains) = 0;
+    virtual void onStepTestRequest(const StepTestRequest& request) = 0;
+
+protected:
+    ~RadioLinkListener() = default;
+};
+
+} // namespace ssl::fw
