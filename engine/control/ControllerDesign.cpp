@@ -77,8 +77,17 @@ GainAxis ControllerDesign::defaultKdDisAxis(const WheelMotorConfig &c, int steps
 
 namespace {
 
-StepMetrics metricsOf(const TimeSeries &r, double reference, double finalValue)
+// An unstable linear response has no final value, and figures read off a
+// diverging curve mean nothing: they are all NaN then (null in JSON).
+StepMetrics metricsOf(const TimeSeries &r, double reference, double finalValue, bool stable = true)
 {
+    if (!stable) {
+        StepMetrics m;
+        m.riseTime_s = m.peakTime_s = m.peakValue = m.overshoot_pct = m.settlingTime_s = m.steadyState =
+            m.steadyStateError = NAN;
+        m.settled = false;
+        return m;
+    }
     StepMetricsOptions o;
     o.reference = reference;
     if (std::isfinite(finalValue))
@@ -115,7 +124,7 @@ ControllerDesignResult ControllerDesign::analyse(const WheelMotorConfig &c, cons
     ct.openLoopMetrics = metricsOf(ct.openLoopStep, o.reference_Hz, o.reference_Hz * ct.plant.dcGain());
     ct.closedLoopStep = stepResponse(ct.closedLoop, o.reference_Hz, o.horizon_s, o.fineStep_s);
     ct.closedLoopMetrics =
-        metricsOf(ct.closedLoopStep, o.reference_Hz, ct.stable ? o.reference_Hz * ct.closedLoop.dcGain() : NAN);
+        metricsOf(ct.closedLoopStep, o.reference_Hz, o.reference_Hz * ct.closedLoop.dcGain(), ct.stable);
 
     LoopSimulationSpec sim;
     sim.plant = StateSpace::fromTransferFunction(ct.plant);
@@ -149,7 +158,7 @@ ControllerDesignResult ControllerDesign::analyse(const WheelMotorConfig &c, cons
     }
     dt.linearStep = stepResponse(dt.closedLoop, o.reference_Hz, o.horizon_s);
     dt.linearMetrics =
-        metricsOf(dt.linearStep, o.reference_Hz, dt.stable ? o.reference_Hz * dt.closedLoop.dcGain() : NAN);
+        metricsOf(dt.linearStep, o.reference_Hz, o.reference_Hz * dt.closedLoop.dcGain(), dt.stable);
 
     sim.controller = LoopSimulationSpec::Controller::IncrementalPd;
     sim.gain1 = c.kpDis;

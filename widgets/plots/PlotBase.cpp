@@ -38,7 +38,7 @@ void PlotBase::setAxisTitles(const QString &x, const QString &y)
     setAxisTitle(QwtPlot::yLeft, y);
 }
 
-QwtPlotCurve *PlotBase::curve(const QString &name, const QPen &pen, bool dots)
+QwtPlotCurve *PlotBase::curve(const QString &name, const QPen &pen, bool dots, bool inLegend)
 {
     for (QwtPlotCurve *c : qAsConst(m_curves))
         if (c->title().text() == name)
@@ -50,6 +50,7 @@ QwtPlotCurve *PlotBase::curve(const QString &name, const QPen &pen, bool dots)
         c->setStyle(QwtPlotCurve::Dots);
         c->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(pen.color()), QPen(pen.color()), QSize(4, 4)));
     }
+    c->setItemAttribute(QwtPlotItem::Legend, inLegend);
     c->attach(this);
     m_curves.append(c);
     return c;

@@ -21,8 +21,8 @@ public:
 
     void setAxisTitles(const QString &x, const QString &y);
     // Finds or creates the curve called `name`. Style: solid line; `dots` draws
-    // samples only (for discrete sequences).
-    QwtPlotCurve *curve(const QString &name, const QPen &pen = QPen(), bool dots = false);
+    // samples only (for discrete sequences); `inLegend` false keeps it out of the legend.
+    QwtPlotCurve *curve(const QString &name, const QPen &pen = QPen(), bool dots = false, bool inLegend = true);
     bool hasCurve(const QString &name) const;
     void removeCurve(const QString &name);
     QStringList curveNames() const;

@@ -97,9 +97,8 @@ void StabilityRegionPlot::setBoundaries(const std::vector<control::HalfPlane> &c
             continue; // a constant condition draws no line
         }
         QwtPlotCurve *c = curve(QStringLiteral("boundary %1: %2").arg(++i).arg(QString::fromStdString(h.source)),
-                                QPen(QColor(40, 40, 40), 1.2, Qt::DashLine));
+                                QPen(QColor(40, 40, 40), 1.2, Qt::DashLine), false, false);
         c->setSamples(pts);
-        c->setItemAttribute(QwtPlotItem::Legend, false);
         c->setItemAttribute(QwtPlotItem::AutoScale, false);
     }
     replot();

@@ -1,0 +1,6 @@
+file(GLOB app_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tst_*.cpp")
+foreach(source IN LISTS app_tests)
+    get_filename_component(name "${source}" NAME_WE)
+    ssl_add_test(app_${name} SOURCES "${source}" LIBS ssl_app LABELS unit)
+    target_compile_options(app_${name} PRIVATE ${SSL_WARNINGS})
+endforeach()

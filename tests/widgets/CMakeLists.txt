@@ -1,0 +1,6 @@
+file(GLOB widget_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tst_*.cpp")
+foreach(source IN LISTS widget_tests)
+    get_filename_component(name "${source}" NAME_WE)
+    ssl_add_test(widgets_${name} SOURCES "${source}" LIBS ssl_widgets LABELS widget)
+    target_compile_options(widgets_${name} PRIVATE ${SSL_WARNINGS})
+endforeach()
