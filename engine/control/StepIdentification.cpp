@@ -32,7 +32,7 @@ namespace {
 struct Tail
 {
     double mean = 0.0;
-    double spread = 0.0; // standard deviation
+    double spread = 0.0; // standard deviation about the trend line
     double slope = 0.0;  // least-squares slope, unit per second
 };
 
@@ -58,11 +58,13 @@ Tail tailOf(const TimeSeries &d, double fraction)
         svv += (d.value[i] - tail.mean) * (d.value[i] - tail.mean);
     }
     tail.slope = stt > 0.0 ? stv / stt : 0.0;
-    tail.spread = std::sqrt(svv / m);
+    // Spread about the trend line, so a steady drift is not mistaken for noise.
+    tail.spread = std::sqrt(std::max(0.0, (svv - tail.slope * stv) / m));
     return tail;
 }
 
-// Noise level: median absolute difference of consecutive samples / √2.
+// Noise level σ from the median absolute difference of consecutive samples:
+// for Gaussian noise, median |yᵢ − yᵢ₋₁| = 0.6745·√2·σ. Robust to the step itself.
 double noiseLevel(const TimeSeries &d)
 {
     std::vector<double> diffs;
@@ -72,7 +74,7 @@ double noiseLevel(const TimeSeries &d)
     if (diffs.empty())
         return 0.0;
     std::nth_element(diffs.begin(), diffs.begin() + static_cast<long>(diffs.size() / 2), diffs.end());
-    return diffs[diffs.size() / 2] / std::sqrt(2.0);
+    return diffs[diffs.size() / 2] / (0.6745 * std::sqrt(2.0));
 }
 
 struct Candidate
@@ -125,7 +127,8 @@ QString StepIdentification::validate(const TimeSeries &d, double inputStep)
     const auto [lo, hi] = std::minmax_element(d.value.begin(), d.value.end());
     const double span = *hi - *lo;
     const double noise = noiseLevel(d);
-    if (!(span > 0.0) || span < 6.0 * noise)
+    // Pure noise spans about 6σ over a few hundred samples; a step must stand well clear of it.
+    if (!(span > 0.0) || span < 10.0 * noise)
         return QStringLiteral("flat: the output changes by %1 with a noise level of %2; no step response to fit")
             .arg(span, 0, 'g', 3)
             .arg(noise, 0, 'g', 3);
