@@ -9,7 +9,8 @@ foreach(module core control)
     target_sources(ssl_engine PRIVATE ${module_sources})
 endforeach()
 target_include_directories(ssl_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(ssl_engine PUBLIC Qt5::Core Qt5::Gui Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(ssl_engine PUBLIC Qt5::Core Qt5::Gui Eigen3::Eigen Threads::Threads)
 target_compile_options(ssl_engine PRIVATE ${SSL_WARNINGS})
 target_compile_definitions(ssl_engine PUBLIC
     SSL_STATION_VERSION="${PROJECT_VERSION}"

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 
 namespace ssl::control {
 
@@ -57,7 +58,7 @@ StabilityMap sweepStability(const AffineCharacteristic &loop, const GainAxis &x,
         return map;
     // Dense coefficient arrays so the inner loop is three fused multiply-adds
     // per coefficient and one stability test, with no allocation.
-    std::vector<double> base(static_cast<size_t>(n) + 1, 0.0), d1(base), d2(base), c(base);
+    std::vector<double> base(static_cast<size_t>(n) + 1, 0.0), d1(base), d2(base);
     for (int i = 0; i <= n; ++i) {
         base[static_cast<size_t>(i)] = loop.base.coefficient(i);
         d1[static_cast<size_t>(i)] = loop.perGain[0].coefficient(i);
@@ -67,26 +68,42 @@ StabilityMap sweepStability(const AffineCharacteristic &loop, const GainAxis &x,
     for (int i = 0; i <= n; ++i)
         scale = std::max({scale, std::abs(base[static_cast<size_t>(i)])});
 
-    for (int iy = 0; iy < y.steps; ++iy) {
-        const double g2 = y.value(iy);
-        for (int ix = 0; ix < x.steps; ++ix) {
-            const double g1 = x.value(ix);
-            for (int i = 0; i <= n; ++i)
-                c[static_cast<size_t>(i)] = base[static_cast<size_t>(i)] + g1 * d1[static_cast<size_t>(i)] +
-                                            g2 * d2[static_cast<size_t>(i)];
-            // A leading coefficient that vanishes at these gains lowers the order: the
-            // loop is then not the nominal one (an algebraic loop); call it unstable.
-            if (std::abs(c[static_cast<size_t>(n)]) <= 1e-14 * scale)
-                continue;
-            bool ok;
-            if (method == StabilityMethod::Analytic) {
-                ok = loop.domain == Domain::Continuous ? isHurwitzStable(c.data(), n) : isSchurStable(c.data(), n);
-            } else {
-                ok = stableByPoles(Polynomial(c), loop.domain);
+    // Rows are independent: split them over the cores (fork-join; a 400 × 400
+    // sweep is a few milliseconds, far below where a thread pool would pay).
+    const auto sweepRows = [&](int rowBegin, int rowEnd) {
+        std::vector<double> c(static_cast<size_t>(n) + 1);
+        for (int iy = rowBegin; iy < rowEnd; ++iy) {
+            const double g2 = y.value(iy);
+            for (int ix = 0; ix < x.steps; ++ix) {
+                const double g1 = x.value(ix);
+                for (int i = 0; i <= n; ++i)
+                    c[static_cast<size_t>(i)] = base[static_cast<size_t>(i)] + g1 * d1[static_cast<size_t>(i)] +
+                                                g2 * d2[static_cast<size_t>(i)];
+                // A leading coefficient that vanishes at these gains lowers the order: the
+                // loop is then not the nominal one (an algebraic loop); call it unstable.
+                if (std::abs(c[static_cast<size_t>(n)]) <= 1e-14 * scale)
+                    continue;
+                bool ok;
+                if (method == StabilityMethod::Analytic) {
+                    ok = loop.domain == Domain::Continuous ? isHurwitzStable(c.data(), n)
+                                                           : isSchurStable(c.data(), n);
+                } else {
+                    ok = stableByPoles(Polynomial(c), loop.domain);
+                }
+                map.stable[static_cast<size_t>(iy * x.steps + ix)] = ok ? 1 : 0;
             }
-            map.stable[static_cast<size_t>(iy * x.steps + ix)] = ok ? 1 : 0;
         }
-    }
+    };
+    constexpr int kPointsPerThread = 20000;
+    const int points = x.steps * y.steps;
+    const int threads = std::clamp(std::min(static_cast<int>(std::thread::hardware_concurrency()), points / kPointsPerThread),
+                                   1, y.steps);
+    std::vector<std::thread> workers;
+    for (int t = 1; t < threads; ++t)
+        workers.emplace_back(sweepRows, y.steps * t / threads, y.steps * (t + 1) / threads);
+    sweepRows(0, y.steps / threads);
+    for (auto &w : workers)
+        w.join();
     return map;
 }
 

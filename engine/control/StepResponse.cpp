@@ -2,6 +2,7 @@
 
 #include "control/Discretization.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -32,8 +33,20 @@ TimeSeries stepResponse(const TransferFunction &g, double amplitude, double dura
     if (!(dt_s > 0.0))
         throw std::invalid_argument("step response needs a positive time step");
     const int samples = static_cast<int>(std::floor(duration_s / dt_s + 1e-9)) + 1;
-    const StateSpace fine = zohDiscretize(StateSpace::fromTransferFunction(g), dt_s, delay_s);
-    return simulateDiscreteStep(fine, amplitude, samples);
+    // Whole grid steps of delay are a shift of the output (the system is LTI and
+    // starts at rest); only a fractional remainder needs the augmented model.
+    // This keeps a 25 ms delay on a 0.1 ms grid from becoming 250 extra states.
+    const int shift = std::min(samples, static_cast<int>(std::floor(delay_s / dt_s + 1e-9)));
+    const double fraction = std::max(0.0, delay_s - shift * dt_s);
+    const StateSpace fine = zohDiscretize(StateSpace::fromTransferFunction(g), dt_s, fraction);
+    const TimeSeries undelayed = simulateDiscreteStep(fine, amplitude, samples - shift);
+    TimeSeries out;
+    out.reserve(static_cast<size_t>(samples));
+    for (int k = 0; k < shift; ++k)
+        out.append(k * dt_s, 0.0);
+    for (int k = 0; k < samples - shift; ++k)
+        out.append((k + shift) * dt_s, undelayed.value[static_cast<size_t>(k)]);
+    return out;
 }
 
 } // namespace ssl::control

@@ -119,7 +119,7 @@ private Q_SLOTS:
             if (std::abs(200.0 * secondOrderStep(c1, c0, twoSigma, w0sq, t) - 200.0) > 4.0)
                 last = t;
         QVERIFY(near(r.continuous.closedLoopMetrics.settlingTime_s, last, 2e-4));
-        // Thesis: "approximately 100 msec"; the exact figure is 84 ms (zero at −36.7 adds overshoot).
+        // Thesis: "approximately 100 msec" — right: 104 ms (the zero at −36.7 adds 5.6 % overshoot).
         QVERIFY(last > 0.07 && last < 0.11);
         // Open loop: 2 % settling = τ ln 50 = 182 ms ("180 msec"), 10 % steady-state error.
         QVERIFY(near(r.continuous.openLoopMetrics.settlingTime_s, kTau * std::log(50.0), 1e-4));
