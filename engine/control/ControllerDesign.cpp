@@ -44,7 +44,7 @@ GainAxis ControllerDesign::defaultKiAxis(const WheelMotorConfig &c, int steps)
     if (edges) {
         const RegionEdges e = regionEdges(*edges);
         if (std::isfinite(e.g2MaxAtG1Zero))
-            top = std::max(2.0 * e.g2MaxAtG1Zero, 4.0 * std::abs(c.ki));
+            top = std::max(1.25 * e.g2MaxAtG1Zero, 4.0 * std::abs(c.ki));
     }
     return {-0.05 * top, top, steps};
 }
@@ -73,6 +73,48 @@ GainAxis ControllerDesign::defaultKdDisAxis(const WheelMotorConfig &c, int steps
             bottom = std::min(3.0 * e.g2Min, -0.05 * top);
     }
     return {bottom, top, steps};
+}
+
+std::pair<GainAxis, GainAxis> ControllerDesign::frameStableRegion(const AffineCharacteristic &loop, GainAxis x,
+                                                                  GainAxis y, double g1, double g2, int steps)
+{
+    constexpr int kProbe = 80;
+    constexpr double kEnough = 0.35; // stop once the stable set fills this share of each axis
+    for (int round = 0; round < 6; ++round) {
+        const GainAxis px{x.min, x.max, kProbe}, py{y.min, y.max, kProbe};
+        const StabilityMap probe = sweepStability(loop, px, py);
+        int x0 = kProbe, x1 = -1, y0 = kProbe, y1 = -1;
+        for (int iy = 0; iy < kProbe; ++iy)
+            for (int ix = 0; ix < kProbe; ++ix)
+                if (probe.at(ix, iy)) {
+                    x0 = std::min(x0, ix);
+                    x1 = std::max(x1, ix);
+                    y0 = std::min(y0, iy);
+                    y1 = std::max(y1, iy);
+                }
+        if (x1 < 0) {
+            // Nothing stable at this resolution: look closer around the design point.
+            const double w = (x.max - x.min) / 8.0, h = (y.max - y.min) / 8.0;
+            x = {g1 - w / 2.0, g1 + w / 2.0, steps};
+            y = {g2 - h / 2.0, g2 + h / 2.0, steps};
+            continue;
+        }
+        const double cellX = (x.max - x.min) / (kProbe - 1), cellY = (y.max - y.min) / (kProbe - 1);
+        if ((x1 - x0 + 1) >= kEnough * kProbe && (y1 - y0 + 1) >= kEnough * kProbe)
+            break;
+        double lo1 = px.value(x0) - cellX, hi1 = px.value(x1) + cellX;
+        double lo2 = py.value(y0) - cellY, hi2 = py.value(y1) + cellY;
+        lo1 = std::min(lo1, g1);
+        hi1 = std::max(hi1, g1);
+        lo2 = std::min(lo2, g2);
+        hi2 = std::max(hi2, g2);
+        const double pad1 = 0.2 * (hi1 - lo1), pad2 = 0.2 * (hi2 - lo2);
+        x = {lo1 - pad1, hi1 + pad1, steps};
+        y = {lo2 - pad2, hi2 + pad2, steps};
+    }
+    x.steps = steps;
+    y.steps = steps;
+    return {x, y};
 }
 
 namespace {

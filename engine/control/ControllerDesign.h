@@ -94,6 +94,12 @@ public:
     static GainAxis defaultKiAxis(const WheelMotorConfig &config, int steps = 400);
     static GainAxis defaultKpDisAxis(const WheelMotorConfig &config, int steps = 400);
     static GainAxis defaultKdDisAxis(const WheelMotorConfig &config, int steps = 400);
+
+    // Zooms a window onto the stable set of `loop` (a delay can shrink it to a
+    // corner of the default window), keeping the point (g1, g2) in view.
+    // Returns the window with `steps` points per axis.
+    static std::pair<GainAxis, GainAxis> frameStableRegion(const AffineCharacteristic &loop, GainAxis x, GainAxis y,
+                                                           double g1, double g2, int steps);
 };
 
 } // namespace ssl::control

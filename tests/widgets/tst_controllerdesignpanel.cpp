@@ -84,10 +84,11 @@ private Q_SLOTS:
         m_panel->setGains(0.5, 20000.0); // Routh: Ki < 4468 + 4021.5·0.5 = 6479
         QVERIFY(!m_panel->currentGainsStable());
         QVERIFY(!m_panel->regionPlot()->markerShownStable());
-        QVERIFY(!m_panel->regionPlot()->shadedStable(0.5, 20000.0 > m_panel->regionPlot()->map()->y.max
-                                                               ? m_panel->regionPlot()->map()->y.max
-                                                               : 20000.0));
-        QVERIFY(m_panel->findChild<QLabel *>() != nullptr);
+        // A point inside the plotted range, beyond the bound 4468 + 4021.5·(−0.5) = 2458:
+        m_panel->setGains(-0.5, 3000.0);
+        QVERIFY(!m_panel->currentGainsStable());
+        QVERIFY(!m_panel->regionPlot()->markerShownStable());
+        QVERIFY(!m_panel->regionPlot()->shadedStable(-0.5, 3000.0));
         bool verdict = false;
         for (QLabel *l : m_panel->findChildren<QLabel *>())
             verdict = verdict || l->text().contains("UNSTABLE");

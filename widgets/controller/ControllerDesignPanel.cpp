@@ -78,7 +78,9 @@ ControllerDesignPanel::ControllerDesignPanel(QWidget *parent)
     m_poleZeroPlot = new PoleZeroPlot;
     m_metrics = new QTableWidget(0, 6);
     m_metrics->setHorizontalHeaderLabels(
-        {tr("response"), tr("rise (ms)"), tr("peak (ms)"), tr("overshoot (%)"), tr("settling 2% (ms)"), tr("final (Hz)")});
+        {tr("response"), tr("rise ms"), tr("peak ms"), tr("overshoot %"), tr("settling ms"), tr("final Hz")});
+    m_metrics->setToolTip(tr("Rise: 10→90 % of the final value. Settling: last exit from a ±2 % band.\n"
+                             "— : no such figure (no overshoot, not settled, or an unstable loop)."));
     m_metrics->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_metrics->horizontalHeader()->setStretchLastSection(true);
     m_metrics->verticalHeader()->hide();
@@ -109,6 +111,7 @@ ControllerDesignPanel::ControllerDesignPanel(QWidget *parent)
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(split);
 
+    m_regionPlantBox->setEnabled(m_mode == Mode::IncrementalPd);
     connect(m_regionPlot, &StabilityRegionPlot::gainsDragged, this, [this](double g1, double g2) { setGains(g1, g2); });
 
     setConfig(m_config);
@@ -250,8 +253,7 @@ bool ControllerDesignPanel::currentGainsStable() const
 void ControllerDesignPanel::configureGainEditors()
 {
     const bool pi = m_mode == Mode::ContinuousPi;
-    const GainAxis x = pi ? ControllerDesign::defaultKpAxis() : ControllerDesign::defaultKpDisAxis(m_config);
-    const GainAxis y = pi ? ControllerDesign::defaultKiAxis(m_config) : ControllerDesign::defaultKdDisAxis(m_config);
+    const GainAxis &x = m_axisX, &y = m_axisY;
     m_gain1->setName(pi ? QStringLiteral("Kp") : QStringLiteral("Kp_dis"));
     m_gain2->setName(pi ? QStringLiteral("Ki") : QStringLiteral("Kd_dis"));
     m_gain1->setRange(x.min, x.max, pi ? 3 : 4);
@@ -272,6 +274,11 @@ void ControllerDesignPanel::writeEditors()
     m_includeDelay->setChecked(m_options.includeDelay);
     m_ts->setValue(m_config.ts_s * kMs);
     m_pwmSteps->setValue(m_config.pwmSteps);
+    // Until the region is framed, the sliders use the default windows.
+    const bool pi = m_mode == Mode::ContinuousPi;
+    m_axisX = pi ? ControllerDesign::defaultKpAxis(kRegionSteps) : ControllerDesign::defaultKpDisAxis(m_config, kRegionSteps);
+    m_axisY = pi ? ControllerDesign::defaultKiAxis(m_config, kRegionSteps)
+                 : ControllerDesign::defaultKdDisAxis(m_config, kRegionSteps);
     configureGainEditors();
     m_updating = false;
 }
@@ -320,31 +327,38 @@ void ControllerDesignPanel::updateRegion()
     if (m_regionPlantFor && samePlant(*m_regionPlantFor, m_config) && m_regionModeFor == m_mode &&
         m_regionDelayFor == delay && m_regionFirstOrderFor == m_firstOrderRegion)
         return;
-    // Ranges follow the plant, so the gain editors' slider ranges do too.
-    m_updating = true;
-    configureGainEditors();
-    m_updating = false;
+    StabilityMap map;
     if (m_mode == Mode::ContinuousPi) {
-        auto map = std::make_shared<const StabilityMap>(sweepStability(
-            ControllerDesign::continuousLoop(m_config), ControllerDesign::defaultKpAxis(kRegionSteps),
-            ControllerDesign::defaultKiAxis(m_config, kRegionSteps)));
-        m_regionPlot->setMap(map, QStringLiteral("Kp"), QStringLiteral("Ki"));
-        m_regionPlot->setTitle(tr("Stability region, continuous PI (Routh)"));
-        m_regionPlot->setBoundaries(m_result.continuous.region);
+        m_axisX = ControllerDesign::defaultKpAxis(kRegionSteps);
+        m_axisY = ControllerDesign::defaultKiAxis(m_config, kRegionSteps);
+        map = sweepStability(ControllerDesign::continuousLoop(m_config), m_axisX, m_axisY);
     } else {
         const auto plant = m_firstOrderRegion ? ControllerDesign::DiscretePlant::FirstOrder
                                               : ControllerDesign::DiscretePlant::Exact;
-        auto map = std::make_shared<const StabilityMap>(
-            sweepStability(ControllerDesign::discreteLoop(m_config, plant, delay),
-                           ControllerDesign::defaultKpDisAxis(m_config, kRegionSteps),
-                           ControllerDesign::defaultKdDisAxis(m_config, kRegionSteps)));
-        m_regionPlot->setMap(map, QStringLiteral("Kp_dis"), QStringLiteral("Kd_dis"));
-        m_regionPlot->setTitle(m_firstOrderRegion ? tr("Stability region, incremental PD (Jury, first-order plant)")
-                                                  : tr("Stability region, incremental PD (Jury, exact plant%1)")
+        const AffineCharacteristic loop = ControllerDesign::discreteLoop(m_config, plant, delay);
+        // A delay shrinks the region to a corner of the delay-free window: zoom onto it.
+        std::tie(m_axisX, m_axisY) = ControllerDesign::frameStableRegion(
+            loop, ControllerDesign::defaultKpDisAxis(m_config), ControllerDesign::defaultKdDisAxis(m_config),
+            m_config.kpDis, m_config.kdDis, kRegionSteps);
+        map = sweepStability(loop, m_axisX, m_axisY);
+    }
+    const auto shared = std::make_shared<const StabilityMap>(std::move(map));
+    if (m_mode == Mode::ContinuousPi) {
+        m_regionPlot->setMap(shared, QStringLiteral("Kp"), QStringLiteral("Ki"));
+        m_regionPlot->setTitle(tr("Stable gains (Routh)"));
+        m_regionPlot->setBoundaries(m_result.continuous.region);
+    } else {
+        m_regionPlot->setMap(shared, QStringLiteral("Kp_dis"), QStringLiteral("Kd_dis"));
+        m_regionPlot->setTitle(m_firstOrderRegion ? tr("Stable gains (Jury, first-order plant)")
+                                                  : tr("Stable gains (Jury, exact plant%1)")
                                                         .arg(delay ? tr(" + delay") : QString()));
         // The dashed lines are always eq. 3.47 (corrected) for the first-order plant.
         m_regionPlot->setBoundaries(m_result.discrete.firstOrderRegion);
     }
+    // The sliders sweep the plotted window.
+    m_updating = true;
+    configureGainEditors();
+    m_updating = false;
     m_regionPlantFor = m_config;
     m_regionModeFor = m_mode;
     m_regionDelayFor = delay;

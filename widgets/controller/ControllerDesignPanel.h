@@ -95,6 +95,7 @@ private:
     bool m_regionDelayFor = false;
     bool m_regionFirstOrderFor = false;
 
+    control::GainAxis m_axisX, m_axisY; // the region plot's window, also the sliders' ranges
     std::shared_ptr<const control::TimeSeries> m_measured;
     std::optional<control::StepFit> m_fit;
     double m_measuredInput = 600.0;

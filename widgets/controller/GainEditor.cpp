@@ -57,10 +57,10 @@ void GainEditor::setRange(double min, double max, int decimals)
     m_max = max;
     const QSignalBlocker block(m_spin);
     m_spin->setDecimals(decimals);
-    // The spin box accepts values beyond the slider's range, so a gain
+    // The spin box accepts values far beyond the slider's range, so a gain
     // outside the plotted region can still be typed in.
     const double span = max - min;
-    m_spin->setRange(min - 10.0 * span, max + 10.0 * span);
+    m_spin->setRange(-1e7, 1e7);
     m_spin->setSingleStep(span / 200.0);
     syncSlider();
 }

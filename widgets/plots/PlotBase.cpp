@@ -1,6 +1,6 @@
 #include "plots/PlotBase.h"
 
-#include <qwt_legend.h>
+#include <qwt_plot_legenditem.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
@@ -26,7 +26,21 @@ PlotBase::PlotBase(const QString &title, QWidget *parent)
     auto *grid = new QwtPlotGrid;
     grid->setMajorPen(QColor(0, 0, 0, 40), 0.0, Qt::DotLine);
     grid->attach(this);
-    insertLegend(new QwtLegend, QwtPlot::BottomLegend);
+    // The legend sits inside the canvas: the panels are dense and a legend
+    // below each plot would take a third of its height.
+    auto *legend = new QwtPlotLegendItem;
+    legend->setAlignment(Qt::AlignBottom | Qt::AlignRight);
+    legend->setMaxColumns(1);
+    legend->setBackgroundMode(QwtPlotLegendItem::LegendBackground);
+    legend->setBackgroundBrush(QColor(255, 255, 255, 210));
+    legend->setBorderPen(QPen(QColor(160, 160, 160)));
+    legend->setBorderRadius(3);
+    legend->setMargin(2);
+    legend->setSpacing(1);
+    QFont small = legend->font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    legend->setFont(small);
+    legend->attach(this);
     if (auto *c = qobject_cast<QwtPlotCanvas *>(canvas()))
         c->setFrameStyle(QFrame::Box | QFrame::Plain);
     setMinimumSize(260, 200);

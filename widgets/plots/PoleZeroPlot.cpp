@@ -34,7 +34,8 @@ void PoleZeroPlot::setRoots(const std::vector<std::complex<double>> &poles,
     z->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(), QPen(QColor(0, 0, 200), 2.0), QSize(10, 10)));
     z->setSamples(points(zeros));
 
-    QwtPlotCurve *boundary = curve(discrete ? tr("unit circle") : tr("imaginary axis"), QPen(Qt::gray, 1.0));
+    removeCurve(discrete ? tr("imaginary axis") : tr("unit circle"));
+    QwtPlotCurve *boundary = curve(discrete ? tr("unit circle") : tr("imaginary axis"), QPen(Qt::gray, 1.0), false, false);
     boundary->setItemAttribute(QwtPlotItem::AutoScale, false);
     QVector<QPointF> line;
     if (discrete) {
@@ -47,6 +48,7 @@ void PoleZeroPlot::setRoots(const std::vector<std::complex<double>> &poles,
     }
     boundary->setSamples(line);
 
+    m_lastPoles = poles;
     std::vector<std::complex<double>> all(poles);
     all.insert(all.end(), zeros.begin(), zeros.end());
     fitView(all, discrete);
@@ -56,27 +58,37 @@ void PoleZeroPlot::setRoots(const std::vector<std::complex<double>> &poles,
 void PoleZeroPlot::fitView(const std::vector<std::complex<double>> &all, bool discrete)
 {
     if (discrete) {
+        // Frame the poles (and the unit circle); far zeros (a fractional delay puts some
+        // at |z| ≈ 2.5) are named below rather than shrinking the poles to a dot.
         double r = 1.2;
-        for (const auto &v : all)
+        for (const auto &v : m_lastPoles)
             r = std::max(r, 1.1 * std::abs(v));
         r = std::min(r, 10.0);
+        int outside = 0;
+        for (const auto &v : all)
+            outside += (std::abs(v.real()) > r || std::abs(v.imag()) > r) ? 1 : 0;
+        setFooter(outside ? tr("%1 zero(s) off scale").arg(outside) : QString());
         setAxisScale(QwtPlot::xBottom, -r, r);
         setAxisScale(QwtPlot::yLeft, -r, r);
         return;
     }
     // Continuous: frame the dominant (slowest) roots; a far actuator pole
     // (−4000 s⁻¹) would squash everything else, so it is left off-screen when
-    // it is more than 20× further out than the next one.
-    std::vector<double> mags;
-    for (const auto &v : all)
-        mags.push_back(std::abs(v));
-    std::sort(mags.begin(), mags.end());
+    // it is more than 20× further out than the next one, and named below.
+    std::vector<std::complex<double>> sorted(all);
+    std::sort(sorted.begin(), sorted.end(), [](const auto &a, const auto &b) { return std::abs(a) < std::abs(b); });
     double extent = 10.0;
-    for (size_t i = 0; i < mags.size(); ++i) {
-        if (i > 0 && mags[i] > 20.0 * std::max(mags[i - 1], 1e-9))
+    QStringList offScale;
+    for (size_t i = 0; i < sorted.size(); ++i) {
+        if (i > 0 && std::abs(sorted[i]) > 20.0 * std::max(std::abs(sorted[i - 1]), 1e-9)) {
+            for (size_t j = i; j < sorted.size(); ++j)
+                offScale << QString::number(sorted[j].real(), 'g', 6) +
+                                (sorted[j].imag() != 0.0 ? QStringLiteral("%1%2i").arg(sorted[j].imag() > 0 ? "+" : "").arg(sorted[j].imag(), 0, 'g', 4) : QString());
             break;
-        extent = std::max(extent, mags[i]);
+        }
+        extent = std::max(extent, std::abs(sorted[i]));
     }
+    setFooter(offScale.isEmpty() ? QString() : tr("off scale: %1").arg(offScale.join(QStringLiteral(", "))));
     extent *= 1.3;
     setAxisScale(QwtPlot::xBottom, -extent, 0.3 * extent);
     setAxisScale(QwtPlot::yLeft, -0.8 * extent, 0.8 * extent);

@@ -19,6 +19,7 @@ public:
 
 private:
     void fitView(const std::vector<std::complex<double>> &all, bool discrete);
+    std::vector<std::complex<double>> m_lastPoles;
 };
 
 } // namespace ssl::widgets

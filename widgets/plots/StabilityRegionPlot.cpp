@@ -54,10 +54,12 @@ StabilityRegionPlot::StabilityRegionPlot(QWidget *parent)
     auto *colors = new QwtLinearColorMap(QColor(255, 235, 235), QColor(170, 215, 255));
     m_region->setColorMap(colors);
     m_region->setRenderThreadCount(1);
+    m_region->setItemAttribute(QwtPlotItem::Legend, false);
     m_region->attach(this);
 
     m_marker = new QwtPlotMarker(tr("current gains"));
     m_marker->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(Qt::darkGreen), QPen(Qt::black, 1.5), QSize(12, 12)));
+    m_marker->setItemAttribute(QwtPlotItem::Legend, false);
     m_marker->attach(this);
     canvas()->installEventFilter(this);
     canvas()->setCursor(Qt::CrossCursor);
@@ -112,7 +114,9 @@ void StabilityRegionPlot::setMarker(double g1, double g2, bool stable)
                                  QPen(Qt::black, 1.5), QSize(12, 12));
     m_marker->setSymbol(symbol);
     m_marker->setLabel(QwtText(stable ? tr("stable") : tr("UNSTABLE")));
-    m_marker->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+    // Keep the label inside the canvas near the right edge.
+    const bool rightHalf = m_map && g1 > 0.5 * (m_map->x.min + m_map->x.max);
+    m_marker->setLabelAlignment((rightHalf ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignTop);
     replot();
 }
 

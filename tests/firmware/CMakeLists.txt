@@ -1,0 +1,39 @@
+# Firmware tests: host unit tests of protocol/ and core/, closed loop on the
+# simulated plant, the whole firmware on HostRobot, and the QEMU end-to-end
+# test of the cross-compiled image (label qemu).
+set(fw_unit_tests
+    tst_crc16
+    tst_wire_format
+    tst_xbee_frame
+    tst_xbee_parser
+    tst_hall_speed
+    tst_speed_controller
+    tst_wheel_mixer
+    tst_failsafe
+    tst_wheel_plant
+    tst_closed_loop
+    tst_robot_firmware)
+
+foreach(t IN LISTS fw_unit_tests)
+    string(REPLACE "tst_" "tst_fw_" name ${t})
+    ssl_add_test(${name} SOURCES ${t}.cpp StationSide.h LIBS ssl_fw_host LABELS unit firmware TIMEOUT 60)
+    target_compile_options(${name} PRIVATE ${SSL_WARNINGS})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
+
+if(SSL_FW_MPS2_ELF)
+    ssl_add_test(tst_fw_qemu_e2e
+        SOURCES tst_qemu_e2e.cpp StationSide.h
+        LIBS ssl_fw_protocol ssl_fw_core Qt5::Network
+        LABELS qemu firmware
+        TIMEOUT 120)
+    target_compile_options(tst_fw_qemu_e2e PRIVATE ${SSL_WARNINGS})
+    target_include_directories(tst_fw_qemu_e2e PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(tst_fw_qemu_e2e PRIVATE
+        SSL_FW_MPS2_ELF="${SSL_FW_MPS2_ELF}"
+        SSL_QEMU_SYSTEM_ARM="${SSL_QEMU_ARM}"
+        SSL_FW_QEMU_ROBOT_ID=3)
+    add_dependencies(tst_fw_qemu_e2e ssl_fw_mps2_image)
+    # QEMU runs in wall-clock time; keep CPU-heavy tests from starving it.
+    set_tests_properties(tst_fw_qemu_e2e PROPERTIES RUN_SERIAL ON)
+endif()

@@ -1,0 +1,326 @@
+// End to end on the emulated MCU: boots the cross-compiled image in
+// qemu-system-arm -M mps2-an386 with UART0 on a TCP socket at 127.0.0.1,
+// plays the robot's XBee module (0x90 frames in, 0x10 frames out), and checks
+// closed-loop speeds, the failsafe and rejection of corrupted input.
+//
+// Timing: QEMU does not run in lockstep with the host clock (it can run
+// faster or stall under load), so every timing assertion uses the firmware's
+// own tick-stamped telemetry (uptime_ms, last_command_rx_ms,
+// failsafe_trip_ms), never the host's wall clock. Wall-clock time only
+// paces the commands (every 10 ms, well inside the 100 ms failsafe) and
+// bounds every wait so the test cannot hang.
+#include "StationSide.h"
+
+#include "core/MotorUnits.h"
+#include "protocol/RadioCommand.h"
+#include "protocol/StepTestRequest.h"
+
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QProcess>
+#include <QTcpServer>
+#include <QTcpSocket>
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace ssl::fw;
+using fwtest::Bytes;
+
+namespace {
+
+constexpr uint8_t kRobotId = SSL_FW_QEMU_ROBOT_ID;
+constexpr int kCommandPeriodMs = 10;
+constexpr int kBootTimeoutMs = 10000;
+
+// Thesis eq. 3.46 (Kp_dis 0.21, Kd_dis 0.004): time after which a step stays
+// inside +-2 % of its final value. This is the predicted settling time.
+double predictedSettling2Pct()
+{
+    const double Ts = 0.002, kp = 0.21, kd = 0.004;
+    const double b1 = 18 * (Ts * kp + kd), b0 = -18 * kd;
+    const double a1 = -1.96 + 18 * (Ts * kp + kd), a0 = 0.96 - 18 * kd;
+    double y1 = 0, y2 = 0, last = 0;
+    for (int k = 0; k < 1000; ++k) {
+        const double y = -a1 * y1 - a0 * y2 + b1 * (k >= 1 ? 1.0 : 0.0) + b0 * (k >= 2 ? 1.0 : 0.0);
+        y2 = y1;
+        y1 = y;
+        if (std::abs(y - 1.0) > 0.02) {
+            last = (k + 1) * Ts;
+        }
+    }
+    return last; // 0.114 s
+}
+
+} // namespace
+
+class TestQemuE2e : public QObject
+{
+    Q_OBJECT
+
+private:
+    QProcess m_qemu;
+    QTcpSocket m_socket;
+    fwtest::RobotOutput m_out;
+    uint16_t m_sequence = 100;
+
+    void pump(int ms)
+    {
+        QElapsedTimer timer;
+        timer.start();
+        do {
+            const int left = int(ms - timer.elapsed());
+            m_socket.waitForReadyRead(qBound(1, left, 10));
+            const QByteArray data = m_socket.readAll();
+            if (!data.isEmpty()) {
+                m_out.feed(reinterpret_cast<const uint8_t*>(data.constData()), size_t(data.size()));
+            }
+        } while (timer.elapsed() < ms);
+    }
+
+    void send(const Bytes& bytes)
+    {
+        m_socket.write(reinterpret_cast<const char*>(bytes.data()), qint64(bytes.size()));
+        m_socket.waitForBytesWritten(100);
+    }
+
+    RadioCommand command()
+    {
+        RadioCommand c;
+        c.address = {TeamColor::Blue, kRobotId};
+        c.sequence = m_sequence++;
+        return c;
+    }
+
+    bool startQemu()
+    {
+        QTcpServer probe; // a free port on loopback, released just before QEMU binds it
+        if (!probe.listen(QHostAddress::LocalHost, 0)) {
+            return false;
+        }
+        const quint16 port = probe.serverPort();
+        probe.close();
+        const QStringList args = {"-M", "mps2-an386", "-nographic", "-monitor", "none",
+                                  "-serial", QString("tcp:127.0.0.1:%1,server=on,wait=off").arg(port),
+                                  "-kernel", SSL_FW_MPS2_ELF};
+        m_qemu.setProcessChannelMode(QProcess::MergedChannels);
+        m_qemu.start(SSL_QEMU_SYSTEM_ARM, args);
+        if (!m_qemu.waitForStarted(5000)) {
+            return false;
+        }
+        QElapsedTimer timer;
+        timer.start();
+        while (timer.elapsed() < 5000 && m_qemu.state() == QProcess::Running) {
+            m_socket.connectToHost(QHostAddress::LocalHost, port);
+            if (m_socket.waitForConnected(200)) {
+                return true;
+            }
+            m_socket.abort();
+            QTest::qWait(50);
+        }
+        qWarning("QEMU did not accept on port %u: %s", port, m_qemu.readAll().constData());
+        m_qemu.kill();
+        m_qemu.waitForFinished(3000);
+        return false;
+    }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY2(QFileInfo::exists(SSL_FW_MPS2_ELF), SSL_FW_MPS2_ELF);
+        bool started = false;
+        for (int attempt = 0; attempt < 3 && !started; ++attempt) {
+            started = startQemu(); // retry: another process may take the probed port
+        }
+        QVERIFY2(started, "could not start qemu-system-arm with a TCP serial port");
+        QElapsedTimer timer;
+        timer.start();
+        while (m_out.telemetry.empty() && timer.elapsed() < kBootTimeoutMs) {
+            pump(20);
+        }
+        QVERIFY2(!m_out.telemetry.empty(), "no telemetry from the emulated robot");
+    }
+
+    void cleanupTestCase()
+    {
+        m_socket.abort();
+        if (m_qemu.state() != QProcess::NotRunning) {
+            m_qemu.kill();
+            m_qemu.waitForFinished(3000);
+        }
+    }
+
+    void bootTelemetry()
+    {
+        pump(100);
+        QVERIFY(m_out.telemetry.size() >= 2);
+        const Telemetry& t = m_out.telemetry.back();
+        QCOMPARE(t.address.robotId, kRobotId);
+        QVERIFY(t.status & kStatusFailsafe); // no command yet
+        QVERIFY(!(t.status & kStatusWatchdogReset));
+        for (int w = 0; w < 4; ++w) {
+            QCOMPARE(t.dutySteps[w], int16_t(0));
+        }
+        // firmware time advances in 2 ms ticks and telemetry comes every 10 ms of it
+        const Telemetry& prev = m_out.telemetry[m_out.telemetry.size() - 2];
+        QVERIFY(t.uptimeMs > prev.uptimeMs);
+        QCOMPARE(t.uptimeMs % 2, 0u);
+        QCOMPARE(m_out.badFrames, 0);
+        QCOMPARE(m_out.badMessages, 0);
+    }
+
+    void wheelSpeedsSettleDespiteGarbage()
+    {
+        // 1500 / -1500 / 750 / -750 rpm = 200 / -200 / 100 / -100 Hz (eq. 3.4)
+        const int16_t rpm[4] = {1500, -1500, 750, -750};
+        double setpointHz[4];
+        for (int w = 0; w < 4; ++w) {
+            setpointHz[w] = motorRpmToHallHz(rpm[w]);
+        }
+        const size_t before = m_out.telemetry.size();
+        const uint32_t t0Low = m_out.telemetry.back().uptimeMs; // no command before this
+        const Telemetry base = m_out.telemetry.back();
+        const uint16_t firstSequence = m_sequence;
+
+        int garbage = 0, badChecksum = 0, badCrc = 0;
+        QElapsedTimer wall;
+        wall.start();
+        uint32_t firmwareElapsed = 0;
+        int i = 0;
+        while (firmwareElapsed < 600 && wall.elapsed() < 20000) {
+            RadioCommand c = command();
+            c.mode = DriveMode::WheelSpeeds;
+            for (int w = 0; w < 4; ++w) {
+                c.wheelRpm[w] = rpm[w];
+            }
+            const Bytes good = fwtest::frameFor(c);
+            if (i % 7 == 3) { // garbage (no 0x7E) then the frame
+                send({0x00, 0x55, 0xAA, 0xFF, 0x10, 0x90});
+                garbage += 6;
+            } else if (i % 7 == 5) { // a corrupted copy (XBee checksum) first
+                Bytes bad = good;
+                fwtest::corruptChecksum(bad);
+                QVERIFY(std::count(bad.begin() + 1, bad.end(), uint8_t(0x7E)) == 0);
+                send(bad);
+                ++badChecksum;
+                garbage += int(bad.size()) - 1; // rescanned after the failed delimiter
+            } else if (i % 7 == 6) { // a valid frame whose CRC-16 is wrong
+                Bytes rf = fwtest::payloadFor(c);
+                rf[8] ^= 0x04;
+                send(fwtest::receiveFrame(rf.data(), rf.size()));
+                ++badCrc;
+            }
+            send(good);
+            pump(kCommandPeriodMs);
+            ++i;
+            firmwareElapsed = m_out.telemetry.back().uptimeMs - t0Low;
+        }
+        pump(30);
+        QVERIFY2(firmwareElapsed >= 600, "emulated robot too slow");
+
+        // t0: when the first command arrived (firmware time)
+        uint32_t t0 = 0;
+        size_t firstWithSetpoint = 0;
+        for (size_t k = before; k < m_out.telemetry.size(); ++k) {
+            if (m_out.telemetry[k].wheelSetpointDeciHz[0] == 2000) {
+                firstWithSetpoint = k;
+                const Telemetry& t = m_out.telemetry[k];
+                t0 = t.lastSequence == firstSequence ? t.lastCommandRxMs
+                                                     : m_out.telemetry[k - 1].uptimeMs; // conservative
+                break;
+            }
+        }
+        QVERIFY(firstWithSetpoint > 0);
+        QVERIFY(t0 >= t0Low);
+
+        // Predicted: thesis discrete loop, 2 % band; plus one telemetry period
+        // (the report that shows it) and one control period.
+        const double predictedMs = predictedSettling2Pct() * 1000.0 + 10.0 + 2.0;
+        uint32_t settledAt = 0;
+        bool failsafeSeen = false;
+        for (size_t k = firstWithSetpoint; k < m_out.telemetry.size(); ++k) {
+            const Telemetry& t = m_out.telemetry[k];
+            failsafeSeen = failsafeSeen || (t.status & kStatusFailsafe);
+            for (int w = 0; w < 4; ++w) {
+                QCOMPARE(t.wheelSetpointDeciHz[w], hzToDeciHz(float(setpointHz[w])));
+                const double err = std::abs(t.wheelSpeedDeciHz[w] / 10.0 - setpointHz[w]);
+                if (err > 0.02 * std::abs(setpointHz[w])) {
+                    settledAt = t.uptimeMs;
+                }
+            }
+        }
+        QVERIFY2(!failsafeSeen, "failsafe tripped while commands were flowing (host too slow?)");
+        qInfo("settled (2%%) %u ms after the first command; predicted <= %.0f ms", settledAt - t0, predictedMs);
+        QVERIFY2(double(settledAt - t0) <= predictedMs,
+                 qPrintable(QString("settled after %1 ms").arg(settledAt - t0)));
+
+        // every corrupted input rejected and counted, the link kept going
+        const Telemetry& t = m_out.telemetry.back();
+        QCOMPARE(int(t.rxFrameErrors - base.rxFrameErrors), badChecksum);
+        QCOMPARE(int(t.rxMessageErrors - base.rxMessageErrors), badCrc);
+        QCOMPARE(int(t.rxGarbageBytes - base.rxGarbageBytes), garbage);
+        QCOMPARE(int(t.rxFramesOk - base.rxFramesOk), i + badCrc);
+        QCOMPARE(t.lastSequence, uint16_t(m_sequence - 1));
+        QVERIFY(badChecksum > 0 && badCrc > 0 && garbage > 0);
+    }
+
+    void failsafeZeroesDutyWithin100ms()
+    {
+        // Silence. The failsafe must engage 100 ms (+ one 2 ms tick) after the
+        // last command, in firmware time, with all duties zero from then on.
+        const size_t before = m_out.telemetry.size();
+        QVERIFY(m_out.telemetry.back().dutySteps[0] != 0);
+        QElapsedTimer wall;
+        wall.start();
+        while (wall.elapsed() < 10000
+               && (m_out.telemetry.size() == before || !(m_out.telemetry.back().status & kStatusFailsafe)
+                   || m_out.telemetry.back().uptimeMs < m_out.telemetry.back().failsafeTripMs + 50)) {
+            pump(20);
+        }
+        const Telemetry& t = m_out.telemetry.back();
+        QVERIFY(t.status & kStatusFailsafe);
+        const uint32_t delay = t.failsafeTripMs - t.lastCommandRxMs;
+        qInfo("failsafe engaged %u ms after the last command (firmware time)", delay);
+        QVERIFY2(delay >= 100 && delay <= 102, qPrintable(QString::number(delay)));
+        bool drivingBefore = false;
+        for (size_t k = before; k < m_out.telemetry.size(); ++k) {
+            const Telemetry& r = m_out.telemetry[k];
+            if (r.uptimeMs >= t.failsafeTripMs) {
+                for (int w = 0; w < 4; ++w) {
+                    QCOMPARE(r.dutySteps[w], int16_t(0));
+                }
+            } else if (r.dutySteps[0] != 0) {
+                drivingBefore = true;
+            }
+        }
+        QVERIFY(drivingBefore); // the motors were still driven until the trip
+    }
+
+    void stepTestOverTheLink()
+    {
+        StepTestRequest r;
+        r.address = {TeamColor::Blue, kRobotId};
+        r.sequence = 9;
+        r.wheel = 1;
+        r.dutySteps = 600;
+        r.sampleCount = 200;
+        m_out.chunks.clear();
+        send(fwtest::frameFor(r));
+        QElapsedTimer wall;
+        wall.start();
+        while (m_out.chunks.size() < 7 && wall.elapsed() < 10000) {
+            pump(20);
+        }
+        QCOMPARE(m_out.chunks.size(), size_t(7)); // ceil(200 / 32)
+        QCOMPARE(m_out.chunks.back().firstSample, uint16_t(192));
+        QCOMPARE(m_out.chunks.back().count, uint8_t(8));
+        // 540 (1 - e^{-0.199/0.0465}) = 532 Hz at the last sample (thesis plant)
+        const double last = m_out.chunks.back().hallDeciHz[7] / 10.0;
+        QVERIFY2(std::abs(last - 532.3) < 3.0, qPrintable(QString::number(last)));
+        QVERIFY(!(m_out.telemetry.back().status & kStatusWatchdogReset));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestQemuE2e)
+#include "tst_qemu_e2e.moc"
