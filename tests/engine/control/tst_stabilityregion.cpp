@@ -165,6 +165,28 @@ private Q_SLOTS:
         QVERIFY(isStable(delayed.at(0.05, 0.002), Domain::Discrete));
         QVERIFY(isStable(delayed.at(0.05, 0.002), Domain::Discrete, StabilityMethod::PoleMagnitude));
     }
+
+    void framingZoomsOntoTheStableSet()
+    {
+        // On the default window the delayed loop's stable set is smaller than one cell of an
+        // 80-point probe; the framed window shows it filling a good share and keeps the
+        // design point in view.
+        const WheelMotorConfig c;
+        const auto loop = ControllerDesign::discreteLoop(c, ControllerDesign::DiscretePlant::Exact, true);
+        const auto [x, y] = ControllerDesign::frameStableRegion(loop, ControllerDesign::defaultKpDisAxis(c),
+                                                                ControllerDesign::defaultKdDisAxis(c), c.kpDis, c.kdDis, 100);
+        QCOMPARE(x.steps, 100);
+        QVERIFY(x.min <= c.kpDis && c.kpDis <= x.max);
+        QVERIFY(y.min <= c.kdDis && c.kdDis <= y.max);
+        QVERIFY(x.max - x.min < 1.0); // zoomed from a 130-wide window
+        const double fraction = sweepStability(loop, x, y).stableFraction();
+        QVERIFY2(fraction > 0.15, qPrintable(QString::number(fraction)));
+        // A region that already fills the window is left alone.
+        const auto [x2, y2] = ControllerDesign::frameStableRegion(ControllerDesign::continuousLoop(c),
+                                                                  ControllerDesign::defaultKpAxis(), ControllerDesign::defaultKiAxis(c), 2.0, 105.0, 50);
+        QCOMPARE(x2.min, ControllerDesign::defaultKpAxis().min);
+        QCOMPARE(y2.max, ControllerDesign::defaultKiAxis(c).max);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestStabilityRegion)
