@@ -2,7 +2,7 @@
 
 #include "ControlCommand.h"
 
-#include <QCoreApplication>
+#include <QCommandLineParser>
 
 namespace ssl::app {
 
@@ -40,8 +40,8 @@ bool CommandLine::isHeadless(const QStringList &args) const
         if (a == QLatin1String("-h") || a == QLatin1String("--help") || a == QLatin1String("--help-all") ||
             a == QLatin1String("-v") || a == QLatin1String("--version"))
             return true;
-        if (!a.startsWith(QLatin1Char('-')))
-            return true; // a subcommand (or a typo of one, which gets its error headless)
+        if (!a.startsWith(QLatin1Char('-')) || a.startsWith(QLatin1String("--")))
+            return true; // a command, or a long option of ours: errors are reported headless too
     }
     return false;
 }
@@ -63,31 +63,37 @@ QString CommandLine::topLevelHelp() const
 
 int CommandLine::runHeadless(const QStringList &args, QTextStream &out, QTextStream &err) const
 {
-    for (int i = 1; i < args.size(); ++i) {
-        const QString &a = args[i];
-        if (a == QLatin1String("-v") || a == QLatin1String("--version")) {
-            out << "ssl-station " << SSL_STATION_VERSION << "\n";
-            return 0;
-        }
-        if (a == QLatin1String("-h") || a == QLatin1String("--help") || a == QLatin1String("--help-all")) {
-            out << topLevelHelp();
-            return 0;
-        }
-        if (a.startsWith(QLatin1Char('-'))) {
-            err << "ssl-station: unknown option " << a << " before the command\n" << topLevelHelp();
-            return 2;
-        }
-        Subcommand *cmd = find(a);
-        if (!cmd) {
-            err << "ssl-station: unknown command \"" << a << "\"\n" << topLevelHelp();
-            return 2;
-        }
-        QStringList rest{QStringLiteral("ssl-station %1").arg(a)};
-        rest += args.mid(i + 1);
-        return cmd->run(rest, out, err);
+    // The top level only knows --help and --version; everything from the
+    // command name on belongs to the command.
+    QCommandLineParser p;
+    p.setOptionsAfterPositionalArgumentsMode(QCommandLineParser::ParseAsPositionalArguments);
+    const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help"), QStringLiteral("help-all")},
+                                  QStringLiteral("Show this help."));
+    const QCommandLineOption version({QStringLiteral("v"), QStringLiteral("version")}, QStringLiteral("Show the version."));
+    p.addOption(help);
+    p.addOption(version);
+    p.addPositionalArgument(QStringLiteral("command"), QStringLiteral("The command to run."));
+    if (!p.parse(args)) {
+        err << "ssl-station: " << p.errorText() << "\n\n" << topLevelHelp();
+        return 2;
     }
-    out << topLevelHelp();
-    return 0;
+    if (p.isSet(version)) {
+        out << "ssl-station " << SSL_STATION_VERSION << "\n";
+        return 0;
+    }
+    const QStringList positional = p.positionalArguments();
+    if (p.isSet(help) || positional.isEmpty()) {
+        out << topLevelHelp();
+        return 0;
+    }
+    Subcommand *cmd = find(positional.first());
+    if (!cmd) {
+        err << "ssl-station: unknown command \"" << positional.first() << "\"\n\n" << topLevelHelp();
+        return 2;
+    }
+    QStringList rest{QStringLiteral("ssl-station %1").arg(cmd->name())};
+    rest += positional.mid(1);
+    return cmd->run(rest, out, err);
 }
 
 } // namespace ssl::app

@@ -64,6 +64,10 @@ private Q_SLOTS:
         QVERIFY(CommandLine().isHeadless({"ssl-station", "control"}));
         QVERIFY(!CommandLine().isHeadless({"ssl-station"}));
         QVERIFY(!CommandLine().isHeadless({"ssl-station", "-platform", "offscreen"}));
+        QVERIFY(CommandLine().isHeadless({"ssl-station", "--bogus"})); // reported, not a window
+        r = run({"--bogus"});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("bogus"));
     }
 
     void defaultJson()
