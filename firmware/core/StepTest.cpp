@@ -10,12 +10,12 @@ void StepTest::arm(const StepTestRequest& request, const RobotAddress& self)
     m_state = State::Armed;
     m_taken = 0;
     m_chunkReady = false;
-    m_chunk = StepTestChunk{};
-    m_chunk.address = self;
-    m_chunk.sequence = request.sequence;
-    m_chunk.wheel = request.wheel;
-    m_chunk.dutySteps = request.dutySteps;
-    m_chunk.totalSamples = request.sampleCount;
+    m_filling = StepTestChunk{};
+    m_filling.address = self;
+    m_filling.sequence = request.sequence;
+    m_filling.wheel = request.wheel;
+    m_filling.dutySteps = request.dutySteps;
+    m_filling.totalSamples = request.sampleCount;
 }
 
 void StepTest::abort()
@@ -43,28 +43,27 @@ void StepTest::addSample(float hallHz)
 
 void StepTest::store(float hallHz)
 {
-    if (m_chunkReady) {
-        // The previous chunk was not sent in time; it is lost (the station
-        // sees the gap in first_sample) and this sample starts a new one.
-        chunkTaken();
+    if (m_filling.count == 0) {
+        m_filling.firstSample = m_taken;
     }
-    if (m_chunk.count == 0) {
-        m_chunk.firstSample = m_taken;
-    }
-    m_chunk.hallDeciHz[m_chunk.count++] = hzToDeciHz(hallHz);
+    m_filling.hallDeciHz[m_filling.count++] = hzToDeciHz(hallHz);
     ++m_taken;
     if (m_taken >= m_request.sampleCount) {
         m_state = State::Idle; // duty back to 0 from this control step on
-        m_chunkReady = true;
-    } else if (m_chunk.count >= kStepTestChunkMaxSamples) {
-        m_chunkReady = true;
+        publish();
+    } else if (m_filling.count >= kStepTestChunkMaxSamples) {
+        publish();
     }
 }
 
-void StepTest::chunkTaken()
+void StepTest::publish()
 {
-    m_chunkReady = false;
-    m_chunk.count = 0;
+    if (m_chunkReady) {
+        ++m_lost; // the previous chunk was not sent in time
+    }
+    m_ready = m_filling;
+    m_chunkReady = true;
+    m_filling.count = 0;
 }
 
 int16_t StepTest::dutyFor(uint8_t wheel) const

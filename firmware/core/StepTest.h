@@ -31,21 +31,26 @@ public:
 
     // A full chunk (or the last, partial one) waits to be sent.
     bool chunkReady() const { return m_chunkReady; }
-    const StepTestChunk& chunk() const { return m_chunk; }
-    void chunkTaken();
+    const StepTestChunk& chunk() const { return m_ready; }
+    void chunkTaken() { m_chunkReady = false; }
 
     uint16_t samplesTaken() const { return m_taken; }
+    // Chunks overwritten before they were sent (the station sees the gap).
+    uint32_t chunksLost() const { return m_lost; }
 
 private:
     enum class State : uint8_t { Idle, Armed, Running };
 
     void store(float hallHz);
+    void publish();
 
     State m_state = State::Idle;
     StepTestRequest m_request;
-    StepTestChunk m_chunk;
+    StepTestChunk m_filling; // samples go here ...
+    StepTestChunk m_ready;   // ... and a full one waits here to be sent
     bool m_chunkReady = false;
     uint16_t m_taken = 0;
+    uint32_t m_lost = 0;
 };
 
 } // namespace ssl::fw

@@ -197,10 +197,13 @@ private Q_SLOTS:
             case 1: { // XBee checksum broken; then a good frame
                 Bytes bad = f;
                 fwtest::corruptChecksum(bad);
-                QVERIFY(std::count(bad.begin() + 1, bad.end(), uint8_t(0x7E)) == 0);
-                rig.send(bad);
-                ++frameErrors;
-                garbage += int(bad.size()) - 1; // rescanned bytes after the failed 0x7E
+                // (a 0x7E inside the data would open a second, false candidate
+                // on the rescan: a different but also correct count; keep it simple)
+                if (std::count(bad.begin() + 1, bad.end(), uint8_t(0x7E)) == 0) {
+                    rig.send(bad);
+                    ++frameErrors;
+                    garbage += int(bad.size()) - 1; // rescanned bytes after the failed 0x7E
+                }
                 rig.send(f);
                 break;
             }
@@ -312,18 +315,42 @@ private Q_SLOTS:
             }
         }
         QCOMPARE(samples.size(), size_t(300));
-        // Against G_act G_mot for a 600-step (thesis Fig. 3.6 without its 25 ms delay):
-        // f(t) = 540 [1 - (tm e^{-t/tm} - ta e^{-t/ta}) / (tm - ta)]. The estimate
-        // averages the last electrical period, i.e. it lags by about half a period.
+        // Independent model of what the estimator must report: the plant's
+        // electrical revolutions R(t) = integral of f for a 600-step of
+        // G_act G_mot (analytic), transitions at R = k/6, and the estimate at
+        // time t = n / (6 x span of the last n <= 6 transition gaps) as of the
+        // last transition before t (thesis eqs. 3.1-3.4 over one period).
         const double tm = 0.0465, ta = 0.00025;
-        auto f = [&](double t) {
-            return t <= 0 ? 0.0 : 540.0 * (1.0 - (tm * std::exp(-t / tm) - ta * std::exp(-t / ta)) / (tm - ta));
+        auto R = [&](double t) {
+            return t <= 0 ? 0.0
+                          : 540.0 * (t - (tm * tm * (1 - std::exp(-t / tm)) - ta * ta * (1 - std::exp(-t / ta))) / (tm - ta));
         };
-        for (size_t i = 20; i < samples.size(); ++i) {
+        auto tOfR = [&](double revs) {
+            double lo = 0, hi = 1;
+            for (int it = 0; it < 60; ++it) {
+                const double mid = 0.5 * (lo + hi);
+                (R(mid) < revs ? lo : hi) = mid;
+            }
+            return 0.5 * (lo + hi);
+        };
+        auto expected = [&](double t) {
+            const int k = int(std::floor(6.0 * R(t) + 1e-9)); // transitions so far
+            const int n = std::min(k - 1, 6);
+            if (n <= 0) {
+                return 0.0;
+            }
+            return n / (6.0 * (tOfR(k / 6.0) - tOfR((k - n) / 6.0)));
+        };
+        // Captures are whole microseconds, so a transition within a few us of
+        // a sample instant may fall on either side of it.
+        for (size_t i = 10; i < samples.size(); ++i) {
             const double t = double(i) * 1e-3;
-            const double lag = 0.5 / std::max(f(t), 1.0); // half an electrical period
-            QVERIFY2(std::abs(samples[i] - f(t - lag)) <= 0.01 * f(t) + 1.0,
-                     qPrintable(QString("sample %1: %2 vs %3").arg(i).arg(samples[i]).arg(f(t - lag))));
+            bool match = false;
+            for (double dt : {0.0, -5e-6, 5e-6}) {
+                const double e = expected(t + dt);
+                match = match || std::abs(samples[i] - e) <= 0.005 * e + 0.3;
+            }
+            QVERIFY2(match, qPrintable(QString("sample %1: %2 vs %3").arg(i).arg(samples[i]).arg(expected(t))));
         }
         QVERIFY(std::abs(samples.back() - 539.0) < 1.5); // 540 (1 - e^{-0.299/0.0465})
         // ends by itself: duty back to 0, flag cleared

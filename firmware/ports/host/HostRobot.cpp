@@ -20,12 +20,6 @@ void HostRobot::step()
     m_drive.advance(period);
     m_power.advance(period);
     m_timeUs += period;
-    if (!m_tickHung) {
-        m_firmware->controlTick();
-    }
-    if (!m_mainHung) {
-        m_firmware->mainLoopService();
-    }
     if (m_watchdog.advance(period)) {
         // MCU reset: the motor drivers see PWM off, the firmware boots again.
         ++m_resets;
@@ -36,6 +30,13 @@ void HostRobot::step()
         m_tickHung = false;
         m_mainHung = false;
         boot();
+        return;
+    }
+    if (!m_tickHung) {
+        m_firmware->controlTick();
+    }
+    if (!m_mainHung) {
+        m_firmware->mainLoopService();
     }
 }
 

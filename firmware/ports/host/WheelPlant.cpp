@@ -21,6 +21,21 @@ WheelPlant::WheelPlant(const WheelPlantParams& params)
     const float h = static_cast<float>(m_params.substepUs) * 1.0e-6f;
     m_actuatorDecay = expf(-h / m_params.actuatorTauS);
     m_motorDecay = expf(-h / m_params.motorTauS);
+    startSegment();
+}
+
+void WheelPlant::startSegment()
+{
+    const float ta = m_params.actuatorTauS;
+    const float tm = m_params.motorTauS;
+    m_segU = static_cast<float>(m_appliedDuty) * m_params.actuatorGainVPerStep;
+    m_segV0 = m_volts;
+    m_segFInf = m_params.motorGainHzPerV * m_segU + m_params.loadHz;
+    // particular solution of tau_m f' = K_m v + load - f for the e^{-t/ta} part of v
+    m_segCa = m_params.motorGainHzPerV * (m_segV0 - m_segU) * ta / (ta - tm);
+    m_segCm = m_hallHz - m_segFInf - m_segCa;
+    m_segA = 1.0f;
+    m_segM = 1.0f;
 }
 
 uint8_t WheelPlant::hallState() const { return kHallSequence[m_sector]; }
@@ -51,6 +66,7 @@ void WheelPlant::setDuty(int16_t dutySteps)
     const uint32_t delayUs = static_cast<uint32_t>(m_params.deadTimeS * 1.0e6f + 0.5f);
     if (delayUs == 0) {
         m_appliedDuty = duty;
+        startSegment(); // also bounds how long one closed-form segment runs
         return;
     }
     if (m_delayCount == kDelayQueue) {
@@ -58,6 +74,7 @@ void WheelPlant::setDuty(int16_t dutySteps)
         m_appliedDuty = m_delay[m_delayHead].duty;
         m_delayHead = (m_delayHead + 1) % kDelayQueue;
         --m_delayCount;
+        startSegment();
     }
     m_delay[(m_delayHead + m_delayCount) % kDelayQueue] = PendingDuty{m_timeUs + delayUs, duty};
     ++m_delayCount;
@@ -69,9 +86,13 @@ void WheelPlant::advance(uint32_t us)
         const uint32_t h = us < m_params.substepUs ? us : m_params.substepUs;
         // Dead time: duties whose time has come take effect at substep start.
         while (m_delayCount > 0 && m_delay[m_delayHead].atUs <= m_timeUs) {
-            m_appliedDuty = m_delay[m_delayHead].duty;
+            const int16_t duty = m_delay[m_delayHead].duty;
             m_delayHead = (m_delayHead + 1) % kDelayQueue;
             --m_delayCount;
+            if (duty != m_appliedDuty) {
+                m_appliedDuty = duty;
+                startSegment();
+            }
         }
         substep(h);
         us -= h;
@@ -87,15 +108,14 @@ void WheelPlant::substep(uint32_t us)
         aDecay = expf(-h / m_params.actuatorTauS);
         mDecay = expf(-h / m_params.motorTauS);
     }
-    // Exact step response of each first-order stage over h with its input
-    // held; the motor sees the mean actuator voltage over the substep.
-    const float u = static_cast<float>(m_appliedDuty) * m_params.actuatorGainVPerStep;
-    const float v0 = m_volts;
-    const float v1 = u + (v0 - u) * aDecay;
-    const float motorInput = m_params.motorGainHzPerV * 0.5f * (v0 + v1) + m_params.loadHz;
+    m_segA *= aDecay;
+    m_segM *= mDecay;
+    if (m_segA < 1.0e-30f) {
+        m_segA = 0.0f; // fully decayed; keeps the product out of denormals
+    }
     const float f0 = m_hallHz;
-    const float f1 = motorInput + (f0 - motorInput) * mDecay;
-    m_volts = v1;
+    const float f1 = m_segFInf + m_segCm * m_segM + m_segCa * m_segA;
+    m_volts = m_segU + (m_segV0 - m_segU) * m_segA;
     m_hallHz = f1;
 
     // Electrical angle and Hall transitions.

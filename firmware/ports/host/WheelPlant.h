@@ -46,7 +46,11 @@ public:
     uint32_t edgeOverflows() const { return m_edgeOverflows; }
     uint64_t totalEdges() const { return m_totalEdges; }
 
-    void setLoadHz(float loadHz) { m_params.loadHz = loadHz; }
+    void setLoadHz(float loadHz)
+    {
+        m_params.loadHz = loadHz;
+        startSegment();
+    }
     const WheelPlantParams& params() const { return m_params; }
 
 private:
@@ -57,12 +61,21 @@ private:
     };
 
     void substep(uint32_t us);
+    void startSegment();
     void pushEdge(uint8_t state, uint64_t atUs);
     uint16_t captureAt(uint64_t us) const;
 
     WheelPlantParams m_params;
     float m_actuatorDecay = 0.0f; // exp(-h / tau_act) for the default substep
     float m_motorDecay = 0.0f;    // exp(-h / tau_m)
+    // Closed-form solution since the input last changed ("segment"):
+    //   v(t) = u + (v0 - u) a(t),  f(t) = fInf + cm m(t) + ca a(t),
+    //   a(t) = exp(-t / tau_act), m(t) = exp(-t / tau_m).
+    // Evaluating it from the segment start (instead of accumulating tiny
+    // per-substep increments) keeps single-precision float exact enough to
+    // converge to the true final value on the MCU too.
+    float m_segU = 0.0f, m_segV0 = 0.0f, m_segFInf = 0.0f, m_segCm = 0.0f, m_segCa = 0.0f;
+    float m_segA = 1.0f, m_segM = 1.0f;
     uint64_t m_timeUs = 0;
     int16_t m_appliedDuty = 0;
     float m_volts = 0.0f;
