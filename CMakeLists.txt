@@ -23,7 +23,7 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Network SerialPort Svg Test)
 find_package(Qwt 6.1 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs videoio)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # Qt API that is gone in Qt 6 is a compile error here, so a port stays cheap.
