@@ -36,9 +36,13 @@ public:
     void hangMainLoop(bool hung) { m_mainHung = hung; }
 
     RobotFirmware& firmware() { return *m_firmware; }
+    const RobotFirmware& firmware() const { return *m_firmware; }
     SimulatedDrive& drive() { return m_drive; }
+    const SimulatedDrive& drive() const { return m_drive; }
     SimulatedPower& power() { return m_power; }
+    const SimulatedPower& power() const { return m_power; }
     HostWatchdog& watchdog() { return m_watchdog; }
+    const HostWatchdog& watchdog() const { return m_watchdog; }
     HostSerial& serial() { return m_serial; }
     const FirmwareConfig& config() const { return m_config; }
     uint64_t timeUs() const { return m_timeUs; }

@@ -17,6 +17,11 @@ void CmsdkUart::init()
 
 void CmsdkUart::onRxInterrupt()
 {
+    // Clear first, then drain: a byte that lands after the last RXFULL check
+    // sets the flag again and re-raises the interrupt. (Clearing after the
+    // loop can swallow that byte's interrupt; with a one-byte RX register the
+    // link then stalls for good.)
+    uartIntStatus() = kUartIntRx;
     while ((uartState() & kUartStateRxFull) != 0) {
         const uint8_t byte = static_cast<uint8_t>(uartData() & 0xFFu);
         const uint32_t head = m_rxHead;
@@ -27,7 +32,15 @@ void CmsdkUart::onRxInterrupt()
             ++m_rxOverflows;
         }
     }
-    uartIntStatus() = kUartIntRx;
+}
+
+void CmsdkUart::pollRx()
+{
+    disableIrq();
+    if ((uartState() & kUartStateRxFull) != 0) {
+        onRxInterrupt();
+    }
+    enableIrq();
 }
 
 size_t CmsdkUart::read(uint8_t* out, size_t max)

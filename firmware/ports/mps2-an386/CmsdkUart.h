@@ -19,6 +19,8 @@ public:
 
     void init();
     void onRxInterrupt();
+    // Main-loop safety net: drains a byte whose interrupt was missed.
+    void pollRx();
     void pumpTx();
 
     size_t read(uint8_t* out, size_t max) override;

@@ -5,7 +5,8 @@
 //
 //   SysTick (2 ms)  : plant advances 2 ms, then RobotFirmware::controlTick()
 //   UART0 RX IRQ    : bytes into the RX ring
-//   main loop       : drain the TX ring into UART0, refresh the watchdog, WFI
+//   main loop       : drain the TX ring into UART0 (and any RX byte whose
+//                     interrupt was missed), refresh the watchdog, WFI
 #include "core/RobotFirmware.h"
 #include "ports/host/SimulatedDrive.h"
 #include "ports/host/SimulatedPower.h"
@@ -71,6 +72,7 @@ int main()
     g_uart.init();
     g_firmware.start();
     for (;;) {
+        g_uart.pollRx();
         g_uart.pumpTx();
         g_firmware.mainLoopService();
         mps2::wfi();
