@@ -6,6 +6,11 @@ foreach(module core control sim)
     file(GLOB_RECURSE module_sources CONFIGURE_DEPENDS
          "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp"
          "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.h")
+    if(module STREQUAL "sim" AND NOT TARGET ssl_fw_host)
+        # The world simulator runs the robots' firmware; without it (the
+        # SSL_BUILD_FIRMWARE=OFF developer switch) only the camera model builds.
+        list(FILTER module_sources EXCLUDE REGEX "/sim/[^/]+\\.(cpp|h)$")
+    endif()
     target_sources(ssl_engine PRIVATE ${module_sources})
 endforeach()
 target_include_directories(ssl_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,38 @@
+#pragma once
+
+namespace ssl::sim {
+
+// Body and tyre parameters of a simulated robot (thesis 5.2, 1.2.1). The
+// drive geometry (wheel angles, wheel distance, wheel radius, gear) is the
+// firmware's own RobotGeometry, so the simulator moves the body with the
+// very numbers the robot mixes with.
+struct RobotPhysicsParams
+{
+    double mass_kg = 2.2;
+    double radius_m = 0.09;
+    double height_m = 0.15;
+    double inertiaLambda = 0.5;   // I = λ M R² (thesis eq. 5.18), R = wheel distance
+    // Tyre: force per wheel f = k (wheel surface speed − ground speed at the
+    // wheel), limited by friction μ M g / 4. Driving along x the four tyres can
+    // give (μ g / 4) Σ|cos ψ| = 10 m/s² (thesis 1.2.1).
+    double tractionStiffness_Nspm = 400.0;
+    double frictionCoefficient = 1.25;
+    // Rolling resistance of the omni rollers and motor back-EMF lumped into a
+    // body drag F = −c v, with c chosen so that the full traction along x just
+    // balances it at this speed (thesis 1.2.1: ~3 m/s). Along y the tyres
+    // push less (Σ|sin ψ| < Σ|cos ψ|), so the top speed there is ~2 m/s.
+    double topSpeed_mps = 3.0;
+    // The tyre force loads its motor: the Hall frequency the motor would settle
+    // at drops by this much per newton pushed (WheelPlant's load input). 16 Hz/N
+    // makes the friction-limited 6.7 N cost a fifth of the 540 Hz top speed,
+    // which the speed loop's integral then makes up.
+    double motorLoad_HzPerN = 16.0;
+    double restitution = 0.3;          // robot–robot and robot–wall bounces
+    // The robot's front (where the dribbler and kicker are): a flat cut at
+    // this distance from the centre, the ball is "at the kicker" within it.
+    double frontDistance_m = 0.075;
+    double kickerWidth_m = 0.06;
+    double kickSpeedPerPulseUs_mps = 0.001; // ball speed per µs of solenoid pulse: the firmware pulses 1 µs per mm/s
+};
+
+} // namespace ssl::sim

@@ -1,0 +1,47 @@
+#pragma once
+
+#include "core/FieldGeometry.h"
+#include "sim/DetectionSimulator.h"
+#include "sim/RadioLinkModel.h"
+
+#include <Eigen/Core>
+
+#include <QString>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace ssl::sim {
+
+class WorldSimulator;
+
+// A starting situation for the simulator: field, robots, ball, noise and
+// latency. Loaded from resources/scenarios/*.json (ScenarioFile).
+struct Scenario
+{
+    struct Robot
+    {
+        RobotId id;
+        Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+        double orientation_rad = 0.0;
+    };
+
+    QString name;
+    QString description;
+    FieldGeometry field = FieldGeometry::divisionB();
+    std::uint64_t seed = 1;
+    std::vector<Robot> robots;
+    std::optional<Eigen::Vector2d> ball;
+    RadioLinkParams radio;
+    DetectionNoise vision;
+    double wheelResponseDelay_s = 0.0; // the 25 ms of thesis Fig. 3.6, if wanted
+
+    // A fresh world in this starting state.
+    std::unique_ptr<WorldSimulator> instantiate() const;
+    // Puts an existing world back into this state (robots re-placed, firmware kept).
+    void reset(WorldSimulator &world) const;
+};
+
+} // namespace ssl::sim

@@ -1,0 +1,114 @@
+#include "sim/ScenarioFile.h"
+
+#include "core/Resources.h"
+#include "core/StrictJson.h"
+
+#include <QFile>
+#include <QJsonArray>
+
+#include <cmath>
+#include <set>
+
+namespace ssl::sim {
+
+namespace {
+const QString kFormat = QStringLiteral("ssl-station scenario");
+constexpr double kDegToRad = M_PI / 180.0;
+} // namespace
+
+QString ScenarioFile::builtInPath(const QString &name)
+{
+    return QStringLiteral(":/scenarios/%1.json").arg(name);
+}
+
+ScenarioLoad ScenarioFile::load(const QString &path)
+{
+    ensureResources();
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {std::nullopt, QStringLiteral("%1: cannot open: %2").arg(path, file.errorString())};
+    return parse(file.readAll(), path);
+}
+
+ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceName)
+{
+    StrictJson in(sourceName);
+    QJsonObject root;
+    if (!in.parse(text, root))
+        return {std::nullopt, in.error()};
+    in.allowOnly(root, {}, {"format", "version", "name", "description", "field", "seed", "robots", "ball", "radio", "vision", "wheels"});
+    if (in.ok() && in.string(root, {}, "format") != kFormat)
+        in.fail("format", QStringLiteral("must be \"%1\"").arg(kFormat));
+    if (in.ok() && in.integer(root, {}, "version", 1, 1000) != 1)
+        in.fail("version", QStringLiteral("unsupported (this build reads version 1)"));
+
+    Scenario s;
+    s.name = in.string(root, {}, "name");
+    s.description = root.contains("description") ? in.string(root, {}, "description") : QString();
+    const QString fieldName = in.string(root, {}, "field");
+    bool known = false;
+    s.field = FieldGeometry::byName(fieldName, &known);
+    if (in.ok() && !known)
+        in.fail("field", QStringLiteral("unknown field \"%1\" (thesis, division-b, division-a)").arg(fieldName));
+    s.seed = static_cast<std::uint64_t>(in.integer(root, {}, "seed", 0, 2147483647));
+
+    const QJsonValue robots = root.value("robots");
+    if (in.ok() && !robots.isArray())
+        in.fail("robots", QStringLiteral("must be an array"));
+    std::set<std::pair<int, int>> seen;
+    int index = 0;
+    for (const QJsonValue &v : robots.toArray()) {
+        const QString path = QStringLiteral("robots[%1]").arg(index++);
+        if (!in.ok())
+            break;
+        if (!v.isObject()) {
+            in.fail(path, QStringLiteral("must be an object"));
+            break;
+        }
+        const QJsonObject o = v.toObject();
+        in.allowOnly(o, path, {"team", "id", "x_m", "y_m", "orientation_deg"});
+        Scenario::Robot r;
+        const QString team = in.string(o, path, "team");
+        if (in.ok() && team != QLatin1String("blue") && team != QLatin1String("yellow"))
+            in.fail(path + ".team", QStringLiteral("must be \"blue\" or \"yellow\""));
+        r.id.team = team == QLatin1String("yellow") ? Team::Yellow : Team::Blue;
+        r.id.id = in.integer(o, path, "id", 0, 15);
+        r.position_m.x() = in.number(o, path, "x_m", -s.field.wallX(), s.field.wallX());
+        r.position_m.y() = in.number(o, path, "y_m", -s.field.wallY(), s.field.wallY());
+        r.orientation_rad = in.number(o, path, "orientation_deg", -360.0, 360.0) * kDegToRad;
+        if (in.ok() && !seen.insert({static_cast<int>(r.id.team), r.id.id}).second)
+            in.fail(path, QStringLiteral("duplicate robot %1 %2").arg(team).arg(r.id.id));
+        s.robots.push_back(r);
+    }
+    if (in.ok() && root.contains("ball")) {
+        const QJsonObject b = in.object(root, {}, "ball");
+        in.allowOnly(b, "ball", {"x_m", "y_m"});
+        s.ball = Eigen::Vector2d(in.number(b, "ball", "x_m", -s.field.wallX(), s.field.wallX()),
+                                 in.number(b, "ball", "y_m", -s.field.wallY(), s.field.wallY()));
+    }
+    if (in.ok() && root.contains("radio")) {
+        const QJsonObject r = in.object(root, {}, "radio");
+        in.allowOnly(r, "radio", {"latency_ms", "jitter_ms", "loss"});
+        s.radio.latency_s = in.number(r, "radio", "latency_ms", 0.0, 10000.0) * 1e-3;
+        s.radio.jitter_s = in.number(r, "radio", "jitter_ms", 0.0, 10000.0) * 1e-3;
+        s.radio.lossProbability = in.number(r, "radio", "loss", 0.0, 1.0);
+    }
+    if (in.ok() && root.contains("vision")) {
+        const QJsonObject v = in.object(root, {}, "vision");
+        in.allowOnly(v, "vision", {"latency_ms", "position_noise_mm", "orientation_noise_deg", "miss_probability"});
+        s.vision.latency_s = in.number(v, "vision", "latency_ms", 0.0, 10000.0) * 1e-3;
+        s.vision.position_m = in.number(v, "vision", "position_noise_mm", 0.0, 1000.0) * 1e-3;
+        s.vision.orientation_rad = in.number(v, "vision", "orientation_noise_deg", 0.0, 180.0) * kDegToRad;
+        s.vision.missProbability = in.number(v, "vision", "miss_probability", 0.0, 1.0);
+    }
+    if (in.ok() && root.contains("wheels")) {
+        const QJsonObject w = in.object(root, {}, "wheels");
+        in.allowOnly(w, "wheels", {"response_delay_ms"});
+        s.wheelResponseDelay_s = in.number(w, "wheels", "response_delay_ms", 0.0, 200.0) * 1e-3;
+    }
+    if (!in.ok())
+        return {std::nullopt, in.error()};
+    return {s, {}};
+}
+
+} // namespace ssl::sim

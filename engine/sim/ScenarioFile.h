@@ -1,0 +1,35 @@
+#pragma once
+
+#include "sim/Scenario.h"
+
+#include <QString>
+
+#include <optional>
+
+namespace ssl::sim {
+
+struct ScenarioLoad
+{
+    std::optional<Scenario> scenario;
+    QString error; // names the file and the field
+};
+
+// Scenario JSON files (resources/scenarios/). Strict, like every config:
+//   { "format": "ssl-station scenario", "version": 1, "name": "…", "description": "…",
+//     "field": "thesis" | "division-b" | "division-a", "seed": 1,
+//     "robots": [ { "team": "blue", "id": 0, "x_m": -1.0, "y_m": 0.0, "orientation_deg": 0 } ],
+//     "ball": { "x_m": 0, "y_m": 0 },                                       (optional)
+//     "radio": { "latency_ms": 4, "jitter_ms": 1, "loss": 0 },               (optional)
+//     "vision": { "latency_ms": 0, "position_noise_mm": 2,
+//                 "orientation_noise_deg": 0.5, "miss_probability": 0 },     (optional)
+//     "wheels": { "response_delay_ms": 0 } }                                 (optional)
+class ScenarioFile
+{
+public:
+    static ScenarioLoad load(const QString &path);
+    static ScenarioLoad parse(const QByteArray &json, const QString &sourceName);
+    // Built-in scenarios compiled into the binary: ":/scenarios/<name>.json".
+    static QString builtInPath(const QString &name);
+};
+
+} // namespace ssl::sim

@@ -1,0 +1,366 @@
+// The built-in simulator's world: robots running their real firmware, moved
+// through their tyres; ball; collisions; radio. Expectations are derived in
+// this file from the physics parameters (traction limit, restitution, rolling
+// friction) or from an independent run of the firmware alone.
+#include "sim/ScenarioFile.h"
+#include "sim/WorldSimulator.h"
+
+#include "protocol/Message.h"
+#include "protocol/RadioCommand.h"
+#include "protocol/Telemetry.h"
+#include "protocol/XBeeParser.h"
+#include "protocol/XBeeReceivePacket.h"
+#include "protocol/XBeeTransmitRequest.h"
+
+#include <Eigen/Geometry>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace ssl;
+using namespace ssl::sim;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+const double kPsi[4] = {157.0 * kDeg, 225.0 * kDeg, 315.0 * kDeg, 23.0 * kDeg}; // thesis Table 5.1
+
+std::vector<uint8_t> commandFrame(RobotId id, double vx, double vy, double omega, uint16_t seq, uint16_t kick = 0,
+                                  uint16_t dribbler = 0)
+{
+    fw::RadioCommand c;
+    c.address.team = id.team == Team::Blue ? fw::TeamColor::Blue : fw::TeamColor::Yellow;
+    c.address.robotId = static_cast<uint8_t>(id.id);
+    c.sequence = seq;
+    c.vxMmPerS = static_cast<int16_t>(std::lround(vx * 1000.0));
+    c.vyMmPerS = static_cast<int16_t>(std::lround(vy * 1000.0));
+    c.omegaMradPerS = static_cast<int16_t>(std::lround(omega * 1000.0));
+    c.kickSpeedMmPerS = kick;
+    c.dribblerRpm = dribbler;
+    uint8_t rf[128];
+    const size_t n = fw::serializeMessage(c, rf, sizeof rf);
+    fw::XBeeTransmitRequest t;
+    t.destination64 = fw::kXBeeBroadcast64;
+    t.rfData = rf;
+    t.rfLength = n;
+    std::vector<uint8_t> out(256);
+    out.resize(fw::encodeTransmitRequest(t, out.data(), out.size()));
+    return out;
+}
+
+// Drives one robot with a constant command at 100 Hz for `duration`.
+void drive(WorldSimulator &w, RobotId id, double vx, double vy, double omega, double duration, uint16_t kick = 0,
+           uint16_t dribbler = 0)
+{
+    static uint16_t seq = 0;
+    const auto steps = static_cast<int>(std::lround(duration / w.config().physicsStep_s));
+    for (int k = 0; k < steps; ++k) {
+        if (k % 10 == 0) {
+            const auto f = commandFrame(id, vx, vy, omega, seq++, kick, dribbler);
+            w.stationTransmit(f.data(), f.size());
+        }
+        w.step();
+    }
+}
+
+WorldSimulatorConfig quietRadio()
+{
+    WorldSimulatorConfig c;
+    c.radio.latency_s = 0.002;
+    c.radio.jitter_s = 0.0;
+    return c;
+}
+
+// Telemetry reaching the station, decoded.
+class TelemetryCollector final : public fw::XBeeFrameHandler
+{
+public:
+    std::vector<fw::Telemetry> received;
+    void onFrame(const uint8_t *data, size_t length) override
+    {
+        fw::XBeeReceivePacket p;
+        if (!fw::decodeReceivePacket(data, length, p))
+            return;
+        fw::Telemetry t;
+        if (fw::parseMessage(p.rfData, p.rfLength, t) == fw::ParseStatus::Ok)
+            received.push_back(t);
+    }
+};
+
+} // namespace
+
+class TestWorldSimulator : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void oneMetrePerSecondIsTractionLimited()
+    {
+        // Driving along x the four tyres push with at most μMg/4 each, along cos ψ, against
+        // the body drag c v that balances full traction at the top speed:
+        //   a(v) = A (1 − v / v_top),  A = (μ g / 4) Σ |cos ψi|,
+        // so the time to 90 % of 1 m/s is ∫₀^0.9 dv / a(v) (the wheels themselves reach
+        // their speed in ~30 ms, faster than the body can follow).
+        WorldSimulator w(quietRadio());
+        const RobotId id{Team::Blue, 0};
+        w.addRobot(id, {0.0, 0.0}, 0.0);
+        const RobotPhysicsParams p;
+        auto accel = [&](double v) {
+            double sumCos = 0.0;
+            for (double psi : kPsi)
+                sumCos += std::abs(std::cos(psi));
+            return p.frictionCoefficient * 9.81 / 4.0 * sumCos * (1.0 - v / p.topSpeed_mps);
+        };
+        double predicted = 0.0;
+        for (double v = 0.0; v < 0.9; v += 1e-4)
+            predicted += 1e-4 / accel(v + 5e-5);
+        double t90 = NAN;
+        for (int k = 0; k < 600 && std::isnan(t90); ++k) {
+            drive(w, id, 1.0, 0.0, 0.0, 0.001);
+            if (w.truth().robots[0].velocity_mps.x() >= 0.9)
+                t90 = w.time();
+        }
+        const double radioDelay = 0.002 + 0.002; // latency + the firmware's next control period
+        qInfo("t90 predicted %.1f ms (+%.0f ms radio), simulated %.1f ms", predicted * 1e3, radioDelay * 1e3, t90 * 1e3);
+        QVERIFY(std::abs(t90 - (predicted + radioDelay)) < 0.010);
+        QVERIFY(w.robot(id)->peakAcceleration() <= accel(0.0) + 1e-6); // never beyond the traction limit
+        drive(w, id, 1.0, 0.0, 0.0, 0.5);
+        QVERIFY(std::abs(w.truth().robots[0].velocity_mps.x() - 1.0) < 0.01);
+    }
+
+    void drivesWithoutRotating()
+    {
+        // thesis 5.2.3: the mixer's κ makes pure translation rotation-free once the wheels
+        // run at their speeds. While they accelerate, wheels of different speed (|sin ψ| =
+        // 0.39 vs 0.71 when driving along y) lag differently (the Hall-period estimate lags
+        // more at low speed), so the tyres do not push evenly and the robot turns a little —
+        // the effect of thesis eqs. 5.37–5.38. Along x the wheels pair up symmetrically and
+        // it does not turn at all. Holding the heading against this is the AI's job (heading
+        // control of the match loop); here: bounded while accelerating, zero at steady state.
+        for (const double heading : {0.0, 90.0, 45.0, -120.0}) {
+            WorldSimulator w(quietRadio());
+            const RobotId id{Team::Blue, 3};
+            w.addRobot(id, {0.0, 0.0}, 0.3);
+            const double vx = std::cos(heading * kDeg), vy = std::sin(heading * kDeg);
+            drive(w, id, vx, vy, 0.0, 1.0);
+            const double thetaAt1s = w.truth().robots[0].orientation_rad;
+            drive(w, id, vx, vy, 0.0, 0.5);
+            const RobotTruth t = w.truth().robots[0];
+            // Steady state. Along x: none at all. Otherwise the body drag needs tyre slip, and
+            // with this wheel layout (Σ sin ψ ≠ 0: the front pair at 157°/23° is not the mirror
+            // of the rear pair at 225°/315°) slip along y couples into yaw: a slow turn of
+            // under 3°/s at 1 m/s that the match loop's heading control removes.
+            const double meanRate = std::remainder(t.orientation_rad - thetaAt1s, 2 * M_PI) / 0.5;
+            QVERIFY2(std::abs(meanRate) < (heading == 0.0 ? 0.002 : 0.05),
+                     qPrintable(QString("heading %1: %2 rad/s").arg(heading).arg(meanRate)));
+            const double turned = std::abs(std::remainder(t.orientation_rad - 0.3, 2 * M_PI));
+            QVERIFY2(turned < (heading == 0.0 ? 0.05 : 2.0) * kDeg,
+                     qPrintable(QString("heading %1: turned %2°").arg(heading).arg(turned / kDeg)));
+            // Robot frame (vx, vy) at orientation 0.3 rad: the world direction is rotated by it.
+            const Eigen::Vector2d expected = Eigen::Rotation2Dd(t.orientation_rad) * Eigen::Vector2d(vx, vy);
+            QVERIFY((t.velocity_mps - expected).norm() < 0.02);
+        }
+    }
+
+    void topSpeedAndRotation()
+    {
+        WorldSimulator w(quietRadio());
+        const RobotId id{Team::Blue, 0};
+        w.addRobot(id, {-4.0, 0.0}, 0.0);
+        drive(w, id, 4.0, 0.0, 0.0, 1.2); // asks more than the robot can do
+        const double v = w.truth().robots[0].velocity_mps.norm();
+        QVERIFY2(v <= RobotPhysicsParams{}.topSpeed_mps + 1e-9, qPrintable(QString::number(v)));
+        QVERIFY(v > 2.5);
+        // Spinning on the spot: ω commanded 3 rad/s is reached.
+        WorldSimulator spin(quietRadio());
+        spin.addRobot(id, {0.0, 0.0}, 0.0);
+        drive(spin, id, 0.0, 0.0, 3.0, 1.0);
+        QVERIFY(std::abs(spin.truth().robots[0].angularVelocity_radps - 3.0) < 0.05);
+        QVERIFY(spin.truth().robots[0].position_m.norm() < 0.01);
+    }
+
+    void deterministicForASeed()
+    {
+        auto run = [](std::uint64_t seed) {
+            WorldSimulatorConfig c;
+            c.seed = seed;
+            c.radio.jitter_s = 0.002;
+            c.radio.lossProbability = 0.2;
+            WorldSimulator w(c);
+            w.addRobot({Team::Blue, 0}, {0.0, 0.0}, 0.0);
+            w.addRobot({Team::Yellow, 1}, {1.0, 0.0}, M_PI);
+            w.placeBall({0.5, 0.3, 0.0}, {0.0, -1.0, 0.0});
+            for (int k = 0; k < 500; ++k) {
+                if (k % 10 == 0) {
+                    const auto f = commandFrame({Team::Blue, 0}, 0.8, 0.1, 0.5, static_cast<uint16_t>(k));
+                    w.stationTransmit(f.data(), f.size());
+                }
+                w.step();
+            }
+            return w.truth();
+        };
+        const WorldTruth a = run(5), b = run(5), c = run(6);
+        QCOMPARE(a.robots[0].position_m.x(), b.robots[0].position_m.x());
+        QCOMPARE(a.robots[0].orientation_rad, b.robots[0].orientation_rad);
+        QCOMPARE(a.ball->position_m.y(), b.ball->position_m.y());
+        QVERIFY(a.robots[0].position_m.x() != c.robots[0].position_m.x()); // another seed, other losses
+    }
+
+    void collisionConservesMomentum()
+    {
+        // Two robots meeting head-on: the contact impulse conserves momentum, and the
+        // normal relative speed after it is e times the one before (restitution e).
+        WorldSimulator w(quietRadio());
+        SimRobot &a = w.addRobot({Team::Blue, 0}, {-0.0905, 0.0}, 0.0);
+        SimRobot &b = w.addRobot({Team::Yellow, 0}, {0.0905, 0.0}, 0.0);
+        a.setVelocity({1.0, 0.0});
+        b.setVelocity({-0.5, 0.0});
+        const double m = RobotPhysicsParams{}.mass_kg;
+        int k = 0;
+        while (w.robotCollisions() == 0 && k++ < 100)
+            w.step();
+        QCOMPARE(w.robotCollisions(), std::uint64_t(1));
+        const double p = m * (a.velocity().x() + b.velocity().x());
+        // The idle tyres brake both a little during that step (≤ 4 μMg/4 · dt each): 1 %.
+        QVERIFY2(std::abs(p - m * 0.5) < 0.01 * m * 1.5, qPrintable(QString::number(p)));
+        const double e = (b.velocity().x() - a.velocity().x()) / 1.5;
+        QVERIFY2(std::abs(e - RobotPhysicsParams{}.restitution) < 0.03, qPrintable(QString::number(e)));
+    }
+
+    void wallsContainRobots()
+    {
+        WorldSimulator w(quietRadio());
+        const RobotId id{Team::Blue, 0};
+        w.addRobot(id, {4.0, 0.0}, 0.0);
+        drive(w, id, 2.0, 0.0, 0.0, 1.5);
+        const RobotTruth t = w.truth().robots[0];
+        QVERIFY(t.position_m.x() <= w.config().field.wallX() - t.radius_m + 1e-9);
+        QVERIFY(w.wallCollisions() > 0);
+    }
+
+    void ballRollsOutWithConstantDeceleration()
+    {
+        // Stopping distance v²/(2a) and time v/a for rolling friction a.
+        WorldSimulatorConfig c = quietRadio();
+        c.field = FieldGeometry::divisionA();
+        WorldSimulator w(c);
+        w.placeBall({-5.0, 0.0, 0.0}, {2.0, 0.0, 0.0});
+        const double a = SimBall::kRollingDeceleration_mps2;
+        w.advance(2.0 / a + 0.5);
+        QVERIFY(std::abs(w.ball().position().x() - (-5.0 + 2.0 * 2.0 / (2.0 * a))) < 0.002);
+        QCOMPARE(w.ball().velocity().norm(), 0.0);
+        // Bounce off a wall: the normal component reverses, times the wall restitution.
+        WorldSimulator b(quietRadio());
+        b.placeBall({b.config().field.wallX() - 0.1, 0.0, 0.0}, {2.0, 0.0, 0.0});
+        b.advance(0.1);
+        QVERIFY(b.ball().velocity().x() < 0.0);
+        QVERIFY(std::abs(-b.ball().velocity().x() - SimBall::kWallRestitution * (2.0 - a * 0.05)) < 0.05);
+    }
+
+    void kickAndDribble()
+    {
+        WorldSimulator w(quietRadio());
+        const RobotId id{Team::Blue, 0};
+        SimRobot &r = w.addRobot(id, {0.0, 0.0}, 0.0);
+        r.firmware().power().setKickerVolts(220.0f); // charged
+        w.placeBall({r.body().frontDistance_m + SimBall::kRadius_m + 0.002, 0.0, 0.0});
+        drive(w, id, 0.0, 0.0, 0.0, 0.03, 3000);
+        QVERIFY2(w.ball().velocity().x() > 2.8, qPrintable(QString::number(w.ball().velocity().x())));
+        QVERIFY(std::abs(w.ball().velocity().y()) < 0.05);
+        // Dribbling: the ball stays at the front while the robot backs off.
+        WorldSimulator d(quietRadio());
+        SimRobot &rd = d.addRobot(id, {0.0, 0.0}, 0.0);
+        d.placeBall({rd.body().frontDistance_m + SimBall::kRadius_m, 0.0, 0.0});
+        drive(d, id, -0.5, 0.0, 0.0, 1.0, 0, 5000);
+        const double gap = d.ball().position().x() - rd.position().x();
+        QVERIFY2(std::abs(gap - (rd.body().frontDistance_m + SimBall::kRadius_m)) < 0.01, qPrintable(QString::number(gap)));
+    }
+
+    void radioLossTripsTheFailsafe()
+    {
+        WorldSimulator w(quietRadio());
+        const RobotId id{Team::Blue, 2};
+        w.addRobot(id, {0.0, 0.0}, 0.0);
+        drive(w, id, 1.0, 0.0, 0.0, 0.5);
+        QVERIFY(w.truth().robots[0].velocity_mps.x() > 0.95);
+        w.setRadioParams({0.002, 0.0, 1.0}); // every packet lost from now on
+        const double lostAt = w.time();
+        drive(w, id, 1.0, 0.0, 0.0, 0.5);
+        QVERIFY(w.robot(id)->firmware().firmware().failsafeEngaged());
+        QVERIFY(w.truth().robots[0].velocity_mps.norm() < 0.02); // stopped
+        // Telemetry says so (the link back works again once the loss ends).
+        w.setRadioParams({0.002, 0.0, 0.0});
+        w.stationReceive();
+        w.advance(0.05);
+        TelemetryCollector collector;
+        fw::XBeeParser parser;
+        const auto bytes = w.stationReceive();
+        parser.feed(bytes.data(), bytes.size(), collector);
+        QVERIFY(!collector.received.empty());
+        QVERIFY(collector.received.back().status & fw::kStatusFailsafe);
+        Q_UNUSED(lostAt);
+    }
+
+    void integrationStepDoesNotChangeTheTrajectory()
+    {
+        // The firmware plant's 10 µs default against the simulator's 250 µs.
+        auto run = [](uint32_t substepUs) {
+            WorldSimulatorConfig c = quietRadio();
+            c.wheels.substepUs = substepUs;
+            WorldSimulator w(c);
+            w.addRobot({Team::Blue, 0}, {0.0, 0.0}, 0.0);
+            drive(w, {Team::Blue, 0}, 0.7, -0.4, 1.0, 1.0);
+            return w.truth().robots[0];
+        };
+        const RobotTruth fine = run(10), coarse = run(250);
+        QVERIFY2((fine.position_m - coarse.position_m).norm() < 0.001,
+                 qPrintable(QString::number((fine.position_m - coarse.position_m).norm())));
+        QVERIFY(std::abs(fine.orientation_rad - coarse.orientation_rad) < 0.2 * kDeg);
+    }
+
+    void badRobotsAreRefused()
+    {
+        WorldSimulator w;
+        w.addRobot({Team::Blue, 0}, {0, 0}, 0);
+        QVERIFY_EXCEPTION_THROWN(w.addRobot({Team::Blue, 0}, {1, 0}, 0), std::invalid_argument);
+        QVERIFY_EXCEPTION_THROWN(w.addRobot({Team::Blue, 16}, {1, 0}, 0), std::invalid_argument);
+        for (int i = 1; i < 11; ++i)
+            w.addRobot({Team::Blue, i}, {-4.0 + 0.5 * i, 2.0}, 0);
+        QVERIFY_EXCEPTION_THROWN(w.addRobot({Team::Blue, 11}, {1, 1}, 0), std::invalid_argument);
+        QVERIFY(w.removeRobot({Team::Blue, 3}));
+        QVERIFY(!w.removeRobot({Team::Blue, 3}));
+    }
+
+    void scenarioFiles()
+    {
+        for (const char *name : {"thesis-testbed", "thesis-table-5-2", "division-b-11v11"}) {
+            const ScenarioLoad load = ScenarioFile::load(ScenarioFile::builtInPath(name));
+            QVERIFY2(load.scenario.has_value(), qPrintable(load.error));
+            auto world = load.scenario->instantiate();
+            QCOMPARE(world->robots().size(), load.scenario->robots.size());
+        }
+        const auto five = ScenarioFile::load(ScenarioFile::builtInPath("thesis-table-5-2"));
+        QCOMPARE(five.scenario->robots.size(), size_t(5));
+        // Table 5.2: R5 − R1 = (623 − 127, 542 − 65) cm.
+        const Eigen::Vector2d d = five.scenario->robots[4].position_m - five.scenario->robots[0].position_m;
+        QVERIFY((d - Eigen::Vector2d(4.96, 4.77)).norm() < 1e-9);
+        const auto testbed = ScenarioFile::load(ScenarioFile::builtInPath("thesis-testbed"));
+        QCOMPARE(testbed.scenario->field.name, QString("thesis"));
+        QCOMPARE(testbed.scenario->robots.size(), size_t(2));
+
+        const QByteArray bad = R"({"format": "ssl-station scenario", "version": 1, "name": "x", "field": "division-b",
+            "seed": 1, "robots": [{"team": "red", "id": 0, "x_m": 0, "y_m": 0, "orientation_deg": 0}]})";
+        QVERIFY(ScenarioFile::parse(bad, "s.json").error.contains("robots[0].team"));
+        const QByteArray dup = R"({"format": "ssl-station scenario", "version": 1, "name": "x", "field": "b", "seed": 1,
+            "robots": [{"team": "blue", "id": 0, "x_m": 0, "y_m": 0, "orientation_deg": 0},
+                       {"team": "blue", "id": 0, "x_m": 1, "y_m": 0, "orientation_deg": 0}]})";
+        QVERIFY(ScenarioFile::parse(dup, "s.json").error.contains("duplicate"));
+        const QByteArray outside = R"({"format": "ssl-station scenario", "version": 1, "name": "x", "field": "thesis", "seed": 1,
+            "robots": [{"team": "blue", "id": 0, "x_m": 5, "y_m": 0, "orientation_deg": 0}]})";
+        QVERIFY(ScenarioFile::parse(outside, "s.json").error.contains("robots[0].x_m"));
+        QVERIFY(ScenarioFile::parse(R"({"format": "ssl-station scenario", "version": 1, "name": "x", "field": "z", "seed": 1, "robots": []})", "s.json")
+                    .error.contains("unknown field"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestWorldSimulator)
+#include "tst_worldsimulator.moc"
