@@ -2,6 +2,7 @@
 
 #include "sim/camera/PixelFormatConverter.h"
 
+#include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
