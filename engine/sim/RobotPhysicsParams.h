@@ -23,10 +23,12 @@ struct RobotPhysicsParams
     // push less (Σ|sin ψ| < Σ|cos ψ|), so the top speed there is ~2 m/s.
     double topSpeed_mps = 3.0;
     // The tyre force loads its motor: the Hall frequency the motor would settle
-    // at drops by this much per newton pushed (WheelPlant's load input). 16 Hz/N
-    // makes the friction-limited 6.7 N cost a fifth of the 540 Hz top speed,
-    // which the speed loop's integral then makes up.
-    double motorLoad_HzPerN = 16.0;
+    // at drops by this much per newton pushed (WheelPlant's load input). Off by
+    // default: with it (e.g. 16 Hz/N, a fifth of the top speed at the friction
+    // limit) a wheel near zero speed is back-driven below the Hall estimate's
+    // 5.6 Hz floor, where its loop is blind, and diagonal drives turn by ~14°
+    // over 1.5 s. Real, but it needs a better low-speed estimate to be useful.
+    double motorLoad_HzPerN = 0.0;
     double restitution = 0.3;          // robot–robot and robot–wall bounces
     // The robot's front (where the dribbler and kicker are): a flat cut at
     // this distance from the centre, the ball is "at the kicker" within it.

@@ -63,6 +63,22 @@ void drive(WorldSimulator &w, RobotId id, double vx, double vy, double omega, do
     }
 }
 
+// Ramps the command from 0 to (vx, vy, ω) over `ramp` seconds, then holds it until `duration`:
+// what a match loop with acceleration limits sends, keeping the tyres out of slip.
+void driveRamped(WorldSimulator &w, RobotId id, double vx, double vy, double omega, double ramp, double duration)
+{
+    static uint16_t seq = 1000;
+    const auto steps = static_cast<int>(std::lround(duration / w.config().physicsStep_s));
+    for (int k = 0; k < steps; ++k) {
+        if (k % 10 == 0) {
+            const double f = std::min(1.0, k * w.config().physicsStep_s / ramp);
+            const auto frame = commandFrame(id, f * vx, f * vy, f * omega, seq++);
+            w.stationTransmit(frame.data(), frame.size());
+        }
+        w.step();
+    }
+}
+
 WorldSimulatorConfig quietRadio()
 {
     WorldSimulatorConfig c;
@@ -129,36 +145,35 @@ private Q_SLOTS:
 
     void drivesWithoutRotating()
     {
-        // thesis 5.2.3: the mixer's κ makes pure translation rotation-free once the wheels
-        // run at their speeds. While they accelerate, wheels of different speed (|sin ψ| =
-        // 0.39 vs 0.71 when driving along y) lag differently (the Hall-period estimate lags
-        // more at low speed), so the tyres do not push evenly and the robot turns a little —
-        // the effect of thesis eqs. 5.37–5.38. Along x the wheels pair up symmetrically and
-        // it does not turn at all. Holding the heading against this is the AI's job (heading
-        // control of the match loop); here: bounded while accelerating, zero at steady state.
+        // thesis 5.2.3: the mixer's κ makes pure translation rotation-free — as long as
+        // the tyres grip. Commands ramped at 2 m/s² (a match loop's acceleration limit)
+        // keep every wheel below its friction limit. Along x the robot then holds its
+        // heading exactly. In other directions the slip the tyres need to push against the
+        // body drag couples into yaw, because this wheel layout is not symmetric front to
+        // back (Σ sin ψ = −0.63 ≠ 0): a slow turn, under 3° in 1.5 s at 1 m/s, which the
+        // match loop's heading control removes (and a known limit of this tyre model).
         for (const double heading : {0.0, 90.0, 45.0, -120.0}) {
             WorldSimulator w(quietRadio());
             const RobotId id{Team::Blue, 3};
             w.addRobot(id, {0.0, 0.0}, 0.3);
             const double vx = std::cos(heading * kDeg), vy = std::sin(heading * kDeg);
-            drive(w, id, vx, vy, 0.0, 1.0);
-            const double thetaAt1s = w.truth().robots[0].orientation_rad;
-            drive(w, id, vx, vy, 0.0, 0.5);
+            driveRamped(w, id, vx, vy, 0.0, 0.5, 1.5);
             const RobotTruth t = w.truth().robots[0];
-            // Steady state. Along x: none at all. Otherwise the body drag needs tyre slip, and
-            // with this wheel layout (Σ sin ψ ≠ 0: the front pair at 157°/23° is not the mirror
-            // of the rear pair at 225°/315°) slip along y couples into yaw: a slow turn of
-            // under 3°/s at 1 m/s that the match loop's heading control removes.
-            const double meanRate = std::remainder(t.orientation_rad - thetaAt1s, 2 * M_PI) / 0.5;
-            QVERIFY2(std::abs(meanRate) < (heading == 0.0 ? 0.002 : 0.05),
-                     qPrintable(QString("heading %1: %2 rad/s").arg(heading).arg(meanRate)));
             const double turned = std::abs(std::remainder(t.orientation_rad - 0.3, 2 * M_PI));
-            QVERIFY2(turned < (heading == 0.0 ? 0.05 : 2.0) * kDeg,
+            QVERIFY2(turned < (heading == 0.0 ? 0.05 : 3.0) * kDeg,
                      qPrintable(QString("heading %1: turned %2°").arg(heading).arg(turned / kDeg)));
-            // Robot frame (vx, vy) at orientation 0.3 rad: the world direction is rotated by it.
+            // Speed: the commanded one less the tyre slip that carries the drag (a few cm/s).
             const Eigen::Vector2d expected = Eigen::Rotation2Dd(t.orientation_rad) * Eigen::Vector2d(vx, vy);
-            QVERIFY((t.velocity_mps - expected).norm() < 0.02);
+            QVERIFY2((t.velocity_mps - expected).norm() < 0.05, qPrintable(QString::number((t.velocity_mps - expected).norm())));
         }
+        // A step command diagonally makes two wheels slip at the friction limit; with
+        // only two gripping, one degree of freedom is free and the robot turns while it
+        // accelerates (here about 14°): why the AI must limit acceleration.
+        WorldSimulator w(quietRadio());
+        const RobotId id{Team::Blue, 3};
+        w.addRobot(id, {0.0, 0.0}, 0.3);
+        drive(w, id, M_SQRT1_2, M_SQRT1_2, 0.0, 1.0);
+        QVERIFY(std::abs(std::remainder(w.truth().robots[0].orientation_rad - 0.3, 2 * M_PI)) > 5.0 * kDeg);
     }
 
     void topSpeedAndRotation()
@@ -302,17 +317,18 @@ private Q_SLOTS:
 
     void integrationStepDoesNotChangeTheTrajectory()
     {
-        // The firmware plant's 10 µs default against the simulator's 250 µs.
+        // The firmware plant's 10 µs default against the simulator's 250 µs. The plant is
+        // closed-form, but Hall edge instants are found per substep: 2 mm over the 1 m run.
         auto run = [](uint32_t substepUs) {
             WorldSimulatorConfig c = quietRadio();
             c.wheels.substepUs = substepUs;
             WorldSimulator w(c);
             w.addRobot({Team::Blue, 0}, {0.0, 0.0}, 0.0);
-            drive(w, {Team::Blue, 0}, 0.7, -0.4, 1.0, 1.0);
+            driveRamped(w, {Team::Blue, 0}, 0.7, -0.4, 1.0, 0.4, 1.0);
             return w.truth().robots[0];
         };
         const RobotTruth fine = run(10), coarse = run(250);
-        QVERIFY2((fine.position_m - coarse.position_m).norm() < 0.001,
+        QVERIFY2((fine.position_m - coarse.position_m).norm() < 0.002,
                  qPrintable(QString::number((fine.position_m - coarse.position_m).norm())));
         QVERIFY(std::abs(fine.orientation_rad - coarse.orientation_rad) < 0.2 * kDeg);
     }
