@@ -335,7 +335,7 @@ std::vector<SyntheticCamera::Drawable> SyntheticCamera::drawables(const WorldTru
     return out;
 }
 
-void SyntheticCamera::drawObject(cv::Mat &frame, const Drawable &d, double exposure_s)
+void SyntheticCamera::drawObject(cv::Mat &frame, const Drawable &d, double exposure_s, bool topLayer)
 {
     const Eigen::Vector3d C = m_model.position();
     // Motion over the exposure (centred on the capture time).
@@ -435,29 +435,37 @@ void SyntheticCamera::drawObject(cv::Mat &frame, const Drawable &d, double expos
                     const double hxw = C.x() + depthTop * ax - c.x(), hyw = C.y() + depthTop * ay - c.y();
                     const double hx = cs * hxw + sn * hyw, hy = -sn * hxw + cs * hyw;
                     const double sdTop = plateSd(hx, hy, radius, cut);
-                    double covTop = ramp(sdTop, mpp);
-                    double covSide = covTop;
-                    if (covTop < 1.0 && height > 0.0) {
-                        const double fxw = C.x() + depthFloor * ax - c.x(), fyw = C.y() + depthFloor * ay - c.y();
-                        const double fx = cs * fxw + sn * fyw, fy = -sn * fxw + cs * fyw;
-                        covSide = ramp(sweptPlateSd(hx, hy, fx, fy, radius, cut), mpp);
+                    const double covTop = ramp(sdTop, mpp);
+                    cv::Vec4f &a = acc[u - u0];
+                    if (!topLayer) {
+                        // The body: the plate swept from the top down to the
+                        // floor along the ray (it includes the top's own
+                        // footprint, which the top layer paints over).
+                        double covSide = covTop;
+                        if (covTop < 1.0 && height > 0.0) {
+                            const double fxw = C.x() + depthFloor * ax - c.x(), fyw = C.y() + depthFloor * ay - c.y();
+                            const double fx = cs * fxw + sn * fyw, fy = -sn * fxw + cs * fyw;
+                            covSide = ramp(sweptPlateSd(hx, hy, fx, fy, radius, cut), mpp);
+                        }
+                        if (covSide <= 0.0)
+                            continue;
+                        for (int ch = 0; ch < 3; ++ch)
+                            a[ch] += float(covSide * sideCol[ch]);
+                        a[3] += float(covSide);
+                        continue;
                     }
-                    if (covSide <= 0.0 && covTop <= 0.0)
+                    if (covTop <= 0.0)
                         continue;
                     cv::Vec3f col = topCol;
-                    if (covTop > 0.0) {
-                        for (size_t i = 0; i < d.dots.size(); ++i) {
-                            const PatternDot &dot = d.dots[i];
-                            const double dc = ramp(std::hypot(hx - dot.offset_m.x(), hy - dot.offset_m.y()) - dot.radius_m, mpp);
-                            if (dc > 0.0)
-                                col += (dotCol[i] - col) * float(dc);
-                        }
+                    for (size_t i = 0; i < d.dots.size(); ++i) {
+                        const PatternDot &dot = d.dots[i];
+                        const double dc = ramp(std::hypot(hx - dot.offset_m.x(), hy - dot.offset_m.y()) - dot.radius_m, mpp);
+                        if (dc > 0.0)
+                            col += (dotCol[i] - col) * float(dc);
                     }
-                    const double sideWeight = (1.0 - covTop) * covSide;
-                    cv::Vec4f &a = acc[u - u0];
                     for (int ch = 0; ch < 3; ++ch)
-                        a[ch] += float(covTop * col[ch] + sideWeight * sideCol[ch]);
-                    a[3] += float(covTop + sideWeight);
+                        a[ch] += float(covTop * col[ch]);
+                    a[3] += float(covTop);
                 }
             }
         }
@@ -565,8 +573,23 @@ CameraFrame SyntheticCamera::renderImpl(const WorldTruth &world, std::uint64_t f
         renderBackgroundInto(bgr);
     }
     const double exposure = m_options.realism.motionBlur.effective() * CameraRealism::kExposure_s;
+    // Layers: robot bodies and balls below the robots' tops (painter's
+    // order, farthest from the nadir first), then the robot tops (nothing
+    // low can cover them: a dribbled ball under the front stays hidden),
+    // then balls in the air above the tops.
+    double topHeight = 0.0;
+    for (const RobotTruth &r : world.robots)
+        topHeight = std::max(topHeight, r.height_m);
+    auto high = [&](const Drawable &d) { return d.isBall && d.ball.position_m.z() - d.ball.radius_m > topHeight; };
     for (const Drawable &d : objects)
-        drawObject(bgr, d, exposure);
+        if (!high(d))
+            drawObject(bgr, d, exposure, false);
+    for (const Drawable &d : objects)
+        if (!d.isBall)
+            drawObject(bgr, d, exposure, true);
+    for (const Drawable &d : objects)
+        if (high(d))
+            drawObject(bgr, d, exposure, false);
 
     // Occasional occluder over a random spot (often an object).
     cv::RNG rng(seedFor(m_options.realism.seed, m_id, frameNumber, 0x0CC1));

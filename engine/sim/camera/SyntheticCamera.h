@@ -72,7 +72,8 @@ private:
     cv::Vec3f finalColor(const cv::Vec3f &premultiplied, float alpha, float gain) const;
     CameraFrame renderImpl(const WorldTruth &world, std::uint64_t frameNumber, bool useCache);
     std::vector<Drawable> drawables(const WorldTruth &world) const;
-    void drawObject(cv::Mat &frame, const Drawable &d, double exposure_s);
+    // A ball, a robot's body (topLayer false) or a robot's top with its pattern.
+    void drawObject(cv::Mat &frame, const Drawable &d, double exposure_s, bool topLayer);
     void addNoise(cv::Mat &frame, std::uint64_t frameNumber) const;
     double metresPerPixel(const Eigen::Vector2d &pixel, double height_m) const;
     bool ballHiddenByRobot(const BallTruth &ball, const WorldTruth &world) const;

@@ -64,6 +64,7 @@ private Q_SLOTS:
                 }
             }
         }
+        qInfo("projection vs cv::projectPoints: %d points, worst %.3g px", checked, worst);
         QVERIFY(checked > 5000);
         QVERIFY2(worst < 1e-7, qPrintable(QString("worst %1 px").arg(worst)));
     }
@@ -91,6 +92,7 @@ private Q_SLOTS:
                 }
             }
         }
+        qInfo("undistort round trip: worst %.3g px (model), %.3g px (back-projection + cv::projectPoints)", worst, worstCv);
         QVERIFY2(worst < 1e-6, qPrintable(QString("worst %1 px").arg(worst)));
         QVERIFY2(worstCv < 1e-6, qPrintable(QString("worst %1 px").arg(worstCv)));
     }

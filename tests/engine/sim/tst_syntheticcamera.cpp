@@ -155,6 +155,7 @@ private Q_SLOTS:
             const Eigen::Vector3d p = cvBackProject(m, {double(u), sv / sw}, 0.0);
             worst = std::max(worst, std::abs(p.x() + hl));
         }
+        qInfo("goal line centroid back-projected: worst %.3g mm off", 1e3 * worst);
         QVERIFY2(worst < 1e-3, qPrintable(QString("worst %1 m").arg(worst)));
     }
 
@@ -229,6 +230,8 @@ private Q_SLOTS:
         const double mpp = metresPerPixel(m, ballPx, 0.0215);
         const Eigen::Vector2d ball = centroid(cam.render(wb, 0).image, ballPx, (0.0215 + 0.006) / mpp, orangeWeight);
         const Eigen::Vector2d top = centroid(cam.render(wr, 0).image, topPx, 0.035 / mpp, blueWeight);
+        qInfo("parallax %.2f px; ball centroid off %.4f px, robot centre patch off %.4f px", (topPx - ballPx).norm(),
+              (ball - ballPx).norm(), (top - topPx).norm());
         QVERIFY2((ball - ballPx).norm() < 0.05, qPrintable(QString("ball off by %1 px").arg((ball - ballPx).norm())));
         QVERIFY2((top - topPx).norm() < 0.05, qPrintable(QString("top off by %1 px").arg((top - topPx).norm())));
         QVERIFY(((top - ball) - (topPx - ballPx)).norm() < 0.08);
@@ -253,6 +256,7 @@ private Q_SLOTS:
             const double mpp = metresPerPixel(m, truth, 0.0215);
             worst = std::max(worst, (centroid(f.image, truth, 0.028 / mpp, orangeWeight) - truth).norm());
         }
+        qInfo("ball centroid over 1/8-px steps: worst %.4f px", worst);
         QVERIFY2(worst < 0.05, qPrintable(QString("worst %1 px").arg(worst)));
     }
 
@@ -318,6 +322,7 @@ private Q_SLOTS:
         cv::cvtColor(bayer.image, fromBayer, cv::COLOR_BayerBG2BGR);
         const double yuyvMean = cv::norm(fromYuyv, bgr, cv::NORM_L1) / double(bgr.total() * 3);
         const double bayerMean = cv::norm(fromBayer, bgr, cv::NORM_L1) / double(bgr.total() * 3);
+        qInfo("round trip mean abs error: YUYV %.3f DN, Bayer %.3f DN", yuyvMean, bayerMean);
         QVERIFY2(yuyvMean < 1.0, qPrintable(QString("yuyv mean error %1").arg(yuyvMean)));
         QVERIFY2(bayerMean < 1.5, qPrintable(QString("bayer mean error %1").arg(bayerMean)));
         // Flat colours: every palette colour survives both round trips.
@@ -459,6 +464,21 @@ private Q_SLOTS:
         f = cam.render(w, 0);
         QVERIFY(!f.truth[1].occluded);
         QVERIFY(orangeWeight(at(f.image, f.truth[1].pixel)) > 0.9);
+        // A dribbled ball, partly under the flat front, just below the camera
+        // and nearer its nadir than the robot: the top plate still covers the
+        // part under it (drawing far-to-near alone would paint the ball over it).
+        const double theta = 0.4;
+        const Eigen::Vector2d front(std::cos(theta), std::sin(theta));
+        w.robots[0].position_m = nadir - 0.05 * front;
+        w.robots[0].orientation_rad = theta;
+        const Eigen::Vector2d bp = w.robots[0].position_m + 0.0815 * front;
+        w.ball->position_m = {bp.x(), bp.y(), 0.0215};
+        f = cam.render(w, 0);
+        const Eigen::Vector2d rp2 = w.robots[0].position_m;
+        const Eigen::Vector3d plate(rp2.x() + 0.07 * front.x(), rp2.y() + 0.07 * front.y(), 0.15);
+        QVERIFY(colourDistance(at(f.image, cvProject(m, plate)), nominalBgr(RobotPatternColor::RobotTop)) < 12.0);
+        const Eigen::Vector3d ballFront = w.ball->position_m + Eigen::Vector3d(0.015 * front.x(), 0.015 * front.y(), 0.0);
+        QVERIFY(orangeWeight(at(f.image, cvProject(m, ballFront))) > 0.9);
     }
 
     void allSixteenPatternsRenderDistinctly()
