@@ -70,7 +70,8 @@ public:
     // Per-pixel ray map, for rendering: for every pixel the ray's direction
     // in the field frame scaled to dz = −1, so the pixel sees the point
     //   position().xy + (position().z − h) · map(u, v)  on the plane z = h.
-    // CV_32FC2, computed once (lazily) per camera.
+    // CV_32FC2, computed once (lazily, on the first call: not thread-safe
+    // then) per camera.
     const cv::Mat &rayMap() const;
 
 private:
