@@ -19,7 +19,7 @@ public:
     bool isHeadless(const QStringList &args) const;
     // Runs the headless part; returns the exit code.
     int runHeadless(const QStringList &args, QTextStream &out, QTextStream &err) const;
-    // Options of the GUI itself (after parsing args): a motor config to open.
+    // The top-level usage text, listing the commands.
     QString topLevelHelp() const;
 
     const std::vector<std::unique_ptr<Subcommand>> &subcommands() const { return m_subcommands; }

@@ -16,8 +16,7 @@ TransferFunction ControllerDesign::discretePlant(const WheelMotorConfig &c, Disc
     if (which == DiscretePlant::Exact)
         return zohDiscretize(c.plant(), c.ts_s, delay);
     // thesis eqs. 3.34–3.39: drop the actuator's fast pole, keep K(1−p)/(z−p).
-    TransferFunction g = zohDiscretize(c.firstOrderPlant(), c.ts_s, delay);
-    return g;
+    return zohDiscretize(c.firstOrderPlant(), c.ts_s, delay);
 }
 
 AffineCharacteristic ControllerDesign::continuousLoop(const WheelMotorConfig &c)

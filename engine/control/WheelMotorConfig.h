@@ -34,6 +34,8 @@ struct WheelMotorConfig
     TransferFunction plant() const;
     // The motor alone with the actuator folded into its gain (eq. 3.9).
     TransferFunction firstOrderPlant() const;
+    // Same plant (everything but the gains): what a stability region depends on.
+    bool samePlant(const WheelMotorConfig &o) const;
     bool operator==(const WheelMotorConfig &o) const;
     bool operator!=(const WheelMotorConfig &o) const { return !(*this == o); }
 };

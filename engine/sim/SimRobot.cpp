@@ -142,17 +142,18 @@ void SimRobot::interactWithBall(SimBall &ball)
     }
 }
 
-std::vector<uint8_t> SimRobot::takeRadio()
+const std::vector<uint8_t> &SimRobot::takeRadio()
 {
-    std::vector<uint8_t> out(512);
-    size_t n = 0, total = 0;
-    while ((n = m_firmware.take(out.data() + total, out.size() - total)) > 0) {
-        total += n;
-        if (total == out.size())
-            out.resize(out.size() * 2);
-    }
-    out.resize(total);
-    return out;
+    constexpr size_t kChunk = 256;
+    m_radioOut.clear();
+    size_t n = 0;
+    do {
+        const size_t before = m_radioOut.size();
+        m_radioOut.resize(before + kChunk);
+        n = m_firmware.take(m_radioOut.data() + before, kChunk);
+        m_radioOut.resize(before + n);
+    } while (n == kChunk);
+    return m_radioOut;
 }
 
 RobotTruth SimRobot::truth() const

@@ -38,7 +38,8 @@ public:
 
     // Radio: bytes the robot's XBee module hands the MCU, and what the MCU sends.
     void deliverRadio(const uint8_t *data, size_t length) { m_firmware.deliver(data, length); }
-    std::vector<uint8_t> takeRadio();
+    // Valid until the next call; the buffer is reused (this runs every physics step).
+    const std::vector<uint8_t> &takeRadio();
 
     RobotTruth truth() const;
     const Eigen::Vector2d &position() const { return m_position; }
@@ -72,6 +73,7 @@ private:
     Eigen::Vector2d m_velocity = Eigen::Vector2d::Zero(); // world frame
     double m_angularVelocity = 0.0;
     uint32_t m_kicksSeen = 0;
+    std::vector<uint8_t> m_radioOut;
     double m_peakAcceleration = 0.0;
 };
 

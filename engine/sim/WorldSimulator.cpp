@@ -262,7 +262,7 @@ void WorldSimulator::exchangeRadio()
 {
     // Robots' outgoing bytes go on the air; due packets are handed over.
     for (size_t i = 0; i < m_robots.size(); ++i) {
-        const std::vector<std::uint8_t> bytes = m_robots[i]->takeRadio();
+        const std::vector<std::uint8_t> &bytes = m_robots[i]->takeRadio();
         if (!bytes.empty()) {
             RobotFrames handler(*this, m_robots[i]->id());
             m_robotParsers[i].feed(bytes.data(), bytes.size(), handler);

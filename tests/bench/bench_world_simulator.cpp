@@ -4,11 +4,9 @@
 #include "BenchTimer.h"
 
 #include "sim/ScenarioFile.h"
+#include "sim/StationRadioFrames.h"
 #include "sim/WorldSimulator.h"
 
-#include "protocol/Message.h"
-#include "protocol/RadioCommand.h"
-#include "protocol/XBeeTransmitRequest.h"
 
 #include <cmath>
 #include <cstdio>
@@ -23,21 +21,8 @@ void commandAll(WorldSimulator &w, uint16_t seq)
 {
     // Everyone drives a slow circle, so all 88 speed loops work.
     for (const auto &r : w.robots()) {
-        fw::RadioCommand c;
-        c.address.team = r->id().team == Team::Blue ? fw::TeamColor::Blue : fw::TeamColor::Yellow;
-        c.address.robotId = static_cast<uint8_t>(r->id().id);
-        c.sequence = seq;
-        c.vxMmPerS = 800;
-        c.omegaMradPerS = 1500;
-        uint8_t rf[96];
-        const size_t n = fw::serializeMessage(c, rf, sizeof rf);
-        fw::XBeeTransmitRequest t;
-        t.destination64 = fw::kXBeeBroadcast64;
-        t.rfData = rf;
-        t.rfLength = n;
-        uint8_t frame[160];
-        const size_t len = fw::encodeTransmitRequest(t, frame, sizeof frame);
-        w.stationTransmit(frame, len);
+        const auto frame = StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(r->id(), 0.8, 0.0, 1.5, seq));
+        w.stationTransmit(frame.data(), frame.size());
     }
 }
 

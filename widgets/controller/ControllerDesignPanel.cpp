@@ -59,13 +59,6 @@ QString figure(double v, double scale = 1.0, int precision = 4)
     return std::isfinite(v) ? QString::number(v * scale, 'g', precision) : QStringLiteral("—");
 }
 
-bool samePlant(const WheelMotorConfig &a, const WheelMotorConfig &b)
-{
-    return a.actuatorGain_VPerStep == b.actuatorGain_VPerStep && a.actuatorTau_s == b.actuatorTau_s &&
-           a.motorGain_HzPerV == b.motorGain_HzPerV && a.motorTau_s == b.motorTau_s &&
-           a.responseDelay_s == b.responseDelay_s && a.includeActuator == b.includeActuator && a.ts_s == b.ts_s &&
-           a.pwmSteps == b.pwmSteps;
-}
 
 } // namespace
 
@@ -324,7 +317,7 @@ void ControllerDesignPanel::recompute()
 void ControllerDesignPanel::updateRegion()
 {
     const bool delay = m_options.includeDelay && m_mode == Mode::IncrementalPd && !m_firstOrderRegion;
-    if (m_regionPlantFor && samePlant(*m_regionPlantFor, m_config) && m_regionModeFor == m_mode &&
+    if (m_regionPlantFor && m_regionPlantFor->samePlant(m_config) && m_regionModeFor == m_mode &&
         m_regionDelayFor == delay && m_regionFirstOrderFor == m_firstOrderRegion)
         return;
     StabilityMap map;
@@ -418,11 +411,10 @@ void ControllerDesignPanel::updateStepPlot()
     m_stepPlot->setAxisScale(QwtPlot::xBottom, 0.0, m_options.horizon_s * kMs);
     double lo = 0.0, hi = 0.0;
     for (const QString &name : keep) {
-        for (const QPointF &p : m_stepPlot->curveSamples(name)) {
-            if (std::isfinite(p.y())) {
-                lo = std::min(lo, p.y());
-                hi = std::max(hi, p.y());
-            }
+        const QRectF bounds = m_stepPlot->curve(name)->boundingRect(); // TimeSeriesData keeps it
+        if (bounds.isValid()) {
+            lo = std::min(lo, bounds.top());
+            hi = std::max(hi, bounds.bottom());
         }
     }
     m_stepPlot->setAxisScale(QwtPlot::yLeft, std::max(lo, -2.0 * r) * 1.05, std::min(hi, 3.0 * r) * 1.05 + 1e-9);

@@ -3,14 +3,13 @@
 // this file from the physics parameters (traction limit, restitution, rolling
 // friction) or from an independent run of the firmware alone.
 #include "sim/ScenarioFile.h"
+#include "sim/StationRadioFrames.h"
 #include "sim/WorldSimulator.h"
 
 #include "protocol/Message.h"
-#include "protocol/RadioCommand.h"
 #include "protocol/Telemetry.h"
 #include "protocol/XBeeParser.h"
 #include "protocol/XBeeReceivePacket.h"
-#include "protocol/XBeeTransmitRequest.h"
 
 #include <Eigen/Geometry>
 #include <QtTest>
@@ -28,24 +27,7 @@ const double kPsi[4] = {157.0 * kDeg, 225.0 * kDeg, 315.0 * kDeg, 23.0 * kDeg}; 
 std::vector<uint8_t> commandFrame(RobotId id, double vx, double vy, double omega, uint16_t seq, uint16_t kick = 0,
                                   uint16_t dribbler = 0)
 {
-    fw::RadioCommand c;
-    c.address.team = id.team == Team::Blue ? fw::TeamColor::Blue : fw::TeamColor::Yellow;
-    c.address.robotId = static_cast<uint8_t>(id.id);
-    c.sequence = seq;
-    c.vxMmPerS = static_cast<int16_t>(std::lround(vx * 1000.0));
-    c.vyMmPerS = static_cast<int16_t>(std::lround(vy * 1000.0));
-    c.omegaMradPerS = static_cast<int16_t>(std::lround(omega * 1000.0));
-    c.kickSpeedMmPerS = kick;
-    c.dribblerRpm = dribbler;
-    uint8_t rf[128];
-    const size_t n = fw::serializeMessage(c, rf, sizeof rf);
-    fw::XBeeTransmitRequest t;
-    t.destination64 = fw::kXBeeBroadcast64;
-    t.rfData = rf;
-    t.rfLength = n;
-    std::vector<uint8_t> out(256);
-    out.resize(fw::encodeTransmitRequest(t, out.data(), out.size()));
-    return out;
+    return StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(id, vx, vy, omega, seq, kick, dribbler));
 }
 
 // Drives one robot with a constant command at 100 Hz for `duration`.
@@ -298,7 +280,6 @@ private Q_SLOTS:
         drive(w, id, 1.0, 0.0, 0.0, 0.5);
         QVERIFY(w.truth().robots[0].velocity_mps.x() > 0.95);
         w.setRadioParams({0.002, 0.0, 1.0}); // every packet lost from now on
-        const double lostAt = w.time();
         drive(w, id, 1.0, 0.0, 0.0, 0.5);
         QVERIFY(w.robot(id)->firmware().firmware().failsafeEngaged());
         QVERIFY(w.truth().robots[0].velocity_mps.norm() < 0.02); // stopped
@@ -312,7 +293,6 @@ private Q_SLOTS:
         parser.feed(bytes.data(), bytes.size(), collector);
         QVERIFY(!collector.received.empty());
         QVERIFY(collector.received.back().status & fw::kStatusFailsafe);
-        Q_UNUSED(lostAt);
     }
 
     void integrationStepDoesNotChangeTheTrajectory()

@@ -1,0 +1,28 @@
+#pragma once
+
+#include "core/Team.h"
+
+#include "protocol/RadioCommand.h"
+#include "protocol/XBeeFrame.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace ssl::sim {
+
+// The station's side of the radio as bytes on the XBee module's serial port:
+// firmware-protocol messages wrapped in API transmit requests (0x10). Used
+// by the simulator's tests and benchmarks, and what a radio sink writes.
+class StationRadioFrames
+{
+public:
+    // A robot-frame velocity command (vx, vy in m/s, ω in rad/s), with kick
+    // speed (mm/s, 0 = none) and dribbler speed (rpm).
+    static fw::RadioCommand velocityCommand(RobotId robot, double vx_mps, double vy_mps, double omega_radps,
+                                            std::uint16_t sequence, std::uint16_t kick_mmps = 0,
+                                            std::uint16_t dribbler_rpm = 0);
+    static std::vector<std::uint8_t> transmitRequest(const fw::RadioCommand &command,
+                                                     std::uint64_t destination64 = fw::kXBeeBroadcast64);
+};
+
+} // namespace ssl::sim
