@@ -21,8 +21,8 @@ public:
     static fw::RadioCommand velocityCommand(RobotId robot, double vx_mps, double vy_mps, double omega_radps,
                                             std::uint16_t sequence, std::uint16_t kick_mmps = 0,
                                             std::uint16_t dribbler_rpm = 0);
-    static std::vector<std::uint8_t> transmitRequest(const fw::RadioCommand &command,
-                                                     std::uint64_t destination64 = fw::kXBeeBroadcast64);
+    // To one module (the simulator's are WorldSimulator::moduleAddress), or to all.
+    static std::vector<std::uint8_t> transmitRequest(const fw::RadioCommand &command, std::uint64_t destination64);
 };
 
 } // namespace ssl::sim

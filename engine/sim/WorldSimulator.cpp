@@ -9,13 +9,14 @@
 
 namespace ssl::sim {
 
-namespace {
-// The robots' modules have 64-bit addresses; ours are made up from the robot id.
-std::uint64_t moduleAddress(RobotId id)
+std::uint64_t WorldSimulator::moduleAddress(RobotId id)
 {
+    // Digi's OUI prefix, then team and id: what a team would program into its modules.
     return 0x0013A20000000000ull | (static_cast<std::uint64_t>(id.team == Team::Yellow) << 8) |
            static_cast<std::uint64_t>(id.id);
 }
+
+namespace {
 
 std::vector<std::uint8_t> receivePacket(std::uint64_t source, const std::uint8_t *rf, size_t length)
 {
@@ -30,8 +31,9 @@ std::vector<std::uint8_t> receivePacket(std::uint64_t source, const std::uint8_t
 }
 } // namespace
 
-// 0x10 frames the station writes: broadcast over the air to every robot,
-// whose firmware keeps those addressed to it.
+// 0x10 frames the station writes: to the robot whose module has the
+// destination address, or to every robot for the broadcast address (their
+// firmware then keeps what is addressed to it). Unknown addresses reach no one.
 class WorldSimulator::StationFrames final : public fw::XBeeFrameHandler
 {
 public:
@@ -42,8 +44,10 @@ public:
         if (!fw::decodeTransmitRequest(frameData, length, request))
             return; // AT commands and the like: the simulated module ignores them
         const auto frame = receivePacket(0x0013A200FFFFFFFFull, request.rfData, request.rfLength);
+        const bool broadcast = request.destination64 == fw::kXBeeBroadcast64;
         for (size_t i = 0; i < m_world.m_robots.size(); ++i)
-            m_world.m_radio.send(m_world.time(), static_cast<int>(i), frame);
+            if (broadcast || moduleAddress(m_world.m_robots[i]->id()) == request.destination64)
+                m_world.m_radio.send(m_world.time(), static_cast<int>(i), frame);
     }
 
 private:

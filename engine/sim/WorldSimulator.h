@@ -50,6 +50,9 @@ class WorldSimulator
 {
 public:
     static constexpr int kMaxRobotsPerTeam = 11;
+    // The 64-bit address of a robot's radio module. Frames sent to it reach that
+    // robot only; frames to the broadcast address reach every robot.
+    static std::uint64_t moduleAddress(RobotId id);
 
     explicit WorldSimulator(const WorldSimulatorConfig &config = {});
     ~WorldSimulator();

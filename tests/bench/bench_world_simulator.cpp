@@ -21,7 +21,8 @@ void commandAll(WorldSimulator &w, uint16_t seq)
 {
     // Everyone drives a slow circle, so all 88 speed loops work.
     for (const auto &r : w.robots()) {
-        const auto frame = StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(r->id(), 0.8, 0.0, 1.5, seq));
+        const auto frame = StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(r->id(), 0.8, 0.0, 1.5, seq),
+                                                               WorldSimulator::moduleAddress(r->id()));
         w.stationTransmit(frame.data(), frame.size());
     }
 }

@@ -27,7 +27,8 @@ const double kPsi[4] = {157.0 * kDeg, 225.0 * kDeg, 315.0 * kDeg, 23.0 * kDeg}; 
 std::vector<uint8_t> commandFrame(RobotId id, double vx, double vy, double omega, uint16_t seq, uint16_t kick = 0,
                                   uint16_t dribbler = 0)
 {
-    return StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(id, vx, vy, omega, seq, kick, dribbler));
+    return StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(id, vx, vy, omega, seq, kick, dribbler),
+                                               WorldSimulator::moduleAddress(id));
 }
 
 // Drives one robot with a constant command at 100 Hz for `duration`.
@@ -293,6 +294,33 @@ private Q_SLOTS:
         parser.feed(bytes.data(), bytes.size(), collector);
         QVERIFY(!collector.received.empty());
         QVERIFY(collector.received.back().status & fw::kStatusFailsafe);
+    }
+
+    void unicastAndBroadcast()
+    {
+        WorldSimulator w(quietRadio());
+        const RobotId a{Team::Blue, 0}, b{Team::Yellow, 0};
+        w.addRobot(a, {0.0, 0.0}, 0.0);
+        w.addRobot(b, {1.0, 1.0}, 0.0);
+        // A command for robot a sent to b's module never arrives: a does not move.
+        for (int k = 0; k < 30; ++k) {
+            const auto f = StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(a, 1.0, 0, 0, static_cast<uint16_t>(k)),
+                                                               WorldSimulator::moduleAddress(b));
+            w.stationTransmit(f.data(), f.size());
+            w.advance(0.01);
+        }
+        QVERIFY(w.robot(a)->velocity().norm() < 1e-6);
+        const std::uint64_t before = w.radio().sent();
+        // Broadcast: both modules get it (a keeps it, b's firmware ignores it).
+        for (int k = 0; k < 30; ++k) {
+            const auto f = StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(a, 1.0, 0, 0, static_cast<uint16_t>(100 + k)),
+                                                               fw::kXBeeBroadcast64);
+            w.stationTransmit(f.data(), f.size());
+            w.advance(0.01);
+        }
+        QVERIFY(w.robot(a)->velocity().x() > 0.9);
+        QVERIFY(w.robot(b)->velocity().norm() < 1e-6);
+        QVERIFY(w.radio().sent() - before >= 60); // 2 per command, plus telemetry
     }
 
     void integrationStepDoesNotChangeTheTrajectory()
