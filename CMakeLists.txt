@@ -12,7 +12,6 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 option(SSL_WERROR "Treat compiler warnings as errors" ON)
-option(SSL_BUILD_FIRMWARE "Build the firmware (host libraries, tests, MCU image)" ON)
 set(SSL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion
                  -Wno-sign-conversion)
 if(SSL_WERROR)
@@ -34,9 +33,7 @@ enable_testing()
 
 # The firmware is its own CMake project; here it is built for the host so its
 # protocol and control code are shared with the station and tested in CI.
-if(SSL_BUILD_FIRMWARE AND EXISTS "${PROJECT_SOURCE_DIR}/firmware/CMakeLists.txt")
-    add_subdirectory(firmware)
-endif()
+add_subdirectory(firmware)
 add_subdirectory(engine)
 add_subdirectory(widgets)
 add_subdirectory(app)

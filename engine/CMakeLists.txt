@@ -2,26 +2,19 @@
 # Eigen, protobuf and the firmware's protocol/core — never Qt Widgets or Qwt
 # (enforced by ssl_forbid_links in the top-level CMakeLists.txt).
 add_library(ssl_engine STATIC "${PROJECT_SOURCE_DIR}/resources/resources.qrc")
-foreach(module core control sim)
+foreach(module core control net sim)
     file(GLOB_RECURSE module_sources CONFIGURE_DEPENDS
          "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp"
          "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.h")
-    if(module STREQUAL "sim" AND NOT TARGET ssl_fw_host)
-        # The world simulator runs the robots' firmware; without it (the
-        # SSL_BUILD_FIRMWARE=OFF developer switch) only the camera model builds.
-        list(FILTER module_sources EXCLUDE REGEX "/sim/[^/]+\\.(cpp|h)$")
-    endif()
     target_sources(ssl_engine PRIVATE ${module_sources})
 endforeach()
 target_include_directories(ssl_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
 target_link_libraries(ssl_engine PUBLIC Qt5::Core Qt5::Gui Eigen3::Eigen Threads::Threads ${OpenCV_LIBS})
 target_include_directories(ssl_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-# The simulator runs the robots' own firmware (core + host plant ports).
-if(TARGET ssl_fw_host)
-    target_link_libraries(ssl_engine PUBLIC ssl_fw_host ssl_fw_protocol)
-    target_compile_definitions(ssl_engine PUBLIC SSL_HAVE_FIRMWARE=1)
-endif()
+# The radio speaks the firmware's protocol; the simulator runs the robots' own
+# firmware (core + host plant ports).
+target_link_libraries(ssl_engine PUBLIC ssl_fw_host ssl_fw_protocol)
 target_compile_options(ssl_engine PRIVATE ${SSL_WARNINGS})
 target_compile_definitions(ssl_engine PUBLIC
     SSL_STATION_VERSION="${PROJECT_VERSION}"

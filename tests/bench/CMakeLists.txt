@@ -2,9 +2,7 @@
 # --smoke mode (label "bench"), which only proves they run. Nothing here fails
 # on wall-clock time.
 file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
-if(NOT TARGET ssl_fw_host)
-    list(FILTER bench_sources EXCLUDE REGEX "bench_world_simulator")
-endif()
+
 foreach(source IN LISTS bench_sources)
     get_filename_component(name "${source}" NAME_WE)
     add_executable(${name} "${source}" BenchTimer.h)

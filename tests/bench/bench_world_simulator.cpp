@@ -4,7 +4,7 @@
 #include "BenchTimer.h"
 
 #include "sim/ScenarioFile.h"
-#include "sim/StationRadioFrames.h"
+#include "net/StationRadioFrames.h"
 #include "sim/WorldSimulator.h"
 
 
@@ -21,7 +21,7 @@ void commandAll(WorldSimulator &w, uint16_t seq)
 {
     // Everyone drives a slow circle, so all 88 speed loops work.
     for (const auto &r : w.robots()) {
-        const auto frame = StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(r->id(), 0.8, 0.0, 1.5, seq),
+        const auto frame = net::StationRadioFrames::transmitRequest(net::StationRadioFrames::velocityCommand(r->id(), 0.8, 0.0, 1.5, seq),
                                                                WorldSimulator::moduleAddress(r->id()));
         w.stationTransmit(frame.data(), frame.size());
     }

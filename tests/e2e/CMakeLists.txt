@@ -1,8 +1,6 @@
 # End-to-end tests across subsystems.
-if(TARGET ssl_fw_host)
-    ssl_add_test(e2e_tst_firmware_matches_design
-        SOURCES tst_firmware_matches_design.cpp
-        LIBS ssl_engine ssl_fw_host
-        LABELS e2e firmware)
-    target_compile_options(e2e_tst_firmware_matches_design PRIVATE ${SSL_WARNINGS})
-endif()
+ssl_add_test(e2e_tst_firmware_matches_design
+    SOURCES tst_firmware_matches_design.cpp
+    LIBS ssl_engine ssl_fw_host
+    LABELS e2e firmware)
+target_compile_options(e2e_tst_firmware_matches_design PRIVATE ${SSL_WARNINGS})

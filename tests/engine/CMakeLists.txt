@@ -1,9 +1,6 @@
 # One QtTest executable per tests/engine/<module>/tst_*.cpp.
 file(GLOB engine_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/tst_*.cpp")
-# Tests of the simulator need the firmware it runs.
-if(NOT TARGET ssl_fw_host)
-    list(FILTER engine_tests EXCLUDE REGEX "/sim/tst_world")
-endif()
+
 foreach(source IN LISTS engine_tests)
     get_filename_component(name "${source}" NAME_WE)
     get_filename_component(module_dir "${source}" DIRECTORY)

@@ -3,7 +3,7 @@
 // this file from the physics parameters (traction limit, restitution, rolling
 // friction) or from an independent run of the firmware alone.
 #include "sim/ScenarioFile.h"
-#include "sim/StationRadioFrames.h"
+#include "net/StationRadioFrames.h"
 #include "sim/WorldSimulator.h"
 
 #include "protocol/Message.h"
@@ -27,7 +27,7 @@ const double kPsi[4] = {157.0 * kDeg, 225.0 * kDeg, 315.0 * kDeg, 23.0 * kDeg}; 
 std::vector<uint8_t> commandFrame(RobotId id, double vx, double vy, double omega, uint16_t seq, uint16_t kick = 0,
                                   uint16_t dribbler = 0)
 {
-    return StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(id, vx, vy, omega, seq, kick, dribbler),
+    return net::StationRadioFrames::transmitRequest(net::StationRadioFrames::velocityCommand(id, vx, vy, omega, seq, kick, dribbler),
                                                WorldSimulator::moduleAddress(id));
 }
 
@@ -304,7 +304,7 @@ private Q_SLOTS:
         w.addRobot(b, {1.0, 1.0}, 0.0);
         // A command for robot a sent to b's module never arrives: a does not move.
         for (int k = 0; k < 30; ++k) {
-            const auto f = StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(a, 1.0, 0, 0, static_cast<uint16_t>(k)),
+            const auto f = net::StationRadioFrames::transmitRequest(net::StationRadioFrames::velocityCommand(a, 1.0, 0, 0, static_cast<uint16_t>(k)),
                                                                WorldSimulator::moduleAddress(b));
             w.stationTransmit(f.data(), f.size());
             w.advance(0.01);
@@ -313,7 +313,7 @@ private Q_SLOTS:
         const std::uint64_t before = w.radio().sent();
         // Broadcast: both modules get it (a keeps it, b's firmware ignores it).
         for (int k = 0; k < 30; ++k) {
-            const auto f = StationRadioFrames::transmitRequest(StationRadioFrames::velocityCommand(a, 1.0, 0, 0, static_cast<uint16_t>(100 + k)),
+            const auto f = net::StationRadioFrames::transmitRequest(net::StationRadioFrames::velocityCommand(a, 1.0, 0, 0, static_cast<uint16_t>(100 + k)),
                                                                fw::kXBeeBroadcast64);
             w.stationTransmit(f.data(), f.size());
             w.advance(0.01);

@@ -1,4 +1,4 @@
-#include "sim/StationRadioFrames.h"
+#include "net/StationRadioFrames.h"
 
 #include "protocol/Message.h"
 #include "protocol/XBeeTransmitRequest.h"
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ssl::sim {
+namespace ssl::net {
 
 namespace {
 std::int16_t milli(double v)
@@ -46,4 +46,4 @@ std::vector<std::uint8_t> StationRadioFrames::transmitRequest(const fw::RadioCom
     return out;
 }
 
-} // namespace ssl::sim
+} // namespace ssl::net

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace ssl::sim {
+namespace ssl::net {
 
 // The station's side of the radio as bytes on the XBee module's serial port:
 // firmware-protocol messages wrapped in API transmit requests (0x10). Used
@@ -21,8 +21,8 @@ public:
     static fw::RadioCommand velocityCommand(RobotId robot, double vx_mps, double vy_mps, double omega_radps,
                                             std::uint16_t sequence, std::uint16_t kick_mmps = 0,
                                             std::uint16_t dribbler_rpm = 0);
-    // To one module (the simulator's are WorldSimulator::moduleAddress), or to all.
+    // To one module (the simulator's are sim::WorldSimulator::moduleAddress), or to all.
     static std::vector<std::uint8_t> transmitRequest(const fw::RadioCommand &command, std::uint64_t destination64);
 };
 
-} // namespace ssl::sim
+} // namespace ssl::net

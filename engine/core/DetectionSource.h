@@ -1,0 +1,22 @@
+#pragma once
+
+#include "core/DetectionFrame.h"
+
+#include <QString>
+
+#include <vector>
+
+namespace ssl {
+
+// Where detections come from: camera + vision, SSL-Vision over UDP, a log,
+// or the simulator. The engine loop polls it; a source never blocks.
+class DetectionSource
+{
+public:
+    virtual ~DetectionSource() = default;
+    virtual QString sourceName() const = 0;
+    // Frames that arrived since the last call, oldest first.
+    virtual std::vector<DetectionFrame> takeDetections() = 0;
+};
+
+} // namespace ssl

@@ -1,0 +1,79 @@
+#include "net/XBeeStationCodec.h"
+
+#include "net/StationRadioFrames.h"
+
+#include "protocol/Message.h"
+#include "protocol/XBeeReceivePacket.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ssl::net {
+
+class XBeeStationCodec::Handler final : public fw::XBeeFrameHandler
+{
+public:
+    void onFrame(const std::uint8_t *frameData, size_t length) override
+    {
+        fw::XBeeReceivePacket packet;
+        if (!fw::decodeReceivePacket(frameData, length, packet))
+            return; // transmit status and other frame types: not telemetry
+        fw::Telemetry t;
+        if (fw::parseMessage(packet.rfData, packet.rfLength, t) != fw::ParseStatus::Ok) {
+            ++badMessages;
+            return;
+        }
+        RobotTelemetry r;
+        r.robot = {t.address.team == fw::TeamColor::Yellow ? Team::Yellow : Team::Blue, t.address.robotId};
+        r.receivedAt_s = now;
+        r.report = t;
+        out.push_back(r);
+    }
+    void onError(fw::XBeeParseError) override { ++badFrames; }
+
+    std::vector<RobotTelemetry> out;
+    double now = 0.0;
+    std::uint64_t badFrames = 0, badMessages = 0;
+};
+
+XBeeStationCodec::XBeeStationCodec(AddressBook addresses)
+    : m_addresses(std::move(addresses))
+    , m_handler(std::make_unique<Handler>())
+{
+}
+
+XBeeStationCodec::~XBeeStationCodec() = default;
+
+std::vector<std::uint8_t> XBeeStationCodec::encode(const RobotCommand &c)
+{
+    std::uint16_t &seq = m_sequence[c.robot];
+    fw::RadioCommand m = StationRadioFrames::velocityCommand(
+        c.robot, c.vx_mps, c.vy_mps, c.omega_radps, seq++,
+        static_cast<std::uint16_t>(std::clamp(std::lround(c.kickSpeed_mps * 1000.0), 0L, 65535L)),
+        static_cast<std::uint16_t>(std::clamp(std::lround(c.dribbler_rpm), 0L, 65535L)));
+    if (c.halt)
+        m.flags |= fw::kCommandFlagHalt;
+    if (c.chip)
+        m.flags |= fw::kCommandFlagChipKick;
+    return StationRadioFrames::transmitRequest(m, m_addresses(c.robot));
+}
+
+std::vector<RobotTelemetry> XBeeStationCodec::decode(const std::uint8_t *data, size_t length, double now_s)
+{
+    m_handler->now = now_s;
+    m_handler->out.clear();
+    m_parser.feed(data, length, *m_handler);
+    return std::move(m_handler->out);
+}
+
+std::uint64_t XBeeStationCodec::badFrames() const
+{
+    return m_handler->badFrames;
+}
+
+std::uint64_t XBeeStationCodec::badMessages() const
+{
+    return m_handler->badMessages;
+}
+
+} // namespace ssl::net

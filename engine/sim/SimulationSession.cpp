@@ -1,0 +1,133 @@
+#include "sim/SimulationSession.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ssl::sim {
+
+SimulationSession::SimulationSession(const Scenario &scenario, const Options &options)
+    : m_scenario(scenario)
+    , m_options(options)
+{
+    if (!(options.frameRate_hz >= 1.0 && options.frameRate_hz <= 1000.0))
+        throw std::invalid_argument("simulation frame rate must be 1–1000 Hz");
+    build();
+}
+
+void SimulationSession::build()
+{
+    m_world = m_scenario.instantiate();
+    m_detector.emplace(m_scenario.vision, m_scenario.seed);
+    m_nextFrame_s = 0.0;
+    m_frameNumber = 0;
+    m_detections.clear();
+    m_frames.clear();
+    m_telemetry.clear();
+    if (m_options.output != Output::Detections) {
+        if (!m_rig) { // the cameras' ray maps and backgrounds are built once
+            CameraRig::Options rigOptions = m_options.rig;
+            rigOptions.frameRate_hz = m_options.frameRate_hz;
+            m_rig = CameraRig::thesisPair(m_scenario.field, rigOptions);
+            SyntheticCamera::Options cam = m_options.camera;
+            cam.field = m_scenario.field;
+            m_cameras = SyntheticCamera::fromRig(*m_rig, cam);
+        }
+    }
+}
+
+void SimulationSession::setSpeedFactor(double factor)
+{
+    if (!(factor > 0.0 && factor <= 100.0))
+        throw std::invalid_argument("speed factor must be in (0, 100]");
+    m_speed = factor;
+}
+
+void SimulationSession::advance(double simSeconds)
+{
+    const double dt = m_world->config().physicsStep_s;
+    const auto steps = static_cast<long long>(std::floor(simSeconds / dt + 1e-9));
+    for (long long i = 0; i < steps; ++i) {
+        produceFrames();
+        m_world->step();
+        const std::vector<std::uint8_t> bytes = m_world->stationReceive();
+        if (!bytes.empty()) {
+            auto t = m_codec.decode(bytes.data(), bytes.size(), m_world->time());
+            m_telemetry.insert(m_telemetry.end(), t.begin(), t.end());
+        }
+    }
+}
+
+void SimulationSession::advanceWallClock(double elapsed_s)
+{
+    if (m_paused || !(elapsed_s > 0.0))
+        return;
+    // Whole physics steps only; the remainder carries over, so pacing does not drift.
+    m_wallDebt_s += elapsed_s * m_speed;
+    const double dt = m_world->config().physicsStep_s;
+    const double whole = std::floor(m_wallDebt_s / dt) * dt;
+    m_wallDebt_s -= whole;
+    advance(whole + 1e-12);
+}
+
+void SimulationSession::produceFrames()
+{
+    const double now = m_world->time();
+    if (now + 1e-12 < m_nextFrame_s)
+        return;
+    const double period = 1.0 / m_options.frameRate_hz;
+    m_nextFrame_s += period;
+    const WorldTruth truth = m_world->truth();
+    if (m_options.output != Output::CameraFrames)
+        m_detections.push_back(m_detector->detect(truth));
+    if (m_options.output != Output::Detections) {
+        for (SyntheticCamera &c : m_cameras)
+            m_frames.push_back(c.render(truth, m_frameNumber));
+    }
+    ++m_frameNumber;
+}
+
+void SimulationSession::placeRobot(RobotId id, const Eigen::Vector2d &position, double orientation)
+{
+    m_world->placeRobot(id, position, orientation);
+}
+
+void SimulationSession::placeBall(const Eigen::Vector2d &position, const Eigen::Vector2d &velocity)
+{
+    m_world->placeBall({position.x(), position.y(), 0.0}, {velocity.x(), velocity.y(), 0.0});
+}
+
+void SimulationSession::reset()
+{
+    build();
+}
+
+std::vector<DetectionFrame> SimulationSession::takeDetections()
+{
+    std::vector<DetectionFrame> out;
+    out.swap(m_detections);
+    return out;
+}
+
+std::vector<CameraFrame> SimulationSession::takeCameraFrames()
+{
+    std::vector<CameraFrame> out;
+    out.swap(m_frames);
+    return out;
+}
+
+void SimulationSession::sendCommands(const std::vector<RobotCommand> &commands)
+{
+    for (const RobotCommand &c : commands) {
+        const std::vector<std::uint8_t> frame = m_codec.encode(c);
+        m_world->stationTransmit(frame.data(), frame.size());
+    }
+}
+
+std::vector<RobotTelemetry> SimulationSession::takeTelemetry()
+{
+    std::vector<RobotTelemetry> out;
+    out.swap(m_telemetry);
+    return out;
+}
+
+} // namespace ssl::sim
