@@ -1,6 +1,7 @@
 #include "CommandLine.h"
 
 #include "ControlCommand.h"
+#include "SimCommand.h"
 
 #include <QCommandLineParser>
 
@@ -9,6 +10,7 @@ namespace ssl::app {
 CommandLine::CommandLine()
 {
     m_subcommands.push_back(std::make_unique<ControlCommand>());
+    m_subcommands.push_back(std::make_unique<SimCommand>());
 }
 
 Subcommand *CommandLine::find(const QString &name) const
