@@ -10,6 +10,7 @@ std::unique_ptr<WorldSimulator> Scenario::instantiate() const
     c.field = field;
     c.radio = radio;
     c.seed = seed;
+    c.body = body;
     c.wheels.deadTimeS = static_cast<float>(wheelResponseDelay_s);
     auto world = std::make_unique<WorldSimulator>(c);
     for (const Robot &r : robots)

@@ -3,6 +3,7 @@
 #include "core/FieldGeometry.h"
 #include "sim/DetectionSimulator.h"
 #include "sim/RadioLinkModel.h"
+#include "sim/RobotPhysicsParams.h"
 
 #include <Eigen/Core>
 
@@ -37,6 +38,7 @@ struct Scenario
     RadioLinkParams radio;
     DetectionNoise vision;
     double wheelResponseDelay_s = 0.0; // the 25 ms of thesis Fig. 3.6, if wanted
+    RobotPhysicsParams body;           // mass, inertia, tyres of every robot
 
     // A fresh world in this starting state.
     std::unique_ptr<WorldSimulator> instantiate() const;

@@ -36,7 +36,7 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
     QJsonObject root;
     if (!in.parse(text, root))
         return {std::nullopt, in.error()};
-    in.allowOnly(root, {}, {"format", "version", "name", "description", "field", "seed", "robots", "ball", "radio", "vision", "wheels"});
+    in.allowOnly(root, {}, {"format", "version", "name", "description", "field", "seed", "robots", "ball", "radio", "vision", "wheels", "robot"});
     if (in.ok() && in.string(root, {}, "format") != kFormat)
         in.fail("format", QStringLiteral("must be \"%1\"").arg(kFormat));
     if (in.ok() && in.integer(root, {}, "version", 1, 1000) != 1)
@@ -105,6 +105,18 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
         const QJsonObject w = in.object(root, {}, "wheels");
         in.allowOnly(w, "wheels", {"response_delay_ms"});
         s.wheelResponseDelay_s = in.number(w, "wheels", "response_delay_ms", 0.0, 200.0) * 1e-3;
+    }
+    if (in.ok() && root.contains("robot")) {
+        const QJsonObject r = in.object(root, {}, "robot");
+        in.allowOnly(r, "robot", {"mass_kg", "inertia_lambda", "friction", "top_speed_mps"});
+        if (r.contains("mass_kg"))
+            s.body.mass_kg = in.number(r, "robot", "mass_kg", 0.1, 100.0);
+        if (r.contains("inertia_lambda"))
+            s.body.inertiaLambda = in.number(r, "robot", "inertia_lambda", 0.0, 1.0, true); // thesis eq. 5.18: 0 < λ ≤ 1
+        if (r.contains("friction"))
+            s.body.frictionCoefficient = in.number(r, "robot", "friction", 0.0, 5.0, true);
+        if (r.contains("top_speed_mps"))
+            s.body.topSpeed_mps = in.number(r, "robot", "top_speed_mps", 0.1, 20.0);
     }
     if (!in.ok())
         return {std::nullopt, in.error()};

@@ -22,7 +22,9 @@ struct ScenarioLoad
 //     "radio": { "latency_ms": 4, "jitter_ms": 1, "loss": 0 },               (optional)
 //     "vision": { "latency_ms": 0, "position_noise_mm": 2,
 //                 "orientation_noise_deg": 0.5, "miss_probability": 0 },     (optional)
-//     "wheels": { "response_delay_ms": 0 } }                                 (optional)
+//     "wheels": { "response_delay_ms": 0 },                                  (optional)
+//     "robot": { "mass_kg": 2.2, "inertia_lambda": 0.5,                      (optional, each)
+//                "friction": 1.25, "top_speed_mps": 3.0 } }
 class ScenarioFile
 {
 public:

@@ -383,6 +383,15 @@ private Q_SLOTS:
         QVERIFY(ScenarioFile::parse(outside, "s.json").error.contains("robots[0].x_m"));
         QVERIFY(ScenarioFile::parse(R"({"format": "ssl-station scenario", "version": 1, "name": "x", "field": "z", "seed": 1, "robots": []})", "s.json")
                     .error.contains("unknown field"));
+        // Robot physics from the file; a heavier robot accelerates the same (friction ∝ M)
+        // but turns with I = λ M R².
+        const auto heavy = ScenarioFile::parse(R"({"format": "ssl-station scenario", "version": 1, "name": "x", "field": "b", "seed": 1,
+            "robots": [], "robot": {"mass_kg": 3.0, "inertia_lambda": 0.8}})", "s.json");
+        QVERIFY2(heavy.scenario.has_value(), qPrintable(heavy.error));
+        QCOMPARE(heavy.scenario->body.mass_kg, 3.0);
+        QCOMPARE(heavy.scenario->instantiate()->config().body.inertiaLambda, 0.8);
+        QVERIFY(ScenarioFile::parse(R"({"format": "ssl-station scenario", "version": 1, "name": "x", "field": "b", "seed": 1,
+            "robots": [], "robot": {"inertia_lambda": 1.5}})", "s.json").error.contains("robot.inertia_lambda"));
     }
 };
 
