@@ -2,7 +2,8 @@
 # Eigen, protobuf and the firmware's protocol/core — never Qt Widgets or Qwt
 # (enforced by ssl_forbid_links in the top-level CMakeLists.txt).
 add_library(ssl_engine STATIC "${PROJECT_SOURCE_DIR}/resources/resources.qrc")
-foreach(module core control net sim)
+# Modules: core control net sim vision tracking ai loop (the Engine itself).
+foreach(module core control net sim vision tracking ai loop)
     file(GLOB_RECURSE module_sources CONFIGURE_DEPENDS
          "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp"
          "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.h")
@@ -10,7 +11,7 @@ foreach(module core control net sim)
 endforeach()
 target_include_directories(ssl_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
-target_link_libraries(ssl_engine PUBLIC Qt5::Core Qt5::Gui Eigen3::Eigen Threads::Threads ${OpenCV_LIBS})
+target_link_libraries(ssl_engine PUBLIC Qt5::Core Qt5::Gui Qt5::Network Qt5::SerialPort Eigen3::Eigen Threads::Threads ${OpenCV_LIBS})
 target_include_directories(ssl_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 # The radio speaks the firmware's protocol; the simulator runs the robots' own
 # firmware (core + host plant ports).
