@@ -51,6 +51,11 @@ std::vector<std::uint8_t> XBeeStationCodec::encode(const RobotCommand &c)
         c.robot, c.vx_mps, c.vy_mps, c.omega_radps, seq++,
         static_cast<std::uint16_t>(std::clamp(std::lround(c.kickSpeed_mps * 1000.0), 0L, 65535L)),
         static_cast<std::uint16_t>(std::clamp(std::lround(c.dribbler_rpm), 0L, 65535L)));
+    if (c.wheelRpm) {
+        m.mode = fw::DriveMode::WheelSpeeds;
+        for (size_t w = 0; w < c.wheelRpm->size(); ++w)
+            m.wheelRpm[w] = static_cast<std::int16_t>(std::clamp(std::lround((*c.wheelRpm)[w]), -32768L, 32767L));
+    }
     if (c.halt)
         m.flags |= fw::kCommandFlagHalt;
     if (c.chip)

@@ -17,7 +17,9 @@ void RadioLinkModel::send(double now_s, int destination, std::vector<std::uint8_
     // Draw both numbers every time so the loss setting does not shift the jitter sequence.
     const double lossDraw = unit(m_rng);
     const double jitterDraw = unit(m_rng);
-    if (lossDraw < m_params.lossProbability) {
+    const double loss = destination != kStation && m_params.commandLossProbability ? *m_params.commandLossProbability
+                                                                                   : m_params.lossProbability;
+    if (lossDraw < loss) {
         ++m_lost;
         return;
     }

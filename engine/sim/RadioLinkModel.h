@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <deque>
 #include <random>
 #include <vector>
@@ -12,6 +13,9 @@ struct RadioLinkParams
     double latency_s = 0.004;     // one way, mean
     double jitter_s = 0.001;      // uniform ± this around the mean
     double lossProbability = 0.0; // per packet, independent
+    // Station → robot only, when set (a jammed or out-of-range downlink
+    // while telemetry still gets through); unset: lossProbability.
+    std::optional<double> commandLossProbability;
 };
 
 // The air between the station's radio module and the robots' ones: each

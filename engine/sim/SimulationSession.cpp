@@ -1,5 +1,8 @@
 #include "sim/SimulationSession.h"
 
+#include <algorithm>
+#include <iterator>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -103,8 +106,15 @@ void SimulationSession::reset()
 
 std::vector<DetectionFrame> SimulationSession::takeDetections()
 {
+    // A frame is delivered when vision would have sent it (capture + the
+    // scenario's vision latency), so the station sees the latency it has to
+    // predict across.
     std::vector<DetectionFrame> out;
-    out.swap(m_detections);
+    const double now = m_world->time() + 1e-9;
+    const auto due = std::stable_partition(m_detections.begin(), m_detections.end(),
+                                           [now](const DetectionFrame &f) { return f.sentTime_s <= now; });
+    out.assign(std::make_move_iterator(m_detections.begin()), std::make_move_iterator(due));
+    m_detections.erase(m_detections.begin(), due);
     return out;
 }
 

@@ -50,6 +50,7 @@ public:
     void setSpeedFactor(double factor);
     double speedFactor() const { return m_speed; }
     double time() const { return m_world->time(); }
+    double frameRate() const { return m_options.frameRate_hz; }
 
     // Scene.
     void placeRobot(RobotId id, const Eigen::Vector2d &position, double orientation);

@@ -20,6 +20,12 @@ struct FirmwareConfig
     uint32_t failsafeTimeoutMs = CommandFailsafe::kDefaultTimeoutMs;
     uint32_t watchdogTimeoutMs = LoopWatchdog::kDefaultTimeoutMs;
     uint32_t telemetryPeriodMs = 10;
+    // Standstill: once all four setpoints have been zero this long, the speed
+    // loops are reset and the motors get zero duty. Four speed-controlled
+    // wheels on a three-degree-of-freedom body otherwise keep fighting each
+    // other through their integrators when stopped (wheels spin against the
+    // carpet while the body dithers). 0 disables. [control ticks of 2 ms]
+    uint32_t standstillAfterTicks = 25;
     // Telemetry is thinned out while a step test streams its samples, so
     // both fit into a 115200 baud link.
     uint32_t telemetryPeriodDuringStepTestMs = 100;

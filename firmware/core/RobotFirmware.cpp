@@ -107,7 +107,12 @@ void RobotFirmware::runSpeedLoops()
         m_stepTest.begin(m_hallEstimators[m_stepTest.wheel()].hallHz());
     }
     const bool stepTest = m_stepTest.running();
-    const bool off = !stepTest && (m_failsafe.engaged() || m_halted);
+    bool allZero = true;
+    for (float sp : m_setpointHz)
+        allZero = allZero && sp == 0.0f;
+    m_zeroSetpointTicks = allZero ? m_zeroSetpointTicks + 1 : 0;
+    const bool standstill = m_config.standstillAfterTicks != 0 && m_zeroSetpointTicks >= m_config.standstillAfterTicks;
+    const bool off = !stepTest && (m_failsafe.engaged() || m_halted || standstill);
     for (int w = 0; w < kWheels; ++w) {
         if (stepTest) {
             m_controllers[w].reset();

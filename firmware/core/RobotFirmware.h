@@ -96,6 +96,7 @@ private:
     int16_t m_duty[kWheels] = {0, 0, 0, 0};
     int16_t m_dribblerDuty = 0;
     bool m_halted = false;
+    uint32_t m_zeroSetpointTicks = 0; // consecutive ticks with all setpoints zero
     bool m_gainsRejected = false;
     uint16_t m_lastSequence = 0;
     uint16_t m_gainsSequence = 0;

@@ -280,12 +280,12 @@ private Q_SLOTS:
         w.addRobot(id, {0.0, 0.0}, 0.0);
         drive(w, id, 1.0, 0.0, 0.0, 0.5);
         QVERIFY(w.truth().robots[0].velocity_mps.x() > 0.95);
-        w.setRadioParams({0.002, 0.0, 1.0}); // every packet lost from now on
+        w.setRadioParams({0.002, 0.0, 1.0, std::nullopt}); // every packet lost from now on
         drive(w, id, 1.0, 0.0, 0.0, 0.5);
         QVERIFY(w.robot(id)->firmware().firmware().failsafeEngaged());
         QVERIFY(w.truth().robots[0].velocity_mps.norm() < 0.02); // stopped
         // Telemetry says so (the link back works again once the loss ends).
-        w.setRadioParams({0.002, 0.0, 0.0});
+        w.setRadioParams({0.002, 0.0, 0.0, std::nullopt});
         w.stationReceive();
         w.advance(0.05);
         TelemetryCollector collector;

@@ -1,0 +1,108 @@
+#pragma once
+
+#include "core/DetectionFrame.h"
+#include "core/FieldGeometry.h"
+#include "core/RobotCommand.h"
+#include "core/RobotTelemetry.h"
+#include "loop/Intent.h"
+#include "sim/WorldTruth.h"
+#include "tracking/TrackedWorld.h"
+
+#include <QMetaType>
+#include <QString>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace ssl::loop {
+
+// What one robot is doing, as the status panel and field view show it.
+struct RobotStatus
+{
+    RobotId robot;
+    std::optional<tracking::TrackedRobot> tracked; // unset: not tracked (never seen, or dropped)
+    // Task.
+    QString task;                        // "idle", "go to", "patrol", "trajectory", "manual"
+    std::optional<Pose> target;
+    std::vector<Eigen::Vector2d> path;   // planned positions ahead (patrol waypoints, trajectory samples)
+    bool arrived = false;
+    std::optional<RobotCommand> command; // sent this cycle
+    // Radio and firmware.
+    std::optional<RobotTelemetry> telemetry; // latest report
+    double telemetryAge_s = std::numeric_limits<double>::infinity();
+    Eigen::Vector4d commandedWheel_hz = Eigen::Vector4d::Zero(); // firmware setpoints (Hall Hz)
+    Eigen::Vector4d measuredWheel_hz = Eigen::Vector4d::Zero();
+    double packetLoss = std::numeric_limits<double>::quiet_NaN(); // 0…1 of commands that did not arrive
+    std::uint64_t commandsSent = 0;
+    std::uint64_t telemetryReceived = 0;
+};
+
+struct StageTimings
+{
+    double source_us = 0.0;
+    double tracking_us = 0.0;
+    double ai_us = 0.0;
+    double sink_us = 0.0;
+    double total_us = 0.0;
+};
+
+struct LatencySummary
+{
+    double last_s = 0.0;
+    double p50_s = 0.0;
+    double p99_s = 0.0;
+    double max_s = 0.0;
+    std::size_t samples = 0;
+};
+
+// One immutable picture of the engine after a loop iteration. The engine
+// publishes it as shared_ptr<const WorldSnapshot>; widgets keep the latest.
+struct WorldSnapshot
+{
+    std::uint64_t cycle = 0;
+    double time_s = 0.0;             // engine clock (simulation time when simulating)
+    GameMode mode = GameMode::Running;
+    QString sourceName;
+    QString sinkName;
+    FieldGeometry field;
+
+    std::vector<DetectionFrame> detections; // the frames used this cycle
+    tracking::TrackedWorld tracked;         // at the latest capture time
+    tracking::TrackedWorld predicted;       // at the moment this cycle's commands take effect
+    double predictionHorizon_s = 0.0;
+    std::vector<RobotStatus> robots;        // every robot tracked, tasked or reporting, by id
+    std::vector<Eigen::Vector2d> ballTrail; // oldest first
+
+    StageTimings timings;
+    LatencySummary latency;                 // capture → command leaving the sink
+    LatencySummary loopTime;                // one iteration, wall clock
+    double frameRate_hz = 0.0;              // detection frames used per second (engine clock)
+    std::uint64_t framesUsed = 0;
+    std::uint64_t framesDropped = 0;        // late frames skipped (a newer one of the same camera was waiting)
+
+    // Simulator only.
+    bool simulated = false;
+    bool simPaused = false;
+    double simSpeed = 1.0;
+    std::optional<sim::WorldTruth> truth;
+    std::uint64_t robotCollisions = 0;
+
+    const RobotStatus *robot(RobotId id) const
+    {
+        for (const auto &r : robots)
+            if (r.robot == id)
+                return &r;
+        return nullptr;
+    }
+};
+
+using WorldSnapshotPtr = std::shared_ptr<const WorldSnapshot>;
+
+} // namespace ssl::loop
+
+Q_DECLARE_METATYPE(ssl::loop::WorldSnapshotPtr)
