@@ -1,0 +1,279 @@
+#include "RunCommand.h"
+
+#include "loop/Engine.h"
+#include "loop/TrackingQualityMeter.h"
+#include "sim/ScenarioFile.h"
+#include "sim/SimulationSession.h"
+
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRegularExpression>
+
+#include <cmath>
+#include <map>
+
+namespace ssl::app {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / kPi;
+// "Reached": within these of the goal, and staying there to the end.
+constexpr double kReachDistance_m = 0.02;
+constexpr double kReachAngle_rad = 2.0 * kPi / 180.0;
+// The thesis's measured capture → command latency (4.3).
+constexpr double kThesisLatency_s = 0.150;
+
+struct Goal
+{
+    RobotId robot;
+    loop::Pose pose;
+};
+
+// "blue0:1,0.5;blue1:-1,0,90" → goals (x, y in m, optional heading in degrees).
+bool parseGoals(const QString &text, std::vector<Goal> &out, QString &error)
+{
+    static const QRegularExpression item(QStringLiteral(
+        R"(^\s*(blue|yellow)(\d{1,2})\s*:\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*(?:,\s*([-+0-9.eE]+)\s*)?$)"));
+    for (const QString &part : text.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
+        const auto m = item.match(part);
+        bool okX = false, okY = false, okA = true;
+        Goal g;
+        if (m.hasMatch()) {
+            g.robot = {m.captured(1) == QLatin1String("yellow") ? Team::Yellow : Team::Blue, m.captured(2).toInt()};
+            g.pose.position_m = {m.captured(3).toDouble(&okX), m.captured(4).toDouble(&okY)};
+            if (!m.captured(5).isEmpty())
+                g.pose.orientation_rad = m.captured(5).toDouble(&okA) / kRadToDeg;
+        }
+        if (!m.hasMatch() || !okX || !okY || !okA || g.robot.id > 15 || !g.pose.position_m.allFinite() ||
+            (g.pose.orientation_rad && !std::isfinite(*g.pose.orientation_rad))) {
+            error = QStringLiteral("--goto: \"%1\" is not TEAMID:x,y[,heading_deg] (e.g. blue0:1,0.5,90)").arg(part.trimmed());
+            return false;
+        }
+        out.push_back(g);
+    }
+    return true;
+}
+
+QString scenarioPath(const QString &arg)
+{
+    if (!arg.contains(QLatin1Char('/')) && !arg.endsWith(QLatin1String(".json")))
+        return sim::ScenarioFile::builtInPath(arg);
+    return arg;
+}
+
+QJsonObject latencyJson(const loop::LatencySummary &s, double scale)
+{
+    return {{"p50", s.p50_s * scale}, {"p99", s.p99_s * scale}, {"max", s.max_s * scale}, {"samples", double(s.samples)}};
+}
+
+struct RobotRecord
+{
+    double pathLength_m = 0.0;
+    double maxSpeed_mps = 0.0;
+    double lastOutside_s = 0.0;
+    bool everInside = false;
+    Eigen::Vector2d last = Eigen::Vector2d::Zero();
+    bool hasLast = false;
+};
+
+} // namespace
+
+int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Run the match loop headless on virtual time: the simulator's detections (or camera\n"
+        "frames), the tracker, go-to-point with the collision guard, the simulated radio and\n"
+        "the robots' firmware. Goals: --goto \"blue0:1,0.5,90;blue1:-1,0\" (m, m, optional deg)."));
+    p.addHelpOption();
+    p.addOptions({
+        {"scenario", "Scenario name or file (default: thesis-testbed).", "NAME|FILE", "thesis-testbed"},
+        {"source", "sim (direct detections; default).", "SRC", "sim"},
+        {"goto", "Goals, e.g. \"blue0:1,0.5,90;blue1:-1,0\".", "GOALS"},
+        {"duration", "Simulated time, s (default 5).", "S", "5"},
+        {"seed", "Override the scenario's seed.", "N"},
+        {"vision-latency-ms", "Capture → detection delay of the simulated vision (e.g. 150 as in the thesis).", "MS"},
+        {"json", "Print one JSON object instead of text."},
+    });
+    if (!p.parse(args)) {
+        err << "ssl-station run: " << p.errorText() << "\n";
+        return 2;
+    }
+    if (p.isSet("help")) {
+        out << p.helpText();
+        return 0;
+    }
+    auto usage = [&](const QString &message) {
+        err << "ssl-station run: " << message << "\n";
+        return 2;
+    };
+    bool ok = false;
+    const double duration = p.value("duration").toDouble(&ok);
+    if (!ok || !(duration > 0.0) || duration > 3600.0)
+        return usage(QStringLiteral("--duration must be in (0, 3600] s"));
+    const QString source = p.value("source");
+    if (source != QLatin1String("sim"))
+        return usage(QStringLiteral("--source must be sim (camera sources: see ssl-station vision)"));
+    std::vector<Goal> goals;
+    QString error;
+    if (p.isSet("goto") && !parseGoals(p.value("goto"), goals, error))
+        return usage(error);
+
+    const sim::ScenarioLoad load = sim::ScenarioFile::load(scenarioPath(p.value("scenario")));
+    if (!load.scenario) {
+        err << "ssl-station run: " << load.error << "\n";
+        return 1;
+    }
+    sim::Scenario scenario = *load.scenario;
+    if (p.isSet("seed")) {
+        const qlonglong seed = p.value("seed").toLongLong(&ok);
+        if (!ok || seed < 0)
+            return usage(QStringLiteral("--seed must be a non-negative integer"));
+        scenario.seed = static_cast<std::uint64_t>(seed);
+    }
+    if (p.isSet("vision-latency-ms")) {
+        const double ms = p.value("vision-latency-ms").toDouble(&ok);
+        if (!ok || !(ms >= 0.0 && ms <= 1000.0))
+            return usage(QStringLiteral("--vision-latency-ms must be in [0, 1000]"));
+        scenario.vision.latency_s = ms * 1e-3;
+    }
+    for (const Goal &g : goals) {
+        bool known = false;
+        for (const auto &r : scenario.robots)
+            known = known || r.id == g.robot;
+        if (!known)
+            return usage(QStringLiteral("--goto: the scenario has no %1 robot %2").arg(teamName(g.robot.team)).arg(g.robot.id));
+    }
+
+    auto session = std::make_shared<sim::SimulationSession>(scenario);
+    loop::Engine engine;
+    engine.useSimulation(session);
+    for (const Goal &g : goals)
+        engine.setIntent(loop::GoToIntent{g.robot, g.pose});
+
+    loop::TrackingQualityMeter atThesisLatency, atMeasuredLatency;
+    std::map<RobotId, RobotRecord> records;
+    const double step = session->world().config().physicsStep_s;
+    const auto wallCollisions0 = session->world().wallCollisions();
+    QElapsedTimer wall;
+    wall.start();
+    std::uint64_t lastCycle = 0;
+    while (session->time() < duration - 1e-9) {
+        engine.runFor(step);
+        const sim::WorldTruth truth = session->truth();
+        atThesisLatency.addTruth(truth);
+        atMeasuredLatency.addTruth(truth);
+        for (const auto &r : truth.robots) {
+            RobotRecord &rec = records[r.robot];
+            if (rec.hasLast)
+                rec.pathLength_m += (r.position_m - rec.last).norm();
+            rec.last = r.position_m;
+            rec.hasLast = true;
+            rec.maxSpeed_mps = std::max(rec.maxSpeed_mps, r.velocity_mps.norm());
+            for (const Goal &g : goals) {
+                if (g.robot != r.robot)
+                    continue;
+                const double heading = g.pose.orientation_rad ? std::abs(std::remainder(r.orientation_rad - *g.pose.orientation_rad, 2 * kPi)) : 0.0;
+                const bool inside = (r.position_m - g.pose.position_m).norm() < kReachDistance_m && heading < kReachAngle_rad;
+                if (!inside)
+                    rec.lastOutside_s = truth.time_s;
+                rec.everInside = rec.everInside || inside;
+            }
+        }
+        const auto snap = engine.snapshot();
+        if (snap && snap->cycle != lastCycle) {
+            lastCycle = snap->cycle;
+            atThesisLatency.addEstimate(snap->detections, snap->tracked);
+            atThesisLatency.addPrediction(engine.tracker().world(snap->tracked.time_s + kThesisLatency_s));
+            atMeasuredLatency.addPrediction(snap->predicted);
+        }
+    }
+    const double wallSeconds = static_cast<double>(wall.nsecsElapsed()) * 1e-9;
+    const auto snap = engine.snapshot();
+    const sim::WorldTruth truth = session->truth();
+
+    QJsonArray robots;
+    for (const auto &r : truth.robots) {
+        const RobotRecord &rec = records[r.robot];
+        QJsonObject o{{"team", teamName(r.robot.team)},
+                      {"id", r.robot.id},
+                      {"x_m", r.position_m.x()},
+                      {"y_m", r.position_m.y()},
+                      {"orientation_deg", r.orientation_rad * kRadToDeg},
+                      {"path_length_m", rec.pathLength_m},
+                      {"max_speed_mps", rec.maxSpeed_mps}};
+        for (const Goal &g : goals) {
+            if (g.robot != r.robot)
+                continue;
+            o.insert("goal", QJsonArray{g.pose.position_m.x(), g.pose.position_m.y()});
+            o.insert("error_m", (r.position_m - g.pose.position_m).norm());
+            if (g.pose.orientation_rad)
+                o.insert("heading_error_deg", std::abs(std::remainder(r.orientation_rad - *g.pose.orientation_rad, 2 * kPi)) * kRadToDeg);
+            const bool reached = rec.everInside && rec.lastOutside_s < truth.time_s - step / 2;
+            o.insert("time_to_reach_s", reached ? QJsonValue(rec.lastOutside_s + step) : QJsonValue(QJsonValue::Null));
+        }
+        robots.append(o);
+    }
+    const auto thesis = atThesisLatency.figures();
+    const auto measured = atMeasuredLatency.figures();
+    QJsonObject tracking{{"raw_rmse_mm", thesis.rawRmse_m * 1e3},
+                         {"tracked_rmse_mm", thesis.trackedRmse_m * 1e3},
+                         {"predicted_150ms_rmse_mm", thesis.predictedRmse_m * 1e3},
+                         {"predicted_at_horizon_rmse_mm", measured.predictedRmse_m * 1e3},
+                         {"horizon_ms", snap ? snap->predictionHorizon_s * 1e3 : 0.0}};
+    QJsonObject result{
+        {"scenario", scenario.name},
+        {"source", source},
+        {"duration_s", truth.time_s},
+        {"wall_s", wallSeconds},
+        {"robots", robots},
+        {"collisions", QJsonObject{{"robot_robot", double(session->world().robotCollisions())},
+                                   {"robot_wall", double(session->world().wallCollisions() - wallCollisions0)}}},
+        {"latency_ms", snap ? latencyJson(snap->latency, 1e3) : QJsonObject{}},
+        {"loop_us", snap ? latencyJson(snap->loopTime, 1e6) : QJsonObject{}},
+        {"frames", QJsonObject{{"used", double(snap ? snap->framesUsed : 0)}, {"dropped", double(snap ? snap->framesDropped : 0)}}},
+        {"tracking", tracking},
+    };
+    if (p.isSet("json")) {
+        out << QJsonDocument(result).toJson(QJsonDocument::Indented);
+        return 0;
+    }
+    out << QStringLiteral("%1: %2 s simulated in %3 s\n").arg(scenario.name).arg(truth.time_s, 0, 'f', 2).arg(wallSeconds, 0, 'f', 2);
+    for (const auto &v : robots) {
+        const QJsonObject o = v.toObject();
+        out << QStringLiteral("  %1 %2 at (%3, %4) m, %5°, path %6 m, max %7 m/s")
+                   .arg(o["team"].toString())
+                   .arg(o["id"].toInt())
+                   .arg(o["x_m"].toDouble(), 0, 'f', 3)
+                   .arg(o["y_m"].toDouble(), 0, 'f', 3)
+                   .arg(o["orientation_deg"].toDouble(), 0, 'f', 1)
+                   .arg(o["path_length_m"].toDouble(), 0, 'f', 2)
+                   .arg(o["max_speed_mps"].toDouble(), 0, 'f', 2);
+        if (o.contains("goal"))
+            out << QStringLiteral(", %1 mm from goal, reached %2")
+                       .arg(o["error_m"].toDouble() * 1e3, 0, 'f', 1)
+                       .arg(o["time_to_reach_s"].isNull() ? QStringLiteral("never") : QStringLiteral("at %1 s").arg(o["time_to_reach_s"].toDouble(), 0, 'f', 2));
+        out << "\n";
+    }
+    out << QStringLiteral("  collisions: %1 robot-robot, %2 robot-wall\n")
+               .arg(session->world().robotCollisions())
+               .arg(session->world().wallCollisions() - wallCollisions0);
+    if (snap)
+        out << QStringLiteral("  latency p50 %1 ms, p99 %2 ms; loop p50 %3 us, p99 %4 us\n")
+                   .arg(snap->latency.p50_s * 1e3, 0, 'f', 2)
+                   .arg(snap->latency.p99_s * 1e3, 0, 'f', 2)
+                   .arg(snap->loopTime.p50_s * 1e6, 0, 'f', 1)
+                   .arg(snap->loopTime.p99_s * 1e6, 0, 'f', 1);
+    out << QStringLiteral("  tracking: raw %1 mm, tracked %2 mm, predicted 150 ms %3 mm, at horizon %4 mm (RMSE)\n")
+               .arg(thesis.rawRmse_m * 1e3, 0, 'f', 2)
+               .arg(thesis.trackedRmse_m * 1e3, 0, 'f', 2)
+               .arg(thesis.predictedRmse_m * 1e3, 0, 'f', 2)
+               .arg(measured.predictedRmse_m * 1e3, 0, 'f', 2);
+    return 0;
+}
+
+} // namespace ssl::app

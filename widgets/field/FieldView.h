@@ -1,0 +1,99 @@
+#pragma once
+
+#include "loop/WorldSnapshot.h"
+
+#include <QPointF>
+#include <QSet>
+#include <QTimer>
+#include <QTransform>
+#include <QWidget>
+
+#include <optional>
+
+namespace ssl::widgets {
+
+// The field as the engine sees it, to scale: lines, robots (id, heading,
+// velocity, predicted position, target and planned path), the ball and its
+// trail, and — when simulating — the true poses as faint outlines.
+//
+// Operating it:
+//   click a robot           select it (click empty field: deselect)
+//   click with a selection  send the robot there, keeping its heading
+//   drag from a target      … and face the direction of the drag
+//   drag a robot / the ball move it (simulator only)
+//   wheel / right-drag      zoom at the cursor / pan; double-click: fit
+//   W A S D, Q E            drive the selected robot by hand (robot frame)
+// It repaints from the latest snapshot on its own timer and never waits for
+// the engine.
+class FieldView : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit FieldView(QWidget *parent = nullptr);
+
+    void setSnapshot(loop::WorldSnapshotPtr snapshot) { m_snapshot = std::move(snapshot); m_dirty = true; }
+    loop::WorldSnapshotPtr snapshot() const { return m_snapshot; }
+    std::optional<RobotId> selectedRobot() const { return m_selected; }
+    void selectRobot(std::optional<RobotId> robot);
+    // Extra markers drawn on top (formation previews …): points and the
+    // lines from each robot to its point.
+    struct Overlay
+    {
+        QColor color;
+        std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> lines;
+        std::vector<Eigen::Vector2d> points;
+    };
+    void setOverlays(std::vector<Overlay> overlays);
+
+    // Widget pixel ↔ field metres.
+    QPointF toWidget(const Eigen::Vector2d &field) const;
+    Eigen::Vector2d toField(const QPointF &widget) const;
+    void fitField();
+    double pixelsPerMetre() const { return m_scale; }
+
+Q_SIGNALS:
+    void robotSelected(ssl::RobotId robot);
+    void selectionCleared();
+    void goToRequested(ssl::RobotId robot, double x_m, double y_m, std::optional<double> orientation_rad);
+    void placeRobotRequested(ssl::RobotId robot, double x_m, double y_m, double orientation_rad);
+    void placeBallRequested(double x_m, double y_m);
+    void manualDriveRequested(ssl::RobotId robot, double vx_mps, double vy_mps, double omega_radps);
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void mouseDoubleClickEvent(QMouseEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
+    void keyReleaseEvent(QKeyEvent *event) override;
+    void focusOutEvent(QFocusEvent *event) override;
+
+private:
+    enum class Drag { None, Pan, Robot, Ball, Target };
+    std::optional<RobotId> robotAt(const QPointF &widget) const;
+    bool ballAt(const QPointF &widget) const;
+    void sendManualDrive();
+    FieldGeometry field() const;
+
+    loop::WorldSnapshotPtr m_snapshot;
+    bool m_dirty = true;
+    QTimer m_repaint;
+    QTimer m_manualTimer;
+    double m_scale = 80.0;              // px per metre
+    Eigen::Vector2d m_centre = Eigen::Vector2d::Zero(); // field point at the widget centre
+    bool m_userZoomed = false;
+    std::optional<RobotId> m_selected;
+    Drag m_drag = Drag::None;
+    QPointF m_pressPos;
+    QPointF m_lastPos;
+    std::optional<RobotId> m_dragRobot;
+    Eigen::Vector2d m_dragTarget = Eigen::Vector2d::Zero();
+    bool m_moved = false;
+    QSet<int> m_keys;
+    std::vector<Overlay> m_overlays;
+};
+
+} // namespace ssl::widgets
