@@ -59,45 +59,44 @@ GoToPoint::Command GoToPoint::step(const State &state, const Target &target, dou
     const MotionLimits &L = m_limits;
     dt_s = std::max(dt_s, 1e-4);
 
-    // Translation: the braking curve towards the target, then the
-    // acceleration limit on the change of the commanded velocity.
     const Eigen::Vector2d error = target.position_m - state.position_m;
     const double distance = error.norm();
-    Eigen::Vector2d desired = Eigen::Vector2d::Zero();
-    if (distance > 1e-9)
-        desired = error / distance *
-                  brakingSpeed(distance, L.maxSpeed_mps, L.maxDeceleration_mps2, L.linearZone_m);
-    Eigen::Vector2d change = desired - m_velocity;
-    // The braking curve assumes a_dec < a_max, so following it never needs
-    // more than the acceleration limit allows.
-    const double maxChange = L.maxAcceleration_mps2 * dt_s;
-    if (change.norm() > maxChange)
-        change *= maxChange / change.norm();
-    m_velocity += change;
-
     // Heading: an explicit target, or hold the heading the robot had when
     // the move started (thesis 5.2.3, driving without rotating).
     if (!target.orientation_rad && !m_heldHeading)
         m_heldHeading = state.orientation_rad;
     const double heading = target.orientation_rad ? *target.orientation_rad : *m_heldHeading;
     const double angleError = wrapAngle(heading - state.orientation_rad);
+
+    // Arrived (with hysteresis while holding): aim for rest.
+    const double positionBand = m_holding ? 3.0 : 1.0;
+    const double angleBand = m_holding ? 2.0 : 1.0;
+    const bool arrived =
+        distance < positionBand * L.positionTolerance_m && std::abs(angleError) < angleBand * L.angleTolerance_rad;
+    m_holding = arrived;
+
+    // Translation: the braking curve towards the target, then the
+    // acceleration limit on the change of the commanded velocity. The curve
+    // assumes a_dec < a_max, so following it never needs more than that.
+    Eigen::Vector2d desired = Eigen::Vector2d::Zero();
+    if (!arrived && distance > 1e-9)
+        desired = error / distance * brakingSpeed(distance, L.maxSpeed_mps, L.maxDeceleration_mps2, L.linearZone_m);
+    Eigen::Vector2d change = desired - m_velocity;
+    const double maxChange = L.maxAcceleration_mps2 * dt_s;
+    if (change.norm() > maxChange)
+        change *= maxChange / change.norm();
+    m_velocity += change;
+
     const double desiredOmega =
-        std::copysign(brakingSpeed(std::abs(angleError), L.maxAngularSpeed_radps, 0.8 * L.maxAngularAcceleration_radps2,
-                                   L.linearZone_rad),
-                      angleError);
+        arrived ? 0.0
+                : std::copysign(brakingSpeed(std::abs(angleError), L.maxAngularSpeed_radps,
+                                             0.8 * L.maxAngularAcceleration_radps2, L.linearZone_rad),
+                                angleError);
     const double maxOmegaChange = L.maxAngularAcceleration_radps2 * dt_s;
     m_omega += std::clamp(desiredOmega - m_omega, -maxOmegaChange, maxOmegaChange);
 
     Command c;
-    const double band = m_holding ? 3.0 : 1.0;
-    c.arrived = distance < band * L.positionTolerance_m && std::abs(angleError) < band * L.angleTolerance_rad;
-    if (c.arrived && (m_holding || (m_velocity.norm() < 0.1 && std::abs(m_omega) < 0.3))) {
-        m_holding = true;
-        m_velocity.setZero();
-        m_omega = 0.0;
-    } else {
-        m_holding = false;
-    }
+    c.arrived = arrived;
     c.fieldVelocity_mps = m_velocity;
     c.omega_radps = m_omega;
     // The robot turns while this command is in force: rotate into the frame

@@ -22,7 +22,7 @@ namespace ssl::control {
 // on the commanded velocity, the same for the heading, and the rotation into
 // the robot frame at the heading the robot will have half-way through the
 // cycle. Once arrived it commands zero until the robot is pushed out of three times
-// the tolerance, so vision noise does not make it jitter on the spot.
+// the position tolerance or twice the heading tolerance, so vision noise does not make it jitter on the spot.
 class GoToPoint
 {
 public:

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QMetaType>
 #include <QString>
 
 namespace ssl {
@@ -22,3 +23,5 @@ struct RobotId
 };
 
 } // namespace ssl
+
+Q_DECLARE_METATYPE(ssl::RobotId)

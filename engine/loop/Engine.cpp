@@ -48,6 +48,7 @@ Engine::Engine(const EngineConfig &config, QObject *parent)
     : QObject(parent)
     , m_config(config)
     , m_tracker(config.tracker)
+    , m_predictor({config.commandDelay_s, config.robotResponse_s})
 {
     qRegisterMetaType<WorldSnapshotPtr>("ssl::loop::WorldSnapshotPtr");
     m_wall.start();
@@ -87,6 +88,7 @@ void Engine::setConfig(const EngineConfig &config)
 {
     m_config = config;
     m_tracker.setConfig(config.tracker);
+    m_predictor.setParams({config.commandDelay_s, config.robotResponse_s});
 }
 
 RobotTask &Engine::task(RobotId robot)
@@ -253,11 +255,12 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
 
     // AI: every robot's task on its state predicted to the moment the
     // command takes effect.
-    const double processing_s = static_cast<double>(afterTracking - wallStart) * 1e-9;
+    const double processing_s = m_virtualTime ? 0.0 : static_cast<double>(afterTracking - wallStart) * 1e-9;
     const double expectedLatency = m_latency.count() ? m_latency.percentile(50.0) : takenAt - latestCapture + processing_s;
     const double horizon = std::max(0.0, expectedLatency + m_config.commandDelay_s);
     const tracking::TrackedWorld tracked = m_tracker.world(latestCapture);
-    const tracking::TrackedWorld predicted = m_tracker.world(latestCapture + horizon);
+    const tracking::TrackedWorld predicted =
+        m_predictor.predict(tracked, m_tracker.world(latestCapture + horizon), latestCapture + horizon);
     const double dt = m_lastCycleTime >= 0.0 ? std::clamp(takenAt - m_lastCycleTime, 1e-3, 0.1) : 1.0 / 60.0;
     m_lastCycleTime = takenAt;
 
@@ -289,11 +292,27 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
         for (const auto &c : commands)
             ++m_radio[c.robot].sent;
     }
+    for (const auto &[id, out] : m_lastOutputs) {
+        // What the robot was told, in the field frame, for the next prediction.
+        const auto *pr = predicted.robot(id);
+        Eigen::Vector2d v = Eigen::Vector2d::Zero();
+        if (out.fieldVelocity_mps)
+            v = *out.fieldVelocity_mps;
+        else if (pr && !out.command.halt) {
+            const double c = std::cos(pr->orientation_rad), s = std::sin(pr->orientation_rad);
+            v = {c * out.command.vx_mps - s * out.command.vy_mps, s * out.command.vx_mps + c * out.command.vy_mps};
+        }
+        m_predictor.recordCommand(id, takenAt, v, out.command.halt ? 0.0 : out.command.omega_radps);
+    }
     const qint64 afterSink = m_wall.nsecsElapsed();
 
     // Capture → command leaving the sink: the age of the frame when it was
     // taken from the source, plus our own processing.
-    const double latency = (takenAt - latestCapture) + static_cast<double>(afterSink - wallStart) * 1e-9;
+    // On virtual time the processing is not part of the simulated world's
+    // time (and wall-clock jitter would make runs irreproducible): it is
+    // reported as the loop time instead.
+    const double latency =
+        (takenAt - latestCapture) + (m_virtualTime ? 0.0 : static_cast<double>(afterSink - wallStart) * 1e-9);
     m_latency.add(latency);
     m_loopTime.add(static_cast<double>(afterSink - wallStart) * 1e-9);
     m_timings = {static_cast<double>(afterSource - wallStart) / kNsPerUs,
@@ -410,10 +429,12 @@ void Engine::runFor(double seconds)
     // loop does, so a frame is processed in the step it becomes available.
     const double step = m_session->world().config().physicsStep_s;
     const double end = m_session->time() + seconds - 1e-9;
+    m_virtualTime = true;
     while (m_session->time() < end) {
         m_session->advance(step);
         cycle();
     }
+    m_virtualTime = false;
 }
 
 void Engine::start()
@@ -493,6 +514,7 @@ void Engine::resetSim()
         return;
     m_session->reset();
     m_tracker.clear();
+    m_predictor.clear();
     m_tasks.clear();
     m_radio.clear();
     m_ballTrail.clear();

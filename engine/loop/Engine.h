@@ -4,6 +4,7 @@
 #include "control/OmniKinematics.h"
 #include "core/CommandSink.h"
 #include "core/DetectionSource.h"
+#include "loop/CommandPredictor.h"
 #include "loop/EngineConfig.h"
 #include "loop/Intent.h"
 #include "loop/LatencyStats.h"
@@ -112,6 +113,7 @@ private:
     std::shared_ptr<DetectionSource> m_source;
     std::shared_ptr<CommandSink> m_sink;
     tracking::Tracker m_tracker;
+    CommandPredictor m_predictor;
     std::map<RobotId, RobotTask> m_tasks;
     std::map<RobotId, RadioBook> m_radio;
     std::map<RobotId, RobotTask::Output> m_lastOutputs;
@@ -123,6 +125,7 @@ private:
     qint64 m_lastPublish_ns = 0;
     double m_lastCycleTime = -1.0;
     std::uint64_t m_cycle = 0;
+    bool m_virtualTime = false; // inside runFor(): latency on the simulation clock only, so runs are deterministic
     std::uint64_t m_framesUsed = 0;
     std::uint64_t m_framesDropped = 0;
     std::deque<double> m_frameTimes; // engine clock of recent frames, for the rate

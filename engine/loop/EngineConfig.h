@@ -18,6 +18,9 @@ struct EngineConfig
     // one way + firmware period), added to the measured capture→send latency
     // to get the prediction horizon.
     double commandDelay_s = 0.006;
+    // Velocity time constant of our robots (speed loop + body), used to
+    // predict them across the latency with the commands already sent.
+    double robotResponse_s = 0.05;
     // Robots driven in the thesis's mode: the station mixes to wheel speeds
     // (thesis eq. 5.29) instead of sending robot-frame velocities.
     std::set<RobotId> wheelSpeedRobots;

@@ -12,7 +12,7 @@ struct TrackerConfig
     double robotOrientationNoise_rad = 0.02;
     double ballPositionNoise_m = 0.003;
     // Process noise: spectral density of the (white) acceleration.
-    double robotAccelerationNoise = 40.0;        // [m²/s³]
+    double robotAccelerationNoise = 2.0;         // [m²/s³]: σ(Δv) ≈ 0.18 m/s per 60 Hz frame, > 3 m/s² manoeuvres
     double robotAngularAccelerationNoise = 400.0; // [rad²/s³]
     double ballAccelerationNoise = 60.0;         // [m²/s³] (kicks and bounces)
     // Association.

@@ -97,3 +97,5 @@ private:
 };
 
 } // namespace ssl::widgets
+
+Q_DECLARE_METATYPE(std::optional<double>)
