@@ -1,0 +1,400 @@
+#include "ShapeFit.h"
+
+#include "HungarianAssignment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace ssl::ai {
+
+namespace {
+
+using Complex = ShapeFit::Complex;
+using Pose = ShapeFit::Pose;
+
+constexpr int kPoseIterations = 300;   // IRLS / Lawson iterations per pose solve (early exit on convergence)
+constexpr int kAlternations = 30;      // assignment ↔ pose rounds per start
+constexpr double kRelativeEps = 1e-12; // convergence, relative to the problem's size
+
+Complex toC(const Eigen::Vector2d &p) { return {p.x(), p.y()}; }
+Eigen::Vector2d toV(Complex z) { return {z.real(), z.imag()}; }
+
+struct Problem
+{
+    std::vector<Complex> x; // robots
+    const std::vector<Complex> *slots = nullptr;
+    ShapeFit::Options options;
+    double scale = 1.0; // size of the robot set, for tolerances
+};
+
+// v from the weighted normal equations, with the scale constraint.
+Complex constrainedV(Complex b, double a, Complex previous, const ShapeFit::Options &o)
+{
+    const double nb = std::abs(b);
+    const Complex unit = nb > 0.0 ? b / nb : (std::abs(previous) > 0.0 ? previous / std::abs(previous) : Complex(1, 0));
+    if (o.fixedScale > 0.0)
+        return o.fixedScale * unit;
+    Complex v = a > 0.0 ? b / a : previous;
+    if (std::abs(v) < o.minScale)
+        v = o.minScale * unit; // on the sphere |v| = m the majoriser a|v|² − 2Re(b̄v) is minimised at m·b/|b|
+    return v;
+}
+
+// One weighted least-squares pose step: minimises Σ wᵢ |xᵢ − c − v qᵢ|² subject to the scale rule.
+Pose weightedStep(const Problem &P, const std::vector<int> &slotOf, const std::vector<double> &w, Complex previousV)
+{
+    const std::vector<Complex> &q = *P.slots;
+    double sw = 0.0;
+    Complex mx(0, 0), mq(0, 0);
+    for (size_t i = 0; i < P.x.size(); ++i) {
+        sw += w[i];
+        mx += w[i] * P.x[i];
+        mq += w[i] * q[static_cast<size_t>(slotOf[i])];
+    }
+    mx /= sw;
+    mq /= sw;
+    Complex b(0, 0);
+    double a = 0.0;
+    for (size_t i = 0; i < P.x.size(); ++i) {
+        const Complex dq = q[static_cast<size_t>(slotOf[i])] - mq;
+        b += w[i] * (P.x[i] - mx) * std::conj(dq);
+        a += w[i] * std::norm(dq);
+    }
+    Pose pose;
+    pose.v = constrainedV(b, a, previousV, P.options);
+    pose.c = mx - pose.v * mq;
+    return pose;
+}
+
+void residuals(const Problem &P, const std::vector<int> &slotOf, const Pose &pose, std::vector<double> &r)
+{
+    const std::vector<Complex> &q = *P.slots;
+    for (size_t i = 0; i < P.x.size(); ++i)
+        r[i] = std::abs(P.x[i] - pose.c - pose.v * q[static_cast<size_t>(slotOf[i])]);
+}
+
+double objective(const Problem &P, const std::vector<double> &r)
+{
+    if (P.options.objective == ShapeFit::Objective::MaxDisplacement)
+        return *std::max_element(r.begin(), r.end());
+    return std::accumulate(r.begin(), r.end(), 0.0);
+}
+
+Pose solvePose(const Problem &P, const std::vector<int> &slotOf, const Pose *initial)
+{
+    const size_t n = P.x.size();
+    std::vector<double> w(n, 1.0), r(n);
+    Pose pose = initial ? *initial : weightedStep(P, slotOf, w, Complex(1, 0));
+    residuals(P, slotOf, pose, r);
+    double value = objective(P, r);
+    Pose best = pose;
+    double bestValue = value;
+    const double floor = 1e-9 * P.scale; // Weiszfeld: a robot already on its slot
+    if (P.options.objective == ShapeFit::Objective::TotalDisplacement) {
+        for (int it = 0; it < kPoseIterations; ++it) {
+            for (size_t i = 0; i < n; ++i)
+                w[i] = 1.0 / std::max(r[i], floor);
+            pose = weightedStep(P, slotOf, w, pose.v);
+            residuals(P, slotOf, pose, r);
+            const double next = objective(P, r);
+            if (next < bestValue) {
+                best = pose;
+                bestValue = next;
+            }
+            if (std::abs(value - next) <= kRelativeEps * (P.scale * static_cast<double>(n)))
+                break;
+            value = next;
+        }
+        return best;
+    }
+    // Lawson: weights uᵢ ← uᵢ·rᵢ / Σ uⱼrⱼ converge to the minimax (Chebyshev) solution.
+    std::fill(w.begin(), w.end(), 1.0 / static_cast<double>(n));
+    for (int it = 0; it < 4 * kPoseIterations; ++it) {
+        double s = 0.0;
+        for (size_t i = 0; i < n; ++i)
+            s += w[i] * r[i];
+        if (!(s > 0.0))
+            break;
+        for (size_t i = 0; i < n; ++i)
+            w[i] = std::max(w[i] * r[i] / s, 1e-300);
+        pose = weightedStep(P, slotOf, w, pose.v);
+        residuals(P, slotOf, pose, r);
+        const double next = objective(P, r);
+        if (next < bestValue) {
+            best = pose;
+            bestValue = next;
+        }
+    }
+    return best;
+}
+
+Eigen::MatrixXd costMatrix(const Problem &P, const Pose &pose)
+{
+    const std::vector<Complex> &q = *P.slots;
+    Eigen::MatrixXd C(static_cast<Eigen::Index>(P.x.size()), static_cast<Eigen::Index>(q.size()));
+    for (size_t k = 0; k < q.size(); ++k) {
+        const Complex t = pose.c + pose.v * q[k];
+        for (size_t i = 0; i < P.x.size(); ++i)
+            C(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = std::abs(P.x[i] - t);
+    }
+    return C;
+}
+
+// Kuhn's augmenting paths on the graph of entries ≤ limit: is there a matching of every row?
+bool perfectMatching(const Eigen::MatrixXd &C, double limit)
+{
+    const Eigen::Index n = C.rows(), m = C.cols();
+    std::vector<Eigen::Index> rowOfCol(static_cast<size_t>(m), -1);
+    std::vector<int> visited(static_cast<size_t>(m), -1);
+    std::vector<std::pair<Eigen::Index, Eigen::Index>> stack; // iterative DFS: (row, next column)
+    for (Eigen::Index root = 0; root < n; ++root) {
+        // DFS for an augmenting path from `root`, remembering the path in `parentCol`.
+        std::vector<Eigen::Index> path; // columns taken along the stack
+        stack.assign(1, {root, 0});
+        bool found = false;
+        while (!stack.empty() && !found) {
+            auto &[row, next] = stack.back();
+            bool advanced = false;
+            while (next < m) {
+                const Eigen::Index col = next++;
+                if (visited[static_cast<size_t>(col)] == root || C(row, col) > limit)
+                    continue;
+                visited[static_cast<size_t>(col)] = static_cast<int>(root);
+                path.resize(stack.size());
+                path.back() = col;
+                if (rowOfCol[static_cast<size_t>(col)] < 0) {
+                    found = true;
+                } else {
+                    stack.push_back({rowOfCol[static_cast<size_t>(col)], 0});
+                }
+                advanced = true;
+                break;
+            }
+            if (!advanced)
+                stack.pop_back();
+        }
+        if (!found)
+            return false;
+        for (size_t level = 0; level < stack.size(); ++level)
+            rowOfCol[static_cast<size_t>(path[level])] = stack[level].first;
+    }
+    return true;
+}
+
+// Bottleneck assignment (minimum possible largest cost), then the minimum total among those.
+std::vector<int> bottleneckAssignment(const Eigen::MatrixXd &C)
+{
+    std::vector<double> values(C.data(), C.data() + C.size());
+    std::sort(values.begin(), values.end());
+    values.erase(std::unique(values.begin(), values.end()), values.end());
+    size_t lo = 0, hi = values.size() - 1;
+    while (lo < hi) {
+        const size_t mid = (lo + hi) / 2;
+        if (perfectMatching(C, values[mid]))
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    const double limit = values[lo];
+    const double forbidden = 1.0 + static_cast<double>(C.rows()) * (values.back() + 1.0);
+    const Eigen::MatrixXd restricted = (C.array() <= limit).select(C, forbidden);
+    return HungarianAssignment::solve(restricted);
+}
+
+std::vector<int> assignFor(const Problem &P, const Pose &pose)
+{
+    const Eigen::MatrixXd C = costMatrix(P, pose);
+    if (P.options.objective == ShapeFit::Objective::MaxDisplacement)
+        return bottleneckAssignment(C);
+    return HungarianAssignment::solve(C);
+}
+
+double evaluate(const Problem &P, const std::vector<int> &slotOf, const Pose &pose)
+{
+    std::vector<double> r(P.x.size());
+    residuals(P, slotOf, pose, r);
+    return objective(P, r);
+}
+
+std::vector<int> rankOrder(const std::vector<double> &key)
+{
+    std::vector<int> order(key.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return key[static_cast<size_t>(a)] < key[static_cast<size_t>(b)]; });
+    std::vector<int> rank(key.size());
+    for (size_t k = 0; k < order.size(); ++k)
+        rank[static_cast<size_t>(order[k])] = static_cast<int>(k);
+    return rank;
+}
+
+} // namespace
+
+std::vector<Complex> ShapeFit::lineSlots(size_t n)
+{
+    std::vector<Complex> q(n);
+    for (size_t k = 0; k < n; ++k)
+        q[k] = Complex(static_cast<double>(k) - 0.5 * static_cast<double>(n - 1), 0.0);
+    return q;
+}
+
+std::vector<Complex> ShapeFit::polygonSlots(size_t n)
+{
+    std::vector<Complex> q(n);
+    for (size_t k = 0; k < n; ++k)
+        q[k] = std::polar(1.0, 2.0 * M_PI * static_cast<double>(k) / static_cast<double>(n));
+    return q;
+}
+
+ShapeFit::Fit ShapeFit::fitPose(const Points2 &robots, const std::vector<Complex> &slots,
+                                const std::vector<int> &slotOfRobot, const Options &options)
+{
+    Problem P;
+    for (const auto &p : robots)
+        P.x.push_back(toC(p));
+    P.slots = &slots;
+    P.options = options;
+    double spread = 0.0;
+    for (const auto &z : P.x)
+        spread = std::max(spread, std::abs(z - P.x.front()));
+    P.scale = std::max(spread, 1e-300);
+    Fit f;
+    f.slotOfRobot = slotOfRobot;
+    f.pose = solvePose(P, slotOfRobot, nullptr);
+    for (size_t i = 0; i < robots.size(); ++i) {
+        const Eigen::Vector2d t = toV(f.pose.c + f.pose.v * slots[static_cast<size_t>(slotOfRobot[i])]);
+        f.targets.push_back(t);
+        const double d = (t - robots[i]).norm();
+        f.total += d;
+        f.max = std::max(f.max, d);
+    }
+    f.ok = true;
+    return f;
+}
+
+ShapeFit::Fit ShapeFit::fit(const Points2 &robots, const std::vector<Complex> &slots, const Options &options)
+{
+    Fit best;
+    const size_t n = robots.size();
+    if (n == 0 || slots.size() < n)
+        return best;
+    Problem P;
+    for (const auto &p : robots)
+        P.x.push_back(toC(p));
+    P.slots = &slots;
+    P.options = options;
+    Complex centroid(0, 0);
+    for (const auto &z : P.x)
+        centroid += z;
+    centroid /= static_cast<double>(n);
+    double rms = 0.0, spread = 0.0;
+    for (const auto &z : P.x) {
+        rms += std::norm(z - centroid);
+        spread = std::max(spread, std::abs(z - centroid));
+    }
+    rms = std::sqrt(rms / static_cast<double>(n));
+    P.scale = std::max(spread, 1e-300);
+    Complex slotMean(0, 0);
+    for (const auto &q : slots)
+        slotMean += q;
+    slotMean /= static_cast<double>(slots.size());
+    double slotRms = 0.0;
+    for (const auto &q : slots)
+        slotRms += std::norm(q - slotMean);
+    slotRms = std::sqrt(slotRms / static_cast<double>(slots.size()));
+    double scale0 = options.fixedScale > 0.0 ? options.fixedScale : (slotRms > 0.0 ? rms / slotRms : 1.0);
+    scale0 = std::max(scale0, options.minScale);
+
+    int angles = options.angleStarts;
+    if (angles <= 0)
+        angles = n <= 12 ? 24 : (n <= 50 ? 8 : 4);
+
+    // Initial assignments (robot → slot) to start the alternation from.
+    std::vector<std::vector<int>> initial;
+    std::vector<Pose> initialPoses; // used when the start is a pose instead of an assignment
+    if (options.starts == Starts::Line && slots.size() == n) {
+        // Robots ranked along a direction take the slots in order (optimal for squared
+        // distances along that direction); the principal axis plus evenly spread angles.
+        double sxx = 0, syy = 0, sxy = 0;
+        for (const auto &z : P.x) {
+            const Complex d = z - centroid;
+            sxx += d.real() * d.real();
+            syy += d.imag() * d.imag();
+            sxy += d.real() * d.imag();
+        }
+        const double principal = 0.5 * std::atan2(2 * sxy, sxx - syy);
+        std::vector<double> key(n);
+        for (int a = 0; a <= angles; ++a) {
+            const double th = a == 0 ? principal : principal + M_PI * a / (angles + 1);
+            const Complex u = std::polar(1.0, th);
+            for (size_t i = 0; i < n; ++i)
+                key[i] = ((P.x[i] - centroid) * std::conj(u)).real();
+            initial.push_back(rankOrder(key));
+        }
+    } else if (options.starts == Starts::Circle && slots.size() == n) {
+        // Robots ranked by angle about the centroid take consecutive slots, either way round.
+        std::vector<double> key(n);
+        for (size_t i = 0; i < n; ++i)
+            key[i] = std::arg(P.x[i] - centroid);
+        const std::vector<int> rank = rankOrder(key);
+        initial.push_back(rank);
+        std::vector<int> reversed(n);
+        for (size_t i = 0; i < n; ++i)
+            reversed[i] = static_cast<int>((n - static_cast<size_t>(rank[i])) % n);
+        initial.push_back(reversed);
+        for (int a = 0; a < angles / 2; ++a) // poses too, for small sets where the order misleads
+            initialPoses.push_back(Pose{centroid, std::polar(scale0, 2 * M_PI * a / std::max(1, angles / 2))});
+    } else {
+        for (int a = 0; a < angles; ++a) {
+            const Complex v = std::polar(scale0, 2 * M_PI * a / angles);
+            initialPoses.push_back(Pose{centroid - v * slotMean, v});
+        }
+    }
+    for (const Pose &pose : initialPoses)
+        initial.push_back(assignFor(P, pose));
+    if (options.objective == Objective::MaxDisplacement) {
+        // Start also from the best total-displacement fit: usually close.
+        Options sum = options;
+        sum.objective = Objective::TotalDisplacement;
+        const Fit s = fit(robots, slots, sum);
+        if (s.ok)
+            initial.push_back(s.slotOfRobot);
+    }
+
+    double bestValue = std::numeric_limits<double>::infinity();
+    std::vector<int> bestSlots;
+    Pose bestPose;
+    for (const std::vector<int> &start : initial) {
+        std::vector<int> slotOf = start;
+        Pose pose = solvePose(P, slotOf, nullptr);
+        double value = evaluate(P, slotOf, pose);
+        for (int round = 0; round < kAlternations; ++round) {
+            std::vector<int> next = assignFor(P, pose);
+            const double assigned = evaluate(P, next, pose);
+            if (!(assigned < value - kRelativeEps * P.scale * static_cast<double>(n)))
+                break;
+            slotOf = std::move(next);
+            pose = solvePose(P, slotOf, &pose);
+            value = std::min(assigned, evaluate(P, slotOf, pose));
+        }
+        if (value < bestValue) {
+            bestValue = value;
+            bestSlots = slotOf;
+            bestPose = pose;
+        }
+    }
+    best.slotOfRobot = bestSlots;
+    best.pose = bestPose;
+    for (size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d t = toV(bestPose.c + bestPose.v * slots[static_cast<size_t>(bestSlots[i])]);
+        best.targets.push_back(t);
+        const double d = (t - robots[i]).norm();
+        best.total += d;
+        best.max = std::max(best.max, d);
+    }
+    best.ok = true;
+    return best;
+}
+
+} // namespace ssl::ai
