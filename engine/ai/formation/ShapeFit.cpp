@@ -2,10 +2,13 @@
 
 #include "HungarianAssignment.h"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <set>
 
 namespace ssl::ai {
 
@@ -14,9 +17,13 @@ namespace {
 using Complex = ShapeFit::Complex;
 using Pose = ShapeFit::Pose;
 
-constexpr int kPoseIterations = 300;   // IRLS / Lawson iterations per pose solve (early exit on convergence)
+constexpr int kSearchIterations = 150; // IRLS / Lawson iterations per pose solve while searching
+constexpr int kPolishIterations = 3000; // … and for the final pose
+constexpr double kSearchTolerance = 1e-8; // relative change that ends a search pose solve
 constexpr int kAlternations = 30;      // assignment ↔ pose rounds per start
-constexpr double kRelativeEps = 1e-12; // convergence, relative to the problem's size
+constexpr double kRelativeEps = 1e-12;
+constexpr size_t kPairStartsUpTo = 12;  // robot pairs as starts up to this many robots
+constexpr size_t kTripleStartsUpTo = 8; // robot triples (circles) as starts up to this many // convergence, relative to the problem's size
 
 Complex toC(const Eigen::Vector2d &p) { return {p.x(), p.y()}; }
 Eigen::Vector2d toV(Complex z) { return {z.real(), z.imag()}; }
@@ -82,7 +89,7 @@ double objective(const Problem &P, const std::vector<double> &r)
     return std::accumulate(r.begin(), r.end(), 0.0);
 }
 
-Pose solvePose(const Problem &P, const std::vector<int> &slotOf, const Pose *initial)
+Pose solvePose(const Problem &P, const std::vector<int> &slotOf, const Pose *initial, double tolerance, int iterations)
 {
     const size_t n = P.x.size();
     std::vector<double> w(n, 1.0), r(n);
@@ -93,7 +100,7 @@ Pose solvePose(const Problem &P, const std::vector<int> &slotOf, const Pose *ini
     double bestValue = value;
     const double floor = 1e-9 * P.scale; // Weiszfeld: a robot already on its slot
     if (P.options.objective == ShapeFit::Objective::TotalDisplacement) {
-        for (int it = 0; it < kPoseIterations; ++it) {
+        for (int it = 0; it < iterations; ++it) {
             for (size_t i = 0; i < n; ++i)
                 w[i] = 1.0 / std::max(r[i], floor);
             pose = weightedStep(P, slotOf, w, pose.v);
@@ -103,7 +110,7 @@ Pose solvePose(const Problem &P, const std::vector<int> &slotOf, const Pose *ini
                 best = pose;
                 bestValue = next;
             }
-            if (std::abs(value - next) <= kRelativeEps * (P.scale * static_cast<double>(n)))
+            if (std::abs(value - next) <= tolerance * (P.scale * static_cast<double>(n)))
                 break;
             value = next;
         }
@@ -111,7 +118,7 @@ Pose solvePose(const Problem &P, const std::vector<int> &slotOf, const Pose *ini
     }
     // Lawson: weights uᵢ ← uᵢ·rᵢ / Σ uⱼrⱼ converge to the minimax (Chebyshev) solution.
     std::fill(w.begin(), w.end(), 1.0 / static_cast<double>(n));
-    for (int it = 0; it < 4 * kPoseIterations; ++it) {
+    for (int it = 0; it < 4 * iterations; ++it) {
         double s = 0.0;
         for (size_t i = 0; i < n; ++i)
             s += w[i] * r[i];
@@ -261,7 +268,7 @@ ShapeFit::Fit ShapeFit::fitPose(const Points2 &robots, const std::vector<Complex
     P.scale = std::max(spread, 1e-300);
     Fit f;
     f.slotOfRobot = slotOfRobot;
-    f.pose = solvePose(P, slotOfRobot, nullptr);
+    f.pose = solvePose(P, slotOfRobot, nullptr, kRelativeEps, options.poseIterations > 0 ? options.poseIterations : kPolishIterations);
     for (size_t i = 0; i < robots.size(); ++i) {
         const Eigen::Vector2d t = toV(f.pose.c + f.pose.v * slots[static_cast<size_t>(slotOfRobot[i])]);
         f.targets.push_back(t);
@@ -332,27 +339,69 @@ ShapeFit::Fit ShapeFit::fit(const Points2 &robots, const std::vector<Complex> &s
                 key[i] = ((P.x[i] - centroid) * std::conj(u)).real();
             initial.push_back(rankOrder(key));
         }
+        if (n <= kPairStartsUpTo) // every pair of robots as the two ends (the thesis heuristic's idea)
+            for (size_t i = 0; i < n; ++i)
+                for (size_t j = i + 1; j < n; ++j) {
+                    const Complex v = (P.x[j] - P.x[i]) / static_cast<double>(n - 1);
+                    initialPoses.push_back(Pose{0.5 * (P.x[i] + P.x[j]), v});
+                }
     } else if (options.starts == Starts::Circle && slots.size() == n) {
-        // Robots ranked by angle about the centroid take consecutive slots, either way round.
+        // Robots ranked by angle about a centre take consecutive slots, either way round;
+        // centres: the centroid and the algebraic (Kåsa) circle fit.
+        std::vector<Complex> centres{centroid};
+        {
+            Eigen::MatrixXd A(static_cast<Eigen::Index>(n), 3);
+            Eigen::VectorXd b(static_cast<Eigen::Index>(n));
+            for (size_t i = 0; i < n; ++i) {
+                const Complex d = P.x[i] - centroid;
+                A.row(static_cast<Eigen::Index>(i)) << d.real(), d.imag(), 1.0;
+                b(static_cast<Eigen::Index>(i)) = -std::norm(d);
+            }
+            const Eigen::Vector3d k = A.colPivHouseholderQr().solve(b);
+            const Complex kasa = centroid + Complex(-k(0) / 2, -k(1) / 2);
+            if (std::isfinite(kasa.real()) && std::isfinite(kasa.imag()) && std::abs(kasa - centroid) < 10 * P.scale)
+                centres.push_back(kasa);
+        }
         std::vector<double> key(n);
-        for (size_t i = 0; i < n; ++i)
-            key[i] = std::arg(P.x[i] - centroid);
-        const std::vector<int> rank = rankOrder(key);
-        initial.push_back(rank);
-        std::vector<int> reversed(n);
-        for (size_t i = 0; i < n; ++i)
-            reversed[i] = static_cast<int>((n - static_cast<size_t>(rank[i])) % n);
-        initial.push_back(reversed);
+        for (const Complex &centre : centres) {
+            for (size_t i = 0; i < n; ++i)
+                key[i] = std::arg(P.x[i] - centre);
+            const std::vector<int> rank = rankOrder(key);
+            initial.push_back(rank);
+            std::vector<int> reversed(n);
+            for (size_t i = 0; i < n; ++i)
+                reversed[i] = static_cast<int>((n - static_cast<size_t>(rank[i])) % n);
+            initial.push_back(reversed);
+        }
         for (int a = 0; a < angles / 2; ++a) // poses too, for small sets where the order misleads
             initialPoses.push_back(Pose{centroid, std::polar(scale0, 2 * M_PI * a / std::max(1, angles / 2))});
+        if (n <= kPairStartsUpTo) // every pair as a diameter (the thesis heuristic's circle), slot 0 on either
+            for (size_t i = 0; i < n; ++i)
+                for (size_t j = i + 1; j < n; ++j) {
+                    const Complex c = 0.5 * (P.x[i] + P.x[j]);
+                    initialPoses.push_back(Pose{c, P.x[i] - c});
+                    initialPoses.push_back(Pose{c, P.x[j] - c});
+                }
+        if (n <= kTripleStartsUpTo) // every circle through three robots, slot 0 on each of them
+            for (size_t i = 0; i < n; ++i)
+                for (size_t j = i + 1; j < n; ++j)
+                    for (size_t k = j + 1; k < n; ++k) {
+                        const Complex a = P.x[i], b = P.x[j], c = P.x[k];
+                        const Complex ab = b - a, ac = c - a;
+                        const double d = 2 * (ab.real() * ac.imag() - ab.imag() * ac.real());
+                        if (std::abs(d) < 1e-12 * P.scale * P.scale)
+                            continue;
+                        const Complex o = a + Complex(ac.imag() * std::norm(ab) - ab.imag() * std::norm(ac),
+                                                      ab.real() * std::norm(ac) - ac.real() * std::norm(ab)) / d;
+                        for (const Complex &on : {a, b, c})
+                            initialPoses.push_back(Pose{o, on - o});
+                    }
     } else {
         for (int a = 0; a < angles; ++a) {
             const Complex v = std::polar(scale0, 2 * M_PI * a / angles);
             initialPoses.push_back(Pose{centroid - v * slotMean, v});
         }
     }
-    for (const Pose &pose : initialPoses)
-        initial.push_back(assignFor(P, pose));
     if (options.objective == Objective::MaxDisplacement) {
         // Start also from the best total-displacement fit: usually close.
         Options sum = options;
@@ -365,24 +414,42 @@ ShapeFit::Fit ShapeFit::fit(const Points2 &robots, const std::vector<Complex> &s
     double bestValue = std::numeric_limits<double>::infinity();
     std::vector<int> bestSlots;
     Pose bestPose;
-    for (const std::vector<int> &start : initial) {
-        std::vector<int> slotOf = start;
-        Pose pose = solvePose(P, slotOf, nullptr);
+    std::set<std::vector<int>> seen; // assignments already explored: many starts lead to the same one
+    const auto explore = [&](std::vector<int> slotOf) {
+        if (!seen.insert(slotOf).second)
+            return;
+        Pose pose = solvePose(P, slotOf, nullptr, kSearchTolerance, kSearchIterations);
         double value = evaluate(P, slotOf, pose);
         for (int round = 0; round < kAlternations; ++round) {
             std::vector<int> next = assignFor(P, pose);
             const double assigned = evaluate(P, next, pose);
             if (!(assigned < value - kRelativeEps * P.scale * static_cast<double>(n)))
                 break;
+            const bool known = !seen.insert(next).second;
             slotOf = std::move(next);
-            pose = solvePose(P, slotOf, &pose);
+            pose = solvePose(P, slotOf, &pose, kSearchTolerance, kSearchIterations);
             value = std::min(assigned, evaluate(P, slotOf, pose));
+            if (known)
+                break; // its continuation was explored from where it was first met
         }
         if (value < bestValue) {
             bestValue = value;
             bestSlots = slotOf;
             bestPose = pose;
         }
+    };
+    for (const std::vector<int> &start : initial)
+        explore(start);
+    for (const Pose &pose : initialPoses)
+        explore(assignFor(P, pose));
+    // Polish the winner's pose, and let the assignment react once more.
+    for (int round = 0; round < kAlternations && !bestSlots.empty(); ++round) {
+        bestPose = solvePose(P, bestSlots, &bestPose, kRelativeEps, kPolishIterations);
+        const double value = evaluate(P, bestSlots, bestPose);
+        std::vector<int> next = assignFor(P, bestPose);
+        if (!(evaluate(P, next, bestPose) < value - kRelativeEps * P.scale * static_cast<double>(n)))
+            break;
+        bestSlots = std::move(next);
     }
     best.slotOfRobot = bestSlots;
     best.pose = bestPose;

@@ -34,6 +34,7 @@ public:
         double minScale = 0.0;   // |v| ≥ minScale
         double fixedScale = 0.0; // > 0: |v| = fixedScale
         int angleStarts = 0;     // 0: automatic (more for small n)
+        int poseIterations = 0;  // fitPose only: 0 = polish to convergence (slow, exact)
     };
     struct Pose
     {
