@@ -20,7 +20,7 @@ FormationResult spaced(const FormationRequest &r, const std::string &method, Sha
     if (std::string e = FormationInput::validate(r.positions, minimum, FormationSolver::shapeName(r.shape)); !e.empty())
         return FormationResult::failure(method, e);
     if (!(r.minSpacing >= 0.0) || !std::isfinite(r.minSpacing))
-        return FormationResult::failure(method, "the minimum spacing must be a finite number ≥ 0");
+        return FormationResult::failure(method, "the minimum spacing must be a finite number >= 0");
     ShapeFit::Options o;
     o.objective = objective;
     std::vector<ShapeFit::Complex> slots;
