@@ -22,7 +22,7 @@ public:
     struct Options
     {
         std::optional<CircleSearchBox> box; // default CircleSearchBox::around(robots)
-        double relativeTolerance = 1e-9;    // of the certified gap, relative to the optimum (+ tiny absolute)
+        double relativeTolerance = 1e-7;    // of the certified gap, relative to the optimum (+ tiny absolute)
         int maxCells = 2'000'000;           // give up refining after this many cells (gap reported)
     };
     struct Fit

@@ -4,8 +4,10 @@
 
 namespace ssl::ai {
 
-std::vector<int> HungarianAssignment::solve(const Eigen::MatrixXd &cost)
+std::vector<int> HungarianAssignment::solve(const Eigen::MatrixXd &costIn)
 {
+    // Rows are scanned along their columns: a row-major copy keeps that contiguous.
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cost = costIn;
     const Eigen::Index n = cost.rows();
     const Eigen::Index m = cost.cols();
     if (n == 0)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <functional>
 #include <set>
 
 namespace ssl::ai {
@@ -23,7 +24,9 @@ constexpr double kSearchTolerance = 1e-8; // relative change that ends a search 
 constexpr int kAlternations = 30;      // assignment ↔ pose rounds per start
 constexpr double kRelativeEps = 1e-12;
 constexpr size_t kPairStartsUpTo = 12;  // robot pairs as starts up to this many robots
-constexpr size_t kTripleStartsUpTo = 8; // robot triples (circles) as starts up to this many // convergence, relative to the problem's size
+constexpr size_t kTripleStartsUpTo = 8; // robot triples (circles) as starts up to this many
+constexpr size_t kOrderedAbove = 30;     // more robots: ordered assignment while searching
+constexpr size_t kFewPolishRoundsAbove = 200; // convergence, relative to the problem's size
 
 Complex toC(const Eigen::Vector2d &p) { return {p.x(), p.y()}; }
 Eigen::Vector2d toV(Complex z) { return {z.real(), z.imag()}; }
@@ -118,7 +121,7 @@ Pose solvePose(const Problem &P, const std::vector<int> &slotOf, const Pose *ini
     }
     // Lawson: weights uᵢ ← uᵢ·rᵢ / Σ uⱼrⱼ converge to the minimax (Chebyshev) solution.
     std::fill(w.begin(), w.end(), 1.0 / static_cast<double>(n));
-    for (int it = 0; it < 4 * iterations; ++it) {
+    for (int it = 0; it < iterations; ++it) {
         double s = 0.0;
         for (size_t i = 0; i < n; ++i)
             s += w[i] * r[i];
@@ -216,6 +219,47 @@ std::vector<int> assignFor(const Problem &P, const Pose &pose)
     if (P.options.objective == ShapeFit::Objective::MaxDisplacement)
         return bottleneckAssignment(C);
     return HungarianAssignment::solve(C);
+}
+
+// O(n log n) / O(n²) assignments for lines and regular polygons, used to converge from many
+// starts cheaply on large sets before the exact (Hungarian / bottleneck) rounds: along a line
+// robots keep their order of projection; around a polygon their angular order, best rotation.
+std::vector<int> orderedAssign(const Problem &P, const Pose &pose, ShapeFit::Starts kind)
+{
+    const size_t n = P.x.size();
+    std::vector<double> key(n);
+    std::vector<int> slotOf(n);
+    for (size_t i = 0; i < n; ++i) {
+        const Complex local = (P.x[i] - pose.c) / pose.v;
+        key[i] = kind == ShapeFit::Starts::Line ? local.real() : std::fmod(std::arg(local) + 2 * M_PI, 2 * M_PI);
+    }
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return key[static_cast<size_t>(a)] < key[static_cast<size_t>(b)]; });
+    if (kind == ShapeFit::Starts::Line) {
+        for (size_t r = 0; r < n; ++r)
+            slotOf[static_cast<size_t>(order[r])] = static_cast<int>(r);
+        return slotOf;
+    }
+    const std::vector<Complex> &q = *P.slots;
+    size_t bestShift = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t shift = 0; shift < n; ++shift) {
+        double s = 0.0, m = 0.0;
+        for (size_t r = 0; r < n; ++r) {
+            const double d = std::abs(P.x[static_cast<size_t>(order[r])] - pose.c - pose.v * q[(r + shift) % n]);
+            s += d;
+            m = std::max(m, d);
+        }
+        const double v = P.options.objective == ShapeFit::Objective::MaxDisplacement ? m : s;
+        if (v < best) {
+            best = v;
+            bestShift = shift;
+        }
+    }
+    for (size_t r = 0; r < n; ++r)
+        slotOf[static_cast<size_t>(order[r])] = static_cast<int>((r + bestShift) % n);
+    return slotOf;
 }
 
 double evaluate(const Problem &P, const std::vector<int> &slotOf, const Pose &pose)
@@ -415,13 +459,20 @@ ShapeFit::Fit ShapeFit::fit(const Points2 &robots, const std::vector<Complex> &s
     std::vector<int> bestSlots;
     Pose bestPose;
     std::set<std::vector<int>> seen; // assignments already explored: many starts lead to the same one
+    // Large lines/polygons: converge every start with the ordered assignment first, then
+    // refine only the best with the exact assignment (the expensive O(n³) step).
+    const bool ordered = n > kOrderedAbove && slots.size() == n && options.starts != Starts::General;
+    const auto exact = [&](const Pose &pose) { return assignFor(P, pose); };
+    const auto cheap = [&](const Pose &pose) { return orderedAssign(P, pose, options.starts); };
+    const std::function<std::vector<int>(const Pose &)> step = ordered ? std::function<std::vector<int>(const Pose &)>(cheap)
+                                                                      : std::function<std::vector<int>(const Pose &)>(exact);
     const auto explore = [&](std::vector<int> slotOf) {
         if (!seen.insert(slotOf).second)
             return;
         Pose pose = solvePose(P, slotOf, nullptr, kSearchTolerance, kSearchIterations);
         double value = evaluate(P, slotOf, pose);
         for (int round = 0; round < kAlternations; ++round) {
-            std::vector<int> next = assignFor(P, pose);
+            std::vector<int> next = step(pose);
             const double assigned = evaluate(P, next, pose);
             if (!(assigned < value - kRelativeEps * P.scale * static_cast<double>(n)))
                 break;
@@ -441,9 +492,11 @@ ShapeFit::Fit ShapeFit::fit(const Points2 &robots, const std::vector<Complex> &s
     for (const std::vector<int> &start : initial)
         explore(start);
     for (const Pose &pose : initialPoses)
-        explore(assignFor(P, pose));
-    // Polish the winner's pose, and let the assignment react once more.
-    for (int round = 0; round < kAlternations && !bestSlots.empty(); ++round) {
+        explore(step(pose));
+    // Polish the winner's pose, and let the exact assignment react (few rounds on large sets:
+    // each is an O(n³) Hungarian).
+    const int polishRounds = n > kFewPolishRoundsAbove ? 3 : kAlternations;
+    for (int round = 0; round < polishRounds && !bestSlots.empty(); ++round) {
         bestPose = solvePose(P, bestSlots, &bestPose, kRelativeEps, kPolishIterations);
         const double value = evaluate(P, bestSlots, bestPose);
         std::vector<int> next = assignFor(P, bestPose);
