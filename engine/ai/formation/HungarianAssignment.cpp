@@ -53,6 +53,8 @@ std::vector<int> HungarianAssignment::solve(const Eigen::MatrixXd &costIn)
                     minv[sj] -= delta;
                 }
             }
+            if (j1 == 0)
+                return {}; // only non-finite costs left: no assignment (callers check)
             j0 = j1;
         } while (p[static_cast<size_t>(j0)] != 0);
         do {

@@ -12,7 +12,7 @@ namespace ssl::ai {
 class HungarianAssignment
 {
 public:
-    // column[i] for every row i.
+    // column[i] for every row i; empty when rows > columns or the costs are not finite.
     static std::vector<int> solve(const Eigen::MatrixXd &cost);
     static double cost(const Eigen::MatrixXd &cost, const std::vector<int> &columnOfRow);
 };

@@ -463,6 +463,8 @@ ShapeFit::Fit ShapeFit::fit(const Points2 &robots, const std::vector<Complex> &s
     // refine only the best with the exact assignment (the expensive O(n³) step).
     const bool ordered = n > kOrderedAbove && slots.size() == n && options.starts != Starts::General;
     const auto exact = [&](const Pose &pose) { return assignFor(P, pose); };
+    // (assignFor can only fail on non-finite costs, which validated input cannot produce;
+    // an empty answer is treated as "no better assignment" below.)
     const auto cheap = [&](const Pose &pose) { return orderedAssign(P, pose, options.starts); };
     const std::function<std::vector<int>(const Pose &)> step = ordered ? std::function<std::vector<int>(const Pose &)>(cheap)
                                                                       : std::function<std::vector<int>(const Pose &)>(exact);
@@ -473,6 +475,8 @@ ShapeFit::Fit ShapeFit::fit(const Points2 &robots, const std::vector<Complex> &s
         double value = evaluate(P, slotOf, pose);
         for (int round = 0; round < kAlternations; ++round) {
             std::vector<int> next = step(pose);
+            if (next.size() != n)
+                break;
             const double assigned = evaluate(P, next, pose);
             if (!(assigned < value - kRelativeEps * P.scale * static_cast<double>(n)))
                 break;
@@ -492,7 +496,8 @@ ShapeFit::Fit ShapeFit::fit(const Points2 &robots, const std::vector<Complex> &s
     for (const std::vector<int> &start : initial)
         explore(start);
     for (const Pose &pose : initialPoses)
-        explore(step(pose));
+        if (std::vector<int> a = step(pose); a.size() == n)
+            explore(std::move(a));
     // Polish the winner's pose, and let the exact assignment react (few rounds on large sets:
     // each is an O(n³) Hungarian).
     const int polishRounds = n > kFewPolishRoundsAbove ? 3 : kAlternations;
@@ -500,10 +505,12 @@ ShapeFit::Fit ShapeFit::fit(const Points2 &robots, const std::vector<Complex> &s
         bestPose = solvePose(P, bestSlots, &bestPose, kRelativeEps, kPolishIterations);
         const double value = evaluate(P, bestSlots, bestPose);
         std::vector<int> next = assignFor(P, bestPose);
-        if (!(evaluate(P, next, bestPose) < value - kRelativeEps * P.scale * static_cast<double>(n)))
+        if (next.size() != n || !(evaluate(P, next, bestPose) < value - kRelativeEps * P.scale * static_cast<double>(n)))
             break;
         bestSlots = std::move(next);
     }
+    if (bestSlots.size() != n)
+        return best; // not ok
     best.slotOfRobot = bestSlots;
     best.pose = bestPose;
     for (size_t i = 0; i < n; ++i) {

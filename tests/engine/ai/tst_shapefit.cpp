@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <limits>
 #include <random>
 
 using namespace ssl::ai;
@@ -80,6 +81,15 @@ private Q_SLOTS:
             QVERIFY(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end());
             QVERIFY(std::abs(HungarianAssignment::cost(c, a) - best) < 1e-9);
         }
+    }
+
+    void hungarianRefusesWhatItCannotSolve()
+    {
+        QVERIFY(HungarianAssignment::solve(Eigen::MatrixXd::Zero(3, 2)).empty()); // rows > columns
+        Eigen::MatrixXd c = Eigen::MatrixXd::Constant(2, 2, std::numeric_limits<double>::infinity());
+        QVERIFY(HungarianAssignment::solve(c).empty()); // terminates
+        FormationRequest r = request(FormationShape::Line, {{0, 0}, {1e300, 0}}, 0.2);
+        QVERIFY(QString::fromStdString(FormationSolver::solve(r, "optimal_spaced").error).contains("far away"));
     }
 
     void handCheckedLine()
