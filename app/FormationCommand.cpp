@@ -164,6 +164,7 @@ int FormationCommand::run(const QStringList &args, QTextStream &out, QTextStream
         {"shape", "line, circle, or template:FILE (a JSON template, or the name of a built-in one).", "SHAPE"},
         {"method", "A method name, or all (default).", "NAME"},
         {"min-spacing", "Minimum distance between neighbouring targets for our methods (default 0.2 m).", "D"},
+        {"grid-steps", "brute_force grid points per axis (default 1001 line, 201 circle; 2..1001).", "N"},
         {"report", "Print the thesis's Tables 5.3/5.4 next to ours (value: thesis).", "WHICH"},
         {"json", "Print JSON instead of text."},
     });
@@ -223,6 +224,16 @@ int FormationCommand::run(const QStringList &args, QTextStream &out, QTextStream
             err << "ssl-station formation: --min-spacing needs a number >= 0, got \"" << p.value("min-spacing") << "\"\n";
             return 2;
         }
+    }
+    if (p.isSet("grid-steps")) {
+        bool ok = false;
+        const int steps = p.value("grid-steps").toInt(&ok);
+        if (!ok || steps < 2 || steps > 1001) {
+            err << "ssl-station formation: --grid-steps needs an integer in 2..1001, got \"" << p.value("grid-steps") << "\"\n";
+            return 2;
+        }
+        request.lineBruteForce.aSteps = request.lineBruteForce.bSteps = steps;
+        request.circleBruteForce.cxSteps = request.circleBruteForce.cySteps = request.circleBruteForce.rSteps = steps;
     }
     std::vector<std::string> methods;
     const QString method = p.isSet("method") ? p.value("method") : QStringLiteral("all");

@@ -73,6 +73,15 @@ private Q_SLOTS:
         QCOMPARE(a.size(), 5);
         QVERIFY(byMethod(a, "least_squares").isEmpty());
         QVERIFY(run({"--positions", "0,0;1,0.3;2,-0.2"}).out.contains("optimal_spaced"));
+        // A coarser grid can only be worse than (or equal to) the exact optimum of eq. 5.46.
+        const auto total = [](const Run &x) {
+            return QJsonDocument::fromJson(x.out.toUtf8()).array()[0].toObject()["total_displacement"].toDouble();
+        };
+        const QString pts = "0,0;1,0.3;2,-0.2;3,0.1";
+        const Run coarse = run({"--positions", pts, "--method", "brute_force", "--grid-steps", "11", "--json"});
+        const Run exact = run({"--positions", pts, "--method", "exact", "--json"});
+        QCOMPARE(coarse.code, 0);
+        QVERIFY(total(coarse) >= total(exact) - 1e-9);
     }
 
     void builtInTemplate()
@@ -129,6 +138,7 @@ private Q_SLOTS:
         QCOMPARE(run({"--positions", "0,0;1,1", "--shape", "square"}).code, 2);
         QCOMPARE(run({"--positions", "0,0;1,1", "--min-spacing", "-1"}).code, 2);
         QCOMPARE(run({"--report", "other"}).code, 2);
+        QCOMPARE(run({"--positions", "0,0;1,1", "--grid-steps", "1"}).code, 2);
         QCOMPARE(run({}).code, 2);
         r = run({"--positions", "0,0;1,1", "--shape", "template:/nonexistent/t.json"});
         QCOMPARE(r.code, 1);

@@ -8,6 +8,10 @@
 
 #include "ai/formation/FormationSolver.h"
 #include "ai/formation/FormationTrajectoryPlanner.h"
+#include "ai/formation/ShapeFit.h"
+
+#include <algorithm>
+#include <numeric>
 
 #include <cstdio>
 #include <cstring>
@@ -72,6 +76,32 @@ int main(int argc, char **argv)
                 std::snprintf(vsThesis, sizeof vsThesis, "%.0f× faster", t->second * 1000.0 / us);
             std::printf("  %-15s %10.1f %10.1f %10.1f %13.4f× %16s\n", m.c_str(), us, r.totalDisplacement,
                         r.maxDisplacement, us / baseUs, vsThesis);
+        }
+    }
+
+    // --- joint fit vs exhaustive assignment (baseline: every n! assignment, pose optimal for each) ---
+    {
+        std::mt19937 g(7);
+        std::printf("\noptimal_spaced vs exhaustive assignment (n! pose fits), circle, random sets\n");
+        std::printf("  %3s %14s %16s %8s %16s\n", "n", "ours µs", "exhaustive µs", "speed-up", "total ours/best");
+        for (const int n : smoke ? std::vector<int>{5} : std::vector<int>{5, 6, 7}) {
+            const Points2 p = randomRobots(g, n);
+            const auto slots = ShapeFit::polygonSlots(static_cast<size_t>(n));
+            ShapeFit::Options o;
+            o.starts = ShapeFit::Starts::Circle;
+            ShapeFit::Fit ours;
+            const double oursUs = 1000.0 * medianMs(reps, [&] { ours = ShapeFit::fit(p, slots, o); });
+            double best = 1e300;
+            const double exUs = 1000.0 * medianMs(1, [&] {
+                ShapeFit::Options e = o;
+                e.poseIterations = 300;
+                std::vector<int> perm(static_cast<size_t>(n));
+                std::iota(perm.begin(), perm.end(), 0);
+                do
+                    best = std::min(best, ShapeFit::fitPose(p, slots, perm, e).total);
+                while (std::next_permutation(perm.begin(), perm.end()));
+            });
+            std::printf("  %3d %14.1f %16.1f %7.0f× %16.6f\n", n, oursUs, exUs, exUs / oursUs, ours.total / best);
         }
     }
 
