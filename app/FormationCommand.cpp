@@ -99,7 +99,13 @@ int thesisReport(bool json, QTextStream &out, QTextStream &err)
                  .arg("our time", 11);
         QJsonArray rows;
         for (const std::string &m : FormationSolver::methods(shape)) {
-            const FormationResult r = FormationSolver::solve(request, m);
+            // Fastest of a few runs: the first call pays for cold caches and page faults.
+            FormationResult r = FormationSolver::solve(request, m);
+            for (int rep = 0; rep < 4; ++rep) {
+                const FormationResult again = FormationSolver::solve(request, m);
+                if (again.time_us < r.time_us)
+                    r = again;
+            }
             const ThesisRow *th = nullptr;
             for (const auto &row : thesis)
                 if (m == row.method)

@@ -28,6 +28,9 @@ namespace ssl::widgets {
 // FormationIntent for the chosen method (with collision-free trajectories),
 // Cancel emits cancelRequested(). The panel computes nothing itself: numbers
 // come from ai::FormationSolver and ai::FormationTrajectoryPlanner.
+// Every change re-solves all checked methods (the grids take tens of ms): feed
+// setRobots() when the operator opens the panel or asks for a refresh, not at
+// the camera rate.
 class FormationPickerPanel : public QWidget
 {
     Q_OBJECT
