@@ -9,6 +9,10 @@
 
 namespace ssl::ai {
 
+namespace {
+constexpr int kOrderAttempts = 16; // robot orders tried: by length, reversed, then shuffled
+}
+
 bool FormationTrajectoryPlanner::compatible(const RobotTrajectory &a, const std::vector<const RobotTrajectory *> &others) const
 {
     const double need = clearance();
@@ -46,8 +50,11 @@ bool FormationTrajectoryPlanner::planOrder(const Points2 &starts, const Points2 
         const Eigen::Vector2d d = targets[i] - starts[i];
         if (d.norm() > 0.0) {
             const Eigen::Vector2d side = Eigen::Vector2d(-d.y(), d.x()).normalized();
-            for (const double k : {1.0, -1.0, 2.0, -2.0, 3.0, -3.0})
+            for (const double k : {1.0, -1.0, 2.0, -2.0, 3.0, -3.0}) // bend round the middle
                 routes.push_back({starts[i], 0.5 * (starts[i] + targets[i]) + side * (k * clearance()), targets[i]});
+            for (const double k : {1.0, -1.0, 2.0, -2.0}) // change lanes: sideways first, along, back in
+                routes.push_back({starts[i], starts[i] + side * (k * clearance()), targets[i] + side * (k * clearance()),
+                                  targets[i]});
         }
         bool ok = false;
         for (const Points2 &route : routes) {
@@ -101,7 +108,7 @@ FormationPlan FormationTrajectoryPlanner::plan(const Points2 &starts, const Poin
     });
     std::mt19937 rng(1); // deterministic
     bool ok = false;
-    for (int attempt = 0; attempt < 8 && !ok; ++attempt) {
+    for (int attempt = 0; attempt < kOrderAttempts && !ok; ++attempt) {
         if (attempt == 1)
             std::reverse(order.begin(), order.end()); // short moves first: they clear the way
         else if (attempt > 1)

@@ -10,7 +10,8 @@ namespace ssl::ai {
 // straight path with a trapezoidal profile and the earliest start delay that
 // keeps them ≥ 2R + margin from every robot planned before (which wait at their
 // starts before moving and stay at their targets after); if no delay works, a
-// detour through a side waypoint, then another robot order. Checked at a time
+// detour (round a side waypoint, or a lane change), then another robot order.
+// Prioritised planning is not complete: it can fail (collisionFree = false). Checked at a time
 // step with a speed-dependent slack, so the clearance holds between samples.
 class FormationTrajectoryPlanner
 {

@@ -57,6 +57,31 @@ private Q_SLOTS:
         QVERIFY(FormationTrajectoryPlanner::minimumDistance(p.trajectories, 1e-3) >= planner.clearance() - 1e-9);
     }
 
+    void chainsAndRotations()
+    {
+        FormationTrajectoryPlanner planner;
+        // Five robots 0.25 m apart on a line, each taking its right neighbour's place
+        // (the last one goes to the front): targets are occupied at t = 0.
+        Points2 starts, targets;
+        for (int i = 0; i < 5; ++i)
+            starts.emplace_back(0.25 * i, 0.0);
+        for (int i = 0; i < 5; ++i)
+            targets.push_back(starts[static_cast<size_t>((i + 1) % 5)]);
+        FormationPlan p = planner.plan(starts, targets);
+        QVERIFY2(p.collisionFree, p.error.c_str());
+        QVERIFY(FormationTrajectoryPlanner::minimumDistance(p.trajectories, 1e-3) >= planner.clearance() - 1e-9);
+        // Six robots on a circle of radius 0.5 each moving one place round.
+        starts.clear();
+        targets.clear();
+        for (int i = 0; i < 6; ++i)
+            starts.emplace_back(0.5 * std::cos(i * M_PI / 3), 0.5 * std::sin(i * M_PI / 3));
+        for (int i = 0; i < 6; ++i)
+            targets.push_back(starts[static_cast<size_t>((i + 1) % 6)]);
+        p = planner.plan(starts, targets);
+        QVERIFY2(p.collisionFree, p.error.c_str());
+        QVERIFY(FormationTrajectoryPlanner::minimumDistance(p.trajectories, 1e-3) >= planner.clearance() - 1e-9);
+    }
+
     void randomSetsAreCollisionFree()
     {
         std::mt19937 rng(5);

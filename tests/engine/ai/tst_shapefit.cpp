@@ -230,6 +230,19 @@ private Q_SLOTS:
         QVERIFY(!FormationSolver::solve(r, "heuristic").ok());
     }
 
+    void templateWithSpareSlots()
+    {
+        // Six template points, four robots standing on four of them (shifted by (2, 1)):
+        // the rectangular assignment picks those four and nobody moves.
+        const Points2 t{{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {2, 1}};
+        FormationRequest r = request(FormationShape::Template, {{2, 1}, {4, 2}, {3, 1}, {2, 2}}, 0.2);
+        r.templatePoints = t;
+        r.templateScaling = false;
+        const FormationResult f = FormationSolver::solve(r, "optimal_spaced");
+        QVERIFY(f.ok());
+        QVERIFY2(f.totalDisplacement < 1e-6, qPrintable(QString::number(f.totalDisplacement)));
+    }
+
     void oursNeverWorseThanTheirsWhereComparable()
     {
         // optimal_spaced places robots equally spaced like the heuristics, so it must
