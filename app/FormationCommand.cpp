@@ -74,7 +74,7 @@ int thesisReport(bool json, QTextStream &out, QTextStream &err)
         units.push_back(r.position_m * kUnitsPerMetre + kOffset);
     FormationRequest request;
     request.positions = units;
-    request.minSpacing = FormationRequest::kDefaultMinSpacing_m * kUnitsPerMetre; // 20 units = 2R + margin
+    request.minSpacing = FormationRequest::kDefaultMinSpacing_m * kUnitsPerMetre; // 22 units = 2R + margin
 
     const std::vector<ThesisRow> line{{"heuristic", 427, 25}, {"brute_force", 304, 17}, {"least_squares", 309, 10}};
     const std::vector<ThesisRow> circle{{"heuristic", 882, 160}, {"brute_force", 434, 22800}};
@@ -84,7 +84,7 @@ int thesisReport(bool json, QTextStream &out, QTextStream &err)
     t << "Thesis Table 5.2 (units = cm): ";
     for (size_t i = 0; i < units.size(); ++i)
         t << "R" << i + 1 << " (" << units[i].x() << ", " << units[i].y() << ")" << (i + 1 < units.size() ? ", " : "\n");
-    t << "Ours: minimum spacing " << request.minSpacing << " units (2R + margin = 0.2 m) for optimal_spaced/min_max.\n";
+    t << "Ours: minimum spacing " << request.minSpacing << " units (2R + margin = 0.22 m) for optimal_spaced/min_max.\n";
     for (const FormationShape shape : {FormationShape::Line, FormationShape::Circle}) {
         request.shape = shape;
         const auto &thesis = shape == FormationShape::Line ? line : circle;
@@ -169,7 +169,7 @@ int FormationCommand::run(const QStringList &args, QTextStream &out, QTextStream
         {"positions", "Robot positions, \"x1,y1;x2,y2;...\" (m).", "XY"},
         {"shape", "line, circle, or template:FILE (a JSON template, or the name of a built-in one).", "SHAPE"},
         {"method", "A method name, or all (default).", "NAME"},
-        {"min-spacing", "Minimum distance between neighbouring targets for our methods (default 0.2 m).", "D"},
+        {"min-spacing", "Minimum distance between neighbouring targets for our methods (default 0.22 m = 2R + 0.04).", "D"},
         {"grid-steps", "brute_force grid points per axis (default 1001 line, 201 circle; 2..1001).", "N"},
         {"report", "Print the thesis's Tables 5.3/5.4 next to ours (value: thesis).", "WHICH"},
         {"json", "Print JSON instead of text."},

@@ -55,7 +55,7 @@ private Q_SLOTS:
         QCOMPARE(h->robotIds, (std::vector<int>{1, 2, 3, 4, 5}));
         const FormationPreview *o = find(ps, "optimal_spaced");
         QVERIFY(o && o->result.totalDisplacement <= h->result.totalDisplacement);
-        QVERIFY(o->result.minSpacing >= 0.2 - 1e-9);
+        QVERIFY(o->result.minSpacing >= 0.22 - 1e-9); // 2R + 0.04 by default
         QVERIFY(o->timeToFormation > 0); // a collision-free plan exists
         const auto last = previews.last().first().value<std::vector<FormationPreview>>();
         QCOMPARE(last.size(), ps.size());

@@ -26,6 +26,7 @@ namespace ssl::widgets {
 using namespace ssl::ai;
 
 namespace {
+constexpr double kArrivalGap_m = 0.02; // targets this much wider apart than the planner's clearance
 constexpr const char *kAsDrawn = "as_drawn"; // custom points kept where drawn, optimal assignment only
 
 enum Column { ColMethod, ColTotal, ColMax, ColSpacing, ColTime, ColToFormation, ColCount };
@@ -307,9 +308,10 @@ void FormationPickerPanel::recompute()
     }
     m_limits.maxSpeed = m_maxSpeed->value();
     m_limits.maxAcceleration = m_maxAcceleration->value();
-    // The planner keeps robots as far apart as the targets allow, at most the default margin.
+    // The planner keeps robots apart by up to its default margin, less than the targets' spacing.
     m_limits.margin =
-        std::max(0.0, std::min(FormationRequest::kDefaultMargin_m, request.minSpacing - 2 * m_limits.robotRadius));
+        std::max(0.0, std::min(FormationTrajectoryPlanner::Limits{}.margin,
+                               request.minSpacing - 2 * m_limits.robotRadius - kArrivalGap_m));
     const FormationTrajectoryPlanner planner(m_limits);
 
     QString problem;

@@ -15,8 +15,11 @@ enum class FormationShape { Line, Circle, Template };
 struct FormationRequest
 {
     static constexpr double kRobotRadius_m = 0.09;    // SSL robot, thesis ch. 4
-    static constexpr double kDefaultMargin_m = 0.02;  // clearance between two robot bodies
-    static constexpr double kDefaultMinSpacing_m = 2 * kRobotRadius_m + kDefaultMargin_m;
+    // Gap between two robot bodies in the formation: the planner keeps 0.02 m while
+    // moving (FormationTrajectoryPlanner::Limits::margin), the targets 0.02 m more, so
+    // robots can arrive side by side (and go-to-point has room for its tracking error).
+    static constexpr double kDefaultMargin_m = 0.04;
+    static constexpr double kDefaultMinSpacing_m = 2 * kRobotRadius_m + kDefaultMargin_m; // 0.22 m
 
     FormationShape shape = FormationShape::Line;
     Points2 positions;                 // robot centres, in robot order
