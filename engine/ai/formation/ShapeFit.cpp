@@ -359,7 +359,7 @@ ShapeFit::Fit ShapeFit::fit(const Points2 &robots, const std::vector<Complex> &s
 
     int angles = options.angleStarts;
     if (angles <= 0)
-        angles = n <= 12 ? 24 : (n <= 50 ? 8 : 4);
+        angles = n <= kPairStartsUpTo ? 8 : (n <= 50 ? 8 : 4); // small sets also get the pair starts
 
     // Initial assignments (robot → slot) to start the alternation from.
     std::vector<std::vector<int>> initial;
