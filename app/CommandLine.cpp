@@ -2,6 +2,7 @@
 
 #include "ControlCommand.h"
 #include "RunCommand.h"
+#include "FormationCommand.h"
 #include "SimCommand.h"
 
 #include <QCommandLineParser>
@@ -13,6 +14,7 @@ CommandLine::CommandLine()
     m_subcommands.push_back(std::make_unique<ControlCommand>());
     m_subcommands.push_back(std::make_unique<SimCommand>());
     m_subcommands.push_back(std::make_unique<RunCommand>());
+    m_subcommands.push_back(std::make_unique<FormationCommand>());
 }
 
 Subcommand *CommandLine::find(const QString &name) const
