@@ -16,6 +16,13 @@ target_include_directories(ssl_engine SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 # The radio speaks the firmware's protocol; the simulator runs the robots' own
 # firmware (core + host plant ports).
 target_link_libraries(ssl_engine PUBLIC ssl_fw_host ssl_fw_protocol)
+
+# The league's protobuf messages (net/proto/*.proto): generated code lives in
+# its own library, compiled without our warnings and included as SYSTEM so
+# -Werror never sees it. Headers: #include "ssl_vision_wrapper.pb.h" etc.
+find_package(ZLIB REQUIRED)
+add_subdirectory(net/proto)
+target_link_libraries(ssl_engine PUBLIC ssl_proto ZLIB::ZLIB)
 target_compile_options(ssl_engine PRIVATE ${SSL_WARNINGS})
 target_compile_definitions(ssl_engine PUBLIC
     SSL_STATION_VERSION="${PROJECT_VERSION}"
