@@ -32,6 +32,19 @@ fw::RadioCommand StationRadioFrames::velocityCommand(RobotId robot, double vx_mp
     return c;
 }
 
+fw::RadioCommand StationRadioFrames::radioCommand(const RobotCommand &c, std::uint16_t sequence)
+{
+    fw::RadioCommand m = velocityCommand(
+        c.robot, c.vx_mps, c.vy_mps, c.omega_radps, sequence,
+        static_cast<std::uint16_t>(std::clamp(std::lround(c.kickSpeed_mps * 1000.0), 0L, 65535L)),
+        static_cast<std::uint16_t>(std::clamp(std::lround(c.dribbler_rpm), 0L, 65535L)));
+    if (c.halt)
+        m.flags |= fw::kCommandFlagHalt;
+    if (c.chip)
+        m.flags |= fw::kCommandFlagChipKick;
+    return m;
+}
+
 std::vector<std::uint8_t> StationRadioFrames::transmitRequest(const fw::RadioCommand &command,
                                                               std::uint64_t destination64)
 {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/RobotCommand.h"
 #include "core/Team.h"
 
 #include "protocol/RadioCommand.h"
@@ -21,6 +22,8 @@ public:
     static fw::RadioCommand velocityCommand(RobotId robot, double vx_mps, double vy_mps, double omega_radps,
                                             std::uint16_t sequence, std::uint16_t kick_mmps = 0,
                                             std::uint16_t dribbler_rpm = 0);
+    // A RobotCommand in firmware units (kick m/s → mm/s, halt and chip flags).
+    static fw::RadioCommand radioCommand(const RobotCommand &command, std::uint16_t sequence);
     // To one module (the simulator's are sim::WorldSimulator::moduleAddress), or to all.
     static std::vector<std::uint8_t> transmitRequest(const fw::RadioCommand &command, std::uint64_t destination64);
 };

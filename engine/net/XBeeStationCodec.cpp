@@ -47,14 +47,7 @@ XBeeStationCodec::~XBeeStationCodec() = default;
 std::vector<std::uint8_t> XBeeStationCodec::encode(const RobotCommand &c)
 {
     std::uint16_t &seq = m_sequence[c.robot];
-    fw::RadioCommand m = StationRadioFrames::velocityCommand(
-        c.robot, c.vx_mps, c.vy_mps, c.omega_radps, seq++,
-        static_cast<std::uint16_t>(std::clamp(std::lround(c.kickSpeed_mps * 1000.0), 0L, 65535L)),
-        static_cast<std::uint16_t>(std::clamp(std::lround(c.dribbler_rpm), 0L, 65535L)));
-    if (c.halt)
-        m.flags |= fw::kCommandFlagHalt;
-    if (c.chip)
-        m.flags |= fw::kCommandFlagChipKick;
+    const fw::RadioCommand m = StationRadioFrames::radioCommand(c, seq++);
     return StationRadioFrames::transmitRequest(m, m_addresses(c.robot));
 }
 

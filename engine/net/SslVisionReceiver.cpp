@@ -1,0 +1,111 @@
+#include "net/SslVisionReceiver.h"
+
+#include "net/NetLogging.h"
+#include "net/SslVisionConversion.h"
+
+#include "ssl_vision_wrapper.pb.h"
+
+namespace ssl::net {
+
+SslVisionReceiver::SslVisionReceiver(const Options &options, QObject *parent)
+    : QObject(parent)
+    , m_options(options)
+{
+    connect(&m_input, &UdpInput::readyRead, this, &SslVisionReceiver::poll);
+}
+
+SslVisionReceiver::~SslVisionReceiver() = default;
+
+bool SslVisionReceiver::open(QString *error)
+{
+    return m_input.open(m_options.endpoint, m_options.maxDatagramBytes, error);
+}
+
+void SslVisionReceiver::close()
+{
+    m_input.close();
+}
+
+QString SslVisionReceiver::sourceName() const
+{
+    return QStringLiteral("ssl-vision %1").arg(m_options.endpoint.toString());
+}
+
+void SslVisionReceiver::poll()
+{
+    const size_t before = m_queue.size();
+    m_input.drain([this](const QByteArray &d) { processDatagram(d); }, m_stats);
+    if (m_queue.size() != before)
+        Q_EMIT detectionsAvailable();
+}
+
+std::vector<DetectionFrame> SslVisionReceiver::takeDetections()
+{
+    poll();
+    std::vector<DetectionFrame> out(std::make_move_iterator(m_queue.begin()), std::make_move_iterator(m_queue.end()));
+    m_queue.clear();
+    return out;
+}
+
+bool SslVisionReceiver::processDatagram(const QByteArray &datagram)
+{
+    if (datagram.size() > m_options.maxDatagramBytes) {
+        ++m_stats.oversized;
+        return false;
+    }
+    SSL_WrapperPacket packet;
+    if (!packet.ParseFromArray(datagram.constData(), datagram.size())) {
+        ++m_stats.malformed;
+        qCDebug(lcSslVision) << "malformed wrapper packet," << datagram.size() << "bytes";
+        return false;
+    }
+    if (!packet.has_detection() && !packet.has_geometry()) {
+        ++m_stats.wrong;
+        return false;
+    }
+    QString why;
+    // Check everything before changing any state: a half-good packet is rejected whole.
+    std::optional<DetectionFrame> frame;
+    if (packet.has_detection()) {
+        DetectionFrame f;
+        if (!SslVisionConversion::fromProto(packet.detection(), f, &why) || f.cameraId > m_options.maxCameraId) {
+            ++m_stats.wrong;
+            qCDebug(lcSslVision).noquote() << "unusable detection frame:" << (why.isEmpty() ? QStringLiteral("camera id") : why);
+            return false;
+        }
+        auto last = m_lastCapture_s.find(f.cameraId);
+        if (last != m_lastCapture_s.end() && f.captureTime_s <= last->second &&
+            last->second - f.captureTime_s < m_options.restartJump_s) {
+            ++m_stats.stale;
+            return false;
+        }
+        frame = std::move(f);
+    }
+    std::optional<FieldGeometry> geometry;
+    if (packet.has_geometry()) {
+        FieldGeometry g;
+        if (!SslVisionConversion::fromProto(packet.geometry(), m_geometry.value_or(m_options.baseGeometry), g, &why)) {
+            ++m_stats.wrong;
+            qCWarning(lcSslVision).noquote() << "geometry packet rejected:" << why;
+            return false;
+        }
+        geometry = g;
+    }
+    ++m_stats.accepted;
+    if (frame) {
+        m_lastCapture_s[frame->cameraId] = frame->captureTime_s;
+        m_queue.push_back(std::move(*frame));
+        while (m_queue.size() > m_options.maxQueuedFrames) {
+            m_queue.pop_front();
+            ++m_stats.dropped;
+        }
+    }
+    if (geometry) {
+        ++m_geometryUpdates;
+        m_geometry = geometry;
+        Q_EMIT geometryChanged(*geometry);
+    }
+    return true;
+}
+
+} // namespace ssl::net

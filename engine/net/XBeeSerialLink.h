@@ -1,0 +1,98 @@
+#pragma once
+
+#include "core/CommandSink.h"
+#include "net/RadioLinkQuality.h"
+#include "net/XBeeStationCodec.h"
+
+#include <QObject>
+#include <QSerialPort>
+#include <QTimer>
+
+#include <functional>
+#include <map>
+
+namespace ssl::net {
+
+// The station's XBee module on a serial port as a CommandSink: commands go
+// out as API transmit requests (XBeeStationCodec), telemetry comes back as
+// receive packets. When the port goes away (USB unplugged) the link closes
+// and retries with exponential back-off until it comes back. Per-robot link
+// quality from the telemetry (RadioLinkQuality).
+//
+// Needs the event loop of the thread that owns it (the engine thread); tests
+// pump QCoreApplication::processEvents / QTRY_*.
+class XBeeSerialLink : public QObject, public CommandSink
+{
+    Q_OBJECT
+public:
+    using Clock = std::function<double()>; // seconds, monotonic
+
+    struct Options
+    {
+        QString portName;          // e.g. /dev/ttyUSB0
+        qint32 baud = 115200;
+        XBeeStationCodec::AddressBook addresses = &XBeeSerialLink::defaultModuleAddress;
+        double reconnectMin_s = 0.2;
+        double reconnectMax_s = 5.0;
+        double telemetryPeriod_s = 0.010; // firmware's FirmwareConfig::telemetryPeriodMs
+    };
+
+    // The address scheme of our modules: Digi OUI, then team (0 blue, 1 yellow) and id.
+    static std::uint64_t defaultModuleAddress(RobotId id);
+
+    explicit XBeeSerialLink(const Options &options, Clock clock = {}, QObject *parent = nullptr);
+    ~XBeeSerialLink() override;
+
+    // Opens the port now; if that fails, keeps retrying in the background.
+    // Returns whether the port is open now (error: why not).
+    bool start(QString *error = nullptr);
+    void stop();
+    bool isConnected() const { return m_port.isOpen(); }
+    double currentBackoff_s() const { return m_backoff_s; }
+    std::uint64_t reconnects() const { return m_reconnects; }
+
+    // CommandSink
+    QString sinkName() const override;
+    void sendCommands(const std::vector<RobotCommand> &commands) override;
+    std::vector<RobotTelemetry> takeTelemetry() override;
+
+    std::vector<RadioLinkQuality> linkQuality() const;
+    const XBeeStationCodec &codec() const { return m_codec; }
+    std::uint64_t bytesWritten() const { return m_bytesWritten; }
+    std::uint64_t bytesRead() const { return m_bytesRead; }
+    std::uint64_t commandsDropped() const { return m_commandsDropped; } // sent while disconnected
+
+Q_SIGNALS:
+    void connectedChanged(bool connected);
+    void telemetryAvailable();
+
+private:
+    bool tryOpen(QString *error);
+    void onReadyRead();
+    void onError(QSerialPort::SerialPortError error);
+    void scheduleReconnect();
+    void account(const RobotTelemetry &t);
+
+    struct Tracking
+    {
+        RadioLinkQuality quality;
+        bool havePrevious = false;
+        std::uint32_t uptimeMs = 0;
+        std::uint16_t lastSequence = 0;
+        std::uint16_t framesOk = 0;
+    };
+
+    Options m_options;
+    Clock m_clock;
+    QSerialPort m_port;
+    QTimer m_retry;
+    XBeeStationCodec m_codec;
+    bool m_running = false;
+    double m_backoff_s = 0.0;
+    std::uint64_t m_reconnects = 0;
+    std::uint64_t m_bytesWritten = 0, m_bytesRead = 0, m_commandsDropped = 0;
+    std::vector<RobotTelemetry> m_telemetry;
+    std::map<RobotId, Tracking> m_links;
+};
+
+} // namespace ssl::net
