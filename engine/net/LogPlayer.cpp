@@ -1,0 +1,200 @@
+#include "net/LogPlayer.h"
+
+#include "net/MatchLogReader.h"
+#include "net/RefereeConversion.h"
+#include "net/SslVisionConversion.h"
+
+#include "ssl_vision_wrapper.pb.h"
+
+#include <QFileInfo>
+
+#include <algorithm>
+
+namespace ssl::net {
+
+LogPlayer::LogPlayer() = default;
+
+LogPlayer::LogPlayer(std::vector<MatchLogRecord> records)
+{
+    setRecords(std::move(records));
+}
+
+LogPlayer::~LogPlayer() = default;
+
+bool LogPlayer::load(const QString &path, QString *error)
+{
+    MatchLogReader::Contents c;
+    if (!MatchLogReader::readAll(path, c, error))
+        return false;
+    setRecords(std::move(c.records));
+    m_name = QFileInfo(path).fileName();
+    m_truncated = c.truncated || c.corrupt;
+    m_loadMessage = c.message;
+    return true;
+}
+
+void LogPlayer::setRecords(std::vector<MatchLogRecord> records)
+{
+    *this = LogPlayer();
+    m_name = QStringLiteral("(records)");
+    if (records.empty())
+        return;
+    std::stable_sort(records.begin(), records.end(),
+                     [](const MatchLogRecord &a, const MatchLogRecord &b) { return a.receiveTime_ns < b.receiveTime_ns; });
+    const std::int64_t t0 = records.front().receiveTime_ns;
+    m_duration_s = static_cast<double>(records.back().receiveTime_ns - t0) * 1e-9;
+    FieldGeometry lastGeometry = FieldGeometry::divisionB();
+    std::optional<RefereeState> lastReferee;
+    for (const MatchLogRecord &r : records) {
+        const double t = static_cast<double>(r.receiveTime_ns - t0) * 1e-9;
+        if (r.type == MatchLogFormat::Vision2014 || r.type == MatchLogFormat::Vision2010) {
+            SSL_WrapperPacket p;
+            if (!p.ParseFromArray(r.payload.constData(), r.payload.size())) {
+                ++m_undecodable;
+                continue;
+            }
+            if (p.has_detection()) {
+                DetectionFrame f;
+                if (SslVisionConversion::fromProto(p.detection(), f)) {
+                    const double latency = std::max(0.0, f.sentTime_s - f.captureTime_s);
+                    f.sentTime_s = t;
+                    f.captureTime_s = t - latency;
+                    m_frames.push_back({t, std::move(f)});
+                } else {
+                    ++m_undecodable;
+                }
+            }
+            if (p.has_geometry()) {
+                FieldGeometry g;
+                if (SslVisionConversion::fromProto(p.geometry(), lastGeometry, g)) {
+                    m_geometry.push_back({t, g});
+                    lastGeometry = g;
+                }
+            }
+        } else if (r.type == MatchLogFormat::Referee2013) {
+            RefereeState s;
+            if (!RefereeConversion::parse(r.payload, s)) {
+                ++m_undecodable;
+                continue;
+            }
+            if (!lastReferee || lastReferee->commandCounter != s.commandCounter || lastReferee->command != s.command) {
+                RefereeEvent e;
+                e.time_s = t;
+                e.state = s;
+                e.label = QStringLiteral("%1 s  %2").arg(t, 0, 'f', 1).arg(RefereeState::commandName(s.command));
+                m_events.push_back(e);
+            }
+            lastReferee = s;
+            m_referee.push_back({t, std::move(s)});
+        }
+    }
+}
+
+void LogPlayer::setSpeed(double factor)
+{
+    m_speed = std::clamp(factor, 0.01, 100.0);
+}
+
+void LogPlayer::moveTo(double t_s, bool emit)
+{
+    m_position_s = std::clamp(t_s, 0.0, m_duration_s);
+    while (m_nextFrame < m_frames.size() && m_frames[m_nextFrame].t_s <= m_position_s) {
+        if (emit)
+            m_out.push_back(m_frames[m_nextFrame].frame);
+        ++m_nextFrame;
+    }
+    while (m_nextReferee < m_referee.size() && m_referee[m_nextReferee].t_s <= m_position_s) {
+        if (emit)
+            m_refereeOut.push_back(m_referee[m_nextReferee].value);
+        ++m_nextReferee;
+    }
+}
+
+void LogPlayer::advance(double elapsedWall_s)
+{
+    if (!m_playing || elapsedWall_s <= 0.0)
+        return;
+    moveTo(m_position_s + elapsedWall_s * m_speed, true);
+    if (atEnd())
+        m_playing = false;
+}
+
+void LogPlayer::seek(double t_s)
+{
+    m_out.clear();
+    m_refereeOut.clear();
+    const double t = std::clamp(t_s, 0.0, m_duration_s);
+    // Everything strictly before t counts as passed; the frame at t comes out next.
+    m_nextFrame = static_cast<size_t>(
+        std::lower_bound(m_frames.begin(), m_frames.end(), t, [](const TimedFrame &f, double v) { return f.t_s < v; }) -
+        m_frames.begin());
+    m_nextReferee = static_cast<size_t>(
+        std::lower_bound(m_referee.begin(), m_referee.end(), t,
+                         [](const Timed<RefereeState> &f, double v) { return f.t_s < v; }) -
+        m_referee.begin());
+    m_position_s = t;
+    // The referee state in force just before t is handed out so the GUI shows
+    // it at once; one recorded exactly at t comes out with the next advance.
+    if (m_nextReferee > 0)
+        m_refereeOut.push_back(m_referee[m_nextReferee - 1].value);
+}
+
+bool LogPlayer::stepForward()
+{
+    m_playing = false;
+    if (m_nextFrame >= m_frames.size())
+        return false;
+    moveTo(m_frames[m_nextFrame].t_s, true);
+    return true;
+}
+
+bool LogPlayer::stepBackward()
+{
+    m_playing = false;
+    // The last frame handed out is m_nextFrame - 1; step to the one before it.
+    if (m_nextFrame < 2)
+        return false;
+    const size_t target = m_nextFrame - 2;
+    seek(m_frames[target].t_s);
+    moveTo(m_frames[target].t_s, true);
+    return true;
+}
+
+bool LogPlayer::seekToRefereeEvent(size_t index)
+{
+    if (index >= m_events.size())
+        return false;
+    seek(m_events[index].time_s);
+    return true;
+}
+
+std::vector<DetectionFrame> LogPlayer::takeDetections()
+{
+    return std::exchange(m_out, {});
+}
+
+std::vector<RefereeState> LogPlayer::takeRefereeStates()
+{
+    return std::exchange(m_refereeOut, {});
+}
+
+std::optional<RefereeState> LogPlayer::refereeAt(double t_s) const
+{
+    auto it = std::upper_bound(m_referee.begin(), m_referee.end(), t_s,
+                               [](double v, const Timed<RefereeState> &f) { return v < f.t_s; });
+    if (it == m_referee.begin())
+        return std::nullopt;
+    return std::prev(it)->value;
+}
+
+std::optional<FieldGeometry> LogPlayer::geometryAt(double t_s) const
+{
+    if (m_geometry.empty())
+        return std::nullopt;
+    auto it = std::upper_bound(m_geometry.begin(), m_geometry.end(), t_s,
+                               [](double v, const Timed<FieldGeometry> &f) { return v < f.t_s; });
+    // Before the first geometry packet the first one is the best guess.
+    return it == m_geometry.begin() ? m_geometry.front().value : std::prev(it)->value;
+}
+
+} // namespace ssl::net

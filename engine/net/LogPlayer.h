@@ -1,0 +1,111 @@
+#pragma once
+
+#include "core/DetectionSource.h"
+#include "core/FieldGeometry.h"
+#include "net/MatchLogFormat.h"
+#include "net/RefereeState.h"
+
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace ssl::net {
+
+// Replays a match log as a DetectionSource on virtual time: play/pause,
+// single steps (one vision frame), seek, speed factor, and an index of
+// referee events (every new command) to jump to. Time 0 is the log's first
+// record. Nothing moves by itself: the owner calls advance(elapsed wall
+// time) — the engine once per cycle, or a panel's timer — so replay is as
+// deterministic as its caller.
+//
+// Replayed frames carry player time: sentTime_s is when the record was
+// received (player seconds), captureTime_s that minus the original capture
+// → send latency, so a tracker on the player's clock sees the original
+// timing.
+class LogPlayer : public DetectionSource
+{
+public:
+    struct RefereeEvent
+    {
+        double time_s = 0.0;
+        RefereeState state;
+        QString label; // e.g. "12.3 s  STOP"
+    };
+
+    LogPlayer();
+    explicit LogPlayer(std::vector<MatchLogRecord> records);
+    ~LogPlayer() override;
+
+    // Reads the file (plain or .gz). A truncated or corrupt tail is not an
+    // error: what was readable is loaded and loadMessage() says what was cut.
+    bool load(const QString &path, QString *error = nullptr);
+    void setRecords(std::vector<MatchLogRecord> records);
+    const QString &loadMessage() const { return m_loadMessage; }
+    bool truncated() const { return m_truncated; }
+
+    // DetectionSource
+    QString sourceName() const override { return QStringLiteral("log %1").arg(m_name); }
+    std::vector<DetectionFrame> takeDetections() override;
+    // Referee states crossed since the last call (in replay order).
+    std::vector<RefereeState> takeRefereeStates();
+
+    // Transport.
+    void play() { m_playing = true; }
+    void pause() { m_playing = false; }
+    bool playing() const { return m_playing; }
+    // Clamped to [0.01, 100].
+    void setSpeed(double factor);
+    double speed() const { return m_speed; }
+    // Moves playing time by elapsed × speed; stops (paused) at the end.
+    void advance(double elapsedWall_s);
+    // Jumps without replaying what lies between (the frame at exactly t_s is the next one out).
+    void seek(double t_s);
+    // To the next / previous vision frame, which is then handed out; pauses.
+    bool stepForward();
+    bool stepBackward();
+    bool seekToRefereeEvent(size_t index);
+
+    double position_s() const { return m_position_s; }
+    double duration_s() const { return m_duration_s; }
+    bool atEnd() const { return m_position_s >= m_duration_s; }
+
+    const std::vector<RefereeEvent> &refereeEvents() const { return m_events; }
+    std::optional<RefereeState> refereeAt(double t_s) const;
+    std::optional<FieldGeometry> geometryAt(double t_s) const;
+    size_t visionFrames() const { return m_frames.size(); }
+    size_t undecodable() const { return m_undecodable; } // vision/referee records that did not parse
+
+private:
+    struct TimedFrame
+    {
+        double t_s;
+        DetectionFrame frame;
+    };
+    template <class T>
+    struct Timed
+    {
+        double t_s;
+        T value;
+    };
+    void moveTo(double t_s, bool emit);
+
+    QString m_name;
+    QString m_loadMessage;
+    bool m_truncated = false;
+    std::vector<TimedFrame> m_frames;
+    std::vector<Timed<RefereeState>> m_referee;
+    std::vector<Timed<FieldGeometry>> m_geometry;
+    std::vector<RefereeEvent> m_events;
+    size_t m_undecodable = 0;
+    double m_duration_s = 0.0;
+    double m_position_s = 0.0;
+    size_t m_nextFrame = 0;   // first frame with t > position (not yet handed out)
+    size_t m_nextReferee = 0;
+    bool m_playing = false;
+    double m_speed = 1.0;
+    std::vector<DetectionFrame> m_out;
+    std::vector<RefereeState> m_refereeOut;
+};
+
+} // namespace ssl::net
