@@ -49,7 +49,7 @@ void LogPlayer::setRecords(std::vector<MatchLogRecord> records)
         const double t = static_cast<double>(r.receiveTime_ns - t0) * 1e-9;
         if (r.type == MatchLogFormat::Vision2014 || r.type == MatchLogFormat::Vision2010) {
             SSL_WrapperPacket p;
-            if (!p.ParseFromArray(r.payload.constData(), r.payload.size())) {
+            if (!p.ParsePartialFromArray(r.payload.constData(), r.payload.size()) || !p.IsInitialized()) {
                 ++m_undecodable;
                 continue;
             }

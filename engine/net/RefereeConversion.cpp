@@ -105,7 +105,7 @@ void RefereeConversion::toProto(const RefereeState &s, Referee &o)
 bool RefereeConversion::parse(const QByteArray &bytes, RefereeState &out)
 {
     Referee r;
-    if (!r.ParseFromArray(bytes.constData(), bytes.size()))
+    if (!r.ParsePartialFromArray(bytes.constData(), bytes.size()) || !r.IsInitialized()) // no libprotobuf log line per bad packet
         return false;
     out = fromProto(r);
     return true;

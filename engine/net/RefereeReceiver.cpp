@@ -9,6 +9,7 @@ RefereeReceiver::RefereeReceiver(const Options &options, QObject *parent)
     : QObject(parent)
     , m_options(options)
 {
+    qRegisterMetaType<ssl::net::RefereeState>();
     connect(&m_input, &UdpInput::readyRead, this, &RefereeReceiver::poll);
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include <QMetaType>
 #include <QString>
 
 #include <optional>
@@ -70,3 +71,5 @@ struct RefereeState
 };
 
 } // namespace ssl::net
+
+Q_DECLARE_METATYPE(ssl::net::RefereeState)

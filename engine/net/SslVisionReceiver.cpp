@@ -54,7 +54,7 @@ bool SslVisionReceiver::processDatagram(const QByteArray &datagram)
         return false;
     }
     SSL_WrapperPacket packet;
-    if (!packet.ParseFromArray(datagram.constData(), datagram.size())) {
+    if (!packet.ParsePartialFromArray(datagram.constData(), datagram.size()) || !packet.IsInitialized()) {
         ++m_stats.malformed;
         qCDebug(lcSslVision) << "malformed wrapper packet," << datagram.size() << "bytes";
         return false;

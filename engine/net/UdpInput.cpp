@@ -50,7 +50,7 @@ bool UdpInput::open(const UdpEndpoint &endpoint, int maxDatagramBytes, QString *
         if (!m_socket.bind(bindTo, endpoint.port, QUdpSocket::ShareAddress | QUdpSocket::ReuseAddressHint))
             return fail(m_socket.errorString());
     }
-    qCInfo(lcSslVision).noquote() << "listening on" << endpoint.toString();
+    qCInfo(lcSslVision).noquote() << "listening on" << endpoint.toString() << "(local port" << m_socket.localPort() << ")";
     return true;
 }
 
