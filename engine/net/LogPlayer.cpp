@@ -128,13 +128,13 @@ void LogPlayer::seek(double t_s)
     m_nextFrame = static_cast<size_t>(
         std::lower_bound(m_frames.begin(), m_frames.end(), t, [](const TimedFrame &f, double v) { return f.t_s < v; }) -
         m_frames.begin());
+    // Referee: the state in force at t (one recorded exactly at t included)
+    // is handed out at once, so a jump to an event shows that event.
     m_nextReferee = static_cast<size_t>(
-        std::lower_bound(m_referee.begin(), m_referee.end(), t,
-                         [](const Timed<RefereeState> &f, double v) { return f.t_s < v; }) -
+        std::upper_bound(m_referee.begin(), m_referee.end(), t,
+                         [](double v, const Timed<RefereeState> &f) { return v < f.t_s; }) -
         m_referee.begin());
     m_position_s = t;
-    // The referee state in force just before t is handed out so the GUI shows
-    // it at once; one recorded exactly at t comes out with the next advance.
     if (m_nextReferee > 0)
         m_refereeOut.push_back(m_referee[m_nextReferee - 1].value);
 }

@@ -59,7 +59,8 @@ public:
     double speed() const { return m_speed; }
     // Moves playing time by elapsed × speed; stops (paused) at the end.
     void advance(double elapsedWall_s);
-    // Jumps without replaying what lies between (the frame at exactly t_s is the next one out).
+    // Jumps without replaying what lies between: the vision frame at exactly
+    // t_s is the next one out; the referee state in force at t_s comes out at once.
     void seek(double t_s);
     // To the next / previous vision frame, which is then handed out; pauses.
     bool stepForward();

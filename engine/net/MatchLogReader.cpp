@@ -60,7 +60,7 @@ bool MatchLogReader::open(const QString &path, QString *error)
     if (readBytes(header, sizeof header) != static_cast<qint64>(sizeof header) ||
         std::memcmp(header, MatchLogFormat::kHeader, MatchLogFormat::kHeaderSize) != 0)
         return fail(QStringLiteral("not an SSL log file (header \"SSL_LOG_FILE\" missing)"));
-    const auto version = qFromBigEndian<std::int32_t>(header + MatchLogFormat::kHeaderSize);
+    const auto version = static_cast<std::int32_t>(qFromBigEndian<qint32>(header + MatchLogFormat::kHeaderSize));
     if (version != MatchLogFormat::kVersion)
         return fail(QStringLiteral("log format version %1 is not supported (only 1)").arg(version));
     m_offset = MatchLogFormat::kFileHeaderSize;
@@ -80,9 +80,9 @@ MatchLogReader::Status MatchLogReader::next(MatchLogRecord &record)
                         .arg(m_path).arg(m_records).arg(got).arg(m_offset);
         return Status::Truncated;
     }
-    const auto time = qFromBigEndian<std::int64_t>(h);
-    const auto type = qFromBigEndian<std::int32_t>(h + 8);
-    const auto size = qFromBigEndian<std::int32_t>(h + 12);
+    const auto time = static_cast<std::int64_t>(qFromBigEndian<qint64>(h));
+    const auto type = static_cast<std::int32_t>(qFromBigEndian<qint32>(h + 8));
+    const auto size = static_cast<std::int32_t>(qFromBigEndian<qint32>(h + 12));
     if (size < 0 || size > MatchLogFormat::kMaxPayload) {
         m_message = QStringLiteral("%1: corrupt record %2 at offset %3 (size %4)")
                         .arg(m_path).arg(m_records + 1).arg(m_offset).arg(size);

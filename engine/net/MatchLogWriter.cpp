@@ -19,8 +19,8 @@
 namespace ssl::net {
 
 namespace {
-void putBE32(char *p, std::int32_t v) { qToBigEndian(v, p); }
-void putBE64(char *p, std::int64_t v) { qToBigEndian(v, p); }
+void putBE32(char *p, std::int32_t v) { qToBigEndian(static_cast<qint32>(v), p); }
+void putBE64(char *p, std::int64_t v) { qToBigEndian(static_cast<qint64>(v), p); }
 } // namespace
 
 MatchLogWriter::MatchLogWriter() = default;
