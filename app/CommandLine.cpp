@@ -1,6 +1,7 @@
 #include "CommandLine.h"
 
 #include "ControlCommand.h"
+#include "LogCommand.h"
 #include "SimCommand.h"
 
 #include <QCommandLineParser>
@@ -11,6 +12,7 @@ CommandLine::CommandLine()
 {
     m_subcommands.push_back(std::make_unique<ControlCommand>());
     m_subcommands.push_back(std::make_unique<SimCommand>());
+    m_subcommands.push_back(std::make_unique<LogCommand>());
 }
 
 Subcommand *CommandLine::find(const QString &name) const
