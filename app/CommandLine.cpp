@@ -1,6 +1,7 @@
 #include "CommandLine.h"
 
 #include "ControlCommand.h"
+#include "ListenCommand.h"
 #include "LogCommand.h"
 #include "SimCommand.h"
 
@@ -13,6 +14,7 @@ CommandLine::CommandLine()
     m_subcommands.push_back(std::make_unique<ControlCommand>());
     m_subcommands.push_back(std::make_unique<SimCommand>());
     m_subcommands.push_back(std::make_unique<LogCommand>());
+    m_subcommands.push_back(std::make_unique<ListenCommand>());
 }
 
 Subcommand *CommandLine::find(const QString &name) const
