@@ -56,6 +56,7 @@ bool MatchLogReader::open(const QString &path, QString *error)
     m_gz = gzopen(native.constData(), "rb");
     if (!m_gz)
         return fail(QFile::exists(path) ? QStringLiteral("cannot open") : QStringLiteral("no such file"));
+    gzbuffer(static_cast<gzFile>(m_gz), 256 * 1024); // fewer read() calls than zlib's 8 kB default
     char header[MatchLogFormat::kFileHeaderSize];
     if (readBytes(header, sizeof header) != static_cast<qint64>(sizeof header) ||
         std::memcmp(header, MatchLogFormat::kHeader, MatchLogFormat::kHeaderSize) != 0)

@@ -61,6 +61,8 @@ bool SslVisionConversion::fromProto(const SSL_DetectionFrame &in, DetectionFrame
             *why = QStringLiteral("non-finite timestamp");
         return false;
     }
+    f.balls.reserve(static_cast<size_t>(in.balls_size()));
+    f.robots.reserve(static_cast<size_t>(in.robots_yellow_size() + in.robots_blue_size()));
     for (const auto &b : in.balls()) {
         if (!finite(b.x()) || !finite(b.y()) || !finite(b.confidence()) || (b.has_z() && !finite(b.z()))) {
             if (why)
