@@ -63,7 +63,7 @@ private:
 
     Options m_options;
     Clock m_clock;
-    QUdpSocket m_socket;
+    QUdpSocket m_socket{this}; // a child: moveToThread() takes it along
     std::uint64_t m_sent = 0, m_errors = 0, m_wrongTeam = 0;
 };
 

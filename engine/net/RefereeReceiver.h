@@ -51,7 +51,7 @@ Q_SIGNALS:
 
 private:
     Options m_options;
-    UdpInput m_input;
+    UdpInput m_input{this}; // a child: moveToThread() takes it along
     InputStats m_stats;
     std::optional<RefereeState> m_latest;
     std::vector<RefereeState> m_changes;

@@ -41,7 +41,7 @@ private:
     bool send(const QByteArray &datagram, QString *error);
 
     Options m_options;
-    QUdpSocket m_socket;
+    QUdpSocket m_socket{this}; // a child: moveToThread() takes it along
     std::uint64_t m_sent = 0, m_failed = 0;
 };
 

@@ -69,7 +69,7 @@ Q_SIGNALS:
 
 private:
     Options m_options;
-    UdpInput m_input;
+    UdpInput m_input{this}; // a child: moveToThread() takes it along
     InputStats m_stats;
     std::deque<DetectionFrame> m_queue;
     std::map<int, double> m_lastCapture_s; // per camera

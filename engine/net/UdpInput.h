@@ -41,7 +41,7 @@ Q_SIGNALS:
     void readyRead();
 
 private:
-    QUdpSocket m_socket;
+    QUdpSocket m_socket{this}; // a child: moveToThread() takes it along
     UdpEndpoint m_endpoint;
     int m_maxBytes = 65507;
     bool m_joined = false;

@@ -84,8 +84,8 @@ private:
 
     Options m_options;
     Clock m_clock;
-    QSerialPort m_port;
-    QTimer m_retry;
+    QSerialPort m_port{this}; // children: moveToThread() takes them along
+    QTimer m_retry{this};
     XBeeStationCodec m_codec;
     bool m_running = false;
     double m_backoff_s = 0.0;

@@ -5,6 +5,8 @@
 
 #include "ssl_vision_wrapper.pb.h"
 
+#include <QSignalSpy>
+#include <QThread>
 #include <QUdpSocket>
 #include <QtTest>
 
@@ -238,6 +240,34 @@ private Q_SLOTS:
         nan.mutable_detection()->mutable_balls(0)->set_x(std::numeric_limits<float>::quiet_NaN());
         QVERIFY(!rx.processDatagram(bytesOf(nan)));
         QCOMPARE(rx.stats().wrong, std::uint64_t(4));
+    }
+
+    void runsOnItsOwnThread()
+    {
+        // As the engine will own it: created here, moved to a thread with its
+        // own event loop, opened and drained there; signals arrive queued.
+        QThread engine;
+        auto *rx = new SslVisionReceiver(loopbackOptions());
+        rx->moveToThread(&engine);
+        connect(&engine, &QThread::finished, rx, &QObject::deleteLater);
+        engine.start();
+        bool opened = false;
+        quint16 port = 0;
+        QMetaObject::invokeMethod(rx, [&] { opened = rx->open(); port = rx->localPort(); },
+                                  Qt::BlockingQueuedConnection);
+        QVERIFY(opened);
+        QSignalSpy available(rx, &SslVisionReceiver::detectionsAvailable);
+        QUdpSocket s;
+        DetectionFrame f;
+        f.frameNumber = 99;
+        s.writeDatagram(SslVisionPublisher::encode(&f, nullptr), kLoopback, port);
+        QTRY_VERIFY_WITH_TIMEOUT(available.count() >= 1, 5000); // readyRead drained it on the engine thread
+        std::vector<DetectionFrame> got;
+        QMetaObject::invokeMethod(rx, [&] { got = rx->takeDetections(); }, Qt::BlockingQueuedConnection);
+        QCOMPARE(got.size(), size_t(1));
+        QCOMPARE(got[0].frameNumber, 99u);
+        engine.quit();
+        QVERIFY(engine.wait(5000));
     }
 
     void multicastPathBindsAndJoinsOnly()
