@@ -48,11 +48,17 @@ void LogPlayer::setRecords(std::vector<MatchLogRecord> records)
     for (const MatchLogRecord &r : records) {
         const double t = static_cast<double>(r.receiveTime_ns - t0) * 1e-9;
         if (r.type == MatchLogFormat::Vision2014 || r.type == MatchLogFormat::Vision2010) {
+            // The 2010 wrapper has the same detection messages but an older
+            // geometry (other field numbers): from those only detections are used.
+            const bool legacy = r.type == MatchLogFormat::Vision2010;
             SSL_WrapperPacket p;
-            if (!p.ParsePartialFromArray(r.payload.constData(), r.payload.size()) || !p.IsInitialized()) {
+            if (!p.ParsePartialFromArray(r.payload.constData(), r.payload.size()) ||
+                (legacy ? (p.has_detection() && !p.detection().IsInitialized()) : !p.IsInitialized())) {
                 ++m_undecodable;
                 continue;
             }
+            if (legacy)
+                p.clear_geometry();
             if (p.has_detection()) {
                 DetectionFrame f;
                 if (SslVisionConversion::fromProto(p.detection(), f)) {

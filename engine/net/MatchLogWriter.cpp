@@ -88,8 +88,14 @@ bool MatchLogWriter::writeAll(const char *data, size_t size)
 
 bool MatchLogWriter::write(std::int64_t receiveTime_ns, std::int32_t type, const QByteArray &payload)
 {
-    if (m_fd < 0 || payload.size() > MatchLogFormat::kMaxPayload)
+    if (m_fd < 0) {
+        m_error = QStringLiteral("match log: not open");
         return false;
+    }
+    if (payload.size() > MatchLogFormat::kMaxPayload) {
+        m_error = QStringLiteral("match log %1: a %2-byte record is larger than the format allows").arg(m_path).arg(payload.size());
+        return false;
+    }
     // Header and payload in one buffer and one write(): the kernel has either
     // all of it or (if killed inside write) a prefix the reader detects.
     m_buffer.resize(MatchLogFormat::kRecordHeaderSize + payload.size());

@@ -1,5 +1,6 @@
 #include "net/NetLogging.h"
 
+Q_LOGGING_CATEGORY(lcUdp, "ssl.net.udp")
 Q_LOGGING_CATEGORY(lcSslVision, "ssl.net.vision")
 Q_LOGGING_CATEGORY(lcGrSim, "ssl.net.grsim")
 Q_LOGGING_CATEGORY(lcReferee, "ssl.net.referee")

@@ -4,6 +4,7 @@
 
 // One category per network subsystem (enable with QT_LOGGING_RULES, e.g.
 // "ssl.net.vision.debug=true").
+Q_DECLARE_LOGGING_CATEGORY(lcUdp)        // ssl.net.udp: sockets (bind, join)
 Q_DECLARE_LOGGING_CATEGORY(lcSslVision)  // ssl.net.vision: SSL-Vision in and out
 Q_DECLARE_LOGGING_CATEGORY(lcGrSim)      // ssl.net.grsim
 Q_DECLARE_LOGGING_CATEGORY(lcReferee)    // ssl.net.referee

@@ -21,7 +21,7 @@ bool UdpInput::open(const UdpEndpoint &endpoint, int maxDatagramBytes, QString *
     m_maxBytes = std::max(1, maxDatagramBytes);
     auto fail = [&](const QString &why) {
         const QString msg = QStringLiteral("UDP %1: %2").arg(endpoint.toString(), why);
-        qCWarning(lcSslVision).noquote() << msg;
+        qCWarning(lcUdp).noquote() << msg;
         if (error)
             *error = msg;
         m_socket.close();
@@ -50,7 +50,7 @@ bool UdpInput::open(const UdpEndpoint &endpoint, int maxDatagramBytes, QString *
         if (!m_socket.bind(bindTo, endpoint.port, QUdpSocket::ShareAddress | QUdpSocket::ReuseAddressHint))
             return fail(m_socket.errorString());
     }
-    qCInfo(lcSslVision).noquote() << "listening on" << endpoint.toString() << "(local port" << m_socket.localPort() << ")";
+    qCInfo(lcUdp).noquote() << "listening on" << endpoint.toString() << "(local port" << m_socket.localPort() << ")";
     return true;
 }
 
