@@ -1,7 +1,9 @@
+#include "net/GrSimSink.h"
 #include "net/RefereeCommandFilter.h"
 #include "net/RefereeConversion.h"
 #include "net/RefereeReceiver.h"
 
+#include "grSim_Packet.pb.h"
 #include "ssl_gc_referee_message.pb.h"
 
 #include <QSignalSpy>
@@ -111,6 +113,41 @@ private Q_SLOTS:
         const auto taken = rx.takeCommandChanges();
         QCOMPARE(taken.size(), size_t(2));
         QVERIFY(taken.back().isHalt());
+    }
+
+    void haltReachesTheSinkInOneCycle()
+    {
+        // Game controller → receiver → filter → grSim sink, all on loopback:
+        // the cycle that polls the HALT sends only halted robots.
+        RefereeReceiver::Options o;
+        o.endpoint = {QHostAddress(QHostAddress::LocalHost), 0, {}};
+        RefereeReceiver rx(o);
+        QVERIFY(rx.open());
+        QUdpSocket grsim;
+        QVERIFY(grsim.bind(QHostAddress(QHostAddress::LocalHost), 0));
+        GrSimSink::Options so;
+        so.target = {QHostAddress(QHostAddress::LocalHost), grsim.localPort(), {}};
+        GrSimSink sink(so, [] { return 0.0; });
+        QUdpSocket gc;
+        gc.writeDatagram(bytesOf(message(Referee::HALT, 5, 9000000)), QHostAddress(QHostAddress::LocalHost), rx.localPort());
+        QTRY_VERIFY_WITH_TIMEOUT((rx.poll(), rx.latest().has_value()), 5000); // the datagram is in
+        // One engine cycle.
+        std::vector<RobotCommand> ai(2);
+        ai[0].robot = {Team::Yellow, 0};
+        ai[0].vx_mps = 2.5;
+        ai[1].robot = {Team::Yellow, 1};
+        ai[1].omega_radps = 4.0;
+        sink.sendCommands(RefereeCommandFilter::apply(&*rx.latest(), ai));
+        QTRY_VERIFY_WITH_TIMEOUT(grsim.hasPendingDatagrams(), 5000);
+        QByteArray d(static_cast<int>(grsim.pendingDatagramSize()), '\0');
+        grsim.readDatagram(d.data(), d.size());
+        grSim_Packet p;
+        QVERIFY(p.ParseFromArray(d.constData(), d.size()));
+        QCOMPARE(p.commands().robot_commands_size(), 2);
+        for (const auto &r : p.commands().robot_commands()) {
+            QCOMPARE(r.veltangent(), 0.0f);
+            QCOMPARE(r.velangular(), 0.0f);
+        }
     }
 
     void stopCapsSpeedAndKicks()

@@ -242,6 +242,36 @@ private Q_SLOTS:
         QCOMPARE(rx.stats().wrong, std::uint64_t(4));
     }
 
+    void survivesMutatedPackets()
+    {
+        // 20 000 mutations of a good packet (flipped bytes, cuts, splices):
+        // never a crash, every datagram in exactly one counter.
+        SslVisionReceiver rx(loopbackOptions());
+        SSL_WrapperPacket p = detectionPacket(0, 1.0);
+        SslVisionConversion::toProto(FieldGeometry::divisionB(), *p.mutable_geometry());
+        const QByteArray good = bytesOf(p);
+        std::uint32_t state = 12345;
+        auto next = [&] { state = state * 1664525u + 1013904223u; return state >> 8; };
+        for (int i = 0; i < 20000; ++i) {
+            QByteArray d = good;
+            const int edits = 1 + static_cast<int>(next() % 4);
+            for (int e = 0; e < edits; ++e) {
+                switch (next() % 3) {
+                case 0: d[static_cast<int>(next() % static_cast<std::uint32_t>(d.size()))] = static_cast<char>(next()); break;
+                case 1: d.truncate(static_cast<int>(next() % static_cast<std::uint32_t>(d.size() + 1))); break;
+                default: d.insert(static_cast<int>(next() % static_cast<std::uint32_t>(d.size() + 1)), good.mid(static_cast<int>(next() % 64), 8));
+                }
+                if (d.isEmpty())
+                    break;
+            }
+            rx.processDatagram(d);
+            rx.takeDetections();
+        }
+        const InputStats &st = rx.stats();
+        QCOMPARE(st.accepted + st.rejected(), std::uint64_t(20000));
+        QVERIFY(st.malformed > 1000); // most mutations break the encoding
+    }
+
     void runsOnItsOwnThread()
     {
         // As the engine will own it: created here, moved to a thread with its
