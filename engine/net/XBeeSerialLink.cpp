@@ -120,7 +120,7 @@ void XBeeSerialLink::sendCommands(const std::vector<RobotCommand> &commands)
         ++m_links[c.robot].quality.commandsSent;
         m_links[c.robot].quality.robot = c.robot;
     }
-    if (!m_port.isOpen()) {
+    if (!m_port.isOpen() || m_port.bytesToWrite() > m_options.maxBacklogBytes) {
         m_commandsDropped += commands.size();
         return;
     }

@@ -35,6 +35,11 @@ public:
         double reconnectMin_s = 0.2;
         double reconnectMax_s = 5.0;
         double telemetryPeriod_s = 0.010; // firmware's FirmwareConfig::telemetryPeriodMs
+        // A cycle's commands are dropped (not queued) while more than this is
+        // still waiting for the UART: late commands are worse than none, and
+        // the firmware's failsafe covers a gap. One command frame is ~45 bytes,
+        // so 115200 baud (11.5 kB/s) carries ~250 commands/s in total.
+        qint64 maxBacklogBytes = 1024;
     };
 
     // The address scheme of our modules: Digi OUI, then team (0 blue, 1 yellow) and id.
@@ -60,7 +65,9 @@ public:
     const XBeeStationCodec &codec() const { return m_codec; }
     std::uint64_t bytesWritten() const { return m_bytesWritten; }
     std::uint64_t bytesRead() const { return m_bytesRead; }
-    std::uint64_t commandsDropped() const { return m_commandsDropped; } // sent while disconnected
+    // Sent while disconnected or while the UART was still busy with earlier ones.
+    std::uint64_t commandsDropped() const { return m_commandsDropped; }
+    qint64 backlogBytes() const { return m_port.isOpen() ? m_port.bytesToWrite() : 0; }
 
 Q_SIGNALS:
     void connectedChanged(bool connected);

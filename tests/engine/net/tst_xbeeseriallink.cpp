@@ -178,6 +178,38 @@ private Q_SLOTS:
         QVERIFY(std::abs(q.telemetryLoss() - 0.2) < 0.07);
     }
 
+    void slowLineDropsCommandsInsteadOfQueueing()
+    {
+        // Nobody reads the far end: the kernel's buffer fills, then the port's.
+        Pty pty;
+        QVERIFY(pty.open());
+        XBeeSerialLink::Options o;
+        o.portName = pty.slavePath;
+        o.maxBacklogBytes = 2048;
+        XBeeSerialLink link(o);
+        QVERIFY(link.start());
+        std::vector<RobotCommand> team;
+        for (int i = 0; i < 11; ++i)
+            team.push_back(forward({Team::Blue, i}, 1.0));
+        std::uint64_t sent = 0;
+        qint64 maxBacklog = 0;
+        for (int cycle = 0; cycle < 3000 && link.commandsDropped() == 0; ++cycle) {
+            link.sendCommands(team);
+            sent += team.size();
+            QCoreApplication::processEvents();
+            maxBacklog = std::max(maxBacklog, link.backlogBytes());
+        }
+        QVERIFY2(link.commandsDropped() > 0, "the line never filled up");
+        for (int cycle = 0; cycle < 100; ++cycle) {
+            link.sendCommands(team);
+            QCoreApplication::processEvents();
+            maxBacklog = std::max(maxBacklog, link.backlogBytes());
+        }
+        // Bounded: at most the limit plus one cycle of 11 frames (< 64 bytes each).
+        QVERIFY2(maxBacklog <= o.maxBacklogBytes + 11 * 64, qPrintable(QString::number(maxBacklog)));
+        QVERIFY(link.commandsDropped() >= 100 * team.size() - 11 * 2);
+    }
+
     void reconnectsAfterUnplug()
     {
         QTemporaryDir dir;
