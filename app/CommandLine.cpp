@@ -3,6 +3,8 @@
 #include "ControlCommand.h"
 #include "RunCommand.h"
 #include "FormationCommand.h"
+#include "ListenCommand.h"
+#include "LogCommand.h"
 #include "SimCommand.h"
 
 #include <QCommandLineParser>
@@ -15,6 +17,8 @@ CommandLine::CommandLine()
     m_subcommands.push_back(std::make_unique<SimCommand>());
     m_subcommands.push_back(std::make_unique<RunCommand>());
     m_subcommands.push_back(std::make_unique<FormationCommand>());
+    m_subcommands.push_back(std::make_unique<LogCommand>());
+    m_subcommands.push_back(std::make_unique<ListenCommand>());
 }
 
 Subcommand *CommandLine::find(const QString &name) const
