@@ -1,0 +1,59 @@
+#pragma once
+
+#include "vision/ColorThresholds.h"
+#include "vision/ImageFormat.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace ssl::vision {
+
+// The thresholds compiled for speed (the ssl-vision way). First, one 32-bit
+// class mask per channel value: bit k of yMask[y] is set when class k
+// accepts Y = y, and likewise for Cr and Cb, so a YCrCb colour's classes are
+// yMask[y] & crMask[cr] & cbMask[cb]. Then, because converting every pixel
+// to YCrCb costs more than looking it up, a 2^24-entry table per input
+// format maps the camera's own pixel (B,G,R or Y,U,V) straight to its class
+// (index + 1, 0 = none; the first class wins, the thresholds' priority). The
+// tables are filled by running OpenCV's own conversions (cvtColor BGR→YCrCb,
+// YUYV→BGR→YCrCb) over every colour, so a pixel's class is exactly what the
+// thesis's cvtColor + inRange would give. A table is built on first use
+// (≈ 40 ms) and rebuilt when the thresholds change.
+class ColorLut
+{
+public:
+    ColorLut() = default;
+    explicit ColorLut(const ColorThresholds &thresholds) { compile(thresholds); }
+
+    // Throws std::invalid_argument for more than kMaxClasses classes.
+    void compile(const ColorThresholds &thresholds);
+    int classCount() const { return m_classCount; }
+
+    // Classes (bit mask) of one YCrCb colour.
+    std::uint32_t maskOf(std::uint8_t y, std::uint8_t cr, std::uint8_t cb) const
+    {
+        return m_masks[0][y] & m_masks[1][cr] & m_masks[2][cb];
+    }
+    // Class index + 1 of one YCrCb colour (0 = none).
+    std::uint8_t labelOfYCrCb(std::uint8_t y, std::uint8_t cr, std::uint8_t cb) const;
+
+    // The table for BGR (index b<<16 | g<<8 | r) or YUYV (index y<<16 | u<<8 | v) input.
+    // Throws std::invalid_argument for Bayer (demosaic first).
+    const std::uint8_t *table(ImageFormat format) const;
+
+    static std::uint32_t bgrIndex(std::uint8_t b, std::uint8_t g, std::uint8_t r)
+    {
+        return (std::uint32_t(b) << 16) | (std::uint32_t(g) << 8) | r;
+    }
+
+private:
+    void buildBgr() const;
+    void buildYuyv() const;
+
+    std::array<std::array<std::uint32_t, 256>, 3> m_masks{};
+    int m_classCount = 0;
+    mutable std::vector<std::uint8_t> m_bgr, m_yuyv; // empty until first use
+};
+
+} // namespace ssl::vision

@@ -1,0 +1,133 @@
+#include "vision/ColorSegmenter.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <stdexcept>
+
+namespace ssl::vision {
+
+namespace {
+
+void checkInput(const cv::Mat &image, ImageFormat format)
+{
+    if (format == ImageFormat::Bgr && image.type() == CV_8UC3)
+        return;
+    if (format == ImageFormat::Yuyv && image.type() == CV_8UC2 && image.cols % 2 == 0)
+        return;
+    throw std::invalid_argument("ColorSegmenter: expected BGR CV_8UC3 or YUYV CV_8UC2 (even width)");
+}
+
+// Runs of one row of labels.
+inline void flushRow(const std::uint8_t *labels, int width, int y, std::vector<Run> &runs)
+{
+    std::uint8_t prev = 0;
+    int start = 0;
+    for (int x = 0; x < width; ++x) {
+        const std::uint8_t c = labels[x];
+        if (c != prev) {
+            if (prev)
+                runs.push_back({y, start, x - 1, prev, 0});
+            prev = c;
+            start = x;
+        }
+    }
+    if (prev)
+        runs.push_back({y, start, width - 1, prev, 0});
+}
+
+} // namespace
+
+void ColorSegmenter::encode(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out)
+{
+    checkInput(image, format);
+    const std::uint8_t *table = lut.table(format);
+    out.reset(image.cols, image.rows);
+    const int w = image.cols;
+    for (int y = 0; y < image.rows; ++y) {
+        out.rowBegin[std::size_t(y)] = static_cast<int>(out.runs.size());
+        const std::uint8_t *p = image.ptr<std::uint8_t>(y);
+        std::uint8_t prev = 0;
+        int start = 0;
+        if (format == ImageFormat::Bgr) {
+            for (int x = 0; x < w; ++x, p += 3) {
+                const std::uint8_t c = table[(std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2]];
+                if (c != prev) {
+                    if (prev)
+                        out.runs.push_back({y, start, x - 1, prev, 0});
+                    prev = c;
+                    start = x;
+                }
+            }
+        } else {
+            for (int x = 0; x < w; x += 2, p += 4) {
+                const std::uint32_t uv = (std::uint32_t(p[1]) << 8) | p[3];
+                const std::uint8_t c0 = table[(std::uint32_t(p[0]) << 16) | uv];
+                const std::uint8_t c1 = table[(std::uint32_t(p[2]) << 16) | uv];
+                if (c0 != prev) {
+                    if (prev)
+                        out.runs.push_back({y, start, x - 1, prev, 0});
+                    prev = c0;
+                    start = x;
+                }
+                if (c1 != prev) {
+                    if (prev)
+                        out.runs.push_back({y, start, x, prev, 0});
+                    prev = c1;
+                    start = x + 1;
+                }
+            }
+        }
+        if (prev)
+            out.runs.push_back({y, start, w - 1, prev, 0});
+    }
+    out.rowBegin[std::size_t(image.rows)] = static_cast<int>(out.runs.size());
+}
+
+void ColorSegmenter::labels(const cv::Mat &image, ImageFormat format, const ColorLut &lut, cv::Mat &out)
+{
+    checkInput(image, format);
+    const std::uint8_t *table = lut.table(format);
+    out.create(image.rows, image.cols, CV_8U);
+    for (int y = 0; y < image.rows; ++y) {
+        const std::uint8_t *p = image.ptr<std::uint8_t>(y);
+        std::uint8_t *o = out.ptr<std::uint8_t>(y);
+        if (format == ImageFormat::Bgr) {
+            for (int x = 0; x < image.cols; ++x, p += 3)
+                o[x] = table[(std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2]];
+        } else {
+            for (int x = 0; x < image.cols; x += 2, p += 4) {
+                const std::uint32_t uv = (std::uint32_t(p[1]) << 8) | p[3];
+                o[x] = table[(std::uint32_t(p[0]) << 16) | uv];
+                o[x + 1] = table[(std::uint32_t(p[2]) << 16) | uv];
+            }
+        }
+    }
+}
+
+void ColorSegmenter::encodeLabels(const cv::Mat &labels, RunLengthImage &out)
+{
+    if (labels.type() != CV_8U)
+        throw std::invalid_argument("ColorSegmenter: labels must be CV_8U");
+    out.reset(labels.cols, labels.rows);
+    for (int y = 0; y < labels.rows; ++y) {
+        out.rowBegin[std::size_t(y)] = static_cast<int>(out.runs.size());
+        flushRow(labels.ptr<std::uint8_t>(y), labels.cols, y, out.runs);
+    }
+    out.rowBegin[std::size_t(labels.rows)] = static_cast<int>(out.runs.size());
+}
+
+void ColorSegmenter::open(cv::Mat &labels, int classCount)
+{
+    const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+    cv::Mat result = cv::Mat::zeros(labels.size(), CV_8U), mask;
+    for (int k = 1; k <= classCount; ++k) {
+        cv::compare(labels, cv::Scalar(k), mask, cv::CMP_EQ);
+        if (cv::countNonZero(mask) == 0)
+            continue;
+        cv::morphologyEx(mask, mask, cv::MORPH_OPEN, kernel);
+        result.setTo(cv::Scalar(k), mask);
+    }
+    labels = result;
+}
+
+} // namespace ssl::vision

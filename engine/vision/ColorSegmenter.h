@@ -1,0 +1,30 @@
+#pragma once
+
+#include "vision/ColorLut.h"
+#include "vision/ImageFormat.h"
+#include "vision/RunLengthImage.h"
+
+#include <opencv2/core.hpp>
+
+namespace ssl::vision {
+
+// One pass over the frame for all classes at once: each pixel is looked up in
+// the compiled table and runs of equal class are written out (thesis 4.2.1's
+// binary images, all of them together, run-length encoded).
+class ColorSegmenter
+{
+public:
+    // BGR (CV_8UC3) or YUYV (CV_8UC2, even width) straight to runs. Throws
+    // std::invalid_argument for another type or format.
+    static void encode(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out);
+    // The same classification as a label image (CV_8U, class index + 1, 0 = none):
+    // for the mask view and the optional morphology.
+    static void labels(const cv::Mat &image, ImageFormat format, const ColorLut &lut, cv::Mat &out);
+    // Runs of a label image.
+    static void encodeLabels(const cv::Mat &labels, RunLengthImage &out);
+    // Thesis 4.2.1's morphological clean-up: an opening (3 × 3) of every
+    // class's binary image, done on the label image.
+    static void open(cv::Mat &labels, int classCount);
+};
+
+} // namespace ssl::vision

@@ -1,0 +1,177 @@
+#include "vision/VisionPipeline.h"
+
+#include "vision/ColorSegmenter.h"
+#include "vision/FieldBlob.h"
+#include "vision/PatternIdentifier.h"
+#include "vision/RegionFinder.h"
+#include "vision/VisionLog.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace ssl::vision {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// A ball under a robot's top cannot be seen through it: an orange blob this
+// close to a robot centre is colour on the robot, not the ball.
+constexpr double kBallInsideRobot_m = 0.06;
+
+} // namespace
+
+VisionPipeline::VisionPipeline(int cameraId, const ColorThresholds &thresholds, const CameraCalibration &calibration,
+                               const VisionConfig &config)
+    : m_cameraId(cameraId), m_calibration(calibration), m_config(config)
+{
+    setThresholds(thresholds);
+}
+
+void VisionPipeline::setThresholds(const ColorThresholds &thresholds)
+{
+    m_thresholds = thresholds;
+    m_lut.compile(thresholds);
+    resolveClasses();
+}
+
+void VisionPipeline::resolveClasses()
+{
+    m_ball = m_thresholds.indexOf(classnames::ball());
+    m_blue = m_thresholds.indexOf(classnames::blue());
+    m_yellow = m_thresholds.indexOf(classnames::yellow());
+    m_pink = m_thresholds.indexOf(classnames::pink());
+    m_green = m_thresholds.indexOf(classnames::green());
+    m_purple = m_thresholds.indexOf(classnames::purple());
+    for (const QString &n : {classnames::ball(), classnames::blue(), classnames::yellow(), classnames::pink(),
+                             classnames::green(), classnames::purple()})
+        if (m_thresholds.indexOf(n) < 0)
+            qCWarning(lcVision) << "camera" << m_cameraId << ": no colour class" << n << "- objects needing it are not found";
+}
+
+void VisionPipeline::warmUp(ImageFormat format)
+{
+    m_lut.table(format == ImageFormat::BayerBg ? ImageFormat::Bgr : format);
+}
+
+VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, std::uint32_t frameNumber,
+                                     double captureTime_s)
+{
+    const auto t0 = Clock::now();
+    VisionResult result;
+    const cv::Mat *input = &image;
+    ImageFormat fmt = format;
+    if (format == ImageFormat::BayerBg) {
+        if (image.type() != CV_8UC1 || image.cols % 2 || image.rows % 2)
+            throw std::invalid_argument("VisionPipeline: Bayer input must be CV_8UC1 with even size");
+        cv::cvtColor(image, m_bgr, cv::COLOR_BayerBG2BGR); // thesis 4.1: Bayer → RGB first
+        input = &m_bgr;
+        fmt = ImageFormat::Bgr;
+    }
+    result.timings.convert_ms = msSince(t0);
+
+    const auto t1 = Clock::now();
+    if (m_config.morphology || m_config.keepLabels) {
+        ColorSegmenter::labels(*input, fmt, m_lut, m_labels);
+        if (m_config.morphology)
+            ColorSegmenter::open(m_labels, m_lut.classCount());
+        ColorSegmenter::encodeLabels(m_labels, m_runs);
+        if (m_config.keepLabels)
+            result.labels = m_labels.clone();
+    } else {
+        ColorSegmenter::encode(*input, fmt, m_lut, m_runs);
+    }
+    result.runs = static_cast<int>(m_runs.runs.size());
+    result.timings.segment_ms = msSince(t1);
+
+    const auto t2 = Clock::now();
+    result.blobs = RegionFinder::find(m_runs, m_thresholds);
+    result.timings.regions_ms = msSince(t2);
+
+    const auto t3 = Clock::now();
+    DetectionFrame &d = result.detections;
+    d.frameNumber = frameNumber;
+    d.cameraId = m_cameraId;
+    d.captureTime_s = captureTime_s;
+    identify(result.blobs, d);
+    result.timings.identify_ms = msSince(t3);
+    result.timings.total_ms = msSince(t0);
+    d.sentTime_s = captureTime_s + 1e-3 * result.timings.total_ms;
+    return result;
+}
+
+void VisionPipeline::identify(const std::vector<Blob> &blobs, DetectionFrame &out) const
+{
+    if (!m_calibration.isValid())
+        return;
+    const double hTop = m_config.robotHeight_m;
+    // Blobs whose area fits a disc of `radius` there (phantom rejection), mapped to the plane at `height`.
+    auto collect = [&](int cls, RobotPatternColor color, double radius, double height) {
+        std::vector<FieldBlob> outBlobs;
+        if (cls < 0)
+            return outBlobs;
+        for (const Blob &b : blobs) {
+            if (b.classIndex != cls)
+                continue;
+            const double footprint = m_calibration.pixelFootprint_m2(b.centroid, height);
+            const auto p = m_calibration.pixelToField(b.centroid, height);
+            if (!p || !(footprint > 0.0))
+                continue;
+            const double ratio = double(b.area_px) * footprint / (M_PI * radius * radius);
+            if (ratio < m_config.minAreaRatio || ratio > m_config.maxAreaRatio)
+                continue;
+            outBlobs.push_back({&b, *p, color, double(b.area_px)});
+        }
+        return outBlobs;
+    };
+    const auto blue = collect(m_blue, RobotPatternColor::Blue, RobotPattern::kSslCenterDotRadius_m, hTop);
+    const auto yellow = collect(m_yellow, RobotPatternColor::Yellow, RobotPattern::kSslCenterDotRadius_m, hTop);
+    std::vector<FieldBlob> markers = collect(m_pink, RobotPatternColor::Pink, RobotPattern::kSslMarkerDotRadius_m, hTop);
+    const auto green = collect(m_green, RobotPatternColor::Green, RobotPattern::kSslMarkerDotRadius_m, hTop);
+    markers.insert(markers.end(), green.begin(), green.end());
+    const bool anyThesis =
+        m_config.blueScheme == PatternScheme::Thesis || m_config.yellowScheme == PatternScheme::Thesis;
+    const auto purple = anyThesis ? collect(m_purple, RobotPatternColor::Purple,
+                                            RobotPattern::kThesisFrontPatchRadius_m, hTop)
+                                  : std::vector<FieldBlob>{};
+
+    auto team = [&](Team t, PatternScheme scheme, const std::vector<FieldBlob> &centres, int thesisId) {
+        return scheme == PatternScheme::Thesis ? PatternIdentifier::thesis(t, thesisId, centres, purple, m_config)
+                                               : PatternIdentifier::ssl(t, centres, markers, m_config);
+    };
+    std::vector<RobotDetection> robots = team(Team::Blue, m_config.blueScheme, blue, m_config.thesisBlueId);
+    const auto ys = team(Team::Yellow, m_config.yellowScheme, yellow, m_config.thesisYellowId);
+    robots.insert(robots.end(), ys.begin(), ys.end());
+    PatternIdentifier::removeDuplicates(robots, m_config);
+    out.robots = robots;
+
+    for (const FieldBlob &b : collect(m_ball, RobotPatternColor::BallOrange, m_config.ballRadius_m,
+                                      m_config.ballRadius_m)) {
+        bool onRobot = false;
+        for (const RobotDetection &r : out.robots)
+            onRobot = onRobot || (r.position_m - b.position_m).norm() < kBallInsideRobot_m;
+        if (onRobot)
+            continue;
+        BallDetection ball;
+        ball.position_m = b.position_m;
+        ball.height_m = m_config.ballRadius_m;
+        ball.area_px = b.blob->area_px;
+        ball.pixel = b.blob->centroid;
+        const double footprint = m_calibration.pixelFootprint_m2(b.blob->centroid, m_config.ballRadius_m);
+        const double ratio = double(b.blob->area_px) * footprint / (M_PI * m_config.ballRadius_m * m_config.ballRadius_m);
+        ball.confidence = std::clamp(1.0 - std::abs(std::log(ratio)), 0.05, 1.0);
+        out.balls.push_back(ball);
+    }
+    std::sort(out.balls.begin(), out.balls.end(),
+              [](const BallDetection &a, const BallDetection &b) { return a.confidence > b.confidence; });
+}
+
+} // namespace ssl::vision

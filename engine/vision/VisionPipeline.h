@@ -1,0 +1,62 @@
+#pragma once
+
+#include "vision/CameraCalibration.h"
+#include "vision/ColorLut.h"
+#include "vision/ColorThresholds.h"
+#include "vision/ImageFormat.h"
+#include "vision/RunLengthImage.h"
+#include "vision/VisionConfig.h"
+#include "vision/VisionResult.h"
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+
+namespace ssl::vision {
+
+// One camera's vision (thesis Fig. 4.1 / 4.4, built the ssl-vision way):
+//   demosaic (Bayer only) → one table look-up per pixel for all colour
+//   classes, run-length encoded → connected components with area limits and
+//   sub-pixel centroids → blobs mapped to the field on their object's plane →
+//   robots (thesis or SSL patterns, per team) and the ball → duplicate and
+//   phantom rejection → a DetectionFrame in field metres.
+// Not thread-safe; one instance per camera. Changing thresholds or
+// calibration takes effect on the next frame.
+class VisionPipeline
+{
+public:
+    VisionPipeline(int cameraId, const ColorThresholds &thresholds, const CameraCalibration &calibration,
+                   const VisionConfig &config = {});
+
+    int cameraId() const { return m_cameraId; }
+    void setThresholds(const ColorThresholds &thresholds);
+    const ColorThresholds &thresholds() const { return m_thresholds; }
+    void setCalibration(const CameraCalibration &calibration) { m_calibration = calibration; }
+    const CameraCalibration &calibration() const { return m_calibration; }
+    void setConfig(const VisionConfig &config) { m_config = config; }
+    const VisionConfig &config() const { return m_config; }
+    const ColorLut &lut() const { return m_lut; }
+
+    // Builds the look-up table for a format now instead of on the first frame (≈ 40 ms).
+    void warmUp(ImageFormat format);
+
+    // Processes one frame. Throws std::invalid_argument for an image that
+    // does not match its format (type, even width for YUYV, even size for Bayer).
+    VisionResult process(const cv::Mat &image, ImageFormat format, std::uint32_t frameNumber, double captureTime_s);
+
+private:
+    void resolveClasses();
+    void identify(const std::vector<Blob> &blobs, DetectionFrame &out) const;
+
+    int m_cameraId;
+    ColorThresholds m_thresholds;
+    CameraCalibration m_calibration;
+    VisionConfig m_config;
+    ColorLut m_lut;
+    RunLengthImage m_runs;
+    cv::Mat m_bgr;    // demosaic buffer
+    cv::Mat m_labels; // morphology / mask view buffer
+    int m_ball = -1, m_blue = -1, m_yellow = -1, m_pink = -1, m_green = -1, m_purple = -1;
+};
+
+} // namespace ssl::vision

@@ -1,0 +1,33 @@
+#pragma once
+
+#include "core/DetectionFrame.h"
+#include "vision/Blob.h"
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace ssl::vision {
+
+// Wall time of each pipeline stage for one frame, milliseconds.
+struct StageTimings
+{
+    double convert_ms = 0.0;  // demosaic (Bayer only)
+    double segment_ms = 0.0;  // table look-up + run-length encoding (+ morphology)
+    double regions_ms = 0.0;  // connected components, areas, centroids
+    double identify_ms = 0.0; // field mapping, patterns, ball, duplicates
+    double total_ms = 0.0;
+};
+
+// What the pipeline made of one frame: the detections (field metres) and
+// what the tuning panel shows (blobs per class, optionally the label image).
+struct VisionResult
+{
+    DetectionFrame detections;
+    StageTimings timings;
+    std::vector<Blob> blobs;  // every blob within its class's area limits
+    int runs = 0;             // run-length segments in the frame
+    cv::Mat labels;           // CV_8U class index + 1 per pixel, when VisionConfig::keepLabels
+};
+
+} // namespace ssl::vision
