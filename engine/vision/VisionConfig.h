@@ -26,7 +26,7 @@ struct VisionConfig
 
     // Plausibility of a blob's area against the area the object would have
     // there (from the calibration): outside [min, max] × expected it is not that object.
-    double minAreaRatio = 0.3;
+    double minAreaRatio = 0.2;
     double maxAreaRatio = 2.5;
     // Two robots closer than this are one (duplicate rejection).
     double duplicateDistance_m = 0.12;
