@@ -8,7 +8,24 @@ namespace ssl::vision {
 
 namespace {
 constexpr std::size_t kTableSize = std::size_t(1) << 24;
+constexpr std::size_t kCoarseCells = std::size_t(1) << 15;
+
+std::vector<std::uint8_t> summarize(const std::vector<std::uint8_t> &table)
+{
+    std::vector<std::uint8_t> cells(kCoarseCells, 0);
+    std::vector<bool> seen(kCoarseCells, false);
+    for (std::uint32_t i = 0; i < kTableSize; ++i) {
+        const std::uint32_t c = ColorLut::coarseIndex(i >> 16, (i >> 8) & 0xff, i & 0xff);
+        if (!seen[c]) {
+            seen[c] = true;
+            cells[c] = table[i];
+        } else if (cells[c] != table[i]) {
+            cells[c] = ColorLut::kMixedCell;
+        }
+    }
+    return cells;
 }
+} // namespace
 
 void ColorLut::compile(const ColorThresholds &thresholds)
 {
@@ -25,6 +42,8 @@ void ColorLut::compile(const ColorThresholds &thresholds)
     }
     m_bgr.clear();
     m_yuyv.clear();
+    m_bgrCoarse.clear();
+    m_yuyvCoarse.clear();
 }
 
 std::uint8_t ColorLut::labelOfYCrCb(std::uint8_t y, std::uint8_t cr, std::uint8_t cb) const
@@ -66,6 +85,7 @@ void ColorLut::buildBgr() const
         for (int i = 0; i < 65536; ++i)
             out[i] = labelOfYCrCb(q[i][0], q[i][1], q[i][2]);
     }
+    m_bgrCoarse = summarize(m_bgr);
 }
 
 void ColorLut::buildYuyv() const
@@ -92,6 +112,7 @@ void ColorLut::buildYuyv() const
                 out[(u << 8) | v] = labelOfYCrCb(q[2 * v][0], q[2 * v][1], q[2 * v][2]);
         }
     }
+    m_yuyvCoarse = summarize(m_yuyv);
 }
 
 } // namespace ssl::vision

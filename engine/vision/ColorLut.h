@@ -42,6 +42,23 @@ public:
     // Throws std::invalid_argument for Bayer (demosaic first).
     const std::uint8_t *table(ImageFormat format) const;
 
+    // A 2^15-entry summary of a table (8 × 8 × 8 colour cells): 0 when no
+    // colour of the cell has a class, the label when all have the same one,
+    // kMixedCell otherwise. Most pixels (carpet, and the inside of the
+    // colour boxes) are decided from this 32 KB table, which stays in cache,
+    // without touching the 16 MB one. Index coarseIndex(a, b, c) in the table's
+    // channel order.
+    static constexpr std::uint8_t kMixedCell = 255;
+    const std::uint8_t *coarse(ImageFormat format) const
+    {
+        table(format);
+        return format == ImageFormat::Yuyv ? m_yuyvCoarse.data() : m_bgrCoarse.data();
+    }
+    static std::uint32_t coarseIndex(std::uint32_t a, std::uint32_t b, std::uint32_t c)
+    {
+        return ((a >> 3) << 10) | ((b >> 3) << 5) | (c >> 3);
+    }
+
     static std::uint32_t bgrIndex(std::uint8_t b, std::uint8_t g, std::uint8_t r)
     {
         return (std::uint32_t(b) << 16) | (std::uint32_t(g) << 8) | r;
@@ -54,6 +71,7 @@ private:
     std::array<std::array<std::uint32_t, 256>, 3> m_masks{};
     int m_classCount = 0;
     mutable std::vector<std::uint8_t> m_bgr, m_yuyv; // empty until first use
+    mutable std::vector<std::uint8_t> m_bgrCoarse, m_yuyvCoarse;
 };
 
 } // namespace ssl::vision

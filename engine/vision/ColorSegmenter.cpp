@@ -41,6 +41,7 @@ void ColorSegmenter::encode(const cv::Mat &image, ImageFormat format, const Colo
 {
     checkInput(image, format);
     const std::uint8_t *table = lut.table(format);
+    const std::uint8_t *coarse = lut.coarse(format);
     out.reset(image.cols, image.rows);
     const int w = image.cols;
     for (int y = 0; y < image.rows; ++y) {
@@ -50,7 +51,10 @@ void ColorSegmenter::encode(const cv::Mat &image, ImageFormat format, const Colo
         int start = 0;
         if (format == ImageFormat::Bgr) {
             for (int x = 0; x < w; ++x, p += 3) {
-                const std::uint8_t c = table[(std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2]];
+                const std::uint32_t b = p[0], g = p[1], r = p[2];
+                std::uint8_t c = coarse[ColorLut::coarseIndex(b, g, r)];
+                if (c == ColorLut::kMixedCell)
+                    c = table[(b << 16) | (g << 8) | r];
                 if (c != prev) {
                     if (prev)
                         out.runs.push_back({y, start, x - 1, prev, 0});
@@ -60,9 +64,14 @@ void ColorSegmenter::encode(const cv::Mat &image, ImageFormat format, const Colo
             }
         } else {
             for (int x = 0; x < w; x += 2, p += 4) {
-                const std::uint32_t uv = (std::uint32_t(p[1]) << 8) | p[3];
-                const std::uint8_t c0 = table[(std::uint32_t(p[0]) << 16) | uv];
-                const std::uint8_t c1 = table[(std::uint32_t(p[2]) << 16) | uv];
+                const std::uint32_t u = p[1], v = p[3];
+                const std::uint32_t uv = (u << 8) | v;
+                std::uint8_t c0 = coarse[ColorLut::coarseIndex(p[0], u, v)];
+                if (c0 == ColorLut::kMixedCell)
+                    c0 = table[(std::uint32_t(p[0]) << 16) | uv];
+                std::uint8_t c1 = coarse[ColorLut::coarseIndex(p[2], u, v)];
+                if (c1 == ColorLut::kMixedCell)
+                    c1 = table[(std::uint32_t(p[2]) << 16) | uv];
                 if (c0 != prev) {
                     if (prev)
                         out.runs.push_back({y, start, x - 1, prev, 0});
