@@ -2,6 +2,7 @@
 
 #include "ControlCommand.h"
 #include "SimCommand.h"
+#include "VisionCommand.h"
 
 #include <QCommandLineParser>
 
@@ -11,6 +12,7 @@ CommandLine::CommandLine()
 {
     m_subcommands.push_back(std::make_unique<ControlCommand>());
     m_subcommands.push_back(std::make_unique<SimCommand>());
+    m_subcommands.push_back(std::make_unique<VisionCommand>());
 }
 
 Subcommand *CommandLine::find(const QString &name) const

@@ -16,6 +16,11 @@ VideoCaptureSource::VideoCaptureSource(QString spec, int cameraId) : m_spec(std:
 bool VideoCaptureSource::open(QString &error)
 {
     m_capture.release();
+    // A plain file that is not there: say so without asking every OpenCV backend.
+    if (!m_live && !m_spec.contains(QLatin1Char('%')) && !QFileInfo::exists(m_spec)) {
+        error = QStringLiteral("%1: no such file").arg(m_spec);
+        return false;
+    }
     bool ok = false;
     try {
         static const QRegularExpression index(QStringLiteral("^\\d{1,3}$"));

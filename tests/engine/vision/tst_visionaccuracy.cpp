@@ -1,5 +1,5 @@
 // Vision accuracy on the synthetic camera with sensor noise, a lighting
-// gradient, vignetting and lens distortion on, against its ground truth, on a
+// gradient and lens distortion on (the issue's conditions), against its ground truth, on a
 // fixed seed: 12 robots + ball placed at random every frame, both cameras of
 // the thesis pair at 780 × 580. Targets (issue 5): position median ≤ 3 mm and
 // p99 ≤ 10 mm, orientation median ≤ 1° and p99 ≤ 3°, id ≥ 99.9 %, no
@@ -22,7 +22,7 @@ using namespace ssl::vision;
 namespace {
 int g_frames = 150;
 
-AccuracyEvaluator::Summary measure(sim::PixelFormat format, int frames, int width, int height)
+AccuracyEvaluator::Summary measure(sim::PixelFormat format, int frames, int width, int height, bool vignetting = false)
 {
     const FieldGeometry field = FieldGeometry::divisionB();
     sim::CameraRig::Options ro;
@@ -33,7 +33,7 @@ AccuracyEvaluator::Summary measure(sim::PixelFormat format, int frames, int widt
     so.field = field;
     so.format = format;
     so.realism.lightingGradient = sim::RealismKnob::on();
-    so.realism.vignetting = sim::RealismKnob::on();
+    so.realism.vignetting.enabled = vignetting;
     so.realism.sensorNoise = sim::RealismKnob::on();
     so.realism.seed = 2024;
     std::vector<sim::SyntheticCamera> cams = sim::SyntheticCamera::fromRig(rig, so);

@@ -1,0 +1,401 @@
+#include "VisionCommand.h"
+
+#include "sim/ScenarioFile.h"
+#include "sim/camera/CameraRig.h"
+#include "sim/camera/SyntheticCamera.h"
+#include "vision/AccuracyEvaluator.h"
+#include "vision/CalibrationFile.h"
+#include "vision/CameraMerger.h"
+#include "vision/FrameSourceFactory.h"
+#include "vision/SimCameraBridge.h"
+#include "vision/SyntheticScene.h"
+#include "vision/ThresholdsFile.h"
+
+#include <QCommandLineParser>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRegularExpression>
+
+#include <cmath>
+#include <map>
+
+namespace ssl::app {
+
+using namespace ssl::vision;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr int kDefaultSimFrames = 100;
+
+QJsonObject frameJson(const VisionResult &r, const ColorThresholds &t)
+{
+    QJsonArray balls, robots;
+    for (const BallDetection &b : r.detections.balls)
+        balls.append(QJsonObject{{"x_m", b.position_m.x()},
+                                 {"y_m", b.position_m.y()},
+                                 {"confidence", b.confidence},
+                                 {"area_px", b.area_px},
+                                 {"pixel", QJsonArray{b.pixel.x(), b.pixel.y()}}});
+    for (const RobotDetection &d : r.detections.robots)
+        robots.append(QJsonObject{{"team", teamName(d.robot.team)},
+                                  {"id", d.robot.id},
+                                  {"x_m", d.position_m.x()},
+                                  {"y_m", d.position_m.y()},
+                                  {"orientation_deg", d.orientation_rad * kRadToDeg},
+                                  {"confidence", d.confidence},
+                                  {"pixel", QJsonArray{d.pixel.x(), d.pixel.y()}}});
+    QJsonObject blobs;
+    for (const ColorClass &c : t.classes)
+        blobs.insert(c.name, 0);
+    for (const Blob &b : r.blobs) {
+        const QString &n = t.classes[std::size_t(b.classIndex)].name;
+        blobs.insert(n, blobs.value(n).toInt() + 1);
+    }
+    const StageTimings &s = r.timings;
+    return QJsonObject{{"frame", static_cast<qint64>(r.detections.frameNumber)},
+                       {"camera", r.detections.cameraId},
+                       {"capture_time_s", r.detections.captureTime_s},
+                       {"timings_ms", QJsonObject{{"convert", s.convert_ms},
+                                                  {"segment", s.segment_ms},
+                                                  {"regions", s.regions_ms},
+                                                  {"identify", s.identify_ms},
+                                                  {"total", s.total_ms}}},
+                       {"blobs", blobs},
+                       {"balls", balls},
+                       {"robots", robots}};
+}
+
+bool parseScheme(const QString &s, PatternScheme &out)
+{
+    if (s == QLatin1String("ssl"))
+        out = PatternScheme::SslStandard;
+    else if (s == QLatin1String("thesis"))
+        out = PatternScheme::Thesis;
+    else
+        return false;
+    return true;
+}
+
+} // namespace
+
+int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Run the vision pipeline (thesis ch. 4) headless. SRC is \"sim\" (the synthetic camera: the thesis's\n"
+        "two cameras over the field, noise + lighting gradient + lens distortion, ground truth), a camera\n"
+        "index (0), a device path (/dev/video0), a video file, an image folder or an image pattern\n"
+        "(img_%04d.png). Prints one JSON line per camera frame and a summary line (with --json)."));
+    p.addHelpOption();
+    p.addOptions({
+        {"source", "Frame source (see above).", "SRC"},
+        {"thresholds", "Colour thresholds file (default: the built-in resources/vision/thresholds.json).", "FILE"},
+        {"calib", "Camera calibration file (required for field positions from a real source; with sim it\n"
+                  "replaces the exact model of the camera with its camera_id).", "FILE"},
+        {"frames", "Frames to process (sim: default 100; others: until the end).", "N"},
+        {"scenario", "sim: scenario name or file; its robots and field are shown (first frame in its poses,\n"
+                     "then placed at random). Default: 12 robots + ball on a Division B field.", "NAME|FILE"},
+        {"seed", "sim: random seed of the placements and the camera noise (default 1).", "N"},
+        {"resolution", "sim: camera resolution WxH (default 780x580).", "WxH", "780x580"},
+        {"format", "sim: pixel format bgr, yuyv or bayer (default bgr).", "FMT", "bgr"},
+        {"realism", "sim: accuracy (noise + lighting gradient; default), typical (every knob) or none.", "KIND", "accuracy"},
+        {"blue-pattern", "Blue team's pattern: ssl or thesis (default ssl).", "P", "ssl"},
+        {"yellow-pattern", "Yellow team's pattern: ssl or thesis (default ssl).", "P", "ssl"},
+        {"json", "Print JSON (one object per frame, then the summary) instead of a text summary."},
+    });
+    const QString me = QStringLiteral("ssl-station vision: ");
+    if (!p.parse(args)) {
+        err << me << p.errorText() << "\n";
+        return 2;
+    }
+    if (p.isSet("help")) {
+        out << p.helpText();
+        return 0;
+    }
+    auto usage = [&](const QString &message) {
+        err << me << message << "\n";
+        return 2;
+    };
+    auto failure = [&](const QString &message) {
+        err << me << message << "\n";
+        return 1;
+    };
+    if (!p.isSet("source"))
+        return usage(QStringLiteral("--source is required (sim, a camera index, a device, a video file or an image folder)"));
+    const QString source = p.value("source");
+    const bool sim = source == QLatin1String("sim");
+    bool ok = true;
+    long long frameLimit = sim ? kDefaultSimFrames : -1;
+    if (p.isSet("frames")) {
+        frameLimit = p.value("frames").toLongLong(&ok);
+        if (!ok || frameLimit < 1 || frameLimit > 100'000'000)
+            return usage(QStringLiteral("--frames must be a positive integer"));
+    }
+    std::uint64_t seed = 1;
+    if (p.isSet("seed")) {
+        const qlonglong s = p.value("seed").toLongLong(&ok);
+        if (!ok || s < 0)
+            return usage(QStringLiteral("--seed must be a non-negative integer"));
+        seed = static_cast<std::uint64_t>(s);
+    }
+    VisionConfig config;
+    if (!parseScheme(p.value("blue-pattern"), config.blueScheme) || !parseScheme(p.value("yellow-pattern"), config.yellowScheme))
+        return usage(QStringLiteral("--blue-pattern / --yellow-pattern must be ssl or thesis"));
+    const auto res = QRegularExpression(QStringLiteral(R"(^(\d{1,5})x(\d{1,5})$)")).match(p.value("resolution"));
+    if (!res.hasMatch())
+        return usage(QStringLiteral("--resolution must look like 780x580"));
+    sim::PixelFormat format = sim::PixelFormat::Bgr;
+    const QString fmt = p.value("format");
+    if (fmt == QLatin1String("yuyv"))
+        format = sim::PixelFormat::Yuyv;
+    else if (fmt == QLatin1String("bayer"))
+        format = sim::PixelFormat::BayerBg;
+    else if (fmt != QLatin1String("bgr"))
+        return usage(QStringLiteral("--format must be bgr, yuyv or bayer"));
+    const QString realism = p.value("realism");
+    if (realism != QLatin1String("accuracy") && realism != QLatin1String("typical") && realism != QLatin1String("none"))
+        return usage(QStringLiteral("--realism must be accuracy, typical or none"));
+    if (!sim) {
+        for (const char *o : {"scenario", "seed"})
+            if (p.isSet(QLatin1String(o)))
+                return usage(QStringLiteral("--%1 only applies to --source sim").arg(QLatin1String(o)));
+    }
+
+    const ThresholdsLoad th = ThresholdsFile::load(p.isSet("thresholds") ? p.value("thresholds") : ThresholdsFile::defaultPath());
+    if (!th.thresholds)
+        return failure(th.error);
+    std::optional<CameraCalibration> calibFile;
+    if (p.isSet("calib")) {
+        const CalibrationLoad c = CalibrationFile::load(p.value("calib"));
+        if (!c.calibration)
+            return failure(c.error);
+        calibFile = c.calibration;
+    }
+    const bool json = p.isSet("json");
+
+    // Per camera: a pipeline and where its frames come from.
+    struct Camera
+    {
+        std::unique_ptr<VisionPipeline> pipeline;
+        std::optional<sim::SyntheticCamera> synthetic;
+        std::unique_ptr<FrameSource> source;
+    };
+    std::vector<Camera> cameras;
+    std::optional<SyntheticScene> scene;
+    std::optional<sim::Scenario> scenario;
+    int width = 0, height = 0;
+    if (sim) {
+        FieldGeometry field = FieldGeometry::divisionB();
+        std::vector<RobotId> ids = SyntheticScene::twelveRobots();
+        bool ball = true;
+        if (p.isSet("scenario")) {
+            QString path = p.value("scenario");
+            if (!path.contains(QLatin1Char('/')) && !path.endsWith(QLatin1String(".json")))
+                path = sim::ScenarioFile::builtInPath(path);
+            const sim::ScenarioLoad load = sim::ScenarioFile::load(path);
+            if (!load.scenario)
+                return failure(load.error);
+            scenario = load.scenario;
+            field = scenario->field;
+            ids.clear();
+            for (const auto &r : scenario->robots)
+                ids.push_back(r.id);
+            ball = scenario->ball.has_value();
+        }
+        width = res.captured(1).toInt();
+        height = res.captured(2).toInt();
+        sim::CameraRig::Options ro;
+        ro.width_px = width;
+        ro.height_px = height;
+        sim::SyntheticCamera::Options so;
+        so.field = field;
+        so.format = format;
+        so.blueScheme = config.blueScheme;
+        so.yellowScheme = config.yellowScheme;
+        if (realism == QLatin1String("typical"))
+            so.realism = sim::CameraRealism::typical(seed);
+        else if (realism == QLatin1String("accuracy")) {
+            so.realism.lightingGradient = sim::RealismKnob::on();
+            so.realism.sensorNoise = sim::RealismKnob::on();
+        }
+        so.realism.seed = seed;
+        try {
+            const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+            for (const auto &c : rig.cameras()) {
+                Camera cam;
+                CameraCalibration calib = SimCameraBridge::calibrationOf(c.id, c.model);
+                if (calibFile && calibFile->cameraId() == c.id)
+                    calib = *calibFile;
+                cam.pipeline = std::make_unique<VisionPipeline>(c.id, *th.thresholds, calib, config);
+                cam.synthetic.emplace(c.id, c.model, so);
+                cameras.push_back(std::move(cam));
+            }
+        } catch (const std::exception &e) {
+            return usage(QString::fromUtf8(e.what()));
+        }
+        scene.emplace(field, ids, ball, seed);
+    } else {
+        Camera cam;
+        cam.source = FrameSourceFactory::create(source);
+        QString error;
+        if (!cam.source->open(error))
+            return failure(error);
+        CameraCalibration calib = calibFile ? *calibFile : CameraCalibration{};
+        if (!calibFile)
+            err << me << "no --calib: blobs are found but not mapped to the field (no detections)\n";
+        cam.pipeline = std::make_unique<VisionPipeline>(calib.cameraId(), *th.thresholds, calib, config);
+        cameras.push_back(std::move(cam));
+    }
+
+    // Build the look-up tables now, not inside the first frame's timing.
+    for (Camera &cam : cameras)
+        cam.pipeline->warmUp(sim ? SimCameraBridge::formatOf(format) : ImageFormat::Bgr);
+    AccuracyEvaluator::Options eo;
+    if (sim) {
+        eo.width_px = width;
+        eo.height_px = height;
+        // Robots whose whole top (0.09 m) is in the image: 0.1 m in pixels at the image centre.
+        const double footprint =
+            cameras.front().pipeline->calibration().pixelFootprint_m2({0.5 * width, 0.5 * height}, config.robotHeight_m);
+        eo.margin_px = footprint > 0.0 ? 0.1 / std::sqrt(footprint) : 0.0;
+    }
+    AccuracyEvaluator accuracy(eo);
+    std::vector<double> total, segment, regions, identify;
+    std::int64_t cameraFrames = 0, robots = 0, balls = 0, mergedRobots = 0, mergedBalls = 0, badFrames = 0;
+    long long frame = 0;
+    QString lastError;
+    for (; frameLimit < 0 || frame < frameLimit; ++frame) {
+        std::vector<DetectionFrame> thisFrame;
+        bool ended = false;
+        sim::WorldTruth world;
+        if (sim) {
+            if (frame == 0 && scenario) {
+                world.time_s = 0.0;
+                for (const auto &r : scenario->robots) {
+                    sim::RobotTruth t;
+                    t.robot = r.id;
+                    t.position_m = r.position_m;
+                    t.orientation_rad = r.orientation_rad;
+                    world.robots.push_back(t);
+                }
+                if (scenario->ball) {
+                    sim::BallTruth b;
+                    b.position_m = {scenario->ball->x(), scenario->ball->y(), b.radius_m};
+                    world.ball = b;
+                }
+            } else {
+                world = scene->next(double(frame) / sim::CameraRig::kDefaultFrameRate_hz);
+            }
+        }
+        for (Camera &cam : cameras) {
+            Frame f;
+            try {
+                if (sim) {
+                    sim::CameraFrame cf = cam.synthetic->render(world, std::uint64_t(frame));
+                    f.image = cf.image;
+                    f.format = SimCameraBridge::formatOf(cf.format);
+                    f.cameraId = cf.cameraId;
+                    f.frameNumber = cf.frameNumber;
+                    f.captureTime_s = cf.captureTime_s;
+                    f.truth = std::move(cf.truth);
+                } else {
+                    QString error;
+                    const FrameSource::Grab g = cam.source->grab(f, error);
+                    if (g == FrameSource::Grab::End) {
+                        ended = true;
+                        break;
+                    }
+                    if (g == FrameSource::Grab::Error) {
+                        err << me << error << "\n";
+                        lastError = error;
+                        ++badFrames;
+                        if (cam.source->isLive())
+                            return failure(error);
+                        continue;
+                    }
+                }
+            } catch (const std::exception &e) {
+                return failure(QString::fromUtf8(e.what()));
+            }
+            VisionResult r;
+            try {
+                r = cam.pipeline->process(f.image, f.format, static_cast<std::uint32_t>(f.frameNumber), f.captureTime_s);
+            } catch (const std::exception &e) {
+                return failure(QStringLiteral("%1: %2").arg(source, QString::fromUtf8(e.what())));
+            }
+            ++cameraFrames;
+            total.push_back(r.timings.total_ms);
+            segment.push_back(r.timings.segment_ms);
+            regions.push_back(r.timings.regions_ms);
+            identify.push_back(r.timings.identify_ms);
+            robots += std::int64_t(r.detections.robots.size());
+            balls += std::int64_t(r.detections.balls.size());
+            if (sim)
+                accuracy.add(r.detections, f.truth);
+            if (json)
+                out << QJsonDocument(frameJson(r, *th.thresholds)).toJson(QJsonDocument::Compact) << "\n";
+            thisFrame.push_back(r.detections);
+        }
+        if (ended)
+            break;
+        const DetectionFrame merged = CameraMerger::merge(thisFrame);
+        mergedRobots += std::int64_t(merged.robots.size());
+        mergedBalls += std::int64_t(merged.balls.size());
+    }
+    auto q = [](const std::vector<double> &v, double quant) { return AccuracyEvaluator::quantile(v, quant); };
+    const double n = cameraFrames ? double(cameraFrames) : 1.0;
+    const double nf = frame ? double(frame) : 1.0;
+    QJsonObject summary{{"source", source},
+                        {"frames", frame},
+                        {"camera_frames", static_cast<qint64>(cameraFrames)},
+                        {"unreadable_frames", static_cast<qint64>(badFrames)},
+                        {"timings_ms", QJsonObject{{"total_median", q(total, 0.5)},
+                                                   {"total_p99", q(total, 0.99)},
+                                                   {"segment_median", q(segment, 0.5)},
+                                                   {"regions_median", q(regions, 0.5)},
+                                                   {"identify_median", q(identify, 0.5)}}},
+                        {"robots_per_camera_frame", double(robots) / n},
+                        {"balls_per_camera_frame", double(balls) / n},
+                        {"merged_robots_per_frame", double(mergedRobots) / nf},
+                        {"merged_balls_per_frame", double(mergedBalls) / nf}};
+    if (sim) {
+        const AccuracyEvaluator::Summary s = accuracy.summary();
+        summary.insert(QStringLiteral("accuracy"),
+                       QJsonObject{{"position_err_mm_median", s.positionMedian_mm},
+                                   {"position_err_mm_p99", s.positionP99_mm},
+                                   {"orientation_err_deg_median", s.orientationMedian_deg},
+                                   {"orientation_err_deg_p99", s.orientationP99_deg},
+                                   {"id_accuracy", s.idAccuracy},
+                                   {"phantoms", static_cast<qint64>(s.phantoms)},
+                                   {"robot_frames", static_cast<qint64>(s.robotFrames)},
+                                   {"ball_frames", static_cast<qint64>(s.ballFrames)},
+                                   {"balls_found", static_cast<qint64>(s.ballsFound)}});
+    }
+    if (!lastError.isEmpty())
+        summary.insert(QStringLiteral("last_error"), lastError);
+    if (json) {
+        out << QJsonDocument(QJsonObject{{"summary", summary}}).toJson(QJsonDocument::Compact) << "\n";
+    } else {
+        out << "Vision on " << source << ": " << frame << " frames (" << cameraFrames << " camera frames), "
+            << QString::number(q(total, 0.5), 'f', 3) << " ms median per camera frame (p99 "
+            << QString::number(q(total, 0.99), 'f', 3) << " ms)\n";
+        out << QStringLiteral("  %1 robots and %2 balls per camera frame\n")
+                   .arg(double(robots) / n, 0, 'f', 2)
+                   .arg(double(balls) / n, 0, 'f', 2);
+        if (sim) {
+            const QJsonObject a = summary.value(QStringLiteral("accuracy")).toObject();
+            out << QStringLiteral("  position error median %1 mm, p99 %2 mm; orientation median %3°, p99 %4°; id %5 %; phantoms %6\n")
+                       .arg(a["position_err_mm_median"].toDouble(), 0, 'f', 2)
+                       .arg(a["position_err_mm_p99"].toDouble(), 0, 'f', 2)
+                       .arg(a["orientation_err_deg_median"].toDouble(), 0, 'f', 2)
+                       .arg(a["orientation_err_deg_p99"].toDouble(), 0, 'f', 2)
+                       .arg(100.0 * a["id_accuracy"].toDouble(), 0, 'f', 3)
+                       .arg(a["phantoms"].toInt());
+        }
+    }
+    return 0;
+}
+
+} // namespace ssl::app
