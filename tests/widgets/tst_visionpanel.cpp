@@ -1,0 +1,199 @@
+// The camera tuning panel offscreen: moving a slider changes the mask,
+// clicking a pixel widens the class (shift-click shrinks it), undo, file
+// load errors keep the last good thresholds, calibration from clicked field
+// points, and the driver on the synthetic camera. With SSL_SCREENSHOT_DIR
+// set it saves vision-panel.png there.
+#include "sim/camera/CameraRig.h"
+#include "vision/CameraImageView.h"
+#include "vision/CameraTuningPanel.h"
+#include "vision/SimCameraBridge.h"
+#include "vision/SyntheticFrameSource.h"
+#include "vision/SyntheticScene.h"
+#include "vision/ThresholdsFile.h"
+#include "vision/VisionPanelDriver.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace ssl;
+using namespace ssl::vision;
+using namespace ssl::widgets;
+
+namespace {
+
+// A green carpet with an orange disc (the ball's nominal colour) and a bluish square.
+VisionSnapshot handMade()
+{
+    VisionSnapshot s;
+    s.image = cv::Mat(120, 160, CV_8UC3, cv::Scalar(45, 115, 35));
+    cv::circle(s.image, {50, 60}, 10, cv::Scalar(15, 110, 250), cv::FILLED);
+    cv::rectangle(s.image, cv::Rect(100, 40, 20, 20), cv::Scalar(150, 120, 90), cv::FILLED);
+    return s;
+}
+
+cv::Vec3b ycrcbAt(const cv::Mat &bgr, int x, int y)
+{
+    cv::Mat one = bgr(cv::Rect(x, y, 1, 1)), out;
+    cv::cvtColor(one, out, cv::COLOR_BGR2YCrCb);
+    return out.at<cv::Vec3b>(0, 0);
+}
+
+} // namespace
+
+class TstVisionPanel : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void sliderChangesTheMask()
+    {
+        CameraTuningPanel panel;
+        panel.resize(1100, 640);
+        panel.show();
+        const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
+        panel.setThresholds(t);
+        panel.showSnapshot(handMade());
+        panel.selectClass(t.indexOf(classnames::ball()));
+        panel.setMaskView(true);
+        // The disc of radius 10 px: cv::circle fills 317 pixels (counted independently below).
+        cv::Mat disc = cv::Mat::zeros(120, 160, CV_8U);
+        cv::circle(disc, {50, 60}, 10, cv::Scalar(255), cv::FILLED);
+        QCOMPARE(cv::countNonZero(panel.mask()), cv::countNonZero(disc));
+        QSignalSpy spy(&panel, &CameraTuningPanel::thresholdsChanged);
+        // Orange's Y is 141 (0.299·250 + 0.587·110 + 0.114·15): a Y floor above it empties the mask.
+        panel.slider(ColorClass::Y, false)->setValue(150);
+        QCOMPARE(cv::countNonZero(panel.mask()), 0);
+        QCOMPARE(spy.count(), 1);
+        const ColorThresholds sent = spy.last().at(0).value<ColorThresholds>();
+        QCOMPARE(int(sent.find(classnames::ball())->low[ColorClass::Y]), 150);
+        QVERIFY(panel.undo());
+        QCOMPARE(cv::countNonZero(panel.mask()), cv::countNonZero(disc));
+    }
+
+    void clickingWidensAndShiftClickExcludes()
+    {
+        CameraTuningPanel panel;
+        panel.resize(1100, 640);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
+        panel.setThresholds(t);
+        const VisionSnapshot s = handMade();
+        panel.showSnapshot(s);
+        const int blue = t.indexOf(classnames::blue());
+        panel.selectClass(blue);
+        // The bluish square (BGR 150, 120, 90: Y 114, Cb 128 + 0.564·(150 − 114) = 148) is below blue's Cb 158.
+        const cv::Vec3b c = ycrcbAt(s.image, 110, 50);
+        QVERIFY(!panel.thresholds().classes[std::size_t(blue)].contains(c[0], c[1], c[2]));
+        // Click it on the widget.
+        const QPoint at = panel.view()->toWidget({110, 50}).toPoint();
+        QTest::mouseClick(panel.view(), Qt::LeftButton, Qt::NoModifier, at);
+        QVERIFY(panel.thresholds().classes[std::size_t(blue)].contains(c[0], c[1], c[2]));
+        panel.setMaskView(true);
+        QCOMPARE(cv::countNonZero(panel.mask()(cv::Rect(100, 40, 20, 20))), 400);
+        // Shift-click excludes it again.
+        QTest::mouseClick(panel.view(), Qt::LeftButton, Qt::ShiftModifier, at);
+        QVERIFY(!panel.thresholds().classes[std::size_t(blue)].contains(c[0], c[1], c[2]));
+        // A dragged box over the disc widens orange by all of its colours (one here).
+        panel.selectClass(t.indexOf(classnames::ball()));
+        panel.sample(QRect(45, 55, 10, 10), false);
+        const cv::Vec3b o = ycrcbAt(s.image, 50, 60);
+        QVERIFY(panel.thresholds().find(classnames::ball())->contains(o[0], o[1], o[2]));
+        panel.revert();
+        QVERIFY(panel.thresholds() == t);
+    }
+
+    void filesAndBadInput()
+    {
+        CameraTuningPanel panel;
+        const ColorThresholds before = panel.thresholds();
+        QTemporaryDir dir;
+        QFile bad(dir.filePath("bad.json"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("{\"format\": 3}");
+        bad.close();
+        QVERIFY(!panel.loadThresholds(bad.fileName()));
+        QVERIFY(panel.statusText().contains("bad.json"));
+        QVERIFY(panel.thresholds() == before);
+        panel.selectClass(0);
+        panel.slider(ColorClass::Cr, true)->setValue(200);
+        const QString path = dir.filePath("t.json");
+        QVERIFY(panel.saveThresholds(path));
+        CameraTuningPanel other;
+        QVERIFY(other.loadThresholds(path));
+        QVERIFY(other.thresholds() == panel.thresholds());
+    }
+
+    void calibrationFromClickedPoints()
+    {
+        sim::CameraRig::Options ro;
+        ro.width_px = 780;
+        ro.height_px = 580;
+        const FieldGeometry field = FieldGeometry::divisionB();
+        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        const CameraCalibration truth = SimCameraBridge::calibrationOf(0, rig.camera(0));
+        CameraTuningPanel panel;
+        panel.setCalibration(CameraCalibration(0, truth.intrinsics()));
+        QSignalSpy spy(&panel, &CameraTuningPanel::calibrationChanged);
+        for (const Eigen::Vector3d &p : {Eigen::Vector3d(-4.5, -3, 0), Eigen::Vector3d(-4.5, 3, 0), Eigen::Vector3d(0, -3, 0),
+                                         Eigen::Vector3d(0, 3, 0), Eigen::Vector3d(-3.5, -1, 0)}) {
+            const auto px = rig.camera(0).project(p);
+            panel.addCalibrationPoint(p, QPointF(px->x(), px->y()));
+        }
+        QVERIFY(panel.fitCalibration());
+        QCOMPARE(spy.count(), 1);
+        QVERIFY(panel.reprojectionError_px() < 0.01); // exact clicks
+        QVERIFY((panel.calibration().cameraPosition() - truth.cameraPosition()).norm() < 1e-3);
+    }
+
+    void driverOnTheSyntheticCamera()
+    {
+        sim::CameraRig::Options ro;
+        ro.width_px = 780;
+        ro.height_px = 580;
+        const FieldGeometry field = FieldGeometry::divisionB();
+        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        sim::SyntheticCamera::Options so;
+        so.field = field;
+        so.realism.lightingGradient = so.realism.sensorNoise = sim::RealismKnob::on();
+        auto scene = std::make_shared<SyntheticScene>(field, SyntheticScene::twelveRobots(), true, 5);
+        const sim::WorldTruth world = scene->next();
+        const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
+        CameraTuningPanel panel;
+        panel.resize(1180, 760);
+        panel.setField(field);
+        VisionPipeline pipeline(0, t, SimCameraBridge::calibrationOf(0, rig.camera(0)));
+        pipeline.warmUp(ImageFormat::Bgr);
+        VisionPanelDriver driver(&panel,
+                                 std::make_unique<SyntheticFrameSource>(sim::SyntheticCamera(0, rig.camera(0), so),
+                                                                        [world](std::uint64_t) { return world; }, 0, 30.0),
+                                 std::move(pipeline));
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        // (tick() has a side effect: QTRY_* evaluates its condition once more at the end.)
+        bool shown = false;
+        QTRY_VERIFY_WITH_TIMEOUT(shown = shown || driver.tick(), 5000);
+        panel.selectClass(t.indexOf(classnames::blue()));
+        // A change in the panel reaches the driver's pipeline.
+        panel.slider(ColorClass::Cb, false)->setValue(170);
+        QCOMPARE(int(driver.pipeline().thresholds().find(classnames::blue())->low[ColorClass::Cb]), 170);
+        panel.undo();
+        shown = false;
+        QTRY_VERIFY_WITH_TIMEOUT(shown = shown || driver.tick(), 5000);
+        QCOMPARE(driver.framesShown(), 2);
+        const QByteArray dirEnv = qgetenv("SSL_SCREENSHOT_DIR");
+        if (!dirEnv.isEmpty()) {
+            // One more frame, so the status shows steady timings (not the table rebuild after the edit).
+            shown = false;
+            QTRY_VERIFY_WITH_TIMEOUT(shown = shown || driver.tick(), 5000);
+            panel.selectClass(t.indexOf(classnames::pink()));
+            QVERIFY(panel.grab().save(QDir(QString::fromLocal8Bit(dirEnv)).filePath("vision-panel.png")));
+        }
+    }
+};
+
+QTEST_MAIN(TstVisionPanel)
+#include "tst_visionpanel.moc"

@@ -1,0 +1,476 @@
+#include "vision/CameraTuningPanel.h"
+
+#include "vision/CameraImageView.h"
+#include "vision/ThresholdsFile.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace ssl::widgets {
+
+using namespace ssl::vision;
+
+namespace {
+const char *const kChannelNames[3] = {"Y", "Cr", "Cb"};
+constexpr int kFieldModelSamples = 24; // per line segment (distortion bends them)
+constexpr std::size_t kMaxUndo = 100;
+} // namespace
+
+CameraTuningPanel::CameraTuningPanel(QWidget *parent) : QWidget(parent)
+{
+    qRegisterMetaType<ColorThresholds>();
+    qRegisterMetaType<CameraCalibration>();
+    qRegisterMetaType<VisionSnapshot>();
+    buildUi();
+    const ThresholdsLoad load = ThresholdsFile::load(ThresholdsFile::defaultPath());
+    if (load.thresholds) {
+        m_thresholds = m_saved = *load.thresholds;
+        m_path.clear();
+    }
+    refreshClassControls();
+}
+
+void CameraTuningPanel::buildUi()
+{
+    m_view = new CameraImageView(this);
+    connect(m_view, &CameraImageView::sampled, this, &CameraTuningPanel::onSampled);
+
+    m_classes = new QListWidget(this);
+    m_classes->setMaximumHeight(150);
+    connect(m_classes, &QListWidget::currentRowChanged, this, [this] {
+        refreshClassControls();
+        refreshMask();
+    });
+
+    auto *grid = new QGridLayout;
+    for (int ch = 0; ch < 3; ++ch) {
+        for (int hi = 0; hi < 2; ++hi) {
+            const std::size_t i = std::size_t(2 * ch + hi);
+            auto *label = new QLabel(QStringLiteral("%1 %2").arg(QLatin1String(kChannelNames[ch]), hi ? tr("high") : tr("low")), this);
+            m_sliders[i] = new QSlider(Qt::Horizontal, this);
+            m_sliders[i]->setRange(0, 255);
+            m_spins[i] = new QSpinBox(this);
+            m_spins[i]->setRange(0, 255);
+            grid->addWidget(label, int(i), 0);
+            grid->addWidget(m_sliders[i], int(i), 1);
+            grid->addWidget(m_spins[i], int(i), 2);
+            connect(m_sliders[i], &QSlider::valueChanged, m_spins[i], &QSpinBox::setValue);
+            connect(m_spins[i], qOverload<int>(&QSpinBox::valueChanged), m_sliders[i], &QSlider::setValue);
+            connect(m_spins[i], qOverload<int>(&QSpinBox::valueChanged), this, [this, ch, hi](int v) {
+                const int k = selectedClass();
+                if (m_updating || k < 0)
+                    return;
+                ColorThresholds next = m_thresholds;
+                ColorClass &c = next.classes[std::size_t(k)];
+                (hi ? c.high : c.low)[std::size_t(ch)] = static_cast<std::uint8_t>(v);
+                if (c != m_thresholds.classes[std::size_t(k)])
+                    applyEdit(next);
+            });
+        }
+    }
+
+    m_maskBox = new QCheckBox(tr("Mask of the selected class"), this);
+    connect(m_maskBox, &QCheckBox::toggled, this, &CameraTuningPanel::setMaskView);
+    m_overlayBox = new QCheckBox(tr("Overlays"), this);
+    m_overlayBox->setChecked(true);
+    connect(m_overlayBox, &QCheckBox::toggled, m_view, &CameraImageView::setOverlays);
+
+    m_undoButton = new QPushButton(tr("Undo"), this);
+    connect(m_undoButton, &QPushButton::clicked, this, [this] { undo(); });
+    auto *load = new QPushButton(tr("Load…"), this);
+    connect(load, &QPushButton::clicked, this, [this] {
+        const QString f = QFileDialog::getOpenFileName(this, tr("Load thresholds"), QString(), tr("JSON (*.json)"));
+        if (!f.isEmpty())
+            loadThresholds(f);
+    });
+    auto *save = new QPushButton(tr("Save…"), this);
+    connect(save, &QPushButton::clicked, this, [this] {
+        const QString f = QFileDialog::getSaveFileName(this, tr("Save thresholds"), m_path, tr("JSON (*.json)"));
+        if (!f.isEmpty())
+            saveThresholds(f);
+    });
+    auto *revertButton = new QPushButton(tr("Revert"), this);
+    connect(revertButton, &QPushButton::clicked, this, &CameraTuningPanel::revert);
+    auto *buttons = new QHBoxLayout;
+    for (QPushButton *b : {m_undoButton, load, save, revertButton})
+        buttons->addWidget(b);
+
+    m_calibBox = new QCheckBox(tr("Calibration mode"), this);
+    connect(m_calibBox, &QCheckBox::toggled, this, &CameraTuningPanel::setCalibrationMode);
+    m_fieldPoint = new QComboBox(this);
+    for (const auto &fp : fieldPoints())
+        m_fieldPoint->addItem(fp.first);
+    auto *fit = new QPushButton(tr("Fit"), this);
+    connect(fit, &QPushButton::clicked, this, [this] { fitCalibration(); });
+    auto *clear = new QPushButton(tr("Clear points"), this);
+    connect(clear, &QPushButton::clicked, this, [this] {
+        m_calibField.clear();
+        m_calibPixels.clear();
+        m_view->setClickedPoints({});
+    });
+    m_calibLabel = new QLabel(tr("click field points on the image, then Fit"), this);
+    m_calibLabel->setWordWrap(true);
+    auto *calibRow = new QHBoxLayout;
+    calibRow->addWidget(m_fieldPoint, 1);
+    calibRow->addWidget(fit);
+    calibRow->addWidget(clear);
+
+    m_cameraLabel = new QLabel(tr("no camera"), this);
+    m_cameraLabel->setWordWrap(true);
+    m_statusLabel = new QLabel(this);
+    m_statusLabel->setWordWrap(true);
+
+    auto *side = new QVBoxLayout;
+    auto *title = new QLabel(tr("<b>Colour classes</b> — click or drag on the image to widen, shift-click to exclude"), this);
+    title->setWordWrap(true);
+    side->addWidget(title);
+    side->addWidget(m_classes);
+    side->addLayout(grid);
+    side->addWidget(m_maskBox);
+    side->addWidget(m_overlayBox);
+    side->addLayout(buttons);
+    side->addSpacing(8);
+    side->addWidget(m_calibBox);
+    side->addLayout(calibRow);
+    side->addWidget(m_calibLabel);
+    side->addSpacing(8);
+    side->addWidget(new QLabel(tr("<b>Camera</b>"), this));
+    side->addWidget(m_cameraLabel);
+    side->addStretch(1);
+    side->addWidget(m_statusLabel);
+    auto *sideWidget = new QWidget(this);
+    sideWidget->setLayout(side);
+    sideWidget->setFixedWidth(340);
+
+    auto *layout = new QHBoxLayout(this);
+    layout->addWidget(m_view, 1);
+    layout->addWidget(sideWidget);
+}
+
+int CameraTuningPanel::selectedClass() const
+{
+    const int row = m_classes->currentRow();
+    return row >= 0 && row < int(m_thresholds.classes.size()) ? row : -1;
+}
+
+void CameraTuningPanel::selectClass(int index)
+{
+    m_classes->setCurrentRow(index);
+}
+
+void CameraTuningPanel::setThresholds(const ColorThresholds &thresholds)
+{
+    m_thresholds = m_saved = thresholds;
+    m_undo.clear();
+    refreshClassControls();
+    refreshMask();
+}
+
+void CameraTuningPanel::setCalibration(const CameraCalibration &calibration)
+{
+    m_calibration = calibration;
+    m_view->setCalibration(calibration);
+    updateFieldModel();
+}
+
+void CameraTuningPanel::applyEdit(const ColorThresholds &next)
+{
+    m_undo.push_back(m_thresholds);
+    if (m_undo.size() > kMaxUndo)
+        m_undo.erase(m_undo.begin());
+    m_thresholds = next;
+    refreshClassControls();
+    refreshMask();
+    Q_EMIT thresholdsChanged(m_thresholds);
+}
+
+bool CameraTuningPanel::undo()
+{
+    if (m_undo.empty())
+        return false;
+    m_thresholds = m_undo.back();
+    m_undo.pop_back();
+    refreshClassControls();
+    refreshMask();
+    Q_EMIT thresholdsChanged(m_thresholds);
+    return true;
+}
+
+void CameraTuningPanel::revert()
+{
+    if (m_thresholds == m_saved)
+        return;
+    applyEdit(m_saved);
+    m_status = tr("reverted to the last loaded or saved thresholds");
+    m_statusLabel->setText(m_status);
+}
+
+bool CameraTuningPanel::loadThresholds(const QString &path)
+{
+    const ThresholdsLoad load = ThresholdsFile::load(path);
+    if (!load.thresholds) {
+        m_status = load.error; // the last good thresholds stay
+        m_statusLabel->setText(m_status);
+        return false;
+    }
+    m_path = path;
+    m_saved = *load.thresholds;
+    applyEdit(*load.thresholds);
+    m_status = tr("loaded %1").arg(path);
+    m_statusLabel->setText(m_status);
+    return true;
+}
+
+bool CameraTuningPanel::saveThresholds(const QString &path)
+{
+    const QString error = ThresholdsFile::save(m_thresholds, path);
+    if (!error.isEmpty()) {
+        m_status = error;
+        m_statusLabel->setText(m_status);
+        return false;
+    }
+    m_path = path;
+    m_saved = m_thresholds;
+    m_status = tr("saved %1").arg(path);
+    m_statusLabel->setText(m_status);
+    return true;
+}
+
+QString CameraTuningPanel::statusText() const
+{
+    return m_status;
+}
+
+void CameraTuningPanel::refreshClassControls()
+{
+    m_updating = true;
+    const int row = m_classes->currentRow();
+    if (m_classes->count() != int(m_thresholds.classes.size())) {
+        m_classes->clear();
+        for (const ColorClass &c : m_thresholds.classes) {
+            auto *item = new QListWidgetItem(c.name, m_classes);
+            QPixmap swatch(12, 12);
+            swatch.fill(QColor(c.displayRgb[0], c.displayRgb[1], c.displayRgb[2]));
+            item->setIcon(QIcon(swatch));
+        }
+        m_classes->setCurrentRow(row >= 0 && row < m_classes->count() ? row : 0);
+    }
+    const int k = selectedClass();
+    for (std::size_t i = 0; i < 6; ++i) {
+        const bool hi = i % 2 == 1;
+        const std::size_t ch = i / 2;
+        const int v = k < 0 ? 0 : (hi ? m_thresholds.classes[std::size_t(k)].high : m_thresholds.classes[std::size_t(k)].low)[ch];
+        m_spins[i]->setValue(v);
+        m_sliders[i]->setValue(v);
+        m_spins[i]->setEnabled(k >= 0);
+        m_sliders[i]->setEnabled(k >= 0);
+    }
+    m_undoButton->setEnabled(!m_undo.empty());
+    m_updating = false;
+}
+
+void CameraTuningPanel::refreshMask()
+{
+    const int k = selectedClass();
+    if (m_snapshot.image.empty() || k < 0) {
+        m_mask.release();
+    } else {
+        // Just the selected class, so a box shows whether or not a class before it claims the colours.
+        ColorThresholds one;
+        one.classes = {m_thresholds.classes[std::size_t(k)]};
+        cv::Mat ycrcb;
+        cv::cvtColor(m_snapshot.image, ycrcb, cv::COLOR_BGR2YCrCb);
+        const ColorClass &c = one.classes.front();
+        cv::inRange(ycrcb, cv::Scalar(c.low[0], c.low[1], c.low[2]), cv::Scalar(c.high[0], c.high[1], c.high[2]), m_mask);
+    }
+    m_view->setMask(m_maskBox->isChecked() ? m_mask : cv::Mat());
+}
+
+void CameraTuningPanel::setMaskView(bool on)
+{
+    if (m_maskBox->isChecked() != on)
+        m_maskBox->setChecked(on);
+    m_view->setMask(on ? m_mask : cv::Mat());
+}
+
+void CameraTuningPanel::showSnapshot(const VisionSnapshot &snapshot)
+{
+    m_snapshot = snapshot;
+    m_view->setSnapshot(snapshot, m_thresholds);
+    const StageTimings &t = snapshot.result.timings;
+    const CaptureWorker::Status &s = snapshot.status;
+    const char *state = "";
+    switch (s.state) {
+    case CaptureWorker::Status::State::Starting: state = "starting"; break;
+    case CaptureWorker::Status::State::Running: state = "running"; break;
+    case CaptureWorker::Status::State::Retrying: state = "retrying"; break;
+    case CaptureWorker::Status::State::Ended: state = "ended"; break;
+    case CaptureWorker::Status::State::Stopped: state = "stopped"; break;
+    }
+    QString text = tr("camera %1: %2, %3 fps, %4 frames, %5 dropped\n"
+                      "ms: convert %6, segment %7, regions %8, identify %9, total %10\n"
+                      "%11 blobs, %12 robots, %13 balls")
+                       .arg(snapshot.cameraId)
+                       .arg(QLatin1String(state))
+                       .arg(s.fps, 0, 'f', 1)
+                       .arg(s.frames)
+                       .arg(s.dropped)
+                       .arg(t.convert_ms, 0, 'f', 2)
+                       .arg(t.segment_ms, 0, 'f', 2)
+                       .arg(t.regions_ms, 0, 'f', 2)
+                       .arg(t.identify_ms, 0, 'f', 2)
+                       .arg(t.total_ms, 0, 'f', 2)
+                       .arg(snapshot.result.blobs.size())
+                       .arg(snapshot.result.detections.robots.size())
+                       .arg(snapshot.result.detections.balls.size());
+    if (!s.lastError.isEmpty())
+        text += tr("\nlast error: %1").arg(s.lastError);
+    m_cameraLabel->setText(text);
+    refreshMask();
+}
+
+void CameraTuningPanel::sample(const QRect &box, bool exclude)
+{
+    const int k = selectedClass();
+    if (k < 0 || m_snapshot.image.empty())
+        return;
+    const double s = m_snapshot.scale > 0.0 ? m_snapshot.scale : 1.0;
+    const cv::Rect bounds(0, 0, m_snapshot.image.cols, m_snapshot.image.rows);
+    const cv::Rect r = cv::Rect(int(std::floor(box.left() * s)), int(std::floor(box.top() * s)),
+                                std::max(1, int(std::lround(box.width() * s))), std::max(1, int(std::lround(box.height() * s)))) &
+                       bounds;
+    if (r.empty())
+        return;
+    cv::Mat ycrcb;
+    cv::cvtColor(m_snapshot.image(r), ycrcb, cv::COLOR_BGR2YCrCb);
+    ColorThresholds next = m_thresholds;
+    ColorClass &c = next.classes[std::size_t(k)];
+    for (int y = 0; y < ycrcb.rows; ++y)
+        for (int x = 0; x < ycrcb.cols; ++x) {
+            const cv::Vec3b v = ycrcb.at<cv::Vec3b>(y, x);
+            if (exclude)
+                c.exclude(v[0], v[1], v[2]);
+            else
+                c.widen(v[0], v[1], v[2]);
+        }
+    if (next != m_thresholds) {
+        applyEdit(next);
+        m_status = tr("%1 %2 by %3 pixel(s)").arg(c.name, exclude ? tr("shrunk") : tr("widened")).arg(r.area());
+        m_statusLabel->setText(m_status);
+    }
+}
+
+void CameraTuningPanel::onSampled(const QRect &box, Qt::KeyboardModifiers modifiers)
+{
+    if (m_calibrating) {
+        const int i = m_fieldPoint->currentIndex();
+        const auto points = fieldPoints();
+        if (i < 0 || i >= int(points.size()))
+            return;
+        addCalibrationPoint(points[std::size_t(i)].second, box.center());
+        m_fieldPoint->setCurrentIndex((i + 1) % m_fieldPoint->count());
+        return;
+    }
+    sample(box, modifiers.testFlag(Qt::ShiftModifier));
+}
+
+void CameraTuningPanel::setCalibrationMode(bool on)
+{
+    m_calibrating = on;
+    if (m_calibBox->isChecked() != on)
+        m_calibBox->setChecked(on);
+    updateFieldModel();
+}
+
+void CameraTuningPanel::addCalibrationPoint(const Eigen::Vector3d &field, const QPointF &pixel)
+{
+    m_calibField.push_back(field);
+    m_calibPixels.emplace_back(pixel.x(), pixel.y());
+    std::vector<QPointF> shown;
+    for (const auto &p : m_calibPixels)
+        shown.emplace_back(p.x(), p.y());
+    m_view->setClickedPoints(shown);
+    m_calibLabel->setText(tr("%1 point(s) clicked").arg(m_calibPixels.size()));
+}
+
+bool CameraTuningPanel::fitCalibration()
+{
+    QString error;
+    CameraCalibration next = m_calibration;
+    const auto rms = next.fitExtrinsics(m_calibField, m_calibPixels, &error);
+    if (!rms) {
+        m_calibLabel->setText(tr("fit failed: %1").arg(error)); // the old calibration stays
+        return false;
+    }
+    m_reprojection_px = *rms;
+    m_calibration = next;
+    m_view->setCalibration(next);
+    m_calibLabel->setText(tr("fitted on %1 points: reprojection error %2 px (RMS)")
+                              .arg(m_calibPixels.size())
+                              .arg(*rms, 0, 'f', 2));
+    updateFieldModel();
+    Q_EMIT calibrationChanged(m_calibration.cameraId(), m_calibration);
+    return true;
+}
+
+std::vector<std::pair<QString, Eigen::Vector3d>> CameraTuningPanel::fieldPoints() const
+{
+    const double hl = m_field.halfLength(), hw = m_field.halfWidth();
+    const double d = m_field.defenseAreaDepth_m, w = 0.5 * m_field.defenseAreaWidth_m;
+    std::vector<std::pair<QString, Eigen::Vector3d>> out{
+        {tr("corner −x −y"), {-hl, -hw, 0}},     {tr("corner −x +y"), {-hl, hw, 0}},
+        {tr("halfway −y"), {0, -hw, 0}},         {tr("halfway +y"), {0, hw, 0}},
+        {tr("corner +x −y"), {hl, -hw, 0}},      {tr("corner +x +y"), {hl, hw, 0}},
+        {tr("centre"), {0, 0, 0}},               {tr("defence −x, −y front"), {-hl + d, -w, 0}},
+        {tr("defence −x, +y front"), {-hl + d, w, 0}}, {tr("defence +x, −y front"), {hl - d, -w, 0}},
+        {tr("defence +x, +y front"), {hl - d, w, 0}},
+    };
+    return out;
+}
+
+void CameraTuningPanel::updateFieldModel()
+{
+    std::vector<std::vector<QPointF>> lines;
+    if (m_calibration.isValid()) {
+        auto addLine = [&](const std::vector<Eigen::Vector2d> &pts) {
+            std::vector<QPointF> poly;
+            for (const auto &p : pts) {
+                const auto px = m_calibration.fieldToPixel({p.x(), p.y(), 0.0});
+                if (px)
+                    poly.emplace_back(px->x(), px->y());
+            }
+            if (poly.size() > 1)
+                lines.push_back(poly);
+        };
+        for (const auto &s : m_field.lineSegments()) {
+            std::vector<Eigen::Vector2d> pts;
+            for (int i = 0; i <= kFieldModelSamples; ++i)
+                pts.push_back(s.a + (s.b - s.a) * (double(i) / kFieldModelSamples));
+            addLine(pts);
+        }
+        for (const auto &a : m_field.arcs()) {
+            std::vector<Eigen::Vector2d> pts;
+            for (int i = 0; i <= 4 * kFieldModelSamples; ++i) {
+                const double t = a.from_rad + (a.to_rad - a.from_rad) * i / (4.0 * kFieldModelSamples);
+                pts.push_back(a.center + a.radius_m * Eigen::Vector2d(std::cos(t), std::sin(t)));
+            }
+            addLine(pts);
+        }
+    }
+    m_view->setFieldModel(lines);
+}
+
+} // namespace ssl::widgets

@@ -1,0 +1,116 @@
+#pragma once
+
+#include "core/FieldGeometry.h"
+#include "vision/CameraCalibration.h"
+#include "vision/ColorThresholds.h"
+#include "vision/VisionSnapshot.h"
+
+#include <QMetaType>
+#include <QWidget>
+
+#include <array>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+
+namespace ssl::widgets {
+
+class CameraImageView;
+
+// Camera and colour-threshold tuning (thesis 4.2.1; ssl-vision's way of
+// sampling colours by clicking the image). Shows the frames handed to
+// showSnapshot() — it never owns the engine — with overlays or one class's
+// mask (thesis Fig. 4.4), edits each class's Y/Cr/Cb low/high with sliders
+// and spin boxes, widens a class by clicking or dragging a box on the image
+// (shift: exclude), has undo, save, load and revert, and a calibration mode
+// (the field model over the image, click field points, fit, reprojection
+// error). Every change is emitted as a whole value (thresholdsChanged,
+// calibrationChanged) for the engine to apply from its next frame.
+class CameraTuningPanel : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit CameraTuningPanel(QWidget *parent = nullptr);
+
+    const vision::ColorThresholds &thresholds() const { return m_thresholds; }
+    const vision::CameraCalibration &calibration() const { return m_calibration; }
+    int selectedClass() const;
+    void selectClass(int index);
+    void setField(const FieldGeometry &field) { m_field = field; updateFieldModel(); }
+
+    // The mask view: pixels of the selected class in the last frame, under
+    // the panel's current thresholds (CV_8U 0/255; empty without a frame).
+    const cv::Mat &mask() const { return m_mask; }
+    void setMaskView(bool on);
+
+    // Sampling, in camera pixels: widen (or, with exclude, shrink) the
+    // selected class by the colours of the box.
+    void sample(const QRect &imageBox, bool exclude);
+    bool undo();
+    bool loadThresholds(const QString &path);
+    bool saveThresholds(const QString &path);
+    void revert(); // back to the last loaded/saved thresholds
+    QString statusText() const;
+
+    // Calibration mode: clicks assign the selected field point's pixel.
+    void setCalibrationMode(bool on);
+    void addCalibrationPoint(const Eigen::Vector3d &field, const QPointF &pixel);
+    // solvePnP over the clicked points; false (reason in the status) when it cannot.
+    bool fitCalibration();
+    double reprojectionError_px() const { return m_reprojection_px; }
+
+    CameraImageView *view() const { return m_view; }
+    QSlider *slider(int channel, bool high) const { return m_sliders[std::size_t(2 * channel + (high ? 1 : 0))]; }
+
+public Q_SLOTS:
+    void showSnapshot(const ssl::vision::VisionSnapshot &snapshot);
+    void setThresholds(const ssl::vision::ColorThresholds &thresholds);
+    void setCalibration(const ssl::vision::CameraCalibration &calibration);
+
+Q_SIGNALS:
+    void thresholdsChanged(const ssl::vision::ColorThresholds &thresholds);
+    void calibrationChanged(int cameraId, const ssl::vision::CameraCalibration &calibration);
+
+private:
+    void buildUi();
+    void applyEdit(const vision::ColorThresholds &next); // push undo, emit, refresh
+    void refreshClassControls();
+    void refreshMask();
+    void updateFieldModel();
+    void onSampled(const QRect &box, Qt::KeyboardModifiers modifiers);
+    std::vector<std::pair<QString, Eigen::Vector3d>> fieldPoints() const;
+
+    vision::ColorThresholds m_thresholds, m_saved;
+    std::vector<vision::ColorThresholds> m_undo;
+    vision::CameraCalibration m_calibration;
+    vision::VisionSnapshot m_snapshot;
+    FieldGeometry m_field = FieldGeometry::divisionB();
+    cv::Mat m_mask;
+    QString m_path, m_status;
+    bool m_updating = false;
+    bool m_calibrating = false;
+    std::vector<Eigen::Vector3d> m_calibField;
+    std::vector<Eigen::Vector2d> m_calibPixels;
+    double m_reprojection_px = -1.0;
+
+    CameraImageView *m_view = nullptr;
+    QListWidget *m_classes = nullptr;
+    std::array<QSlider *, 6> m_sliders{};
+    std::array<QSpinBox *, 6> m_spins{};
+    QCheckBox *m_maskBox = nullptr, *m_overlayBox = nullptr, *m_calibBox = nullptr;
+    QComboBox *m_fieldPoint = nullptr;
+    QLabel *m_statusLabel = nullptr, *m_cameraLabel = nullptr, *m_calibLabel = nullptr;
+    QPushButton *m_undoButton = nullptr;
+};
+
+} // namespace ssl::widgets
+
+Q_DECLARE_METATYPE(ssl::vision::ColorThresholds)
+Q_DECLARE_METATYPE(ssl::vision::CameraCalibration)
+Q_DECLARE_METATYPE(ssl::vision::VisionSnapshot)
