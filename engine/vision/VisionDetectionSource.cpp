@@ -44,7 +44,7 @@ std::vector<DetectionFrame> VisionDetectionSource::takeDetections()
 void VisionDetectionSource::setThresholds(const ColorThresholds &thresholds)
 {
     for (Camera &c : m_cameras)
-        c.pipeline->setThresholds(thresholds);
+        c.pipeline->setThresholdsInBackground(thresholds); // no stall in the engine loop
 }
 
 void VisionDetectionSource::setConfig(const VisionConfig &config)

@@ -30,7 +30,8 @@ public:
     QString sourceName() const override { return QStringLiteral("vision"); }
     std::vector<DetectionFrame> takeDetections() override;
 
-    // All cameras (the panel sends new thresholds as a whole).
+    // All cameras (the panel sends new thresholds as a whole); the tables are
+    // rebuilt off the engine thread and used from the first frame after.
     void setThresholds(const ColorThresholds &thresholds);
     void setConfig(const VisionConfig &config);
     // False for an unknown camera id.

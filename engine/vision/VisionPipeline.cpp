@@ -43,6 +43,19 @@ void VisionPipeline::setThresholds(const ColorThresholds &thresholds)
     resolveClasses();
 }
 
+void VisionPipeline::setThresholdsInBackground(const ColorThresholds &thresholds)
+{
+    if (thresholds.classes.size() > std::size_t(ColorThresholds::kMaxClasses))
+        throw std::invalid_argument("VisionPipeline: more than 32 colour classes");
+    const ImageFormat format = m_lastFormat == ImageFormat::BayerBg ? ImageFormat::Bgr : m_lastFormat;
+    // A newer request replaces an older one still being built (the old one finishes and is dropped).
+    m_pending = std::async(std::launch::async, [thresholds, format] {
+        Compiled c{thresholds, std::make_unique<ColorLut>(thresholds)};
+        c.lut->table(format);
+        return c;
+    });
+}
+
 void VisionPipeline::resolveClasses()
 {
     m_ball = m_thresholds.indexOf(classnames::ball());
@@ -65,6 +78,13 @@ void VisionPipeline::warmUp(ImageFormat format)
 VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, std::uint32_t frameNumber,
                                      double captureTime_s)
 {
+    if (m_pending.valid() && m_pending.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+        Compiled c = m_pending.get();
+        m_thresholds = std::move(c.thresholds);
+        m_lut = std::move(*c.lut);
+        resolveClasses();
+    }
+    m_lastFormat = format;
     const auto t0 = Clock::now();
     VisionResult result;
     const cv::Mat *input = &image;

@@ -11,6 +11,8 @@
 #include <opencv2/core.hpp>
 
 #include <cstdint>
+#include <future>
+#include <memory>
 
 namespace ssl::vision {
 
@@ -29,7 +31,14 @@ public:
                    const VisionConfig &config = {});
 
     int cameraId() const { return m_cameraId; }
+    // Takes effect on the next frame, which then rebuilds the look-up table
+    // (40–170 ms once).
     void setThresholds(const ColorThresholds &thresholds);
+    // The same without the stall, for a running engine: the table is built on
+    // a worker thread and swapped in at the first frame after it is ready;
+    // until then frames use the old thresholds. Throws like setThresholds.
+    void setThresholdsInBackground(const ColorThresholds &thresholds);
+    bool thresholdsPending() const { return m_pending.valid(); }
     const ColorThresholds &thresholds() const { return m_thresholds; }
     void setCalibration(const CameraCalibration &calibration) { m_calibration = calibration; }
     const CameraCalibration &calibration() const { return m_calibration; }
@@ -56,6 +65,13 @@ private:
     RunLengthImage m_runs;
     cv::Mat m_bgr;    // demosaic buffer
     cv::Mat m_labels; // morphology / mask view buffer
+    struct Compiled
+    {
+        ColorThresholds thresholds;
+        std::unique_ptr<ColorLut> lut;
+    };
+    std::future<Compiled> m_pending;
+    ImageFormat m_lastFormat = ImageFormat::Bgr;
     int m_ball = -1, m_blue = -1, m_yellow = -1, m_pink = -1, m_green = -1, m_purple = -1;
 };
 

@@ -182,6 +182,23 @@ private Q_SLOTS:
         QVERIFY((merged.balls[0].position_m - ball.position_m.head<2>()).norm() < 0.005);
     }
 
+    void thresholdsSwapInWithoutStalling()
+    {
+        const ThresholdsLoad th = ThresholdsFile::load(ThresholdsFile::defaultPath());
+        QVERIFY(th.thresholds);
+        VisionPipeline p(0, *th.thresholds, CameraCalibration{});
+        cv::Mat img(60, 80, CV_8UC3, cv::Scalar(45, 115, 35));
+        cv::circle(img, {40, 30}, 6, cv::Scalar(15, 110, 250), cv::FILLED); // orange
+        QCOMPARE(int(p.process(img, ImageFormat::Bgr, 0, 0.0).blobs.size()), 1);
+        ColorThresholds none = *th.thresholds;
+        none.find(classnames::ball())->low[ColorClass::Y] = 250; // orange (Y 141) no longer matches
+        p.setThresholdsInBackground(none);
+        QVERIFY(p.thresholdsPending());
+        // Frames keep flowing with the old thresholds until the new table is ready.
+        QTRY_VERIFY_WITH_TIMEOUT(p.process(img, ImageFormat::Bgr, 1, 0.0).blobs.empty(), 10000);
+        QVERIFY(p.thresholds() == none);
+    }
+
     void mergerAveragesByConfidence()
     {
         DetectionFrame f0, f1;
