@@ -129,6 +129,48 @@ private Q_SLOTS:
         QCOMPARE(r[0].confidence, 0.9);
     }
 
+    void renderedThesisPatternsDecode()
+    {
+        // Thesis Fig. 4.3 patterns as the synthetic camera paints them (one blue, one
+        // yellow robot, as in the thesis), with noise and a lighting gradient.
+        const ThresholdsLoad th = ThresholdsFile::load(ThresholdsFile::defaultPath());
+        QVERIFY(th.thresholds);
+        sim::CameraRig::Options ro;
+        ro.width_px = 780;
+        ro.height_px = 580;
+        const FieldGeometry field = FieldGeometry::divisionB();
+        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        sim::SyntheticCamera::Options so;
+        so.field = field;
+        so.blueScheme = so.yellowScheme = PatternScheme::Thesis;
+        so.realism.sensorNoise = so.realism.lightingGradient = sim::RealismKnob::on();
+        sim::SyntheticCamera cam(0, rig.camera(0), so);
+        VisionConfig config;
+        config.blueScheme = config.yellowScheme = PatternScheme::Thesis;
+        config.thesisYellowId = 1;
+        VisionPipeline pipeline(0, *th.thresholds, SimCameraBridge::calibrationOf(0, rig.camera(0)), config);
+        for (int k = 0; k < 12; ++k) {
+            sim::WorldTruth w;
+            sim::RobotTruth b, y;
+            b.robot = {Team::Blue, 0};
+            b.position_m = {-3.0 + 0.2 * k, -1.0 + 0.15 * k};
+            b.orientation_rad = 0.55 * k - 3.0;
+            y.robot = {Team::Yellow, 1};
+            y.position_m = {-1.0 - 0.25 * k, 2.0 - 0.3 * k};
+            y.orientation_rad = 2.9 - 0.5 * k;
+            w.robots = {b, y};
+            const VisionResult res = SimCameraBridge::process(pipeline, cam.render(w, std::uint64_t(k)));
+            QCOMPARE(int(res.detections.robots.size()), 2);
+            for (const sim::RobotTruth &t : w.robots) {
+                bool found = false;
+                for (const RobotDetection &d : res.detections.robots)
+                    found = found || (d.robot == t.robot && (d.position_m - t.position_m).norm() < 0.005 &&
+                                      angleDiff(d.orientation_rad, t.orientation_rad) < 3.0 * M_PI / 180.0);
+                QVERIFY2(found, qPrintable(QStringLiteral("frame %1 %2").arg(k).arg(teamName(t.robot.team))));
+            }
+        }
+    }
+
     void renderedPatternsDecode()
     {
         // All 16 ids of both teams in rendered frames (lens distortion on), at several orientations.
