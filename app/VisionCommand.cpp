@@ -10,6 +10,7 @@
 #include "vision/SimCameraBridge.h"
 #include "vision/SyntheticScene.h"
 #include "vision/ThresholdsFile.h"
+#include "vision/VisionConfigFile.h"
 
 #include <QCommandLineParser>
 #include <QJsonArray>
@@ -101,8 +102,10 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         {"resolution", "sim: camera resolution WxH (default 780x580).", "WxH", "780x580"},
         {"format", "sim: pixel format bgr, yuyv or bayer (default bgr).", "FMT", "bgr"},
         {"realism", "sim: accuracy (noise + lighting gradient; default), typical (every knob) or none.", "KIND", "accuracy"},
-        {"blue-pattern", "Blue team's pattern: ssl or thesis (default ssl).", "P", "ssl"},
-        {"yellow-pattern", "Yellow team's pattern: ssl or thesis (default ssl).", "P", "ssl"},
+        {"config", "Vision config file: patterns per team, heights, limits (default: the built-in\n"
+                   "resources/vision/vision.json).", "FILE"},
+        {"blue-pattern", "Blue team's pattern: ssl or thesis (overrides the config).", "P"},
+        {"yellow-pattern", "Yellow team's pattern: ssl or thesis (overrides the config).", "P"},
         {"json", "Print JSON (one object per frame, then the summary) instead of a text summary."},
     });
     const QString me = QStringLiteral("ssl-station vision: ");
@@ -140,8 +143,12 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             return usage(QStringLiteral("--seed must be a non-negative integer"));
         seed = static_cast<std::uint64_t>(s);
     }
-    VisionConfig config;
-    if (!parseScheme(p.value("blue-pattern"), config.blueScheme) || !parseScheme(p.value("yellow-pattern"), config.yellowScheme))
+    const VisionConfigLoad cfg = VisionConfigFile::load(p.isSet("config") ? p.value("config") : VisionConfigFile::defaultPath());
+    if (!cfg.config)
+        return failure(cfg.error);
+    VisionConfig config = *cfg.config;
+    if ((p.isSet("blue-pattern") && !parseScheme(p.value("blue-pattern"), config.blueScheme)) ||
+        (p.isSet("yellow-pattern") && !parseScheme(p.value("yellow-pattern"), config.yellowScheme)))
         return usage(QStringLiteral("--blue-pattern / --yellow-pattern must be ssl or thesis"));
     const auto res = QRegularExpression(QStringLiteral(R"(^(\d{1,5})x(\d{1,5})$)")).match(p.value("resolution"));
     if (!res.hasMatch())

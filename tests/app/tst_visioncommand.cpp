@@ -131,6 +131,9 @@ private Q_SLOTS:
         r = run({"--source", "sim", "--calib", dir.filePath("nocalib.json")});
         QCOMPARE(r.code, 1);
         QVERIFY(r.err.contains("nocalib.json: cannot open"));
+        r = run({"--source", "sim", "--config", dir.filePath("nocfg.json")});
+        QCOMPARE(r.code, 1);
+        QVERIFY(r.err.contains("nocfg.json: cannot open"));
         r = run({"--source", "sim", "--scenario", "no-such-scenario"});
         QCOMPARE(r.code, 1);
         QVERIFY(run({"--help"}).out.contains("--thresholds"));

@@ -1,0 +1,105 @@
+#include "vision/VisionConfigFile.h"
+
+#include "core/Resources.h"
+#include "core/StrictJson.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+namespace ssl::vision {
+
+namespace {
+
+const QStringList kKeys{QStringLiteral("format"),           QStringLiteral("version"),
+                        QStringLiteral("teams"),            QStringLiteral("robot_height_m"),
+                        QStringLiteral("ball_radius_m"),    QStringLiteral("thesis_front_min_m"),
+                        QStringLiteral("thesis_front_max_m"), QStringLiteral("marker_tolerance_m"),
+                        QStringLiteral("min_area_ratio"),   QStringLiteral("max_area_ratio"),
+                        QStringLiteral("duplicate_distance_m"), QStringLiteral("morphology")};
+
+void readTeam(StrictJson &json, const QJsonObject &teams, const QString &name, PatternScheme &scheme, int &thesisId)
+{
+    const QString path = QStringLiteral("teams.") + name;
+    const QJsonObject t = json.object(teams, QStringLiteral("teams"), name);
+    json.allowOnly(t, path, {QStringLiteral("pattern"), QStringLiteral("thesis_id")});
+    const QString pattern = json.string(t, path, QStringLiteral("pattern"));
+    if (json.ok()) {
+        if (pattern == QLatin1String("ssl"))
+            scheme = PatternScheme::SslStandard;
+        else if (pattern == QLatin1String("thesis"))
+            scheme = PatternScheme::Thesis;
+        else
+            json.fail(path + QStringLiteral(".pattern"), QStringLiteral("\"%1\" must be \"ssl\" or \"thesis\"").arg(pattern));
+    }
+    thesisId = json.integer(t, path, QStringLiteral("thesis_id"), 0, 15);
+}
+
+} // namespace
+
+VisionConfigLoad VisionConfigFile::load(const QString &path)
+{
+    if (path.startsWith(QLatin1Char(':')))
+        ensureResources();
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {std::nullopt, QStringLiteral("%1: cannot open (%2)").arg(path, f.errorString())};
+    return parse(f.readAll(), path);
+}
+
+VisionConfigLoad VisionConfigFile::parse(const QByteArray &text, const QString &sourceName)
+{
+    StrictJson json(sourceName);
+    QJsonObject root;
+    if (!json.parse(text, root))
+        return {std::nullopt, json.error()};
+    json.allowOnly(root, QString(), kKeys);
+    const QString format = json.string(root, QString(), QStringLiteral("format"));
+    if (json.ok() && format != formatName())
+        json.fail(QStringLiteral("format"), QStringLiteral("must be \"%1\"").arg(formatName()));
+    const int version = json.integer(root, QString(), QStringLiteral("version"), 1, 1000);
+    if (json.ok() && version != kVersion)
+        json.fail(QStringLiteral("version"), QStringLiteral("%1 is not supported (this build reads %2)").arg(version).arg(kVersion));
+    VisionConfig c;
+    const QJsonObject teams = json.object(root, QString(), QStringLiteral("teams"));
+    json.allowOnly(teams, QStringLiteral("teams"), {QStringLiteral("blue"), QStringLiteral("yellow")});
+    readTeam(json, teams, QStringLiteral("blue"), c.blueScheme, c.thesisBlueId);
+    readTeam(json, teams, QStringLiteral("yellow"), c.yellowScheme, c.thesisYellowId);
+    c.robotHeight_m = json.number(root, QString(), QStringLiteral("robot_height_m"), 0.0, 1.0, true);
+    c.ballRadius_m = json.number(root, QString(), QStringLiteral("ball_radius_m"), 0.0, 0.2, true);
+    c.thesisFrontMin_m = json.number(root, QString(), QStringLiteral("thesis_front_min_m"), 0.0, 0.2);
+    c.thesisFrontMax_m = json.number(root, QString(), QStringLiteral("thesis_front_max_m"), 0.0, 0.2, true);
+    if (json.ok() && c.thesisFrontMax_m <= c.thesisFrontMin_m)
+        json.fail(QStringLiteral("thesis_front_max_m"), QStringLiteral("must be above thesis_front_min_m"));
+    c.markerTolerance_m = json.number(root, QString(), QStringLiteral("marker_tolerance_m"), 0.0, 0.05, true);
+    c.minAreaRatio = json.number(root, QString(), QStringLiteral("min_area_ratio"), 0.0, 1.0);
+    c.maxAreaRatio = json.number(root, QString(), QStringLiteral("max_area_ratio"), 1.0, 100.0);
+    c.duplicateDistance_m = json.number(root, QString(), QStringLiteral("duplicate_distance_m"), 0.0, 1.0);
+    c.morphology = json.boolean(root, QString(), QStringLiteral("morphology"));
+    if (!json.ok())
+        return {std::nullopt, json.error()};
+    return {c, QString()};
+}
+
+QByteArray VisionConfigFile::serialize(const VisionConfig &c)
+{
+    auto team = [](PatternScheme s, int id) {
+        return QJsonObject{{"pattern", s == PatternScheme::Thesis ? "thesis" : "ssl"}, {"thesis_id", id}};
+    };
+    const QJsonObject root{{"format", formatName()},
+                           {"version", kVersion},
+                           {"teams", QJsonObject{{"blue", team(c.blueScheme, c.thesisBlueId)},
+                                                 {"yellow", team(c.yellowScheme, c.thesisYellowId)}}},
+                           {"robot_height_m", c.robotHeight_m},
+                           {"ball_radius_m", c.ballRadius_m},
+                           {"thesis_front_min_m", c.thesisFrontMin_m},
+                           {"thesis_front_max_m", c.thesisFrontMax_m},
+                           {"marker_tolerance_m", c.markerTolerance_m},
+                           {"min_area_ratio", c.minAreaRatio},
+                           {"max_area_ratio", c.maxAreaRatio},
+                           {"duplicate_distance_m", c.duplicateDistance_m},
+                           {"morphology", c.morphology}};
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+} // namespace ssl::vision

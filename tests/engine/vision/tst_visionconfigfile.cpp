@@ -1,0 +1,72 @@
+// Vision config file: the built-in default equals VisionConfig's defaults,
+// round trip, and errors naming the field.
+#include "vision/VisionConfigFile.h"
+
+#include <QtTest>
+
+using namespace ssl;
+using namespace ssl::vision;
+
+class TstVisionConfigFile : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void defaultMatchesTheStruct()
+    {
+        const VisionConfigLoad l = VisionConfigFile::load(VisionConfigFile::defaultPath());
+        QVERIFY2(l.config, qPrintable(l.error));
+        const VisionConfig d;
+        QVERIFY(l.config->blueScheme == d.blueScheme && l.config->yellowScheme == d.yellowScheme);
+        QCOMPARE(l.config->robotHeight_m, d.robotHeight_m);
+        QCOMPARE(l.config->minAreaRatio, d.minAreaRatio);
+        QCOMPARE(l.config->markerTolerance_m, d.markerTolerance_m);
+        QCOMPARE(l.config->morphology, d.morphology);
+    }
+
+    void roundTrip()
+    {
+        VisionConfig c;
+        c.blueScheme = PatternScheme::Thesis;
+        c.thesisBlueId = 7;
+        c.robotHeight_m = 0.14;
+        c.morphology = true;
+        const VisionConfigLoad l = VisionConfigFile::parse(VisionConfigFile::serialize(c), QStringLiteral("v.json"));
+        QVERIFY2(l.config, qPrintable(l.error));
+        QVERIFY(l.config->blueScheme == PatternScheme::Thesis);
+        QVERIFY(l.config->yellowScheme == PatternScheme::SslStandard);
+        QCOMPARE(l.config->thesisBlueId, 7);
+        QCOMPARE(l.config->robotHeight_m, 0.14);
+        QVERIFY(l.config->morphology);
+    }
+
+    void errors_data()
+    {
+        QTest::addColumn<QByteArray>("from");
+        QTest::addColumn<QByteArray>("to");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("pattern") << QByteArray("\"ssl\"") << QByteArray("\"ssl2010\"") << "teams.blue.pattern: \"ssl2010\" must be";
+        QTest::newRow("unknown team key") << QByteArray("\"thesis_id\"") << QByteArray("\"id\"") << "teams.blue.id: unknown key";
+        QTest::newRow("height") << QByteArray("\"robot_height_m\": 0.15") << QByteArray("\"robot_height_m\": 0") << "robot_height_m: 0 is out of range";
+        QTest::newRow("window") << QByteArray("\"thesis_front_max_m\": 0.08") << QByteArray("\"thesis_front_max_m\": 0.02") << "thesis_front_max_m: must be above";
+        QTest::newRow("bool") << QByteArray("\"morphology\": false") << QByteArray("\"morphology\": 0") << "morphology: must be true or false";
+        QTest::newRow("unknown") << QByteArray("\"morphology\": false") << QByteArray("\"morphology\": false, \"x\": 1") << "x: unknown key";
+    }
+    void errors()
+    {
+        QFETCH(QByteArray, from);
+        QFETCH(QByteArray, to);
+        QFETCH(QString, expected);
+        QFile f(QStringLiteral(SSL_SOURCE_DIR "/resources/vision/vision.json"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray text = f.readAll();
+        const int at = text.indexOf(from);
+        QVERIFY(at >= 0);
+        text.replace(at, from.size(), to);
+        const VisionConfigLoad l = VisionConfigFile::parse(text, QStringLiteral("v.json"));
+        QVERIFY(!l.config);
+        QVERIFY2(l.error.contains(expected), qPrintable(l.error));
+    }
+};
+
+QTEST_GUILESS_MAIN(TstVisionConfigFile)
+#include "tst_visionconfigfile.moc"
