@@ -2,6 +2,10 @@
 
 #include "vision/VisionLog.h"
 
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+
 namespace ssl::vision {
 
 VisionDetectionSource::~VisionDetectionSource()
@@ -84,6 +88,29 @@ const cv::Mat *VisionDetectionSource::lastImage(int cameraId, ImageFormat *forma
     if (format)
         *format = c->lastFormat;
     return &c->lastImage;
+}
+
+std::optional<VisionSnapshot> VisionDetectionSource::snapshot(int cameraId, double scale) const
+{
+    const Camera *c = find(cameraId);
+    if (!c || !c->last || c->lastImage.empty())
+        return std::nullopt;
+    VisionSnapshot s;
+    s.cameraId = cameraId;
+    s.result = *c->last;
+    s.status = c->capture->status();
+    cv::Mat bgr;
+    switch (c->lastFormat) {
+    case ImageFormat::Bgr: bgr = c->lastImage; break;
+    case ImageFormat::Yuyv: cv::cvtColor(c->lastImage, bgr, cv::COLOR_YUV2BGR_YUYV); break;
+    case ImageFormat::BayerBg: cv::cvtColor(c->lastImage, bgr, cv::COLOR_BayerBG2BGR); break;
+    }
+    s.scale = std::clamp(scale, 0.05, 1.0);
+    if (s.scale < 1.0)
+        cv::resize(bgr, s.image, cv::Size(), s.scale, s.scale, cv::INTER_AREA);
+    else
+        s.image = bgr.clone(); // the capture thread's buffer is not ours to share
+    return s;
 }
 
 VisionDetectionSource::Camera *VisionDetectionSource::find(int cameraId)

@@ -3,6 +3,7 @@
 #include "core/DetectionSource.h"
 #include "vision/CaptureWorker.h"
 #include "vision/VisionPipeline.h"
+#include "vision/VisionSnapshot.h"
 
 #include <memory>
 #include <optional>
@@ -41,6 +42,11 @@ public:
     std::optional<CaptureWorker::Status> status(int cameraId) const;
     // The image of the last processed frame (for the panel's live view).
     const cv::Mat *lastImage(int cameraId, ImageFormat *format = nullptr) const;
+    // What the tuning panel shows of a camera: the last frame as BGR,
+    // down-scaled by `scale` (0 < scale ≤ 1; the blobs and pixels stay in
+    // camera pixels), its result and the capture status. nullopt before the
+    // first frame or for an unknown camera.
+    std::optional<VisionSnapshot> snapshot(int cameraId, double scale = 1.0) const;
 
 private:
     struct Camera

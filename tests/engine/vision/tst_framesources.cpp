@@ -169,6 +169,12 @@ private Q_SLOTS:
         QVERIFY(source.lastResult(0) && source.lastResult(1));
         QVERIFY(source.status(0)->frames > 0);
         QVERIFY(!source.status(7));
+        const auto snap = source.snapshot(0, 0.5);
+        QVERIFY(snap);
+        QCOMPARE(snap->image.cols, 390);
+        QCOMPARE(snap->image.rows, 290);
+        QCOMPARE(snap->scale, 0.5);
+        QVERIFY(!source.snapshot(7));
         // Both cameras see robot 5; camera 0 sees the ball. Merged: one of each.
         std::vector<DetectionFrame> latest{source.lastResult(0)->detections, source.lastResult(1)->detections};
         QCOMPARE(int(latest[0].robots.size()), 1);
