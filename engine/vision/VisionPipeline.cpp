@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -26,6 +27,14 @@ double msSince(Clock::time_point t0)
 // A ball under a robot's top cannot be seen through it: an orange blob this
 // close to a robot centre is colour on the robot, not the ball.
 constexpr double kBallInsideRobot_m = 0.06;
+// Roundness of a ball blob (a disc fills π/4 ≈ 0.785 of its box; small discs
+// on a pixel grid a bit more or less).
+constexpr double kMaxBallAspect = 2.0;
+constexpr double kMinBallFill = 0.45;
+// Less than this fraction of a ball's area is a speck of orange (a colour
+// fringe on a robot's marker), not a ball; markers are allowed less (0.2) as
+// the identification cross-checks them.
+constexpr double kMinBallAreaRatio = 0.4;
 
 } // namespace
 
@@ -175,6 +184,16 @@ void VisionPipeline::identify(const std::vector<Blob> &blobs, DetectionFrame &ou
 
     for (const FieldBlob &b : collect(m_ball, RobotPatternColor::BallOrange, m_config.ballRadius_m,
                                       m_config.ballRadius_m)) {
+        // A ball is round: its box is about as wide as high and it fills
+        // π/4 of it; thin colour fringes along edges do not.
+        const int w = b.blob->right - b.blob->left + 1, h = b.blob->bottom - b.blob->top + 1;
+        const double fill = double(b.blob->area_px) / double(w * h);
+        if (std::max(w, h) > kMaxBallAspect * std::min(w, h) || fill < kMinBallFill)
+            continue;
+        const double footprint = m_calibration.pixelFootprint_m2(b.blob->centroid, m_config.ballRadius_m);
+        const double ratio = double(b.blob->area_px) * footprint / (M_PI * m_config.ballRadius_m * m_config.ballRadius_m);
+        if (ratio < kMinBallAreaRatio)
+            continue;
         bool onRobot = false;
         for (const RobotDetection &r : out.robots)
             onRobot = onRobot || (r.position_m - b.position_m).norm() < kBallInsideRobot_m;
@@ -185,8 +204,6 @@ void VisionPipeline::identify(const std::vector<Blob> &blobs, DetectionFrame &ou
         ball.height_m = m_config.ballRadius_m;
         ball.area_px = b.blob->area_px;
         ball.pixel = b.blob->centroid;
-        const double footprint = m_calibration.pixelFootprint_m2(b.blob->centroid, m_config.ballRadius_m);
-        const double ratio = double(b.blob->area_px) * footprint / (M_PI * m_config.ballRadius_m * m_config.ballRadius_m);
         ball.confidence = std::clamp(1.0 - std::abs(std::log(ratio)), 0.05, 1.0);
         out.balls.push_back(ball);
     }
