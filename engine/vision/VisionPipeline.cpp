@@ -150,6 +150,10 @@ void VisionPipeline::identify(const std::vector<Blob> &blobs, DetectionFrame &ou
         for (const Blob &b : blobs) {
             if (b.classIndex != cls)
                 continue;
+            // Cut by the image edge: its centroid is not the object's (and the
+            // neighbouring camera sees it whole).
+            if (b.left == 0 || b.top == 0 || b.right == m_runs.width - 1 || b.bottom == m_runs.height - 1)
+                continue;
             const double footprint = m_calibration.pixelFootprint_m2(b.centroid, height);
             const auto p = m_calibration.pixelToField(b.centroid, height);
             if (!p || !(footprint > 0.0))
