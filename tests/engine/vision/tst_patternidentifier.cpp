@@ -7,6 +7,8 @@
 #include "vision/SimCameraBridge.h"
 #include "vision/ThresholdsFile.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <QtTest>
 
 #include <cmath>
@@ -127,6 +129,26 @@ private Q_SLOTS:
         PatternIdentifier::removeDuplicates(r, VisionConfig{});
         QCOMPARE(int(r.size()), 1);
         QCOMPARE(r[0].confidence, 0.9);
+    }
+
+    void ballsCutByTheImageEdgeAreNotReported()
+    {
+        // Two ball-sized orange discs (radius 2 px ≈ the 21.5 mm ball at 780 × 580): one
+        // inside, one cut by the top edge; only the whole one is a ball.
+        const ThresholdsLoad th = ThresholdsFile::load(ThresholdsFile::defaultPath());
+        QVERIFY(th.thresholds);
+        sim::CameraRig::Options ro;
+        ro.width_px = 780;
+        ro.height_px = 580;
+        const sim::CameraRig rig = sim::CameraRig::thesisPair(FieldGeometry::divisionB(), ro);
+        VisionPipeline pipeline(0, *th.thresholds, SimCameraBridge::calibrationOf(0, rig.camera(0)));
+        cv::Mat img(580, 780, CV_8UC3, cv::Scalar(45, 115, 35));
+        cv::circle(img, {390, 290}, 2, cv::Scalar(15, 110, 250), cv::FILLED);
+        cv::circle(img, {200, 1}, 2, cv::Scalar(15, 110, 250), cv::FILLED);
+        const VisionResult r = pipeline.process(img, ImageFormat::Bgr, 0, 0.0);
+        QCOMPARE(int(r.blobs.size()), 2); // both are orange blobs
+        QCOMPARE(int(r.detections.balls.size()), 1);
+        QVERIFY((r.detections.balls[0].pixel - Eigen::Vector2d(390, 290)).norm() < 1e-9);
     }
 
     void renderedThesisPatternsDecode()
