@@ -6,6 +6,7 @@
 #include "ListenCommand.h"
 #include "LogCommand.h"
 #include "SimCommand.h"
+#include "VisionCommand.h"
 
 #include <QCommandLineParser>
 
@@ -15,6 +16,7 @@ CommandLine::CommandLine()
 {
     m_subcommands.push_back(std::make_unique<ControlCommand>());
     m_subcommands.push_back(std::make_unique<SimCommand>());
+    m_subcommands.push_back(std::make_unique<VisionCommand>());
     m_subcommands.push_back(std::make_unique<RunCommand>());
     m_subcommands.push_back(std::make_unique<FormationCommand>());
     m_subcommands.push_back(std::make_unique<LogCommand>());
