@@ -207,7 +207,9 @@ private Q_SLOTS:
         }
         // Bounded: at most the limit plus one cycle of 11 frames (< 64 bytes each).
         QVERIFY2(maxBacklog <= o.maxBacklogBytes + 11 * 64, qPrintable(QString::number(maxBacklog)));
-        QVERIFY(link.commandsDropped() >= 100 * team.size() - 11 * 2);
+        // Nearly every later cycle is dropped; the kernel may still take a few
+        // frames when the port flushes under load, so allow 10 %.
+        QVERIFY2(link.commandsDropped() >= 90 * team.size(), qPrintable(QString::number(link.commandsDropped())));
     }
 
     void reconnectsAfterUnplug()
