@@ -1,6 +1,10 @@
 #include "EngineController.h"
 
 #include "loop/Engine.h"
+#include "loop/SimulatedVisionSource.h"
+#include "vision/ThresholdsFile.h"
+
+#include <stdexcept>
 
 #include <QThread>
 
@@ -27,14 +31,25 @@ void EngineController::post(F &&f)
         engine, [engine, f = std::forward<F>(f)]() mutable { f(*engine); }, Qt::QueuedConnection);
 }
 
-void EngineController::startSimulation(const sim::Scenario &scenario, const loop::EngineConfig &config,
-                                       const sim::SimulationSession::Options &options)
+void EngineController::startSimulation(const sim::Scenario &scenario, Source source, const loop::EngineConfig &config)
 {
     shutdown();
     m_scenario = scenario;
+    m_source = source;
+    sim::SimulationSession::Options options;
+    if (source == Source::SimCameras)
+        options.output = sim::SimulationSession::Output::CameraFrames;
     m_session = std::make_shared<sim::SimulationSession>(scenario, options);
+    if (source == Source::SimCameras) {
+        const vision::ThresholdsLoad th = vision::ThresholdsFile::load(vision::ThresholdsFile::defaultPath());
+        if (!th.thresholds)
+            throw std::runtime_error(th.error.toStdString());
+        m_vision = std::make_shared<loop::SimulatedVisionSource>(m_session, *th.thresholds);
+    }
     m_engine = new loop::Engine(config);
     m_engine->useSimulation(m_session);
+    if (m_vision)
+        m_engine->setSource(m_vision);
     m_thread = new QThread(this);
     m_thread->setObjectName(QStringLiteral("engine"));
     m_engine->moveToThread(m_thread);
@@ -61,6 +76,26 @@ void EngineController::shutdown()
     m_thread = nullptr;
     m_engine = nullptr;
     m_session.reset();
+    m_vision.reset();
+}
+
+std::optional<vision::VisionSnapshot> EngineController::visionSnapshot(int cameraId, double scale) const
+{
+    if (!m_vision)
+        return std::nullopt;
+    return m_vision->snapshot(cameraId, scale);
+}
+
+std::vector<int> EngineController::cameraIds() const
+{
+    return m_vision ? m_vision->cameraIds() : std::vector<int>{};
+}
+
+void EngineController::setThresholds(const vision::ColorThresholds &thresholds)
+{
+    auto vision = m_vision;
+    if (vision)
+        post([vision, thresholds](loop::Engine &) { vision->setThresholds(thresholds); });
 }
 
 void EngineController::setIntent(const loop::Intent &intent)

@@ -5,6 +5,8 @@
 #include "loop/WorldSnapshot.h"
 #include "sim/Scenario.h"
 #include "sim/SimulationSession.h"
+#include "vision/ColorThresholds.h"
+#include "vision/VisionSnapshot.h"
 
 #include <QObject>
 
@@ -12,6 +14,7 @@ class QThread;
 
 namespace ssl::loop {
 class Engine;
+class SimulatedVisionSource;
 }
 
 namespace ssl::app {
@@ -26,13 +29,23 @@ class EngineController : public QObject
     Q_OBJECT
 public:
     enum class Sink { Simulator, None };
+    // Where the loop's detections come from on the simulator: its noisy
+    // detections directly, or its rendered camera frames through vision.
+    enum class Source { SimDetections, SimCameras };
 
     explicit EngineController(QObject *parent = nullptr);
     ~EngineController() override;
 
     // (Re)starts the loop on the built-in simulator.
-    void startSimulation(const sim::Scenario &scenario, const loop::EngineConfig &config = {},
-                         const sim::SimulationSession::Options &options = {});
+    // Throws std::runtime_error when the cameras cannot be set up (bad thresholds file).
+    void startSimulation(const sim::Scenario &scenario, Source source = Source::SimDetections,
+                         const loop::EngineConfig &config = {});
+    Source source() const { return m_source; }
+    // Camera path only: the latest frame of a camera for the tuning panel
+    // (thread-safe read), the cameras, and new thresholds for the pipelines.
+    std::optional<vision::VisionSnapshot> visionSnapshot(int cameraId, double scale) const;
+    std::vector<int> cameraIds() const;
+    void setThresholds(const vision::ColorThresholds &thresholds);
     void shutdown();
     bool running() const { return m_engine != nullptr; }
     const sim::Scenario &scenario() const { return m_scenario; }
@@ -61,6 +74,8 @@ private:
     QThread *m_thread = nullptr;
     loop::Engine *m_engine = nullptr;
     std::shared_ptr<sim::SimulationSession> m_session;
+    std::shared_ptr<loop::SimulatedVisionSource> m_vision;
+    Source m_source = Source::SimDetections;
     sim::Scenario m_scenario;
     loop::WorldSnapshotPtr m_latest;
 };

@@ -3,6 +3,8 @@
 #include "EngineController.h"
 #include "controller/ControllerDesignPanel.h"
 #include "field/FieldView.h"
+#include "formation/FormationPickerPanel.h"
+#include "vision/CameraTuningPanel.h"
 #include "sim/ScenarioFile.h"
 #include "status/RobotStatusPanel.h"
 
@@ -19,7 +21,9 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QTimer>
 #include <QToolButton>
+#include <QVBoxLayout>
 
 namespace ssl::app {
 
@@ -69,6 +73,8 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_robotStatus, &widgets::RobotStatusPanel::robotActivated, m_fieldView,
             [this](RobotId r) { m_fieldView->selectRobot(r); });
 
+    buildCameraDock();
+    buildFormationDock();
     buildToolbar();
     buildMenus();
     buildStatusBar();
@@ -95,7 +101,8 @@ void MainWindow::startDemo()
         statusBar()->showMessage(load.error);
         return;
     }
-    m_engine->startSimulation(*load.scenario);
+    m_demo = true;
+    restart(*load.scenario);
     // The thesis's two robots patrol their halves; the operator takes over
     // by clicking one.
     m_engine->setIntent(loop::PatrolIntent{{Team::Blue, 0},
@@ -116,10 +123,154 @@ bool MainWindow::openScenario(const QString &path, QString *error)
         statusBar()->showMessage(load.error, 10000);
         return false;
     }
-    m_engine->startSimulation(*load.scenario);
+    m_demo = false;
+    restart(*load.scenario);
     QSettings().setValue(QStringLiteral("scenario/last"), path);
     setWindowTitle(tr("ssl-station — %1").arg(load.scenario->name));
     return true;
+}
+
+void MainWindow::restart(const sim::Scenario &scenario)
+{
+    const auto source = m_sourceBox && m_sourceBox->currentIndex() == 1 ? EngineController::Source::SimCameras
+                                                                         : EngineController::Source::SimDetections;
+    try {
+        m_engine->startSimulation(scenario, source);
+    } catch (const std::exception &e) {
+        statusBar()->showMessage(tr("Cameras not started: %1").arg(QString::fromUtf8(e.what())), 10000);
+        m_engine->startSimulation(scenario, EngineController::Source::SimDetections);
+    }
+    if (m_sinkBox && m_sinkBox->currentIndex() == 1)
+        m_engine->setSink(EngineController::Sink::None);
+    if (m_cameraBox) {
+        m_cameraBox->clear();
+        for (int id : m_engine->cameraIds())
+            m_cameraBox->addItem(tr("Camera %1").arg(id), id);
+    }
+    if (m_cameraTuning)
+        m_cameraTuning->setField(scenario.field);
+}
+
+void MainWindow::selectSource(int index)
+{
+    if (m_sourceBox && m_sourceBox->currentIndex() != index) {
+        m_sourceBox->setCurrentIndex(index); // its signal restarts
+        return;
+    }
+    const sim::Scenario scenario = m_engine->scenario();
+    if (m_demo)
+        startDemo();
+    else
+        restart(scenario);
+}
+
+void MainWindow::buildCameraDock()
+{
+    auto *box = new QWidget;
+    auto *layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_cameraBox = new QComboBox;
+    m_cameraBox->setToolTip(tr("The camera shown (source: Simulator, cameras + vision)"));
+    layout->addWidget(m_cameraBox);
+    m_cameraTuning = new widgets::CameraTuningPanel;
+    layout->addWidget(m_cameraTuning, 1);
+    m_cameraDock = new QDockWidget(tr("Camera and colour thresholds"), this);
+    m_cameraDock->setObjectName(QStringLiteral("cameraDock"));
+    m_cameraDock->setWidget(box);
+    addDockWidget(Qt::RightDockWidgetArea, m_cameraDock);
+    m_cameraDock->hide();
+    connect(m_cameraTuning, &widgets::CameraTuningPanel::thresholdsChanged, m_engine, &EngineController::setThresholds);
+    // Frames are fetched only while the dock is open, 15 times a second,
+    // down-scaled by half: the panel never slows the engine.
+    auto *timer = new QTimer(this);
+    timer->setInterval(66);
+    connect(timer, &QTimer::timeout, this, &MainWindow::refreshCameraView);
+    timer->start();
+}
+
+void MainWindow::refreshCameraView()
+{
+    if (!m_cameraDock->isVisible() || !m_cameraBox || m_cameraBox->count() == 0)
+        return;
+    if (const auto s = m_engine->visionSnapshot(m_cameraBox->currentData().toInt(), 0.5); s && !s->image.empty())
+        m_cameraTuning->showSnapshot(*s);
+}
+
+void MainWindow::buildFormationDock()
+{
+    m_formationPicker = new widgets::FormationPickerPanel;
+    m_formationDock = new QDockWidget(tr("Formation"), this);
+    m_formationDock->setObjectName(QStringLiteral("formationDock"));
+    m_formationDock->setWidget(m_formationPicker);
+    addDockWidget(Qt::LeftDockWidgetArea, m_formationDock);
+    m_formationDock->hide();
+    // The robots' positions go to the picker when it is opened and every two
+    // seconds while open (each update re-solves every method: tens of ms).
+    auto feed = [this] {
+        if (!m_formationDock->isVisible() || !m_engine->latest())
+            return;
+        std::vector<ai::FormationRobot> robots;
+        for (const auto &r : m_engine->latest()->robots)
+            if (r.robot.team == Team::Blue && r.tracked)
+                robots.push_back({r.robot.id, r.tracked->position_m});
+        m_formationPicker->setRobots(robots);
+    };
+    connect(m_formationDock, &QDockWidget::visibilityChanged, this, [feed](bool visible) {
+        if (visible)
+            feed();
+    });
+    auto *timer = new QTimer(this);
+    timer->setInterval(2000);
+    connect(timer, &QTimer::timeout, this, feed);
+    timer->start();
+    connect(m_formationPicker, &widgets::FormationPickerPanel::previewsChanged, this,
+            [this](const std::vector<ai::FormationPreview> &previews) {
+                static const QColor colors[] = {QColor(255, 80, 80), QColor(80, 200, 255), QColor(255, 200, 60),
+                                                QColor(200, 120, 255), QColor(120, 255, 120), QColor(255, 140, 200)};
+                std::vector<widgets::FieldView::Overlay> overlays;
+                for (size_t k = 0; k < previews.size(); ++k) {
+                    widgets::FieldView::Overlay o;
+                    o.color = colors[k % 6];
+                    const auto &p = previews[k];
+                    for (size_t i = 0; i < p.result.targets.size() && i < p.starts.size(); ++i) {
+                        o.lines.emplace_back(p.starts[i], p.result.targets[i]);
+                        o.points.push_back(p.result.targets[i]);
+                    }
+                    overlays.push_back(std::move(o));
+                }
+                m_fieldView->setOverlays(std::move(overlays));
+            });
+    connect(m_formationPicker, &widgets::FormationPickerPanel::executeRequested, this, [this](const ai::FormationIntent &f) {
+        // Each robot follows its planned, collision-free trajectory with
+        // go-to-point (sampled every 50 ms; the engine interpolates).
+        constexpr double kSample_s = 0.05;
+        for (size_t i = 0; i < f.robotIds.size() && i < f.trajectories.size(); ++i) {
+            loop::TrajectoryIntent t;
+            t.robot = {Team::Blue, f.robotIds[i]};
+            const double end = f.trajectories[i].endTime();
+            for (double time = 0.0;; time += kSample_s) {
+                const double at = std::min(time, end);
+                t.times_s.push_back(at);
+                t.positions_m.push_back(f.trajectories[i].positionAt(at));
+                if (at >= end)
+                    break;
+            }
+            m_engine->setIntent(t);
+        }
+        m_fieldView->setOverlays({});
+        statusBar()->showMessage(tr("Formation %1 (%2): %3 robots, about %4 s")
+                                     .arg(QString::fromStdString(f.shape), QString::fromStdString(f.method))
+                                     .arg(f.robotIds.size())
+                                     .arg(f.timeToFormation, 0, 'f', 1),
+                                 8000);
+    });
+    connect(m_formationPicker, &widgets::FormationPickerPanel::cancelRequested, this, [this] {
+        if (const auto s = m_engine->latest())
+            for (const auto &r : s->robots)
+                if (r.task == QLatin1String("trajectory"))
+                    m_engine->setIntent(loop::IdleIntent{r.robot});
+        m_fieldView->setOverlays({});
+    });
 }
 
 void MainWindow::buildToolbar()
@@ -146,7 +297,10 @@ void MainWindow::buildToolbar()
 
     bar->addWidget(new QLabel(tr(" Source ")));
     m_sourceBox = new QComboBox;
-    m_sourceBox->addItem(tr("Simulator (detections)"));
+    m_sourceBox->addItems({tr("Simulator (detections)"), tr("Simulator (cameras + vision)")});
+    m_sourceBox->setToolTip(tr("Detections straight from the simulator, or its rendered camera frames through "
+                               "the vision pipeline (open View → Camera to tune the thresholds)"));
+    connect(m_sourceBox, qOverload<int>(&QComboBox::currentIndexChanged), this, &MainWindow::selectSource);
     bar->addWidget(m_sourceBox);
     bar->addWidget(new QLabel(tr(" Sink ")));
     m_sinkBox = new QComboBox;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "loop/WorldSnapshot.h"
+#include "sim/Scenario.h"
 
 #include <QMainWindow>
 
@@ -8,10 +9,13 @@ class QLabel;
 class QComboBox;
 class QDoubleSpinBox;
 class QAction;
+class QDockWidget;
 
 namespace ssl::widgets {
+class CameraTuningPanel;
 class ControllerDesignPanel;
 class FieldView;
+class FormationPickerPanel;
 class RobotStatusPanel;
 }
 
@@ -34,6 +38,11 @@ public:
     widgets::ControllerDesignPanel *controllerDesign() const { return m_controllerDesign; }
     widgets::FieldView *fieldView() const { return m_fieldView; }
     widgets::RobotStatusPanel *robotStatus() const { return m_robotStatus; }
+    widgets::CameraTuningPanel *cameraTuning() const { return m_cameraTuning; }
+    widgets::FormationPickerPanel *formationPicker() const { return m_formationPicker; }
+    // Restarts the loop on the current scenario with the simulator's
+    // detections (0) or its cameras + vision (1).
+    void selectSource(int index);
     EngineController *engine() const { return m_engine; }
 
     // Loads a scenario file and restarts the loop on it; false (and a
@@ -49,11 +58,21 @@ private:
     void buildToolbar();
     void buildStatusBar();
     void onSnapshot(const loop::WorldSnapshotPtr &snapshot);
+    void buildCameraDock();
+    void buildFormationDock();
+    void refreshCameraView();
+    void restart(const sim::Scenario &scenario);
 
     EngineController *m_engine;
     widgets::FieldView *m_fieldView;
     widgets::RobotStatusPanel *m_robotStatus;
     widgets::ControllerDesignPanel *m_controllerDesign;
+    widgets::CameraTuningPanel *m_cameraTuning = nullptr;
+    widgets::FormationPickerPanel *m_formationPicker = nullptr;
+    QComboBox *m_cameraBox = nullptr;
+    QDockWidget *m_cameraDock = nullptr;
+    QDockWidget *m_formationDock = nullptr;
+    bool m_demo = false;
     QComboBox *m_sourceBox = nullptr;
     QComboBox *m_sinkBox = nullptr;
     QAction *m_pauseAction = nullptr;

@@ -1,6 +1,8 @@
 #include "RunCommand.h"
 
 #include "loop/Engine.h"
+#include "loop/SimulatedVisionSource.h"
+#include "vision/ThresholdsFile.h"
 #include "loop/TrackingQualityMeter.h"
 #include "sim/ScenarioFile.h"
 #include "sim/SimulationSession.h"
@@ -92,7 +94,7 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     p.addHelpOption();
     p.addOptions({
         {"scenario", "Scenario name or file (default: thesis-testbed).", "NAME|FILE", "thesis-testbed"},
-        {"source", "sim (direct detections; default).", "SRC", "sim"},
+        {"source", "sim (the simulator's detections; default) or sim-frames (its rendered cameras through vision).", "SRC", "sim"},
         {"goto", "Goals, e.g. \"blue0:1,0.5,90;blue1:-1,0\".", "GOALS"},
         {"duration", "Simulated time, s (default 5).", "S", "5"},
         {"seed", "Override the scenario's seed.", "N"},
@@ -116,8 +118,8 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     if (!ok || !(duration > 0.0) || duration > 3600.0)
         return usage(QStringLiteral("--duration must be in (0, 3600] s"));
     const QString source = p.value("source");
-    if (source != QLatin1String("sim"))
-        return usage(QStringLiteral("--source must be sim (camera sources: see ssl-station vision)"));
+    if (source != QLatin1String("sim") && source != QLatin1String("sim-frames"))
+        return usage(QStringLiteral("--source must be sim or sim-frames (real cameras: see ssl-station vision)"));
     std::vector<Goal> goals;
     QString error;
     if (p.isSet("goto") && !parseGoals(p.value("goto"), goals, error))
@@ -149,9 +151,20 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
             return usage(QStringLiteral("--goto: the scenario has no %1 robot %2").arg(teamName(g.robot.team)).arg(g.robot.id));
     }
 
-    auto session = std::make_shared<sim::SimulationSession>(scenario);
+    sim::SimulationSession::Options options;
+    if (source == QLatin1String("sim-frames"))
+        options.output = sim::SimulationSession::Output::CameraFrames;
+    auto session = std::make_shared<sim::SimulationSession>(scenario, options);
     loop::Engine engine;
     engine.useSimulation(session);
+    if (source == QLatin1String("sim-frames")) {
+        const vision::ThresholdsLoad th = vision::ThresholdsFile::load(vision::ThresholdsFile::defaultPath());
+        if (!th.thresholds) {
+            err << "ssl-station run: " << th.error << "\n";
+            return 1;
+        }
+        engine.setSource(std::make_shared<loop::SimulatedVisionSource>(session, *th.thresholds));
+    }
     for (const Goal &g : goals)
         engine.setIntent(loop::GoToIntent{g.robot, g.pose});
 

@@ -51,6 +51,8 @@ public:
     double speedFactor() const { return m_speed; }
     double time() const { return m_world->time(); }
     double frameRate() const { return m_options.frameRate_hz; }
+    PixelFormat cameraFormat() const { return m_options.camera.format; }
+    Output output() const { return m_options.output; }
 
     // Scene.
     void placeRobot(RobotId id, const Eigen::Vector2d &position, double orientation);

@@ -69,6 +69,19 @@ private Q_SLOTS:
         QVERIFY(o["robots"].toArray()[0].toObject()["error_m"].toDouble() < 0.03);
     }
 
+    void throughTheCamerasAndVision()
+    {
+        const Run r = run({"--source", "sim-frames", "--goto", "blue0:0.5,-1,45", "--duration", "3", "--json"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(o["source"].toString(), QStringLiteral("sim-frames"));
+        const QJsonObject robot = o["robots"].toArray()[0].toObject();
+        QVERIFY(robot["error_m"].toDouble() < 0.02);
+        QVERIFY(robot["heading_error_deg"].toDouble() < 2.0);
+        // Two cameras at 60 Hz for 3 s, both seeing robots.
+        QVERIFY(o["frames"].toObject()["used"].toDouble() > 300);
+    }
+
     void badInputIsRefusedClearly()
     {
         Run r = run({"--goto", "blue0:1"});

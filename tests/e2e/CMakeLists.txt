@@ -4,3 +4,10 @@ ssl_add_test(e2e_tst_firmware_matches_design
     LIBS ssl_engine ssl_fw_host
     LABELS e2e firmware)
 target_compile_options(e2e_tst_firmware_matches_design PRIVATE ${SSL_WARNINGS})
+
+ssl_add_test(e2e_tst_match_loop
+    SOURCES tst_match_loop.cpp
+    LIBS ssl_engine
+    LABELS e2e
+    TIMEOUT 600)
+target_compile_options(e2e_tst_match_loop PRIVATE ${SSL_WARNINGS})
