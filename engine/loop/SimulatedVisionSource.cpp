@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
+#include <future>
 #include <stdexcept>
 
 namespace ssl::loop {
@@ -43,21 +44,36 @@ std::vector<DetectionFrame> SimulatedVisionSource::takeDetections()
 {
     std::vector<DetectionFrame> out;
     const auto start = std::chrono::steady_clock::now();
-    for (const sim::CameraFrame &f : m_session->takeCameraFrames()) {
-        for (size_t i = 0; i < m_pipelines.size(); ++i) {
-            if (m_pipelines[i]->cameraId() != f.cameraId)
-                continue;
-            vision::VisionResult r = vision::SimCameraBridge::process(*m_pipelines[i], f);
-            out.push_back(r.detections);
-            std::lock_guard<std::mutex> lock(m_latestMutex);
-            m_latest[i].image = f.image; // shared pixels; the camera renders a new Mat per frame
-            m_latest[i].result = std::move(r);
-            m_latest[i].scale = 1.0;
-            m_latest[i].status.state = vision::CaptureWorker::Status::State::Running;
-            ++m_latest[i].status.frames;
-            m_latest[i].status.fps = m_session->frameRate();
-            m_formats[i] = f.format;
-        }
+    const std::vector<sim::CameraFrame> frames = m_session->takeCameraFrames();
+    // Each camera's pipeline is independent: all but the last frame run on
+    // worker threads, so two cameras cost about one on two cores.
+    std::vector<std::pair<size_t, const sim::CameraFrame *>> jobs;
+    for (const sim::CameraFrame &f : frames)
+        for (size_t i = 0; i < m_pipelines.size(); ++i)
+            if (m_pipelines[i]->cameraId() == f.cameraId)
+                jobs.emplace_back(i, &f);
+    std::vector<vision::VisionResult> results(jobs.size());
+    std::vector<std::future<void>> running;
+    for (size_t j = 0; j + 1 < jobs.size(); ++j)
+        running.push_back(std::async(std::launch::async, [&, j] {
+            results[j] = vision::SimCameraBridge::process(*m_pipelines[jobs[j].first], *jobs[j].second);
+        }));
+    if (!jobs.empty())
+        results.back() = vision::SimCameraBridge::process(*m_pipelines[jobs.back().first], *jobs.back().second);
+    for (auto &r : running)
+        r.get();
+    for (size_t j = 0; j < jobs.size(); ++j) {
+        const size_t i = jobs[j].first;
+        const sim::CameraFrame &f = *jobs[j].second;
+        out.push_back(results[j].detections);
+        std::lock_guard<std::mutex> lock(m_latestMutex);
+        m_latest[i].image = f.image; // shared pixels; the camera renders a new Mat per frame
+        m_latest[i].result = std::move(results[j]);
+        m_latest[i].scale = 1.0;
+        m_latest[i].status.state = vision::CaptureWorker::Status::State::Running;
+        ++m_latest[i].status.frames;
+        m_latest[i].status.fps = m_session->frameRate();
+        m_formats[i] = f.format;
     }
     if (!out.empty())
         m_lastVision_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
