@@ -366,6 +366,11 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
                     r.commandedWheel_hz[w] = rep.wheelSetpointDeciHz[w] / 10.0;
                     r.measuredWheel_hz[w] = rep.wheelSpeedDeciHz[w] / 10.0;
                 }
+                r.wheelOdometry = m_kinematics.bodyVelocityFromHall(r.measuredWheel_hz);
+                Eigen::Vector4d rim;
+                for (int w = 0; w < 4; ++w)
+                    rim[w] = m_kinematics.hallHzToRimSpeed(r.measuredWheel_hz[w]);
+                r.wheelSlip_mps = m_kinematics.slipResidual(rim);
             }
         }
         s.robots.push_back(std::move(r));

@@ -37,6 +37,11 @@ struct RobotStatus
     double telemetryAge_s = std::numeric_limits<double>::infinity();
     Eigen::Vector4d commandedWheel_hz = Eigen::Vector4d::Zero(); // firmware setpoints (Hall Hz)
     Eigen::Vector4d measuredWheel_hz = Eigen::Vector4d::Zero();
+    // Body velocity (robot frame: vx, vy, ω) from the measured wheel speeds
+    // through κ's pseudo-inverse, and how far the wheels are from any rigid
+    // motion (slip) [m/s]; set with telemetry.
+    std::optional<Eigen::Vector3d> wheelOdometry;
+    double wheelSlip_mps = 0.0;
     double packetLoss = std::numeric_limits<double>::quiet_NaN(); // 0…1 of commands that did not arrive
     std::uint64_t commandsSent = 0;
     std::uint64_t telemetryReceived = 0;

@@ -26,7 +26,7 @@ RobotStatusPanel::RobotStatusPanel(QWidget *parent)
     : QWidget(parent)
     , m_table(new QTableWidget(0, ColumnCount, this))
 {
-    m_table->setHorizontalHeaderLabels({tr("Robot"), tr("Seen"), tr("Position [m]"), tr("Velocity [m/s]"), tr("Task"),
+    m_table->setHorizontalHeaderLabels({tr("Robot"), tr("Seen"), tr("Position [m]"), tr("Speed [m/s]"), tr("Task"),
                                         tr("Wheels cmd / meas [Hz]"), tr("Battery"), tr("Link loss"), tr("Failsafe"),
                                         tr("Hall"), tr("Kicker")});
     m_table->verticalHeader()->hide();
@@ -79,7 +79,11 @@ void RobotStatusPanel::refresh()
                               .arg(r.tracked->position_m.y(), 0, 'f', 3)
                               .arg(r.tracked->orientation_rad * 180.0 / 3.14159265358979323846, 0, 'f', 1),
                 !seen);
-            set(Velocity, QString::number(r.tracked->velocity_mps.norm(), 'f', 2), !seen);
+            // Vision's speed, and the wheels' own estimate (κ⁺, thesis 5.29) when reported.
+            QString speed = QString::number(r.tracked->velocity_mps.norm(), 'f', 2);
+            if (r.wheelOdometry)
+                speed += tr(" (wheels %1)").arg(r.wheelOdometry->head<2>().norm(), 0, 'f', 2);
+            set(Velocity, speed, !seen);
         } else {
             set(Seen, tr("never / dropped"), true, kWarn);
             set(Position, QStringLiteral("—"), true);

@@ -76,6 +76,7 @@ private Q_SLOTS:
         const auto snap = engine.snapshot();
         QVERIFY(snap);
         QVERIFY(snap->robot(a)->arrived);
+        QVERIFY(snap->robot(a)->wheelOdometry);
         QVERIFY(snap->robot(b)->arrived);
         qInfo("latency p50 %.3f ms p99 %.3f ms, loop %.1f us", snap->latency.p50_s * 1e3, snap->latency.p99_s * 1e3,
               snap->timings.total_us);
@@ -147,6 +148,26 @@ private Q_SLOTS:
         engine.setIntent(ResumeIntent{});
         engine.runFor(3.0);
         QVERIFY((session->truth().robots[0].position_m - Eigen::Vector2d(2.5, -0.5)).norm() < 0.02);
+    }
+
+    void wheelOdometryMatchesTheBodyWhileDriving()
+    {
+        auto session = std::make_shared<sim::SimulationSession>(builtIn("thesis-testbed"));
+        Engine engine;
+        engine.useSimulation(session);
+        const RobotId a{Team::Blue, 0};
+        engine.setIntent(ManualDriveIntent{a, 1.0, 0.0, 0.0});
+        for (int i = 0; i < 5; ++i) {
+            engine.runFor(0.1);
+            engine.setIntent(ManualDriveIntent{a, 1.0, 0.0, 0.0});
+        }
+        const auto *st = engine.snapshot()->robot(a);
+        QVERIFY(st->wheelOdometry);
+        const double truthSpeed = session->truth().robots[0].velocity_mps.norm();
+        qInfo("wheels say %.3f m/s, truth %.3f m/s, slip %.3f m/s", st->wheelOdometry->head<2>().norm(), truthSpeed,
+              st->wheelSlip_mps);
+        QVERIFY(std::abs(st->wheelOdometry->x() - truthSpeed) < 0.1);
+        QVERIFY(std::abs(st->wheelOdometry->y()) < 0.1);
     }
 
     void stopCapsTheSpeed()
