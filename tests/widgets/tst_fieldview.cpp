@@ -140,6 +140,28 @@ private Q_SLOTS:
         QCOMPARE(released[3].toDouble(), 0.0);
     }
 
+    void drawModeCollectsAShape()
+    {
+        widgets::FieldView v;
+        v.resize(800, 600);
+        v.show();
+        v.setSnapshot(snapshot(false));
+        v.fitField();
+        QSignalSpy drawn(&v, &widgets::FieldView::drawnPointsChanged);
+        QSignalSpy selected(&v, &widgets::FieldView::robotSelected);
+        v.setDrawMode(true);
+        for (const Eigen::Vector2d &p : {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1), Eigen::Vector2d(-1.0, 0.5)})
+            QTest::mouseClick(&v, Qt::LeftButton, {}, v.toWidget(p).toPoint());
+        QCOMPARE(selected.count(), 0); // clicking on a robot in draw mode adds a point, no selection
+        QCOMPARE(v.drawnPoints().size(), size_t(4));
+        QVERIFY((v.drawnPoints()[1] - Eigen::Vector2d(1, 0)).norm() < 2.0 / v.pixelsPerMetre());
+        QTest::keyClick(&v, Qt::Key_Backspace);
+        QCOMPARE(v.drawnPoints().size(), size_t(3));
+        QTest::keyClick(&v, Qt::Key_Escape);
+        QVERIFY(v.drawnPoints().empty());
+        QCOMPARE(drawn.count(), 6);
+    }
+
     void paintsRobotsInTeamColours()
     {
         widgets::FieldView v;

@@ -83,6 +83,20 @@ void FieldView::selectRobot(std::optional<RobotId> robot)
     update();
 }
 
+void FieldView::setDrawMode(bool on)
+{
+    m_drawMode = on;
+    setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+    update();
+}
+
+void FieldView::clearDrawnPoints()
+{
+    m_drawn.clear();
+    Q_EMIT drawnPointsChanged(m_drawn);
+    update();
+}
+
 void FieldView::setOverlays(std::vector<Overlay> overlays)
 {
     m_overlays = std::move(overlays);
@@ -162,6 +176,21 @@ void FieldView::paintEvent(QPaintEvent *)
         p.setBrush(o.color);
         for (const auto &pt : o.points)
             p.drawEllipse(toWidget(pt), 4, 4);
+    }
+
+    if (!m_drawn.empty()) {
+        const QColor magenta(255, 60, 220);
+        p.setPen(QPen(magenta, 1.5, Qt::DashLine));
+        p.setBrush(Qt::NoBrush);
+        QPolygonF poly;
+        for (const auto &pt : m_drawn)
+            poly << toWidget(pt);
+        p.drawPolyline(poly);
+        p.setBrush(magenta);
+        for (int i = 0; i < poly.size(); ++i) {
+            p.drawEllipse(poly[i], 5, 5);
+            p.drawText(poly[i] + QPointF(7, -7), QString::number(i + 1));
+        }
     }
 
     if (!m_snapshot) {
@@ -324,6 +353,13 @@ void FieldView::mousePressEvent(QMouseEvent *e)
     }
     if (e->button() != Qt::LeftButton)
         return;
+    if (m_drawMode) {
+        m_drag = Drag::None;
+        m_drawn.push_back(toField(e->localPos()));
+        Q_EMIT drawnPointsChanged(m_drawn);
+        update();
+        return;
+    }
     const bool simulated = m_snapshot && m_snapshot->simulated;
     if (const auto r = robotAt(e->localPos())) {
         m_drag = Drag::Robot;
@@ -414,6 +450,15 @@ void FieldView::wheelEvent(QWheelEvent *e)
 
 void FieldView::keyPressEvent(QKeyEvent *e)
 {
+    if (m_drawMode && (e->key() == Qt::Key_Backspace || e->key() == Qt::Key_Escape)) {
+        if (e->key() == Qt::Key_Escape)
+            m_drawn.clear();
+        else if (!m_drawn.empty())
+            m_drawn.pop_back();
+        Q_EMIT drawnPointsChanged(m_drawn);
+        update();
+        return;
+    }
     static const QSet<int> driveKeys{Qt::Key_W, Qt::Key_A, Qt::Key_S, Qt::Key_D, Qt::Key_Q, Qt::Key_E};
     if (!driveKeys.contains(e->key()) || !m_selected) {
         QWidget::keyPressEvent(e);

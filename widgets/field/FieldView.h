@@ -23,6 +23,7 @@ namespace ssl::widgets {
 //   drag a robot / the ball move it (simulator only)
 //   wheel / right-drag      zoom at the cursor / pan; double-click: fit
 //   W A S D, Q E            drive the selected robot by hand (robot frame)
+//   draw mode               clicks add the points of a custom formation shape
 // It repaints from the latest snapshot on its own timer and never waits for
 // the engine.
 class FieldView : public QWidget
@@ -44,6 +45,12 @@ public:
         std::vector<Eigen::Vector2d> points;
     };
     void setOverlays(std::vector<Overlay> overlays);
+    // Drawing a custom formation shape: while on, left clicks add points,
+    // Backspace removes the last, Escape clears them.
+    void setDrawMode(bool on);
+    bool drawMode() const { return m_drawMode; }
+    const std::vector<Eigen::Vector2d> &drawnPoints() const { return m_drawn; }
+    void clearDrawnPoints();
 
     // Widget pixel ↔ field metres.
     QPointF toWidget(const Eigen::Vector2d &field) const;
@@ -58,6 +65,7 @@ Q_SIGNALS:
     void placeRobotRequested(ssl::RobotId robot, double x_m, double y_m, double orientation_rad);
     void placeBallRequested(double x_m, double y_m);
     void manualDriveRequested(ssl::RobotId robot, double vx_mps, double vy_mps, double omega_radps);
+    void drawnPointsChanged(const std::vector<Eigen::Vector2d> &points);
 
 protected:
     void paintEvent(QPaintEvent *event) override;
@@ -94,6 +102,8 @@ private:
     bool m_moved = false;
     QSet<int> m_keys;
     std::vector<Overlay> m_overlays;
+    bool m_drawMode = false;
+    std::vector<Eigen::Vector2d> m_drawn;
 };
 
 } // namespace ssl::widgets
