@@ -1,5 +1,6 @@
 #include "loop/Engine.h"
 
+#include "net/RefereeReceiver.h"
 #include "sim/SimulationSession.h"
 
 #include <QLoggingCategory>
@@ -81,7 +82,39 @@ double Engine::now() const
 {
     // Simulation and replay run on their own (virtual) time; live sources
     // stamp captures in Unix seconds, like SSL-Vision.
-    return m_session ? m_session->time() : unixSeconds();
+    if (m_session)
+        return m_session->time();
+    return m_clock ? m_clock() : unixSeconds();
+}
+
+void Engine::setClock(Clock clock)
+{
+    m_clock = std::move(clock);
+    m_tracker.clear();
+    m_lastCycleTime = -1.0;
+}
+
+void Engine::setReferee(std::shared_ptr<net::RefereeReceiver> referee)
+{
+    m_referee = std::move(referee);
+    if (!m_referee)
+        m_refereeState.reset();
+}
+
+void Engine::applyReferee(const net::RefereeState &state)
+{
+    const bool newCommand = !m_refereeState || m_refereeState->commandCounter != state.commandCounter ||
+                            m_refereeState->command != state.command;
+    m_refereeState = state;
+    if (!newCommand)
+        return;
+    qCInfo(lcEngine) << "referee" << net::RefereeState::commandName(state.command);
+    if (state.isHalt())
+        setIntent(HaltIntent{});
+    else if (state.isStop())
+        setIntent(StopIntent{});
+    else
+        setIntent(ResumeIntent{});
 }
 
 void Engine::setConfig(const EngineConfig &config)
@@ -189,6 +222,15 @@ void Engine::absorbTelemetry()
 void Engine::cycle()
 {
     const qint64 wallStart = m_wall.nsecsElapsed();
+    if (m_hook)
+        m_hook(*this);
+    if (m_referee) {
+        m_referee->poll();
+        for (const net::RefereeState &s : m_referee->takeCommandChanges())
+            applyReferee(s);
+        if (m_referee->latest())
+            applyReferee(*m_referee->latest());
+    }
     std::vector<DetectionFrame> frames;
     if (m_source)
         frames = m_source->takeDetections();
@@ -222,6 +264,10 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
         if (m_wall.nsecsElapsed() - m_lastPublish_ns > kIdlePublish_ns && m_latest) {
             WorldSnapshot s = *m_latest; // same picture, fresh simulator truth and telemetry
             s.time_s = takenAt;
+            s.mode = m_mode;
+            s.referee = m_refereeState;
+            if (!m_session)
+                s.field = m_field;
             s.detections.clear();
             if (m_session) {
                 s.truth = m_session->truth();
@@ -333,8 +379,8 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     s.mode = m_mode;
     s.sourceName = m_source ? m_source->sourceName() : QStringLiteral("none");
     s.sinkName = m_sink ? m_sink->sinkName() : QStringLiteral("none");
-    if (m_session)
-        s.field = m_session->scenario().field;
+    s.field = m_session ? m_session->scenario().field : m_field;
+    s.referee = m_refereeState;
     s.detections = std::move(frames);
     s.tracked = tracked;
     s.predicted = predicted;

@@ -11,11 +11,14 @@
 #include "loop/RobotTask.h"
 #include "loop/WorldSnapshot.h"
 #include "tracking/Tracker.h"
+#include "core/FieldGeometry.h"
+#include "net/RefereeState.h"
 
 #include <QElapsedTimer>
 #include <QObject>
 
 #include <deque>
+#include <functional>
 #include <tuple>
 #include <map>
 #include <memory>
@@ -24,6 +27,9 @@ class QTimer;
 
 namespace ssl::sim {
 class SimulationSession;
+}
+namespace ssl::net {
+class RefereeReceiver;
 }
 
 namespace ssl::loop {
@@ -54,6 +60,25 @@ public:
     void setSource(std::shared_ptr<DetectionSource> source);
     void setSink(std::shared_ptr<CommandSink> sink);
     sim::SimulationSession *simulation() const { return m_session.get(); }
+
+    // Live and replayed sources. The clock is the engine's time when not
+    // simulating (a log's replay time; empty: Unix seconds, as SSL-Vision
+    // stamps captures). The field is what snapshots show without a
+    // simulation (SSL-Vision geometry; default division B). The referee
+    // receiver is polled at the top of every cycle: a new HALT → HaltIntent,
+    // STOP → StopIntent, any other command → ResumeIntent; its latest state
+    // goes into every snapshot. The cycle hook runs at the top of every
+    // cycle too (the port factory uses it to follow geometry packets).
+    using Clock = std::function<double()>;
+    using CycleHook = std::function<void(Engine &)>;
+    void setClock(Clock clock);
+    void setField(const FieldGeometry &field) { m_field = field; }
+    const FieldGeometry &field() const { return m_field; }
+    void setReferee(std::shared_ptr<net::RefereeReceiver> referee);
+    // One referee state (from the receiver or a log): acts on a new command.
+    void applyReferee(const net::RefereeState &state);
+    const std::optional<net::RefereeState> &referee() const { return m_refereeState; }
+    void setCycleHook(CycleHook hook) { m_hook = std::move(hook); }
 
     // Virtual time (simulation only): frame by frame, as fast as the CPU allows.
     void runFor(double seconds);
@@ -134,6 +159,11 @@ private:
     LatencyStats m_loopTime;
     StageTimings m_timings;
     WorldSnapshotPtr m_latest;
+    Clock m_clock;
+    FieldGeometry m_field = FieldGeometry::divisionB();
+    std::shared_ptr<net::RefereeReceiver> m_referee;
+    std::optional<net::RefereeState> m_refereeState;
+    CycleHook m_hook;
 };
 
 } // namespace ssl::loop

@@ -5,6 +5,7 @@
 #include "core/RobotCommand.h"
 #include "core/RobotTelemetry.h"
 #include "loop/Intent.h"
+#include "net/RefereeState.h"
 #include "sim/WorldTruth.h"
 #include "tracking/TrackedWorld.h"
 
@@ -84,6 +85,7 @@ struct WorldSnapshot
     double frameRate_hz = 0.0;              // detection frames used per second (engine clock)
     std::uint64_t framesUsed = 0;
     std::uint64_t framesDropped = 0;        // late frames skipped (a newer one of the same camera was waiting)
+    std::optional<net::RefereeState> referee; // the game controller's latest state, if a referee is attached
 
     // Simulator only.
     bool simulated = false;

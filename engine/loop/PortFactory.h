@@ -1,0 +1,78 @@
+#pragma once
+
+#include "core/CommandSink.h"
+#include "core/DetectionSource.h"
+
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+namespace ssl::net {
+class SslVisionReceiver;
+class RefereeReceiver;
+class GrSimSink;
+class XBeeSerialLink;
+}
+namespace ssl::vision {
+class VisionDetectionSource;
+}
+
+namespace ssl::loop {
+
+class Engine;
+class LogReplaySource;
+
+// Builds the engine's live and replayed ports from command-line style specs
+// (the GUI's dialogs produce the same strings):
+//   sources: camera:SPEC          (FrameSourceFactory spec: index, /dev/videoN, file, folder, pattern, URL)
+//            ssl-vision[:ADDR:PORT] (default 224.5.23.2:10006)
+//            log:FILE              (a match log, plain or .gz)
+//   sinks:   none | simulator (given) | grsim[:ADDR:PORT] (default 127.0.0.1:20011) | radio:PORT[@BAUD]
+//   referee: ADDR:PORT            (default 224.5.23.1:10003)
+// ("sim" and "sim-frames" need a scenario; the caller handles them.)
+// Sockets and serial ports belong to the thread that calls this: call it on
+// the engine's thread. Every failure returns nullopt / null with a message
+// naming the spec; nothing throws.
+class PortFactory
+{
+public:
+    struct SourceOptions
+    {
+        QString calibrationPath; // camera: required
+        QString thresholdsPath;  // camera: empty = the default thresholds resource
+    };
+    struct BuiltSource
+    {
+        std::shared_ptr<DetectionSource> source;
+        std::shared_ptr<net::SslVisionReceiver> sslVision;
+        std::shared_ptr<LogReplaySource> log;
+        std::shared_ptr<vision::VisionDetectionSource> vision;
+        QString description;
+    };
+    struct BuiltSink
+    {
+        std::shared_ptr<CommandSink> sink; // null for "none"
+        std::shared_ptr<net::GrSimSink> grSim;
+        std::shared_ptr<net::XBeeSerialLink> radio;
+        QString description;
+    };
+
+    static bool isSimulatorSource(const QString &spec)
+    {
+        return spec == QLatin1String("sim") || spec == QLatin1String("sim-frames");
+    }
+    static std::optional<BuiltSource> createSource(const QString &spec, const SourceOptions &options,
+                                                   QString *error);
+    static std::optional<BuiltSink> createSink(const QString &spec, std::shared_ptr<CommandSink> simulator,
+                                               QString *error);
+    // Empty text: the league default.
+    static std::shared_ptr<net::RefereeReceiver> createReferee(const QString &endpoint, QString *error);
+
+    // Points the engine at a built source: its clock (log time), field
+    // updates (SSL-Vision geometry, log geometry) and the log's referee
+    // states. Call on the engine's thread.
+    static void attach(Engine &engine, const BuiltSource &source);
+};
+
+} // namespace ssl::loop
