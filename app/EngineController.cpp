@@ -2,6 +2,8 @@
 
 #include "loop/Engine.h"
 #include "loop/SimulatedVisionSource.h"
+#include "net/RefereeReceiver.h"
+#include "net/XBeeSerialLink.h"
 #include "vision/ThresholdsFile.h"
 
 #include <stdexcept>
@@ -31,6 +33,167 @@ void EngineController::post(F &&f)
         engine, [engine, f = std::forward<F>(f)]() mutable { f(*engine); }, Qt::QueuedConnection);
 }
 
+template <class F>
+void EngineController::blocking(F &&f) const
+{
+    if (!m_engine)
+        return;
+    loop::Engine *engine = m_engine;
+    if (!m_thread || QThread::currentThread() == m_thread)
+        f(*engine);
+    else
+        QMetaObject::invokeMethod(engine, [engine, &f] { f(*engine); }, Qt::BlockingQueuedConnection);
+}
+
+void EngineController::install(QThread *thread, loop::Engine *engine)
+{
+    m_thread = thread;
+    m_engine = engine;
+    connect(m_thread, &QThread::finished, m_engine, &QObject::deleteLater);
+    connect(m_engine, &loop::Engine::snapshotReady, this, [this](const loop::WorldSnapshotPtr &s) {
+        m_latest = s;
+        Q_EMIT snapshotUpdated(s);
+    });
+    connect(m_engine, &loop::Engine::message, this, &EngineController::message);
+    post([](loop::Engine &e) { e.start(); });
+}
+
+bool EngineController::startLive(const QString &sourceSpec, const QString &sinkSpec,
+                                 const loop::PortFactory::SourceOptions &options, const loop::EngineConfig &config,
+                                 QString *error)
+{
+    // A fresh engine on a fresh thread; its sockets are created there.
+    auto *thread = new QThread(this);
+    thread->setObjectName(QStringLiteral("engine"));
+    auto *engine = new loop::Engine(config);
+    engine->moveToThread(thread);
+    thread->start();
+    QString why;
+    std::shared_ptr<net::XBeeSerialLink> radio;
+    bool ok = false;
+    const bool referee = m_refereeOn;
+    const QString refereeEndpoint = m_refereeEndpoint;
+    QString refereeWhy;
+    QMetaObject::invokeMethod(
+        engine,
+        [&] {
+            const auto source = loop::PortFactory::createSource(sourceSpec, options, &why);
+            if (!source)
+                return;
+            const auto sink = loop::PortFactory::createSink(sinkSpec, nullptr, &why);
+            if (!sink)
+                return;
+            loop::PortFactory::attach(*engine, *source);
+            engine->setSink(sink->sink);
+            radio = sink->radio;
+            if (referee) {
+                // The referee was on: keep it on (a failure here is reported, not fatal).
+                if (auto r = loop::PortFactory::createReferee(refereeEndpoint, &refereeWhy))
+                    engine->setReferee(std::move(r));
+            }
+            ok = true;
+        },
+        Qt::BlockingQueuedConnection);
+    if (!ok) {
+        // Drop the half-built engine on its own thread; the running loop stays.
+        QMetaObject::invokeMethod(
+            engine, [engine] { engine->setSource(nullptr); engine->setSink(nullptr); }, Qt::BlockingQueuedConnection);
+        connect(thread, &QThread::finished, engine, &QObject::deleteLater);
+        thread->quit();
+        thread->wait();
+        delete thread;
+        if (error)
+            *error = why;
+        Q_EMIT message(why);
+        return false;
+    }
+    shutdown();
+    m_sourceSpec = sourceSpec;
+    m_sinkSpec = sinkSpec;
+    m_radio = std::move(radio);
+    m_source = Source::SimDetections;
+    install(thread, engine);
+    if (!refereeWhy.isEmpty())
+        Q_EMIT message(refereeWhy);
+    Q_EMIT message(QStringLiteral("source %1, sink %2").arg(sourceSpec, sinkSpec));
+    return true;
+}
+
+bool EngineController::setSinkSpec(const QString &spec, QString *error)
+{
+    if (!m_engine) {
+        if (error)
+            *error = QStringLiteral("the loop is not running");
+        return false;
+    }
+    QString why;
+    bool ok = false;
+    std::shared_ptr<net::XBeeSerialLink> radio;
+    auto session = m_session;
+    blocking([&](loop::Engine &e) {
+        const auto sink = loop::PortFactory::createSink(spec, session, &why);
+        if (!sink)
+            return;
+        e.setSink(sink->sink);
+        radio = sink->radio;
+        ok = true;
+    });
+    if (!ok) {
+        if (error)
+            *error = why;
+        Q_EMIT message(why);
+        return false;
+    }
+    auto old = std::move(m_radio);
+    m_radio = std::move(radio);
+    // The old radio's serial port closes on the engine thread.
+    if (old)
+        post([old](loop::Engine &) mutable { old.reset(); });
+    m_sinkSpec = spec;
+    return true;
+}
+
+bool EngineController::setReferee(bool on, const QString &endpoint, QString *error)
+{
+    if (!m_engine) {
+        m_refereeOn = on;
+        m_refereeEndpoint = endpoint;
+        return true;
+    }
+    QString why;
+    bool ok = false;
+    blocking([&](loop::Engine &e) {
+        if (!on) {
+            e.setReferee(nullptr);
+            ok = true;
+            return;
+        }
+        if (auto r = loop::PortFactory::createReferee(endpoint, &why)) {
+            e.setReferee(std::move(r));
+            ok = true;
+        }
+    });
+    if (!ok) {
+        if (error)
+            *error = why;
+        Q_EMIT message(why);
+        return false;
+    }
+    m_refereeOn = on;
+    m_refereeEndpoint = endpoint;
+    return true;
+}
+
+std::vector<net::RadioLinkQuality> EngineController::linkQuality() const
+{
+    std::vector<net::RadioLinkQuality> out;
+    if (!m_radio)
+        return out;
+    auto radio = m_radio;
+    blocking([&](loop::Engine &) { out = radio->linkQuality(); });
+    return out;
+}
+
 void EngineController::startSimulation(const sim::Scenario &scenario, Source source, const loop::EngineConfig &config)
 {
     shutdown();
@@ -50,17 +213,21 @@ void EngineController::startSimulation(const sim::Scenario &scenario, Source sou
     m_engine->useSimulation(m_session);
     if (m_vision)
         m_engine->setSource(m_vision);
-    m_thread = new QThread(this);
-    m_thread->setObjectName(QStringLiteral("engine"));
-    m_engine->moveToThread(m_thread);
-    connect(m_thread, &QThread::finished, m_engine, &QObject::deleteLater);
-    connect(m_engine, &loop::Engine::snapshotReady, this, [this](const loop::WorldSnapshotPtr &s) {
-        m_latest = s;
-        Q_EMIT snapshotUpdated(s);
-    });
-    connect(m_engine, &loop::Engine::message, this, &EngineController::message);
-    m_thread->start();
-    post([](loop::Engine &e) { e.start(); });
+    auto *engine = m_engine;
+    m_engine = nullptr;
+    auto *thread = new QThread(this);
+    thread->setObjectName(QStringLiteral("engine"));
+    engine->moveToThread(thread);
+    thread->start();
+    m_sourceSpec = source == Source::SimCameras ? QStringLiteral("sim-frames") : QStringLiteral("sim");
+    m_sinkSpec = QStringLiteral("simulator");
+    install(thread, engine);
+    if (m_refereeOn) {
+        QString why;
+        const bool on = true;
+        m_refereeOn = false;
+        setReferee(on, m_refereeEndpoint, &why);
+    }
 }
 
 void EngineController::shutdown()
@@ -69,7 +236,20 @@ void EngineController::shutdown()
         return;
     // Stop the timer on the engine's own thread, then end the thread; the
     // engine is deleted there by finished → deleteLater.
-    QMetaObject::invokeMethod(m_engine, [e = m_engine] { e->stop(); }, Qt::BlockingQueuedConnection);
+    // Ports (sockets, serial ports) are released there too.
+    m_radio.reset();
+    m_vision.reset();
+    QMetaObject::invokeMethod(
+        m_engine,
+        [e = m_engine] {
+            e->stop();
+            e->setReferee(nullptr);
+            e->setCycleHook({});
+            e->setClock({});
+            e->setSource(nullptr);
+            e->setSink(nullptr);
+        },
+        Qt::BlockingQueuedConnection);
     m_thread->quit();
     m_thread->wait();
     delete m_thread;
@@ -105,6 +285,8 @@ void EngineController::setIntent(const loop::Intent &intent)
 
 void EngineController::setSink(Sink sink)
 {
+    m_sinkSpec = sink == Sink::Simulator ? QStringLiteral("simulator") : QStringLiteral("none");
+    m_radio.reset();
     auto session = m_session;
     post([sink, session](loop::Engine &e) {
         e.setSink(sink == Sink::Simulator ? std::static_pointer_cast<CommandSink>(session) : nullptr);

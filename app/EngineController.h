@@ -2,6 +2,7 @@
 
 #include "loop/EngineConfig.h"
 #include "loop/Intent.h"
+#include "loop/PortFactory.h"
 #include "loop/WorldSnapshot.h"
 #include "sim/Scenario.h"
 #include "sim/SimulationSession.h"
@@ -15,6 +16,10 @@ class QThread;
 namespace ssl::loop {
 class Engine;
 class SimulatedVisionSource;
+}
+namespace ssl::net {
+struct RadioLinkQuality;
+class XBeeSerialLink;
 }
 
 namespace ssl::app {
@@ -40,6 +45,23 @@ public:
     // Throws std::runtime_error when the cameras cannot be set up (bad thresholds file).
     void startSimulation(const sim::Scenario &scenario, Source source = Source::SimDetections,
                          const loop::EngineConfig &config = {});
+    // (Re)starts the loop on a live or replayed source (PortFactory specs:
+    // camera:SPEC, ssl-vision[:ADDR:PORT], log:FILE) with a sink spec (none,
+    // grsim[:ADDR:PORT], radio:PORT[@BAUD]). The ports are built on the new
+    // engine thread first: on any error nothing changes (the running loop
+    // keeps going) and false comes back with the message.
+    bool startLive(const QString &sourceSpec, const QString &sinkSpec,
+                   const loop::PortFactory::SourceOptions &options = {}, const loop::EngineConfig &config = {},
+                   QString *error = nullptr);
+    // Replaces the sink of the running loop (also "simulator" when simulating).
+    bool setSinkSpec(const QString &spec, QString *error = nullptr);
+    // Attaches (endpoint: ADDR:PORT, empty = 224.5.23.1:10003) or detaches the referee receiver.
+    bool setReferee(bool on, const QString &endpoint = {}, QString *error = nullptr);
+    bool refereeAttached() const { return m_refereeOn; }
+    QString sourceSpec() const { return m_sourceSpec; }
+    QString sinkSpec() const { return m_sinkSpec; }
+    // Radio sink only: per-robot link quality (queried on the engine thread).
+    std::vector<net::RadioLinkQuality> linkQuality() const;
     Source source() const { return m_source; }
     // Camera path only: the latest frame of a camera for the tuning panel
     // (thread-safe read), the cameras, and new thresholds for the pipelines.
@@ -70,6 +92,10 @@ Q_SIGNALS:
 private:
     template <class F>
     void post(F &&f);
+    // Runs f on the engine thread and waits (direct when there is no thread).
+    template <class F>
+    void blocking(F &&f) const;
+    void install(QThread *thread, loop::Engine *engine);
 
     QThread *m_thread = nullptr;
     loop::Engine *m_engine = nullptr;
@@ -78,6 +104,11 @@ private:
     Source m_source = Source::SimDetections;
     sim::Scenario m_scenario;
     loop::WorldSnapshotPtr m_latest;
+    QString m_sourceSpec = QStringLiteral("sim");
+    QString m_sinkSpec = QStringLiteral("simulator");
+    bool m_refereeOn = false;
+    QString m_refereeEndpoint;
+    std::shared_ptr<net::XBeeSerialLink> m_radio; // only read on the engine thread
 };
 
 } // namespace ssl::app

@@ -13,6 +13,9 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QSignalBlocker>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QLabel>
@@ -140,8 +143,11 @@ void MainWindow::restart(const sim::Scenario &scenario)
         statusBar()->showMessage(tr("Cameras not started: %1").arg(QString::fromUtf8(e.what())), 10000);
         m_engine->startSimulation(scenario, EngineController::Source::SimDetections);
     }
+    // The simulator comes with its radio; "none" stays none, and a grSim or
+    // XBee sink (a live-source choice) falls back to the simulator's radio.
     if (m_sinkBox && m_sinkBox->currentIndex() == 1)
         m_engine->setSink(EngineController::Sink::None);
+    showSinkSpec(m_engine->sinkSpec());
     if (m_cameraBox) {
         m_cameraBox->clear();
         for (int id : m_engine->cameraIds())
@@ -151,12 +157,109 @@ void MainWindow::restart(const sim::Scenario &scenario)
         m_cameraTuning->setField(scenario.field);
 }
 
+void MainWindow::setComboSilently(QComboBox *box, int index)
+{
+    const QSignalBlocker block(box);
+    box->setCurrentIndex(index);
+}
+
+void MainWindow::showSinkSpec(const QString &spec)
+{
+    const int index = spec == QLatin1String("simulator")     ? 0
+                      : spec == QLatin1String("none")        ? 1
+                      : spec.startsWith(QLatin1String("grsim")) ? 2
+                                                             : 3;
+    if (m_sinkBox)
+        setComboSilently(m_sinkBox, index);
+    m_sinkIndex = index;
+}
+
+bool MainWindow::startLiveSource(const QString &spec, const QString &calibration, QString *error)
+{
+    QString sink = m_engine->sinkSpec();
+    if (sink == QLatin1String("simulator"))
+        sink = QStringLiteral("none");
+    loop::PortFactory::SourceOptions options;
+    options.calibrationPath = calibration;
+    QString why;
+    if (!m_engine->startLive(spec, sink, options, {}, &why)) {
+        statusBar()->showMessage(tr("Source not changed: %1").arg(why), 10000);
+        if (error)
+            *error = why;
+        return false;
+    }
+    showSinkSpec(sink);
+    if (m_cameraBox)
+        m_cameraBox->clear();
+    return true;
+}
+
+bool MainWindow::selectSink(const QString &spec, QString *error)
+{
+    QString why;
+    if (!m_engine->setSinkSpec(spec, &why)) {
+        statusBar()->showMessage(tr("Sink not changed: %1").arg(why), 10000);
+        if (error)
+            *error = why;
+        showSinkSpec(m_engine->sinkSpec());
+        return false;
+    }
+    showSinkSpec(spec);
+    statusBar()->showMessage(tr("Sink: %1").arg(spec), 5000);
+    return true;
+}
+
 void MainWindow::selectSource(int index)
 {
     if (m_sourceBox && m_sourceBox->currentIndex() != index) {
         m_sourceBox->setCurrentIndex(index); // its signal restarts
         return;
     }
+    if (index >= 2) {
+        // Live and replayed sources: ask for the spec, then start; Cancel or
+        // a bad spec leaves the combo (and the loop) as they were.
+        QSettings settings;
+        QString spec, calibration;
+        bool ok = false;
+        if (index == 2) {
+            const QString camera = QInputDialog::getText(
+                this, tr("Camera"), tr("Camera: index, /dev/videoN, video file, image folder, pattern or URL"),
+                QLineEdit::Normal, settings.value(QStringLiteral("source/camera"), QStringLiteral("0")).toString(), &ok);
+            if (ok && !camera.isEmpty()) {
+                calibration = QFileDialog::getOpenFileName(
+                    this, tr("Camera calibration"), settings.value(QStringLiteral("source/calibration")).toString(),
+                    tr("Calibration (*.json);;All files (*)"));
+                ok = !calibration.isEmpty();
+                spec = QStringLiteral("camera:") + camera;
+                settings.setValue(QStringLiteral("source/camera"), camera);
+                if (ok)
+                    settings.setValue(QStringLiteral("source/calibration"), calibration);
+            }
+        } else if (index == 3) {
+            const QString address = QInputDialog::getText(
+                this, tr("SSL-Vision"), tr("Listen on ADDR:PORT (multicast group or unicast; grSim: port 10020)"),
+                QLineEdit::Normal,
+                settings.value(QStringLiteral("source/sslVision"), QStringLiteral("224.5.23.2:10006")).toString(), &ok);
+            spec = address.isEmpty() ? QStringLiteral("ssl-vision") : QStringLiteral("ssl-vision:") + address;
+            if (ok)
+                settings.setValue(QStringLiteral("source/sslVision"), address);
+        } else {
+            const QString file = QFileDialog::getOpenFileName(this, tr("Match log"),
+                                                              settings.value(QStringLiteral("source/log")).toString(),
+                                                              tr("Match logs (*.log *.log.gz);;All files (*)"));
+            ok = !file.isEmpty();
+            spec = QStringLiteral("log:") + file;
+            if (ok)
+                settings.setValue(QStringLiteral("source/log"), file);
+        }
+        if (!ok || !startLiveSource(spec, calibration)) {
+            setComboSilently(m_sourceBox, m_sourceIndex);
+            return;
+        }
+        m_sourceIndex = index;
+        return;
+    }
+    m_sourceIndex = index;
     const sim::Scenario scenario = m_engine->scenario();
     if (m_demo)
         startDemo();
@@ -297,18 +400,54 @@ void MainWindow::buildToolbar()
 
     bar->addWidget(new QLabel(tr(" Source ")));
     m_sourceBox = new QComboBox;
-    m_sourceBox->addItems({tr("Simulator (detections)"), tr("Simulator (cameras + vision)")});
+    m_sourceBox->addItems({tr("Simulator (detections)"), tr("Simulator (cameras + vision)"), tr("Camera…"),
+                           tr("SSL-Vision…"), tr("Log file…")});
     m_sourceBox->setToolTip(tr("Detections straight from the simulator, or its rendered camera frames through "
                                "the vision pipeline (open View → Camera to tune the thresholds)"));
     connect(m_sourceBox, qOverload<int>(&QComboBox::currentIndexChanged), this, &MainWindow::selectSource);
     bar->addWidget(m_sourceBox);
     bar->addWidget(new QLabel(tr(" Sink ")));
     m_sinkBox = new QComboBox;
-    m_sinkBox->addItems({tr("Simulator radio"), tr("None")});
+    m_sinkBox->addItems({tr("Simulator radio"), tr("None"), tr("grSim…"), tr("Radio (XBee)…")});
     connect(m_sinkBox, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
-        m_engine->setSink(i == 0 ? EngineController::Sink::Simulator : EngineController::Sink::None);
+        QSettings settings;
+        bool ok = true;
+        QString spec = i == 0 ? QStringLiteral("simulator") : QStringLiteral("none");
+        if (i == 2) {
+            const QString address = QInputDialog::getText(
+                this, tr("grSim"), tr("grSim command port ADDR:PORT"), QLineEdit::Normal,
+                settings.value(QStringLiteral("sink/grsim"), QStringLiteral("127.0.0.1:20011")).toString(), &ok);
+            spec = QStringLiteral("grsim:") + address;
+            if (ok)
+                settings.setValue(QStringLiteral("sink/grsim"), address);
+        } else if (i == 3) {
+            const QString port = QInputDialog::getText(
+                this, tr("Radio (XBee)"), tr("Serial port PORT[@BAUD]"), QLineEdit::Normal,
+                settings.value(QStringLiteral("sink/radio"), QStringLiteral("/dev/ttyUSB0@115200")).toString(), &ok);
+            spec = QStringLiteral("radio:") + port;
+            if (ok)
+                settings.setValue(QStringLiteral("sink/radio"), port);
+        }
+        if (!ok) {
+            setComboSilently(m_sinkBox, m_sinkIndex);
+            return;
+        }
+        selectSink(spec);
     });
     bar->addWidget(m_sinkBox);
+    m_refereeAction = bar->addAction(tr("Referee"));
+    m_refereeAction->setCheckable(true);
+    m_refereeAction->setToolTip(tr("Follow the game controller (HALT, STOP, restarts) on the referee multicast "
+                                   "group (default 224.5.23.1:10003; settings key referee/endpoint)"));
+    connect(m_refereeAction, &QAction::toggled, this, [this](bool on) {
+        QString why;
+        const QString endpoint = QSettings().value(QStringLiteral("referee/endpoint")).toString();
+        if (!m_engine->setReferee(on, endpoint, &why)) {
+            statusBar()->showMessage(tr("Referee: %1").arg(why), 10000);
+            const QSignalBlocker block(m_refereeAction);
+            m_refereeAction->setChecked(m_engine->refereeAttached());
+        }
+    });
     bar->addSeparator();
 
     m_pauseAction = bar->addAction(tr("Pause"));
@@ -379,7 +518,8 @@ void MainWindow::buildStatusBar()
     m_rateLabel = new QLabel;
     m_loopLabel = new QLabel;
     m_latencyLabel = new QLabel;
-    for (QLabel *l : {m_modeLabel, m_rateLabel, m_loopLabel, m_latencyLabel})
+    m_refereeLabel = new QLabel;
+    for (QLabel *l : {m_refereeLabel, m_modeLabel, m_rateLabel, m_loopLabel, m_latencyLabel})
         statusBar()->addPermanentWidget(l);
 }
 
@@ -390,6 +530,14 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
     m_modeLabel->setText(s->mode == loop::GameMode::Halted    ? tr("<b style='color:#d22'>HALTED</b>")
                          : s->mode == loop::GameMode::Stopped ? tr("<b style='color:#b80'>STOP</b>")
                                                               : tr("running"));
+    if (s->referee)
+        m_refereeLabel->setText(tr("%1 · %2 · yellow %3 : %4 blue")
+                                    .arg(net::RefereeState::stageName(s->referee->stage),
+                                         net::RefereeState::commandName(s->referee->command))
+                                    .arg(s->referee->yellow.score)
+                                    .arg(s->referee->blue.score));
+    else
+        m_refereeLabel->clear();
     m_rateLabel->setText(tr("%1 fps").arg(s->frameRate_hz, 0, 'f', 0));
     m_loopLabel->setText(tr("loop %1 µs").arg(s->timings.total_us, 0, 'f', 0));
     m_latencyLabel->setText(tr("latency p50 %1 ms, p99 %2 ms")

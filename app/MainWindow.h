@@ -43,6 +43,13 @@ public:
     // Restarts the loop on the current scenario with the simulator's
     // detections (0) or its cameras + vision (1).
     void selectSource(int index);
+    // Live or replayed sources without dialogs (the Source combo's dialogs end
+    // here): PortFactory specs camera:SPEC (with calibration), ssl-vision[:A:P],
+    // log:FILE. The sink stays unless it is the simulator, which becomes none.
+    // False with a message if the spec is bad; the running loop keeps going.
+    bool startLiveSource(const QString &spec, const QString &calibration = {}, QString *error = nullptr);
+    // none, simulator, grsim[:A:P], radio:PORT[@BAUD]; false (message) keeps the sink.
+    bool selectSink(const QString &spec, QString *error = nullptr);
     EngineController *engine() const { return m_engine; }
 
     // Loads a scenario file and restarts the loop on it; false (and a
@@ -81,6 +88,12 @@ private:
     QLabel *m_loopLabel = nullptr;
     QLabel *m_latencyLabel = nullptr;
     QLabel *m_modeLabel = nullptr;
+    QLabel *m_refereeLabel = nullptr;
+    QAction *m_refereeAction = nullptr;
+    int m_sourceIndex = 0; // what the Source combo showed before the last choice
+    int m_sinkIndex = 0;
+    void setComboSilently(QComboBox *box, int index);
+    void showSinkSpec(const QString &spec);
 };
 
 } // namespace ssl::app

@@ -1,7 +1,13 @@
 #include "RunCommand.h"
 
 #include "loop/Engine.h"
+#include "loop/LogReplaySource.h"
+#include "loop/PortFactory.h"
 #include "loop/SimulatedVisionSource.h"
+#include "net/GrSimSink.h"
+#include "net/RefereeReceiver.h"
+#include "net/SslVisionReceiver.h"
+#include "net/XBeeSerialLink.h"
 #include "vision/ThresholdsFile.h"
 #include "loop/TrackingQualityMeter.h"
 #include "sim/ScenarioFile.h"
@@ -9,6 +15,8 @@
 
 #include <QCommandLineParser>
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -82,6 +90,150 @@ struct RobotRecord
     bool hasLast = false;
 };
 
+
+QJsonObject refereeJson(const net::RefereeState &r)
+{
+    return {{"stage", net::RefereeState::stageName(r.stage)},
+            {"command", net::RefereeState::commandName(r.command)},
+            {"command_counter", double(r.commandCounter)},
+            {"score_yellow", r.yellow.score},
+            {"score_blue", r.blue.score}};
+}
+
+QJsonObject inputJson(const net::InputStats &s)
+{
+    return {{"datagrams", double(s.datagrams)}, {"accepted", double(s.accepted)}, {"rejected", double(s.rejected())},
+            {"dropped", double(s.dropped)}};
+}
+
+const char *modeName(loop::GameMode m)
+{
+    switch (m) {
+    case loop::GameMode::Running: return "running";
+    case loop::GameMode::Stopped: return "stopped";
+    case loop::GameMode::Halted: return "halted";
+    }
+    return "?";
+}
+
+// A live or replayed source on the wall clock: no ground truth, so the
+// report is what came in and what went out.
+int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::PortFactory::SourceOptions &options,
+            const std::optional<QString> &refereeSpec, const std::vector<Goal> &goals, double duration, bool json,
+            QTextStream &out, QTextStream &err)
+{
+    QString error;
+    const auto source = loop::PortFactory::createSource(sourceSpec, options, &error);
+    if (!source) {
+        err << "ssl-station run: " << error << "\n";
+        return 2;
+    }
+    const auto sink = loop::PortFactory::createSink(sinkSpec, nullptr, &error);
+    if (!sink) {
+        err << "ssl-station run: " << error << "\n";
+        return 2;
+    }
+    std::shared_ptr<net::RefereeReceiver> referee;
+    if (refereeSpec) {
+        referee = loop::PortFactory::createReferee(*refereeSpec, &error);
+        if (!referee) {
+            err << "ssl-station run: " << error << "\n";
+            return 2;
+        }
+    }
+    loop::Engine engine;
+    loop::PortFactory::attach(engine, *source);
+    engine.setSink(sink->sink);
+    engine.setReferee(referee);
+    for (const Goal &g : goals)
+        engine.setIntent(loop::GoToIntent{g.robot, g.pose});
+
+    QElapsedTimer wall;
+    wall.start();
+    QEventLoop loop;
+    QTimer::singleShot(static_cast<int>(std::lround(duration * 1e3)), &loop, &QEventLoop::quit);
+    engine.start();
+    loop.exec();
+    engine.stop();
+    const double wallSeconds = static_cast<double>(wall.nsecsElapsed()) * 1e-9;
+    const auto snap = engine.snapshot();
+
+    QJsonArray robots;
+    std::uint64_t commands = 0;
+    if (snap) {
+        for (const auto &r : snap->robots) {
+            QJsonObject o{{"team", teamName(r.robot.team)}, {"id", r.robot.id}, {"commands_sent", double(r.commandsSent)},
+                          {"telemetry_received", double(r.telemetryReceived)}, {"task", r.task}};
+            commands += r.commandsSent;
+            if (r.tracked) {
+                o.insert("x_m", r.tracked->position_m.x());
+                o.insert("y_m", r.tracked->position_m.y());
+                o.insert("orientation_deg", r.tracked->orientation_rad * kRadToDeg);
+            }
+            if (std::isfinite(r.packetLoss))
+                o.insert("packet_loss", r.packetLoss);
+            robots.append(o);
+        }
+    }
+    QJsonObject received{{"frames_used", double(snap ? snap->framesUsed : 0)},
+                         {"frames_dropped", double(snap ? snap->framesDropped : 0)}};
+    if (source->sslVision) {
+        received.insert("ssl_vision", inputJson(source->sslVision->stats()));
+        received.insert("geometry_updates", double(source->sslVision->geometryUpdates()));
+    }
+    if (source->log) {
+        received.insert("log_position_s", source->log->time());
+        received.insert("log_duration_s", source->log->player().duration_s());
+        received.insert("log_frames", double(source->log->player().visionFrames()));
+    }
+    if (referee)
+        received.insert("referee", inputJson(referee->stats()));
+    QJsonObject sent{{"sink", sink->description}, {"commands", double(commands)}};
+    if (sink->grSim) {
+        sent.insert("packets", double(sink->grSim->packetsSent()));
+        sent.insert("send_errors", double(sink->grSim->sendErrors()));
+    }
+    if (sink->radio) {
+        sent.insert("bytes_written", double(sink->radio->bytesWritten()));
+        sent.insert("commands_dropped", double(sink->radio->commandsDropped()));
+    }
+    QJsonObject result{{"source", sourceSpec},
+                       {"source_description", source->description},
+                       {"wall_s", wallSeconds},
+                       {"mode", modeName(engine.mode())},
+                       {"robots", robots},
+                       {"received", received},
+                       {"sent", sent},
+                       {"latency_ms", snap ? latencyJson(snap->latency, 1e3) : QJsonObject{}},
+                       {"loop_us", snap ? latencyJson(snap->loopTime, 1e6) : QJsonObject{}}};
+    if (engine.referee())
+        result.insert("referee_state", refereeJson(*engine.referee()));
+    engine.setReferee(nullptr);
+    if (json) {
+        out << QJsonDocument(result).toJson(QJsonDocument::Indented);
+        return 0;
+    }
+    out << QStringLiteral("%1: %2 s on the wall clock, mode %3\n").arg(source->description).arg(wallSeconds, 0, 'f', 2).arg(QLatin1String(modeName(engine.mode())));
+    out << QStringLiteral("  received: %1 frames used, %2 dropped (late)\n")
+               .arg(snap ? snap->framesUsed : 0)
+               .arg(snap ? snap->framesDropped : 0);
+    out << QStringLiteral("  sent: %1 commands to %2\n").arg(commands).arg(sink->description);
+    for (const auto &v : robots) {
+        const QJsonObject o = v.toObject();
+        out << QStringLiteral("  %1 %2: %3 commands").arg(o["team"].toString()).arg(o["id"].toInt()).arg(o["commands_sent"].toDouble());
+        if (o.contains("x_m"))
+            out << QStringLiteral(", tracked at (%1, %2) m").arg(o["x_m"].toDouble(), 0, 'f', 3).arg(o["y_m"].toDouble(), 0, 'f', 3);
+        out << "\n";
+    }
+    if (engine.referee())
+        out << QStringLiteral("  referee: %1, %2, yellow %3 : %4 blue\n")
+                   .arg(net::RefereeState::stageName(engine.referee()->stage),
+                        net::RefereeState::commandName(engine.referee()->command))
+                   .arg(engine.referee()->yellow.score)
+                   .arg(engine.referee()->blue.score);
+    return 0;
+}
+
 } // namespace
 
 int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
@@ -94,7 +246,14 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     p.addHelpOption();
     p.addOptions({
         {"scenario", "Scenario name or file (default: thesis-testbed).", "NAME|FILE", "thesis-testbed"},
-        {"source", "sim (the simulator's detections; default) or sim-frames (its rendered cameras through vision).", "SRC", "sim"},
+        {"source", "sim (the simulator's detections; default), sim-frames (its rendered cameras through vision),\n"
+                   "camera:SPEC (index, /dev/videoN, file, folder, pattern, URL; needs --calib),\n"
+                   "ssl-vision[:ADDR:PORT] (default 224.5.23.2:10006) or log:FILE.", "SRC", "sim"},
+        {"sink", "simulator (default with sim sources), none (default otherwise), grsim[:ADDR:PORT]\n"
+                 "(default 127.0.0.1:20011) or radio:PORT[@BAUD].", "SINK"},
+        {"calib", "Camera calibration file (camera sources).", "FILE"},
+        {"thresholds", "Colour thresholds file (camera sources; default: the built-in one).", "FILE"},
+        {"referee", "Listen to the game controller on ADDR:PORT (e.g. 224.5.23.1:10003).", "ADDR:PORT"},
         {"goto", "Goals, e.g. \"blue0:1,0.5,90;blue1:-1,0\".", "GOALS"},
         {"duration", "Simulated time, s (default 5).", "S", "5"},
         {"seed", "Override the scenario's seed.", "N"},
@@ -118,12 +277,23 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     if (!ok || !(duration > 0.0) || duration > 3600.0)
         return usage(QStringLiteral("--duration must be in (0, 3600] s"));
     const QString source = p.value("source");
-    if (source != QLatin1String("sim") && source != QLatin1String("sim-frames"))
-        return usage(QStringLiteral("--source must be sim or sim-frames (real cameras: see ssl-station vision)"));
     std::vector<Goal> goals;
     QString error;
     if (p.isSet("goto") && !parseGoals(p.value("goto"), goals, error))
         return usage(error);
+    const bool simulated = loop::PortFactory::isSimulatorSource(source);
+    const QString sinkSpec = p.isSet("sink") ? p.value("sink") : simulated ? QStringLiteral("simulator") : QStringLiteral("none");
+    const std::optional<QString> refereeSpec = p.isSet("referee") ? std::optional<QString>(p.value("referee")) : std::nullopt;
+    if (!simulated) {
+        loop::PortFactory::SourceOptions options;
+        options.calibrationPath = p.value("calib");
+        options.thresholdsPath = p.value("thresholds");
+        return runLive(source, sinkSpec, options, refereeSpec, goals, duration, p.isSet("json"), out, err);
+    }
+    if (sinkSpec != QLatin1String("simulator") && sinkSpec != QLatin1String("none"))
+        return usage(QStringLiteral("--sink: with the simulator as the source, the sink is simulator or none"));
+    if (refereeSpec)
+        return usage(QStringLiteral("--referee needs a live source (the simulator runs on virtual time)"));
 
     const sim::ScenarioLoad load = sim::ScenarioFile::load(scenarioPath(p.value("scenario")));
     if (!load.scenario) {
@@ -157,6 +327,8 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     auto session = std::make_shared<sim::SimulationSession>(scenario, options);
     loop::Engine engine;
     engine.useSimulation(session);
+    if (sinkSpec == QLatin1String("none"))
+        engine.setSink(nullptr);
     if (source == QLatin1String("sim-frames")) {
         const vision::ThresholdsLoad th = vision::ThresholdsFile::load(vision::ThresholdsFile::defaultPath());
         if (!th.thresholds) {
