@@ -112,6 +112,7 @@ bool EngineController::startLive(const QString &sourceSpec, const QString &sinkS
     m_sinkSpec = sinkSpec;
     m_radio = std::move(radio);
     m_source = Source::SimDetections;
+    m_latest.reset(); // the old loop's picture is not this one's
     install(thread, engine);
     if (!refereeWhy.isEmpty())
         Q_EMIT message(refereeWhy);

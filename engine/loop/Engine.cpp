@@ -261,8 +261,12 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     absorbTelemetry();
 
     if (frames.empty()) {
-        if (m_wall.nsecsElapsed() - m_lastPublish_ns > kIdlePublish_ns && m_latest) {
-            WorldSnapshot s = *m_latest; // same picture, fresh simulator truth and telemetry
+        if (m_wall.nsecsElapsed() - m_lastPublish_ns > kIdlePublish_ns) {
+            // Same picture, fresh simulator truth and telemetry; before the
+            // first frame (a silent network source) an empty one.
+            WorldSnapshot s = m_latest ? *m_latest : WorldSnapshot{};
+            s.sourceName = m_source ? m_source->sourceName() : QStringLiteral("none");
+            s.sinkName = m_sink ? m_sink->sinkName() : QStringLiteral("none");
             s.time_s = takenAt;
             s.mode = m_mode;
             s.referee = m_refereeState;

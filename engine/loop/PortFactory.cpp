@@ -106,8 +106,8 @@ std::optional<PortFactory::BuiltSource> PortFactory::createSource(const QString 
             return std::nullopt;
         }
         if (options.calibrationPath.isEmpty()) {
-            fail(error, QStringLiteral("source \"%1\": a camera needs a calibration file (--calib FILE; "
-                                       "make one with ssl-station calibrate)").arg(spec));
+            fail(error, QStringLiteral("source \"%1\": a camera needs its calibration file "
+                                       "(--calib FILE, the format CalibrationFile reads)").arg(spec));
             return std::nullopt;
         }
         const vision::CalibrationLoad calib = vision::CalibrationFile::load(options.calibrationPath);
