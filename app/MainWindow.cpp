@@ -361,13 +361,36 @@ void MainWindow::buildFormationDock()
             m_engine->setIntent(t);
         }
         m_fieldView->setOverlays({});
+        m_formationRobots.clear();
+        for (int id : f.robotIds)
+            m_formationRobots.push_back({Team::Blue, id});
+        m_formationInPlace = -1;
         statusBar()->showMessage(tr("Formation %1 (%2): %3 robots, about %4 s")
                                      .arg(QString::fromStdString(f.shape), QString::fromStdString(f.method))
                                      .arg(f.robotIds.size())
                                      .arg(f.timeToFormation, 0, 'f', 1),
                                  8000);
     });
+    // A custom shape is drawn on the field view: the picker's "Draw on field" toggles draw mode.
+    connect(m_fieldView, &widgets::FieldView::drawnPointsChanged, m_formationPicker,
+            [this](const std::vector<Eigen::Vector2d> &points) { m_formationPicker->setCustomPoints(points); });
+    auto *draw = new QAction(tr("Draw formation shape on the field"), this);
+    draw->setCheckable(true);
+    draw->setShortcut(QKeySequence(tr("Ctrl+D")));
+    connect(draw, &QAction::toggled, this, [this](bool on) {
+        m_fieldView->setDrawMode(on);
+        if (on) {
+            m_formationDock->show();
+            m_formationPicker->setShape(widgets::FormationPickerPanel::Shape::Custom);
+            statusBar()->showMessage(tr("Click the shape's points on the field (Backspace: undo, Escape: clear); "
+                                        "Ctrl+D again to finish"),
+                                     10000);
+        }
+    });
+    addAction(draw);
+    m_drawAction = draw;
     connect(m_formationPicker, &widgets::FormationPickerPanel::cancelRequested, this, [this] {
+        m_formationRobots.clear();
         if (const auto s = m_engine->latest())
             for (const auto &r : s->robots)
                 if (r.task == QLatin1String("trajectory"))
@@ -502,6 +525,8 @@ void MainWindow::buildMenus()
     for (QDockWidget *dock : findChildren<QDockWidget *>())
         view->addAction(dock->toggleViewAction());
     view->addAction(tr("Fit field"), m_fieldView, &widgets::FieldView::fitField, QKeySequence(tr("Ctrl+0")));
+    if (m_drawAction)
+        view->addAction(m_drawAction);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About ssl-station"), this, [this] {
@@ -527,6 +552,22 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
 {
     m_fieldView->setSnapshot(s);
     m_robotStatus->setSnapshot(s);
+    if (!m_formationRobots.empty()) {
+        // Formation progress: robots at the end of their trajectory.
+        int inPlace = 0;
+        for (RobotId id : m_formationRobots)
+            if (const auto *r = s->robot(id); r && r->arrived && r->task == QLatin1String("trajectory"))
+                ++inPlace;
+        if (inPlace != m_formationInPlace) {
+            m_formationInPlace = inPlace;
+            const int n = static_cast<int>(m_formationRobots.size());
+            statusBar()->showMessage(inPlace == n ? tr("Formation formed: %1 robots in place").arg(n)
+                                                  : tr("Forming: %1 of %2 robots in place").arg(inPlace).arg(n),
+                                     inPlace == n ? 10000 : 0);
+            if (inPlace == n)
+                m_formationRobots.clear();
+        }
+    }
     m_modeLabel->setText(s->mode == loop::GameMode::Halted    ? tr("<b style='color:#d22'>HALTED</b>")
                          : s->mode == loop::GameMode::Stopped ? tr("<b style='color:#b80'>STOP</b>")
                                                               : tr("running"));

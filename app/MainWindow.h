@@ -79,7 +79,10 @@ private:
     QComboBox *m_cameraBox = nullptr;
     QDockWidget *m_cameraDock = nullptr;
     QDockWidget *m_formationDock = nullptr;
+    QAction *m_drawAction = nullptr;
     bool m_demo = false;
+    std::vector<RobotId> m_formationRobots; // executing a formation: progress in the status bar
+    int m_formationInPlace = -1;
     QComboBox *m_sourceBox = nullptr;
     QComboBox *m_sinkBox = nullptr;
     QAction *m_pauseAction = nullptr;

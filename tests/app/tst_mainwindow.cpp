@@ -69,6 +69,19 @@ private Q_SLOTS:
         // Vision, not the simulator's detections, is what the tracker sees.
         QTRY_VERIFY_WITH_TIMEOUT(w.engine()->latest() && w.engine()->latest()->sourceName.contains("vision"), 3000);
         QTRY_VERIFY_WITH_TIMEOUT(w.engine()->latest()->robots.size() == 2 && w.engine()->latest()->robots[0].tracked, 5000);
+        // Draw mode: points clicked on the field become the picker's custom shape.
+        QAction *draw = nullptr;
+        for (QAction *a : w.findChildren<QAction *>())
+            if (a->text().startsWith(QLatin1String("Draw formation shape")))
+                draw = a;
+        QVERIFY(draw);
+        draw->trigger();
+        QVERIFY(w.fieldView()->drawMode());
+        for (const auto &p : {Eigen::Vector2d(-1.0, -1.0), Eigen::Vector2d(0.0, -1.0)})
+            QTest::mouseClick(w.fieldView(), Qt::LeftButton, {}, w.fieldView()->toWidget(p).toPoint());
+        QCOMPARE(w.fieldView()->drawnPoints().size(), size_t(2));
+        draw->trigger();
+        QVERIFY(!w.fieldView()->drawMode());
         QTest::qWait(500);
         if (qEnvironmentVariableIsSet("SSL_SCREENSHOT_DIR"))
             w.grab().save(qEnvironmentVariable("SSL_SCREENSHOT_DIR") + "/station.png");
