@@ -7,6 +7,7 @@
 #include "LogCommand.h"
 #include "SimCommand.h"
 #include "VisionCommand.h"
+#include "CalibrateCommand.h"
 
 #include <QCommandLineParser>
 
@@ -17,6 +18,7 @@ CommandLine::CommandLine()
     m_subcommands.push_back(std::make_unique<ControlCommand>());
     m_subcommands.push_back(std::make_unique<SimCommand>());
     m_subcommands.push_back(std::make_unique<VisionCommand>());
+    m_subcommands.push_back(std::make_unique<CalibrateCommand>());
     m_subcommands.push_back(std::make_unique<RunCommand>());
     m_subcommands.push_back(std::make_unique<FormationCommand>());
     m_subcommands.push_back(std::make_unique<LogCommand>());

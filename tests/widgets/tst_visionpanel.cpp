@@ -1,7 +1,8 @@
 // The camera tuning panel offscreen: moving a slider changes the mask,
 // clicking a pixel widens the class (shift-click shrinks it), undo, file
 // load errors keep the last good thresholds, calibration from clicked field
-// points, and the driver on the synthetic camera. With SSL_SCREENSHOT_DIR
+// points, the lens from chessboard images (the button), and the driver on
+// the synthetic camera. With SSL_SCREENSHOT_DIR
 // set it saves vision-panel.png there.
 #include "sim/camera/CameraRig.h"
 #include "vision/CameraImageView.h"
@@ -12,8 +13,12 @@
 #include "vision/ThresholdsFile.h"
 #include "vision/VisionPanelDriver.h"
 
+#include "../common/SyntheticChessboard.h"
+
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -147,6 +152,58 @@ private Q_SLOTS:
         QCOMPARE(spy.count(), 1);
         QVERIFY(panel.reprojectionError_px() < 0.01); // exact clicks
         QVERIFY((panel.calibration().cameraPosition() - truth.cameraPosition()).norm() < 1e-3);
+    }
+
+    void lensFromChessboardImages()
+    {
+        // Five photos of a 7 × 5 (inner corners) board of 25 mm squares by a
+        // known 480 × 360 camera (tests/common/SyntheticChessboard.h).
+        const cv::Size image(480, 360), board(7, 5);
+        const cv::Matx33d K(450.0, 0.0, 243.0, 0.0, 450.0, 178.0, 0.0, 0.0, 1.0);
+        const cv::Vec<double, 5> D(-0.1, 0.0, 0.0, 0.0, 0.0);
+        const ssl::testing::SyntheticChessboard camera(image, K, D, board, 0.025);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const double tilts[][3] = {{0, 0, 0}, {25, 0, 5}, {0, 25, -5}, {-20, -20, 10}, {20, -20, -10}};
+        int i = 0;
+        for (const auto &t : tilts) {
+            cv::Vec3d r, tv;
+            ssl::testing::SyntheticChessboard::pose(t[0], t[1], t[2], {0.02 * (i % 2 ? 1 : -1), 0.0, 0.4}, board, 0.025, r, tv);
+            QVERIFY(cv::imwrite(QDir(dir.path()).filePath(QStringLiteral("b%1.png").arg(i++)).toStdString(),
+                                camera.render(r, tv)));
+        }
+        CameraTuningPanel panel;
+        panel.resize(1100, 640);
+        panel.show();
+        panel.setCalibration(CameraCalibration(2, CameraCalibration::Intrinsics{}));
+        QSignalSpy spy(&panel, &CameraTuningPanel::calibrationChanged);
+        auto *button = panel.findChild<QPushButton *>(QStringLiteral("lensFromChessboard"));
+        QVERIFY(button);
+        // Wrong board size first: found nowhere, nothing changes.
+        panel.setChessboard(QStringLiteral("9x6"), 25.0);
+        panel.setFolderPicker([&] { return dir.path(); });
+        button->click();
+        QCOMPARE(spy.count(), 0);
+        QVERIFY(!panel.calibration().hasIntrinsics());
+        QVERIFY2(panel.lensText().contains("found in 0 of 5"), qPrintable(panel.lensText()));
+        // The right one.
+        panel.setChessboard(QStringLiteral("7x5"), 25.0);
+        button->click();
+        QCOMPARE(spy.count(), 1);
+        QCOMPARE(spy.last().at(0).toInt(), 2);
+        const CameraCalibration c = panel.calibration();
+        QVERIFY(c.hasIntrinsics() && !c.hasExtrinsics());
+        QCOMPARE(c.intrinsics().width_px, 480);
+        // Loose bounds (five views of a small board): 1 % on f, 6 px on the principal point.
+        QVERIFY2(std::abs(c.intrinsics().fx - 450.0) < 4.5, qPrintable(panel.lensText()));
+        QVERIFY(std::abs(c.intrinsics().cx - 243.0) < 6.0 && std::abs(c.intrinsics().cy - 178.0) < 6.0);
+        QVERIFY(panel.lensRms_px() > 0.0 && panel.lensRms_px() < 0.2);
+        QVERIFY(panel.lensText().contains("RMS reprojection error"));
+        QVERIFY(panel.lensText().contains("no pose yet"));
+        // A cancelled dialog does nothing.
+        panel.setFolderPicker([] { return QString(); });
+        button->click();
+        QCOMPARE(spy.count(), 1);
     }
 
     void driverOnTheSyntheticCamera()

@@ -1,16 +1,20 @@
 #include "vision/CameraTuningPanel.h"
 
 #include "vision/CameraImageView.h"
+#include "vision/ChessboardCalibrator.h"
 #include "vision/ThresholdsFile.h"
 
 #include <opencv2/imgproc.hpp>
 
 #include <QCheckBox>
+#include <QApplication>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSlider>
@@ -128,6 +132,31 @@ void CameraTuningPanel::buildUi()
     calibRow->addWidget(fit);
     calibRow->addWidget(clear);
 
+    auto *lens = new QPushButton(tr("Lens from chessboard images…"), this);
+    lens->setObjectName(QStringLiteral("lensFromChessboard"));
+    lens->setToolTip(tr("Intrinsics and distortion from photos of a printed chessboard in a folder "
+                        "(what `ssl-station calibrate` does); then click field points and Fit for the pose"));
+    m_boardEdit = new QLineEdit(QStringLiteral("9x6"), this);
+    m_boardEdit->setToolTip(tr("Inner corners of the board, columns x rows"));
+    m_boardEdit->setMaximumWidth(60);
+    m_squareSpin = new QDoubleSpinBox(this);
+    m_squareSpin->setRange(1.0, 1000.0);
+    m_squareSpin->setDecimals(1);
+    m_squareSpin->setValue(30.0);
+    m_squareSpin->setSuffix(tr(" mm"));
+    m_squareSpin->setToolTip(tr("Side of one square"));
+    if (!m_folderPicker)
+        m_folderPicker = [this] { return QFileDialog::getExistingDirectory(this, tr("Folder of chessboard images")); };
+    connect(lens, &QPushButton::clicked, this, [this] {
+        const QString folder = m_folderPicker ? m_folderPicker() : QString();
+        if (!folder.isEmpty())
+            calibrateLens(folder);
+    });
+    auto *lensRow = new QHBoxLayout;
+    lensRow->addWidget(lens, 1);
+    lensRow->addWidget(m_boardEdit);
+    lensRow->addWidget(m_squareSpin);
+
     m_cameraLabel = new QLabel(tr("no camera"), this);
     m_cameraLabel->setWordWrap(true);
     m_statusLabel = new QLabel(this);
@@ -145,6 +174,7 @@ void CameraTuningPanel::buildUi()
     side->addSpacing(8);
     side->addWidget(m_calibBox);
     side->addLayout(calibRow);
+    side->addLayout(lensRow);
     side->addWidget(m_calibLabel);
     side->addSpacing(8);
     side->addWidget(new QLabel(tr("<b>Camera</b>"), this));
@@ -423,6 +453,78 @@ bool CameraTuningPanel::fitCalibration()
                               .arg(*rms, 0, 'f', 2));
     updateFieldModel();
     Q_EMIT calibrationChanged(m_calibration.cameraId(), m_calibration);
+    return true;
+}
+
+void CameraTuningPanel::setChessboard(const QString &board, double square_mm)
+{
+    m_boardEdit->setText(board);
+    m_squareSpin->setValue(square_mm);
+}
+
+QString CameraTuningPanel::lensText() const
+{
+    return m_calibLabel->text();
+}
+
+bool CameraTuningPanel::calibrateLens(const QString &folderOrPattern)
+{
+    vision::ChessboardCalibrator::Options options;
+    QString error;
+    if (!vision::ChessboardCalibrator::parseBoard(m_boardEdit->text(), options.board, &error)) {
+        m_calibLabel->setText(tr("lens: %1").arg(error));
+        return false;
+    }
+    options.square_m = m_squareSpin->value() / 1000.0;
+    const QStringList files = vision::ChessboardCalibrator::listImages(folderOrPattern, &error);
+    if (files.isEmpty()) {
+        m_calibLabel->setText(tr("lens: %1").arg(error));
+        return false;
+    }
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    const vision::ChessboardCalibrator::Result r = vision::ChessboardCalibrator::calibrate(files, options);
+    QApplication::restoreOverrideCursor();
+    if (!r.ok) {
+        m_calibLabel->setText(tr("lens: %1").arg(r.error)); // the old calibration stays
+        return false;
+    }
+    const bool hadPose = m_calibration.isValid();
+    CameraCalibration next(m_calibration.cameraId(), r.intrinsics);
+    QString pose;
+    bool complete = false;
+    if (m_calibField.size() >= 4) {
+        QString fitError;
+        const auto rms = next.fitExtrinsics(m_calibField, m_calibPixels, &fitError);
+        complete = rms.has_value();
+        if (rms) {
+            m_reprojection_px = *rms;
+            pose = tr("pose refitted on %1 points: %2 px (RMS)").arg(m_calibPixels.size()).arg(*rms, 0, 'f', 2);
+        } else {
+            pose = tr("pose refit failed: %1").arg(fitError);
+        }
+    } else {
+        pose = tr("no pose yet: click ≥ 4 field points, then Fit");
+    }
+    m_lensRms_px = r.rms_px;
+    m_calibration = next;
+    m_view->setCalibration(next);
+    updateFieldModel();
+    QString text = tr("lens from %1 of %2 images: RMS reprojection error %3 px; fx %4 fy %5 cx %6 cy %7 px, k1 %8; %9")
+                       .arg(r.views)
+                       .arg(r.images.size())
+                       .arg(r.rms_px, 0, 'f', 3)
+                       .arg(r.intrinsics.fx, 0, 'f', 1)
+                       .arg(r.intrinsics.fy, 0, 'f', 1)
+                       .arg(r.intrinsics.cx, 0, 'f', 1)
+                       .arg(r.intrinsics.cy, 0, 'f', 1)
+                       .arg(r.intrinsics.k1, 0, 'f', 4)
+                       .arg(pose);
+    if (!r.notFound().isEmpty())
+        text += tr("; no board in %1 image(s)").arg(r.notFound().size());
+    m_calibLabel->setText(text);
+    // The engine keeps a working calibration until this one has a pose too.
+    if (complete || !hadPose)
+        Q_EMIT calibrationChanged(m_calibration.cameraId(), m_calibration);
     return true;
 }
 

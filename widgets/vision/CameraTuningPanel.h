@@ -9,10 +9,13 @@
 #include <QWidget>
 
 #include <array>
+#include <functional>
 #include <vector>
 
 class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
+class QLineEdit;
 class QLabel;
 class QListWidget;
 class QPushButton;
@@ -65,6 +68,22 @@ public:
     bool fitCalibration();
     double reprojectionError_px() const { return m_reprojection_px; }
 
+    // Lens from chessboard photos (vision::ChessboardCalibrator, the code of
+    // `ssl-station calibrate`) in a folder or wildcard pattern, with the board
+    // and square size of the panel's fields. Replaces the intrinsics; the
+    // pose is refitted from the clicked field points when there are ≥ 4,
+    // otherwise it is dropped (click the points, then Fit). Emits
+    // calibrationChanged unless that would replace a complete calibration by
+    // one without a pose. false (reason in the label) when it cannot; the
+    // old calibration stays.
+    bool calibrateLens(const QString &folderOrPattern);
+    void setChessboard(const QString &board, double square_mm);
+    double lensRms_px() const { return m_lensRms_px; }
+    QString lensText() const;
+    // The "Lens from chessboard images…" button asks this for the folder
+    // (default: a QFileDialog); tests replace it.
+    void setFolderPicker(std::function<QString()> picker) { m_folderPicker = std::move(picker); }
+
     CameraImageView *view() const { return m_view; }
     QSlider *slider(int channel, bool high) const { return m_sliders[std::size_t(2 * channel + (high ? 1 : 0))]; }
 
@@ -98,6 +117,10 @@ private:
     std::vector<Eigen::Vector3d> m_calibField;
     std::vector<Eigen::Vector2d> m_calibPixels;
     double m_reprojection_px = -1.0;
+    double m_lensRms_px = -1.0;
+    std::function<QString()> m_folderPicker;
+    QLineEdit *m_boardEdit = nullptr;
+    QDoubleSpinBox *m_squareSpin = nullptr;
 
     CameraImageView *m_view = nullptr;
     QListWidget *m_classes = nullptr;
