@@ -3,7 +3,6 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include <QCollator>
 #include <QDir>
 #include <QFileInfo>
 #include <QRegularExpression>
@@ -21,6 +20,32 @@ const QStringList &imageFilters()
     static const QStringList f{"*.png", "*.jpg", "*.jpeg", "*.bmp", "*.tif", "*.tiff",
                                "*.PNG", "*.JPG", "*.JPEG", "*.BMP", "*.TIF", "*.TIFF"};
     return f;
+}
+// Natural order: runs of digits compare by value (QCollator's numeric mode
+// needs ICU, which the C locale may lack).
+bool naturalLess(const QString &a, const QString &b)
+{
+    int i = 0, j = 0;
+    while (i < a.size() && j < b.size()) {
+        if (a[i].isDigit() && b[j].isDigit()) {
+            int ei = i, ej = j;
+            while (ei < a.size() && a[ei].isDigit())
+                ++ei;
+            while (ej < b.size() && b[ej].isDigit())
+                ++ej;
+            const qulonglong va = a.mid(i, ei - i).toULongLong(), vb = b.mid(j, ej - j).toULongLong();
+            if (va != vb)
+                return va < vb;
+            i = ei;
+            j = ej;
+        } else {
+            if (a[i] != b[j])
+                return a[i] < b[j];
+            ++i;
+            ++j;
+        }
+    }
+    return a.size() - i < b.size() - j;
 }
 } // namespace
 
@@ -78,9 +103,7 @@ QStringList ChessboardCalibrator::listImages(const QString &folderOrPattern, QSt
     }
     for (const QString &name : dir.entryList(filters, QDir::Files))
         files << dir.filePath(name);
-    QCollator collator;
-    collator.setNumericMode(true); // img_2 before img_10
-    std::sort(files.begin(), files.end(), [&](const QString &a, const QString &b) { return collator.compare(a, b) < 0; });
+    std::sort(files.begin(), files.end(), naturalLess); // img_2 before img_10
     files.removeDuplicates();
     if (files.isEmpty() && error)
         *error = QStringLiteral("%1: no images (png, jpg, jpeg, bmp, tif, tiff)").arg(folderOrPattern);

@@ -56,7 +56,7 @@ std::vector<std::pair<cv::Vec3d, cv::Vec3d>> poses()
         {0, 0, 0, 0.0, 0.0, 0.55},        {25, 0, 5, 0.08, 0.05, 0.55},    {-25, 0, -5, -0.08, -0.05, 0.55},
         {0, 25, 10, -0.08, 0.05, 0.58},   {0, -25, -10, 0.08, -0.05, 0.58}, {20, 20, 0, 0.10, 0.07, 0.62},
         {-20, -20, 0, -0.10, -0.07, 0.62}, {20, -20, 15, -0.10, 0.07, 0.62}, {-20, 20, -15, 0.10, -0.07, 0.62},
-        {10, -15, 30, 0.0, 0.08, 0.5},    {-15, 10, -30, 0.0, -0.08, 0.5},  {0, 30, 0, 0.0, 0.0, 0.65},
+        {10, -15, 30, 0.0, 0.08, 0.5},    {-15, 10, -20, 0.0, -0.05, 0.55},  {0, 30, 0, 0.0, 0.0, 0.65},
     };
     std::vector<std::pair<cv::Vec3d, cv::Vec3d>> out;
     for (const P &p : list) {
@@ -97,7 +97,7 @@ private Q_SLOTS:
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QCOMPARE(o["images_total"].toInt(), 13);
-        QVERIFY2(o["views"].toInt() >= 11, qPrintable(r.out)); // every rendered view, give or take one
+        QVERIFY2(o["views"].toInt() >= 11, qPrintable(r.out)); // every rendered view (12), give or take one
         QCOMPARE(o["not_found"].toArray().last().toString(), QDir(dir.path()).filePath("zz_blank.png"));
         const QJsonObject in = o["intrinsics"].toObject(), d = o["distortion"].toObject();
         const double fx = in["fx_px"].toDouble(), fy = in["fy_px"].toDouble(), cx = in["cx_px"].toDouble(),

@@ -168,7 +168,8 @@ private Q_SLOTS:
         int i = 0;
         for (const auto &t : tilts) {
             cv::Vec3d r, tv;
-            ssl::testing::SyntheticChessboard::pose(t[0], t[1], t[2], {0.02 * (i % 2 ? 1 : -1), 0.0, 0.4}, board, 0.025, r, tv);
+            const cv::Vec3d centre(0.04 * (i % 2 ? 1 : -1), 0.03 * (i % 3 ? 1 : -1), 0.4);
+            ssl::testing::SyntheticChessboard::pose(t[0], t[1], t[2], centre, board, 0.025, r, tv);
             QVERIFY(cv::imwrite(QDir(dir.path()).filePath(QStringLiteral("b%1.png").arg(i++)).toStdString(),
                                 camera.render(r, tv)));
         }
