@@ -203,6 +203,9 @@ void EngineController::startSimulation(const sim::Scenario &scenario, Source sou
     sim::SimulationSession::Options options;
     if (source == Source::SimCameras)
         options.output = sim::SimulationSession::Output::CameraFrames;
+    // The thesis's cameras (1.2.2): 780 × 580 at 60 fps, one over each half.
+    options.rig.width_px = 780;
+    options.rig.height_px = 580;
     m_session = std::make_shared<sim::SimulationSession>(scenario, options);
     if (source == Source::SimCameras) {
         const vision::ThresholdsLoad th = vision::ThresholdsFile::load(vision::ThresholdsFile::defaultPath());

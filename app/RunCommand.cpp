@@ -324,6 +324,9 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     sim::SimulationSession::Options options;
     if (source == QLatin1String("sim-frames"))
         options.output = sim::SimulationSession::Output::CameraFrames;
+    // The thesis's cameras (1.2.2): 780 × 580 at 60 fps, one over each half.
+    options.rig.width_px = 780;
+    options.rig.height_px = 580;
     auto session = std::make_shared<sim::SimulationSession>(scenario, options);
     loop::Engine engine;
     engine.useSimulation(session);

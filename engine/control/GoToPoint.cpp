@@ -79,8 +79,9 @@ GoToPoint::Command GoToPoint::step(const State &state, const Target &target, dou
     // acceleration limit on the change of the commanded velocity. The curve
     // assumes a_dec < a_max, so following it never needs more than that.
     Eigen::Vector2d desired = Eigen::Vector2d::Zero();
-    if (!arrived && distance > 1e-9)
-        desired = error / distance * brakingSpeed(distance, L.maxSpeed_mps, L.maxDeceleration_mps2, L.linearZone_m);
+    if (!arrived && distance >= L.positionTolerance_m)
+        desired = error / distance *
+                  std::max(L.minSpeed_mps, brakingSpeed(distance, L.maxSpeed_mps, L.maxDeceleration_mps2, L.linearZone_m));
     Eigen::Vector2d change = desired - m_velocity;
     const double maxChange = L.maxAcceleration_mps2 * dt_s;
     if (change.norm() > maxChange)
@@ -88,10 +89,12 @@ GoToPoint::Command GoToPoint::step(const State &state, const Target &target, dou
     m_velocity += change;
 
     const double desiredOmega =
-        arrived ? 0.0
-                : std::copysign(brakingSpeed(std::abs(angleError), L.maxAngularSpeed_radps,
-                                             0.8 * L.maxAngularAcceleration_radps2, L.linearZone_rad),
-                                angleError);
+        arrived || std::abs(angleError) < L.angleTolerance_rad
+            ? 0.0
+            : std::copysign(std::max(L.minAngularSpeed_radps,
+                                     brakingSpeed(std::abs(angleError), L.maxAngularSpeed_radps,
+                                                  0.8 * L.maxAngularAcceleration_radps2, L.linearZone_rad)),
+                            angleError);
     const double maxOmegaChange = L.maxAngularAcceleration_radps2 * dt_s;
     m_omega += std::clamp(desiredOmega - m_omega, -maxOmegaChange, maxOmegaChange);
 

@@ -19,6 +19,12 @@ struct MotionLimits
     // the √(2ad) braking curve, whose slope is infinite at the target.
     double linearZone_m = 0.04;
     double linearZone_rad = 0.25;
+    // Until arrived, never ask for less than this: slower wheels turn below
+    // the Hall sensors' speed floor (5.6 Hz ≈ 0.04 m/s at the rim), where the
+    // firmware's speed loop cannot see them move and the robot stalls a few
+    // millimetres or degrees short.
+    double minSpeed_mps = 0.05;
+    double minAngularSpeed_radps = 0.5;
 };
 
 } // namespace ssl::control

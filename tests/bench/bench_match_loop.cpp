@@ -59,11 +59,13 @@ sim::Scenario load(const char *name)
 // Runs the loop on virtual time and records each cycle's wall time; with
 // cameras, also keeps the rendered frames for the baseline.
 Figures runLoop(const sim::Scenario &scenario, bool cameras, double seconds, std::vector<cv::Mat> *framesOut,
-                double *renderMsPerFrame)
+                double *renderMsPerFrame, int width = 780, int height = 580)
 {
     sim::SimulationSession::Options o;
     if (cameras)
         o.output = sim::SimulationSession::Output::CameraFrames;
+    o.rig.width_px = width;
+    o.rig.height_px = height;
     auto session = std::make_shared<sim::SimulationSession>(scenario, o);
     loop::Engine engine;
     engine.useSimulation(session);
@@ -155,11 +157,15 @@ int main(int argc, char **argv)
     const Figures two = runLoop(load("thesis-testbed"), true, seconds, &frames, &render2);
     const Figures full = runLoop(load("division-b-11v11"), true, seconds, nullptr, &render22);
     const Figures direct = runLoop(load("division-b-11v11"), false, seconds, nullptr, nullptr);
+    double renderBig = 0;
+    const Figures big = runLoop(load("division-b-11v11"), true, seconds, nullptr, &renderBig, 1280, 1024);
     print("2 robots, 2 cameras 780x580 + vision", two, kFrame_us);
     print("22 robots, 2 cameras 780x580 + vision", full, kFrame_us);
+    print("22 robots, 2 cameras 1280x1024 + vision", big, kFrame_us);
     print("22 robots, direct detections", direct, kFrame_us);
-    std::printf("  simulator rendering (not station cost): %.2f ms per frame pair (2 robots), %.2f ms (22)\n", render2,
-                render22);
+    std::printf("  simulator rendering (not station cost): %.2f ms per frame pair (2 robots), %.2f ms (22), %.2f ms "
+                "(22, 1280x1024)\n",
+                render2, render22, renderBig);
     if (frames.size() == 2) {
         const double baseline = thesisFirstStageUs(frames, smoke ? 3 : 50);
         std::printf("  baseline, thesis first stage only (cvtColor + 7 inRange, both frames): %.0f us\n", baseline);

@@ -115,7 +115,8 @@ private Q_SLOTS:
         for (int i = 0; i < 10; ++i) {
             const auto *r = truthOf(truth, {Team::Blue, i});
             QVERIFY2((r->position_m - goals[i]).norm() < 0.02, qPrintable(QStringLiteral("robot %1 %2 m from its goal").arg(i).arg((r->position_m - goals[i]).norm())));
-            QVERIFY(angleDiff(r->orientation_rad, 0.0) < 2.0 * kPi / 180.0);
+            QVERIFY2(angleDiff(r->orientation_rad, 0.0) < 2.0 * kPi / 180.0,
+                     qPrintable(QStringLiteral("robot %1 heading %2°").arg(i).arg(r->orientation_rad * 180 / kPi)));
         }
     }
 
