@@ -5,9 +5,11 @@
 #include "net/RefereeReceiver.h"
 #include "net/XBeeSerialLink.h"
 #include "vision/ThresholdsFile.h"
+#include "vision/VisionDetectionSource.h"
 
 #include <stdexcept>
 
+#include <QPointer>
 #include <QThread>
 
 namespace ssl::app {
@@ -275,11 +277,41 @@ std::vector<int> EngineController::cameraIds() const
     return m_vision ? m_vision->cameraIds() : std::vector<int>{};
 }
 
+void EngineController::requestLiveVisionSnapshot(int cameraId, double scale)
+{
+    if (m_vision)
+        return; // simulator cameras: visionSnapshot() reads them directly
+    QPointer<EngineController> self(this);
+    post([self, cameraId, scale](loop::Engine &e) {
+        const auto *v = dynamic_cast<const vision::VisionDetectionSource *>(e.source());
+        if (!v)
+            return;
+        const std::vector<int> ids = v->cameraIds();
+        std::optional<vision::VisionSnapshot> s = v->snapshot(cameraId, scale);
+        QMetaObject::invokeMethod(
+            self.data(),
+            [self, ids, s] {
+                if (!self)
+                    return;
+                Q_EMIT self->liveCameraIds(ids);
+                if (s && !s->image.empty())
+                    Q_EMIT self->liveVisionSnapshot(*s);
+            },
+            Qt::QueuedConnection);
+    });
+}
+
 void EngineController::setThresholds(const vision::ColorThresholds &thresholds)
 {
     auto vision = m_vision;
-    if (vision)
+    if (vision) {
         post([vision, thresholds](loop::Engine &) { vision->setThresholds(thresholds); });
+        return;
+    }
+    post([thresholds](loop::Engine &e) {
+        if (auto *v = dynamic_cast<vision::VisionDetectionSource *>(e.source()))
+            v->setThresholds(thresholds);
+    });
 }
 
 void EngineController::setIntent(const loop::Intent &intent)

@@ -68,6 +68,10 @@ public:
     std::optional<vision::VisionSnapshot> visionSnapshot(int cameraId, double scale) const;
     std::vector<int> cameraIds() const;
     void setThresholds(const vision::ColorThresholds &thresholds);
+    // Live camera source (`camera:`): its frames live on the engine thread,
+    // so the panel asks for one and gets it back as liveVisionSnapshot().
+    // Also reports the live cameras' ids through liveCameraIds().
+    void requestLiveVisionSnapshot(int cameraId, double scale);
     void shutdown();
     bool running() const { return m_engine != nullptr; }
     const sim::Scenario &scenario() const { return m_scenario; }
@@ -87,6 +91,8 @@ public:
 
 Q_SIGNALS:
     void snapshotUpdated(ssl::loop::WorldSnapshotPtr snapshot);
+    void liveVisionSnapshot(const ssl::vision::VisionSnapshot &snapshot);
+    void liveCameraIds(const std::vector<int> &ids);
     void message(const QString &text);
 
 private:

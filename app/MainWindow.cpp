@@ -273,7 +273,7 @@ void MainWindow::buildCameraDock()
     auto *layout = new QVBoxLayout(box);
     layout->setContentsMargins(0, 0, 0, 0);
     m_cameraBox = new QComboBox;
-    m_cameraBox->setToolTip(tr("The camera shown (source: Simulator, cameras + vision)"));
+    m_cameraBox->setToolTip(tr("The camera shown (sources: Simulator cameras + vision, or Camera…)"));
     layout->addWidget(m_cameraBox);
     m_cameraTuning = new widgets::CameraTuningPanel;
     layout->addWidget(m_cameraTuning, 1);
@@ -283,6 +283,14 @@ void MainWindow::buildCameraDock()
     addDockWidget(Qt::RightDockWidgetArea, m_cameraDock);
     m_cameraDock->hide();
     connect(m_cameraTuning, &widgets::CameraTuningPanel::thresholdsChanged, m_engine, &EngineController::setThresholds);
+    connect(m_engine, &EngineController::liveVisionSnapshot, m_cameraTuning, &widgets::CameraTuningPanel::showSnapshot);
+    connect(m_engine, &EngineController::liveCameraIds, this, [this](const std::vector<int> &ids) {
+        if (m_cameraBox->count() == static_cast<int>(ids.size()))
+            return;
+        m_cameraBox->clear();
+        for (int id : ids)
+            m_cameraBox->addItem(tr("Camera %1").arg(id), id);
+    });
     // Frames are fetched only while the dock is open, 15 times a second,
     // down-scaled by half: the panel never slows the engine.
     auto *timer = new QTimer(this);
@@ -293,7 +301,14 @@ void MainWindow::buildCameraDock()
 
 void MainWindow::refreshCameraView()
 {
-    if (!m_cameraDock->isVisible() || !m_cameraBox || m_cameraBox->count() == 0)
+    if (!m_cameraDock->isVisible() || !m_cameraBox)
+        return;
+    if (m_engine->cameraIds().empty()) {
+        // A live camera source: ask the engine thread for its latest frame.
+        m_engine->requestLiveVisionSnapshot(m_cameraBox->count() ? m_cameraBox->currentData().toInt() : 0, 0.5);
+        return;
+    }
+    if (m_cameraBox->count() == 0)
         return;
     if (const auto s = m_engine->visionSnapshot(m_cameraBox->currentData().toInt(), 0.5); s && !s->image.empty())
         m_cameraTuning->showSnapshot(*s);

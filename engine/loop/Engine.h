@@ -58,6 +58,8 @@ public:
     // simulator's camera frames through vision). A null sink is "none".
     void useSimulation(std::shared_ptr<sim::SimulationSession> session);
     void setSource(std::shared_ptr<DetectionSource> source);
+    // The current source (engine thread only).
+    DetectionSource *source() const { return m_source.get(); }
     void setSink(std::shared_ptr<CommandSink> sink);
     sim::SimulationSession *simulation() const { return m_session.get(); }
 

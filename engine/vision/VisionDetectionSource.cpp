@@ -90,6 +90,14 @@ const cv::Mat *VisionDetectionSource::lastImage(int cameraId, ImageFormat *forma
     return &c->lastImage;
 }
 
+std::vector<int> VisionDetectionSource::cameraIds() const
+{
+    std::vector<int> ids;
+    for (const Camera &c : m_cameras)
+        ids.push_back(c.pipeline->cameraId());
+    return ids;
+}
+
 std::optional<VisionSnapshot> VisionDetectionSource::snapshot(int cameraId, double scale) const
 {
     const Camera *c = find(cameraId);

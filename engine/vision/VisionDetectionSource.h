@@ -27,6 +27,7 @@ public:
     void addCamera(std::unique_ptr<FrameSource> source, VisionPipeline pipeline,
                    const CaptureWorker::Options &options = {});
     int cameraCount() const { return static_cast<int>(m_cameras.size()); }
+    std::vector<int> cameraIds() const;
 
     QString sourceName() const override { return QStringLiteral("vision"); }
     std::vector<DetectionFrame> takeDetections() override;
