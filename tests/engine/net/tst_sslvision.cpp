@@ -303,8 +303,12 @@ private Q_SLOTS:
     void multicastPathBindsAndJoinsOnly()
     {
         // The multicast code path with a loopback-only configuration: bind
-        // and join, never send to the group. Where the sandbox has no
-        // multicast-capable interface the failure must be a clear message.
+        // and join, never send to the group. Joining makes the kernel send an
+        // IGMP membership report for the group on lo, so by the project's
+        // network rule (tests send only to 127.0.0.1) this runs only when
+        // asked for: SSL_TEST_MULTICAST_JOIN=1.
+        if (!qEnvironmentVariableIsSet("SSL_TEST_MULTICAST_JOIN"))
+            QSKIP("multicast join not run by default (set SSL_TEST_MULTICAST_JOIN=1)");
         SslVisionReceiver::Options o;
         o.endpoint = {QHostAddress(QStringLiteral("224.5.23.2")), 0, QStringLiteral("lo")};
         SslVisionReceiver rx(o);
