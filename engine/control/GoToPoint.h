@@ -59,6 +59,13 @@ public:
     Command step(const State &state, const Target &target, double dt_s);
     // Forget the commanded velocity (after a halt, or when the robot was moved by hand).
     void reset(const Eigen::Vector2d &fieldVelocity_mps = Eigen::Vector2d::Zero(), double omega_radps = 0.0);
+    // A new target while moving: keep the commanded velocity (no jerk to a
+    // standstill), forget the held heading and the arrival.
+    void retarget()
+    {
+        m_heldHeading.reset();
+        m_holding = false;
+    }
     // Continue from this velocity (after something downstream changed it).
     void setCommandedVelocity(const Eigen::Vector2d &fieldVelocity_mps) { m_velocity = fieldVelocity_mps; }
     // The fixed heading held while driving without a target orientation.

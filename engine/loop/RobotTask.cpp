@@ -36,12 +36,13 @@ Eigen::Vector2d trajectoryAt(const TrajectoryIntent &t, double since_s)
 void RobotTask::assign(const GoToIntent &intent, double)
 {
     m_task = GoTo{intent.target};
-    m_controller.reset();
+    m_controller.retarget();
 }
 
 void RobotTask::assign(const PatrolIntent &intent, double)
 {
     m_task = intent.waypoints.empty() ? decltype(m_task)(Idle{}) : decltype(m_task)(Patrol{intent.waypoints, 0, -1.0});
+    m_controller.retarget();
 }
 
 void RobotTask::assign(const TrajectoryIntent &intent, double now_s)
@@ -51,6 +52,7 @@ void RobotTask::assign(const TrajectoryIntent &intent, double now_s)
         return;
     }
     m_task = Trajectory{intent, now_s};
+    m_controller.retarget();
 }
 
 void RobotTask::assign(const ManualDriveIntent &intent, double now_s)

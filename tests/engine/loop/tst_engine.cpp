@@ -151,6 +151,27 @@ private Q_SLOTS:
         QVERIFY((session->truth().robots[0].position_m - Eigen::Vector2d(2.5, -0.5)).norm() < 0.02);
     }
 
+    void aNewTargetWhileMovingDoesNotJerkToAStop()
+    {
+        auto session = std::make_shared<sim::SimulationSession>(builtIn("thesis-testbed"));
+        Engine engine;
+        engine.useSimulation(session);
+        const RobotId a{Team::Blue, 0};
+        engine.runFor(0.2);
+        engine.setIntent(GoToIntent{a, {{2.5, -0.5}, std::nullopt}});
+        engine.runFor(1.0);
+        const auto *before = engine.snapshot()->robot(a);
+        const double speed = std::hypot(before->command->vx_mps, before->command->vy_mps);
+        QVERIFY(speed > 1.0);
+        engine.setIntent(GoToIntent{a, {{2.5, 1.0}, std::nullopt}});
+        engine.runFor(1.0 / 60.0 + 0.001); // one frame
+        const auto *after = engine.snapshot()->robot(a);
+        // The acceleration limit holds across the change of target: at most
+        // 3 m/s² × one 60 Hz frame = 0.05 m/s less.
+        QVERIFY2(std::hypot(after->command->vx_mps, after->command->vy_mps) > speed - 0.06,
+                 qPrintable(QString::number(std::hypot(after->command->vx_mps, after->command->vy_mps))));
+    }
+
     void wheelOdometryMatchesTheBodyWhileDriving()
     {
         auto session = std::make_shared<sim::SimulationSession>(builtIn("thesis-testbed"));
