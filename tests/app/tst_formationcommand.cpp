@@ -1,4 +1,4 @@
-#include "CommandLine.h"
+#include "CliRun.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -9,20 +9,11 @@
 using ssl::app::CommandLine;
 
 namespace {
-struct Run
-{
-    int code = -1;
-    QString out, err;
-};
+using Run = CliRun;
 
 Run run(const QStringList &args)
 {
-    Run r;
-    QTextStream out(&r.out), err(&r.err);
-    r.code = CommandLine().runHeadless(QStringList{"ssl-station", "formation"} + args, out, err);
-    out.flush();
-    err.flush();
-    return r;
+    return runCommand(QStringLiteral("formation"), args);
 }
 
 QJsonObject byMethod(const QJsonArray &a, const QString &method)

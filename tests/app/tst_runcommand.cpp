@@ -1,5 +1,5 @@
 // ssl-station run: the headless match loop, its JSON report and its errors.
-#include "CommandLine.h"
+#include "CliRun.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -9,20 +9,11 @@
 using ssl::app::CommandLine;
 
 namespace {
-struct Run
-{
-    int code = -1;
-    QString out, err;
-};
+using Run = CliRun;
 
 Run run(const QStringList &args)
 {
-    Run r;
-    QTextStream out(&r.out), err(&r.err);
-    r.code = CommandLine().runHeadless(QStringList{"ssl-station", "run"} + args, out, err);
-    out.flush();
-    err.flush();
-    return r;
+    return runCommand(QStringLiteral("run"), args);
 }
 } // namespace
 
