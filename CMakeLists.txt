@@ -11,6 +11,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
+# ccache, when the machine has it, makes rebuilds in several checkouts cheap;
+# without it nothing changes.
+find_program(SSL_CCACHE ccache)
+if(SSL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    set(CMAKE_C_COMPILER_LAUNCHER "${SSL_CCACHE}")
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${SSL_CCACHE}")
+endif()
+
 option(SSL_WERROR "Treat compiler warnings as errors" ON)
 set(SSL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wconversion
                  -Wno-sign-conversion)
