@@ -1,6 +1,7 @@
 #include "EngineController.h"
 
 #include "loop/Engine.h"
+#include "loop/LogReplaySource.h"
 #include "loop/SimulatedVisionSource.h"
 #include "net/RefereeReceiver.h"
 #include "net/XBeeSerialLink.h"
@@ -72,6 +73,7 @@ bool EngineController::startLive(const QString &sourceSpec, const QString &sinkS
     thread->start();
     QString why;
     std::shared_ptr<net::XBeeSerialLink> radio;
+    std::shared_ptr<net::LogPlayer> logPlayer;
     bool ok = false;
     const bool referee = m_refereeOn;
     const QString refereeEndpoint = m_refereeEndpoint;
@@ -88,6 +90,8 @@ bool EngineController::startLive(const QString &sourceSpec, const QString &sinkS
             loop::PortFactory::attach(*engine, *source);
             engine->setSink(sink->sink);
             radio = sink->radio;
+            if (source->log)
+                logPlayer = source->log->playerPtr();
             if (referee) {
                 // The referee was on: keep it on (a failure here is reported, not fatal).
                 if (auto r = loop::PortFactory::createReferee(refereeEndpoint, &refereeWhy))
@@ -116,6 +120,7 @@ bool EngineController::startLive(const QString &sourceSpec, const QString &sinkS
     m_source = Source::SimDetections;
     m_latest.reset(); // the old loop's picture is not this one's
     install(thread, engine);
+    setLogPlayer(std::move(logPlayer));
     if (!refereeWhy.isEmpty())
         Q_EMIT message(refereeWhy);
     Q_EMIT message(QStringLiteral("source %1, sink %2").arg(sourceSpec, sinkSpec));
@@ -228,6 +233,7 @@ void EngineController::startSimulation(const sim::Scenario &scenario, Source sou
     m_sourceSpec = source == Source::SimCameras ? QStringLiteral("sim-frames") : QStringLiteral("sim");
     m_sinkSpec = QStringLiteral("simulator");
     install(thread, engine);
+    setLogPlayer(nullptr);
     if (m_refereeOn) {
         QString why;
         const bool on = true;
@@ -263,6 +269,14 @@ void EngineController::shutdown()
     m_engine = nullptr;
     m_session.reset();
     m_vision.reset();
+}
+
+void EngineController::setLogPlayer(std::shared_ptr<net::LogPlayer> player)
+{
+    if (player == m_logPlayer)
+        return;
+    m_logPlayer = std::move(player);
+    Q_EMIT logPlayerChanged();
 }
 
 std::optional<vision::VisionSnapshot> EngineController::visionSnapshot(int cameraId, double scale) const

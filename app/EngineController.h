@@ -18,6 +18,7 @@ class Engine;
 class SimulatedVisionSource;
 }
 namespace ssl::net {
+class LogPlayer;
 struct RadioLinkQuality;
 class XBeeSerialLink;
 }
@@ -60,6 +61,10 @@ public:
     bool refereeAttached() const { return m_refereeOn; }
     QString sourceSpec() const { return m_sourceSpec; }
     QString sinkSpec() const { return m_sinkSpec; }
+    // Log source only: its player, for the log player panel (thread-safe;
+    // the engine thread advances it, the panel plays, pauses and seeks it).
+    // Null otherwise; logPlayerChanged() says when it comes or goes.
+    std::shared_ptr<net::LogPlayer> logPlayer() const { return m_logPlayer; }
     // Radio sink only: per-robot link quality (queried on the engine thread).
     std::vector<net::RadioLinkQuality> linkQuality() const;
     Source source() const { return m_source; }
@@ -94,6 +99,7 @@ Q_SIGNALS:
     void liveVisionSnapshot(const ssl::vision::VisionSnapshot &snapshot);
     void liveCameraIds(const std::vector<int> &ids);
     void message(const QString &text);
+    void logPlayerChanged();
 
 private:
     template <class F>
@@ -115,6 +121,8 @@ private:
     bool m_refereeOn = false;
     QString m_refereeEndpoint;
     std::shared_ptr<net::XBeeSerialLink> m_radio; // only read on the engine thread
+    std::shared_ptr<net::LogPlayer> m_logPlayer;
+    void setLogPlayer(std::shared_ptr<net::LogPlayer> player);
 };
 
 } // namespace ssl::app

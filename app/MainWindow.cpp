@@ -4,6 +4,8 @@
 #include "controller/ControllerDesignPanel.h"
 #include "field/FieldView.h"
 #include "formation/FormationPickerPanel.h"
+#include "log/LogPlayerPanel.h"
+#include "net/LogPlayer.h"
 #include "vision/CameraTuningPanel.h"
 #include "sim/ScenarioFile.h"
 #include "status/RobotStatusPanel.h"
@@ -27,6 +29,8 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+
+#include <cmath>
 
 namespace ssl::app {
 
@@ -78,6 +82,7 @@ MainWindow::MainWindow(QWidget *parent)
 
     buildCameraDock();
     buildFormationDock();
+    buildLogDock();
     buildToolbar();
     buildMenus();
     buildStatusBar();
@@ -312,6 +317,27 @@ void MainWindow::refreshCameraView()
         return;
     if (const auto s = m_engine->visionSnapshot(m_cameraBox->currentData().toInt(), 0.5); s && !s->image.empty())
         m_cameraTuning->showSnapshot(*s);
+}
+
+void MainWindow::buildLogDock()
+{
+    m_logPlayer = new widgets::LogPlayerPanel;
+    // The engine thread moves the player (the log: source advances it each
+    // cycle); the panel plays, pauses, steps and seeks it and follows.
+    m_logPlayer->setAutoAdvance(false);
+    m_logDock = new QDockWidget(tr("Log player"), this);
+    m_logDock->setObjectName(QStringLiteral("logPlayerDock"));
+    m_logDock->setWidget(m_logPlayer);
+    addDockWidget(Qt::BottomDockWidgetArea, m_logDock);
+    m_logDock->hide();
+    connect(m_engine, &EngineController::logPlayerChanged, this, [this] {
+        const std::shared_ptr<net::LogPlayer> player = m_engine->logPlayer();
+        m_logPlayer->setPlayer(player);
+        if (player)
+            m_logDock->show(); // a log was opened: its transport is what the operator needs
+        else
+            m_logDock->hide();
+    });
 }
 
 void MainWindow::buildFormationDock()
@@ -559,7 +585,8 @@ void MainWindow::buildStatusBar()
     m_loopLabel = new QLabel;
     m_latencyLabel = new QLabel;
     m_refereeLabel = new QLabel;
-    for (QLabel *l : {m_refereeLabel, m_modeLabel, m_rateLabel, m_loopLabel, m_latencyLabel})
+    m_inputLabel = new QLabel;
+    for (QLabel *l : {m_inputLabel, m_refereeLabel, m_modeLabel, m_rateLabel, m_loopLabel, m_latencyLabel})
         statusBar()->addPermanentWidget(l);
 }
 
@@ -586,14 +613,51 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
     m_modeLabel->setText(s->mode == loop::GameMode::Halted    ? tr("<b style='color:#d22'>HALTED</b>")
                          : s->mode == loop::GameMode::Stopped ? tr("<b style='color:#b80'>STOP</b>")
                                                               : tr("running"));
-    if (s->referee)
-        m_refereeLabel->setText(tr("%1 · %2 · yellow %3 : %4 blue")
-                                    .arg(net::RefereeState::stageName(s->referee->stage),
-                                         net::RefereeState::commandName(s->referee->command))
-                                    .arg(s->referee->yellow.score)
-                                    .arg(s->referee->blue.score));
-    else
+    if (s->referee) {
+        const net::RefereeState &r = *s->referee;
+        QString text = tr("%1 · %2 · %3 %4 : %5 %6")
+                           .arg(net::RefereeState::stageName(r.stage), net::RefereeState::commandName(r.command),
+                                r.yellow.name.isEmpty() ? tr("yellow") : r.yellow.name)
+                           .arg(r.yellow.score)
+                           .arg(r.blue.score)
+                           .arg(r.blue.name.isEmpty() ? tr("blue") : r.blue.name);
+        if (r.stageTimeLeft_s) {
+            // Negative in overtime: shown as such.
+            const double left = *r.stageTimeLeft_s;
+            const int whole = static_cast<int>(std::abs(left));
+            text += tr(" · %1%2:%3 left")
+                        .arg(left < 0.0 ? QStringLiteral("−") : QString())
+                        .arg(whole / 60)
+                        .arg(whole % 60, 2, 10, QLatin1Char('0'));
+        }
+        m_refereeLabel->setText(text);
+    } else {
         m_refereeLabel->clear();
+    }
+    // Network inputs: what arrived and what was refused, by reason.
+    QStringList inputs, details;
+    auto describe = [&](const QString &name, const std::optional<net::InputStats> &in) {
+        if (!in)
+            return;
+        inputs << (in->rejected() ? tr("%1 %2 ok, <b style='color:#d22'>%3 rejected</b>")
+                                  : tr("%1 %2 ok"))
+                      .arg(name)
+                      .arg(in->accepted)
+                      .arg(in->rejected());
+        details << tr("%1: %2 datagrams, %3 accepted, %4 malformed, %5 oversized, %6 stale, %7 unusable, %8 dropped")
+                       .arg(name)
+                       .arg(in->datagrams)
+                       .arg(in->accepted)
+                       .arg(in->malformed)
+                       .arg(in->oversized)
+                       .arg(in->stale)
+                       .arg(in->wrong)
+                       .arg(in->dropped);
+    };
+    describe(tr("SSL-Vision"), s->visionInput);
+    describe(tr("referee"), s->refereeInput);
+    m_inputLabel->setText(inputs.join(QStringLiteral(" · ")));
+    m_inputLabel->setToolTip(details.join(QLatin1Char('\n')));
     m_rateLabel->setText(tr("%1 fps").arg(s->frameRate_hz, 0, 'f', 0));
     m_loopLabel->setText(tr("loop %1 µs").arg(s->timings.total_us, 0, 'f', 0));
     m_latencyLabel->setText(tr("latency p50 %1 ms, p99 %2 ms")

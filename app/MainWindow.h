@@ -16,6 +16,7 @@ class CameraTuningPanel;
 class ControllerDesignPanel;
 class FieldView;
 class FormationPickerPanel;
+class LogPlayerPanel;
 class RobotStatusPanel;
 }
 
@@ -40,6 +41,10 @@ public:
     widgets::RobotStatusPanel *robotStatus() const { return m_robotStatus; }
     widgets::CameraTuningPanel *cameraTuning() const { return m_cameraTuning; }
     widgets::FormationPickerPanel *formationPicker() const { return m_formationPicker; }
+    widgets::LogPlayerPanel *logPlayer() const { return m_logPlayer; }
+    QDockWidget *logPlayerDock() const { return m_logDock; }
+    QLabel *inputStatusLabel() const { return m_inputLabel; }
+    QLabel *refereeStatusLabel() const { return m_refereeLabel; }
     // Restarts the loop on the current scenario with the simulator's
     // detections (0) or its cameras + vision (1).
     void selectSource(int index);
@@ -67,6 +72,7 @@ private:
     void onSnapshot(const loop::WorldSnapshotPtr &snapshot);
     void buildCameraDock();
     void buildFormationDock();
+    void buildLogDock();
     void refreshCameraView();
     void restart(const sim::Scenario &scenario);
 
@@ -79,6 +85,8 @@ private:
     QComboBox *m_cameraBox = nullptr;
     QDockWidget *m_cameraDock = nullptr;
     QDockWidget *m_formationDock = nullptr;
+    widgets::LogPlayerPanel *m_logPlayer = nullptr;
+    QDockWidget *m_logDock = nullptr;
     QAction *m_drawAction = nullptr;
     bool m_demo = false;
     std::vector<RobotId> m_formationRobots; // executing a formation: progress in the status bar
@@ -92,6 +100,8 @@ private:
     QLabel *m_latencyLabel = nullptr;
     QLabel *m_modeLabel = nullptr;
     QLabel *m_refereeLabel = nullptr;
+    QLabel *m_inputLabel = nullptr; // network inputs: accepted / rejected datagrams
+
     QAction *m_refereeAction = nullptr;
     int m_sourceIndex = 0; // what the Source combo showed before the last choice
     int m_sinkIndex = 0;

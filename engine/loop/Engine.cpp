@@ -1,6 +1,7 @@
 #include "loop/Engine.h"
 
 #include "net/RefereeReceiver.h"
+#include "net/SslVisionReceiver.h"
 #include "sim/SimulationSession.h"
 
 #include <QLoggingCategory>
@@ -270,6 +271,7 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
             s.time_s = takenAt;
             s.mode = m_mode;
             s.referee = m_refereeState;
+            fillInputStats(s);
             if (!m_session)
                 s.field = m_field;
             s.detections.clear();
@@ -385,6 +387,7 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     s.sinkName = m_sink ? m_sink->sinkName() : QStringLiteral("none");
     s.field = m_session ? m_session->scenario().field : m_field;
     s.referee = m_refereeState;
+    fillInputStats(s);
     s.detections = std::move(frames);
     s.tracked = tracked;
     s.predicted = predicted;
@@ -561,6 +564,25 @@ void Engine::placeBall(double x_m, double y_m)
 {
     if (m_session)
         m_session->placeBall({x_m, y_m});
+}
+
+void Engine::fillInputStats(WorldSnapshot &s) const
+{
+    s.visionInput.reset();
+    s.refereeInput.reset();
+    if (const auto *vision = dynamic_cast<const net::SslVisionReceiver *>(m_source.get()))
+        s.visionInput = vision->stats();
+    if (m_referee)
+        s.refereeInput = m_referee->stats();
+}
+
+void Engine::resetTracking()
+{
+    m_tracker.clear();
+    m_predictor.clear();
+    m_ballTrail.clear();
+    m_frameTimes.clear();
+    m_lastCycleTime = -1.0;
 }
 
 void Engine::resetSim()

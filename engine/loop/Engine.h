@@ -81,6 +81,9 @@ public:
     void applyReferee(const net::RefereeState &state);
     const std::optional<net::RefereeState> &referee() const { return m_refereeState; }
     void setCycleHook(CycleHook hook) { m_hook = std::move(hook); }
+    // Forgets what was tracked (robots, ball, trail, command history) but
+    // keeps the robots' tasks: for a source whose time jumped (a log seek).
+    void resetTracking();
 
     // Virtual time (simulation only): frame by frame, as fast as the CPU allows.
     void runFor(double seconds);
@@ -129,6 +132,7 @@ private:
     void sendHalt();
     void guardCollisions(const tracking::TrackedWorld &predicted);
     void publish(WorldSnapshot snapshot);
+    void fillInputStats(WorldSnapshot &s) const;
     RobotTask &task(RobotId robot);
     std::vector<RobotId> knownRobots(const tracking::TrackedWorld &world) const;
     RobotCommand finish(RobotCommand command) const;

@@ -5,6 +5,7 @@
 #include "core/RobotCommand.h"
 #include "core/RobotTelemetry.h"
 #include "loop/Intent.h"
+#include "net/InputStats.h"
 #include "net/RefereeState.h"
 #include "sim/WorldTruth.h"
 #include "tracking/TrackedWorld.h"
@@ -91,6 +92,10 @@ struct WorldSnapshot
     std::uint64_t framesUsed = 0;
     std::uint64_t framesDropped = 0;        // late frames skipped (a newer one of the same camera was waiting)
     std::optional<net::RefereeState> referee; // the game controller's latest state, if a referee is attached
+    // What the network inputs did with their datagrams (accepted, rejected
+    // by reason), when the source is SSL-Vision / a referee is attached.
+    std::optional<net::InputStats> visionInput;
+    std::optional<net::InputStats> refereeInput;
 
     // Simulator only.
     bool simulated = false;

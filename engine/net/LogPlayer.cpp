@@ -35,8 +35,23 @@ bool LogPlayer::load(const QString &path, QString *error)
 
 void LogPlayer::setRecords(std::vector<MatchLogRecord> records)
 {
-    *this = LogPlayer();
+    const std::lock_guard<std::mutex> lock(m_mutex);
     m_name = QStringLiteral("(records)");
+    m_loadMessage.clear();
+    m_truncated = false;
+    m_frames.clear();
+    m_referee.clear();
+    m_geometry.clear();
+    m_events.clear();
+    m_undecodable = 0;
+    m_duration_s = 0.0;
+    m_position_s = 0.0;
+    m_nextFrame = 0;
+    m_nextReferee = 0;
+    m_playing = false;
+    m_out.clear();
+    m_refereeOut.clear();
+    ++m_discontinuities;
     if (records.empty())
         return;
     std::stable_sort(records.begin(), records.end(),
@@ -96,9 +111,52 @@ void LogPlayer::setRecords(std::vector<MatchLogRecord> records)
     }
 }
 
+void LogPlayer::play()
+{
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    m_playing = true;
+}
+
+void LogPlayer::pause()
+{
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    m_playing = false;
+}
+
+bool LogPlayer::playing() const
+{
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    return m_playing;
+}
+
 void LogPlayer::setSpeed(double factor)
 {
+    const std::lock_guard<std::mutex> lock(m_mutex);
     m_speed = std::clamp(factor, 0.01, 100.0);
+}
+
+double LogPlayer::speed() const
+{
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    return m_speed;
+}
+
+double LogPlayer::position_s() const
+{
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    return m_position_s;
+}
+
+bool LogPlayer::atEnd() const
+{
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    return m_position_s >= m_duration_s;
+}
+
+std::uint64_t LogPlayer::discontinuities() const
+{
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    return m_discontinuities;
 }
 
 void LogPlayer::moveTo(double t_s, bool emit)
@@ -118,15 +176,23 @@ void LogPlayer::moveTo(double t_s, bool emit)
 
 void LogPlayer::advance(double elapsedWall_s)
 {
+    const std::lock_guard<std::mutex> lock(m_mutex);
     if (!m_playing || elapsedWall_s <= 0.0)
         return;
     moveTo(m_position_s + elapsedWall_s * m_speed, true);
-    if (atEnd())
+    if (m_position_s >= m_duration_s)
         m_playing = false;
 }
 
 void LogPlayer::seek(double t_s)
 {
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    seekLocked(t_s);
+}
+
+void LogPlayer::seekLocked(double t_s)
+{
+    ++m_discontinuities;
     m_out.clear();
     m_refereeOut.clear();
     const double t = std::clamp(t_s, 0.0, m_duration_s);
@@ -147,6 +213,7 @@ void LogPlayer::seek(double t_s)
 
 bool LogPlayer::stepForward()
 {
+    const std::lock_guard<std::mutex> lock(m_mutex);
     m_playing = false;
     if (m_nextFrame >= m_frames.size())
         return false;
@@ -156,31 +223,35 @@ bool LogPlayer::stepForward()
 
 bool LogPlayer::stepBackward()
 {
+    const std::lock_guard<std::mutex> lock(m_mutex);
     m_playing = false;
     // The last frame handed out is m_nextFrame - 1; step to the one before it.
     if (m_nextFrame < 2)
         return false;
     const size_t target = m_nextFrame - 2;
-    seek(m_frames[target].t_s);
+    seekLocked(m_frames[target].t_s);
     moveTo(m_frames[target].t_s, true);
     return true;
 }
 
 bool LogPlayer::seekToRefereeEvent(size_t index)
 {
+    const std::lock_guard<std::mutex> lock(m_mutex);
     if (index >= m_events.size())
         return false;
-    seek(m_events[index].time_s);
+    seekLocked(m_events[index].time_s);
     return true;
 }
 
 std::vector<DetectionFrame> LogPlayer::takeDetections()
 {
+    const std::lock_guard<std::mutex> lock(m_mutex);
     return std::exchange(m_out, {});
 }
 
 std::vector<RefereeState> LogPlayer::takeRefereeStates()
 {
+    const std::lock_guard<std::mutex> lock(m_mutex);
     return std::exchange(m_refereeOut, {});
 }
 

@@ -7,6 +7,8 @@
 
 #include <QString>
 
+#include <cstdint>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -23,6 +25,13 @@ namespace ssl::net {
 // received (player seconds), captureTime_s that minus the original capture
 // → send latency, so a tracker on the player's clock sees the original
 // timing.
+//
+// Thread-safe: the engine thread advances it and takes its frames while the
+// GUI's log player panel plays, pauses, steps and seeks it. What load()
+// builds (the records, refereeEvents(), visionFrames(), sourceName()) does
+// not change afterwards; load() and setRecords() must not race with readers.
+// Every jump that is not plain playing (seek, step back, a new log) counts
+// as a discontinuity, so the consumer knows to reset its tracking.
 class LogPlayer : public DetectionSource
 {
 public:
@@ -51,12 +60,12 @@ public:
     std::vector<RefereeState> takeRefereeStates();
 
     // Transport.
-    void play() { m_playing = true; }
-    void pause() { m_playing = false; }
-    bool playing() const { return m_playing; }
+    void play();
+    void pause();
+    bool playing() const;
     // Clamped to [0.01, 100].
     void setSpeed(double factor);
-    double speed() const { return m_speed; }
+    double speed() const;
     // Moves playing time by elapsed × speed; stops (paused) at the end.
     void advance(double elapsedWall_s);
     // Jumps without replaying what lies between: the vision frame at exactly
@@ -67,9 +76,12 @@ public:
     bool stepBackward();
     bool seekToRefereeEvent(size_t index);
 
-    double position_s() const { return m_position_s; }
+    double position_s() const;
     double duration_s() const { return m_duration_s; }
-    bool atEnd() const { return m_position_s >= m_duration_s; }
+    bool atEnd() const;
+    // Counts seeks, backward steps and loads: a consumer seeing it change
+    // drops what it tracked, since time went backwards or jumped.
+    std::uint64_t discontinuities() const;
 
     const std::vector<RefereeEvent> &refereeEvents() const { return m_events; }
     std::optional<RefereeState> refereeAt(double t_s) const;
@@ -89,7 +101,8 @@ private:
         double t_s;
         T value;
     };
-    void moveTo(double t_s, bool emit);
+    void moveTo(double t_s, bool emit); // with m_mutex held
+    void seekLocked(double t_s);
 
     QString m_name;
     QString m_loadMessage;
@@ -107,6 +120,8 @@ private:
     double m_speed = 1.0;
     std::vector<DetectionFrame> m_out;
     std::vector<RefereeState> m_refereeOut;
+    std::uint64_t m_discontinuities = 0;
+    mutable std::mutex m_mutex; // the transport state above (position, queues, playing, speed)
 };
 
 } // namespace ssl::net

@@ -4,7 +4,11 @@
 #include "EngineController.h"
 #include "MainWindow.h"
 
+#include "net/RefereeConversion.h"
+#include "net/SslVisionPublisher.h"
+
 #include <QComboBox>
+#include <QLabel>
 #include <QStandardPaths>
 #include <QUdpSocket>
 #include <QtTest>
@@ -43,6 +47,56 @@ private Q_SLOTS:
         w.selectSource(0);
         QCOMPARE(w.engine()->sourceSpec(), QStringLiteral("sim"));
         QCOMPARE(w.engine()->sinkSpec(), QStringLiteral("simulator"));
+    }
+
+    void statusBarCountsWhatArrives()
+    {
+        // SSL-Vision and the referee on loopback ports: one good and two bad
+        // vision datagrams, one referee message with 83 s left in the stage.
+        MainWindow w;
+        QTRY_VERIFY_WITH_TIMEOUT(w.engine()->latest(), 5000);
+        auto freePort = [] {
+            QUdpSocket probe;
+            probe.bind(QHostAddress(QHostAddress::LocalHost), 0);
+            return probe.localPort();
+        };
+        const quint16 visionPort = freePort(), refereePort = freePort();
+        QString error;
+        QVERIFY2(w.startLiveSource(QStringLiteral("ssl-vision:127.0.0.1:%1").arg(visionPort), {}, &error),
+                 qPrintable(error));
+        QVERIFY2(w.engine()->setReferee(true, QStringLiteral("127.0.0.1:%1").arg(refereePort), &error),
+                 qPrintable(error));
+
+        QUdpSocket tx;
+        const QHostAddress lo(QHostAddress::LocalHost);
+        ssl::DetectionFrame f;
+        f.cameraId = 0;
+        f.frameNumber = 1;
+        f.captureTime_s = 1.7e9;
+        f.sentTime_s = 1.7e9 + 0.001;
+        tx.writeDatagram(ssl::net::SslVisionPublisher::encode(&f, nullptr), lo, visionPort);
+        tx.writeDatagram(QByteArray("\xff\xff\xff not protobuf"), lo, visionPort);
+        tx.writeDatagram(QByteArray(1, '\x0a'), lo, visionPort); // a field tag with its length cut off
+        ssl::net::RefereeState r;
+        r.command = ssl::net::RefereeState::Command::Stop;
+        r.stage = ssl::net::RefereeState::Stage::NormalFirstHalf;
+        r.commandCounter = 4;
+        r.packetTime_s = 1.7e9;
+        r.stageTimeLeft_s = 83.4;
+        r.yellow.name = QStringLiteral("Tigers");
+        r.yellow.score = 2;
+        r.blue.score = 1;
+        tx.writeDatagram(ssl::net::RefereeConversion::serialize(r), lo, refereePort);
+
+        QTRY_VERIFY_WITH_TIMEOUT(w.inputStatusLabel()->text().contains(QStringLiteral("SSL-Vision 1 ok")), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.inputStatusLabel()->text().contains(QStringLiteral("2 rejected")), 5000);
+        QVERIFY2(w.inputStatusLabel()->toolTip().contains(QStringLiteral("3 datagrams")),
+                 qPrintable(w.inputStatusLabel()->toolTip()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.inputStatusLabel()->text().contains(QStringLiteral("referee 1 ok")), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.refereeStatusLabel()->text().contains(QStringLiteral("STOP")), 5000);
+        const QString referee = w.refereeStatusLabel()->text();
+        QVERIFY2(referee.contains(QStringLiteral("Tigers 2 : 1 blue")), qPrintable(referee));
+        QVERIFY2(referee.contains(QStringLiteral("1:23 left")), qPrintable(referee));
     }
 };
 

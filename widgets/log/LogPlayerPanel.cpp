@@ -82,7 +82,10 @@ LogPlayerPanel::LogPlayerPanel(QWidget *parent)
     connect(m_events, &QListWidget::currentRowChanged, this, &LogPlayerPanel::onEventActivated);
     connect(&m_timer, &QTimer::timeout, this, [this] {
         const double elapsed = static_cast<double>(m_wall.restart()) / 1000.0;
-        tick(elapsed);
+        if (m_autoAdvance)
+            tick(elapsed);
+        else if (m_player && isVisible())
+            refresh(); // the engine moves the player: follow it
     });
     m_timer.setInterval(kTickMs);
     setAutoAdvance(true);
@@ -93,16 +96,21 @@ LogPlayerPanel::~LogPlayerPanel() = default;
 
 void LogPlayerPanel::setAutoAdvance(bool on)
 {
-    if (on) {
-        m_wall.start();
-        m_timer.start();
-    } else {
-        m_timer.stop();
-    }
+    m_autoAdvance = on;
+    m_wall.start();
+    m_timer.start();
+}
+
+void LogPlayerPanel::setPlayer(std::shared_ptr<net::LogPlayer> player)
+{
+    net::LogPlayer *raw = player.get();
+    setPlayer(raw);
+    m_keepAlive = std::move(player);
 }
 
 void LogPlayerPanel::setPlayer(net::LogPlayer *player)
 {
+    m_keepAlive.reset();
     m_player = player;
     const bool have = player != nullptr;
     for (QWidget *w : {static_cast<QWidget *>(m_play), static_cast<QWidget *>(m_stepBack),

@@ -4,6 +4,8 @@
 #include <QTimer>
 #include <QWidget>
 
+#include <memory>
+
 class QComboBox;
 class QLabel;
 class QListWidget;
@@ -18,10 +20,11 @@ namespace ssl::widgets {
 
 // Transport for a match log replay: timeline slider, play/pause, single
 // step back/forward, speed, and the referee events to jump to. It drives a
-// LogPlayer given to it (not owned); whoever feeds the engine takes the
-// detections from that player. With autoAdvance on (default) the panel's own
-// timer moves the player on wall-clock time; off, someone else calls
-// advance() (the engine) and the panel only follows with refresh().
+// LogPlayer given to it; whoever feeds the engine takes the detections from
+// that player. With autoAdvance on (default) the panel's own timer moves the
+// player on wall-clock time; off, someone else calls advance() (the engine
+// thread, through the log: source) and the panel's timer only follows the
+// position.
 class LogPlayerPanel : public QWidget
 {
     Q_OBJECT
@@ -29,7 +32,10 @@ public:
     explicit LogPlayerPanel(QWidget *parent = nullptr);
     ~LogPlayerPanel() override;
 
+    // Not owned: the caller keeps it alive while it is set.
     void setPlayer(net::LogPlayer *player);
+    // Shared: the panel keeps it alive until the next setPlayer().
+    void setPlayer(std::shared_ptr<net::LogPlayer> player);
     net::LogPlayer *player() const { return m_player; }
     void setAutoAdvance(bool on);
 
@@ -57,6 +63,8 @@ private:
     void rebuildEvents();
 
     net::LogPlayer *m_player = nullptr;
+    std::shared_ptr<net::LogPlayer> m_keepAlive;
+    bool m_autoAdvance = true;
     QPushButton *m_play = nullptr;
     QPushButton *m_stepBack = nullptr;
     QPushButton *m_stepForward = nullptr;

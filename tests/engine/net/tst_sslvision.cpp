@@ -321,7 +321,16 @@ private Q_SLOTS:
         } else {
             QVERIFY2(error.contains(QStringLiteral("224.5.23.2")), qPrintable(error));
         }
-        o.endpoint.interfaceName = QStringLiteral("no-such-interface0");
+    }
+
+    void multicastOnAMissingInterfaceFailsBeforeJoining()
+    {
+        // The multicast path up to the join (bind, interface lookup): an
+        // interface that does not exist is refused, naming it, before any
+        // membership is asked for, so nothing leaves the socket.
+        SslVisionReceiver::Options o;
+        o.endpoint = {QHostAddress(QStringLiteral("224.5.23.2")), 0, QStringLiteral("no-such-interface0")};
+        QString error;
         SslVisionReceiver bad(o);
         QVERIFY(!bad.open(&error));
         QVERIFY2(error.contains(QStringLiteral("no-such-interface0")), qPrintable(error));
