@@ -194,6 +194,14 @@ bool MainWindow::startLiveSource(const QString &spec, const QString &calibration
         return false;
     }
     showSinkSpec(sink);
+    // The Source combo names what runs now, however it was chosen.
+    if (m_sourceBox) {
+        const int index = spec.startsWith(QLatin1String("camera:"))       ? 2
+                          : spec.startsWith(QLatin1String("ssl-vision")) ? 3
+                                                                         : 4;
+        setComboSilently(m_sourceBox, index);
+        m_sourceIndex = index;
+    }
     if (m_cameraBox)
         m_cameraBox->clear();
     return true;

@@ -51,15 +51,18 @@ LogPlayerPanel::LogPlayerPanel(QWidget *parent)
     m_events = new QListWidget;
     m_events->setToolTip(tr("Referee commands: click to jump there"));
 
+    // The timeline gets a row of its own: in a narrow dock it would be
+    // squeezed to nothing next to the buttons.
     auto *transport = new QHBoxLayout;
     transport->addWidget(m_stepBack);
     transport->addWidget(m_play);
     transport->addWidget(m_stepForward);
     transport->addWidget(m_speed);
-    transport->addWidget(m_timeline, 1);
+    transport->addStretch(1);
     transport->addWidget(m_time);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(transport);
+    layout->addWidget(m_timeline);
     layout->addWidget(m_referee);
     layout->addWidget(new QLabel(tr("Referee events")));
     layout->addWidget(m_events, 1);
