@@ -12,12 +12,18 @@ struct CliRun
     QString out, err;
 };
 
-inline CliRun runCommand(const QString &command, const QStringList &args)
+// `ssl-station ARGS…` (the command is the first argument, if any).
+inline CliRun runCli(const QStringList &args)
 {
     CliRun r;
     QTextStream out(&r.out), err(&r.err);
-    r.code = ssl::app::CommandLine().runHeadless(QStringList{"ssl-station", command} + args, out, err);
+    r.code = ssl::app::CommandLine().runHeadless(QStringList{"ssl-station"} + args, out, err);
     out.flush();
     err.flush();
     return r;
+}
+
+inline CliRun runCommand(const QString &command, const QStringList &args)
+{
+    return runCli(QStringList{command} + args);
 }

@@ -2,7 +2,7 @@
 // camera (tests/common/SyntheticChessboard.h): the recovered focal lengths,
 // principal point and k1 against the camera's, the calibration file it
 // writes, and the command-line errors.
-#include "CommandLine.h"
+#include "CliRun.h"
 #include "vision/CalibrationFile.h"
 
 #include "../common/SyntheticChessboard.h"
@@ -20,20 +20,11 @@ using ssl::app::CommandLine;
 using ssl::testing::SyntheticChessboard;
 
 namespace {
-struct Run
-{
-    int code = -1;
-    QString out, err;
-};
+using Run = CliRun;
 
 Run run(const QStringList &args)
 {
-    Run r;
-    QTextStream out(&r.out), err(&r.err);
-    r.code = CommandLine().runHeadless(QStringList{"ssl-station", "calibrate"} + args, out, err);
-    out.flush();
-    err.flush();
-    return r;
+    return runCommand(QStringLiteral("calibrate"), args);
 }
 
 // The true camera: 640 × 480, square-ish pixels, principal point off centre,

@@ -1,4 +1,4 @@
-#include "CommandLine.h"
+#include "CliRun.h"
 
 #include "net/MatchLogWriter.h"
 #include "net/RefereeConversion.h"
@@ -18,20 +18,11 @@ using namespace ssl;
 using namespace ssl::net;
 
 namespace {
-struct Run
-{
-    int code = -1;
-    QString out, err;
-};
+using Run = CliRun;
 
 Run run(const QStringList &args)
 {
-    Run r;
-    QTextStream out(&r.out), err(&r.err);
-    r.code = CommandLine().runHeadless(QStringList{"ssl-station", "log"} + args, out, err);
-    out.flush();
-    err.flush();
-    return r;
+    return runCommand(QStringLiteral("log"), args);
 }
 
 quint16 freeLoopbackPort()

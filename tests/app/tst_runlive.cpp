@@ -1,6 +1,6 @@
 // ssl-station run on non-simulator sources: a match log written here with
 // MatchLogWriter replayed on the wall clock, and bad source / sink specs.
-#include "CommandLine.h"
+#include "CliRun.h"
 
 #include "net/MatchLogWriter.h"
 
@@ -14,20 +14,11 @@ using namespace ssl;
 using ssl::app::CommandLine;
 
 namespace {
-struct Run
-{
-    int code = -1;
-    QString out, err;
-};
+using Run = CliRun;
 
 Run run(const QStringList &args)
 {
-    Run r;
-    QTextStream out(&r.out), err(&r.err);
-    r.code = CommandLine().runHeadless(QStringList{"ssl-station", "run"} + args, out, err);
-    out.flush();
-    err.flush();
-    return r;
+    return runCommand(QStringLiteral("run"), args);
 }
 
 // 2 s of 60 Hz vision: blue 3 standing at (0.5, 0.2) m, facing 90°, and the ball at (−1, 0).
