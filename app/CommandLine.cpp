@@ -3,6 +3,7 @@
 #include "ControlCommand.h"
 #include "RunCommand.h"
 #include "FormationCommand.h"
+#include "GuiCommand.h"
 #include "ListenCommand.h"
 #include "LogCommand.h"
 #include "SimCommand.h"
@@ -23,6 +24,7 @@ CommandLine::CommandLine()
     m_subcommands.push_back(std::make_unique<FormationCommand>());
     m_subcommands.push_back(std::make_unique<LogCommand>());
     m_subcommands.push_back(std::make_unique<ListenCommand>());
+    m_subcommands.push_back(std::make_unique<GuiCommand>());
 }
 
 Subcommand *CommandLine::find(const QString &name) const
@@ -54,6 +56,11 @@ bool CommandLine::isHeadless(const QStringList &args) const
         if (a == QLatin1String("-h") || a == QLatin1String("--help") || a == QLatin1String("--help-all") ||
             a == QLatin1String("-v") || a == QLatin1String("--version"))
             return true;
+        if (a == QLatin1String("gui")) {
+            // The window on given ports; only its --help is answered headless.
+            const QStringList rest = args.mid(i + 1);
+            return rest.contains(QStringLiteral("--help")) || rest.contains(QStringLiteral("-h"));
+        }
         if (!a.startsWith(QLatin1Char('-')) || a.startsWith(QLatin1String("--")))
             return true; // a command, or a long option of ours: errors are reported headless too
     }

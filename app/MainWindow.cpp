@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "EngineController.h"
+#include "GuiOptions.h"
 #include "controller/ControllerDesignPanel.h"
 #include "field/FieldView.h"
 #include "formation/FormationPickerPanel.h"
@@ -325,6 +326,34 @@ void MainWindow::refreshCameraView()
         return;
     if (const auto s = m_engine->visionSnapshot(m_cameraBox->currentData().toInt(), 0.5); s && !s->image.empty())
         m_cameraTuning->showSnapshot(*s);
+}
+
+QStringList MainWindow::apply(const GuiOptions &o)
+{
+    QStringList problems;
+    QString why;
+    if (!o.scenario.isEmpty() && !openScenario(sim::ScenarioFile::resolve(o.scenario), &why))
+        problems << tr("scenario \"%1\": %2").arg(o.scenario, why);
+    if (o.source == QLatin1String("sim-frames"))
+        selectSource(1);
+    else if (o.source == QLatin1String("sim") && m_sourceIndex != 0)
+        selectSource(0);
+    else if (!o.source.isEmpty() && !loop::PortFactory::isSimulatorSource(o.source) &&
+             !startLiveSource(o.source, o.calibration, &why))
+        problems << tr("source: %1").arg(why);
+    if (!o.sink.isEmpty() && o.sink != m_engine->sinkSpec() && !selectSink(o.sink, &why))
+        problems << tr("sink: %1").arg(why);
+    if (o.referee) {
+        if (m_engine->setReferee(true, o.refereeEndpoint, &why)) {
+            const QSignalBlocker block(m_refereeAction);
+            m_refereeAction->setChecked(true);
+        } else {
+            problems << tr("referee: %1").arg(why);
+        }
+    }
+    if (!problems.isEmpty())
+        statusBar()->showMessage(problems.join(QStringLiteral("; ")), 15000);
+    return problems;
 }
 
 void MainWindow::buildLogDock()

@@ -23,6 +23,7 @@ class RobotStatusPanel;
 namespace ssl::app {
 
 class EngineController;
+struct GuiOptions;
 
 // The station's window: the field view in the middle, panels in docks, the
 // match controls in a toolbar (HALT on the space bar), and the loop's health
@@ -48,6 +49,10 @@ public:
     // Restarts the loop on the current scenario with the simulator's
     // detections (0) or its cameras + vision (1).
     void selectSource(int index);
+    // `ssl-station gui …`: scenario, source, sink and referee in that order.
+    // Returns what could not be done (each also shown in the status bar);
+    // what failed keeps the window on what it had.
+    QStringList apply(const GuiOptions &options);
     // Live or replayed sources without dialogs (the Source combo's dialogs end
     // here): PortFactory specs camera:SPEC (with calibration), ssl-vision[:A:P],
     // log:FILE. The sink stays unless it is the simulator, which becomes none.

@@ -68,13 +68,6 @@ bool parseGoals(const QString &text, std::vector<Goal> &out, QString &error)
     return true;
 }
 
-QString scenarioPath(const QString &arg)
-{
-    if (!arg.contains(QLatin1Char('/')) && !arg.endsWith(QLatin1String(".json")))
-        return sim::ScenarioFile::builtInPath(arg);
-    return arg;
-}
-
 QJsonObject latencyJson(const loop::LatencySummary &s, double scale)
 {
     return {{"p50", s.p50_s * scale}, {"p99", s.p99_s * scale}, {"max", s.max_s * scale}, {"samples", double(s.samples)}};
@@ -295,7 +288,7 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     if (refereeSpec)
         return usage(QStringLiteral("--referee needs a live source (the simulator runs on virtual time)"));
 
-    const sim::ScenarioLoad load = sim::ScenarioFile::load(scenarioPath(p.value("scenario")));
+    const sim::ScenarioLoad load = sim::ScenarioFile::load(sim::ScenarioFile::resolve(p.value("scenario")));
     if (!load.scenario) {
         err << "ssl-station run: " << load.error << "\n";
         return 1;

@@ -48,13 +48,6 @@ bool parseDrive(const QString &text, std::vector<RobotCommand> &out, QString &er
     return true;
 }
 
-QString scenarioPath(const QString &arg)
-{
-    if (!arg.contains(QLatin1Char('/')) && !arg.endsWith(QLatin1String(".json")))
-        return ScenarioFile::builtInPath(arg);
-    return arg;
-}
-
 } // namespace
 
 int SimCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
@@ -139,7 +132,7 @@ int SimCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         }
     }
 
-    const ScenarioLoad load = ScenarioFile::load(scenarioPath(p.value("scenario")));
+    const ScenarioLoad load = ScenarioFile::load(ScenarioFile::resolve(p.value("scenario")));
     if (!load.scenario) {
         err << "ssl-station sim: " << load.error << "\n";
         return 1;

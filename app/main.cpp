@@ -1,4 +1,5 @@
 #include "CommandLine.h"
+#include "GuiOptions.h"
 #include "MainWindow.h"
 
 #include <QApplication>
@@ -30,8 +31,26 @@ int main(int argc, char *argv[])
         return code;
     }
 
+    // `gui` options are checked before any display is needed.
+    std::optional<ssl::app::GuiOptions> options;
+    if (ssl::app::GuiOptions::isGuiCommand(args)) {
+        QString why;
+        options = ssl::app::GuiOptions::parse(args, &why);
+        if (!options) {
+            QTextStream err(stderr);
+            err << "ssl-station gui: " << why << "\n(ssl-station gui --help lists the options)\n";
+            return 2;
+        }
+    }
     QApplication app(argc, argv);
     ssl::app::MainWindow window;
+    if (options) {
+        // A port that cannot be opened (radio unplugged, address taken) is
+        // reported here and in the status bar; the window stays up on what works.
+        QTextStream err(stderr);
+        for (const QString &problem : window.apply(*options))
+            err << "ssl-station gui: " << problem << "\n";
+    }
     window.show();
     return app.exec();
 }

@@ -21,6 +21,13 @@ QString ScenarioFile::builtInPath(const QString &name)
     return QStringLiteral(":/scenarios/%1.json").arg(name);
 }
 
+QString ScenarioFile::resolve(const QString &nameOrPath)
+{
+    if (!nameOrPath.contains(QLatin1Char('/')) && !nameOrPath.endsWith(QLatin1String(".json")))
+        return builtInPath(nameOrPath);
+    return nameOrPath;
+}
+
 ScenarioLoad ScenarioFile::load(const QString &path)
 {
     ensureResources();

@@ -32,6 +32,9 @@ public:
     static ScenarioLoad parse(const QByteArray &json, const QString &sourceName);
     // Built-in scenarios compiled into the binary: ":/scenarios/<name>.json".
     static QString builtInPath(const QString &name);
+    // What a user typed: a built-in name ("thesis-testbed") or a file path
+    // (anything with a '/' or ending in .json).
+    static QString resolve(const QString &nameOrPath);
 };
 
 } // namespace ssl::sim

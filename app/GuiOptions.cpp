@@ -1,0 +1,111 @@
+#include "GuiOptions.h"
+
+#include <QCommandLineParser>
+
+namespace ssl::app {
+
+namespace {
+struct Parser
+{
+    QCommandLineParser p;
+    QCommandLineOption scenario{"scenario", "Scenario name or file for the simulator (default: the last one).",
+                                "NAME|FILE"};
+    QCommandLineOption source{"source",
+                              "Detection source: sim, sim-frames (rendered cameras + vision), camera:SPEC,\n"
+                              "ssl-vision[:ADDR:PORT] (default 224.5.23.2:10006), log:FILE.",
+                              "SPEC"};
+    QCommandLineOption calib{"calib", "Calibration file of a camera: source.", "FILE"};
+    QCommandLineOption sink{"sink",
+                            "Command sink: simulator, none, grsim[:ADDR:PORT] (default 127.0.0.1:20011),\n"
+                            "radio:PORT[@BAUD] (an XBee on a serial port).",
+                            "SPEC"};
+    QCommandLineOption referee{"referee", "Follow the game controller (default group 224.5.23.1:10003)."};
+    QCommandLineOption refereeAt{"referee-at", "Follow the game controller on this ADDR:PORT[@IFACE].", "ADDR:PORT"};
+    QCommandLineOption platform{"platform", "Qt platform plugin (xcb, offscreen, …).", "NAME"};
+    QCommandLineOption display{"display", "X display (Qt's own option).", "DISPLAY"};
+    Parser()
+    {
+        p.setApplicationDescription(QStringLiteral("Opens the station's window on the given ports."));
+        p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+        p.addHelpOption();
+        for (const QCommandLineOption *o : {&scenario, &source, &calib, &sink, &referee, &refereeAt, &platform, &display})
+            p.addOption(*o);
+    }
+};
+} // namespace
+
+bool GuiOptions::isGuiCommand(const QStringList &args)
+{
+    // The first argument that is not one of Qt's window options names the command.
+    for (int i = 1; i < args.size(); ++i) {
+        if (args[i] == QLatin1String("-platform") || args[i] == QLatin1String("-display")) {
+            ++i;
+            continue;
+        }
+        return args[i] == QLatin1String("gui");
+    }
+    return false;
+}
+
+std::optional<GuiOptions> GuiOptions::parse(const QStringList &args, QString *error)
+{
+    auto fail = [&](const QString &why) -> std::optional<GuiOptions> {
+        if (error)
+            *error = why;
+        return std::nullopt;
+    };
+    QStringList rest{QStringLiteral("ssl-station gui")};
+    bool seen = false;
+    for (int i = 1; i < args.size(); ++i) {
+        if (!seen && args[i] == QLatin1String("gui")) {
+            seen = true;
+            continue;
+        }
+        rest << args[i];
+    }
+    Parser p;
+    if (!p.p.parse(rest))
+        return fail(p.p.errorText());
+    if (!p.p.positionalArguments().isEmpty())
+        return fail(QStringLiteral("unexpected argument \"%1\"").arg(p.p.positionalArguments().first()));
+    GuiOptions o;
+    o.scenario = p.p.value(p.scenario);
+    o.source = p.p.value(p.source);
+    o.calibration = p.p.value(p.calib);
+    o.sink = p.p.value(p.sink);
+    o.referee = p.p.isSet(p.referee) || p.p.isSet(p.refereeAt);
+    o.refereeEndpoint = p.p.value(p.refereeAt);
+    for (const auto &[name, value] : {std::pair{QStringLiteral("--scenario"), o.scenario},
+                                      std::pair{QStringLiteral("--source"), o.source},
+                                      std::pair{QStringLiteral("--calib"), o.calibration},
+                                      std::pair{QStringLiteral("--sink"), o.sink},
+                                      std::pair{QStringLiteral("--referee-at"), o.refereeEndpoint}})
+        if (p.p.isSet(name.mid(2)) && value.trimmed().isEmpty())
+            return fail(QStringLiteral("%1 needs a value").arg(name));
+    const bool simSource = o.source.isEmpty() || o.source == QLatin1String("sim") || o.source == QLatin1String("sim-frames");
+    if (!o.scenario.isEmpty() && !simSource)
+        return fail(QStringLiteral("--scenario is for the simulator; the source is \"%1\"").arg(o.source));
+    if (o.source.startsWith(QLatin1String("camera:")) && o.calibration.isEmpty())
+        return fail(QStringLiteral("a camera: source needs --calib FILE (make one with ssl-station calibrate, or in "
+                                   "the camera dock)"));
+    if (!o.calibration.isEmpty() && !o.source.startsWith(QLatin1String("camera:")))
+        return fail(QStringLiteral("--calib is for a camera: source"));
+    if (o.sink == QLatin1String("simulator") && !simSource)
+        return fail(QStringLiteral("--sink simulator needs the simulator as the source"));
+    return o;
+}
+
+QString GuiOptions::help()
+{
+    Parser p;
+    // Qt's own first line names the running binary; ours names the command.
+    QString text = p.p.helpText();
+    text = QStringLiteral("Usage: ssl-station gui [options]") + text.mid(text.indexOf(QLatin1Char('\n')));
+    return text + QStringLiteral(
+                                "\nExamples:\n"
+                                "  ssl-station gui --scenario thesis-testbed\n"
+                                "  ssl-station gui --source ssl-vision --sink radio:/dev/ttyUSB0@115200 --referee\n"
+                                "  ssl-station gui --source log:match.log.gz\n");
+}
+
+} // namespace ssl::app

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace ssl::app {
+
+// `ssl-station gui [options]`: the window, started on a given scenario,
+// source, sink and referee — what a launcher at the field runs, e.g.
+//   ssl-station gui --source ssl-vision --sink radio:/dev/ttyUSB0 --referee
+// Parsed before the QApplication exists (a bad option is reported on stderr
+// with exit code 2, no window); the specs themselves are PortFactory's and
+// are checked when the window applies them.
+struct GuiOptions
+{
+    QString scenario;      // built-in name or file; empty: the last one (or the demo)
+    QString source;        // sim | sim-frames | camera:SPEC | ssl-vision[:ADDR:PORT] | log:FILE; empty: sim
+    QString calibration;   // camera: source's calibration file
+    QString sink;          // simulator | none | grsim[:ADDR:PORT] | radio:PORT[@BAUD]; empty: the source's default
+    bool referee = false;  // follow the game controller
+    QString refereeEndpoint; // ADDR:PORT; empty: the league's 224.5.23.1:10003
+
+    // args: the whole command line ("ssl-station", "gui", options…), Qt's own
+    // window options (-platform …) already removed by QApplication or not.
+    static std::optional<GuiOptions> parse(const QStringList &args, QString *error);
+    static QString help();
+    static bool isGuiCommand(const QStringList &args);
+};
+
+} // namespace ssl::app
