@@ -3,9 +3,11 @@
 #include "net/LogPlayer.h"
 #include "net/MatchLogReader.h"
 #include "net/MatchLogWriter.h"
+#include "net/TrackedConversion.h"
 #include "net/UdpInput.h"
 
 #include "ssl_vision_wrapper.pb.h"
+#include "ssl_vision_wrapper_tracked.pb.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -64,8 +66,37 @@ int LogCommand::summarise(const QStringList &args, QTextStream &out, QTextStream
     std::map<std::int32_t, int> counts;
     std::set<int> cameras;
     bool geometry = false;
+    // Tracker (type 5) records: per source (name + uuid) the frames, and what they saw.
+    struct TrackerSummary
+    {
+        int decoded = 0, undecodable = 0, framesWithBall = 0, maxBalls = 0;
+        std::map<std::pair<std::string, std::string>, int> sources; // (name, uuid) → records
+        std::set<RobotId> robots;
+    } tracker;
     for (const MatchLogRecord &r : c.records) {
         ++counts[r.type];
+        if (r.type == MatchLogFormat::Tracker2020) {
+            TrackerWrapperPacket w;
+            if (!TrackedConversion::parse(r.payload, w)) {
+                ++tracker.undecodable;
+                continue;
+            }
+            ++tracker.sources[{w.source_name(), w.uuid()}];
+            if (!w.has_tracked_frame()) {
+                ++tracker.decoded;
+            } else {
+                DetectionFrame f;
+                if (TrackedConversion::toDetectionFrame(w.tracked_frame(), f)) {
+                    ++tracker.decoded;
+                    for (const RobotDetection &d : f.robots)
+                        tracker.robots.insert(d.robot);
+                    tracker.framesWithBall += f.balls.empty() ? 0 : 1;
+                    tracker.maxBalls = std::max(tracker.maxBalls, int(f.balls.size()));
+                } else {
+                    ++tracker.undecodable;
+                }
+            }
+        }
         if (r.type == MatchLogFormat::Vision2014 || r.type == MatchLogFormat::Vision2010) {
             SSL_WrapperPacket w;
             if (w.ParsePartialFromArray(r.payload.constData(), r.payload.size())) {
@@ -105,6 +136,28 @@ int LogCommand::summarise(const QStringList &args, QTextStream &out, QTextStream
         o["cameras"] = cams;
         o["geometry"] = geometry;
         o["vision_frames"] = static_cast<qint64>(player.visionFrames());
+        if (counts.count(MatchLogFormat::Tracker2020)) {
+            QJsonObject t;
+            t["records"] = counts[MatchLogFormat::Tracker2020];
+            t["decoded"] = tracker.decoded;
+            t["undecodable"] = tracker.undecodable;
+            QJsonArray sources;
+            for (const auto &[key, n] : tracker.sources)
+                sources.append(QJsonObject{{"source_name", QString::fromStdString(key.first)},
+                                           {"uuid", QString::fromStdString(key.second)},
+                                           {"records", n}});
+            t["sources"] = sources;
+            QJsonArray robots;
+            for (const RobotId &id : tracker.robots)
+                robots.append(QStringLiteral("%1 %2").arg(teamName(id.team)).arg(id.id));
+            t["robots"] = robots;
+            t["frames_with_ball"] = tracker.framesWithBall;
+            t["max_balls"] = tracker.maxBalls;
+            t["replayed"] = player.replaysTracker();
+            o["tracker"] = t;
+        }
+        if (!player.trackerMessage().isEmpty())
+            o["replay"] = player.trackerMessage();
         QJsonArray events;
         for (const auto &e : player.refereeEvents()) {
             QJsonObject ev;
@@ -124,6 +177,19 @@ int LogCommand::summarise(const QStringList &args, QTextStream &out, QTextStream
         out << "  " << QStringLiteral("%1").arg(MatchLogFormat::typeName(type), -20) << n << "\n";
     out << "  vision frames " << player.visionFrames() << " from " << cameras.size() << " camera(s)"
         << (geometry ? ", with geometry" : "") << "\n";
+    if (counts.count(MatchLogFormat::Tracker2020)) {
+        out << "  tracker records " << counts[MatchLogFormat::Tracker2020] << " (" << tracker.undecodable
+            << " undecodable) from";
+        for (const auto &[key, n] : tracker.sources)
+            out << " " << QString::fromStdString(key.first.empty() ? key.second : key.first) << " (" << n << ")";
+        out << "\n    robots seen " << tracker.robots.size() << ":";
+        for (const RobotId &id : tracker.robots)
+            out << " " << teamName(id.team) << id.id;
+        out << "\n    frames with a ball " << tracker.framesWithBall << ", at most " << tracker.maxBalls
+            << " ball(s) in one frame\n";
+    }
+    if (!player.trackerMessage().isEmpty())
+        out << "  " << player.trackerMessage() << "\n";
     if (c.truncated || c.corrupt)
         out << "  " << (c.truncated ? "TRUNCATED: " : "CORRUPT: ") << c.message << "\n";
     out << "  referee events: " << player.refereeEvents().size() << "\n";

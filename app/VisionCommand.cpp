@@ -1,5 +1,7 @@
 #include "VisionCommand.h"
 
+#include "net/SslVisionPublisher.h"
+#include "net/UdpEndpoint.h"
 #include "sim/ScenarioFile.h"
 #include "sim/camera/CameraRig.h"
 #include "sim/camera/SyntheticCamera.h"
@@ -16,10 +18,14 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QNetworkInterface>
 #include <QRegularExpression>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <map>
+#include <thread>
 
 namespace ssl::app {
 
@@ -29,6 +35,18 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr int kDefaultSimFrames = 100;
+constexpr int kDefaultGeometryEvery = 60; // frames: once a second at the cameras' 60 Hz
+constexpr int kMaxCameraId = 15;          // what SslVisionReceiver accepts
+
+// Unix time [s]: what SSL-Vision puts into t_capture / t_sent.
+double unixNow_s()
+{
+    using namespace std::chrono;
+    return duration<double>(system_clock::now().time_since_epoch()).count();
+}
+
+volatile std::sig_atomic_t g_visionInterrupted = 0;
+extern "C" void onVisionInterrupt(int) { g_visionInterrupted = 1; }
 
 QJsonObject frameJson(const VisionResult &r, const ColorThresholds &t)
 {
@@ -88,7 +106,11 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         "Run the vision pipeline (thesis ch. 4) headless. SRC is \"sim\" (the synthetic camera: the thesis's\n"
         "two cameras over the field, noise + lighting gradient + lens distortion, ground truth), a camera\n"
         "index (0), a device path (/dev/video0), a video file, an image folder or an image pattern\n"
-        "(img_%04d.png). Prints one JSON line per camera frame and a summary line (with --json)."));
+        "(img_%04d.png). Prints one JSON line per camera frame and a summary line (with --json).\n"
+        "With --publish ADDR:PORT the detections go out as SSL-Vision (SSL_WrapperPacket datagrams, one per\n"
+        "camera frame, geometry at start and every --geometry-every frames) to a unicast address or a\n"
+        "multicast group (league: 224.5.23.2:10006); sim then runs in real time and until Ctrl-C unless\n"
+        "--frames is given."));
     p.addHelpOption();
     p.addOptions({
         {"source", "Frame source (see above).", "SRC"},
@@ -107,6 +129,18 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         {"blue-pattern", "Blue team's pattern: ssl or thesis (overrides the config).", "P"},
         {"yellow-pattern", "Yellow team's pattern: ssl or thesis (overrides the config).", "P"},
         {"json", "Print JSON (one object per frame, then the summary) instead of a text summary."},
+        {"field", "Field sent as geometry with --publish: division-b (default), division-a or thesis\n"
+                  "(sim: also the simulated field; a --scenario brings its own).", "NAME"},
+        {"publish", "Send the detections as SSL-Vision to ADDR:PORT[@IFACE] (unicast or multicast).", "ADDR:PORT"},
+        {"publish-ttl", "Multicast TTL of the published datagrams, 0-255 (default 1: the field's subnet).", "N"},
+        {"publish-interface", "Network interface multicast is sent from (default: the system's).", "NAME"},
+        {"camera-id", "SSL camera id in the published packets (default: the source's; sim's two cameras\n"
+                      "get N and N+1).", "N"},
+        {"geometry-every", "Send the geometry again every N frames (default 60, about once a second;\n"
+                           "0: only at start).", "N"},
+        {"rate", "Frames per second to pace the source at (default: sim with --publish 60, else as fast as\n"
+                 "possible; 0: as fast as possible).", "HZ"},
+        {"quiet", "No per-frame JSON lines (with --json only the summary): for running as a service."},
     });
     const QString me = QStringLiteral("ssl-station vision: ");
     if (!p.parse(args)) {
@@ -169,6 +203,68 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             if (p.isSet(QLatin1String(o)))
                 return usage(QStringLiteral("--%1 only applies to --source sim").arg(QLatin1String(o)));
     }
+    FieldGeometry field = FieldGeometry::divisionB();
+    if (p.isSet("field")) {
+        if (p.isSet("scenario"))
+            return usage(QStringLiteral("--field and --scenario both set the field: give one"));
+        field = FieldGeometry::byName(p.value("field"), &ok);
+        if (!ok)
+            return usage(QStringLiteral("--field must be division-b, division-a or thesis, not \"%1\"").arg(p.value("field")));
+    }
+
+    // Publishing as SSL-Vision.
+    const bool publish = p.isSet("publish");
+    for (const char *o : {"publish-ttl", "publish-interface", "camera-id", "geometry-every"})
+        if (!publish && p.isSet(QLatin1String(o)))
+            return usage(QStringLiteral("--%1 needs --publish").arg(QLatin1String(o)));
+    net::SslVisionPublisher::Options po;
+    if (publish) {
+        QString error;
+        if (!net::UdpEndpoint::parse(p.value("publish"), po.target, &error))
+            return usage(QStringLiteral("--publish %1").arg(error));
+        if (po.target.address == QHostAddress(QHostAddress::AnyIPv4) || po.target.address == QHostAddress(QHostAddress::Any))
+            return usage(QStringLiteral("--publish \"%1\": give the address to send to").arg(p.value("publish")));
+        if (p.isSet("publish-interface")) {
+            if (!po.target.interfaceName.isEmpty())
+                return usage(QStringLiteral("--publish-interface and ADDR:PORT@IFACE both name the interface: give one"));
+            po.target.interfaceName = p.value("publish-interface");
+        }
+        if (!po.target.interfaceName.isEmpty()) {
+            if (!QNetworkInterface::interfaceFromName(po.target.interfaceName).isValid())
+                return usage(QStringLiteral("--publish-interface: no network interface \"%1\"").arg(po.target.interfaceName));
+            if (!po.target.isMulticast())
+                err << me << "note: the interface applies to multicast only; " << po.target.address.toString()
+                    << " is unicast (the routing table picks the interface)\n";
+        }
+        if (p.isSet("publish-ttl")) {
+            const int ttl = p.value("publish-ttl").toInt(&ok);
+            if (!ok || ttl < 0 || ttl > 255)
+                return usage(QStringLiteral("--publish-ttl must be an integer 0-255, not \"%1\"").arg(p.value("publish-ttl")));
+            po.multicastTtl = ttl;
+        }
+    }
+    int cameraIdBase = -1; // -1: the source's ids
+    if (p.isSet("camera-id")) {
+        cameraIdBase = p.value("camera-id").toInt(&ok);
+        if (!ok || cameraIdBase < 0 || cameraIdBase > kMaxCameraId)
+            return usage(QStringLiteral("--camera-id must be an integer 0-%1, not \"%2\"").arg(kMaxCameraId).arg(p.value("camera-id")));
+    }
+    int geometryEvery = kDefaultGeometryEvery;
+    if (p.isSet("geometry-every")) {
+        geometryEvery = p.value("geometry-every").toInt(&ok);
+        if (!ok || geometryEvery < 0)
+            return usage(QStringLiteral("--geometry-every must be a non-negative integer"));
+    }
+    double rate_hz = sim && publish ? sim::CameraRig::kDefaultFrameRate_hz : 0.0;
+    if (p.isSet("rate")) {
+        rate_hz = p.value("rate").toDouble(&ok);
+        if (!ok || !(rate_hz >= 0.0) || rate_hz > 10'000.0)
+            return usage(QStringLiteral("--rate must be a number of frames per second, 0-10000"));
+    }
+    // Publishing sim without --frames: a service, until interrupted.
+    if (sim && publish && !p.isSet("frames"))
+        frameLimit = -1;
+    const bool quiet = p.isSet("quiet");
 
     const ThresholdsLoad th = ThresholdsFile::load(p.isSet("thresholds") ? p.value("thresholds") : ThresholdsFile::defaultPath());
     if (!th.thresholds)
@@ -194,7 +290,6 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
     std::optional<sim::Scenario> scenario;
     int width = 0, height = 0;
     if (sim) {
-        FieldGeometry field = FieldGeometry::divisionB();
         std::vector<RobotId> ids = SyntheticScene::twelveRobots();
         bool ball = true;
         if (p.isSet("scenario")) {
@@ -269,11 +364,39 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         eo.margin_px = footprint > 0.0 ? 0.1 / std::sqrt(footprint) : 0.0;
     }
     AccuracyEvaluator accuracy(eo);
+
+    std::optional<net::SslVisionPublisher> publisher;
+    std::uint64_t detectionPackets = 0, geometryPackets = 0;
+    QString lastPublishError;
+    auto sendGeometry = [&] {
+        QString error;
+        if (publisher->publishGeometry(field, &error)) {
+            ++geometryPackets;
+        } else {
+            if (lastPublishError.isEmpty())
+                err << me << error << "\n"; // the first failure; the rest are counted
+            lastPublishError = error;
+        }
+    };
+    if (publish) {
+        publisher.emplace(po);
+        sendGeometry();
+    }
+    g_visionInterrupted = 0;
+    const bool untilInterrupted = publish && frameLimit < 0;
+    auto previousInt = untilInterrupted ? std::signal(SIGINT, onVisionInterrupt) : SIG_DFL;
+    auto previousTerm = untilInterrupted ? std::signal(SIGTERM, onVisionInterrupt) : SIG_DFL;
+    const auto paceStart = std::chrono::steady_clock::now();
     std::vector<double> total, segment, regions, identify;
     std::int64_t cameraFrames = 0, robots = 0, balls = 0, mergedRobots = 0, mergedBalls = 0, badFrames = 0;
     long long frame = 0;
     QString lastError;
-    for (; frameLimit < 0 || frame < frameLimit; ++frame) {
+    for (; (frameLimit < 0 || frame < frameLimit) && !g_visionInterrupted; ++frame) {
+        if (rate_hz > 0.0)
+            std::this_thread::sleep_until(paceStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(double(frame) / rate_hz)));
+        if (publish && geometryEvery > 0 && frame > 0 && frame % geometryEvery == 0)
+            sendGeometry();
         std::vector<DetectionFrame> thisFrame;
         bool ended = false;
         sim::WorldTruth world;
@@ -296,8 +419,10 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                 world = scene->next(double(frame) / sim::CameraRig::kDefaultFrameRate_hz);
             }
         }
-        for (Camera &cam : cameras) {
+        for (size_t ci = 0; ci < cameras.size(); ++ci) {
+            Camera &cam = cameras[ci];
             Frame f;
+            const double captureUnix_s = unixNow_s(); // t_capture: when the grab began
             try {
                 if (sim) {
                     sim::CameraFrame cf = cam.synthetic->render(world, std::uint64_t(frame));
@@ -341,8 +466,24 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             balls += std::int64_t(r.detections.balls.size());
             if (sim)
                 accuracy.add(r.detections, f.truth);
-            if (json)
+            if (cameraIdBase >= 0)
+                r.detections.cameraId = cameraIdBase + int(ci);
+            if (json && !quiet)
                 out << QJsonDocument(frameJson(r, *th.thresholds)).toJson(QJsonDocument::Compact) << "\n";
+            if (publisher) {
+                // SSL-Vision's timestamps are Unix seconds; ours (sim: virtual time) stay in the JSON.
+                DetectionFrame wire = r.detections;
+                wire.captureTime_s = captureUnix_s;
+                wire.sentTime_s = unixNow_s();
+                QString error;
+                if (publisher->publish(wire, &error)) {
+                    ++detectionPackets;
+                } else {
+                    if (lastPublishError.isEmpty())
+                        err << me << error << "\n";
+                    lastPublishError = error;
+                }
+            }
             thisFrame.push_back(r.detections);
         }
         if (ended)
@@ -350,6 +491,10 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         const DetectionFrame merged = CameraMerger::merge(thisFrame);
         mergedRobots += std::int64_t(merged.robots.size());
         mergedBalls += std::int64_t(merged.balls.size());
+    }
+    if (untilInterrupted) {
+        std::signal(SIGINT, previousInt);
+        std::signal(SIGTERM, previousTerm);
     }
     auto q = [](const std::vector<double> &v, double quant) { return AccuracyEvaluator::quantile(v, quant); };
     const double n = cameraFrames ? double(cameraFrames) : 1.0;
@@ -382,6 +527,16 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
     }
     if (!lastError.isEmpty())
         summary.insert(QStringLiteral("last_error"), lastError);
+    if (publisher) {
+        QJsonObject pub{{"target", po.target.toString()},
+                        {"packets_sent", static_cast<qint64>(publisher->sent())},
+                        {"packets_failed", static_cast<qint64>(publisher->failed())},
+                        {"detection_packets", static_cast<qint64>(detectionPackets)},
+                        {"geometry_packets", static_cast<qint64>(geometryPackets)}};
+        if (!lastPublishError.isEmpty())
+            pub.insert(QStringLiteral("last_error"), lastPublishError);
+        summary.insert(QStringLiteral("published"), pub);
+    }
     if (json) {
         out << QJsonDocument(QJsonObject{{"summary", summary}}).toJson(QJsonDocument::Compact) << "\n";
     } else {
@@ -401,7 +556,17 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                        .arg(100.0 * a["id_accuracy"].toDouble(), 0, 'f', 3)
                        .arg(a["phantoms"].toInt());
         }
+        if (publisher)
+            out << QStringLiteral("  published to %1: %2 packets sent (%3 detection, %4 geometry), %5 failed\n")
+                       .arg(po.target.toString())
+                       .arg(publisher->sent())
+                       .arg(detectionPackets)
+                       .arg(geometryPackets)
+                       .arg(publisher->failed());
     }
+    // Nothing got out at all: the service did not do its job.
+    if (publisher && publisher->sent() == 0 && publisher->failed() > 0)
+        return 1;
     return 0;
 }
 

@@ -3,12 +3,15 @@
 #include "net/MatchLogReader.h"
 #include "net/RefereeConversion.h"
 #include "net/SslVisionConversion.h"
+#include "net/TrackedConversion.h"
 
 #include "ssl_vision_wrapper.pb.h"
+#include "ssl_vision_wrapper_tracked.pb.h"
 
 #include <QFileInfo>
 
 #include <algorithm>
+#include <map>
 
 namespace ssl::net {
 
@@ -29,7 +32,9 @@ bool LogPlayer::load(const QString &path, QString *error)
     setRecords(std::move(c.records));
     m_name = QFileInfo(path).fileName();
     m_truncated = c.truncated || c.corrupt;
-    m_loadMessage = c.message;
+    // What the reader cut (if anything), then what setRecords() decided about tracker frames.
+    if (!c.message.isEmpty())
+        m_loadMessage = m_trackerMessage.isEmpty() ? c.message : c.message + QStringLiteral("; ") + m_trackerMessage;
     return true;
 }
 
@@ -45,6 +50,13 @@ void LogPlayer::setRecords(std::vector<MatchLogRecord> records)
     m_duration_s = static_cast<double>(records.back().receiveTime_ns - t0) * 1e-9;
     FieldGeometry lastGeometry = FieldGeometry::divisionB();
     std::optional<RefereeState> lastReferee;
+    // Tracker frames per source (uuid): used only when the log has no raw vision.
+    struct TrackerSource
+    {
+        QString name;
+        std::vector<TimedFrame> frames;
+    };
+    std::map<std::string, TrackerSource> trackers;
     for (const MatchLogRecord &r : records) {
         const double t = static_cast<double>(r.receiveTime_ns - t0) * 1e-9;
         if (r.type == MatchLogFormat::Vision2014 || r.type == MatchLogFormat::Vision2010) {
@@ -77,6 +89,28 @@ void LogPlayer::setRecords(std::vector<MatchLogRecord> records)
                     lastGeometry = g;
                 }
             }
+        } else if (r.type == MatchLogFormat::Tracker2020) {
+            TrackerWrapperPacket p;
+            if (!TrackedConversion::parse(r.payload, p)) {
+                ++m_undecodable;
+                continue;
+            }
+            ++m_trackerRecords;
+            if (!p.has_tracked_frame())
+                continue;
+            DetectionFrame f;
+            if (!TrackedConversion::toDetectionFrame(p.tracked_frame(), f)) {
+                ++m_undecodable;
+                continue;
+            }
+            // The tracker's timestamp may be predicted ahead of its send time:
+            // replayed frames are captured when they were received.
+            f.sentTime_s = t;
+            f.captureTime_s = t;
+            TrackerSource &src = trackers[p.uuid()];
+            if (src.name.isEmpty())
+                src.name = QString::fromStdString(p.has_source_name() ? p.source_name() : p.uuid());
+            src.frames.push_back({t, std::move(f)});
         } else if (r.type == MatchLogFormat::Referee2013) {
             RefereeState s;
             if (!RefereeConversion::parse(r.payload, s)) {
@@ -94,6 +128,26 @@ void LogPlayer::setRecords(std::vector<MatchLogRecord> records)
             m_referee.push_back({t, std::move(s)});
         }
     }
+    if (!trackers.empty()) {
+        // Several trackers in one log (two autorefs) would interleave: the one
+        // with the most frames is replayed.
+        auto best = trackers.begin();
+        for (auto it = trackers.begin(); it != trackers.end(); ++it)
+            if (it->second.frames.size() > best->second.frames.size())
+                best = it;
+        if (!m_frames.empty()) {
+            m_trackerMessage = QStringLiteral("tracker frames not replayed: the log has raw vision");
+        } else if (!best->second.frames.empty()) {
+            m_trackerSource = best->second.name;
+            m_frames = std::move(best->second.frames);
+            m_trackerMessage = QStringLiteral("no raw vision in the log: replaying %1 tracker frames from %2 as one camera")
+                                   .arg(m_frames.size())
+                                   .arg(m_trackerSource);
+            if (trackers.size() > 1)
+                m_trackerMessage += QStringLiteral(" (%1 other tracker sources ignored)").arg(trackers.size() - 1);
+        }
+    }
+    m_loadMessage = m_trackerMessage;
 }
 
 void LogPlayer::setSpeed(double factor)

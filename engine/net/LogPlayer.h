@@ -39,6 +39,12 @@ public:
 
     // Reads the file (plain or .gz). A truncated or corrupt tail is not an
     // error: what was readable is loaded and loadMessage() says what was cut.
+    //
+    // A log with tracker records (type 5) but no raw vision (types 2/4), as
+    // an autoref or TIGERs tracker writes, replays its TrackedFrames as
+    // DetectionFrames of one pseudo-camera (TrackedConversion); with raw
+    // vision present the tracker records are decoded but not replayed.
+    // loadMessage() / trackerMessage() say which happened.
     bool load(const QString &path, QString *error = nullptr);
     void setRecords(std::vector<MatchLogRecord> records);
     const QString &loadMessage() const { return m_loadMessage; }
@@ -75,7 +81,12 @@ public:
     std::optional<RefereeState> refereeAt(double t_s) const;
     std::optional<FieldGeometry> geometryAt(double t_s) const;
     size_t visionFrames() const { return m_frames.size(); }
-    size_t undecodable() const { return m_undecodable; } // vision/referee records that did not parse
+    size_t undecodable() const { return m_undecodable; } // vision/referee/tracker records that did not parse
+    size_t trackerRecords() const { return m_trackerRecords; } // type-5 records that parsed
+    // Non-empty when the frames replayed are a tracker's (its source name).
+    const QString &trackerSource() const { return m_trackerSource; }
+    bool replaysTracker() const { return !m_trackerSource.isEmpty(); }
+    const QString &trackerMessage() const { return m_trackerMessage; }
 
 private:
     struct TimedFrame
@@ -99,6 +110,9 @@ private:
     std::vector<Timed<FieldGeometry>> m_geometry;
     std::vector<RefereeEvent> m_events;
     size_t m_undecodable = 0;
+    size_t m_trackerRecords = 0;
+    QString m_trackerSource;
+    QString m_trackerMessage;
     double m_duration_s = 0.0;
     double m_position_s = 0.0;
     size_t m_nextFrame = 0;   // first frame with t > position (not yet handed out)
