@@ -37,6 +37,7 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr int kDefaultSimFrames = 100;
 constexpr int kDefaultGeometryEvery = 60; // frames: once a second at the cameras' 60 Hz
 constexpr int kMaxCameraId = 15;          // what SslVisionReceiver accepts
+constexpr std::int64_t kMaxStatsCameraFrames = 1'000'000; // ~2.3 h of two cameras at 60 Hz
 
 // Unix time [s]: what SSL-Vision puts into t_capture / t_sent.
 double unixNow_s()
@@ -384,8 +385,12 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
     }
     g_visionInterrupted = 0;
     const bool untilInterrupted = publish && frameLimit < 0;
-    auto previousInt = untilInterrupted ? std::signal(SIGINT, onVisionInterrupt) : SIG_DFL;
-    auto previousTerm = untilInterrupted ? std::signal(SIGTERM, onVisionInterrupt) : SIG_DFL;
+    void (*previousInt)(int) = nullptr;
+    void (*previousTerm)(int) = nullptr;
+    if (untilInterrupted) {
+        previousInt = std::signal(SIGINT, onVisionInterrupt);
+        previousTerm = std::signal(SIGTERM, onVisionInterrupt);
+    }
     const auto paceStart = std::chrono::steady_clock::now();
     std::vector<double> total, segment, regions, identify;
     std::int64_t cameraFrames = 0, robots = 0, balls = 0, mergedRobots = 0, mergedBalls = 0, badFrames = 0;
@@ -458,14 +463,18 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                 return failure(QStringLiteral("%1: %2").arg(source, QString::fromUtf8(e.what())));
             }
             ++cameraFrames;
-            total.push_back(r.timings.total_ms);
-            segment.push_back(r.timings.segment_ms);
-            regions.push_back(r.timings.regions_ms);
-            identify.push_back(r.timings.identify_ms);
+            // A service runs for hours: timings and accuracy are kept for the
+            // first kMaxStatsCameraFrames only, so memory stays bounded.
+            if (cameraFrames <= kMaxStatsCameraFrames) {
+                total.push_back(r.timings.total_ms);
+                segment.push_back(r.timings.segment_ms);
+                regions.push_back(r.timings.regions_ms);
+                identify.push_back(r.timings.identify_ms);
+                if (sim)
+                    accuracy.add(r.detections, f.truth);
+            }
             robots += std::int64_t(r.detections.robots.size());
             balls += std::int64_t(r.detections.balls.size());
-            if (sim)
-                accuracy.add(r.detections, f.truth);
             if (cameraIdBase >= 0)
                 r.detections.cameraId = cameraIdBase + int(ci);
             if (json && !quiet)

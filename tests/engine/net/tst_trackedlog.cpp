@@ -90,7 +90,7 @@ QByteArray f64(int field, double v)
     return tag(field, 1) + QByteArray(b, 8);
 }
 QByteArray len(int field, const QByteArray &body) { return tag(field, 2) + varint(std::uint32_t(body.size())) + body; }
-QByteArray uint(int field, std::uint32_t v) { return tag(field, 0) + varint(v); }
+QByteArray varintField(int field, std::uint32_t v) { return tag(field, 0) + varint(v); }
 
 // TrackerWrapperPacket{uuid "abc", source_name "hand", tracked_frame{frame 42,
 // t 12.5, ball (0.25, -0.75, 0.05) visibility 0.9, robot blue 7 at (1.5, -2) 0.5 rad
@@ -99,10 +99,10 @@ QByteArray handBuilt()
 {
     const QByteArray vec3 = f32(1, 0.25f) + f32(2, -0.75f) + f32(3, 0.05f);
     const QByteArray ball = len(1, vec3) + f32(3, 0.9f);
-    const QByteArray robotId = uint(1, 7) + uint(2, 2); // TEAM_COLOR_BLUE = 2
+    const QByteArray robotId = varintField(1, 7) + varintField(2, 2); // TEAM_COLOR_BLUE = 2
     const QByteArray vec2 = f32(1, 1.5f) + f32(2, -2.0f);
     const QByteArray robot = len(1, robotId) + len(2, vec2) + f32(3, 0.5f) + f32(6, 0.75f);
-    const QByteArray frame = uint(1, 42) + f64(2, 12.5) + len(3, ball) + len(4, robot);
+    const QByteArray frame = varintField(1, 42) + f64(2, 12.5) + len(3, ball) + len(4, robot);
     return len(1, "abc") + len(2, "hand") + len(3, frame);
 }
 
@@ -137,10 +137,10 @@ private Q_SLOTS:
         QVERIFY(std::abs(f.balls[0].position_m.y() - 0.3) < 1e-6);
         QCOMPARE(f.balls[0].confidence, 1.0); // no visibility → 1
         QCOMPARE(int(f.robots.size()), 2);
-        QCOMPARE(f.robots[0].robot, (RobotId{Team::Yellow, 3}));
+        QCOMPARE(f.robots[0].robot, (ssl::RobotId{Team::Yellow, 3}));
         QVERIFY(std::abs(f.robots[0].position_m.x() - 2.0) < 1e-6);
         QVERIFY(std::abs(f.robots[0].orientation_rad - 1.2) < 1e-6);
-        QCOMPARE(f.robots[1].robot, (RobotId{Team::Blue, 0}));
+        QCOMPARE(f.robots[1].robot, (ssl::RobotId{Team::Blue, 0}));
         QVERIFY(std::abs(f.robots[1].position_m.y() - (-0.3)) < 1e-6);
         QCOMPARE(f.robots[1].confidence, 0.5);
     }
@@ -163,7 +163,7 @@ private Q_SLOTS:
         QCOMPARE(f.balls[0].height_m, double(0.05f));
         QCOMPARE(f.balls[0].confidence, double(0.9f));
         QCOMPARE(int(f.robots.size()), 1);
-        QCOMPARE(f.robots[0].robot, (RobotId{Team::Blue, 7}));
+        QCOMPARE(f.robots[0].robot, (ssl::RobotId{Team::Blue, 7}));
         QCOMPARE(f.robots[0].position_m.x(), 1.5);
         QCOMPARE(f.robots[0].position_m.y(), -2.0);
         QCOMPARE(f.robots[0].orientation_rad, 0.5);
@@ -201,7 +201,7 @@ private Q_SLOTS:
             QCOMPARE(f.frameNumber, std::uint32_t(100 + k));
             QVERIFY(std::abs(f.sentTime_s - k / 60.0) < 1e-6); // player time
             QVERIFY(std::abs(f.balls.at(0).position_m.x() - 1.2 * k / 60.0) < 1e-6);
-            QCOMPARE(f.robots.at(1).robot, (RobotId{Team::Blue, 0}));
+            QCOMPARE(f.robots.at(1).robot, (ssl::RobotId{Team::Blue, 0}));
             QVERIFY(std::abs(f.robots.at(1).position_m.y() - (-0.6 * k / 60.0)) < 1e-6);
         }
     }
