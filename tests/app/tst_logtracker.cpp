@@ -62,7 +62,7 @@ private Q_SLOTS:
                 QVERIFY(w.write(kT0 + k * 10000000LL, MatchLogFormat::Tracker2020, packet(k, "u-tigers", "TIGERs")));
             for (int k = 0; k < 3; ++k)
                 QVERIFY(w.write(kT0 + k * 10000000LL + 1, MatchLogFormat::Tracker2020, packet(k, "u-erforce", "ER-Force")));
-            QVERIFY(w.write(kT0 + 200000000LL, MatchLogFormat::Tracker2020, QByteArray("\x0a\x05ab", 4))); // cut off
+            QVERIFY(w.write(kT0 + 200000000LL, MatchLogFormat::Tracker2020, QByteArray::fromHex("0a056162"))); // cut off
         }
         const CliRun r = runCommand("log", {path, "--json"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
