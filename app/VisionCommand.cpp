@@ -21,6 +21,7 @@
 #include <QNetworkInterface>
 #include <QRegularExpression>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -46,8 +47,40 @@ double unixNow_s()
     return duration<double>(system_clock::now().time_since_epoch()).count();
 }
 
-volatile std::sig_atomic_t g_visionInterrupted = 0;
-extern "C" void onVisionInterrupt(int) { g_visionInterrupted = 1; }
+// Lock-free atomic: safe to set in a signal handler and to read from any thread.
+std::atomic<bool> g_visionInterrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+extern "C" void onVisionInterrupt(int) { g_visionInterrupted = true; }
+
+// Ctrl-C / SIGTERM end a publishing service cleanly (summary printed); the
+// previous handlers come back on every way out of run().
+class InterruptGuard
+{
+public:
+    explicit InterruptGuard(bool install)
+        : m_installed(install)
+    {
+        g_visionInterrupted = false;
+        if (m_installed) {
+            m_previousInt = std::signal(SIGINT, onVisionInterrupt);
+            m_previousTerm = std::signal(SIGTERM, onVisionInterrupt);
+        }
+    }
+    ~InterruptGuard()
+    {
+        if (m_installed) {
+            std::signal(SIGINT, m_previousInt);
+            std::signal(SIGTERM, m_previousTerm);
+        }
+    }
+    InterruptGuard(const InterruptGuard &) = delete;
+    InterruptGuard &operator=(const InterruptGuard &) = delete;
+
+private:
+    bool m_installed;
+    void (*m_previousInt)(int) = nullptr;
+    void (*m_previousTerm)(int) = nullptr;
+};
 
 QJsonObject frameJson(const VisionResult &r, const ColorThresholds &t)
 {
@@ -383,14 +416,7 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         publisher.emplace(po);
         sendGeometry();
     }
-    g_visionInterrupted = 0;
-    const bool untilInterrupted = publish && frameLimit < 0;
-    void (*previousInt)(int) = nullptr;
-    void (*previousTerm)(int) = nullptr;
-    if (untilInterrupted) {
-        previousInt = std::signal(SIGINT, onVisionInterrupt);
-        previousTerm = std::signal(SIGTERM, onVisionInterrupt);
-    }
+    const InterruptGuard interrupts(publish && frameLimit < 0);
     const auto paceStart = std::chrono::steady_clock::now();
     std::vector<double> total, segment, regions, identify;
     std::int64_t cameraFrames = 0, robots = 0, balls = 0, mergedRobots = 0, mergedBalls = 0, badFrames = 0;
@@ -427,7 +453,6 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         for (size_t ci = 0; ci < cameras.size(); ++ci) {
             Camera &cam = cameras[ci];
             Frame f;
-            const double captureUnix_s = unixNow_s(); // t_capture: when the grab began
             try {
                 if (sim) {
                     sim::CameraFrame cf = cam.synthetic->render(world, std::uint64_t(frame));
@@ -456,6 +481,8 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             } catch (const std::exception &e) {
                 return failure(QString::fromUtf8(e.what()));
             }
+            // t_capture: when the image was in hand (a live grab blocks until the frame arrives).
+            const double captureUnix_s = unixNow_s();
             VisionResult r;
             try {
                 r = cam.pipeline->process(f.image, f.format, static_cast<std::uint32_t>(f.frameNumber), f.captureTime_s);
@@ -500,10 +527,6 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         const DetectionFrame merged = CameraMerger::merge(thisFrame);
         mergedRobots += std::int64_t(merged.robots.size());
         mergedBalls += std::int64_t(merged.balls.size());
-    }
-    if (untilInterrupted) {
-        std::signal(SIGINT, previousInt);
-        std::signal(SIGTERM, previousTerm);
     }
     auto q = [](const std::vector<double> &v, double quant) { return AccuracyEvaluator::quantile(v, quant); };
     const double n = cameraFrames ? double(cameraFrames) : 1.0;

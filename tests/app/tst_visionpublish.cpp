@@ -15,7 +15,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <map>
+#include <thread>
 
 using namespace ssl;
 
@@ -224,6 +226,42 @@ private Q_SLOTS:
             }
         }
         QVERIFY(seen >= 2);
+    }
+
+    void runsUntilInterrupted()
+    {
+        QUdpSocket rx;
+        QVERIFY(rx.bind(kLoopback, 0));
+        CliRun r;
+        std::thread service([&] {
+            r = runCommand("vision", {"--source", "sim", "--rate", "120", "--json", "--quiet", "--publish",
+                                      QStringLiteral("127.0.0.1:%1").arg(rx.localPort())});
+        });
+        // Once detections arrive the loop runs, and its SIGINT handler is in place.
+        int datagrams = 0, detections = 0, unparsable = 0; // no QVERIFY while the thread runs
+        for (int i = 0; i < 600 && detections < 5; ++i) {
+            if (!rx.waitForReadyRead(100))
+                continue;
+            while (rx.hasPendingDatagrams()) {
+                QByteArray d(int(rx.pendingDatagramSize()), Qt::Uninitialized);
+                d.truncate(int(rx.readDatagram(d.data(), d.size())));
+                SSL_WrapperPacket p;
+                unparsable += p.ParseFromArray(d.constData(), d.size()) ? 0 : 1;
+                ++datagrams;
+                detections += p.has_detection() ? 1 : 0;
+            }
+        }
+        std::raise(SIGINT);
+        service.join();
+        QVERIFY(detections >= 5);
+        QCOMPARE(unparsable, 0);
+        datagrams += int(drain(rx).size());
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject summary = summaryOf(r.out);
+        QVERIFY(summary["frames"].toInt() >= 3);
+        // Everything it counted as sent arrived (loopback loses nothing at this rate).
+        QCOMPARE(summary["published"].toObject()["packets_sent"].toInt(), datagrams);
+        QCOMPARE(summary["published"].toObject()["packets_failed"].toInt(), 0);
     }
 
     void badInput_data()
