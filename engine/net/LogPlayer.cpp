@@ -49,6 +49,9 @@ void LogPlayer::setRecords(std::vector<MatchLogRecord> records)
     m_geometry.clear();
     m_events.clear();
     m_undecodable = 0;
+    m_trackerRecords = 0;
+    m_trackerSource.clear();
+    m_trackerMessage.clear();
     m_duration_s = 0.0;
     m_position_s = 0.0;
     m_nextFrame = 0;
