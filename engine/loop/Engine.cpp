@@ -269,6 +269,8 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
             s.sinkName = m_sink ? m_sink->sinkName() : QStringLiteral("none");
             s.time_s = takenAt;
             s.mode = m_mode;
+            if (m_mode != GameMode::Stopped)
+                s.ballKeepOut_m = 0.0;
             s.referee = m_refereeState;
             if (!m_session)
                 s.field = m_field;
@@ -315,8 +317,14 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     m_lastCycleTime = takenAt;
 
     control::MotionLimits limits = m_config.limits;
-    if (m_mode == GameMode::Stopped)
+    // STOP (SSL rules): at most 1.5 m/s, and 0.5 m between every robot and
+    // the ball — a circle that follows the ball where it is predicted to be.
+    std::optional<control::BallKeepOut> keepOut;
+    if (m_mode == GameMode::Stopped) {
         limits.maxSpeed_mps = std::min(limits.maxSpeed_mps, m_config.stopSpeed_mps);
+        if (predicted.ball)
+            keepOut.emplace(predicted.ball->position_m, ballKeepOutParams());
+    }
     std::vector<RobotCommand> commands;
     m_lastOutputs.clear();
     for (RobotId id : knownRobots(predicted)) {
@@ -325,12 +333,14 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
             out.command = RobotCommand::stop(id);
             out.command.halt = true;
         } else {
-            out = task(id).step(predicted.robot(id), takenAt, dt, limits);
+            out = task(id).step(predicted.robot(id), takenAt, dt, limits, keepOut ? &*keepOut : nullptr);
         }
         m_lastOutputs[id] = std::move(out);
     }
     if (m_mode != GameMode::Halted)
         guardCollisions(predicted);
+    if (keepOut)
+        keepOutOfBall(*keepOut, predicted, limits);
     for (auto &[id, out] : m_lastOutputs) {
         out.command = finish(out.command);
         commands.push_back(out.command);
@@ -385,6 +395,8 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     s.sinkName = m_sink ? m_sink->sinkName() : QStringLiteral("none");
     s.field = m_session ? m_session->scenario().field : m_field;
     s.referee = m_refereeState;
+    if (keepOut)
+        s.ballKeepOut_m = m_config.stopBallDistance_m;
     s.detections = std::move(frames);
     s.tracked = tracked;
     s.predicted = predicted;
@@ -467,6 +479,31 @@ void Engine::guardCollisions(const tracking::TrackedWorld &predicted)
     for (size_t i = 0; i < bodies.size(); ++i)
         if (bodies[i].driven && bodies[i].velocity_mps != before[i])
             task(ids[i]).overrideVelocity(m_lastOutputs[ids[i]], bodies[i].velocity_mps);
+}
+
+control::BallKeepOut::Params Engine::ballKeepOutParams() const
+{
+    control::BallKeepOut::Params p;
+    p.distance_m = m_config.stopBallDistance_m;
+    p.robotRadius_m = m_config.robotRadius_m;
+    p.margin_m = m_config.stopBallMargin_m;
+    return p;
+}
+
+void Engine::keepOutOfBall(const control::BallKeepOut &keepOut, const tracking::TrackedWorld &predicted,
+                           const control::MotionLimits &limits)
+{
+    // Last word on the AI's velocities, after the collision guard's
+    // sidesteps: nothing closes in on the ball faster than it could stop at
+    // the circle. (Manual drive was limited in its task.)
+    for (auto &[id, out] : m_lastOutputs) {
+        const auto *pr = predicted.robot(id);
+        if (!pr || !out.fieldVelocity_mps)
+            continue;
+        const Eigen::Vector2d v = keepOut.limitVelocity(pr->position_m, *out.fieldVelocity_mps, limits.maxDeceleration_mps2);
+        if (v != *out.fieldVelocity_mps)
+            task(id).overrideVelocity(out, v);
+    }
 }
 
 void Engine::publish(WorldSnapshot snapshot)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "control/BallKeepOut.h"
 #include "control/CollisionGuard.h"
 #include "control/OmniKinematics.h"
 #include "core/CommandSink.h"
@@ -128,6 +129,9 @@ private:
     void absorbTelemetry();
     void sendHalt();
     void guardCollisions(const tracking::TrackedWorld &predicted);
+    control::BallKeepOut::Params ballKeepOutParams() const;
+    void keepOutOfBall(const control::BallKeepOut &keepOut, const tracking::TrackedWorld &predicted,
+                       const control::MotionLimits &limits);
     void publish(WorldSnapshot snapshot);
     RobotTask &task(RobotId robot);
     std::vector<RobotId> knownRobots(const tracking::TrackedWorld &world) const;

@@ -14,6 +14,11 @@ struct EngineConfig
     control::MotionLimits limits;
     // SSL rules: under STOP no robot may exceed 1.5 m/s.
     double stopSpeed_mps = 1.5;
+    // … and every robot at least this far from the ball (its body: the centre
+    // keeps robotRadius_m + stopBallMargin_m more; see control::BallKeepOut).
+    double stopBallDistance_m = 0.5;
+    double robotRadius_m = 0.09;
+    double stopBallMargin_m = 0.05; // tracking error, latency, firmware overshoot
     // Time from a command leaving the sink to the wheels acting on it (radio
     // one way + firmware period), added to the measured capture→send latency
     // to get the prediction horizon.

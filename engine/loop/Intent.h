@@ -15,7 +15,8 @@ namespace ssl::loop {
 // robot's previous task; game intents change what every robot may do.
 
 // Game state: HALT — every robot stops now (motors off by the halt flag);
-// STOP — robots keep their tasks but under 1.5 m/s (SSL rules);
+// STOP — robots keep their tasks but under 1.5 m/s and 0.5 m from the ball
+// (SSL rules; goals inside the circle are moved out of it, paths go around);
 // Resume — back to normal play.
 struct HaltIntent {};
 struct StopIntent {};

@@ -35,18 +35,21 @@ Eigen::Vector2d trajectoryAt(const TrajectoryIntent &t, double since_s)
 
 void RobotTask::assign(const GoToIntent &intent, double)
 {
+    m_stopSide.reset();
     m_task = GoTo{intent.target};
     m_controller.retarget();
 }
 
 void RobotTask::assign(const PatrolIntent &intent, double)
 {
+    m_stopSide.reset();
     m_task = intent.waypoints.empty() ? decltype(m_task)(Idle{}) : decltype(m_task)(Patrol{intent.waypoints, 0, -1.0});
     m_controller.retarget();
 }
 
 void RobotTask::assign(const TrajectoryIntent &intent, double now_s)
 {
+    m_stopSide.reset();
     if (intent.times_s.empty() || intent.times_s.size() != intent.positions_m.size()) {
         m_task = Idle{};
         return;
@@ -76,19 +79,34 @@ QString RobotTask::name() const
 }
 
 RobotTask::Output RobotTask::driveTo(const tracking::TrackedRobot &state, const Pose &target, double dt_s,
-                                     const control::MotionLimits &limits)
+                                     const control::MotionLimits &limits, const control::BallKeepOut *keepOut)
 {
+    if (!keepOut)
+        m_stopSide.reset();
     m_controller.setLimits(limits);
+    Pose goal = target;          // where the robot ends up (projected out of the keep-out circle)
+    Eigen::Vector2d via = target.position_m; // where it drives this cycle (a waypoint around the circle)
+    if (keepOut) {
+        // A goal on the ball goes out on the side the robot was on when STOP
+        // met this task — latched, or the goal would follow every sideways
+        // nudge of the robot round the circle.
+        if (!m_stopSide)
+            m_stopSide = state.position_m - keepOut->ball();
+        goal.position_m = keepOut->goal(target.position_m, keepOut->ball() + *m_stopSide);
+        via = keepOut->steer(state.position_m, goal.position_m);
+    }
     control::GoToPoint::State s{state.position_m, state.orientation_rad};
-    control::GoToPoint::Target t{target.position_m, target.orientation_rad};
+    control::GoToPoint::Target t{via, target.orientation_rad};
     const auto c = m_controller.step(s, t, dt_s);
     Output out;
     out.command = RobotCommand::stop(m_robot);
     out.command.vx_mps = c.robotVelocity_mps.x();
     out.command.vy_mps = c.robotVelocity_mps.y();
     out.command.omega_radps = c.omega_radps;
-    out.arrived = c.arrived;
-    out.target = target;
+    out.arrived = c.arrived && via == goal.position_m;
+    out.target = goal;
+    if (via != goal.position_m)
+        out.path = {via, goal.position_m};
     out.fieldVelocity_mps = c.fieldVelocity_mps;
     out.frameHeading_rad = state.orientation_rad + 0.5 * c.omega_radps * dt_s;
     return out;
@@ -104,8 +122,10 @@ void RobotTask::overrideVelocity(Output &output, const Eigen::Vector2d &fieldVel
 }
 
 RobotTask::Output RobotTask::step(const tracking::TrackedRobot *predicted, double now_s, double dt_s,
-                                  const control::MotionLimits &limits)
+                                  const control::MotionLimits &limits, const control::BallKeepOut *keepOut)
 {
+    if (!keepOut)
+        m_stopSide.reset();
     if (auto *manual = std::get_if<Manual>(&m_task)) {
         Output out;
         out.command = RobotCommand::stop(m_robot);
@@ -114,6 +134,15 @@ RobotTask::Output RobotTask::step(const tracking::TrackedRobot *predicted, doubl
             Eigen::Vector2d v(manual->drive.vx_mps, manual->drive.vy_mps);
             if (v.norm() > limits.maxSpeed_mps)
                 v *= limits.maxSpeed_mps / v.norm();
+            if (keepOut && predicted) {
+                // STOP: the operator still drives, but not into the circle
+                // around the ball (robot frame → field frame and back).
+                const double h = predicted->orientation_rad;
+                const Eigen::Vector2d field(std::cos(h) * v.x() - std::sin(h) * v.y(),
+                                            std::sin(h) * v.x() + std::cos(h) * v.y());
+                v = control::GoToPoint::toRobotFrame(
+                    keepOut->limitVelocity(predicted->position_m, field, limits.maxDeceleration_mps2), h);
+            }
             out.command.vx_mps = v.x();
             out.command.vy_mps = v.y();
             out.command.omega_radps = std::clamp(manual->drive.omega_radps, -limits.maxAngularSpeed_radps,
@@ -122,6 +151,8 @@ RobotTask::Output RobotTask::step(const tracking::TrackedRobot *predicted, doubl
         m_controller.reset();
         return out;
     }
+    if (keepOut && predicted && std::holds_alternative<Idle>(m_task) && keepOut->inside(predicted->position_m))
+        return driveTo(*predicted, Pose{predicted->position_m, std::nullopt}, dt_s, limits, keepOut); // out, then stand
     if (!predicted || std::holds_alternative<Idle>(m_task)) {
         m_controller.reset();
         Output out;
@@ -131,9 +162,9 @@ RobotTask::Output RobotTask::step(const tracking::TrackedRobot *predicted, doubl
         return out;
     }
     if (auto *g = std::get_if<GoTo>(&m_task))
-        return driveTo(*predicted, g->target, dt_s, limits);
+        return driveTo(*predicted, g->target, dt_s, limits, keepOut);
     if (auto *p = std::get_if<Patrol>(&m_task)) {
-        Output out = driveTo(*predicted, p->waypoints[p->next], dt_s, limits);
+        Output out = driveTo(*predicted, p->waypoints[p->next], dt_s, limits, keepOut);
         if (out.arrived) {
             if (p->dwellUntil_s < 0.0)
                 p->dwellUntil_s = now_s + kPatrolDwell_s;
@@ -151,7 +182,7 @@ RobotTask::Output RobotTask::step(const tracking::TrackedRobot *predicted, doubl
     const double since = now_s - t.start_s;
     const bool last = since >= t.path.times_s.back();
     Pose target{trajectoryAt(t.path, since), last ? t.path.finalOrientation_rad : std::nullopt};
-    Output out = driveTo(*predicted, target, dt_s, limits);
+    Output out = driveTo(*predicted, target, dt_s, limits, keepOut);
     out.arrived = out.arrived && last;
     const double remaining = std::max(0.0, t.path.times_s.back() - since);
     for (int i = 0; i <= kPathPreviewSamples; ++i)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "control/BallKeepOut.h"
 #include "control/GoToPoint.h"
 #include "core/RobotCommand.h"
 #include "loop/Intent.h"
@@ -42,8 +43,13 @@ public:
 
     // predicted: the robot at the moment the command takes effect (nullptr
     // when it is not tracked: it is then told to stand still).
+    // keepOut (STOP with the ball tracked): goals inside the circle around
+    // the ball are projected out of it, paths go around it, a robot inside
+    // drives out — an idle one too; manual drive keeps the operator's
+    // velocity minus what would carry the robot into the circle. The task's
+    // own goals are kept, so after STOP they are reached unchanged.
     Output step(const tracking::TrackedRobot *predicted, double now_s, double dt_s,
-                const control::MotionLimits &limits);
+                const control::MotionLimits &limits, const control::BallKeepOut *keepOut = nullptr);
     // After a HALT the commanded velocity restarts from zero.
     void resetMotion() { m_controller.reset(); }
     // The collision guard changed this cycle's velocity: rewrite the command
@@ -61,11 +67,12 @@ private:
     struct Manual { ManualDriveIntent drive; double until_s = 0.0; };
 
     Output driveTo(const tracking::TrackedRobot &state, const Pose &target, double dt_s,
-                   const control::MotionLimits &limits);
+                   const control::MotionLimits &limits, const control::BallKeepOut *keepOut);
 
     RobotId m_robot;
     std::variant<Idle, GoTo, Patrol, Trajectory, Manual> m_task;
     control::GoToPoint m_controller;
+    std::optional<Eigen::Vector2d> m_stopSide; // under STOP: robot − ball when the task met the keep-out circle
     RobotCommand m_command;
 };
 

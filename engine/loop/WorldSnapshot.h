@@ -91,6 +91,9 @@ struct WorldSnapshot
     std::uint64_t framesUsed = 0;
     std::uint64_t framesDropped = 0;        // late frames skipped (a newer one of the same camera was waiting)
     std::optional<net::RefereeState> referee; // the game controller's latest state, if a referee is attached
+    // STOP with the ball tracked: robots keep this far from the ball
+    // (tracked.ball) — the rule's distance, measured to the robot's body; 0: no circle.
+    double ballKeepOut_m = 0.0;
 
     // Simulator only.
     bool simulated = false;

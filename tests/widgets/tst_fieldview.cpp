@@ -178,6 +178,42 @@ private Q_SLOTS:
         if (qEnvironmentVariableIsSet("SSL_SCREENSHOT_DIR"))
             img.save(qEnvironmentVariable("SSL_SCREENSHOT_DIR") + "/field-view.png");
     }
+
+    void drawsTheKeepOutCircleUnderStop()
+    {
+        // The ball at (0, −0.5); the 0.5 m circle crosses the x axis below
+        // the ball at (0, −1.0) and passes (±0.5, −0.5). Dashed: sample a
+        // few pixels on the circle and find the STOP colour on some of them.
+        auto stopped = std::make_shared<loop::WorldSnapshot>(*snapshot(true));
+        stopped->mode = loop::GameMode::Stopped;
+        stopped->ballKeepOut_m = 0.5;
+        widgets::FieldView v;
+        v.resize(800, 600);
+        v.setSnapshot(stopped);
+        v.fitField();
+        const auto countCirclePixels = [&](const QImage &img) {
+            int yellow = 0;
+            for (int k = 0; k < 72; ++k) {
+                const double a = 2.0 * M_PI * k / 72.0;
+                const QPoint px = v.toWidget(Eigen::Vector2d(0.5 * std::cos(a), -0.5 + 0.5 * std::sin(a))).toPoint();
+                const QColor c = img.pixelColor(px);
+                if (c.red() > 200 && c.green() > 160 && c.blue() < 100)
+                    ++yellow;
+            }
+            return yellow;
+        };
+        const QImage img = v.grab().toImage();
+        const int onCircle = countCirclePixels(img);
+        // Inside the circle the carpet is tinted but still green; outside untouched.
+        const QColor inside = img.pixelColor(v.toWidget({0.25, -0.5}).toPoint());
+        QVERIFY2(inside.green() > inside.blue(), qPrintable(inside.name()));
+        if (qEnvironmentVariableIsSet("SSL_SCREENSHOT_DIR"))
+            img.save(qEnvironmentVariable("SSL_SCREENSHOT_DIR") + "/field-view-stop.png");
+        QVERIFY2(onCircle >= 20 && onCircle < 72, QByteArray::number(onCircle)); // dashed: some, not all
+        // Running: no circle.
+        v.setSnapshot(snapshot(true));
+        QCOMPARE(countCirclePixels(v.grab().toImage()), 0);
+    }
 };
 
 QTEST_MAIN(TestFieldView)

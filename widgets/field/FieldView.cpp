@@ -28,6 +28,7 @@ const QColor kLine(240, 240, 240);
 const QColor kBlue(40, 110, 240);
 const QColor kYellow(240, 210, 40);
 const QColor kBall(255, 130, 0);
+const QColor kStopColour(255, 200, 0); // the STOP banner and the keep-out circle
 
 QColor teamColor(Team t)
 {
@@ -245,6 +246,13 @@ void FieldView::paintEvent(QPaintEvent *)
             p.drawLine(toWidget(s.ballTrail[i - 1]), toWidget(s.ballTrail[i]));
         }
     }
+    if (s.mode == loop::GameMode::Stopped && s.ballKeepOut_m > 0.0 && s.tracked.ball) {
+        // STOP: the circle no robot may enter (SSL rules, 0.5 m around the ball).
+        const double kr = s.ballKeepOut_m * px;
+        p.setPen(QPen(kStopColour, 2, Qt::DashLine));
+        p.setBrush(QColor(kStopColour.red(), kStopColour.green(), kStopColour.blue(), 30));
+        p.drawEllipse(toWidget(s.tracked.ball->position_m), kr, kr);
+    }
     if (s.tracked.ball) {
         const double br = std::max(3.0, 0.0215 * px);
         p.setPen(QPen(Qt::black, 1));
@@ -296,7 +304,7 @@ void FieldView::paintEvent(QPaintEvent *)
     p.setFont(hud);
     p.setPen(Qt::white);
     const QString modeText = s.mode == loop::GameMode::Halted  ? tr("HALTED")
-                             : s.mode == loop::GameMode::Stopped ? tr("STOP (≤ 1.5 m/s)")
+                             : s.mode == loop::GameMode::Stopped ? tr("STOP (≤ 1.5 m/s, 0.5 m from the ball)")
                                                                  : tr("running");
     p.drawText(QPointF(10, 18), tr("%1 → %2   t = %3 s   %4")
                                     .arg(s.sourceName, s.sinkName)
@@ -307,7 +315,7 @@ void FieldView::paintEvent(QPaintEvent *)
         big.setPixelSize(28);
         big.setBold(true);
         p.setFont(big);
-        p.setPen(s.mode == loop::GameMode::Halted ? QColor(255, 60, 60) : QColor(255, 200, 0));
+        p.setPen(s.mode == loop::GameMode::Halted ? QColor(255, 60, 60) : kStopColour);
         p.drawText(QRectF(0, 24, width(), 40), Qt::AlignHCenter, modeText);
     }
     if (m_drag == Drag::Target) {
