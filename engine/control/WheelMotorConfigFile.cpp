@@ -1,12 +1,9 @@
 #include "control/WheelMotorConfigFile.h"
 
-#include "core/Resources.h"
-#include "core/StrictJson.h"
+#include "core/StrictJsonFile.h"
 
-#include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 namespace ssl::control {
 
@@ -17,11 +14,7 @@ constexpr double kMaxTime_s = 10.0;
 
 WheelMotorConfigLoad WheelMotorConfigFile::load(const QString &path)
 {
-    ensureResources();
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return {std::nullopt, QStringLiteral("%1: cannot open: %2").arg(path, file.errorString())};
-    return parse(file.readAll(), path);
+    return StrictJsonFile::load<WheelMotorConfigLoad>(path, &WheelMotorConfigFile::parse);
 }
 
 WheelMotorConfigLoad WheelMotorConfigFile::parse(const QByteArray &text, const QString &sourceName)
@@ -85,13 +78,7 @@ QByteArray WheelMotorConfigFile::serialize(const WheelMotorConfig &c)
 
 QString WheelMotorConfigFile::save(const WheelMotorConfig &config, const QString &path)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
-    file.write(serialize(config));
-    if (!file.commit())
-        return QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
-    return {};
+    return StrictJsonFile::write(path, serialize(config));
 }
 
 } // namespace ssl::control

@@ -1,13 +1,12 @@
 #include "net/NetConfigFile.h"
 
-#include "core/StrictJson.h"
-
-#include <QFile>
+#include "core/StrictJsonFile.h"
 
 namespace ssl::net {
 
 namespace {
 const QString kFormat = QStringLiteral("ssl-station network");
+constexpr int kVersion = 1;
 
 bool endpoint(StrictJson &in, const QJsonObject &section, const QString &path, UdpEndpoint &out)
 {
@@ -25,23 +24,16 @@ bool endpoint(StrictJson &in, const QJsonObject &section, const QString &path, U
 
 NetConfigFile::Result NetConfigFile::load(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return {std::nullopt, QStringLiteral("%1: cannot open: %2").arg(path, file.errorString())};
-    return parse(file.readAll(), path);
+    return StrictJsonFile::load<Result>(path, &NetConfigFile::parse);
 }
 
 NetConfigFile::Result NetConfigFile::parse(const QByteArray &text, const QString &sourceName)
 {
     StrictJson in(sourceName);
     QJsonObject root;
-    if (!in.parse(text, root))
+    if (!StrictJsonFile::header(in, text, root, kFormat, kVersion,
+                                {"format", "version", "vision", "referee", "grsim", "radio", "publish"}))
         return {std::nullopt, in.error()};
-    in.allowOnly(root, {}, {"format", "version", "vision", "referee", "grsim", "radio", "publish"});
-    if (in.ok() && in.string(root, {}, "format") != kFormat)
-        in.fail("format", QStringLiteral("must be \"%1\"").arg(kFormat));
-    if (in.ok() && in.integer(root, {}, "version", 1, 1000) != 1)
-        in.fail("version", QStringLiteral("unsupported (this build reads version 1)"));
     NetConfig c;
     auto has = [&](const char *key) { return in.ok() && root.contains(QLatin1String(key)); };
 

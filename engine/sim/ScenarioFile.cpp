@@ -1,9 +1,7 @@
 #include "sim/ScenarioFile.h"
 
-#include "core/Resources.h"
-#include "core/StrictJson.h"
+#include "core/StrictJsonFile.h"
 
-#include <QFile>
 #include <QJsonArray>
 
 #include <cmath>
@@ -13,6 +11,7 @@ namespace ssl::sim {
 
 namespace {
 const QString kFormat = QStringLiteral("ssl-station scenario");
+constexpr int kVersion = 1;
 constexpr double kDegToRad = M_PI / 180.0;
 } // namespace
 
@@ -23,24 +22,17 @@ QString ScenarioFile::builtInPath(const QString &name)
 
 ScenarioLoad ScenarioFile::load(const QString &path)
 {
-    ensureResources();
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return {std::nullopt, QStringLiteral("%1: cannot open: %2").arg(path, file.errorString())};
-    return parse(file.readAll(), path);
+    return StrictJsonFile::load<ScenarioLoad>(path, &ScenarioFile::parse);
 }
 
 ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceName)
 {
     StrictJson in(sourceName);
     QJsonObject root;
-    if (!in.parse(text, root))
+    if (!StrictJsonFile::header(in, text, root, kFormat, kVersion,
+                                {"format", "version", "name", "description", "field", "seed", "robots", "ball", "radio",
+                                 "vision", "wheels", "robot"}))
         return {std::nullopt, in.error()};
-    in.allowOnly(root, {}, {"format", "version", "name", "description", "field", "seed", "robots", "ball", "radio", "vision", "wheels", "robot"});
-    if (in.ok() && in.string(root, {}, "format") != kFormat)
-        in.fail("format", QStringLiteral("must be \"%1\"").arg(kFormat));
-    if (in.ok() && in.integer(root, {}, "version", 1, 1000) != 1)
-        in.fail("version", QStringLiteral("unsupported (this build reads version 1)"));
 
     Scenario s;
     s.name = in.string(root, {}, "name");

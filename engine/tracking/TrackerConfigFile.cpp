@@ -1,8 +1,7 @@
 #include "tracking/TrackerConfigFile.h"
 
-#include "core/StrictJson.h"
+#include "core/StrictJsonFile.h"
 
-#include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -77,14 +76,14 @@ std::optional<TrackerConfig> TrackerConfigFile::parse(const QByteArray &json, QS
 
 std::optional<TrackerConfig> TrackerConfigFile::load(const QString &path, QString *error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
+    QString e;
+    const std::optional<QByteArray> text = StrictJsonFile::read(path, e);
+    if (!text) {
         if (error)
-            *error = QStringLiteral("%1: %2").arg(path, f.errorString());
+            *error = e;
         return std::nullopt;
     }
-    QString e;
-    auto c = parse(f.readAll(), &e);
+    auto c = parse(*text, &e);
     if (!c && error)
         *error = QStringLiteral("%1: %2").arg(path, e);
     return c;

@@ -1,11 +1,9 @@
 #include "vision/CalibrationFile.h"
 
-#include "core/StrictJson.h"
+#include "core/StrictJsonFile.h"
 
-#include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 namespace ssl::vision {
 
@@ -19,27 +17,17 @@ constexpr int kMaxSize_px = 100000;
 
 CalibrationLoad CalibrationFile::load(const QString &path)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {std::nullopt, QStringLiteral("%1: cannot open (%2)").arg(path, f.errorString())};
-    return parse(f.readAll(), path);
+    return StrictJsonFile::load<CalibrationLoad>(path, &CalibrationFile::parse);
 }
 
 CalibrationLoad CalibrationFile::parse(const QByteArray &text, const QString &sourceName)
 {
     StrictJson json(sourceName);
     QJsonObject root;
-    if (!json.parse(text, root))
+    if (!StrictJsonFile::header(json, text, root, formatName(), kVersion,
+                                {QStringLiteral("format"), QStringLiteral("version"), QStringLiteral("camera_id"),
+                                 QStringLiteral("image"), QStringLiteral("intrinsics"), QStringLiteral("extrinsics")}))
         return {std::nullopt, json.error()};
-    json.allowOnly(root, QString(),
-                   {QStringLiteral("format"), QStringLiteral("version"), QStringLiteral("camera_id"),
-                    QStringLiteral("image"), QStringLiteral("intrinsics"), QStringLiteral("extrinsics")});
-    const QString format = json.string(root, QString(), QStringLiteral("format"));
-    if (json.ok() && format != formatName())
-        json.fail(QStringLiteral("format"), QStringLiteral("must be \"%1\"").arg(formatName()));
-    const int version = json.integer(root, QString(), QStringLiteral("version"), 1, 1000);
-    if (json.ok() && version != kVersion)
-        json.fail(QStringLiteral("version"), QStringLiteral("%1 is not supported (this build reads %2)").arg(version).arg(kVersion));
     const int id = json.integer(root, QString(), QStringLiteral("camera_id"), 0, 1000);
     const QJsonObject image = json.object(root, QString(), QStringLiteral("image"));
     json.allowOnly(image, QStringLiteral("image"), {QStringLiteral("width_px"), QStringLiteral("height_px")});
@@ -110,13 +98,7 @@ QByteArray CalibrationFile::serialize(const CameraCalibration &c)
 
 QString CalibrationFile::save(const CameraCalibration &calibration, const QString &path)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("%1: cannot write (%2)").arg(path, f.errorString());
-    f.write(serialize(calibration));
-    if (!f.commit())
-        return QStringLiteral("%1: cannot write (%2)").arg(path, f.errorString());
-    return QString();
+    return StrictJsonFile::write(path, serialize(calibration));
 }
 
 } // namespace ssl::vision

@@ -1,14 +1,11 @@
 #include "vision/ThresholdsFile.h"
 
-#include "core/Resources.h"
-#include "core/StrictJson.h"
+#include "core/StrictJsonFile.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRegularExpression>
-#include <QSaveFile>
 #include <QSet>
 
 namespace ssl::vision {
@@ -67,27 +64,15 @@ QString hexColor(const std::array<std::uint8_t, 3> &rgb)
 
 ThresholdsLoad ThresholdsFile::load(const QString &path)
 {
-    if (path.startsWith(QLatin1Char(':')))
-        ensureResources();
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {std::nullopt, QStringLiteral("%1: cannot open (%2)").arg(path, f.errorString())};
-    return parse(f.readAll(), path);
+    return StrictJsonFile::load<ThresholdsLoad>(path, &ThresholdsFile::parse);
 }
 
 ThresholdsLoad ThresholdsFile::parse(const QByteArray &text, const QString &sourceName)
 {
     StrictJson json(sourceName);
     QJsonObject root;
-    if (!json.parse(text, root))
+    if (!StrictJsonFile::header(json, text, root, formatName(), kVersion, kTopKeys))
         return {std::nullopt, json.error()};
-    json.allowOnly(root, QString(), kTopKeys);
-    const QString format = json.string(root, QString(), QStringLiteral("format"));
-    if (json.ok() && format != formatName())
-        json.fail(QStringLiteral("format"), QStringLiteral("must be \"%1\"").arg(formatName()));
-    const int version = json.integer(root, QString(), QStringLiteral("version"), 1, 1000);
-    if (json.ok() && version != kVersion)
-        json.fail(QStringLiteral("version"), QStringLiteral("%1 is not supported (this build reads %2)").arg(version).arg(kVersion));
     if (!json.ok())
         return {std::nullopt, json.error()};
     const auto classesIt = root.find(QStringLiteral("classes"));
@@ -166,13 +151,7 @@ QByteArray ThresholdsFile::serialize(const ColorThresholds &thresholds)
 
 QString ThresholdsFile::save(const ColorThresholds &thresholds, const QString &path)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("%1: cannot write (%2)").arg(path, f.errorString());
-    f.write(serialize(thresholds));
-    if (!f.commit())
-        return QStringLiteral("%1: cannot write (%2)").arg(path, f.errorString());
-    return QString();
+    return StrictJsonFile::write(path, serialize(thresholds));
 }
 
 } // namespace ssl::vision

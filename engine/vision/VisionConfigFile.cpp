@@ -1,9 +1,7 @@
 #include "vision/VisionConfigFile.h"
 
-#include "core/Resources.h"
-#include "core/StrictJson.h"
+#include "core/StrictJsonFile.h"
 
-#include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -39,27 +37,15 @@ void readTeam(StrictJson &json, const QJsonObject &teams, const QString &name, P
 
 VisionConfigLoad VisionConfigFile::load(const QString &path)
 {
-    if (path.startsWith(QLatin1Char(':')))
-        ensureResources();
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {std::nullopt, QStringLiteral("%1: cannot open (%2)").arg(path, f.errorString())};
-    return parse(f.readAll(), path);
+    return StrictJsonFile::load<VisionConfigLoad>(path, &VisionConfigFile::parse);
 }
 
 VisionConfigLoad VisionConfigFile::parse(const QByteArray &text, const QString &sourceName)
 {
     StrictJson json(sourceName);
     QJsonObject root;
-    if (!json.parse(text, root))
+    if (!StrictJsonFile::header(json, text, root, formatName(), kVersion, kKeys))
         return {std::nullopt, json.error()};
-    json.allowOnly(root, QString(), kKeys);
-    const QString format = json.string(root, QString(), QStringLiteral("format"));
-    if (json.ok() && format != formatName())
-        json.fail(QStringLiteral("format"), QStringLiteral("must be \"%1\"").arg(formatName()));
-    const int version = json.integer(root, QString(), QStringLiteral("version"), 1, 1000);
-    if (json.ok() && version != kVersion)
-        json.fail(QStringLiteral("version"), QStringLiteral("%1 is not supported (this build reads %2)").arg(version).arg(kVersion));
     VisionConfig c;
     const QJsonObject teams = json.object(root, QString(), QStringLiteral("teams"));
     json.allowOnly(teams, QStringLiteral("teams"), {QStringLiteral("blue"), QStringLiteral("yellow")});

@@ -1,9 +1,7 @@
 #include "FormationTemplateFile.h"
 
-#include "core/Resources.h"
-#include "core/StrictJson.h"
+#include "core/StrictJsonFile.h"
 
-#include <QFile>
 #include <QJsonArray>
 
 #include <cmath>
@@ -12,11 +10,7 @@ namespace ssl::ai {
 
 FormationTemplateLoad FormationTemplateFile::load(const QString &path)
 {
-    ensureResources();
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return {std::nullopt, QStringLiteral("%1: cannot open (%2)").arg(path, f.errorString())};
-    return parse(f.readAll(), path);
+    return StrictJsonFile::load<FormationTemplateLoad>(path, &FormationTemplateFile::parse);
 }
 
 QString FormationTemplateFile::builtInPath(const QString &name) { return QStringLiteral(":/formations/%1.json").arg(name); }
@@ -25,12 +19,9 @@ FormationTemplateLoad FormationTemplateFile::parse(const QByteArray &json, const
 {
     StrictJson j(sourceName);
     QJsonObject root;
-    if (!j.parse(json, root))
+    if (!StrictJsonFile::header(j, json, root, QStringLiteral("ssl-station formation template"), 1,
+                                {"format", "version", "name", "description", "points_m", "scaling"}))
         return {std::nullopt, j.error()};
-    j.allowOnly(root, {}, {"format", "version", "name", "description", "points_m", "scaling"});
-    if (j.string(root, {}, "format") != QLatin1String("ssl-station formation template") && j.ok())
-        j.fail("format", "must be \"ssl-station formation template\"");
-    j.integer(root, {}, "version", 1, 1);
     FormationTemplate t;
     t.name = j.string(root, {}, "name");
     j.string(root, {}, "description");
