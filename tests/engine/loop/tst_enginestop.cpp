@@ -77,6 +77,20 @@ struct Watch
     }
 };
 
+// A testbed world with these robots and the ball, under the engine, tracks started.
+struct Rig
+{
+    std::shared_ptr<sim::SimulationSession> session;
+    Engine engine;
+
+    Rig(const std::vector<sim::Scenario::Robot> &robots, const Eigen::Vector2d &ball)
+        : session(std::make_shared<sim::SimulationSession>(testbed(robots, ball)))
+    {
+        engine.useSimulation(session);
+        engine.runFor(0.2);
+    }
+};
+
 net::RefereeState refereeCommand(net::RefereeState::Command c, std::uint32_t counter)
 {
     net::RefereeState s;
@@ -97,11 +111,9 @@ private Q_SLOTS:
         const RobotId a{Team::Blue, 0}, b{Team::Blue, 1}, d{Team::Blue, 2};
         // a west of the ball with a goal next to it, b south with its goal on
         // the ball, d idle inside the circle (0.42 m out on the diagonal).
-        auto session = std::make_shared<sim::SimulationSession>(
-            testbed({{a, {-1.5, 0.0}, 0.0}, {b, {0.0, -1.5}, 0.0}, {d, {0.3, 0.3}, 0.0}}, {0.0, 0.0}));
-        Engine engine;
-        engine.useSimulation(session);
-        engine.runFor(0.2);
+        Rig rig({{a, {-1.5, 0.0}, 0.0}, {b, {0.0, -1.5}, 0.0}, {d, {0.3, 0.3}, 0.0}}, {0.0, 0.0});
+        Engine &engine = rig.engine;
+        const auto &session = rig.session;
         engine.setIntent(StopIntent{});
         engine.setIntent(GoToIntent{a, {{-0.3, 0.0}, std::nullopt}});
         engine.setIntent(GoToIntent{b, {{0.0, 0.0}, std::nullopt}});
@@ -139,10 +151,9 @@ private Q_SLOTS:
     void aPathAcrossTheBallGoesAroundIt()
     {
         const RobotId a{Team::Blue, 0};
-        auto session = std::make_shared<sim::SimulationSession>(testbed({{a, {-2.0, 0.1}, 0.0}}, {0.0, 0.0}));
-        Engine engine;
-        engine.useSimulation(session);
-        engine.runFor(0.2);
+        Rig rig({{a, {-2.0, 0.1}, 0.0}}, {0.0, 0.0});
+        Engine &engine = rig.engine;
+        const auto &session = rig.session;
         // The game controller's STOP, as the referee receiver would deliver it.
         engine.applyReferee(refereeCommand(net::RefereeState::Command::Stop, 1));
         QCOMPARE(engine.mode(), GameMode::Stopped);
@@ -168,10 +179,9 @@ private Q_SLOTS:
     void aRobotAlreadyMovingWhenStopComesBrakesAndGoesAround()
     {
         const RobotId a{Team::Blue, 0};
-        auto session = std::make_shared<sim::SimulationSession>(testbed({{a, {-2.5, -0.2}, 0.0}}, {0.0, 0.0}));
-        Engine engine;
-        engine.useSimulation(session);
-        engine.runFor(0.2);
+        Rig rig({{a, {-2.5, -0.2}, 0.0}}, {0.0, 0.0});
+        Engine &engine = rig.engine;
+        const auto &session = rig.session;
         // Running: heads for (2.5, 0) at full speed, through the ball's circle.
         engine.setIntent(GoToIntent{a, {{2.5, 0.0}, std::nullopt}});
         engine.runFor(1.0);
@@ -190,10 +200,9 @@ private Q_SLOTS:
     void theCircleFollowsAMovedBall()
     {
         const RobotId a{Team::Blue, 0};
-        auto session = std::make_shared<sim::SimulationSession>(testbed({{a, {-1.5, 0.0}, 0.0}}, {0.0, 0.0}));
-        Engine engine;
-        engine.useSimulation(session);
-        engine.runFor(0.2);
+        Rig rig({{a, {-1.5, 0.0}, 0.0}}, {0.0, 0.0});
+        Engine &engine = rig.engine;
+        const auto &session = rig.session;
         engine.setIntent(StopIntent{});
         engine.setIntent(GoToIntent{a, {{-0.3, 0.0}, std::nullopt}});
         engine.runFor(3.0);
@@ -222,10 +231,9 @@ private Q_SLOTS:
         // that would close in on the ball faster than it can stop at the
         // circle: driving straight at the ball ends on the circle.
         const RobotId a{Team::Blue, 0};
-        auto session = std::make_shared<sim::SimulationSession>(testbed({{a, {-1.5, 0.0}, 0.0}}, {0.0, 0.0}));
-        Engine engine;
-        engine.useSimulation(session);
-        engine.runFor(0.2);
+        Rig rig({{a, {-1.5, 0.0}, 0.0}}, {0.0, 0.0});
+        Engine &engine = rig.engine;
+        const auto &session = rig.session;
         engine.setIntent(StopIntent{});
         double closest = 1e9;
         for (int i = 0; i < 40; ++i) {
