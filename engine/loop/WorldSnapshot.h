@@ -96,6 +96,9 @@ struct WorldSnapshot
     // by reason), when the source is SSL-Vision / a referee is attached.
     std::optional<net::InputStats> visionInput;
     std::optional<net::InputStats> refereeInput;
+    // STOP with the ball tracked: robots keep this far from the ball
+    // (tracked.ball) — the rule's distance, measured to the robot's body; 0: no circle.
+    double ballKeepOut_m = 0.0;
 
     // Simulator only.
     bool simulated = false;
