@@ -8,6 +8,7 @@
 #include "SimCommand.h"
 #include "VisionCommand.h"
 #include "CalibrateCommand.h"
+#include "FieldEmulatorCommand.h"
 
 #include <QCommandLineParser>
 
@@ -23,6 +24,7 @@ CommandLine::CommandLine()
     m_subcommands.push_back(std::make_unique<FormationCommand>());
     m_subcommands.push_back(std::make_unique<LogCommand>());
     m_subcommands.push_back(std::make_unique<ListenCommand>());
+    m_subcommands.push_back(std::make_unique<FieldEmulatorCommand>());
 }
 
 Subcommand *CommandLine::find(const QString &name) const

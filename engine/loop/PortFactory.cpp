@@ -13,6 +13,8 @@
 #include "vision/VisionDetectionSource.h"
 #include "vision/VisionPipeline.h"
 
+#include <chrono>
+
 namespace ssl::loop {
 
 namespace {
@@ -189,7 +191,14 @@ std::optional<PortFactory::BuiltSink> PortFactory::createSink(const QString &spe
             fail(error, QStringLiteral("sink \"%1\": no serial port (radio:/dev/ttyUSB0[@115200])").arg(spec));
             return std::nullopt;
         }
-        auto link = std::make_shared<net::XBeeSerialLink>(o);
+        // Telemetry is stamped on the engine's live clock (Unix seconds, like
+        // SSL-Vision's captures): the snapshot's telemetry age is the engine's
+        // now minus this stamp, so a link-local clock would make every report
+        // look 1.7e9 s old and the status panel show "no reply" for ever.
+        auto link = std::make_shared<net::XBeeSerialLink>(o, [] {
+            using namespace std::chrono;
+            return duration<double>(system_clock::now().time_since_epoch()).count();
+        });
         QString why;
         if (!link->start(&why)) {
             link->stop();

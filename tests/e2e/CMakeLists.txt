@@ -11,3 +11,12 @@ ssl_add_test(e2e_tst_match_loop
     LABELS e2e
     TIMEOUT 600)
 target_compile_options(e2e_tst_match_loop PRIVATE ${SSL_WARNINGS})
+
+# The real-field ports on one machine: SSL-Vision over UDP (127.0.0.1) and the
+# XBee radio over a pseudo-terminal, station to firmware to status panel.
+ssl_add_test(e2e_tst_field_in_a_box
+    SOURCES tst_field_in_a_box.cpp
+    LIBS ssl_app
+    LABELS e2e
+    TIMEOUT 300)
+target_compile_options(e2e_tst_field_in_a_box PRIVATE ${SSL_WARNINGS})

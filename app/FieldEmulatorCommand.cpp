@@ -1,0 +1,202 @@
+#include "FieldEmulatorCommand.h"
+
+#include "net/UdpEndpoint.h"
+#include "sim/FieldEmulator.h"
+#include "sim/ScenarioFile.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QEventLoop>
+#include <QTimer>
+
+#include <cmath>
+#include <csignal>
+
+namespace ssl::app {
+
+namespace {
+
+constexpr double kMaxDuration_s = 7.0 * 24 * 3600;
+constexpr int kSignalPoll_ms = 100;
+
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void onInterrupt(int)
+{
+    g_interrupted = 1;
+}
+
+// Ctrl+C / SIGTERM end the run cleanly (the pty closed, the link removed)
+// instead of killing the process; the previous handlers come back after.
+class InterruptGuard
+{
+public:
+    InterruptGuard()
+    {
+        g_interrupted = 0;
+        struct sigaction sa{};
+        sa.sa_handler = &onInterrupt;
+        sigemptyset(&sa.sa_mask);
+        ::sigaction(SIGINT, &sa, &m_oldInt);
+        ::sigaction(SIGTERM, &sa, &m_oldTerm);
+    }
+    ~InterruptGuard()
+    {
+        ::sigaction(SIGINT, &m_oldInt, nullptr);
+        ::sigaction(SIGTERM, &m_oldTerm, nullptr);
+    }
+    InterruptGuard(const InterruptGuard &) = delete;
+    InterruptGuard &operator=(const InterruptGuard &) = delete;
+
+private:
+    struct sigaction m_oldInt{}, m_oldTerm{};
+};
+
+QString scenarioPath(const QString &arg)
+{
+    if (!arg.contains(QLatin1Char('/')) && !arg.endsWith(QLatin1String(".json")))
+        return sim::ScenarioFile::builtInPath(arg);
+    return arg;
+}
+
+QString robotName(RobotId id)
+{
+    return QStringLiteral("%1%2").arg(teamName(id.team)).arg(id.id);
+}
+
+} // namespace
+
+int FieldEmulatorCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Emulate a field on this machine: the scenario runs on the wall clock, its detections go out\n"
+        "as SSL-Vision packets (SSL_WrapperPacket, geometry once a second) to --vision, and its robots'\n"
+        "radio sits behind a pseudo-terminal that the station opens as its XBee serial port\n"
+        "(the robots run their real firmware). Scenario radio latency, jitter and loss apply.\n"
+        "Built-in scenarios: thesis-testbed, thesis-table-5-2, division-b-11v11; or a scenario JSON file."));
+    p.addHelpOption();
+    p.addOptions({
+        {"scenario", "Scenario name or file (default: thesis-testbed).", "NAME|FILE", "thesis-testbed"},
+        {"vision", "Where to send SSL-Vision packets (required), e.g. 127.0.0.1:10006.", "ADDR:PORT"},
+        {"duration", "Seconds to run (default: until Ctrl+C).", "S"},
+        {"radio-link", "Also make a symbolic link at PATH to the pty, a stable name for the station.", "PATH"},
+        {"radio-loss", "Override the scenario's radio packet loss (0–1, each way).", "P"},
+        {"radio-latency-ms", "Override the scenario's one-way radio latency.", "MS"},
+        {"frame-rate", "Vision frames per second (default 60).", "HZ", "60"},
+    });
+    auto usage = [&](const QString &message) {
+        err << "ssl-station field-emulator: " << message << "\n";
+        return 2;
+    };
+    if (!p.parse(args))
+        return usage(p.errorText());
+    if (p.isSet("help")) {
+        out << p.helpText();
+        return 0;
+    }
+    if (!p.positionalArguments().isEmpty())
+        return usage(QStringLiteral("unexpected argument \"%1\"").arg(p.positionalArguments().first()));
+    if (!p.isSet("vision"))
+        return usage(QStringLiteral("--vision ADDR:PORT is required (e.g. 127.0.0.1:10006)"));
+    sim::FieldEmulator::Options options;
+    QString error;
+    if (!net::UdpEndpoint::parse(p.value("vision"), options.vision, &error))
+        return usage(QStringLiteral("--vision: %1").arg(error));
+    if (options.vision.address.isNull() || options.vision.address == QHostAddress(QHostAddress::AnyIPv4) ||
+        options.vision.port == 0)
+        return usage(QStringLiteral("--vision: \"%1\" needs an address and a port to send to").arg(p.value("vision")));
+    bool ok = false;
+    double duration = -1.0;
+    if (p.isSet("duration")) {
+        duration = p.value("duration").toDouble(&ok);
+        if (!ok || !(duration > 0.0) || duration > kMaxDuration_s)
+            return usage(QStringLiteral("--duration must be a positive number of seconds (at most a week)"));
+    }
+    options.frameRate_hz = p.value("frame-rate").toDouble(&ok);
+    if (!ok || !(options.frameRate_hz >= 1.0 && options.frameRate_hz <= 1000.0))
+        return usage(QStringLiteral("--frame-rate must be in [1, 1000] Hz"));
+    options.radioLinkPath = p.value("radio-link");
+
+    const sim::ScenarioLoad load = sim::ScenarioFile::load(scenarioPath(p.value("scenario")));
+    if (!load.scenario) {
+        err << "ssl-station field-emulator: " << load.error << "\n";
+        return 1;
+    }
+    sim::Scenario scenario = *load.scenario;
+    if (p.isSet("radio-loss")) {
+        const double loss = p.value("radio-loss").toDouble(&ok);
+        if (!ok || !(loss >= 0.0 && loss <= 1.0))
+            return usage(QStringLiteral("--radio-loss must be in [0, 1]"));
+        scenario.radio.lossProbability = loss;
+        scenario.radio.commandLossProbability.reset();
+    }
+    if (p.isSet("radio-latency-ms")) {
+        const double ms = p.value("radio-latency-ms").toDouble(&ok);
+        if (!ok || !(ms >= 0.0 && ms <= 1000.0))
+            return usage(QStringLiteral("--radio-latency-ms must be in [0, 1000]"));
+        scenario.radio.latency_s = ms * 1e-3;
+        scenario.radio.jitter_s = std::min(scenario.radio.jitter_s, scenario.radio.latency_s);
+    }
+    if (!QCoreApplication::instance()) {
+        err << "ssl-station field-emulator: needs an application object\n";
+        return 1;
+    }
+
+    sim::FieldEmulator emulator(scenario, options);
+    if (!emulator.start(&error)) {
+        err << "ssl-station field-emulator: " << error << "\n";
+        return 1;
+    }
+    const QString port = emulator.stationPort();
+    out << QStringLiteral("field emulator: scenario %1, %2 robots\n").arg(scenario.name).arg(scenario.robots.size());
+    out << QStringLiteral("  vision: SSL-Vision packets to %1 at %2 Hz\n")
+               .arg(options.vision.toString())
+               .arg(options.frameRate_hz, 0, 'g', 4);
+    out << QStringLiteral("  radio:  XBee serial port %1").arg(emulator.radioPort());
+    if (!options.radioLinkPath.isEmpty())
+        out << QStringLiteral(" (link %1)").arg(options.radioLinkPath);
+    out << QStringLiteral(", latency %1 ms, loss %2 %\n")
+               .arg(scenario.radio.latency_s * 1e3, 0, 'f', 1)
+               .arg(scenario.radio.lossProbability * 100.0, 0, 'f', 0);
+    QString gotoExample;
+    if (!scenario.robots.empty()) {
+        const auto &r = scenario.robots.front();
+        gotoExample = QStringLiteral(" --goto %1:%2,%3").arg(robotName(r.id)).arg(r.position_m.x() + 0.5, 0, 'f', 2).arg(r.position_m.y(), 0, 'f', 2);
+    }
+    out << "start the station against it (in another terminal):\n"
+        << QStringLiteral("  ssl-station run --source ssl-vision:%1 --sink radio:%2%3 --duration 30\n")
+               .arg(options.vision.toString(), port, gotoExample);
+    out << (duration > 0.0 ? QStringLiteral("running for %1 s\n").arg(duration) : QStringLiteral("running until Ctrl+C\n"));
+    out.flush();
+
+    QEventLoop loop;
+    QObject::connect(&emulator, &sim::FieldEmulator::message, &loop, [&](const QString &text) {
+        err << "ssl-station field-emulator: " << text << "\n";
+        err.flush();
+    });
+    InterruptGuard interrupts;
+    QTimer signalPoll;
+    QObject::connect(&signalPoll, &QTimer::timeout, &loop, [&] {
+        if (g_interrupted)
+            loop.quit();
+    });
+    signalPoll.start(kSignalPoll_ms);
+    if (duration > 0.0)
+        QTimer::singleShot(static_cast<int>(std::lround(duration * 1e3)), &loop, &QEventLoop::quit);
+    loop.exec();
+    emulator.stop();
+
+    const auto &s = emulator.stats();
+    out << QStringLiteral("stopped after %1 s simulated: %2 vision packets (%3 failed), radio %4 bytes in, %5 out, %6 dropped\n")
+               .arg(emulator.time(), 0, 'f', 2)
+               .arg(s.framesPublished)
+               .arg(s.publishErrors)
+               .arg(s.bytesFromStation)
+               .arg(s.bytesToStation)
+               .arg(s.bytesDropped);
+    for (const auto &r : emulator.truth().robots)
+        out << QStringLiteral("  %1 at (%2, %3) m\n").arg(robotName(r.robot)).arg(r.position_m.x(), 0, 'f', 3).arg(r.position_m.y(), 0, 'f', 3);
+    return 0;
+}
+
+} // namespace ssl::app

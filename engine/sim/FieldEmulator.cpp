@@ -1,0 +1,230 @@
+#include "sim/FieldEmulator.h"
+
+#include "net/SslVisionPublisher.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QLoggingCategory>
+
+#include <chrono>
+#include <cmath>
+
+Q_LOGGING_CATEGORY(lcFieldEmu, "ssl.sim.fieldemu")
+
+namespace ssl::sim {
+
+namespace {
+double unixSeconds()
+{
+    using namespace std::chrono;
+    return duration<double>(system_clock::now().time_since_epoch()).count();
+}
+constexpr double kEps_s = 1e-9;
+} // namespace
+
+FieldEmulator::FieldEmulator(const Scenario &scenario, const Options &options, QObject *parent)
+    : QObject(parent)
+    , m_scenario(scenario)
+    , m_options(options)
+    , m_world(scenario.instantiate())
+    , m_detector(scenario.vision, scenario.seed)
+{
+    m_timer.setTimerType(Qt::PreciseTimer);
+    connect(&m_timer, &QTimer::timeout, this, &FieldEmulator::onTick);
+}
+
+FieldEmulator::~FieldEmulator()
+{
+    stop();
+}
+
+bool FieldEmulator::start(QString *error)
+{
+    auto fail = [&](const QString &why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    if (m_started)
+        return true;
+    if (m_options.vision.address.isNull() || m_options.vision.port == 0)
+        return fail(QStringLiteral("field emulator: no vision target (ADDR:PORT, e.g. 127.0.0.1:10006)"));
+    if (!(m_options.frameRate_hz >= 1.0 && m_options.frameRate_hz <= 1000.0))
+        return fail(QStringLiteral("field emulator: frame rate must be 1–1000 Hz"));
+    if (!(m_options.geometryPeriod_s > 0.0) || !(m_options.tick_s > 0.0 && m_options.tick_s <= 0.1) ||
+        !(m_options.maxCatchUp_s >= m_options.tick_s))
+        return fail(QStringLiteral("field emulator: geometry period, tick (≤ 0.1 s) and catch-up (≥ tick) must be positive"));
+    net::SslVisionPublisher::Options po;
+    po.target = m_options.vision;
+    po.multicastTtl = m_options.multicastTtl;
+    m_publisher = std::make_unique<net::SslVisionPublisher>(po);
+    if (!plugRadio(error))
+        return false;
+    m_unixEpoch_s = unixSeconds() - m_world->time();
+    m_wall.start();
+    m_lastWall_ns = 0;
+    m_debt_s = 0.0;
+    m_started = true;
+    if (m_options.wallClock)
+        m_timer.start(std::max(1, static_cast<int>(std::lround(m_options.tick_s * 1e3))));
+    qCInfo(lcFieldEmu).noquote() << "running" << m_scenario.name << "- vision to" << m_options.vision.toString()
+                                 << "- radio on" << stationPort();
+    return true;
+}
+
+void FieldEmulator::stop()
+{
+    m_started = false;
+    m_timer.stop();
+    if (m_pty.isOpen()) {
+        removeLink();
+        m_pty.close();
+    }
+}
+
+bool FieldEmulator::plugRadio(QString *error)
+{
+    if (m_pty.isOpen())
+        return true;
+    QString why;
+    if (!m_pty.open(&why)) {
+        why = QStringLiteral("field emulator radio: %1").arg(why);
+        if (error)
+            *error = why;
+        Q_EMIT message(why);
+        return false;
+    }
+    if (!makeLink(&why)) {
+        m_pty.close();
+        if (error)
+            *error = why;
+        Q_EMIT message(why);
+        return false;
+    }
+    Q_EMIT message(QStringLiteral("radio plugged in: %1").arg(stationPort()));
+    return true;
+}
+
+void FieldEmulator::unplugRadio()
+{
+    if (!m_pty.isOpen())
+        return;
+    removeLink();
+    m_pty.close();
+    ++m_stats.unplugs;
+    Q_EMIT message(QStringLiteral("radio unplugged"));
+}
+
+bool FieldEmulator::makeLink(QString *error)
+{
+    const QString &path = m_options.radioLinkPath;
+    if (path.isEmpty())
+        return true;
+    const QFileInfo info(path);
+    if (info.isSymLink()) {
+        // A link left by an earlier run (or by the unplugged adapter): re-point it.
+        if (!QFile::remove(path)) {
+            if (error)
+                *error = QStringLiteral("--radio-link %1: cannot replace the existing link").arg(path);
+            return false;
+        }
+    } else if (info.exists()) {
+        if (error)
+            *error = QStringLiteral("--radio-link %1: exists and is not a symbolic link (not replaced)").arg(path);
+        return false;
+    }
+    if (!QFile::link(m_pty.slavePath(), path)) {
+        if (error)
+            *error = QStringLiteral("--radio-link %1: cannot create a symbolic link to %2 (does the directory exist?)")
+                         .arg(path, m_pty.slavePath());
+        return false;
+    }
+    return true;
+}
+
+void FieldEmulator::removeLink()
+{
+    const QString &path = m_options.radioLinkPath;
+    if (path.isEmpty())
+        return;
+    const QFileInfo info(path);
+    // Only our own link: someone may have re-pointed it meanwhile.
+    if (info.isSymLink() && info.symLinkTarget() == m_pty.slavePath())
+        QFile::remove(path);
+}
+
+void FieldEmulator::onTick()
+{
+    const qint64 now = m_wall.nsecsElapsed();
+    const double elapsed = static_cast<double>(now - m_lastWall_ns) * 1e-9;
+    m_lastWall_ns = now;
+    pump(elapsed);
+}
+
+void FieldEmulator::exchangeRadio(std::vector<std::uint8_t> &toStation)
+{
+    if (!m_pty.isOpen()) {
+        toStation.clear();
+        return;
+    }
+    if (!toStation.empty()) {
+        const std::size_t n = m_pty.write(toStation.data(), toStation.size());
+        m_stats.bytesToStation += n;
+        m_stats.bytesDropped += toStation.size() - n;
+        toStation.clear();
+    }
+    const std::vector<std::uint8_t> in = m_pty.read();
+    if (!in.empty()) {
+        m_world->stationTransmit(in.data(), in.size());
+        m_stats.bytesFromStation += in.size();
+    }
+}
+
+void FieldEmulator::pump(double elapsed_s)
+{
+    if (std::isfinite(elapsed_s) && elapsed_s > 0.0)
+        m_debt_s += elapsed_s;
+    if (m_debt_s > m_options.maxCatchUp_s) {
+        m_stats.skipped_s += m_debt_s - m_options.maxCatchUp_s;
+        m_debt_s = m_options.maxCatchUp_s;
+    }
+    std::vector<std::uint8_t> toStation;
+    exchangeRadio(toStation); // what the station wrote since the last tick goes on the air now
+    const double dt = m_world->config().physicsStep_s;
+    const double framePeriod = 1.0 / m_options.frameRate_hz;
+    while (m_debt_s + kEps_s >= dt) {
+        m_debt_s -= dt;
+        if (m_world->time() + kEps_s >= m_nextFrame_s) {
+            m_pending.push_back(m_detector.detect(m_world->truth()));
+            m_nextFrame_s += framePeriod;
+        }
+        m_world->step();
+        const std::vector<std::uint8_t> out = m_world->stationReceive();
+        toStation.insert(toStation.end(), out.begin(), out.end());
+        // Vision sends a frame once its latency has passed.
+        while (m_publisher && !m_pending.empty() && m_pending.front().sentTime_s <= m_world->time() + kEps_s) {
+            DetectionFrame f = std::move(m_pending.front());
+            m_pending.pop_front();
+            f.captureTime_s += m_unixEpoch_s;
+            f.sentTime_s += m_unixEpoch_s;
+            const bool withGeometry = m_world->time() + kEps_s >= m_nextGeometry_s;
+            if (withGeometry)
+                m_nextGeometry_s = m_world->time() + m_options.geometryPeriod_s;
+            QString why;
+            const bool ok = withGeometry ? m_publisher->publish(f, m_scenario.field, &why) : m_publisher->publish(f, &why);
+            if (ok) {
+                ++m_stats.framesPublished;
+            } else {
+                ++m_stats.publishErrors;
+                if (!m_reportedPublishError) { // once, not 60 times a second
+                    m_reportedPublishError = true;
+                    qCWarning(lcFieldEmu).noquote() << why;
+                    Q_EMIT message(why);
+                }
+            }
+        }
+    }
+    exchangeRadio(toStation); // the robots' replies leave the station's module
+}
+
+} // namespace ssl::sim

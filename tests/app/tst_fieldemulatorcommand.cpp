@@ -1,0 +1,133 @@
+// ssl-station field-emulator in-process: one second of the thesis test bed
+// publishing SSL-Vision to 127.0.0.1 (received here by the station's own
+// SslVisionReceiver) while an XBeeSerialLink opened on the --radio-link name
+// drives blue 0 forward through the pty; and bad input.
+#include "CliRun.h"
+
+#include "net/SslVisionReceiver.h"
+#include "net/XBeeSerialLink.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QUdpSocket>
+#include <QtTest>
+
+using namespace ssl;
+
+namespace {
+quint16 freePort()
+{
+    QUdpSocket s;
+    s.bind(QHostAddress(QHostAddress::LocalHost), 0);
+    return s.localPort();
+}
+} // namespace
+
+class TestFieldEmulatorCommand : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void publishesVisionAndServesTheRadio()
+    {
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("xbee"));
+        net::SslVisionReceiver::Options vo;
+        vo.endpoint = {QHostAddress(QHostAddress::LocalHost), freePort(), {}};
+        net::SslVisionReceiver vision(vo);
+        QString error;
+        QVERIFY2(vision.open(&error), qPrintable(error));
+
+        // The station's side of the serial line, started as soon as the link appears.
+        net::XBeeSerialLink::Options lo;
+        lo.portName = link;
+        net::XBeeSerialLink radio(lo);
+        std::vector<RobotTelemetry> telemetry;
+        QTimer station;
+        connect(&station, &QTimer::timeout, this, [&] {
+            if (!radio.isConnected() && QFileInfo(link).isSymLink())
+                radio.start();
+            RobotCommand c;
+            c.robot = {Team::Blue, 0};
+            c.vx_mps = 0.4; // forward, robot frame; blue 0 faces +x
+            radio.sendCommands({c});
+            for (const auto &t : radio.takeTelemetry())
+                telemetry.push_back(t);
+        });
+        station.start(10);
+
+        const CliRun r = runCommand(QStringLiteral("field-emulator"),
+                                    {"--scenario", "thesis-testbed", "--vision", vo.endpoint.toString(), "--duration",
+                                     "1.5", "--radio-link", link});
+        station.stop();
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("XBee serial port /dev/\\S+ \\(link ") +
+                                                   QRegularExpression::escape(link))),
+                 qPrintable(r.out));
+        const QString hint = QStringLiteral("ssl-station run --source ssl-vision:127.0.0.1:%1 --sink radio:%2")
+                                 .arg(vo.endpoint.port)
+                                 .arg(link);
+        QVERIFY2(r.out.contains(hint), qPrintable(r.out));
+        QVERIFY(!QFileInfo(link).isSymLink()); // removed on the way out
+
+        // Vision: ~60 Hz for 1.5 s, both robots, the thesis field's geometry.
+        const auto frames = vision.takeDetections();
+        QVERIFY2(frames.size() >= 30, qPrintable(QString::number(frames.size())));
+        QCOMPARE(frames.front().robots.size(), size_t(2));
+        QVERIFY(vision.geometry());
+        QCOMPARE(vision.geometry()->length_m, 6.05);
+        QCOMPARE(vision.geometry()->width_m, 4.05);
+        QCOMPARE(vision.stats().rejected(), std::uint64_t(0));
+
+        // Radio: the firmware answered and blue 0 drove forward from x = −1.
+        QVERIFY2(telemetry.size() >= 20, qPrintable(QString::number(telemetry.size())));
+        QVERIFY(!telemetry.back().failsafe());
+        const QRegularExpression blue0(QStringLiteral("blue0 at \\(([-0-9.]+), ([-0-9.]+)\\) m"));
+        const auto m = blue0.match(r.out);
+        QVERIFY2(m.hasMatch(), qPrintable(r.out));
+        QVERIFY2(m.captured(1).toDouble() > -0.9, qPrintable(r.out));
+        QVERIFY2(std::abs(m.captured(2).toDouble() + 0.5) < 0.1, qPrintable(r.out));
+    }
+
+    void badInput()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("not-a-link"));
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("keep me");
+        }
+        const QString vision = QStringLiteral("127.0.0.1:%1").arg(freePort());
+        struct Case
+        {
+            QStringList args;
+            int code;
+            QString message;
+        };
+        const std::vector<Case> cases{
+            {{"--duration", "1"}, 2, "--vision ADDR:PORT is required"},
+            {{"--vision", "nowhere", "--duration", "1"}, 2, "--vision"},
+            {{"--vision", ":10006", "--duration", "1"}, 2, "needs an address"},
+            {{"--vision", vision, "--duration", "-1"}, 2, "--duration"},
+            {{"--vision", vision, "--duration", "1", "--radio-loss", "2"}, 2, "--radio-loss"},
+            {{"--vision", vision, "--duration", "1", "--frame-rate", "0"}, 2, "--frame-rate"},
+            {{"--vision", vision, "--scenario", "no-such-scenario"}, 1, "no-such-scenario"},
+            {{"--vision", vision, "--duration", "1", "--radio-link", file}, 1, "not a symbolic link"},
+            {{"--vision", vision, "--duration", "1", "--radio-link", dir.filePath("missing/xbee")}, 1, "missing/xbee"},
+        };
+        for (const Case &c : cases) {
+            const CliRun r = runCommand(QStringLiteral("field-emulator"), c.args);
+            QVERIFY2(r.code == c.code, qPrintable(c.args.join(' ') + ": " + QString::number(r.code) + " " + r.err));
+            QVERIFY2(r.err.contains(c.message), qPrintable(c.args.join(' ') + ": " + r.err));
+        }
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), QByteArray("keep me")); // not replaced
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFieldEmulatorCommand)
+#include "tst_fieldemulatorcommand.moc"
