@@ -9,6 +9,7 @@
 #include <QEventLoop>
 #include <QTimer>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 
@@ -20,7 +21,7 @@ constexpr double kMaxDuration_s = 7.0 * 24 * 3600;
 constexpr int kSignalPoll_ms = 100;
 
 volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void onInterrupt(int)
+void onInterrupt(int)
 {
     g_interrupted = 1;
 }
@@ -102,7 +103,8 @@ int FieldEmulatorCommand::run(const QStringList &args, QTextStream &out, QTextSt
     QString error;
     if (!net::UdpEndpoint::parse(p.value("vision"), options.vision, &error))
         return usage(QStringLiteral("--vision: %1").arg(error));
-    if (options.vision.address.isNull() || options.vision.address == QHostAddress(QHostAddress::AnyIPv4) ||
+    const QHostAddress &to = options.vision.address;
+    if (to.isNull() || to == QHostAddress::Any || to == QHostAddress::AnyIPv4 || to == QHostAddress::AnyIPv6 ||
         options.vision.port == 0)
         return usage(QStringLiteral("--vision: \"%1\" needs an address and a port to send to").arg(p.value("vision")));
     bool ok = false;

@@ -15,6 +15,8 @@
 #include <QUdpSocket>
 #include <QtTest>
 
+#include <cmath>
+
 using namespace ssl;
 
 namespace {

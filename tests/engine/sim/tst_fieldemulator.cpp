@@ -119,7 +119,8 @@ private Q_SLOTS:
         for (size_t k = 0; k < frames.size(); ++k) {
             const DetectionFrame &f = frames[k];
             const double capture = f.captureTime_s - emu.unixEpoch_s();
-            QVERIFY2(capture >= k / 60.0 - 1e-6 && capture <= k / 60.0 + kStep_s + 1e-6, qPrintable(QString::number(capture)));
+            const double expected = static_cast<double>(k) / 60.0;
+            QVERIFY2(capture >= expected - 1e-6 && capture <= expected + kStep_s + 1e-6, qPrintable(QString::number(capture)));
             QVERIFY(std::abs(f.sentTime_s - f.captureTime_s - 0.025) < 1e-6); // micro-second resolution on the wire
             QCOMPARE(f.robots.size(), size_t(2));
         }
