@@ -189,8 +189,10 @@ int FieldEmulatorCommand::run(const QStringList &args, QTextStream &out, QTextSt
     emulator.stop();
 
     const auto &s = emulator.stats();
-    out << QStringLiteral("stopped after %1 s simulated: %2 vision packets (%3 failed), radio %4 bytes in, %5 out, %6 dropped\n")
+    out << QStringLiteral("stopped after %1 s simulated (%2 s of stalls skipped): %3 vision packets (%4 failed), "
+                          "radio %5 bytes in, %6 out, %7 dropped (station's port closed or full)\n")
                .arg(emulator.time(), 0, 'f', 2)
+               .arg(s.skipped_s, 0, 'f', 2)
                .arg(s.framesPublished)
                .arg(s.publishErrors)
                .arg(s.bytesFromStation)

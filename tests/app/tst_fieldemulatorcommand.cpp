@@ -85,7 +85,12 @@ private Q_SLOTS:
 
         // Radio: the firmware answered and blue 0 drove forward from x = −1.
         QVERIFY2(telemetry.size() >= 20, qPrintable(QString::number(telemetry.size())));
-        QVERIFY(!telemetry.back().failsafe());
+        const RobotTelemetry *last0 = nullptr; // blue 1 gets no commands and stays in its failsafe
+        for (const auto &t : telemetry)
+            if (t.robot == RobotId{Team::Blue, 0})
+                last0 = &t;
+        QVERIFY(last0);
+        QVERIFY(!last0->failsafe());
         const QRegularExpression blue0(QStringLiteral("blue0 at \\(([-0-9.]+), ([-0-9.]+)\\) m"));
         const auto m = blue0.match(r.out);
         QVERIFY2(m.hasMatch(), qPrintable(r.out));
