@@ -48,7 +48,9 @@ bool FieldEmulator::start(QString *error)
     };
     if (m_started)
         return true;
-    if (m_options.vision.address.isNull() || m_options.vision.port == 0)
+    const QHostAddress &to = m_options.vision.address;
+    if (to.isNull() || to == QHostAddress::Any || to == QHostAddress::AnyIPv4 || to == QHostAddress::AnyIPv6 ||
+        m_options.vision.port == 0)
         return fail(QStringLiteral("field emulator: no vision target (ADDR:PORT, e.g. 127.0.0.1:10006)"));
     if (!(m_options.frameRate_hz >= 1.0 && m_options.frameRate_hz <= 1000.0))
         return fail(QStringLiteral("field emulator: frame rate must be 1–1000 Hz"));

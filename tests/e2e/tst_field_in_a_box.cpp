@@ -60,6 +60,12 @@ bool atGoal(const sim::FieldEmulator &emu, RobotId id, const Eigen::Vector2d &go
     return r && (r->position_m - goal).norm() < kGoalTolerance_m && r->velocity_mps.norm() < 0.05;
 }
 
+bool freshTelemetry(const loop::WorldSnapshot &s, RobotId id)
+{
+    const loop::RobotStatus *r = s.robot(id);
+    return r && r->telemetry && r->telemetryAge_s < RobotStatusPanel::kStale_s && std::isfinite(r->packetLoss);
+}
+
 int rowOf(const RobotStatusPanel &panel, const QString &name)
 {
     for (int row = 0; row < panel.table()->rowCount(); ++row)
@@ -129,10 +135,10 @@ private Q_SLOTS:
         QVERIFY(emu.stats().bytesToStation > 0);
 
         // The snapshot: tracked from the UDP vision, telemetry from the serial line.
-        QTRY_VERIFY_WITH_TIMEOUT(station.latest() && station.latest()->robot(blue0) && station.latest()->robot(blue1) &&
-                                     station.latest()->robot(blue0)->telemetry && station.latest()->robot(blue1)->telemetry,
+        // (Waited for, not sampled: a loaded machine may delay one report.)
+        loop::WorldSnapshotPtr snap;
+        QTRY_VERIFY_WITH_TIMEOUT((snap = station.latest()) && freshTelemetry(*snap, blue0) && freshTelemetry(*snap, blue1),
                                  kLinkLost_ms);
-        const auto snap = station.latest();
         QVERIFY(!snap->simulated);
         for (RobotId id : {blue0, blue1}) {
             const loop::RobotStatus *r = snap->robot(id);
@@ -150,7 +156,8 @@ private Q_SLOTS:
         QCOMPARE(snap->robot(blue0)->telemetry->report.batteryMillivolts, std::uint16_t(16200)); // the host port's default
         QCOMPARE(snap->robot(blue1)->telemetry->report.batteryMillivolts, std::uint16_t(15300));
 
-        // The status panel fed those snapshots.
+        // The status panel fed that snapshot (no events in between: it shows exactly this one).
+        panel.setSnapshot(snap);
         panel.refresh();
         QCOMPARE(panel.table()->rowCount(), 2);
         const QString b0 = QStringLiteral("blue 0"), b1 = QStringLiteral("blue 1");
@@ -184,9 +191,8 @@ private Q_SLOTS:
         const Eigen::Vector2d back0(-0.9, -0.4);
         station.setIntent(loop::GoToIntent{blue0, {back0, std::nullopt}});
         QTRY_VERIFY_WITH_TIMEOUT(atGoal(emu, blue0, back0), kReach_ms + kReconnect_ms);
-        QTRY_VERIFY_WITH_TIMEOUT(station.latest()->robot(blue1)->telemetry &&
-                                     station.latest()->robot(blue1)->telemetryAge_s < RobotStatusPanel::kStale_s &&
-                                     !station.latest()->robot(blue1)->telemetry->failsafe(),
+        QTRY_VERIFY_WITH_TIMEOUT((snap = station.latest()) && freshTelemetry(*snap, blue1) &&
+                                     !snap->robot(blue1)->telemetry->failsafe(),
                                  kReconnect_ms);
         QTRY_VERIFY_WITH_TIMEOUT((panel.refresh(), cell(panel, b1, RobotStatusPanel::Link).endsWith(QLatin1Char('%'))),
                                  kReconnect_ms);
