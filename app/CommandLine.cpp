@@ -73,7 +73,7 @@ QString CommandLine::topLevelHelp() const
                                   "  -platform P    Qt platform plugin for the window (xcb, offscreen, …)\n\n"
                                   "Commands:\n");
     for (const auto &s : m_subcommands)
-        text += QStringLiteral("  %1%2\n").arg(s->name(), -12).arg(s->summary());
+        text += QStringLiteral("  %1%2\n").arg(s->name(), -16).arg(s->summary());
     return text;
 }
 
