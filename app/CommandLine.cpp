@@ -9,6 +9,7 @@
 #include "SimCommand.h"
 #include "VisionCommand.h"
 #include "CalibrateCommand.h"
+#include "FieldEmulatorCommand.h"
 
 #include <QCommandLineParser>
 
@@ -24,6 +25,7 @@ CommandLine::CommandLine()
     m_subcommands.push_back(std::make_unique<FormationCommand>());
     m_subcommands.push_back(std::make_unique<LogCommand>());
     m_subcommands.push_back(std::make_unique<ListenCommand>());
+    m_subcommands.push_back(std::make_unique<FieldEmulatorCommand>());
     m_subcommands.push_back(std::make_unique<GuiCommand>());
 }
 
@@ -78,7 +80,7 @@ QString CommandLine::topLevelHelp() const
                                   "  -platform P    Qt platform plugin for the window (xcb, offscreen, …)\n\n"
                                   "Commands:\n");
     for (const auto &s : m_subcommands)
-        text += QStringLiteral("  %1%2\n").arg(s->name(), -12).arg(s->summary());
+        text += QStringLiteral("  %1%2\n").arg(s->name(), -16).arg(s->summary());
     return text;
 }
 
