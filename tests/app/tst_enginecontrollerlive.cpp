@@ -2,6 +2,7 @@
 // the running simulation; an SSL-Vision source on 127.0.0.1 with a grSim sink
 // and the referee; HALT from the game controller reaches the snapshot.
 #include "EngineController.h"
+#include "../common/LoopbackPort.h"
 
 #include "net/RefereeConversion.h"
 #include "net/SslVisionPublisher.h"
@@ -16,13 +17,6 @@ using namespace ssl;
 using ssl::app::EngineController;
 
 namespace {
-quint16 freePort()
-{
-    QUdpSocket s;
-    s.bind(QHostAddress(QHostAddress::LocalHost), 0);
-    return s.localPort();
-}
-
 double unixNow()
 {
     using namespace std::chrono;
@@ -56,7 +50,7 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(c.latest()->cycle > cycle + 5, 5000);
 
         // SSL-Vision on 127.0.0.1 with a grSim sink on 127.0.0.1.
-        const quint16 visionPort = freePort();
+        const quint16 visionPort = freeLoopbackPort();
         QUdpSocket grsim;
         QVERIFY(grsim.bind(QHostAddress(QHostAddress::LocalHost), 0));
         const QString vision = QStringLiteral("ssl-vision:127.0.0.1:%1").arg(visionPort);
@@ -65,7 +59,7 @@ private Q_SLOTS:
         QCOMPARE(c.sourceSpec(), vision);
         QVERIFY(!c.setSinkSpec(QStringLiteral("simulator"), &error)); // no simulator any more
         QVERIFY(error.contains(QStringLiteral("simulator")));
-        const quint16 refereePort = freePort();
+        const quint16 refereePort = freeLoopbackPort();
         QVERIFY2(c.setReferee(true, QStringLiteral("127.0.0.1:%1").arg(refereePort), &error), qPrintable(error));
 
         net::SslVisionPublisher::Options po;

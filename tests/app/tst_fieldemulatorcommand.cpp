@@ -3,6 +3,7 @@
 // SslVisionReceiver) while an XBeeSerialLink opened on the --radio-link name
 // drives blue 0 forward through the pty; and bad input.
 #include "CliRun.h"
+#include "../common/LoopbackPort.h"
 
 #include "net/SslVisionReceiver.h"
 #include "net/XBeeSerialLink.h"
@@ -19,15 +20,6 @@
 
 using namespace ssl;
 
-namespace {
-quint16 freePort()
-{
-    QUdpSocket s;
-    s.bind(QHostAddress(QHostAddress::LocalHost), 0);
-    return s.localPort();
-}
-} // namespace
-
 class TestFieldEmulatorCommand : public QObject
 {
     Q_OBJECT
@@ -37,7 +29,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString link = dir.filePath(QStringLiteral("xbee"));
         net::SslVisionReceiver::Options vo;
-        vo.endpoint = {QHostAddress(QHostAddress::LocalHost), freePort(), {}};
+        vo.endpoint = {QHostAddress(QHostAddress::LocalHost), freeLoopbackPort(), {}};
         net::SslVisionReceiver vision(vo);
         QString error;
         QVERIFY2(vision.open(&error), qPrintable(error));
@@ -107,7 +99,7 @@ private Q_SLOTS:
             QVERIFY(f.open(QIODevice::WriteOnly));
             f.write("keep me");
         }
-        const QString vision = QStringLiteral("127.0.0.1:%1").arg(freePort());
+        const QString vision = QStringLiteral("127.0.0.1:%1").arg(freeLoopbackPort());
         struct Case
         {
             QStringList args;

@@ -1,6 +1,7 @@
 // `ssl-station gui …`: its options, their errors, and the window applying
 // them (offscreen, loopback ports only).
 #include "CliRun.h"
+#include "../common/LoopbackPort.h"
 #include "EngineController.h"
 #include "GuiOptions.h"
 #include "MainWindow.h"
@@ -13,15 +14,6 @@
 using ssl::app::CommandLine;
 using ssl::app::GuiOptions;
 using ssl::app::MainWindow;
-
-namespace {
-quint16 freePort()
-{
-    QUdpSocket probe;
-    probe.bind(QHostAddress(QHostAddress::LocalHost), 0);
-    return probe.localPort();
-}
-} // namespace
 
 class TestGuiOptions : public QObject
 {
@@ -95,7 +87,7 @@ private Q_SLOTS:
     {
         MainWindow w;
         QTRY_VERIFY_WITH_TIMEOUT(w.engine()->latest() && w.engine()->latest()->simulated, 5000);
-        const quint16 vision = freePort(), grsim = freePort(), referee = freePort();
+        const quint16 vision = freeLoopbackPort(), grsim = freeLoopbackPort(), referee = freeLoopbackPort();
         GuiOptions o;
         o.source = QStringLiteral("ssl-vision:127.0.0.1:%1").arg(vision);
         o.sink = QStringLiteral("grsim:127.0.0.1:%1").arg(grsim);

@@ -1,4 +1,5 @@
 #include "CliRun.h"
+#include "../common/LoopbackPort.h"
 
 #include "net/RefereeConversion.h"
 #include "net/SslVisionPublisher.h"
@@ -21,12 +22,6 @@ Run run(const QStringList &args)
     return runCommand(QStringLiteral("listen"), args);
 }
 
-quint16 freeLoopbackPort()
-{
-    QUdpSocket s;
-    s.bind(QHostAddress(QHostAddress::LocalHost), 0);
-    return s.localPort();
-}
 } // namespace
 
 class TestListenCommand : public QObject

@@ -1,4 +1,5 @@
 #include "CliRun.h"
+#include "../common/LoopbackPort.h"
 
 #include "net/MatchLogWriter.h"
 #include "net/RefereeConversion.h"
@@ -25,12 +26,6 @@ Run run(const QStringList &args)
     return runCommand(QStringLiteral("log"), args);
 }
 
-quint16 freeLoopbackPort()
-{
-    QUdpSocket s;
-    s.bind(QHostAddress(QHostAddress::LocalHost), 0);
-    return s.localPort();
-}
 } // namespace
 
 class TestLogCommand : public QObject

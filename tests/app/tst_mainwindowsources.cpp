@@ -3,6 +3,7 @@
 // turns the simulator's radio into "none"; the simulator sink is refused then.
 #include "EngineController.h"
 #include "MainWindow.h"
+#include "../common/LoopbackPort.h"
 
 #include "net/RefereeConversion.h"
 #include "net/SslVisionPublisher.h"
@@ -32,10 +33,7 @@ private Q_SLOTS:
         QVERIFY(!w.selectSink(QStringLiteral("radio:/dev/nonexistent-tty"), &error));
         QCOMPARE(w.engine()->sinkSpec(), QStringLiteral("simulator"));
 
-        QUdpSocket probe;
-        QVERIFY(probe.bind(QHostAddress(QHostAddress::LocalHost), 0));
-        const quint16 port = probe.localPort();
-        probe.close();
+        const quint16 port = freeLoopbackPort();
         QVERIFY2(w.startLiveSource(QStringLiteral("ssl-vision:127.0.0.1:%1").arg(port), {}, &error), qPrintable(error));
         QCOMPARE(w.engine()->sinkSpec(), QStringLiteral("none"));
         QVERIFY(!w.selectSink(QStringLiteral("simulator"), &error));
@@ -55,12 +53,7 @@ private Q_SLOTS:
         // vision datagrams, one referee message with 83 s left in the stage.
         MainWindow w;
         QTRY_VERIFY_WITH_TIMEOUT(w.engine()->latest(), 5000);
-        auto freePort = [] {
-            QUdpSocket probe;
-            probe.bind(QHostAddress(QHostAddress::LocalHost), 0);
-            return probe.localPort();
-        };
-        const quint16 visionPort = freePort(), refereePort = freePort();
+        const quint16 visionPort = freeLoopbackPort(), refereePort = freeLoopbackPort();
         QString error;
         QVERIFY2(w.startLiveSource(QStringLiteral("ssl-vision:127.0.0.1:%1").arg(visionPort), {}, &error),
                  qPrintable(error));

@@ -9,6 +9,7 @@
 // the robots drive again). Waits are event-driven with generous bounds: the
 // machine may be loaded; nothing asserts on speed.
 #include "EngineController.h"
+#include "../common/LoopbackPort.h"
 #include "status/RobotStatusPanel.h"
 
 #include "sim/FieldEmulator.h"
@@ -35,13 +36,6 @@ constexpr int kReach_ms = 60000;  // generous: 2 cores shared with other builds
 constexpr int kLinkLost_ms = 10000;
 constexpr int kReconnect_ms = 20000; // the link's back-off is at most 5 s
 constexpr double kGoalTolerance_m = 0.03;
-
-quint16 freePort()
-{
-    QUdpSocket s;
-    s.bind(QHostAddress(QHostAddress::LocalHost), 0);
-    return s.localPort();
-}
 
 const sim::RobotTruth *truthOf(const sim::WorldTruth &w, RobotId id)
 {
@@ -98,7 +92,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString link = dir.filePath(QStringLiteral("xbee"));
         sim::FieldEmulator::Options o;
-        o.vision = {QHostAddress(QHostAddress::LocalHost), freePort(), {}};
+        o.vision = {QHostAddress(QHostAddress::LocalHost), freeLoopbackPort(), {}};
         o.radioLinkPath = link;
         sim::FieldEmulator emu(*load.scenario, o);
         QString error;

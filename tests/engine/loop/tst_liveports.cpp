@@ -4,6 +4,7 @@
 // parser; a referee HALT datagram on 127.0.0.1 turns the next cycle's
 // commands into halts. Plus the port factory's error messages.
 #include "loop/Engine.h"
+#include "../../common/LoopbackPort.h"
 #include "loop/PortFactory.h"
 #include "net/GrSimSink.h"
 #include "net/RefereeConversion.h"
@@ -28,14 +29,6 @@ double unixNow()
 {
     using namespace std::chrono;
     return duration<double>(system_clock::now().time_since_epoch()).count();
-}
-
-// A port nobody listens on now (bind to 0, read it, release it).
-quint16 freePort()
-{
-    QUdpSocket s;
-    s.bind(QHostAddress(QHostAddress::LocalHost), 0);
-    return s.localPort();
 }
 
 struct FakeGrSim
@@ -115,8 +108,8 @@ class TestLivePorts : public QObject
 private Q_SLOTS:
     void visionToGrSimTowardsGoalAndRefereeHalt()
     {
-        const quint16 visionPort = freePort();
-        const quint16 refereePort = freePort();
+        const quint16 visionPort = freeLoopbackPort();
+        const quint16 refereePort = freeLoopbackPort();
         FakeGrSim grsim;
         QString error;
         const auto source = loop::PortFactory::createSource(
