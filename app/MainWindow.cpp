@@ -676,11 +676,10 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
     auto describe = [&](const QString &name, const std::optional<net::InputStats> &in) {
         if (!in)
             return;
-        inputs << (in->rejected() ? tr("%1 %2 ok, <b style='color:#d22'>%3 rejected</b>")
-                                  : tr("%1 %2 ok"))
-                      .arg(name)
-                      .arg(in->accepted)
-                      .arg(in->rejected());
+        QString line = tr("%1 %2 ok").arg(name).arg(in->accepted);
+        if (in->rejected())
+            line += tr(", <b style='color:#d22'>%1 rejected</b>").arg(in->rejected());
+        inputs << line;
         details << tr("%1: %2 datagrams, %3 accepted, %4 malformed, %5 oversized, %6 stale, %7 unusable, %8 dropped")
                        .arg(name)
                        .arg(in->datagrams)

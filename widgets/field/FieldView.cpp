@@ -2,6 +2,7 @@
 
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QDateTime>
 #include <QPainter>
 #include <QPainterPath>
 #include <QWheelEvent>
@@ -306,9 +307,14 @@ void FieldView::paintEvent(QPaintEvent *)
     const QString modeText = s.mode == loop::GameMode::Halted  ? tr("HALTED")
                              : s.mode == loop::GameMode::Stopped ? tr("STOP (≤ 1.5 m/s, 0.5 m from the ball)")
                                                                  : tr("running");
-    p.drawText(QPointF(10, 18), tr("%1 → %2   t = %3 s   %4")
-                                    .arg(s.sourceName, s.sinkName)
-                                    .arg(s.time_s, 0, 'f', 2)
+    // Live sources run on Unix seconds (as SSL-Vision stamps frames): shown
+    // as the time of day; simulation and replay time as seconds.
+    const bool unixTime = s.time_s > 1e8;
+    const QString clock =
+        unixTime ? QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(s.time_s * 1000.0)).toString(QStringLiteral("HH:mm:ss.zzz"))
+                 : tr("t = %1 s").arg(s.time_s, 0, 'f', 2);
+    p.drawText(QPointF(10, 18), tr("%1 → %2   %3   %4")
+                                    .arg(s.sourceName, s.sinkName, clock)
                                     .arg(s.simulated && s.simPaused ? tr("(paused)") : QString()));
     if (s.mode != loop::GameMode::Running) {
         QFont big = hud;
