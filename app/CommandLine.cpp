@@ -4,6 +4,7 @@
 #include "RunCommand.h"
 #include "FormationCommand.h"
 #include "GuiCommand.h"
+#include "GuiOptions.h"
 #include "ListenCommand.h"
 #include "LogCommand.h"
 #include "SimCommand.h"
@@ -37,22 +38,12 @@ Subcommand *CommandLine::find(const QString &name) const
     return nullptr;
 }
 
-namespace {
-// Qt's own GUI options that take a value (QGuiApplication parses them).
-bool takesQtValue(const QString &a)
-{
-    static const QStringList withValue{"-platform", "-display", "-style", "-geometry", "-qwindowgeometry",
-                                       "-title", "-platformtheme", "-plugin", "-qwindowtitle", "-qwindowicon"};
-    return withValue.contains(a);
-}
-} // namespace
-
 bool CommandLine::isHeadless(const QStringList &args) const
 {
     for (int i = 1; i < args.size(); ++i) {
         const QString &a = args[i];
-        if (takesQtValue(a)) {
-            ++i;
+        if (const int n = GuiOptions::qtOptionLength(args, i)) {
+            i += n - 1;
             continue;
         }
         if (a == QLatin1String("-h") || a == QLatin1String("--help") || a == QLatin1String("--help-all") ||

@@ -2,6 +2,8 @@
 
 #include <QCommandLineParser>
 
+#include <algorithm>
+
 namespace ssl::app {
 
 namespace {
@@ -21,25 +23,37 @@ struct Parser
                             "SPEC"};
     QCommandLineOption referee{"referee", "Follow the game controller (default group 224.5.23.1:10003)."};
     QCommandLineOption refereeAt{"referee-at", "Follow the game controller on this ADDR:PORT[@IFACE].", "ADDR:PORT"};
-    QCommandLineOption platform{"platform", "Qt platform plugin (xcb, offscreen, …).", "NAME"};
-    QCommandLineOption display{"display", "X display (Qt's own option).", "DISPLAY"};
+
     Parser()
     {
         p.setApplicationDescription(QStringLiteral("Opens the station's window on the given ports."));
         p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
         p.addHelpOption();
-        for (const QCommandLineOption *o : {&scenario, &source, &calib, &sink, &referee, &refereeAt, &platform, &display})
+        for (const QCommandLineOption *o : {&scenario, &source, &calib, &sink, &referee, &refereeAt})
             p.addOption(*o);
     }
 };
 } // namespace
 
+int GuiOptions::qtOptionLength(const QStringList &args, int i)
+{
+    static const QStringList withValue{"-platform", "-display", "-style", "-geometry", "-qwindowgeometry",
+                                       "-title", "-platformtheme", "-plugin", "-qwindowtitle", "-qwindowicon",
+                                       "-stylesheet", "-session"};
+    static const QStringList flags{"-reverse", "-sync", "-nograb", "-dograb", "-widgetcount"};
+    if (i >= args.size())
+        return 0;
+    if (withValue.contains(args[i]))
+        return std::min(2, static_cast<int>(args.size()) - i);
+    return flags.contains(args[i]) ? 1 : 0;
+}
+
 bool GuiOptions::isGuiCommand(const QStringList &args)
 {
     // The first argument that is not one of Qt's window options names the command.
-    for (int i = 1; i < args.size(); ++i) {
-        if (args[i] == QLatin1String("-platform") || args[i] == QLatin1String("-display")) {
-            ++i;
+    for (int i = 1; i < args.size();) {
+        if (const int n = qtOptionLength(args, i)) {
+            i += n;
             continue;
         }
         return args[i] == QLatin1String("gui");
@@ -56,12 +70,16 @@ std::optional<GuiOptions> GuiOptions::parse(const QStringList &args, QString *er
     };
     QStringList rest{QStringLiteral("ssl-station gui")};
     bool seen = false;
-    for (int i = 1; i < args.size(); ++i) {
-        if (!seen && args[i] == QLatin1String("gui")) {
-            seen = true;
+    for (int i = 1; i < args.size();) {
+        if (const int n = qtOptionLength(args, i)) {
+            i += n; // QApplication's, not ours
             continue;
         }
-        rest << args[i];
+        if (!seen && args[i] == QLatin1String("gui"))
+            seen = true;
+        else
+            rest << args[i];
+        ++i;
     }
     Parser p;
     if (!p.p.parse(rest))

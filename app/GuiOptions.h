@@ -27,6 +27,9 @@ struct GuiOptions
     static std::optional<GuiOptions> parse(const QStringList &args, QString *error);
     static QString help();
     static bool isGuiCommand(const QStringList &args);
+    // Qt's own window options (QGuiApplication parses them): how many
+    // arguments from args[i] on belong to one (0: not one of Qt's).
+    static int qtOptionLength(const QStringList &args, int i);
 };
 
 } // namespace ssl::app

@@ -50,7 +50,16 @@ double unixNow_s()
 // Lock-free atomic: safe to set in a signal handler and to read from any thread.
 std::atomic<bool> g_visionInterrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free);
-extern "C" void onVisionInterrupt(int) { g_visionInterrupted = true; }
+// The first Ctrl-C asks the loop to stop after its frame; a second one (the
+// loop is stuck in a camera grab that does not return) ends the process the
+// default way.
+extern "C" void onVisionInterrupt(int signal)
+{
+    if (g_visionInterrupted.exchange(true)) {
+        std::signal(signal, SIG_DFL);
+        std::raise(signal);
+    }
+}
 
 // Ctrl-C / SIGTERM end a publishing service cleanly (summary printed); the
 // previous handlers come back on every way out of run().
@@ -384,6 +393,14 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         cam.pipeline = std::make_unique<VisionPipeline>(calib.cameraId(), *th.thresholds, calib, config);
         cameras.push_back(std::move(cam));
     }
+
+    // Every camera's published id must be a valid SSL id, not only the first.
+    if (cameraIdBase >= 0 && cameraIdBase + int(cameras.size()) - 1 > kMaxCameraId)
+        return usage(QStringLiteral("--camera-id %1: this source has %2 cameras, so ids %1-%3, above %4")
+                         .arg(cameraIdBase)
+                         .arg(cameras.size())
+                         .arg(cameraIdBase + int(cameras.size()) - 1)
+                         .arg(kMaxCameraId));
 
     // Build the look-up tables now, not inside the first frame's timing.
     for (Camera &cam : cameras)

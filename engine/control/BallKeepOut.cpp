@@ -12,6 +12,8 @@ constexpr double kOnBall_m = 1e-6;
 // A goal this close to the ball is (partly) "on the ball": it goes out on
 // the robot's side.
 constexpr double kNearBall_m = 0.05;
+// How far inside the circle a point still counts as on it (rounding of a projection).
+constexpr double kOnCircle_m = 1e-9;
 // Within this of π the goal counts as "straight behind the ball".
 constexpr double kBehind_rad = 0.05; // ≈ 3°: tracking noise must not make a robot start left, then right
 
@@ -49,7 +51,10 @@ Eigen::Vector2d BallKeepOut::goal(const Eigen::Vector2d &goal_m, const Eigen::Ve
 {
     const Eigen::Vector2d fromBall = goal_m - m_ball;
     const double d = fromBall.norm();
-    if (d >= m_radius)
+    // A point this projection made lies on the circle up to rounding: it
+    // must come back unchanged, or a second projection (steer() re-projects)
+    // moves it by an ulp and the robot never counts as arrived.
+    if (d >= m_radius - kOnCircle_m)
         return goal_m;
     // A goal on the ball goes out on the robot's side (with the robot on the
     // ball as well: towards −x, any fixed direction will do). "On the ball"

@@ -17,6 +17,10 @@ public:
     virtual QString sourceName() const = 0;
     // Frames that arrived since the last call, oldest first.
     virtual std::vector<DetectionFrame> takeDetections() = 0;
+    // True once after the source's time jumped (a log seek or step back)
+    // before the frames the last takeDetections() returned: the consumer
+    // drops its tracks before using them, since they cannot run backwards.
+    virtual bool takeTimeJump() { return false; }
 };
 
 } // namespace ssl

@@ -233,8 +233,12 @@ void Engine::cycle()
             applyReferee(*m_referee->latest());
     }
     std::vector<DetectionFrame> frames;
-    if (m_source)
+    if (m_source) {
         frames = m_source->takeDetections();
+        // A log seek or step back: the tracks cannot run backwards in time.
+        if (m_source->takeTimeJump())
+            resetTracking();
+    }
     const double takenAt = now();
     process(std::move(frames), takenAt, wallStart);
 }

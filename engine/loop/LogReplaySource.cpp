@@ -4,6 +4,7 @@ namespace ssl::loop {
 
 LogReplaySource::LogReplaySource(std::shared_ptr<net::LogPlayer> player)
     : m_player(std::move(player))
+    , m_seen(m_player->discontinuities())
 {
 }
 
@@ -17,7 +18,13 @@ std::vector<DetectionFrame> LogReplaySource::takeDetections()
         // A stall (debugger, suspended laptop) must not skip a match half.
         m_player->advance(std::min(elapsed, 0.1));
     }
-    return m_player->takeDetections();
+    std::uint64_t discontinuities = 0;
+    std::vector<DetectionFrame> frames = m_player->takeDetections(discontinuities);
+    if (discontinuities != m_seen) {
+        m_seen = discontinuities;
+        m_jumped = true;
+    }
+    return frames;
 }
 
 } // namespace ssl::loop

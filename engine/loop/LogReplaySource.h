@@ -5,7 +5,9 @@
 
 #include <QElapsedTimer>
 
+#include <cstdint>
 #include <memory>
+#include <utility>
 
 namespace ssl::loop {
 
@@ -14,7 +16,7 @@ namespace ssl::loop {
 // call (× its speed) when it plays. The engine's clock is then time() — the
 // player's position — so the tracker runs on log time (the player stamps
 // replayed frames in player seconds). Pausing, stepping and seeking go to
-// player() on the engine thread (the player is not thread-safe).
+// the player from the GUI's log player dock (it is thread-safe).
 class LogReplaySource : public DetectionSource
 {
 public:
@@ -22,6 +24,8 @@ public:
 
     QString sourceName() const override { return m_player->sourceName(); }
     std::vector<DetectionFrame> takeDetections() override;
+    // A seek or step back (the log player dock) since the last frames.
+    bool takeTimeJump() override { return std::exchange(m_jumped, false); }
     double time() const { return m_player->position_s(); }
     net::LogPlayer &player() { return *m_player; }
     const std::shared_ptr<net::LogPlayer> &playerPtr() const { return m_player; }
@@ -29,6 +33,8 @@ public:
 private:
     std::shared_ptr<net::LogPlayer> m_player;
     QElapsedTimer m_wall;
+    std::uint64_t m_seen = 0; // the player's discontinuities() at the last take
+    bool m_jumped = false;
 };
 
 } // namespace ssl::loop

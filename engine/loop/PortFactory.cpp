@@ -234,13 +234,7 @@ void PortFactory::attach(Engine &engine, const BuiltSource &source)
     if (source.log) {
         std::shared_ptr<LogReplaySource> log = source.log;
         engine.setClock([log] { return log->time(); });
-        engine.setCycleHook([log, seen = log->player().discontinuities()](Engine &e) mutable {
-            // A seek or a step back (from the log player panel): time went
-            // backwards or jumped, so the tracks are not continuable.
-            if (const std::uint64_t now = log->player().discontinuities(); now != seen) {
-                seen = now;
-                e.resetTracking();
-            }
+        engine.setCycleHook([log](Engine &e) {
             for (const net::RefereeState &s : log->player().takeRefereeStates())
                 e.applyReferee(s);
             if (const auto g = log->player().geometryAt(log->time()))

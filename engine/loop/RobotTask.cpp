@@ -103,9 +103,12 @@ RobotTask::Output RobotTask::driveTo(const tracking::TrackedRobot &state, const 
     out.command.vx_mps = c.robotVelocity_mps.x();
     out.command.vy_mps = c.robotVelocity_mps.y();
     out.command.omega_radps = c.omega_radps;
-    out.arrived = c.arrived && via == goal.position_m;
+    // steer() returns the goal itself when the way is free; a waypoint
+    // around the ball is metres away from it, never within a micrometre.
+    const bool direct = (via - goal.position_m).norm() < 1e-6;
+    out.arrived = c.arrived && direct;
     out.target = goal;
-    if (via != goal.position_m)
+    if (!direct)
         out.path = {via, goal.position_m};
     out.fieldVelocity_mps = c.fieldVelocity_mps;
     out.frameHeading_rad = state.orientation_rad + 0.5 * c.omega_radps * dt_s;

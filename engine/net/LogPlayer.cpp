@@ -306,6 +306,13 @@ std::vector<DetectionFrame> LogPlayer::takeDetections()
     return std::exchange(m_out, {});
 }
 
+std::vector<DetectionFrame> LogPlayer::takeDetections(std::uint64_t &discontinuities)
+{
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    discontinuities = m_discontinuities;
+    return std::exchange(m_out, {});
+}
+
 std::vector<RefereeState> LogPlayer::takeRefereeStates()
 {
     const std::lock_guard<std::mutex> lock(m_mutex);

@@ -62,6 +62,9 @@ public:
     // DetectionSource
     QString sourceName() const override { return QStringLiteral("log %1").arg(m_name); }
     std::vector<DetectionFrame> takeDetections() override;
+    // The same, with discontinuities() read under the same lock, so a seek
+    // from another thread falls either before both or after both.
+    std::vector<DetectionFrame> takeDetections(std::uint64_t &discontinuities);
     // Referee states crossed since the last call (in replay order).
     std::vector<RefereeState> takeRefereeStates();
 

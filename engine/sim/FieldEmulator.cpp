@@ -79,6 +79,7 @@ void FieldEmulator::stop()
 {
     m_started = false;
     m_timer.stop();
+    m_pending.clear(); // a restart must not send frames of the old run
     if (m_pty.isOpen()) {
         removeLink();
         m_pty.close();

@@ -33,6 +33,8 @@ bool PseudoTerminal::open(QString *error)
     }
     ::close(slave); // the station opens it by name
     ::fcntl(m_master, F_SETFL, ::fcntl(m_master, F_GETFL) | O_NONBLOCK);
+    // A child process must not inherit the line: "unplugging" closes it here.
+    ::fcntl(m_master, F_SETFD, ::fcntl(m_master, F_GETFD) | FD_CLOEXEC);
     m_slavePath = QString::fromLocal8Bit(name);
     m_peerAttached = false;
     return true;

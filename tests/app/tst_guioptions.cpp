@@ -42,6 +42,12 @@ private Q_SLOTS:
         QVERIFY(GuiOptions::isGuiCommand({"ssl-station", "-platform", "offscreen", "gui", "--referee"}));
         QVERIFY(!GuiOptions::isGuiCommand({"ssl-station"}));
         QVERIFY(!GuiOptions::isGuiCommand({"ssl-station", "run", "gui"}));
+        // Qt's own window options, before or after the command, are Qt's.
+        QVERIFY(GuiOptions::isGuiCommand({"ssl-station", "-style", "Fusion", "gui"}));
+        const auto qt = GuiOptions::parse({"ssl-station", "-style", "Fusion", "gui", "-reverse", "--source", "log:x.log"}, &why);
+        QVERIFY2(qt, qPrintable(why));
+        QCOMPARE(qt->source, QStringLiteral("log:x.log"));
+        QVERIFY(!CommandLine().isHeadless({"ssl-station", "-style", "Fusion", "gui", "--source", "sim"}));
     }
 
     void refusesClearly_data()

@@ -276,6 +276,9 @@ private Q_SLOTS:
         QTest::newRow("ttl 256") << sim + QStringList{"--publish", "127.0.0.1:10006", "--publish-ttl", "256"} << "--publish-ttl";
         QTest::newRow("ttl without publish") << sim + QStringList{"--publish-ttl", "2"} << "needs --publish";
         QTest::newRow("camera id 16") << sim + QStringList{"--publish", "127.0.0.1:10006", "--camera-id", "16"} << "--camera-id";
+        // The simulator has two cameras: 15 and 16, and 16 is no SSL camera id.
+        QTest::newRow("camera id 15, two cameras") << sim + QStringList{"--publish", "127.0.0.1:10006", "--camera-id", "15"}
+                                                   << "ids 15-16";
         QTest::newRow("no interface") << sim + QStringList{"--publish", "127.0.0.1:10006", "--publish-interface", "nosuchif9"}
                                       << "nosuchif9";
         QTest::newRow("bad field") << sim + QStringList{"--field", "moon"} << "--field";

@@ -50,6 +50,23 @@ private Q_SLOTS:
         QVERIFY(near(off.goal({0.9, 1.0}, {3.0, 3.0}), {0.36, 1.0}));
     }
 
+    void aProjectedGoalIsAFixedPoint()
+    {
+        // steer() projects what goal() already projected: the second
+        // projection must return the point bit for bit, for every direction
+        // and depth, or "arrived" (via == goal) never comes.
+        const BallKeepOut k({0.137, -0.291});
+        for (int a = 0; a < 360; ++a)
+            for (double depth : {0.07, 0.2, 0.33, 0.5, 0.6399}) {
+                const double phi = a * 3.14159265358979323846 / 180.0;
+                const Eigen::Vector2d g = k.ball() + depth * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+                const Eigen::Vector2d once = k.goal(g, {3.0, 2.0});
+                QVERIFY2(k.goal(once, {3.0, 2.0}) == once, show(once));
+                // A robot standing there is not sent anywhere else.
+                QVERIFY2(k.steer(once, once) == once, show(once));
+            }
+    }
+
     void goalOnTheBallGoesToTheRobotsSide()
     {
         const BallKeepOut k({0.0, 0.0});
