@@ -37,6 +37,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_compile_definitions(QT_DISABLE_DEPRECATED_BEFORE=0x050F00 QT_NO_KEYWORDS)
 
 include(SslTesting)
+include(SslLayering)
 enable_testing()
 
 # The firmware is its own CMake project; here it is built for the host so its
@@ -48,3 +49,4 @@ add_subdirectory(app)
 add_subdirectory(tests)
 
 ssl_forbid_links(ssl_engine "Widgets" "[Qq]wt" "ssl_widgets" "ssl_app")
+ssl_check_layering(${SSL_ENGINE_LAYERS})

@@ -1,10 +1,10 @@
 #include "ControlCommand.h"
 
-#include "control/ControllerDesign.h"
-#include "control/ControllerDesignReport.h"
-#include "control/StepCsv.h"
-#include "control/StepIdentification.h"
-#include "control/WheelMotorConfigFile.h"
+#include "lti/ControllerDesign.h"
+#include "lti/ControllerDesignReport.h"
+#include "lti/StepCsv.h"
+#include "lti/StepIdentification.h"
+#include "lti/WheelMotorConfigFile.h"
 
 #include <QCommandLineParser>
 #include <QJsonDocument>
@@ -13,7 +13,7 @@
 
 namespace ssl::app {
 
-using namespace ssl::control;
+using namespace ssl::lti;
 
 namespace {
 

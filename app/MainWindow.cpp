@@ -2,14 +2,14 @@
 
 #include "EngineController.h"
 #include "GuiOptions.h"
-#include "controller/ControllerDesignPanel.h"
-#include "field/FieldView.h"
-#include "formation/FormationPickerPanel.h"
-#include "log/LogPlayerPanel.h"
+#include "widgets/controller/ControllerDesignPanel.h"
+#include "widgets/field/FieldView.h"
+#include "widgets/formation/FormationPickerPanel.h"
+#include "widgets/log/LogPlayerPanel.h"
 #include "net/LogPlayer.h"
-#include "vision/CameraTuningPanel.h"
+#include "widgets/vision/CameraTuningPanel.h"
 #include "sim/ScenarioFile.h"
-#include "status/RobotStatusPanel.h"
+#include "widgets/status/RobotStatusPanel.h"
 
 #include <QAction>
 #include <QApplication>

@@ -5,12 +5,12 @@
 #include "sim/ScenarioFile.h"
 #include "sim/camera/CameraRig.h"
 #include "sim/camera/SyntheticCamera.h"
-#include "vision/AccuracyEvaluator.h"
+#include "sim/camera/AccuracyEvaluator.h"
 #include "vision/CalibrationFile.h"
 #include "vision/CameraMerger.h"
 #include "vision/FrameSourceFactory.h"
-#include "vision/SimCameraBridge.h"
-#include "vision/SyntheticScene.h"
+#include "sim/camera/SimCameraBridge.h"
+#include "sim/SyntheticScene.h"
 #include "vision/ThresholdsFile.h"
 #include "vision/VisionConfigFile.h"
 
@@ -329,11 +329,11 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         std::unique_ptr<FrameSource> source;
     };
     std::vector<Camera> cameras;
-    std::optional<SyntheticScene> scene;
+    std::optional<sim::SyntheticScene> scene;
     std::optional<sim::Scenario> scenario;
     int width = 0, height = 0;
     if (sim) {
-        std::vector<RobotId> ids = SyntheticScene::twelveRobots();
+        std::vector<RobotId> ids = sim::SyntheticScene::twelveRobots();
         bool ball = true;
         if (p.isSet("scenario")) {
             QString path = p.value("scenario");
@@ -370,7 +370,7 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
             for (const auto &c : rig.cameras()) {
                 Camera cam;
-                CameraCalibration calib = SimCameraBridge::calibrationOf(c.id, c.model);
+                CameraCalibration calib = sim::SimCameraBridge::calibrationOf(c.id, c.model);
                 if (calibFile && calibFile->cameraId() == c.id)
                     calib = *calibFile;
                 cam.pipeline = std::make_unique<VisionPipeline>(c.id, *th.thresholds, calib, config);
@@ -404,8 +404,8 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
 
     // Build the look-up tables now, not inside the first frame's timing.
     for (Camera &cam : cameras)
-        cam.pipeline->warmUp(sim ? SimCameraBridge::formatOf(format) : ImageFormat::Bgr);
-    AccuracyEvaluator::Options eo;
+        cam.pipeline->warmUp(sim ? sim::SimCameraBridge::formatOf(format) : ImageFormat::Bgr);
+    sim::AccuracyEvaluator::Options eo;
     if (sim) {
         eo.width_px = width;
         eo.height_px = height;
@@ -414,7 +414,7 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             cameras.front().pipeline->calibration().pixelFootprint_m2({0.5 * width, 0.5 * height}, config.robotHeight_m);
         eo.margin_px = footprint > 0.0 ? 0.1 / std::sqrt(footprint) : 0.0;
     }
-    AccuracyEvaluator accuracy(eo);
+    sim::AccuracyEvaluator accuracy(eo);
 
     std::optional<net::SslVisionPublisher> publisher;
     std::uint64_t detectionPackets = 0, geometryPackets = 0;
@@ -470,15 +470,16 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         for (size_t ci = 0; ci < cameras.size(); ++ci) {
             Camera &cam = cameras[ci];
             Frame f;
+            std::vector<sim::ObjectTruth> truth;
             try {
                 if (sim) {
                     sim::CameraFrame cf = cam.synthetic->render(world, std::uint64_t(frame));
                     f.image = cf.image;
-                    f.format = SimCameraBridge::formatOf(cf.format);
+                    f.format = sim::SimCameraBridge::formatOf(cf.format);
                     f.cameraId = cf.cameraId;
                     f.frameNumber = cf.frameNumber;
                     f.captureTime_s = cf.captureTime_s;
-                    f.truth = std::move(cf.truth);
+                    truth = std::move(cf.truth);
                 } else {
                     QString error;
                     const FrameSource::Grab g = cam.source->grab(f, error);
@@ -515,7 +516,7 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                 regions.push_back(r.timings.regions_ms);
                 identify.push_back(r.timings.identify_ms);
                 if (sim)
-                    accuracy.add(r.detections, f.truth);
+                    accuracy.add(r.detections, truth);
             }
             robots += std::int64_t(r.detections.robots.size());
             balls += std::int64_t(r.detections.balls.size());
@@ -545,7 +546,7 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         mergedRobots += std::int64_t(merged.robots.size());
         mergedBalls += std::int64_t(merged.balls.size());
     }
-    auto q = [](const std::vector<double> &v, double quant) { return AccuracyEvaluator::quantile(v, quant); };
+    auto q = [](const std::vector<double> &v, double quant) { return sim::AccuracyEvaluator::quantile(v, quant); };
     const double n = cameraFrames ? double(cameraFrames) : 1.0;
     const double nf = frame ? double(frame) : 1.0;
     QJsonObject summary{{"source", source},
@@ -562,7 +563,7 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                         {"merged_robots_per_frame", double(mergedRobots) / nf},
                         {"merged_balls_per_frame", double(mergedBalls) / nf}};
     if (sim) {
-        const AccuracyEvaluator::Summary s = accuracy.summary();
+        const sim::AccuracyEvaluator::Summary s = accuracy.summary();
         summary.insert(QStringLiteral("accuracy"),
                        QJsonObject{{"position_err_mm_median", s.positionMedian_mm},
                                    {"position_err_mm_p99", s.positionP99_mm},

@@ -62,7 +62,9 @@ if(CMAKE_CROSSCOMPILING)
     # default, and the firmware uses none of it (startup.cpp supplies the two
     # ABI hooks C++ needs).
     set_target_properties(ssl_fw_mps2 PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${ld}" LINKER_LANGUAGE C)
-    target_include_directories(ssl_fw_mps2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    # Includes name their module: "firmware/core/…", "firmware/protocol/…", so
+    # they cannot collide with the station's own core/ headers.
+    target_include_directories(ssl_fw_mps2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
     target_compile_definitions(ssl_fw_mps2 PRIVATE
         SSL_FW_ROBOT_ID=${SSL_FW_ROBOT_ID} SSL_FW_TEAM=${SSL_FW_TEAM})
     target_compile_options(ssl_fw_mps2 PRIVATE ${SSL_FW_WARNINGS} -Wdouble-promotion)
@@ -83,7 +85,9 @@ endif()
 
 # -------------------------------------------------------------- host libraries
 add_library(ssl_fw_protocol INTERFACE)
-target_include_directories(ssl_fw_protocol INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+# Includes name their module ("firmware/core/RobotGeometry.h"), so the
+# station's engine/core and the firmware's core cannot shadow each other.
+target_include_directories(ssl_fw_protocol INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_features(ssl_fw_protocol INTERFACE cxx_std_17)
 
 add_library(ssl_fw_core STATIC ${SSL_FW_CORE_SOURCES})

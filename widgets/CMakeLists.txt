@@ -3,7 +3,9 @@ file(GLOB widget_sources CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h"
      "${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*/*.h")
 add_library(ssl_widgets STATIC ${widget_sources})
-target_include_directories(ssl_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# Includes name the folder: "widgets/vision/CameraTuningPanel.h", never
+# shadowing engine/vision.
+target_include_directories(ssl_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(ssl_widgets PUBLIC ssl_engine Qt5::Widgets Qt5::Svg Qwt::Qwt)
 target_compile_options(ssl_widgets PRIVATE ${SSL_WARNINGS})
 # Qwt's headers are not -Wshadow/-Wconversion clean; keep them out of our warnings.

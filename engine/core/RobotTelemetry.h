@@ -2,7 +2,7 @@
 
 #include "core/Team.h"
 
-#include "protocol/Telemetry.h"
+#include "firmware/protocol/Telemetry.h"
 
 namespace ssl {
 

@@ -322,10 +322,10 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     const double dt = m_lastCycleTime >= 0.0 ? std::clamp(takenAt - m_lastCycleTime, 1e-3, 0.1) : 1.0 / 60.0;
     m_lastCycleTime = takenAt;
 
-    control::MotionLimits limits = m_config.limits;
+    motion::MotionLimits limits = m_config.limits;
     // STOP (SSL rules): at most 1.5 m/s, and 0.5 m between every robot and
     // the ball — a circle that follows the ball where it is predicted to be.
-    std::optional<control::BallKeepOut> keepOut;
+    std::optional<motion::BallKeepOut> keepOut;
     if (m_mode == GameMode::Stopped) {
         limits.maxSpeed_mps = std::min(limits.maxSpeed_mps, m_config.stopSpeed_mps);
         if (predicted.ball)
@@ -464,10 +464,10 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
 void Engine::guardCollisions(const tracking::TrackedWorld &predicted)
 {
     // Every tracked robot is an obstacle; ours with an AI velocity may give way.
-    std::vector<control::CollisionGuard::Body> bodies;
+    std::vector<motion::CollisionGuard::Body> bodies;
     std::vector<RobotId> ids;
     for (const auto &r : predicted.robots) {
-        control::CollisionGuard::Body b;
+        motion::CollisionGuard::Body b;
         b.position_m = r.position_m;
         b.velocity_mps = r.velocity_mps;
         const auto o = m_lastOutputs.find(r.robot);
@@ -488,17 +488,17 @@ void Engine::guardCollisions(const tracking::TrackedWorld &predicted)
             task(ids[i]).overrideVelocity(m_lastOutputs[ids[i]], bodies[i].velocity_mps);
 }
 
-control::BallKeepOut::Params Engine::ballKeepOutParams() const
+motion::BallKeepOut::Params Engine::ballKeepOutParams() const
 {
-    control::BallKeepOut::Params p;
+    motion::BallKeepOut::Params p;
     p.distance_m = m_config.stopBallDistance_m;
     p.robotRadius_m = m_config.robotRadius_m;
     p.margin_m = m_config.stopBallMargin_m;
     return p;
 }
 
-void Engine::keepOutOfBall(const control::BallKeepOut &keepOut, const tracking::TrackedWorld &predicted,
-                           const control::MotionLimits &limits)
+void Engine::keepOutOfBall(const motion::BallKeepOut &keepOut, const tracking::TrackedWorld &predicted,
+                           const motion::MotionLimits &limits)
 {
     // Last word on the AI's velocities, after the collision guard's
     // sidesteps: nothing closes in on the ball faster than it could stop at

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "control/BallKeepOut.h"
-#include "control/CollisionGuard.h"
-#include "control/OmniKinematics.h"
+#include "motion/BallKeepOut.h"
+#include "motion/CollisionGuard.h"
+#include "motion/OmniKinematics.h"
 #include "core/CommandSink.h"
 #include "core/DetectionSource.h"
 #include "loop/CommandPredictor.h"
@@ -132,9 +132,9 @@ private:
     void absorbTelemetry();
     void sendHalt();
     void guardCollisions(const tracking::TrackedWorld &predicted);
-    control::BallKeepOut::Params ballKeepOutParams() const;
-    void keepOutOfBall(const control::BallKeepOut &keepOut, const tracking::TrackedWorld &predicted,
-                       const control::MotionLimits &limits);
+    motion::BallKeepOut::Params ballKeepOutParams() const;
+    void keepOutOfBall(const motion::BallKeepOut &keepOut, const tracking::TrackedWorld &predicted,
+                       const motion::MotionLimits &limits);
     void publish(WorldSnapshot snapshot);
     void fillInputStats(WorldSnapshot &s) const;
     RobotTask &task(RobotId robot);
@@ -142,8 +142,8 @@ private:
     RobotCommand finish(RobotCommand command) const;
 
     EngineConfig m_config;
-    control::OmniKinematics m_kinematics;
-    control::CollisionGuard m_guard;
+    motion::OmniKinematics m_kinematics;
+    motion::CollisionGuard m_guard;
     std::shared_ptr<sim::SimulationSession> m_session;
     std::shared_ptr<DetectionSource> m_source;
     std::shared_ptr<CommandSink> m_sink;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "control/MotionLimits.h"
+#include "motion/MotionLimits.h"
 #include "core/Team.h"
 #include "tracking/TrackerConfig.h"
 
@@ -11,11 +11,11 @@ namespace ssl::loop {
 struct EngineConfig
 {
     tracking::TrackerConfig tracker;
-    control::MotionLimits limits;
+    motion::MotionLimits limits;
     // SSL rules: under STOP no robot may exceed 1.5 m/s.
     double stopSpeed_mps = 1.5;
     // … and every robot at least this far from the ball (its body: the centre
-    // keeps robotRadius_m + stopBallMargin_m more; see control::BallKeepOut).
+    // keeps robotRadius_m + stopBallMargin_m more; see motion::BallKeepOut).
     double stopBallDistance_m = 0.5;
     double robotRadius_m = 0.09;
     double stopBallMargin_m = 0.05; // tracking error, latency, firmware overshoot

@@ -79,7 +79,7 @@ QString RobotTask::name() const
 }
 
 RobotTask::Output RobotTask::driveTo(const tracking::TrackedRobot &state, const Pose &target, double dt_s,
-                                     const control::MotionLimits &limits, const control::BallKeepOut *keepOut)
+                                     const motion::MotionLimits &limits, const motion::BallKeepOut *keepOut)
 {
     if (!keepOut)
         m_stopSide.reset();
@@ -95,8 +95,8 @@ RobotTask::Output RobotTask::driveTo(const tracking::TrackedRobot &state, const 
         goal.position_m = keepOut->goal(target.position_m, keepOut->ball() + *m_stopSide);
         via = keepOut->steer(state.position_m, goal.position_m);
     }
-    control::GoToPoint::State s{state.position_m, state.orientation_rad};
-    control::GoToPoint::Target t{via, target.orientation_rad};
+    motion::GoToPoint::State s{state.position_m, state.orientation_rad};
+    motion::GoToPoint::Target t{via, target.orientation_rad};
     const auto c = m_controller.step(s, t, dt_s);
     Output out;
     out.command = RobotCommand::stop(m_robot);
@@ -118,14 +118,14 @@ RobotTask::Output RobotTask::driveTo(const tracking::TrackedRobot &state, const 
 void RobotTask::overrideVelocity(Output &output, const Eigen::Vector2d &fieldVelocity_mps)
 {
     output.fieldVelocity_mps = fieldVelocity_mps;
-    const Eigen::Vector2d v = control::GoToPoint::toRobotFrame(fieldVelocity_mps, output.frameHeading_rad);
+    const Eigen::Vector2d v = motion::GoToPoint::toRobotFrame(fieldVelocity_mps, output.frameHeading_rad);
     output.command.vx_mps = v.x();
     output.command.vy_mps = v.y();
     m_controller.setCommandedVelocity(fieldVelocity_mps);
 }
 
 RobotTask::Output RobotTask::step(const tracking::TrackedRobot *predicted, double now_s, double dt_s,
-                                  const control::MotionLimits &limits, const control::BallKeepOut *keepOut)
+                                  const motion::MotionLimits &limits, const motion::BallKeepOut *keepOut)
 {
     if (!keepOut)
         m_stopSide.reset();
@@ -143,7 +143,7 @@ RobotTask::Output RobotTask::step(const tracking::TrackedRobot *predicted, doubl
                 const double h = predicted->orientation_rad;
                 const Eigen::Vector2d field(std::cos(h) * v.x() - std::sin(h) * v.y(),
                                             std::sin(h) * v.x() + std::cos(h) * v.y());
-                v = control::GoToPoint::toRobotFrame(
+                v = motion::GoToPoint::toRobotFrame(
                     keepOut->limitVelocity(predicted->position_m, field, limits.maxDeceleration_mps2), h);
             }
             out.command.vx_mps = v.x();

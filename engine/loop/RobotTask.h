@@ -1,7 +1,7 @@
 #pragma once
 
-#include "control/BallKeepOut.h"
-#include "control/GoToPoint.h"
+#include "motion/BallKeepOut.h"
+#include "motion/GoToPoint.h"
 #include "core/RobotCommand.h"
 #include "loop/Intent.h"
 #include "tracking/TrackedWorld.h"
@@ -49,7 +49,7 @@ public:
     // velocity minus what would carry the robot into the circle. The task's
     // own goals are kept, so after STOP they are reached unchanged.
     Output step(const tracking::TrackedRobot *predicted, double now_s, double dt_s,
-                const control::MotionLimits &limits, const control::BallKeepOut *keepOut = nullptr);
+                const motion::MotionLimits &limits, const motion::BallKeepOut *keepOut = nullptr);
     // After a HALT the commanded velocity restarts from zero.
     void resetMotion() { m_controller.reset(); }
     // The collision guard changed this cycle's velocity: rewrite the command
@@ -67,11 +67,11 @@ private:
     struct Manual { ManualDriveIntent drive; double until_s = 0.0; };
 
     Output driveTo(const tracking::TrackedRobot &state, const Pose &target, double dt_s,
-                   const control::MotionLimits &limits, const control::BallKeepOut *keepOut);
+                   const motion::MotionLimits &limits, const motion::BallKeepOut *keepOut);
 
     RobotId m_robot;
     std::variant<Idle, GoTo, Patrol, Trajectory, Manual> m_task;
-    control::GoToPoint m_controller;
+    motion::GoToPoint m_controller;
     std::optional<Eigen::Vector2d> m_stopSide; // under STOP: robot − ball when the task met the keep-out circle
     RobotCommand m_command;
 };

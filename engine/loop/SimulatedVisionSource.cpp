@@ -2,7 +2,7 @@
 
 #include "sim/SimulationSession.h"
 #include "sim/camera/PixelFormatConverter.h"
-#include "vision/SimCameraBridge.h"
+#include "sim/camera/SimCameraBridge.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -22,9 +22,9 @@ SimulatedVisionSource::SimulatedVisionSource(std::shared_ptr<sim::SimulationSess
         throw std::invalid_argument("the simulation produces no camera frames (Output::Detections)");
     for (const auto &c : rig->cameras()) {
         auto p = std::make_unique<vision::VisionPipeline>(c.id, thresholds,
-                                                          vision::SimCameraBridge::calibrationOf(c.id, c.model), config);
+                                                          sim::SimCameraBridge::calibrationOf(c.id, c.model), config);
         // The look-up table now, not inside the first frame's latency.
-        p->warmUp(vision::SimCameraBridge::formatOf(m_session->cameraFormat()));
+        p->warmUp(sim::SimCameraBridge::formatOf(m_session->cameraFormat()));
         m_pipelines.push_back(std::move(p));
         vision::VisionSnapshot s;
         s.cameraId = c.id;
@@ -56,10 +56,10 @@ std::vector<DetectionFrame> SimulatedVisionSource::takeDetections()
     std::vector<std::future<void>> running;
     for (size_t j = 0; j + 1 < jobs.size(); ++j)
         running.push_back(std::async(std::launch::async, [&, j] {
-            results[j] = vision::SimCameraBridge::process(*m_pipelines[jobs[j].first], *jobs[j].second);
+            results[j] = sim::SimCameraBridge::process(*m_pipelines[jobs[j].first], *jobs[j].second);
         }));
     if (!jobs.empty())
-        results.back() = vision::SimCameraBridge::process(*m_pipelines[jobs.back().first], *jobs.back().second);
+        results.back() = sim::SimCameraBridge::process(*m_pipelines[jobs.back().first], *jobs.back().second);
     for (auto &r : running)
         r.get();
     for (size_t j = 0; j < jobs.size(); ++j) {

@@ -5,7 +5,7 @@
 #include "net/SslVisionPublisher.h"
 #include "net/StationRadioFrames.h"
 
-#include "protocol/Message.h"
+#include "firmware/protocol/Message.h"
 
 #include <QtEndian>
 #include <QDateTime>

@@ -1,7 +1,7 @@
 #include "net/StationRadioFrames.h"
 
-#include "protocol/Message.h"
-#include "protocol/XBeeTransmitRequest.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/XBeeTransmitRequest.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 #include "core/RobotCommand.h"
 #include "core/Team.h"
 
-#include "protocol/RadioCommand.h"
-#include "protocol/XBeeFrame.h"
+#include "firmware/protocol/RadioCommand.h"
+#include "firmware/protocol/XBeeFrame.h"
 
 #include <cstdint>
 #include <vector>

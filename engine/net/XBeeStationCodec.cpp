@@ -2,8 +2,8 @@
 
 #include "net/StationRadioFrames.h"
 
-#include "protocol/Message.h"
-#include "protocol/XBeeReceivePacket.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/XBeeReceivePacket.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include "core/RobotCommand.h"
 #include "core/RobotTelemetry.h"
 
-#include "protocol/XBeeParser.h"
+#include "firmware/protocol/XBeeParser.h"
 
 #include <cstdint>
 #include <functional>

@@ -3,7 +3,7 @@
 #include "sim/RobotPhysicsParams.h"
 #include "sim/WorldTruth.h"
 
-#include "ports/host/HostRobot.h"
+#include "firmware/ports/host/HostRobot.h"
 
 #include <cstdint>
 #include <memory>

@@ -1,7 +1,7 @@
 #include "sim/WorldSimulator.h"
 
-#include "protocol/XBeeReceivePacket.h"
-#include "protocol/XBeeTransmitRequest.h"
+#include "firmware/protocol/XBeeReceivePacket.h"
+#include "firmware/protocol/XBeeTransmitRequest.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include "sim/SimRobot.h"
 #include "sim/WorldTruth.h"
 
-#include "protocol/XBeeParser.h"
+#include "firmware/protocol/XBeeParser.h"
 
 #include <cstdint>
 #include <memory>

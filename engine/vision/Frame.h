@@ -1,6 +1,5 @@
 #pragma once
 
-#include "sim/camera/ObjectTruth.h"
 #include "vision/ImageFormat.h"
 
 #include <opencv2/core.hpp>
@@ -18,8 +17,6 @@ struct Frame
     int cameraId = 0;
     std::uint64_t frameNumber = 0;
     double captureTime_s = 0.0;
-    // Only from the synthetic camera: what the frame really shows.
-    std::vector<sim::ObjectTruth> truth;
 };
 
 } // namespace ssl::vision

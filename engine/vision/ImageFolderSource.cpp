@@ -45,7 +45,6 @@ FrameSource::Grab ImageFolderSource::grab(Frame &out, QString &error)
         out.cameraId = m_cameraId;
         out.frameNumber = static_cast<std::uint64_t>(index);
         out.captureTime_s = index * m_period_s;
-        out.truth.clear();
         return Grab::Frame;
     }
     return Grab::End;

@@ -78,7 +78,6 @@ FrameSource::Grab VideoCaptureSource::grab(Frame &out, QString &error)
     out.frameNumber = m_next++;
     const double pos_ms = m_live ? 0.0 : m_capture.get(cv::CAP_PROP_POS_MSEC);
     out.captureTime_s = m_live || !(pos_ms > 0.0) ? 1e-9 * double(m_clock.nsecsElapsed()) : 1e-3 * pos_ms;
-    out.truth.clear();
     return Grab::Frame;
 }
 

@@ -1,11 +1,11 @@
 #pragma once
 // Everything a robot's firmware is configured with, in one struct.
-#include "core/CommandFailsafe.h"
-#include "core/HallSpeedEstimator.h"
-#include "core/LoopWatchdog.h"
-#include "core/RobotGeometry.h"
-#include "core/SpeedController.h"
-#include "protocol/RobotAddress.h"
+#include "firmware/core/CommandFailsafe.h"
+#include "firmware/core/HallSpeedEstimator.h"
+#include "firmware/core/LoopWatchdog.h"
+#include "firmware/core/RobotGeometry.h"
+#include "firmware/core/SpeedController.h"
+#include "firmware/protocol/RobotAddress.h"
 
 #include <stdint.h>
 

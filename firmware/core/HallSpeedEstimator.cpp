@@ -1,6 +1,6 @@
-#include "core/HallSpeedEstimator.h"
+#include "firmware/core/HallSpeedEstimator.h"
 
-#include "core/HallTransitionTable.h"
+#include "firmware/core/HallTransitionTable.h"
 
 namespace ssl::fw {
 

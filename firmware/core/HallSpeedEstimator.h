@@ -17,7 +17,7 @@
 // - Invalid transitions (states 0/7, no change, a skipped step) are counted,
 //   restart the average and keep the last estimate.
 // - Stall: no transition for stallTimeoutUs -> speed 0.
-#include "core/ControlTiming.h"
+#include "firmware/core/ControlTiming.h"
 
 #include <stddef.h>
 #include <stdint.h>

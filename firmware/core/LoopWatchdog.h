@@ -2,7 +2,7 @@
 // Refreshes the hardware watchdog from the main loop, but only if the
 // control interrupt has run since the last refresh: a hung main loop and a
 // dead control tick both let the watchdog reset the MCU.
-#include "hal/Watchdog.h"
+#include "firmware/hal/Watchdog.h"
 
 #include <stdint.h>
 

@@ -1,7 +1,7 @@
-#include "core/RadioLink.h"
+#include "firmware/core/RadioLink.h"
 
-#include "protocol/XBeeReceivePacket.h"
-#include "protocol/XBeeTransmitStatus.h"
+#include "firmware/protocol/XBeeReceivePacket.h"
+#include "firmware/protocol/XBeeTransmitStatus.h"
 
 namespace ssl::fw {
 

@@ -3,11 +3,11 @@
 // packets -> message envelope -> typed messages for the listener, and typed
 // messages -> envelope -> 0x10 transmit requests to the coordinator.
 // Everything rejected on the way is counted, nothing stops the link.
-#include "core/RadioLinkListener.h"
-#include "hal/SerialPort.h"
-#include "protocol/Message.h"
-#include "protocol/XBeeParser.h"
-#include "protocol/XBeeTransmitRequest.h"
+#include "firmware/core/RadioLinkListener.h"
+#include "firmware/hal/SerialPort.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/XBeeParser.h"
+#include "firmware/protocol/XBeeTransmitRequest.h"
 
 #include <stddef.h>
 #include <stdint.h>

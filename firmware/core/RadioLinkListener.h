@@ -1,7 +1,7 @@
 #pragma once
-#include "protocol/RadioCommand.h"
-#include "protocol/SetGains.h"
-#include "protocol/StepTestRequest.h"
+#include "firmware/protocol/RadioCommand.h"
+#include "firmware/protocol/SetGains.h"
+#include "firmware/protocol/StepTestRequest.h"
 
 namespace ssl::fw {
 

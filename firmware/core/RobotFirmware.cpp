@@ -1,6 +1,6 @@
-#include "core/RobotFirmware.h"
+#include "firmware/core/RobotFirmware.h"
 
-#include "core/MotorUnits.h"
+#include "firmware/core/MotorUnits.h"
 
 namespace ssl::fw {
 

@@ -7,22 +7,22 @@
 // Threading: controlTick() runs in the control interrupt every 2 ms and does
 // all the work (radio in, failsafe, Hall, speed loops, PWM, telemetry out);
 // mainLoopService() runs in the main loop and only refreshes the watchdog.
-#include "core/CommandFailsafe.h"
-#include "core/FirmwareConfig.h"
-#include "core/HallSpeedEstimator.h"
-#include "core/LoopWatchdog.h"
-#include "core/RadioLink.h"
-#include "core/SpeedController.h"
-#include "core/StepTest.h"
-#include "core/WheelMixer.h"
-#include "hal/Adc.h"
-#include "hal/HallCapture.h"
-#include "hal/Kicker.h"
-#include "hal/MotorPwm.h"
-#include "hal/SerialPort.h"
-#include "hal/TickSource.h"
-#include "hal/Watchdog.h"
-#include "protocol/Telemetry.h"
+#include "firmware/core/CommandFailsafe.h"
+#include "firmware/core/FirmwareConfig.h"
+#include "firmware/core/HallSpeedEstimator.h"
+#include "firmware/core/LoopWatchdog.h"
+#include "firmware/core/RadioLink.h"
+#include "firmware/core/SpeedController.h"
+#include "firmware/core/StepTest.h"
+#include "firmware/core/WheelMixer.h"
+#include "firmware/hal/Adc.h"
+#include "firmware/hal/HallCapture.h"
+#include "firmware/hal/Kicker.h"
+#include "firmware/hal/MotorPwm.h"
+#include "firmware/hal/SerialPort.h"
+#include "firmware/hal/TickSource.h"
+#include "firmware/hal/Watchdog.h"
+#include "firmware/protocol/Telemetry.h"
 
 #include <stdint.h>
 

@@ -1,4 +1,4 @@
-#include "core/SpeedController.h"
+#include "firmware/core/SpeedController.h"
 
 namespace ssl::fw {
 

@@ -14,7 +14,7 @@
 // Anti wind-up: gamma is clamped to the duty range after every step, so at
 // the clamp it is held there and never integrates past it; the first step
 // with an error of the other sign leaves the clamp immediately.
-#include "core/ControlTiming.h"
+#include "firmware/core/ControlTiming.h"
 
 #include <stdint.h>
 

@@ -1,6 +1,6 @@
-#include "core/StepTest.h"
+#include "firmware/core/StepTest.h"
 
-#include "core/MotorUnits.h"
+#include "firmware/core/MotorUnits.h"
 
 namespace ssl::fw {
 

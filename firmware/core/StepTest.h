@@ -3,8 +3,8 @@
 // one wheel, its Hall frequency sampled every 1 ms, packed into
 // StepTestChunks for the station. Sample 0 is taken when the step is applied,
 // sample i i ms later; the duty returns to 0 after the last sample.
-#include "protocol/StepTestChunk.h"
-#include "protocol/StepTestRequest.h"
+#include "firmware/protocol/StepTestChunk.h"
+#include "firmware/protocol/StepTestRequest.h"
 
 #include <stdint.h>
 

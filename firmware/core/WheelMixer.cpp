@@ -1,4 +1,4 @@
-#include "core/WheelMixer.h"
+#include "firmware/core/WheelMixer.h"
 
 #include <math.h>
 

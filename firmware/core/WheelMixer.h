@@ -6,7 +6,7 @@
 //
 // then rim speed -> Hall frequency: wheel rev/s = w_v / (2 pi r), motor rev/s
 // = gear x wheel rev/s, Hall Hz = pole pairs x motor rev/s (eq. 3.4).
-#include "core/RobotGeometry.h"
+#include "firmware/core/RobotGeometry.h"
 
 namespace ssl::fw {
 

@@ -8,9 +8,9 @@
 //
 // Every message type has serializeMessage()/parseMessage() built from its
 // writeBody()/readBody(); no struct is ever copied onto the wire as memory.
-#include "protocol/ByteReader.h"
-#include "protocol/ByteWriter.h"
-#include "protocol/Crc16.h"
+#include "firmware/protocol/ByteReader.h"
+#include "firmware/protocol/ByteWriter.h"
+#include "firmware/protocol/Crc16.h"
 
 #include <stddef.h>
 #include <stdint.h>

@@ -15,8 +15,8 @@
 //  12  i16  wheel_rpm[4]      motor shaft speed per wheel, signed [rpm] (mode 1)
 //  20  u16  kick_speed_mm_s   0 = do not kick        [mm/s]
 //  22  u16  dribbler_rpm      0 = off                [rpm]
-#include "protocol/Message.h"
-#include "protocol/RobotAddress.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/RobotAddress.h"
 
 #include <stdint.h>
 

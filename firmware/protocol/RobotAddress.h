@@ -1,7 +1,7 @@
 #pragma once
 // Which robot a message is for / from. Both bytes lead every message body.
-#include "protocol/ByteReader.h"
-#include "protocol/ByteWriter.h"
+#include "firmware/protocol/ByteReader.h"
+#include "firmware/protocol/ByteWriter.h"
 
 #include <stdint.h>
 

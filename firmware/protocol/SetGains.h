@@ -10,8 +10,8 @@
 //
 // The robot rejects gains outside the Jury stability region of the thesis
 // plant model (see SpeedController::gainsStable) and flags that in telemetry.
-#include "protocol/Message.h"
-#include "protocol/RobotAddress.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/RobotAddress.h"
 
 #include <stdint.h>
 

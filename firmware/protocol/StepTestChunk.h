@@ -15,9 +15,9 @@
 //
 // The station concatenates chunks by first_sample (a gap means a lost chunk)
 // and can write them as a two-column CSV "t_s,hall_hz".
-#include "protocol/Message.h"
-#include "protocol/RobotAddress.h"
-#include "protocol/StepTestRequest.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/RobotAddress.h"
+#include "firmware/protocol/StepTestRequest.h"
 
 #include <stdint.h>
 

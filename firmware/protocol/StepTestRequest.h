@@ -11,8 +11,8 @@
 //   4  u8   wheel            0..3
 //   5  i16  duty_steps       -600..600 (sign = direction)   [PWM duty steps]
 //   7  u16  sample_count     1..kStepTestMaxSamples         [samples of 1 ms]
-#include "protocol/Message.h"
-#include "protocol/RobotAddress.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/RobotAddress.h"
 
 #include <stdint.h>
 

@@ -24,8 +24,8 @@
 //  57  u16  rx_garbage_bytes       bytes skipped while hunting for 0x7E, wraps
 //
 // Hall frequency f relates to motor speed as rpm = 60 f / 8 (thesis eq. 3.4).
-#include "protocol/Message.h"
-#include "protocol/RobotAddress.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/RobotAddress.h"
 
 #include <stdint.h>
 

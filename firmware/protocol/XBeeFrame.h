@@ -6,7 +6,7 @@
 //
 // frame data starts with the frame type; checksum = 0xFF - (sum of the frame
 // data bytes & 0xFF), so sum(frame data) + checksum == 0xFF (mod 256).
-#include "protocol/ByteWriter.h"
+#include "firmware/protocol/ByteWriter.h"
 
 #include <stddef.h>
 #include <stdint.h>

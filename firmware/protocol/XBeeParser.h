@@ -14,7 +14,7 @@
 // Frames are delivered to a handler with a pointer to the frame data (type
 // byte first, checksum excluded), valid only during the call. The handler
 // must not feed the same parser from inside the callback.
-#include "protocol/XBeeFrame.h"
+#include "firmware/protocol/XBeeFrame.h"
 
 #include <stddef.h>
 #include <stdint.h>

@@ -2,8 +2,8 @@
 // XBee frame 0x90, Receive Packet (module -> host). Frame data:
 //   0 u8 type 0x90 | 1 u64be source address | 9 u16be source network address |
 //   11 u8 receive options | 12.. RF data
-#include "protocol/ByteReader.h"
-#include "protocol/XBeeFrame.h"
+#include "firmware/protocol/ByteReader.h"
+#include "firmware/protocol/XBeeFrame.h"
 
 #include <stddef.h>
 #include <stdint.h>

@@ -3,8 +3,8 @@
 //   0 u8 type 0x10 | 1 u8 frame id (0 = no status wanted) |
 //   2 u64be destination address | 10 u16be destination network address |
 //   12 u8 broadcast radius | 13 u8 options | 14.. RF data
-#include "protocol/ByteReader.h"
-#include "protocol/XBeeFrame.h"
+#include "firmware/protocol/ByteReader.h"
+#include "firmware/protocol/XBeeFrame.h"
 
 #include <stddef.h>
 #include <stdint.h>

@@ -4,8 +4,8 @@
 //   0 u8 type 0x8B | 1 u8 frame id | 2 u16be destination network address |
 //   4 u8 transmit retry count | 5 u8 delivery status (0 = success) |
 //   6 u8 discovery status
-#include "protocol/ByteReader.h"
-#include "protocol/XBeeFrame.h"
+#include "firmware/protocol/ByteReader.h"
+#include "firmware/protocol/XBeeFrame.h"
 
 #include <stddef.h>
 #include <stdint.h>

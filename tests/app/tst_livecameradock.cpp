@@ -6,8 +6,8 @@
 #include "sim/SimulationSession.h"
 #include "sim/camera/PixelFormatConverter.h"
 #include "vision/CalibrationFile.h"
-#include "vision/CameraTuningPanel.h"
-#include "vision/SimCameraBridge.h"
+#include "widgets/vision/CameraTuningPanel.h"
+#include "sim/camera/SimCameraBridge.h"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -51,7 +51,7 @@ private Q_SLOTS:
         const QString calib = dir.filePath(QStringLiteral("cam0.json"));
         QFile cf(calib);
         QVERIFY(cf.open(QIODevice::WriteOnly));
-        cf.write(vision::CalibrationFile::serialize(vision::SimCameraBridge::calibrationOf(0, session.rig()->cameras()[0].model)));
+        cf.write(vision::CalibrationFile::serialize(sim::SimCameraBridge::calibrationOf(0, session.rig()->cameras()[0].model)));
         cf.close();
         QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("frames")));
         for (int i = 0; i < written; ++i)

@@ -5,7 +5,7 @@
 // hides the dock again.
 #include "EngineController.h"
 #include "MainWindow.h"
-#include "log/LogPlayerPanel.h"
+#include "widgets/log/LogPlayerPanel.h"
 #include "net/LogPlayer.h"
 #include "net/MatchLogWriter.h"
 

@@ -3,8 +3,8 @@
 // the tuning panel, and the formation picker sees the robots.
 #include "EngineController.h"
 #include "MainWindow.h"
-#include "field/FieldView.h"
-#include "status/RobotStatusPanel.h"
+#include "widgets/field/FieldView.h"
+#include "widgets/status/RobotStatusPanel.h"
 
 #include <QAction>
 #include <QComboBox>

@@ -3,7 +3,7 @@
 #include "CliRun.h"
 
 #include "net/SslVisionReceiver.h"
-#include "vision/SyntheticScene.h"
+#include "sim/SyntheticScene.h"
 
 #include "ssl_vision_wrapper.pb.h"
 
@@ -81,7 +81,7 @@ private Q_SLOTS:
 
         // The sim truth of frames 1..29: the same seeded scene the command places
         // robots with (frame 0 is the scenario's poses), at 60 Hz.
-        vision::SyntheticScene scene(FieldGeometry::thesis(), {{Team::Blue, 0}, {Team::Blue, 1}}, true, 4);
+        sim::SyntheticScene scene(FieldGeometry::thesis(), {{Team::Blue, 0}, {Team::Blue, 1}}, true, 4);
         std::vector<sim::WorldTruth> truth(30);
         for (int k = 1; k < 30; ++k)
             truth[size_t(k)] = scene.next(k / 60.0);

@@ -4,13 +4,13 @@
 // the same run. Usage: bench_controller_design [--smoke]
 #include "BenchTimer.h"
 
-#include "control/ControllerDesign.h"
-#include "control/StabilityMap.h"
+#include "lti/ControllerDesign.h"
+#include "lti/StabilityMap.h"
 
 #include <cstdio>
 #include <cstring>
 
-using namespace ssl::control;
+using namespace ssl::lti;
 
 namespace {
 

@@ -16,8 +16,8 @@
 #include "sim/camera/PixelFormatConverter.h"
 #include "sim/camera/SyntheticCamera.h"
 #include "vision/PatternIdentifier.h"
-#include "vision/SimCameraBridge.h"
-#include "vision/SyntheticScene.h"
+#include "sim/camera/SimCameraBridge.h"
+#include "sim/SyntheticScene.h"
 #include "vision/ThresholdsFile.h"
 #include "vision/VisionPipeline.h"
 
@@ -124,7 +124,7 @@ int main(int argc, char **argv)
         so.field = field;
         so.realism.lightingGradient = so.realism.vignetting = so.realism.sensorNoise = sim::RealismKnob::on();
         sim::SyntheticCamera cam(0, rig.camera(0), so);
-        SyntheticScene scene(field, SyntheticScene::twelveRobots(), true, 3);
+        sim::SyntheticScene scene(field, sim::SyntheticScene::twelveRobots(), true, 3);
         std::vector<cv::Mat> bgr, yuyv, bayer;
         for (int f = 0; f < frames; ++f) {
             const sim::WorldTruth w = scene.next();
@@ -132,7 +132,7 @@ int main(int argc, char **argv)
             yuyv.push_back(sim::PixelFormatConverter::fromBgr(bgr.back(), sim::PixelFormat::Yuyv));
             bayer.push_back(sim::PixelFormatConverter::fromBgr(bgr.back(), sim::PixelFormat::BayerBg));
         }
-        const CameraCalibration calib = SimCameraBridge::calibrationOf(0, rig.camera(0));
+        const CameraCalibration calib = sim::SimCameraBridge::calibrationOf(0, rig.camera(0));
         VisionPipeline ours(0, *th.thresholds, calib);
         ours.warmUp(ImageFormat::Bgr);
         ours.warmUp(ImageFormat::Yuyv);

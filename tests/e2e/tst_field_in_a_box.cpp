@@ -10,7 +10,7 @@
 // machine may be loaded; nothing asserts on speed.
 #include "EngineController.h"
 #include "../common/LoopbackPort.h"
-#include "status/RobotStatusPanel.h"
+#include "widgets/status/RobotStatusPanel.h"
 
 #include "sim/FieldEmulator.h"
 #include "sim/ScenarioFile.h"

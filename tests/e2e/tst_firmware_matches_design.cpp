@@ -3,11 +3,11 @@
 // predicts for the same plant and gains. Two independent implementations —
 // float firmware code with a Hall-edge speed estimate, and the toolkit's exact
 // double-precision sampled-data simulation — must tell the same story.
-#include "control/ControllerDesign.h"
-#include "control/StepMetrics.h"
-#include "core/SpeedController.h"
-#include "ports/host/HostWheel.h"
-#include "ports/host/WheelPlant.h"
+#include "lti/ControllerDesign.h"
+#include "lti/StepMetrics.h"
+#include "firmware/core/SpeedController.h"
+#include "firmware/ports/host/HostWheel.h"
+#include "firmware/ports/host/WheelPlant.h"
 
 #include <QtTest>
 
@@ -19,15 +19,15 @@ namespace {
 
 struct Measured
 {
-    control::TimeSeries speed;
-    control::StepMetrics metrics;
+    lti::TimeSeries speed;
+    lti::StepMetrics metrics;
 };
 
-control::StepMetrics metricsOf(const control::TimeSeries &s, double reference)
+lti::StepMetrics metricsOf(const lti::TimeSeries &s, double reference)
 {
-    control::StepMetricsOptions o;
+    lti::StepMetricsOptions o;
     o.reference = reference;
-    return control::measureStep(s, o);
+    return lti::measureStep(s, o);
 }
 
 // The firmware's SpeedController on the firmware's WheelPlant, fed the plant's
@@ -77,12 +77,12 @@ class TestFirmwareMatchesDesign : public QObject
 private Q_SLOTS:
     void thesisGains200Hz()
     {
-        const control::WheelMotorConfig config; // Kp_dis 0.21, Kd_dis 0.004, same plant numbers
-        control::ControllerDesignOptions options;
+        const lti::WheelMotorConfig config; // Kp_dis 0.21, Kd_dis 0.004, same plant numbers
+        lti::ControllerDesignOptions options;
         options.reference_Hz = 200.0;
         options.horizon_s = 0.4;
-        const auto design = control::ControllerDesign::analyse(config, options);
-        const control::StepMetrics &predicted = design.discrete.linearMetrics;
+        const auto design = lti::ControllerDesign::analyse(config, options);
+        const lti::StepMetrics &predicted = design.discrete.linearMetrics;
 
         // 1. The firmware's controller and plant with an ideal speed measurement: the same
         //    loop, so the same figures up to float arithmetic and whole-step duty
@@ -118,9 +118,9 @@ private Q_SLOTS:
     {
         // With the 25 ms response delay both say the thesis's gains do not settle:
         // the toolkit by Jury, the firmware by a sustained oscillation.
-        control::ControllerDesignOptions options;
+        lti::ControllerDesignOptions options;
         options.includeDelay = true;
-        const auto design = control::ControllerDesign::analyse(control::WheelMotorConfig{}, options);
+        const auto design = lti::ControllerDesign::analyse(lti::WheelMotorConfig{}, options);
         QVERIFY(!design.discrete.stable);
         const Measured fw = runFirmwareStep(0.21f, 0.004f, 200.0f, 0.025f, 1.0);
         double lateSwing = 0.0;
@@ -129,10 +129,10 @@ private Q_SLOTS:
                 lateSwing = std::max(lateSwing, std::abs(fw.speed.value[i] - 200.0));
         QVERIFY2(lateSwing > 40.0, qPrintable(QString::number(lateSwing)));
         // Gains inside the delayed region settle in both.
-        control::WheelMotorConfig slow;
+        lti::WheelMotorConfig slow;
         slow.kpDis = 0.05;
         slow.kdDis = 0.002;
-        QVERIFY(control::ControllerDesign::analyse(slow, options).discrete.stable);
+        QVERIFY(lti::ControllerDesign::analyse(slow, options).discrete.stable);
         const Measured settled = runFirmwareStep(0.05f, 0.002f, 200.0f, 0.025f, 1.0);
         QVERIFY(std::abs(settled.speed.lastValue() - 200.0) < 4.0);
     }

@@ -8,3 +8,10 @@ foreach(source IN LISTS engine_tests)
     ssl_add_test(${module}_${name} SOURCES "${source}" LIBS ssl_engine LABELS unit)
     target_compile_options(${module}_${name} PRIVATE ${SSL_WARNINGS})
 endforeach()
+
+# The layering check must fail configure on a wrong-way link.
+add_test(NAME engine_layering_selftest
+         COMMAND "${CMAKE_COMMAND}" -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/layering-selftest
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.cmake")
+set_tests_properties(engine_layering_selftest PROPERTIES LABELS unit TIMEOUT 300)

@@ -2,12 +2,12 @@
 // Test helper: plays the robot's XBee module and the station. Wraps messages
 // into 0x90 receive-packet frames (what the module hands the MCU) and
 // decodes the 0x10 transmit requests the firmware writes.
-#include "protocol/Message.h"
-#include "protocol/StepTestChunk.h"
-#include "protocol/Telemetry.h"
-#include "protocol/XBeeParser.h"
-#include "protocol/XBeeReceivePacket.h"
-#include "protocol/XBeeTransmitRequest.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/StepTestChunk.h"
+#include "firmware/protocol/Telemetry.h"
+#include "firmware/protocol/XBeeParser.h"
+#include "firmware/protocol/XBeeReceivePacket.h"
+#include "firmware/protocol/XBeeTransmitRequest.h"
 
 #include <cstdint>
 #include <vector>

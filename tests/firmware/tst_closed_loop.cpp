@@ -13,7 +13,7 @@
 // overshoot up to +6 percentage points, its peak time -12 ms/+5 ms and 2 %
 // settling up to 130 ms (thesis model: 114 ms).
 // (The engine's design toolkit comparison is a separate station test.)
-#include "ports/host/HostWheel.h"
+#include "firmware/ports/host/HostWheel.h"
 
 #include <QtTest>
 

@@ -1,7 +1,7 @@
 // CRC-16/CCITT-FALSE against the published check value and vectors from a
 // second, independent implementation (Python's binascii.crc_hqx(data, 0xFFFF),
 // which is the same polynomial/init/no-reflection definition).
-#include "protocol/Crc16.h"
+#include "firmware/protocol/Crc16.h"
 
 #include <QtTest>
 

@@ -2,10 +2,10 @@
 // 2^32 time) and LoopWatchdog refresh rules, on their own and inside HostRobot.
 #include "StationSide.h"
 
-#include "core/CommandFailsafe.h"
-#include "core/LoopWatchdog.h"
-#include "ports/host/HostRobot.h"
-#include "protocol/RadioCommand.h"
+#include "firmware/core/CommandFailsafe.h"
+#include "firmware/core/LoopWatchdog.h"
+#include "firmware/ports/host/HostRobot.h"
+#include "firmware/protocol/RadioCommand.h"
 
 #include <QtTest>
 

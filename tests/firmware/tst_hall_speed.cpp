@@ -1,8 +1,8 @@
 // HallSpeedEstimator on hand-made capture sequences (1 MHz counter):
 // f_hall = 1 / P_e with P_e = 6 inter-transition gaps (thesis eqs. 3.1-3.4).
-#include "core/HallSpeedEstimator.h"
-#include "core/HallTransitionTable.h"
-#include "core/MotorUnits.h"
+#include "firmware/core/HallSpeedEstimator.h"
+#include "firmware/core/HallTransitionTable.h"
+#include "firmware/core/MotorUnits.h"
 
 #include <QtTest>
 

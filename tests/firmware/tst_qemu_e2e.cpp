@@ -11,9 +11,9 @@
 // bounds every wait so the test cannot hang.
 #include "StationSide.h"
 
-#include "core/MotorUnits.h"
-#include "protocol/RadioCommand.h"
-#include "protocol/StepTestRequest.h"
+#include "firmware/core/MotorUnits.h"
+#include "firmware/protocol/RadioCommand.h"
+#include "firmware/protocol/StepTestRequest.h"
 
 #include <QElapsedTimer>
 #include <QFileInfo>

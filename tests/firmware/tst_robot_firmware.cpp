@@ -4,11 +4,11 @@
 // Hall faults. Expectations are computed here from the thesis formulas.
 #include "StationSide.h"
 
-#include "core/MotorUnits.h"
-#include "ports/host/HostRobot.h"
-#include "protocol/RadioCommand.h"
-#include "protocol/SetGains.h"
-#include "protocol/StepTestRequest.h"
+#include "firmware/core/MotorUnits.h"
+#include "firmware/ports/host/HostRobot.h"
+#include "firmware/protocol/RadioCommand.h"
+#include "firmware/protocol/SetGains.h"
+#include "firmware/protocol/StepTestRequest.h"
 
 #include <QtTest>
 

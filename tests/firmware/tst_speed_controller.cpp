@@ -1,7 +1,7 @@
 // SpeedController (thesis eqs. 3.40-3.44) stepped by hand, its equivalence
 // to a positional discrete PI (second method), anti wind-up at the clamp,
 // and the Jury stability region checked against the roots of eq. 3.46.
-#include "core/SpeedController.h"
+#include "firmware/core/SpeedController.h"
 
 #include <QtTest>
 

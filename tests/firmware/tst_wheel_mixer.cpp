@@ -1,7 +1,7 @@
 // WheelMixer against kappa computed here from thesis Table 5.1 (double
 // precision), the thesis identities 5.20-5.25, and hand conversions.
-#include "core/MotorUnits.h"
-#include "core/WheelMixer.h"
+#include "firmware/core/MotorUnits.h"
+#include "firmware/core/WheelMixer.h"
 
 #include <QtTest>
 

@@ -2,8 +2,8 @@
 // eqs. 3.20, 3.22): for a duty step D from rest,
 //   f(t) = 0.9 D [1 - (tm e^{-t/tm} - ta e^{-t/ta}) / (tm - ta)],
 // tm = 46.5 ms, ta = 0.25 ms; and the Hall transitions it produces.
-#include "core/HallTransitionTable.h"
-#include "ports/host/WheelPlant.h"
+#include "firmware/core/HallTransitionTable.h"
+#include "firmware/ports/host/WheelPlant.h"
 
 #include <QtTest>
 

@@ -1,11 +1,11 @@
 // Wire format: byte layouts written out by hand from the tables in the
 // protocol headers (CRC bytes from Python's binascii.crc_hqx(data, 0xFFFF)),
 // round trips, and every rejection path of the envelope and the bodies.
-#include "protocol/RadioCommand.h"
-#include "protocol/SetGains.h"
-#include "protocol/StepTestChunk.h"
-#include "protocol/StepTestRequest.h"
-#include "protocol/Telemetry.h"
+#include "firmware/protocol/RadioCommand.h"
+#include "firmware/protocol/SetGains.h"
+#include "firmware/protocol/StepTestChunk.h"
+#include "firmware/protocol/StepTestRequest.h"
+#include "firmware/protocol/Telemetry.h"
 
 #include <QtTest>
 

@@ -1,8 +1,8 @@
 // XBee API frames against the worked examples of Digi's XBee/XBee-PRO
 // ZigBee RF module manual (frame 0x10 "TxData0A", 0x90 "RxData", 0x8B).
-#include "protocol/XBeeReceivePacket.h"
-#include "protocol/XBeeTransmitRequest.h"
-#include "protocol/XBeeTransmitStatus.h"
+#include "firmware/protocol/XBeeReceivePacket.h"
+#include "firmware/protocol/XBeeTransmitRequest.h"
+#include "firmware/protocol/XBeeTransmitStatus.h"
 
 #include <QtTest>
 

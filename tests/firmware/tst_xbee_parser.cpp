@@ -1,6 +1,6 @@
 // XBeeParser: valid frames, every error path, resynchronisation after
 // garbage and after false delimiters, bounded buffering.
-#include "protocol/XBeeParser.h"
+#include "firmware/protocol/XBeeParser.h"
 
 #include <QtTest>
 

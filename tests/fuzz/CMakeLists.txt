@@ -24,7 +24,7 @@ add_custom_command(
     COMMAND "${SSL_CLANGXX}" -std=c++17 -g -O1 -fno-omit-frame-pointer
             -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
             -Wall -Wextra -Wconversion -Wno-sign-conversion -Werror
-            -I "${fw}" ${fuzz_sources} -o "${fuzz_bin}"
+            -I "${PROJECT_SOURCE_DIR}" ${fuzz_sources} -o "${fuzz_bin}"
     DEPENDS ${fuzz_sources} ${fuzz_headers}
     COMMENT "Building libFuzzer target fuzz_xbee_parser with clang++"
     VERBATIM)

@@ -6,16 +6,16 @@
 //  - the parser never buffers more than one maximal frame,
 //  - delivered frames have a length in 1..kXBeeMaxFrameData,
 //  - any message that parses re-serialises to exactly the same bytes.
-#include "core/RadioLink.h"
-#include "protocol/RadioCommand.h"
-#include "protocol/SetGains.h"
-#include "protocol/StepTestChunk.h"
-#include "protocol/StepTestRequest.h"
-#include "protocol/Telemetry.h"
-#include "protocol/XBeeParser.h"
-#include "protocol/XBeeReceivePacket.h"
-#include "protocol/XBeeTransmitRequest.h"
-#include "protocol/XBeeTransmitStatus.h"
+#include "firmware/core/RadioLink.h"
+#include "firmware/protocol/RadioCommand.h"
+#include "firmware/protocol/SetGains.h"
+#include "firmware/protocol/StepTestChunk.h"
+#include "firmware/protocol/StepTestRequest.h"
+#include "firmware/protocol/Telemetry.h"
+#include "firmware/protocol/XBeeParser.h"
+#include "firmware/protocol/XBeeReceivePacket.h"
+#include "firmware/protocol/XBeeTransmitRequest.h"
+#include "firmware/protocol/XBeeTransmitStatus.h"
 
 #include <cstdlib>
 #include <cstring>

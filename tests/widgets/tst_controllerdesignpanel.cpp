@@ -1,8 +1,8 @@
-#include "controller/ControllerDesignPanel.h"
-#include "controller/GainEditor.h"
-#include "plots/PlotBase.h"
-#include "plots/PoleZeroPlot.h"
-#include "plots/StabilityRegionPlot.h"
+#include "widgets/controller/ControllerDesignPanel.h"
+#include "widgets/controller/GainEditor.h"
+#include "widgets/plots/PlotBase.h"
+#include "widgets/plots/PoleZeroPlot.h"
+#include "widgets/plots/StabilityRegionPlot.h"
 
 #include <qwt_plot_canvas.h>
 
@@ -16,7 +16,7 @@
 #include <cmath>
 
 using namespace ssl::widgets;
-using ssl::control::WheelMotorConfig;
+using ssl::lti::WheelMotorConfig;
 
 namespace {
 

@@ -1,6 +1,6 @@
 // The field view: coordinate mapping, click-to-send, drag-to-place, manual
 // drive keys, and a picture that shows the robots.
-#include "field/FieldView.h"
+#include "widgets/field/FieldView.h"
 
 #include <QSignalSpy>
 #include <QtTest>

@@ -1,4 +1,4 @@
-#include "formation/FormationPickerPanel.h"
+#include "widgets/formation/FormationPickerPanel.h"
 
 #include <QDir>
 #include <QSignalSpy>

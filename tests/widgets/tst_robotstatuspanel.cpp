@@ -1,5 +1,5 @@
 // The robot status panel: one row per robot, stale values greyed, faults red.
-#include "status/RobotStatusPanel.h"
+#include "widgets/status/RobotStatusPanel.h"
 
 #include <QTableWidget>
 #include <QtTest>

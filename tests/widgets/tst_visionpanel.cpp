@@ -5,13 +5,13 @@
 // the synthetic camera. With SSL_SCREENSHOT_DIR
 // set it saves vision-panel.png there.
 #include "sim/camera/CameraRig.h"
-#include "vision/CameraImageView.h"
-#include "vision/CameraTuningPanel.h"
-#include "vision/SimCameraBridge.h"
-#include "vision/SyntheticFrameSource.h"
-#include "vision/SyntheticScene.h"
+#include "widgets/vision/CameraImageView.h"
+#include "widgets/vision/CameraTuningPanel.h"
+#include "sim/camera/SimCameraBridge.h"
+#include "sim/camera/SyntheticFrameSource.h"
+#include "sim/SyntheticScene.h"
 #include "vision/ThresholdsFile.h"
-#include "vision/VisionPanelDriver.h"
+#include "widgets/vision/VisionPanelDriver.h"
 
 #include "../common/SyntheticChessboard.h"
 
@@ -139,7 +139,7 @@ private Q_SLOTS:
         ro.height_px = 580;
         const FieldGeometry field = FieldGeometry::divisionB();
         const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
-        const CameraCalibration truth = SimCameraBridge::calibrationOf(0, rig.camera(0));
+        const CameraCalibration truth = sim::SimCameraBridge::calibrationOf(0, rig.camera(0));
         CameraTuningPanel panel;
         panel.setCalibration(CameraCalibration(0, truth.intrinsics()));
         QSignalSpy spy(&panel, &CameraTuningPanel::calibrationChanged);
@@ -217,16 +217,16 @@ private Q_SLOTS:
         sim::SyntheticCamera::Options so;
         so.field = field;
         so.realism.lightingGradient = so.realism.sensorNoise = sim::RealismKnob::on();
-        auto scene = std::make_shared<SyntheticScene>(field, SyntheticScene::twelveRobots(), true, 5);
+        auto scene = std::make_shared<sim::SyntheticScene>(field, sim::SyntheticScene::twelveRobots(), true, 5);
         const sim::WorldTruth world = scene->next();
         const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
         CameraTuningPanel panel;
         panel.resize(1180, 760);
         panel.setField(field);
-        VisionPipeline pipeline(0, t, SimCameraBridge::calibrationOf(0, rig.camera(0)));
+        VisionPipeline pipeline(0, t, sim::SimCameraBridge::calibrationOf(0, rig.camera(0)));
         pipeline.warmUp(ImageFormat::Bgr);
         VisionPanelDriver driver(&panel,
-                                 std::make_unique<SyntheticFrameSource>(sim::SyntheticCamera(0, rig.camera(0), so),
+                                 std::make_unique<sim::SyntheticFrameSource>(sim::SyntheticCamera(0, rig.camera(0), so),
                                                                         [world](std::uint64_t) { return world; }, 0, 30.0),
                                  std::move(pipeline));
         panel.show();

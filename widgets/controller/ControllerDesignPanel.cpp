@@ -1,12 +1,12 @@
-#include "controller/ControllerDesignPanel.h"
+#include "widgets/controller/ControllerDesignPanel.h"
 
-#include "control/StepCsv.h"
-#include "control/WheelMotorConfigFile.h"
-#include "controller/GainEditor.h"
-#include "plots/PlotBase.h"
-#include "plots/PoleZeroPlot.h"
-#include "plots/StabilityRegionPlot.h"
-#include "plots/TimeSeriesData.h"
+#include "lti/StepCsv.h"
+#include "lti/WheelMotorConfigFile.h"
+#include "widgets/controller/GainEditor.h"
+#include "widgets/plots/PlotBase.h"
+#include "widgets/plots/PoleZeroPlot.h"
+#include "widgets/plots/StabilityRegionPlot.h"
+#include "widgets/plots/TimeSeriesData.h"
 
 #include <qwt_plot_curve.h>
 
@@ -32,7 +32,7 @@
 
 namespace ssl::widgets {
 
-using namespace ssl::control;
+using namespace ssl::lti;
 
 namespace {
 

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "control/ControllerDesign.h"
-#include "control/StepIdentification.h"
-#include "control/TimeSeries.h"
-#include "control/WheelMotorConfig.h"
+#include "lti/ControllerDesign.h"
+#include "lti/StepIdentification.h"
+#include "lti/TimeSeries.h"
+#include "lti/WheelMotorConfig.h"
 
 #include <QWidget>
 
@@ -27,7 +27,7 @@ class StabilityRegionPlot;
 // Designs a wheel's speed controller (thesis ch. 3): edit the plant and the
 // gains, see step responses, the stability region (drag the gains in it),
 // the pole-zero map and the step metrics. All numbers come from
-// control::ControllerDesign; this class only shows them.
+// lti::ControllerDesign; this class only shows them.
 class ControllerDesignPanel : public QWidget
 {
     Q_OBJECT
@@ -36,9 +36,9 @@ public:
 
     explicit ControllerDesignPanel(QWidget *parent = nullptr);
 
-    void setConfig(const control::WheelMotorConfig &config);
-    const control::WheelMotorConfig &config() const { return m_config; }
-    const control::ControllerDesignResult &result() const { return m_result; }
+    void setConfig(const lti::WheelMotorConfig &config);
+    const lti::WheelMotorConfig &config() const { return m_config; }
+    const lti::ControllerDesignResult &result() const { return m_result; }
 
     void setMode(Mode mode);
     Mode mode() const { return m_mode; }
@@ -62,7 +62,7 @@ public:
     GainEditor *gainEditor(int index) const { return index == 0 ? m_gain1 : m_gain2; }
 
 Q_SIGNALS:
-    void configChanged(const control::WheelMotorConfig &config);
+    void configChanged(const lti::WheelMotorConfig &config);
 
 public Q_SLOTS:
     void openConfigDialog();
@@ -83,21 +83,21 @@ private:
     void updateMetrics();
     void setStatus(const QString &text, bool error);
 
-    control::WheelMotorConfig m_config;
-    control::ControllerDesignOptions m_options;
-    control::ControllerDesignResult m_result;
+    lti::WheelMotorConfig m_config;
+    lti::ControllerDesignOptions m_options;
+    lti::ControllerDesignResult m_result;
     Mode m_mode = Mode::ContinuousPi;
     bool m_firstOrderRegion = false;
 
     // The region depends only on the plant: recomputed when that changes.
-    std::optional<control::WheelMotorConfig> m_regionPlantFor;
+    std::optional<lti::WheelMotorConfig> m_regionPlantFor;
     Mode m_regionModeFor = Mode::ContinuousPi;
     bool m_regionDelayFor = false;
     bool m_regionFirstOrderFor = false;
 
-    control::GainAxis m_axisX, m_axisY; // the region plot's window, also the sliders' ranges
-    std::shared_ptr<const control::TimeSeries> m_measured;
-    std::optional<control::StepFit> m_fit;
+    lti::GainAxis m_axisX, m_axisY; // the region plot's window, also the sliders' ranges
+    std::shared_ptr<const lti::TimeSeries> m_measured;
+    std::optional<lti::StepFit> m_fit;
     double m_measuredInput = 600.0;
 
     QDoubleSpinBox *m_actuatorGain, *m_actuatorTau, *m_motorGain, *m_motorTau, *m_delay, *m_ts;

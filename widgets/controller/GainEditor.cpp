@@ -1,4 +1,4 @@
-#include "controller/GainEditor.h"
+#include "widgets/controller/GainEditor.h"
 
 #include <QDoubleSpinBox>
 #include <QGridLayout>

@@ -1,4 +1,4 @@
-#include "field/FieldView.h"
+#include "widgets/field/FieldView.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

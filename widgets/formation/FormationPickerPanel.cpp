@@ -1,4 +1,4 @@
-#include "formation/FormationPickerPanel.h"
+#include "widgets/formation/FormationPickerPanel.h"
 
 #include "ai/formation/FormationSolver.h"
 #include "ai/formation/FormationTemplateFile.h"

@@ -1,4 +1,4 @@
-#include "log/LogPlayerPanel.h"
+#include "widgets/log/LogPlayerPanel.h"
 
 #include "net/LogPlayer.h"
 

@@ -1,4 +1,4 @@
-#include "plots/PlotBase.h"
+#include "widgets/plots/PlotBase.h"
 
 #include <qwt_plot_legenditem.h>
 #include <qwt_plot_canvas.h>

@@ -1,4 +1,4 @@
-#include "plots/PoleZeroPlot.h"
+#include "widgets/plots/PoleZeroPlot.h"
 
 #include <qwt_plot_curve.h>
 #include <qwt_symbol.h>

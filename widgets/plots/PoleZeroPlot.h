@@ -1,6 +1,6 @@
 #pragma once
 
-#include "plots/PlotBase.h"
+#include "widgets/plots/PlotBase.h"
 
 #include <complex>
 #include <vector>

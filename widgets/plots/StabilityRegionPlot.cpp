@@ -1,4 +1,4 @@
-#include "plots/StabilityRegionPlot.h"
+#include "widgets/plots/StabilityRegionPlot.h"
 
 #include <qwt_color_map.h>
 #include <qwt_plot_canvas.h>
@@ -22,7 +22,7 @@ namespace {
 class StabilityRaster : public QwtRasterData
 {
 public:
-    explicit StabilityRaster(std::shared_ptr<const control::StabilityMap> map)
+    explicit StabilityRaster(std::shared_ptr<const lti::StabilityMap> map)
         : m_map(std::move(map))
     {
         setInterval(Qt::XAxis, QwtInterval(m_map->x.min, m_map->x.max));
@@ -32,7 +32,7 @@ public:
 
     double value(double x, double y) const override
     {
-        const auto index = [](const control::GainAxis &a, double v) {
+        const auto index = [](const lti::GainAxis &a, double v) {
             if (a.steps < 2 || a.max == a.min)
                 return 0;
             const double f = (v - a.min) / (a.max - a.min) * (a.steps - 1);
@@ -42,7 +42,7 @@ public:
     }
 
 private:
-    std::shared_ptr<const control::StabilityMap> m_map;
+    std::shared_ptr<const lti::StabilityMap> m_map;
 };
 
 } // namespace
@@ -67,7 +67,7 @@ StabilityRegionPlot::StabilityRegionPlot(QWidget *parent)
                             "Blue: stable closed loop. Red: unstable."));
 }
 
-void StabilityRegionPlot::setMap(std::shared_ptr<const control::StabilityMap> map, const QString &xName,
+void StabilityRegionPlot::setMap(std::shared_ptr<const lti::StabilityMap> map, const QString &xName,
                                  const QString &yName)
 {
     m_map = std::move(map);
@@ -78,7 +78,7 @@ void StabilityRegionPlot::setMap(std::shared_ptr<const control::StabilityMap> ma
     replot();
 }
 
-void StabilityRegionPlot::setBoundaries(const std::vector<control::HalfPlane> &conditions)
+void StabilityRegionPlot::setBoundaries(const std::vector<lti::HalfPlane> &conditions)
 {
     for (const QString &name : curveNames())
         removeCurve(name);

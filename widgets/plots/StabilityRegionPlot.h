@@ -1,8 +1,8 @@
 #pragma once
 
-#include "control/LinearStabilityRegion.h"
-#include "control/StabilityMap.h"
-#include "plots/PlotBase.h"
+#include "lti/LinearStabilityRegion.h"
+#include "lti/StabilityMap.h"
+#include "widgets/plots/PlotBase.h"
 
 #include <memory>
 
@@ -21,12 +21,12 @@ class StabilityRegionPlot : public PlotBase
 public:
     explicit StabilityRegionPlot(QWidget *parent = nullptr);
 
-    void setMap(std::shared_ptr<const control::StabilityMap> map, const QString &xName, const QString &yName);
+    void setMap(std::shared_ptr<const lti::StabilityMap> map, const QString &xName, const QString &yName);
     // Boundary lines of the half-planes, clipped to the map's range.
-    void setBoundaries(const std::vector<control::HalfPlane> &conditions);
+    void setBoundaries(const std::vector<lti::HalfPlane> &conditions);
     void setMarker(double g1, double g2, bool stable);
 
-    std::shared_ptr<const control::StabilityMap> map() const { return m_map; }
+    std::shared_ptr<const lti::StabilityMap> map() const { return m_map; }
     QPointF marker() const;
     bool markerShownStable() const { return m_markerStable; }
     // Shaded as stable at this gain point (nearest grid cell)?
@@ -39,7 +39,7 @@ protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
-    std::shared_ptr<const control::StabilityMap> m_map;
+    std::shared_ptr<const lti::StabilityMap> m_map;
     QwtPlotSpectrogram *m_region = nullptr;
     QwtPlotMarker *m_marker = nullptr;
     bool m_markerStable = false;

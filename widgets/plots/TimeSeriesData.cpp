@@ -1,11 +1,11 @@
-#include "plots/TimeSeriesData.h"
+#include "widgets/plots/TimeSeriesData.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace ssl::widgets {
 
-TimeSeriesData::TimeSeriesData(std::shared_ptr<const control::TimeSeries> series, double timeScale)
+TimeSeriesData::TimeSeriesData(std::shared_ptr<const lti::TimeSeries> series, double timeScale)
     : m_series(std::move(series))
     , m_timeScale(timeScale)
 {

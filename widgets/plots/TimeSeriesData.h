@@ -1,6 +1,6 @@
 #pragma once
 
-#include "control/TimeSeries.h"
+#include "lti/TimeSeries.h"
 
 #include <qwt_series_data.h>
 
@@ -13,14 +13,14 @@ namespace ssl::widgets {
 class TimeSeriesData : public QwtSeriesData<QPointF>
 {
 public:
-    explicit TimeSeriesData(std::shared_ptr<const control::TimeSeries> series, double timeScale = 1.0);
+    explicit TimeSeriesData(std::shared_ptr<const lti::TimeSeries> series, double timeScale = 1.0);
 
     size_t size() const override;
     QPointF sample(size_t i) const override;
     QRectF boundingRect() const override;
 
 private:
-    std::shared_ptr<const control::TimeSeries> m_series;
+    std::shared_ptr<const lti::TimeSeries> m_series;
     double m_timeScale;
     QRectF m_bounds;
 };

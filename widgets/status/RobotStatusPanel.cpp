@@ -1,4 +1,4 @@
-#include "status/RobotStatusPanel.h"
+#include "widgets/status/RobotStatusPanel.h"
 
 #include <QHeaderView>
 #include <QTableWidget>

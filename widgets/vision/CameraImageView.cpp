@@ -1,4 +1,4 @@
-#include "vision/CameraImageView.h"
+#include "widgets/vision/CameraImageView.h"
 
 #include <opencv2/imgproc.hpp>
 

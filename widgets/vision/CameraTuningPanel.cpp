@@ -1,6 +1,6 @@
-#include "vision/CameraTuningPanel.h"
+#include "widgets/vision/CameraTuningPanel.h"
 
-#include "vision/CameraImageView.h"
+#include "widgets/vision/CameraImageView.h"
 #include "vision/ChessboardCalibrator.h"
 #include "vision/ThresholdsFile.h"
 

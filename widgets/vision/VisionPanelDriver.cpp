@@ -1,6 +1,6 @@
-#include "vision/VisionPanelDriver.h"
+#include "widgets/vision/VisionPanelDriver.h"
 
-#include "vision/CameraTuningPanel.h"
+#include "widgets/vision/CameraTuningPanel.h"
 #include "vision/VisionLog.h"
 
 #include <opencv2/imgproc.hpp>

@@ -1,4 +1,4 @@
-#include "ports/host/HostRobot.h"
+#include "firmware/ports/host/HostRobot.h"
 
 namespace ssl::fw {
 

@@ -5,12 +5,12 @@
 // station's simulator plays the robot's XBee module on the serial side.
 // A watchdog expiry resets the firmware (it is constructed afresh, and its
 // telemetry then reports kStatusWatchdogReset).
-#include "core/RobotFirmware.h"
-#include "ports/host/HostSerial.h"
-#include "ports/host/HostTickSource.h"
-#include "ports/host/HostWatchdog.h"
-#include "ports/host/SimulatedDrive.h"
-#include "ports/host/SimulatedPower.h"
+#include "firmware/core/RobotFirmware.h"
+#include "firmware/ports/host/HostSerial.h"
+#include "firmware/ports/host/HostTickSource.h"
+#include "firmware/ports/host/HostWatchdog.h"
+#include "firmware/ports/host/SimulatedDrive.h"
+#include "firmware/ports/host/SimulatedPower.h"
 
 #include <stddef.h>
 #include <stdint.h>

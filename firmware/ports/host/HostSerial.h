@@ -2,8 +2,8 @@
 // The radio UART of a host robot: the test / simulator plays the robot's
 // XBee module, pushing what the module would output (0x90, 0x8B frames) and
 // taking what the firmware writes (0x10 frames).
-#include "hal/SerialPort.h"
-#include "ports/host/ByteFifo.h"
+#include "firmware/hal/SerialPort.h"
+#include "firmware/ports/host/ByteFifo.h"
 
 namespace ssl::fw {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Records the period the firmware asked for; HostRobot steps by it.
-#include "hal/TickSource.h"
+#include "firmware/hal/TickSource.h"
 
 #include <stdint.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // A watchdog on virtual time: expires when advance() passes the deadline
 // that start()/refresh() set.
-#include "hal/Watchdog.h"
+#include "firmware/hal/Watchdog.h"
 
 #include <stdint.h>
 

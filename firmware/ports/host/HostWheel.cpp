@@ -1,6 +1,6 @@
-#include "ports/host/HostWheel.h"
+#include "firmware/ports/host/HostWheel.h"
 
-#include "core/ControlTiming.h"
+#include "firmware/core/ControlTiming.h"
 
 namespace ssl::fw {
 

@@ -4,9 +4,9 @@
 // order as RobotFirmware::controlTick (plant runs for the period with the
 // last duty, then measure, control, apply). For controller studies,
 // closed-loop tests and the station's simulator.
-#include "core/HallSpeedEstimator.h"
-#include "core/SpeedController.h"
-#include "ports/host/WheelPlant.h"
+#include "firmware/core/HallSpeedEstimator.h"
+#include "firmware/core/SpeedController.h"
+#include "firmware/ports/host/WheelPlant.h"
 
 #include <stdint.h>
 

@@ -1,4 +1,4 @@
-#include "ports/host/SimulatedDrive.h"
+#include "firmware/ports/host/SimulatedDrive.h"
 
 namespace ssl::fw {
 

@@ -2,9 +2,9 @@
 // Four WheelPlants behind the firmware's MotorPwm and HallCapture HAL
 // interfaces. Used by HostRobot on the host and, on-chip, by the QEMU port
 // (which has no motors). Freestanding: no heap.
-#include "hal/HallCapture.h"
-#include "hal/MotorPwm.h"
-#include "ports/host/WheelPlant.h"
+#include "firmware/hal/HallCapture.h"
+#include "firmware/hal/MotorPwm.h"
+#include "firmware/ports/host/WheelPlant.h"
 
 #include <stddef.h>
 #include <stdint.h>

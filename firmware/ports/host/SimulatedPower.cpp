@@ -1,4 +1,4 @@
-#include "ports/host/SimulatedPower.h"
+#include "firmware/ports/host/SimulatedPower.h"
 
 namespace ssl::fw {
 

@@ -2,8 +2,8 @@
 // Battery and kicker for a robot without them: a fixed 4S battery voltage
 // and a capacitor that charges towards kChargeVolts with a first-order
 // time constant and is emptied by a kick. Freestanding.
-#include "hal/Adc.h"
-#include "hal/Kicker.h"
+#include "firmware/hal/Adc.h"
+#include "firmware/hal/Kicker.h"
 
 #include <stdint.h>
 

@@ -1,6 +1,6 @@
-#include "ports/host/WheelPlant.h"
+#include "firmware/ports/host/WheelPlant.h"
 
-#include "core/HallTransitionTable.h"
+#include "firmware/core/HallTransitionTable.h"
 
 #include <math.h>
 

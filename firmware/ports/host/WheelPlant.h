@@ -10,8 +10,8 @@
 // change is queued with the capture counter value at its interpolated
 // instant, exactly as the MCU's input-capture unit would latch it.
 // Freestanding: fixed-size queues, no heap.
-#include "hal/HallCapture.h"
-#include "ports/host/WheelPlantParams.h"
+#include "firmware/hal/HallCapture.h"
+#include "firmware/ports/host/WheelPlantParams.h"
 
 #include <stddef.h>
 #include <stdint.h>

@@ -3,7 +3,7 @@
 // buffer by the RX interrupt; written bytes go into a ring buffer that the
 // main loop drains into the TX register (pumpTx()). Both rings are
 // single-producer/single-consumer, so no locking is needed.
-#include "hal/SerialPort.h"
+#include "firmware/hal/SerialPort.h"
 
 #include <stddef.h>
 #include <stdint.h>

@@ -2,7 +2,7 @@
 // hal::Watchdog on the CMSDK APB watchdog. On MPS2 its interrupt is the NMI;
 // the NMI handler records the cause in a no-init word and requests a system
 // reset, so the effective timeout is one LOAD period.
-#include "hal/Watchdog.h"
+#include "firmware/hal/Watchdog.h"
 
 #include <stdint.h>
 

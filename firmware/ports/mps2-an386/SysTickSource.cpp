@@ -1,6 +1,6 @@
-#include "ports/mps2-an386/SysTickSource.h"
+#include "firmware/ports/mps2-an386/SysTickSource.h"
 
-#include "ports/mps2-an386/Registers.h"
+#include "firmware/ports/mps2-an386/Registers.h"
 
 namespace ssl::fw::mps2 {
 

@@ -1,6 +1,6 @@
 #pragma once
 // hal::TickSource on the Cortex-M SysTick (processor clock, 25 MHz).
-#include "hal/TickSource.h"
+#include "firmware/hal/TickSource.h"
 
 namespace ssl::fw::mps2 {
 

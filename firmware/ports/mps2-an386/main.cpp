@@ -7,13 +7,13 @@
 //   UART0 RX IRQ    : bytes into the RX ring
 //   main loop       : drain the TX ring into UART0 (and any RX byte whose
 //                     interrupt was missed), refresh the watchdog, WFI
-#include "core/RobotFirmware.h"
-#include "ports/host/SimulatedDrive.h"
-#include "ports/host/SimulatedPower.h"
-#include "ports/mps2-an386/CmsdkUart.h"
-#include "ports/mps2-an386/CmsdkWatchdog.h"
-#include "ports/mps2-an386/Registers.h"
-#include "ports/mps2-an386/SysTickSource.h"
+#include "firmware/core/RobotFirmware.h"
+#include "firmware/ports/host/SimulatedDrive.h"
+#include "firmware/ports/host/SimulatedPower.h"
+#include "firmware/ports/mps2-an386/CmsdkUart.h"
+#include "firmware/ports/mps2-an386/CmsdkWatchdog.h"
+#include "firmware/ports/mps2-an386/Registers.h"
+#include "firmware/ports/mps2-an386/SysTickSource.h"
 
 #ifndef SSL_FW_ROBOT_ID
 #define SSL_FW_ROBOT_ID 0

@@ -1,6 +1,6 @@
 // Reset handler and vector table for the MPS2 AN386 (Cortex-M4F).
-#include "ports/mps2-an386/CmsdkWatchdog.h"
-#include "ports/mps2-an386/Registers.h"
+#include "firmware/ports/mps2-an386/CmsdkWatchdog.h"
+#include "firmware/ports/mps2-an386/Registers.h"
 
 #include <stdint.h>
 

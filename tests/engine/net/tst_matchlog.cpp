@@ -4,8 +4,8 @@
 #include "net/RefereeConversion.h"
 #include "net/StationRadioFrames.h"
 
-#include "protocol/Message.h"
-#include "protocol/RadioCommand.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/RadioCommand.h"
 
 #include <QFile>
 #include <QTemporaryDir>

@@ -1,10 +1,10 @@
 #include "net/XBeeStationCodec.h"
 
-#include "protocol/Message.h"
-#include "protocol/RadioCommand.h"
-#include "protocol/XBeeParser.h"
-#include "protocol/XBeeReceivePacket.h"
-#include "protocol/XBeeTransmitRequest.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/RadioCommand.h"
+#include "firmware/protocol/XBeeParser.h"
+#include "firmware/protocol/XBeeReceivePacket.h"
+#include "firmware/protocol/XBeeTransmitRequest.h"
 
 #include <QtTest>
 

@@ -6,10 +6,10 @@
 #include "net/StationRadioFrames.h"
 #include "sim/WorldSimulator.h"
 
-#include "protocol/Message.h"
-#include "protocol/Telemetry.h"
-#include "protocol/XBeeParser.h"
-#include "protocol/XBeeReceivePacket.h"
+#include "firmware/protocol/Message.h"
+#include "firmware/protocol/Telemetry.h"
+#include "firmware/protocol/XBeeParser.h"
+#include "firmware/protocol/XBeeReceivePacket.h"
 
 #include <Eigen/Geometry>
 #include <QtTest>

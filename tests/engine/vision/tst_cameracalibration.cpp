@@ -5,7 +5,7 @@
 #include "sim/camera/CameraModel.h"
 #include "sim/camera/CameraRig.h"
 #include "vision/CalibrationFile.h"
-#include "vision/SimCameraBridge.h"
+#include "sim/camera/SimCameraBridge.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -37,7 +37,7 @@ private Q_SLOTS:
     void pixelToFieldInvertsTheCamera()
     {
         const sim::CameraModel model = thesisCamera();
-        const CameraCalibration calib = SimCameraBridge::calibrationOf(0, model);
+        const CameraCalibration calib = sim::SimCameraBridge::calibrationOf(0, model);
         double worst = 0.0;
         for (double h : {0.0, 0.0215, 0.15}) {
             for (double x = -4.0; x <= -0.2; x += 0.4) {
@@ -64,7 +64,7 @@ private Q_SLOTS:
         // the floor puts it 0.15/(4 − 0.15) of its horizontal distance from the
         // camera further out (similar triangles); on its own plane it is exact.
         const sim::CameraModel model = thesisCamera();
-        const CameraCalibration calib = SimCameraBridge::calibrationOf(0, model);
+        const CameraCalibration calib = sim::SimCameraBridge::calibrationOf(0, model);
         const Eigen::Vector3d top(-4.0, 2.8, 0.15);
         const auto px = model.project(top);
         QVERIFY(px && model.inImage(*px));
@@ -137,7 +137,7 @@ private Q_SLOTS:
     void extrinsicsFromClickedFieldPoints()
     {
         const sim::CameraModel model = thesisCamera();
-        CameraCalibration truth = SimCameraBridge::calibrationOf(0, model);
+        CameraCalibration truth = sim::SimCameraBridge::calibrationOf(0, model);
         CameraCalibration calib(0, truth.intrinsics()); // lens known, pose not
         QVERIFY(!calib.isValid());
         QVERIFY(!calib.pixelToField({100, 100}, 0.0));
@@ -165,7 +165,7 @@ private Q_SLOTS:
 
     void fileRoundTripAndErrors()
     {
-        const CameraCalibration calib = SimCameraBridge::calibrationOf(3, thesisCamera());
+        const CameraCalibration calib = sim::SimCameraBridge::calibrationOf(3, thesisCamera());
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("cam3.json"));
         QCOMPARE(CalibrationFile::save(calib, path), QString());

@@ -7,9 +7,9 @@
 #include "vision/CaptureWorker.h"
 #include "vision/FrameSourceFactory.h"
 #include "vision/ImageFolderSource.h"
-#include "vision/SimCameraBridge.h"
-#include "vision/SyntheticFrameSource.h"
-#include "vision/SyntheticScene.h"
+#include "sim/camera/SimCameraBridge.h"
+#include "sim/camera/SyntheticFrameSource.h"
+#include "sim/SyntheticScene.h"
 #include "vision/ThresholdsFile.h"
 #include "vision/VideoCaptureSource.h"
 #include "vision/VisionDetectionSource.h"
@@ -149,9 +149,9 @@ private Q_SLOTS:
         world.ball = ball;
         VisionDetectionSource source;
         for (const auto &cam : rig.cameras()) {
-            VisionPipeline p(cam.id, *th.thresholds, SimCameraBridge::calibrationOf(cam.id, cam.model));
+            VisionPipeline p(cam.id, *th.thresholds, sim::SimCameraBridge::calibrationOf(cam.id, cam.model));
             p.warmUp(ImageFormat::Bgr);
-            source.addCamera(std::make_unique<SyntheticFrameSource>(sim::SyntheticCamera(cam.id, cam.model, so),
+            source.addCamera(std::make_unique<sim::SyntheticFrameSource>(sim::SyntheticCamera(cam.id, cam.model, so),
                                                                     [world](std::uint64_t) { return world; }, 0, 100.0),
                              std::move(p));
         }

@@ -4,7 +4,7 @@
 #include "sim/camera/CameraRig.h"
 #include "sim/camera/SyntheticCamera.h"
 #include "vision/PatternIdentifier.h"
-#include "vision/SimCameraBridge.h"
+#include "sim/camera/SimCameraBridge.h"
 #include "vision/ThresholdsFile.h"
 
 #include <opencv2/imgproc.hpp>
@@ -141,7 +141,7 @@ private Q_SLOTS:
         ro.width_px = 780;
         ro.height_px = 580;
         const sim::CameraRig rig = sim::CameraRig::thesisPair(FieldGeometry::divisionB(), ro);
-        VisionPipeline pipeline(0, *th.thresholds, SimCameraBridge::calibrationOf(0, rig.camera(0)));
+        VisionPipeline pipeline(0, *th.thresholds, sim::SimCameraBridge::calibrationOf(0, rig.camera(0)));
         cv::Mat img(580, 780, CV_8UC3, cv::Scalar(45, 115, 35));
         cv::circle(img, {390, 290}, 2, cv::Scalar(15, 110, 250), cv::FILLED);
         cv::circle(img, {200, 1}, 2, cv::Scalar(15, 110, 250), cv::FILLED);
@@ -170,7 +170,7 @@ private Q_SLOTS:
         VisionConfig config;
         config.blueScheme = config.yellowScheme = PatternScheme::Thesis;
         config.thesisYellowId = 1;
-        VisionPipeline pipeline(0, *th.thresholds, SimCameraBridge::calibrationOf(0, rig.camera(0)), config);
+        VisionPipeline pipeline(0, *th.thresholds, sim::SimCameraBridge::calibrationOf(0, rig.camera(0)), config);
         for (int k = 0; k < 12; ++k) {
             sim::WorldTruth w;
             sim::RobotTruth b, y;
@@ -181,7 +181,7 @@ private Q_SLOTS:
             y.position_m = {-1.0 - 0.25 * k, 2.0 - 0.3 * k};
             y.orientation_rad = 2.9 - 0.5 * k;
             w.robots = {b, y};
-            const VisionResult res = SimCameraBridge::process(pipeline, cam.render(w, std::uint64_t(k)));
+            const VisionResult res = sim::SimCameraBridge::process(pipeline, cam.render(w, std::uint64_t(k)));
             QCOMPARE(int(res.detections.robots.size()), 2);
             for (const sim::RobotTruth &t : w.robots) {
                 bool found = false;
@@ -206,7 +206,7 @@ private Q_SLOTS:
         sim::SyntheticCamera::Options so;
         so.field = field;
         sim::SyntheticCamera cam(0, rig.camera(0), so);
-        VisionPipeline pipeline(0, *th.thresholds, SimCameraBridge::calibrationOf(0, rig.camera(0)));
+        VisionPipeline pipeline(0, *th.thresholds, sim::SimCameraBridge::calibrationOf(0, rig.camera(0)));
         for (int k = 0; k < 4; ++k) {
             sim::WorldTruth w;
             for (int i = 0; i < 32; ++i) {
@@ -216,7 +216,7 @@ private Q_SLOTS:
                 r.orientation_rad = 0.7 * i + 1.3 * k;
                 w.robots.push_back(r);
             }
-            const VisionResult res = SimCameraBridge::process(pipeline, cam.render(w, std::uint64_t(k)));
+            const VisionResult res = sim::SimCameraBridge::process(pipeline, cam.render(w, std::uint64_t(k)));
             int found = 0;
             for (const sim::RobotTruth &r : w.robots)
                 for (const RobotDetection &d : res.detections.robots)

@@ -7,9 +7,9 @@
 // frames (20,000 camera frames).
 #include "sim/camera/CameraRig.h"
 #include "sim/camera/SyntheticCamera.h"
-#include "vision/AccuracyEvaluator.h"
-#include "vision/SimCameraBridge.h"
-#include "vision/SyntheticScene.h"
+#include "sim/camera/AccuracyEvaluator.h"
+#include "sim/camera/SimCameraBridge.h"
+#include "sim/SyntheticScene.h"
 #include "vision/ThresholdsFile.h"
 
 #include <QtTest>
@@ -22,7 +22,7 @@ using namespace ssl::vision;
 namespace {
 int g_frames = 150;
 
-AccuracyEvaluator::Summary measure(sim::PixelFormat format, int frames, int width, int height, bool vignetting = false)
+sim::AccuracyEvaluator::Summary measure(sim::PixelFormat format, int frames, int width, int height, bool vignetting = false)
 {
     const FieldGeometry field = FieldGeometry::divisionB();
     sim::CameraRig::Options ro;
@@ -42,26 +42,26 @@ AccuracyEvaluator::Summary measure(sim::PixelFormat format, int frames, int widt
         qFatal("%s", qPrintable(th.error));
     std::vector<VisionPipeline> pipelines;
     for (const auto &c : cams)
-        pipelines.emplace_back(c.cameraId(), *th.thresholds, SimCameraBridge::calibrationOf(c.cameraId(), c.model()));
-    AccuracyEvaluator::Options eo;
+        pipelines.emplace_back(c.cameraId(), *th.thresholds, sim::SimCameraBridge::calibrationOf(c.cameraId(), c.model()));
+    sim::AccuracyEvaluator::Options eo;
     eo.width_px = width;
     eo.height_px = height;
     // Count robots whose whole top (0.09 m radius) is in the image: a 0.1 m margin in pixels.
-    const CameraCalibration calib = SimCameraBridge::calibrationOf(0, cams[0].model());
+    const CameraCalibration calib = sim::SimCameraBridge::calibrationOf(0, cams[0].model());
     eo.margin_px = 0.1 / std::sqrt(calib.pixelFootprint_m2({0.5 * width, 0.5 * height}, 0.15));
-    AccuracyEvaluator eval(eo);
-    SyntheticScene scene(field, SyntheticScene::twelveRobots(), true, 42);
+    sim::AccuracyEvaluator eval(eo);
+    sim::SyntheticScene scene(field, sim::SyntheticScene::twelveRobots(), true, 42);
     for (int f = 0; f < frames; ++f) {
         const sim::WorldTruth w = scene.next(f / 60.0);
         for (std::size_t i = 0; i < cams.size(); ++i) {
             const sim::CameraFrame frame = cams[i].render(w, std::uint64_t(f));
-            eval.add(SimCameraBridge::process(pipelines[i], frame).detections, frame.truth);
+            eval.add(sim::SimCameraBridge::process(pipelines[i], frame).detections, frame.truth);
         }
     }
     return eval.summary();
 }
 
-void report(const char *what, const AccuracyEvaluator::Summary &s)
+void report(const char *what, const sim::AccuracyEvaluator::Summary &s)
 {
     qInfo("%s: %lld robot-frames, %lld ball-frames; position median %.2f mm p99 %.2f mm (robots %.2f/%.2f, ball "
           "%.2f/%.2f); orientation median %.2f° p99 %.2f°; id %.4f %%; balls found %lld; phantoms %lld",
@@ -71,7 +71,7 @@ void report(const char *what, const AccuracyEvaluator::Summary &s)
           (long long)s.phantoms);
 }
 
-void checkTargets(const AccuracyEvaluator::Summary &s)
+void checkTargets(const sim::AccuracyEvaluator::Summary &s)
 {
     QVERIFY(s.robotFrames > 0 && s.ballFrames > 0);
     QVERIFY(s.positionMedian_mm <= 3.0);
