@@ -68,7 +68,9 @@ bool EngineController::startLive(const QString &sourceSpec, const QString &sinkS
     // A fresh engine on a fresh thread; its sockets are created there.
     auto *thread = new QThread(this);
     thread->setObjectName(QStringLiteral("engine"));
-    auto *engine = new loop::Engine(config);
+    loop::EngineConfig ours = config;
+    ours.ourTeam = m_ourTeam;
+    auto *engine = new loop::Engine(ours);
     engine->moveToThread(thread);
     thread->start();
     QString why;
@@ -220,7 +222,12 @@ void EngineController::startSimulation(const sim::Scenario &scenario, Source sou
             throw std::runtime_error(th.error.toStdString());
         m_vision = std::make_shared<loop::SimulatedVisionSource>(m_session, *th.thresholds);
     }
-    m_engine = new loop::Engine(config);
+    loop::EngineConfig ours = config;
+    if (scenario.ourTeam)
+        m_ourTeam = *scenario.ourTeam;
+    ours.ourTeam = m_ourTeam;
+    ours.ourSide = scenario.ourSide.value_or(ours.ourSide);
+    m_engine = new loop::Engine(ours);
     m_engine->useSimulation(m_session);
     if (m_vision)
         m_engine->setSource(m_vision);
@@ -328,6 +335,16 @@ void EngineController::setThresholds(const vision::ColorThresholds &thresholds)
     });
 }
 
+void EngineController::setOurTeam(Team team)
+{
+    m_ourTeam = team;
+    post([team](loop::Engine &e) {
+        loop::EngineConfig c = e.config();
+        c.ourTeam = team;
+        e.setConfig(c);
+    });
+}
+
 void EngineController::setIntent(const loop::Intent &intent)
 {
     post([intent](loop::Engine &e) { e.setIntent(intent); });
@@ -345,32 +362,32 @@ void EngineController::setSink(Sink sink)
 
 void EngineController::setSimPaused(bool paused)
 {
-    post([paused](loop::Engine &e) { e.setSimPaused(paused); });
+    post([paused](loop::Engine &e) { e.simulator(loop::SimPause{paused}); });
 }
 
 void EngineController::stepSim()
 {
-    post([](loop::Engine &e) { e.stepSim(); });
+    post([](loop::Engine &e) { e.simulator(loop::SimStep{}); });
 }
 
 void EngineController::setSimSpeed(double factor)
 {
-    post([factor](loop::Engine &e) { e.setSimSpeed(factor); });
+    post([factor](loop::Engine &e) { e.simulator(loop::SimSpeed{factor}); });
 }
 
 void EngineController::placeRobot(RobotId robot, double x_m, double y_m, double orientation_rad)
 {
-    post([=](loop::Engine &e) { e.placeRobot(robot, x_m, y_m, orientation_rad); });
+    post([=](loop::Engine &e) { e.simulator(loop::SimPlaceRobot{robot, {x_m, y_m}, orientation_rad}); });
 }
 
 void EngineController::placeBall(double x_m, double y_m)
 {
-    post([=](loop::Engine &e) { e.placeBall(x_m, y_m); });
+    post([=](loop::Engine &e) { e.simulator(loop::SimPlaceBall{{x_m, y_m}, Eigen::Vector2d::Zero()}); });
 }
 
 void EngineController::resetSim()
 {
-    post([](loop::Engine &e) { e.resetSim(); });
+    post([](loop::Engine &e) { e.simulator(loop::SimReset{}); });
 }
 
 } // namespace ssl::app

@@ -83,6 +83,9 @@ public:
     loop::WorldSnapshotPtr latest() const { return m_latest; }
 
     void setIntent(const loop::Intent &intent);
+    // The team the station plays, for this engine and every one started after.
+    void setOurTeam(Team team);
+    Team ourTeam() const { return m_ourTeam; }
     void halt() { setIntent(loop::HaltIntent{}); }
     void stopGame() { setIntent(loop::StopIntent{}); }
     void resume() { setIntent(loop::ResumeIntent{}); }
@@ -123,6 +126,7 @@ private:
     std::shared_ptr<net::XBeeSerialLink> m_radio; // only read on the engine thread
     std::shared_ptr<net::LogPlayer> m_logPlayer;
     void setLogPlayer(std::shared_ptr<net::LogPlayer> player);
+    Team m_ourTeam = Team::Blue;
 };
 
 } // namespace ssl::app

@@ -21,6 +21,7 @@ struct Parser
                             "Command sink: simulator, none, grsim[:ADDR:PORT] (default 127.0.0.1:20011),\n"
                             "radio:PORT[@BAUD] (an XBee on a serial port).",
                             "SPEC"};
+    QCommandLineOption team{"team", "The team the station plays: blue or yellow (default: the last one).", "TEAM"};
     QCommandLineOption referee{"referee", "Follow the game controller (default group 224.5.23.1:10003)."};
     QCommandLineOption refereeAt{"referee-at", "Follow the game controller on this ADDR:PORT[@IFACE].", "ADDR:PORT"};
 
@@ -29,7 +30,7 @@ struct Parser
         p.setApplicationDescription(QStringLiteral("Opens the station's window on the given ports."));
         p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
         p.addHelpOption();
-        for (const QCommandLineOption *o : {&scenario, &source, &calib, &sink, &referee, &refereeAt})
+        for (const QCommandLineOption *o : {&scenario, &source, &calib, &sink, &team, &referee, &refereeAt})
             p.addOption(*o);
     }
 };
@@ -91,6 +92,11 @@ std::optional<GuiOptions> GuiOptions::parse(const QStringList &args, QString *er
     o.source = p.p.value(p.source);
     o.calibration = p.p.value(p.calib);
     o.sink = p.p.value(p.sink);
+    if (p.p.isSet(p.team)) {
+        o.team = parseTeam(p.p.value(p.team));
+        if (!o.team)
+            return fail(QStringLiteral("--team must be blue or yellow, not \"%1\"").arg(p.p.value(p.team)));
+    }
     o.referee = p.p.isSet(p.referee) || p.p.isSet(p.refereeAt);
     o.refereeEndpoint = p.p.value(p.refereeAt);
     for (const auto &[name, value] : {std::pair{QStringLiteral("--scenario"), o.scenario},

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/Team.h"
+
 #include <QString>
 #include <QStringList>
 
@@ -19,6 +21,7 @@ struct GuiOptions
     QString source;        // sim | sim-frames | camera:SPEC | ssl-vision[:ADDR:PORT] | log:FILE; empty: sim
     QString calibration;   // camera: source's calibration file
     QString sink;          // simulator | none | grsim[:ADDR:PORT] | radio:PORT[@BAUD]; empty: the source's default
+    std::optional<Team> team; // the team the station plays; unset: the last one
     bool referee = false;  // follow the game controller
     QString refereeEndpoint; // ADDR:PORT; empty: the league's 224.5.23.1:10003
 

@@ -139,10 +139,20 @@ bool MainWindow::openScenario(const QString &path, QString *error)
     return true;
 }
 
+void MainWindow::setOurTeam(Team team)
+{
+    if (m_teamBox)
+        setComboSilently(m_teamBox, static_cast<int>(team));
+    m_engine->setOurTeam(team);
+    if (m_formationPicker)
+        m_formationPicker->setTeam(team);
+    statusBar()->showMessage(tr("Playing %1: only %1 robots get commands").arg(teamName(team)), 5000);
+}
+
 void MainWindow::restart(const sim::Scenario &scenario)
 {
-    const auto source = m_sourceBox && m_sourceBox->currentIndex() == 1 ? EngineController::Source::SimCameras
-                                                                         : EngineController::Source::SimDetections;
+    const auto source = m_shownSource == SourceKind::SimCameras ? EngineController::Source::SimCameras
+                                                                 : EngineController::Source::SimDetections;
     try {
         m_engine->startSimulation(scenario, source);
     } catch (const std::exception &e) {
@@ -151,9 +161,14 @@ void MainWindow::restart(const sim::Scenario &scenario)
     }
     // The simulator comes with its radio; "none" stays none, and a grSim or
     // XBee sink (a live-source choice) falls back to the simulator's radio.
-    if (m_sinkBox && m_sinkBox->currentIndex() == 1)
+    if (m_shownSink == SinkKind::None)
         m_engine->setSink(EngineController::Sink::None);
     showSinkSpec(m_engine->sinkSpec());
+    // A scenario may say which team the station plays.
+    if (m_teamBox)
+        setComboSilently(m_teamBox, static_cast<int>(m_engine->ourTeam()));
+    if (m_formationPicker)
+        m_formationPicker->setTeam(m_engine->ourTeam());
     if (m_cameraBox) {
         m_cameraBox->clear();
         for (int id : m_engine->cameraIds())
@@ -163,21 +178,21 @@ void MainWindow::restart(const sim::Scenario &scenario)
         m_cameraTuning->setField(scenario.field);
 }
 
-void MainWindow::setComboSilently(QComboBox *box, int index)
+void MainWindow::setComboSilently(QComboBox *box, int data)
 {
     const QSignalBlocker block(box);
-    box->setCurrentIndex(index);
+    box->setCurrentIndex(box->findData(data));
 }
 
 void MainWindow::showSinkSpec(const QString &spec)
 {
-    const int index = spec == QLatin1String("simulator")     ? 0
-                      : spec == QLatin1String("none")        ? 1
-                      : spec.startsWith(QLatin1String("grsim")) ? 2
-                                                             : 3;
+    const SinkKind kind = spec == QLatin1String("simulator")        ? SinkKind::Simulator
+                          : spec == QLatin1String("none")           ? SinkKind::None
+                          : spec.startsWith(QLatin1String("grsim")) ? SinkKind::GrSim
+                                                                    : SinkKind::Radio;
     if (m_sinkBox)
-        setComboSilently(m_sinkBox, index);
-    m_sinkIndex = index;
+        setComboSilently(m_sinkBox, static_cast<int>(kind));
+    m_shownSink = kind;
 }
 
 bool MainWindow::startLiveSource(const QString &spec, const QString &calibration, QString *error)
@@ -196,13 +211,12 @@ bool MainWindow::startLiveSource(const QString &spec, const QString &calibration
     }
     showSinkSpec(sink);
     // The Source combo names what runs now, however it was chosen.
-    if (m_sourceBox) {
-        const int index = spec.startsWith(QLatin1String("camera:"))       ? 2
-                          : spec.startsWith(QLatin1String("ssl-vision")) ? 3
-                                                                         : 4;
-        setComboSilently(m_sourceBox, index);
-        m_sourceIndex = index;
-    }
+    const SourceKind kind = spec.startsWith(QLatin1String("camera:"))      ? SourceKind::Camera
+                            : spec.startsWith(QLatin1String("ssl-vision")) ? SourceKind::SslVision
+                                                                           : SourceKind::Log;
+    if (m_sourceBox)
+        setComboSilently(m_sourceBox, static_cast<int>(kind));
+    m_shownSource = kind;
     if (m_cameraBox)
         m_cameraBox->clear();
     return true;
@@ -223,19 +237,19 @@ bool MainWindow::selectSink(const QString &spec, QString *error)
     return true;
 }
 
-void MainWindow::selectSource(int index)
+void MainWindow::selectSource(SourceKind kind)
 {
-    if (m_sourceBox && m_sourceBox->currentIndex() != index) {
-        m_sourceBox->setCurrentIndex(index); // its signal restarts
+    if (m_sourceBox && m_sourceBox->currentData().toInt() != static_cast<int>(kind)) {
+        m_sourceBox->setCurrentIndex(m_sourceBox->findData(static_cast<int>(kind))); // its signal restarts
         return;
     }
-    if (index >= 2) {
+    if (kind != SourceKind::SimDetections && kind != SourceKind::SimCameras) {
         // Live and replayed sources: ask for the spec, then start; Cancel or
         // a bad spec leaves the combo (and the loop) as they were.
         QSettings settings;
         QString spec, calibration;
         bool ok = false;
-        if (index == 2) {
+        if (kind == SourceKind::Camera) {
             const QString camera = QInputDialog::getText(
                 this, tr("Camera"), tr("Camera: index, /dev/videoN, video file, image folder, pattern or URL"),
                 QLineEdit::Normal, settings.value(QStringLiteral("source/camera"), QStringLiteral("0")).toString(), &ok);
@@ -249,7 +263,7 @@ void MainWindow::selectSource(int index)
                 if (ok)
                     settings.setValue(QStringLiteral("source/calibration"), calibration);
             }
-        } else if (index == 3) {
+        } else if (kind == SourceKind::SslVision) {
             const QString address = QInputDialog::getText(
                 this, tr("SSL-Vision"), tr("Listen on ADDR:PORT (multicast group or unicast; grSim: port 10020)"),
                 QLineEdit::Normal,
@@ -267,13 +281,13 @@ void MainWindow::selectSource(int index)
                 settings.setValue(QStringLiteral("source/log"), file);
         }
         if (!ok || !startLiveSource(spec, calibration)) {
-            setComboSilently(m_sourceBox, m_sourceIndex);
+            setComboSilently(m_sourceBox, static_cast<int>(m_shownSource));
             return;
         }
-        m_sourceIndex = index;
+        m_shownSource = kind;
         return;
     }
-    m_sourceIndex = index;
+    m_shownSource = kind;
     const sim::Scenario scenario = m_engine->scenario();
     if (m_demo)
         startDemo();
@@ -334,10 +348,12 @@ QStringList MainWindow::apply(const GuiOptions &o)
     QString why;
     if (!o.scenario.isEmpty() && !openScenario(sim::ScenarioFile::resolve(o.scenario), &why))
         problems << tr("scenario \"%1\": %2").arg(o.scenario, why);
+    if (o.team)
+        setOurTeam(*o.team);
     if (o.source == QLatin1String("sim-frames"))
-        selectSource(1);
-    else if (o.source == QLatin1String("sim") && m_sourceIndex != 0)
-        selectSource(0);
+        selectSource(SourceKind::SimCameras);
+    else if (o.source == QLatin1String("sim") && m_shownSource != SourceKind::SimDetections)
+        selectSource(SourceKind::SimDetections);
     else if (!o.source.isEmpty() && !loop::PortFactory::isSimulatorSource(o.source) &&
              !startLiveSource(o.source, o.calibration, &why))
         problems << tr("source: %1").arg(why);
@@ -392,7 +408,7 @@ void MainWindow::buildFormationDock()
             return;
         std::vector<ai::FormationRobot> robots;
         for (const auto &r : m_engine->latest()->robots)
-            if (r.robot.team == Team::Blue && r.tracked)
+            if (r.robot.team == m_engine->latest()->ourTeam && r.tracked)
                 robots.push_back({r.robot.id, r.tracked->position_m});
         m_formationPicker->setRobots(robots);
     };
@@ -422,32 +438,12 @@ void MainWindow::buildFormationDock()
                 m_fieldView->setOverlays(std::move(overlays));
             });
     connect(m_formationPicker, &widgets::FormationPickerPanel::executeRequested, this, [this](const ai::FormationIntent &f) {
-        // Each robot follows its planned, collision-free trajectory with
-        // go-to-point (sampled every 50 ms; the engine interpolates).
-        constexpr double kSample_s = 0.05;
-        for (size_t i = 0; i < f.robotIds.size() && i < f.trajectories.size(); ++i) {
-            loop::TrajectoryIntent t;
-            t.robot = {Team::Blue, f.robotIds[i]};
-            const double end = f.trajectories[i].endTime();
-            for (double time = 0.0;; time += kSample_s) {
-                const double at = std::min(time, end);
-                t.times_s.push_back(at);
-                t.positions_m.push_back(f.trajectories[i].positionAt(at));
-                if (at >= end)
-                    break;
-            }
-            m_engine->setIntent(t);
-        }
+        // The engine solves and plans the request from the robots' tracked
+        // state when it arrives; progress comes back in the snapshots.
+        m_engine->setIntent(f);
         m_fieldView->setOverlays({});
-        m_formationRobots.clear();
-        for (int id : f.robotIds)
-            m_formationRobots.push_back({Team::Blue, id});
+        m_formationShown = ai::FormationExecution::State::None;
         m_formationInPlace = -1;
-        statusBar()->showMessage(tr("Formation %1 (%2): %3 robots, about %4 s")
-                                     .arg(QString::fromStdString(f.shape), QString::fromStdString(f.method))
-                                     .arg(f.robotIds.size())
-                                     .arg(f.timeToFormation, 0, 'f', 1),
-                                 8000);
     });
     // A custom shape is drawn on the field view: the picker's "Draw on field" toggles draw mode.
     connect(m_fieldView, &widgets::FieldView::drawnPointsChanged, m_formationPicker,
@@ -468,11 +464,7 @@ void MainWindow::buildFormationDock()
     addAction(draw);
     m_drawAction = draw;
     connect(m_formationPicker, &widgets::FormationPickerPanel::cancelRequested, this, [this] {
-        m_formationRobots.clear();
-        if (const auto s = m_engine->latest())
-            for (const auto &r : s->robots)
-                if (r.task == QLatin1String("trajectory"))
-                    m_engine->setIntent(loop::IdleIntent{r.robot});
+        m_engine->setIntent(loop::CancelFormationIntent{});
         m_fieldView->setOverlays({});
     });
 }
@@ -501,27 +493,36 @@ void MainWindow::buildToolbar()
 
     bar->addWidget(new QLabel(tr(" Source ")));
     m_sourceBox = new QComboBox;
-    m_sourceBox->addItems({tr("Simulator (detections)"), tr("Simulator (cameras + vision)"), tr("Camera…"),
-                           tr("SSL-Vision…"), tr("Log file…")});
+    // Items carry their SourceKind / SinkKind: nothing reads a choice from an index.
+    m_sourceBox->addItem(tr("Simulator (detections)"), static_cast<int>(SourceKind::SimDetections));
+    m_sourceBox->addItem(tr("Simulator (cameras + vision)"), static_cast<int>(SourceKind::SimCameras));
+    m_sourceBox->addItem(tr("Camera…"), static_cast<int>(SourceKind::Camera));
+    m_sourceBox->addItem(tr("SSL-Vision…"), static_cast<int>(SourceKind::SslVision));
+    m_sourceBox->addItem(tr("Log file…"), static_cast<int>(SourceKind::Log));
     m_sourceBox->setToolTip(tr("Detections straight from the simulator, or its rendered camera frames through "
                                "the vision pipeline (open View → Camera to tune the thresholds)"));
-    connect(m_sourceBox, qOverload<int>(&QComboBox::currentIndexChanged), this, &MainWindow::selectSource);
+    connect(m_sourceBox, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this] { selectSource(static_cast<SourceKind>(m_sourceBox->currentData().toInt())); });
     bar->addWidget(m_sourceBox);
     bar->addWidget(new QLabel(tr(" Sink ")));
     m_sinkBox = new QComboBox;
-    m_sinkBox->addItems({tr("Simulator radio"), tr("None"), tr("grSim…"), tr("Radio (XBee)…")});
-    connect(m_sinkBox, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
+    m_sinkBox->addItem(tr("Simulator radio"), static_cast<int>(SinkKind::Simulator));
+    m_sinkBox->addItem(tr("None"), static_cast<int>(SinkKind::None));
+    m_sinkBox->addItem(tr("grSim…"), static_cast<int>(SinkKind::GrSim));
+    m_sinkBox->addItem(tr("Radio (XBee)…"), static_cast<int>(SinkKind::Radio));
+    connect(m_sinkBox, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+        const auto kind = static_cast<SinkKind>(m_sinkBox->currentData().toInt());
         QSettings settings;
         bool ok = true;
-        QString spec = i == 0 ? QStringLiteral("simulator") : QStringLiteral("none");
-        if (i == 2) {
+        QString spec = kind == SinkKind::Simulator ? QStringLiteral("simulator") : QStringLiteral("none");
+        if (kind == SinkKind::GrSim) {
             const QString address = QInputDialog::getText(
                 this, tr("grSim"), tr("grSim command port ADDR:PORT"), QLineEdit::Normal,
                 settings.value(QStringLiteral("sink/grsim"), QStringLiteral("127.0.0.1:20011")).toString(), &ok);
             spec = QStringLiteral("grsim:") + address;
             if (ok)
                 settings.setValue(QStringLiteral("sink/grsim"), address);
-        } else if (i == 3) {
+        } else if (kind == SinkKind::Radio) {
             const QString port = QInputDialog::getText(
                 this, tr("Radio (XBee)"), tr("Serial port PORT[@BAUD]"), QLineEdit::Normal,
                 settings.value(QStringLiteral("sink/radio"), QStringLiteral("/dev/ttyUSB0@115200")).toString(), &ok);
@@ -530,12 +531,21 @@ void MainWindow::buildToolbar()
                 settings.setValue(QStringLiteral("sink/radio"), port);
         }
         if (!ok) {
-            setComboSilently(m_sinkBox, m_sinkIndex);
+            setComboSilently(m_sinkBox, static_cast<int>(m_shownSink));
             return;
         }
         selectSink(spec);
     });
     bar->addWidget(m_sinkBox);
+    bar->addWidget(new QLabel(tr(" Team ")));
+    m_teamBox = new QComboBox;
+    m_teamBox->addItem(tr("Blue"), static_cast<int>(Team::Blue));
+    m_teamBox->addItem(tr("Yellow"), static_cast<int>(Team::Yellow));
+    m_teamBox->setToolTip(tr("The team the station plays: only its robots are commanded; the other team is "
+                             "tracked and avoided"));
+    connect(m_teamBox, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this] { setOurTeam(static_cast<Team>(m_teamBox->currentData().toInt())); });
+    bar->addWidget(m_teamBox);
     m_refereeAction = bar->addAction(tr("Referee"));
     m_refereeAction->setCheckable(true);
     m_refereeAction->setToolTip(tr("Follow the game controller (HALT, STOP, restarts) on the referee multicast "
@@ -627,26 +637,46 @@ void MainWindow::buildStatusBar()
         statusBar()->addPermanentWidget(l);
 }
 
+void MainWindow::showFormationProgress(const ai::FormationExecution::Status &f)
+{
+    using State = ai::FormationExecution::State;
+    if (f.state == m_formationShown && f.arrived == m_formationInPlace)
+        return;
+    const bool news = f.state != m_formationShown;
+    m_formationShown = f.state;
+    m_formationInPlace = f.arrived;
+    const int n = static_cast<int>(f.robots.size());
+    const QString what = tr("Formation %1 (%2)").arg(ai::formationKindName(f.kind), QString::fromStdString(f.method));
+    switch (f.state) {
+    case State::Executing:
+        statusBar()->showMessage(tr("%1: %2 of %3 robots in place, about %4 s")
+                                     .arg(what)
+                                     .arg(f.arrived)
+                                     .arg(n)
+                                     .arg(f.timeToFormation_s, 0, 'f', 1));
+        break;
+    case State::Done:
+        if (news)
+            statusBar()->showMessage(tr("%1 formed: %2 robots in place").arg(what).arg(n), 10000);
+        break;
+    case State::Failed:
+        if (news)
+            statusBar()->showMessage(tr("%1 not executed: %2").arg(what, QString::fromStdString(f.error)), 10000);
+        break;
+    case State::Cancelled:
+        if (news)
+            statusBar()->showMessage(tr("%1 cancelled").arg(what), 5000);
+        break;
+    case State::None:
+        break;
+    }
+}
+
 void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
 {
     m_fieldView->setSnapshot(s);
     m_robotStatus->setSnapshot(s);
-    if (!m_formationRobots.empty()) {
-        // Formation progress: robots at the end of their trajectory.
-        int inPlace = 0;
-        for (RobotId id : m_formationRobots)
-            if (const auto *r = s->robot(id); r && r->arrived && r->task == QLatin1String("trajectory"))
-                ++inPlace;
-        if (inPlace != m_formationInPlace) {
-            m_formationInPlace = inPlace;
-            const int n = static_cast<int>(m_formationRobots.size());
-            statusBar()->showMessage(inPlace == n ? tr("Formation formed: %1 robots in place").arg(n)
-                                                  : tr("Forming: %1 of %2 robots in place").arg(inPlace).arg(n),
-                                     inPlace == n ? 10000 : 0);
-            if (inPlace == n)
-                m_formationRobots.clear();
-        }
-    }
+    showFormationProgress(s->formation);
     m_modeLabel->setText(s->mode == loop::GameMode::Halted    ? tr("<b style='color:#d22'>HALTED</b>")
                          : s->mode == loop::GameMode::Stopped ? tr("<b style='color:#b80'>STOP</b>")
                                                               : tr("running"));

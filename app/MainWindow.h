@@ -48,7 +48,12 @@ public:
     QLabel *refereeStatusLabel() const { return m_refereeLabel; }
     // Restarts the loop on the current scenario with the simulator's
     // detections (0) or its cameras + vision (1).
-    void selectSource(int index);
+    // The toolbar's choices; combo items carry these as their data.
+    enum class SourceKind { SimDetections, SimCameras, Camera, SslVision, Log };
+    enum class SinkKind { Simulator, None, GrSim, Radio };
+    void selectSource(SourceKind kind);
+    // The team the station plays (toolbar, --team, scenario).
+    void setOurTeam(Team team);
     // `ssl-station gui …`: scenario, source, sink and referee in that order.
     // Returns what could not be done (each also shown in the status bar);
     // what failed keeps the window on what it had.
@@ -75,6 +80,7 @@ private:
     void buildToolbar();
     void buildStatusBar();
     void onSnapshot(const loop::WorldSnapshotPtr &snapshot);
+    void showFormationProgress(const ai::FormationExecution::Status &formation);
     void buildCameraDock();
     void buildFormationDock();
     void buildLogDock();
@@ -94,10 +100,12 @@ private:
     QDockWidget *m_logDock = nullptr;
     QAction *m_drawAction = nullptr;
     bool m_demo = false;
-    std::vector<RobotId> m_formationRobots; // executing a formation: progress in the status bar
+    // The engine's formation progress, as last shown in the status bar.
+    ai::FormationExecution::State m_formationShown = ai::FormationExecution::State::None;
     int m_formationInPlace = -1;
     QComboBox *m_sourceBox = nullptr;
     QComboBox *m_sinkBox = nullptr;
+    QComboBox *m_teamBox = nullptr;
     QAction *m_pauseAction = nullptr;
     QDoubleSpinBox *m_speedBox = nullptr;
     QLabel *m_rateLabel = nullptr;
@@ -108,9 +116,10 @@ private:
     QLabel *m_inputLabel = nullptr; // network inputs: accepted / rejected datagrams
 
     QAction *m_refereeAction = nullptr;
-    int m_sourceIndex = 0; // what the Source combo showed before the last choice
-    int m_sinkIndex = 0;
-    void setComboSilently(QComboBox *box, int index);
+    SourceKind m_shownSource = SourceKind::SimDetections; // what the Source combo showed before the last choice
+    SinkKind m_shownSink = SinkKind::Simulator;
+    // Selects the item whose data is `data`, without its signal.
+    void setComboSilently(QComboBox *box, int data);
     void showSinkSpec(const QString &spec);
 };
 

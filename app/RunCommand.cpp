@@ -113,7 +113,7 @@ const char *modeName(loop::GameMode m)
 // report is what came in and what went out.
 int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::PortFactory::SourceOptions &options,
             const std::optional<QString> &refereeSpec, const std::vector<Goal> &goals, double duration, bool json,
-            QTextStream &out, QTextStream &err)
+            const loop::EngineConfig &config, QTextStream &out, QTextStream &err)
 {
     QString error;
     const auto source = loop::PortFactory::createSource(sourceSpec, options, &error);
@@ -134,7 +134,7 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
             return 2;
         }
     }
-    loop::Engine engine;
+    loop::Engine engine(config);
     loop::PortFactory::attach(engine, *source);
     engine.setSink(sink->sink);
     engine.setReferee(referee);
@@ -156,7 +156,7 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
     if (snap) {
         for (const auto &r : snap->robots) {
             QJsonObject o{{"team", teamName(r.robot.team)}, {"id", r.robot.id}, {"commands_sent", double(r.commandsSent)},
-                          {"telemetry_received", double(r.telemetryReceived)}, {"task", r.task}};
+                          {"telemetry_received", double(r.telemetryReceived)}, {"task", loop::taskName(r.task)}};
             commands += r.commandsSent;
             if (r.tracked) {
                 o.insert("x_m", r.tracked->position_m.x());
@@ -247,7 +247,9 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         {"calib", "Camera calibration file (camera sources).", "FILE"},
         {"thresholds", "Colour thresholds file (camera sources; default: the built-in one).", "FILE"},
         {"referee", "Listen to the game controller on ADDR:PORT (e.g. 224.5.23.1:10003).", "ADDR:PORT"},
-        {"goto", "Goals, e.g. \"blue0:1,0.5,90;blue1:-1,0\".", "GOALS"},
+        {"team", "The team the station plays: blue or yellow (default: the scenario's, else blue).\n"
+                 "Only its robots get commands; the other team is tracked and avoided.", "TEAM"},
+        {"goto", "Goals, e.g. \"blue0:1,0.5,90;blue1:-1,0\" (our team's robots only).", "GOALS"},
         {"duration", "Simulated time, s (default 5).", "S", "5"},
         {"seed", "Override the scenario's seed.", "N"},
         {"vision-latency-ms", "Capture → detection delay of the simulated vision (e.g. 150 as in the thesis).", "MS"},
@@ -274,6 +276,22 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     QString error;
     if (p.isSet("goto") && !parseGoals(p.value("goto"), goals, error))
         return usage(error);
+    std::optional<Team> team;
+    if (p.isSet("team")) {
+        team = parseTeam(p.value("team"));
+        if (!team)
+            return usage(QStringLiteral("--team must be blue or yellow, not \"%1\"").arg(p.value("team")));
+    }
+    const auto checkGoals = [&](Team ours) -> QString {
+        for (const Goal &g : goals)
+            if (g.robot.team != ours)
+                return QStringLiteral("--goto: %1%2 is not ours (the station plays %3; --team %1 to play %1)")
+                    .arg(teamName(g.robot.team))
+                    .arg(g.robot.id)
+                    .arg(teamName(ours));
+        return {};
+    };
+    loop::EngineConfig config;
     const bool simulated = loop::PortFactory::isSimulatorSource(source);
     const QString sinkSpec = p.isSet("sink") ? p.value("sink") : simulated ? QStringLiteral("simulator") : QStringLiteral("none");
     const std::optional<QString> refereeSpec = p.isSet("referee") ? std::optional<QString>(p.value("referee")) : std::nullopt;
@@ -281,7 +299,10 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         loop::PortFactory::SourceOptions options;
         options.calibrationPath = p.value("calib");
         options.thresholdsPath = p.value("thresholds");
-        return runLive(source, sinkSpec, options, refereeSpec, goals, duration, p.isSet("json"), out, err);
+        config.ourTeam = team.value_or(Team::Blue);
+        if (const QString bad = checkGoals(config.ourTeam); !bad.isEmpty())
+            return usage(bad);
+        return runLive(source, sinkSpec, options, refereeSpec, goals, duration, p.isSet("json"), config, out, err);
     }
     if (sinkSpec != QLatin1String("simulator") && sinkSpec != QLatin1String("none"))
         return usage(QStringLiteral("--sink: with the simulator as the source, the sink is simulator or none"));
@@ -306,6 +327,10 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
             return usage(QStringLiteral("--vision-latency-ms must be in [0, 1000]"));
         scenario.vision.latency_s = ms * 1e-3;
     }
+    config.ourTeam = team.value_or(scenario.ourTeam.value_or(Team::Blue));
+    config.ourSide = scenario.ourSide.value_or(config.ourSide);
+    if (const QString bad = checkGoals(config.ourTeam); !bad.isEmpty())
+        return usage(bad);
     for (const Goal &g : goals) {
         bool known = false;
         for (const auto &r : scenario.robots)
@@ -321,7 +346,7 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     options.rig.width_px = 780;
     options.rig.height_px = 580;
     auto session = std::make_shared<sim::SimulationSession>(scenario, options);
-    loop::Engine engine;
+    loop::Engine engine(config);
     engine.useSimulation(session);
     if (sinkSpec == QLatin1String("none"))
         engine.setSink(nullptr);

@@ -1,5 +1,7 @@
 #include "loop/CommandPredictor.h"
 
+#include "core/Angle.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -52,7 +54,7 @@ tracking::TrackedWorld CommandPredictor::predict(const tracking::TrackedWorld &t
         }
         r.position_m = p;
         r.velocity_mps = v;
-        r.orientation_rad = std::remainder(theta, 2.0 * 3.14159265358979323846);
+        r.orientation_rad = wrapAngle(theta);
         r.angularVelocity_radps = w;
     }
     return out;

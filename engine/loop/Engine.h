@@ -1,18 +1,21 @@
 #pragma once
 
-#include "motion/BallKeepOut.h"
-#include "motion/CollisionGuard.h"
-#include "motion/OmniKinematics.h"
 #include "core/CommandSink.h"
 #include "core/DetectionSource.h"
-#include "loop/CommandPredictor.h"
+#include "core/FieldGeometry.h"
+#include "core/SimulatorControl.h"
 #include "loop/EngineConfig.h"
 #include "loop/Intent.h"
 #include "loop/LatencyStats.h"
-#include "loop/RobotTask.h"
+#include "loop/MotionStage.h"
+#include "loop/OutputStage.h"
+#include "loop/SafetyStage.h"
+#include "loop/SimulatorRequest.h"
+#include "loop/SnapshotBuilder.h"
+#include "loop/StrategyStage.h"
 #include "loop/WorldSnapshot.h"
-#include "tracking/Tracker.h"
-#include "core/FieldGeometry.h"
+#include "loop/WorldStage.h"
+#include "net/RadioLinkBook.h"
 #include "net/RefereeState.h"
 
 #include <QElapsedTimer>
@@ -20,7 +23,6 @@
 
 #include <deque>
 #include <functional>
-#include <tuple>
 #include <map>
 #include <memory>
 
@@ -35,8 +37,13 @@ class RefereeReceiver;
 
 namespace ssl::loop {
 
-// The match loop: DetectionSource → Tracker → robot tasks (go-to-point …) →
-// CommandSink, once per camera frame. It lives on the thread EngineController
+// The match loop, once per camera frame, for our team (EngineConfig::ourTeam):
+// DetectionSource → 1 World (tracker, latency prediction) → 2 Strategy (what
+// each of our robots should do) → 3 Motion (skills → field-frame velocity)
+// → 4 Safety (STOP, collision guard, field boundary) → 5 Output (robot frame,
+// wheel mixing) → CommandSink → 6 Snapshot. Each stage is a class with
+// plain-value input and output; each is timed in the snapshot. The other
+// team is tracked and avoided, never commanded. It lives on the thread EngineController
 // gives it and is driven either by its own timer against the wall clock
 // (start()) or, for tests and headless runs, on virtual time (runFor()).
 //
@@ -92,9 +99,10 @@ public:
     void cycle();
 
     WorldSnapshotPtr snapshot() const { return m_latest; }
-    const tracking::Tracker &tracker() const { return m_tracker; }
+    const tracking::Tracker &tracker() const { return m_world.tracker(); }
     const EngineConfig &config() const { return m_config; }
-    GameMode mode() const { return m_mode; }
+    GameMode mode() const { return m_strategy.mode(); }
+    const SimulatorControl *simulatorControl() const { return m_simControl; }
     double now() const;
 
 public Q_SLOTS:
@@ -102,68 +110,54 @@ public Q_SLOTS:
     void stop();
     void setIntent(const ssl::loop::Intent &intent);
     void setConfig(const ssl::loop::EngineConfig &config);
-    // Simulator controls (ignored without a simulation).
-    void setSimPaused(bool paused);
-    void stepSim();
-    void setSimSpeed(double factor);
-    void placeRobot(ssl::RobotId robot, double x_m, double y_m, double orientation_rad);
-    void placeBall(double x_m, double y_m);
-    void resetSim();
+    // The window's simulator controls, for whichever simulator is attached
+    // (the built-in one, or an external one whose sink can place robots);
+    // a request the simulator cannot do gives a message.
+    void simulator(const ssl::loop::SimulatorRequest &request);
 
 Q_SIGNALS:
     void snapshotReady(ssl::loop::WorldSnapshotPtr snapshot);
     void message(const QString &text); // for the status bar / log
 
 private:
-    struct RadioBook
-    {
-        std::optional<RobotTelemetry> telemetry;
-        std::uint64_t sent = 0;
-        std::uint64_t received = 0;
-        std::optional<std::uint16_t> lastRxOk;
-        std::uint64_t rxOk = 0; // the robot's good-frame count, unwrapped
-        // (time, sent, rxOk) at recent reports: loss over the last second.
-        std::deque<std::tuple<double, std::uint64_t, std::uint64_t>> window;
-        double loss = std::numeric_limits<double>::quiet_NaN();
-    };
-
     void onTimer();
     void process(std::vector<DetectionFrame> frames, double takenAt, qint64 wallStart_ns);
-    void absorbTelemetry();
+    void publishBetweenFrames(double takenAt);
     void sendHalt();
-    void guardCollisions(const tracking::TrackedWorld &predicted);
     motion::BallKeepOut::Params ballKeepOutParams() const;
-    void keepOutOfBall(const motion::BallKeepOut &keepOut, const tracking::TrackedWorld &predicted,
-                       const motion::MotionLimits &limits);
     void publish(WorldSnapshot snapshot);
+    void fillCommon(WorldSnapshot &s) const;
     void fillInputStats(WorldSnapshot &s) const;
-    RobotTask &task(RobotId robot);
-    std::vector<RobotId> knownRobots(const tracking::TrackedWorld &world) const;
-    RobotCommand finish(RobotCommand command) const;
+    void reportRefusal(const QString &why);
 
     EngineConfig m_config;
-    motion::OmniKinematics m_kinematics;
-    motion::CollisionGuard m_guard;
+    WorldStage m_world;
+    StrategyStage m_strategy;
+    MotionStage m_motion;
+    SafetyStage m_safety;
+    OutputStage m_output;
+    SnapshotBuilder m_snapshots;
+    net::RadioLinkBook m_radio;
+
     std::shared_ptr<sim::SimulationSession> m_session;
     std::shared_ptr<DetectionSource> m_source;
     std::shared_ptr<CommandSink> m_sink;
-    tracking::Tracker m_tracker;
-    CommandPredictor m_predictor;
-    std::map<RobotId, RobotTask> m_tasks;
-    std::map<RobotId, RadioBook> m_radio;
-    std::map<RobotId, RobotTask::Output> m_lastOutputs;
-    GameMode m_mode = GameMode::Running;
+    SimulatorControl *m_simControl = nullptr; // the session, or the sink if it can place robots
+
+    // The last frame's stages, for the next frame and the snapshots between frames.
+    std::optional<World> m_lastWorld;
+    std::vector<MotionCommand> m_lastMotion;
+    std::vector<RobotCommand> m_lastCommands;
+    std::map<RobotId, bool> m_arrived;
 
     QTimer *m_timer = nullptr;
     QElapsedTimer m_wall;
     qint64 m_lastTick_ns = 0;
     qint64 m_lastPublish_ns = 0;
-    double m_lastCycleTime = -1.0;
+    double m_lastSnapshot_us = 0.0;
     std::uint64_t m_cycle = 0;
     bool m_virtualTime = false; // inside runFor(): latency on the simulation clock only, so runs are deterministic
-    std::uint64_t m_framesUsed = 0;
     std::uint64_t m_framesDropped = 0;
-    std::deque<double> m_frameTimes; // engine clock of recent frames, for the rate
     std::deque<Eigen::Vector2d> m_ballTrail;
     LatencyStats m_latency;
     LatencyStats m_loopTime;

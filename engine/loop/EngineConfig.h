@@ -1,6 +1,8 @@
 #pragma once
 
 #include "motion/MotionLimits.h"
+#include "core/FieldSide.h"
+#include "core/RobotSpec.h"
 #include "core/Team.h"
 #include "tracking/TrackerConfig.h"
 
@@ -10,6 +12,13 @@ namespace ssl::loop {
 
 struct EngineConfig
 {
+    // The team the station plays: only its robots get tasks and commands;
+    // the other team is tracked and treated as obstacles.
+    Team ourTeam = Team::Blue;
+    // Our goal's half until the referee says (blue_team_on_positive_half).
+    FieldSide ourSide = FieldSide::Negative;
+    // Our robots' body (radius for the keep-out, the guard and the boundary).
+    RobotSpec robot;
     tracking::TrackerConfig tracker;
     motion::MotionLimits limits;
     // SSL rules: under STOP no robot may exceed 1.5 m/s.
@@ -17,7 +26,6 @@ struct EngineConfig
     // … and every robot at least this far from the ball (its body: the centre
     // keeps robotRadius_m + stopBallMargin_m more; see motion::BallKeepOut).
     double stopBallDistance_m = 0.5;
-    double robotRadius_m = 0.09;
     double stopBallMargin_m = 0.05; // tracking error, latency, firmware overshoot
     // Time from a command leaving the sink to the wheels acting on it (radio
     // one way + firmware period), added to the measured capture→send latency

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ai/formation/FormationIntent.h"
+#include "core/GameMode.h"
 #include "core/Team.h"
 
 #include <Eigen/Core>
@@ -71,9 +73,14 @@ struct IdleIntent
     RobotId robot;
 };
 
-using Intent = std::variant<HaltIntent, StopIntent, ResumeIntent, GoToIntent, PatrolIntent, TrajectoryIntent,
-                            ManualDriveIntent, IdleIntent>;
+// Formations (ai::FormationIntent, ai::CancelFormationIntent) are planned by
+// the engine from the robots' tracked state when it receives them.
+using FormationIntent = ai::FormationIntent;
+using CancelFormationIntent = ai::CancelFormationIntent;
 
-enum class GameMode { Running, Stopped, Halted };
+using Intent = std::variant<HaltIntent, StopIntent, ResumeIntent, GoToIntent, PatrolIntent, TrajectoryIntent,
+                            ManualDriveIntent, IdleIntent, FormationIntent, CancelFormationIntent>;
+
+using GameMode = ssl::GameMode;
 
 } // namespace ssl::loop

@@ -4,7 +4,10 @@
 #include "core/FieldGeometry.h"
 #include "core/RobotCommand.h"
 #include "core/RobotTelemetry.h"
+#include "ai/formation/FormationExecution.h"
+#include "core/FieldSide.h"
 #include "loop/Intent.h"
+#include "loop/TaskKind.h"
 #include "net/InputStats.h"
 #include "net/RefereeState.h"
 #include "sim/WorldTruth.h"
@@ -29,7 +32,7 @@ struct RobotStatus
     RobotId robot;
     std::optional<tracking::TrackedRobot> tracked; // unset: not tracked (never seen, or dropped)
     // Task.
-    QString task;                        // "idle", "go to", "patrol", "trajectory", "manual"
+    TaskKind task = TaskKind::Idle;      // taskName(task) for display
     std::optional<Pose> target;
     std::vector<Eigen::Vector2d> path;   // planned positions ahead (patrol waypoints, trajectory samples)
     bool arrived = false;
@@ -49,12 +52,17 @@ struct RobotStatus
     std::uint64_t telemetryReceived = 0;
 };
 
+// Wall-clock time of each stage in the last frame (engine/loop: World →
+// Strategy → Motion → Safety → Output, then the snapshot).
 struct StageTimings
 {
-    double source_us = 0.0;
-    double tracking_us = 0.0;
-    double ai_us = 0.0;
-    double sink_us = 0.0;
+    double source_us = 0.0;   // taking the frames (and, for live sources, decoding)
+    double world_us = 0.0;    // tracker + latency prediction
+    double strategy_us = 0.0;
+    double motion_us = 0.0;
+    double safety_us = 0.0;
+    double output_us = 0.0;   // robot frame, wheel mixing, the sink
+    double snapshot_us = 0.0; // building the previous frame's snapshot
     double total_us = 0.0;
 };
 
@@ -74,6 +82,8 @@ struct WorldSnapshot
     std::uint64_t cycle = 0;
     double time_s = 0.0;             // engine clock (simulation time when simulating)
     GameMode mode = GameMode::Running;
+    Team ourTeam = Team::Blue;           // the team the station plays; only its robots are commanded
+    FieldSide ourSide = FieldSide::Negative; // the half our goal is on
     QString sourceName;
     QString sinkName;
     FieldGeometry field;
@@ -82,7 +92,8 @@ struct WorldSnapshot
     tracking::TrackedWorld tracked;         // at the latest capture time
     tracking::TrackedWorld predicted;       // at the moment this cycle's commands take effect
     double predictionHorizon_s = 0.0;
-    std::vector<RobotStatus> robots;        // every robot tracked, tasked or reporting, by id
+    std::vector<RobotStatus> robots;        // our robots: tracked, tasked or reporting, by id
+    ai::FormationExecution::Status formation; // the formation being executed (state None: none)
     std::vector<Eigen::Vector2d> ballTrail; // oldest first
 
     StageTimings timings;

@@ -1,5 +1,7 @@
 #include "motion/BallKeepOut.h"
 
+#include "core/Angle.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,10 +19,6 @@ constexpr double kOnCircle_m = 1e-9;
 // Within this of π the goal counts as "straight behind the ball".
 constexpr double kBehind_rad = 0.05; // ≈ 3°: tracking noise must not make a robot start left, then right
 
-double wrapAngle(double a)
-{
-    return std::remainder(a, 2.0 * kPi);
-}
 
 Eigen::Vector2d onCircle(const Eigen::Vector2d &centre, double radius, double angle)
 {

@@ -1,5 +1,7 @@
 #include "motion/GoToPoint.h"
 
+#include "core/Angle.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,17 +13,12 @@ constexpr double kPi = 3.14159265358979323846;
 
 double GoToPoint::wrapAngle(double a)
 {
-    a = std::fmod(a + kPi, 2.0 * kPi);
-    if (a < 0.0)
-        a += 2.0 * kPi;
-    return a - kPi;
+    return ssl::wrapAngle(a);
 }
 
 Eigen::Vector2d GoToPoint::toRobotFrame(const Eigen::Vector2d &field, double orientation_rad)
 {
-    const double c = std::cos(orientation_rad);
-    const double s = std::sin(orientation_rad);
-    return {c * field.x() + s * field.y(), -s * field.x() + c * field.y()}; // eq. 5.10
+    return ssl::toRobotFrame(field, orientation_rad); // eq. 5.10
 }
 
 Eigen::Vector2d GoToPoint::thesisVelocity(const Eigen::Vector2d &robot_m, double orientation_rad,

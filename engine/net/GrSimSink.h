@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/CommandSink.h"
+#include "core/SimulatorControl.h"
 #include "net/UdpEndpoint.h"
 
 #include <Eigen/Core>
@@ -23,7 +24,7 @@ namespace ssl::net {
 // Kick speed straight (kickspeedx) or as a 45° chip (x and z components);
 // spinner on while the dribbler turns. Replacement packets place robots and
 // the ball. grSim has no telemetry on this port: takeTelemetry() is empty.
-class GrSimSink : public QObject, public CommandSink
+class GrSimSink : public QObject, public CommandSink, public SimulatorControl
 {
     Q_OBJECT
 public:
@@ -49,6 +50,17 @@ public:
     // Replacement: positions in field metres, orientation in rad (grSim wants degrees).
     bool placeRobot(RobotId robot, const Eigen::Vector2d &position_m, double orientation_rad, bool turnOn = true);
     bool placeBall(const Eigen::Vector2d &position_m, const Eigen::Vector2d &velocity_mps = Eigen::Vector2d::Zero());
+
+    // SimulatorControl: grSim's replacement packets place robots and the ball.
+    unsigned simulatorCapabilities() const override { return PlaceRobot | PlaceBall; }
+    bool placeSimulatedRobot(RobotId robot, const Eigen::Vector2d &position_m, double orientation_rad) override
+    {
+        return placeRobot(robot, position_m, orientation_rad);
+    }
+    bool placeSimulatedBall(const Eigen::Vector2d &position_m, const Eigen::Vector2d &velocity_mps) override
+    {
+        return placeBall(position_m, velocity_mps);
+    }
 
     std::uint64_t packetsSent() const { return m_sent; }
     std::uint64_t sendErrors() const { return m_errors; }

@@ -1,6 +1,8 @@
 #pragma once
 
 #include "core/FieldGeometry.h"
+#include "core/FieldSide.h"
+#include "core/Team.h"
 #include "sim/DetectionSimulator.h"
 #include "sim/RadioLinkModel.h"
 #include "sim/RobotPhysicsParams.h"
@@ -39,6 +41,10 @@ struct Scenario
     DetectionNoise vision;
     double wheelResponseDelay_s = 0.0; // the 25 ms of thesis Fig. 3.6, if wanted
     RobotPhysicsParams body;           // mass, inertia, tyres of every robot
+    // The team the station plays in this scenario and the half its goal is
+    // on (unset: the station's own setting).
+    std::optional<Team> ourTeam;
+    std::optional<FieldSide> ourSide;
 
     // A fresh world in this starting state.
     std::unique_ptr<WorldSimulator> instantiate() const;

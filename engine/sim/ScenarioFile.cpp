@@ -38,7 +38,7 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
     QJsonObject root;
     if (!StrictJsonFile::header(in, text, root, kFormat, kVersion,
                                 {"format", "version", "name", "description", "field", "seed", "robots", "ball", "radio",
-                                 "vision", "wheels", "robot"}))
+                                 "vision", "wheels", "robot", "our_team", "our_side"}))
         return {std::nullopt, in.error()};
 
     Scenario s;
@@ -50,6 +50,21 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
     if (in.ok() && !known)
         in.fail("field", QStringLiteral("unknown field \"%1\" (thesis, division-b, division-a)").arg(fieldName));
     s.seed = static_cast<std::uint64_t>(in.integer(root, {}, "seed", 0, 2147483647));
+    if (root.contains("our_team")) {
+        const QString team = in.string(root, {}, "our_team");
+        s.ourTeam = parseTeam(team);
+        if (in.ok() && !s.ourTeam)
+            in.fail("our_team", QStringLiteral("must be \"blue\" or \"yellow\", not \"%1\"").arg(team));
+    }
+    if (root.contains("our_side")) {
+        const QString side = in.string(root, {}, "our_side");
+        if (side == QLatin1String("negative"))
+            s.ourSide = FieldSide::Negative;
+        else if (side == QLatin1String("positive"))
+            s.ourSide = FieldSide::Positive;
+        else if (in.ok())
+            in.fail("our_side", QStringLiteral("must be \"negative\" or \"positive\" (the half of our goal), not \"%1\"").arg(side));
+    }
 
     const QJsonValue robots = root.value("robots");
     if (in.ok() && !robots.isArray())

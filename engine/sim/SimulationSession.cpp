@@ -125,6 +125,12 @@ std::vector<CameraFrame> SimulationSession::takeCameraFrames()
     return out;
 }
 
+void SimulationSession::stepSimulator()
+{
+    pause();
+    advance(1.0 / frameRate());
+}
+
 void SimulationSession::sendCommands(const std::vector<RobotCommand> &commands)
 {
     for (const RobotCommand &c : commands) {

@@ -2,6 +2,7 @@
 
 #include "core/CommandSink.h"
 #include "core/DetectionSource.h"
+#include "core/SimulatorControl.h"
 #include "net/XBeeStationCodec.h"
 #include "sim/DetectionSimulator.h"
 #include "sim/Scenario.h"
@@ -24,7 +25,7 @@ namespace ssl::sim {
 // advance() runs as fast as the CPU allows; advanceWallClock() paces it to
 // real time × speed factor and honours pause. Controls for the GUI and tests:
 // pause, single step, speed factor, place robot/ball, reset to the scenario.
-class SimulationSession : public DetectionSource, public CommandSink
+class SimulationSession : public DetectionSource, public CommandSink, public SimulatorControl
 {
 public:
     enum class Output { Detections, CameraFrames, Both };
@@ -72,6 +73,25 @@ public:
     QString sinkName() const override { return QStringLiteral("simulator radio"); }
     void sendCommands(const std::vector<RobotCommand> &commands) override;
     std::vector<RobotTelemetry> takeTelemetry() override;
+
+    // SimulatorControl: everything.
+    unsigned simulatorCapabilities() const override { return Pause | Step | Speed | PlaceRobot | PlaceBall | Reset; }
+    void setSimulatorPaused(bool p) override { p ? pause() : resume(); }
+    bool simulatorPaused() const override { return paused(); }
+    void stepSimulator() override;
+    void setSimulatorSpeed(double factor) override { setSpeedFactor(factor); }
+    double simulatorSpeed() const override { return speedFactor(); }
+    bool placeSimulatedRobot(RobotId robot, const Eigen::Vector2d &position_m, double orientation_rad) override
+    {
+        placeRobot(robot, position_m, orientation_rad);
+        return true;
+    }
+    bool placeSimulatedBall(const Eigen::Vector2d &position_m, const Eigen::Vector2d &velocity_mps) override
+    {
+        placeBall(position_m, velocity_mps);
+        return true;
+    }
+    void resetSimulator() override { reset(); }
     const net::XBeeStationCodec &radioCodec() const { return m_codec; }
 
 private:

@@ -186,7 +186,7 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(player->position_s() > 2.5, 5000);
 
         // Back to the simulator: no log, no dock.
-        w.selectSource(0);
+        w.selectSource(ssl::app::MainWindow::SourceKind::SimDetections);
         QCOMPARE(w.engine()->sourceSpec(), QStringLiteral("sim"));
         QVERIFY(!w.engine()->logPlayer());
         QVERIFY(!w.logPlayer()->player());

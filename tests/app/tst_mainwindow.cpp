@@ -57,7 +57,7 @@ private Q_SLOTS:
         app::MainWindow w;
         w.resize(1600, 1000);
         w.show();
-        w.selectSource(1);
+        w.selectSource(ssl::app::MainWindow::SourceKind::SimCameras);
         QTRY_COMPARE_WITH_TIMEOUT(w.engine()->source(), app::EngineController::Source::SimCameras, 3000);
         QCOMPARE(w.engine()->cameraIds().size(), size_t(2));
         auto *camera = w.findChild<QDockWidget *>(QStringLiteral("cameraDock"));

@@ -42,7 +42,7 @@ private Q_SLOTS:
         QCOMPARE(w.engine()->sinkSpec(), QStringLiteral("grsim:127.0.0.1:%1").arg(port));
         QTRY_VERIFY_WITH_TIMEOUT(w.engine()->latest() && !w.engine()->latest()->simulated, 5000);
         // Back to the simulator: its radio again.
-        w.selectSource(0);
+        w.selectSource(ssl::app::MainWindow::SourceKind::SimDetections);
         QCOMPARE(w.engine()->sourceSpec(), QStringLiteral("sim"));
         QCOMPARE(w.engine()->sinkSpec(), QStringLiteral("simulator"));
     }

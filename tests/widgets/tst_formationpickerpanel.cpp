@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <numeric>
 
+using namespace ssl;
 using namespace ssl::widgets;
 using namespace ssl::ai;
 
@@ -104,12 +105,18 @@ private Q_SLOTS:
         QCOMPARE(executed.count(), 1);
         const auto intent = executed.first().first().value<FormationIntent>();
         QCOMPARE(intent.method, std::string("optimal_spaced"));
-        QCOMPARE(intent.shape, std::string("circle"));
-        QCOMPARE(intent.robotIds.size(), size_t(5));
-        QCOMPARE(intent.trajectories.size(), size_t(5));
+        // The request, not a plan: the engine plans it from the tracked state.
+        QVERIFY(intent.kind == FormationKind::Circle);
+        QCOMPARE(intent.robots.size(), size_t(5));
+        for (size_t i = 0; i < 5; ++i)
+            QVERIFY(intent.robots[i] == (RobotId{Team::Blue, thesisRobots()[i].id}));
+        // The preview it was checked against is the engine's own function on the panel's positions.
+        const FormationPreview *chosen = find(m_panel->previews(), "optimal_spaced");
+        QVERIFY(chosen && chosen->plan.collisionFree);
+        QCOMPARE(chosen->plan.trajectories.size(), size_t(5));
         for (size_t i = 0; i < 5; ++i) {
-            QVERIFY((intent.trajectories[i].positionAt(0) - thesisRobots()[i].position_m).norm() < 1e-12);
-            QVERIFY((intent.trajectories[i].positionAt(intent.timeToFormation) - intent.targets[i]).norm() < 1e-9);
+            QVERIFY((chosen->plan.trajectories[i].positionAt(0) - thesisRobots()[i].position_m).norm() < 1e-12);
+            QVERIFY((chosen->plan.trajectories[i].positionAt(chosen->timeToFormation) - chosen->result.targets[i]).norm() < 1e-9);
         }
         // The thesis's brute force stacks robots closer than two radii: no safe plan, no intent.
         m_panel->setChosenMethod("exact");

@@ -19,7 +19,7 @@ loop::RobotStatus robot(int id, bool visible, std::optional<std::uint8_t> status
     t.visible = visible;
     t.lastSeen_s = visible ? 10.0 : 9.0;
     r.tracked = t;
-    r.task = QStringLiteral("go to");
+    r.task = loop::TaskKind::GoTo;
     if (status) {
         RobotTelemetry tm;
         tm.robot = r.robot;

@@ -266,33 +266,32 @@ void FieldView::paintEvent(QPaintEvent *)
     idFont.setBold(true);
     idFont.setPixelSize(std::max(9, static_cast<int>(rpx * 0.9)));
     p.setFont(idFont);
-    for (const auto &r : s.robots) {
-        if (!r.tracked)
-            continue;
-        const auto &t = *r.tracked;
+    // Every tracked robot, both teams; ours carry their telemetry in s.robots.
+    for (const auto &t : s.tracked.robots) {
+        const loop::RobotStatus *r = s.robot(t.robot);
         const QPointF c = toWidget(t.position_m);
-        QColor fill = teamColor(r.robot.team);
+        QColor fill = teamColor(t.robot.team);
         if (!t.visible)
             fill.setAlpha(110); // coasting
         // Predicted pose (where the command takes effect).
-        if (const auto *pr = s.predicted.robot(r.robot)) {
+        if (const auto *pr = s.predicted.robot(t.robot)) {
             p.setPen(QPen(fill.lighter(150), 1, Qt::DashLine));
             p.setBrush(Qt::NoBrush);
             p.drawPath(robotShape(toWidget(pr->position_m), rpx, -pr->orientation_rad));
         }
-        const bool fault = r.telemetry && (r.telemetry->failsafe() || r.telemetry->hallFault());
+        const bool fault = r && r->telemetry && (r->telemetry->failsafe() || r->telemetry->hallFault());
         p.setPen(QPen(fault ? QColor(255, 40, 40) : QColor(20, 20, 20), fault ? 3 : 1.5));
         p.setBrush(fill);
         p.drawPath(robotShape(c, rpx, -t.orientation_rad));
-        p.setPen(r.robot.team == Team::Blue ? Qt::white : Qt::black);
-        p.drawText(QRectF(c.x() - rpx, c.y() - rpx, 2 * rpx, 2 * rpx), Qt::AlignCenter, QString::number(r.robot.id));
+        p.setPen(t.robot.team == Team::Blue ? Qt::white : Qt::black);
+        p.drawText(QRectF(c.x() - rpx, c.y() - rpx, 2 * rpx, 2 * rpx), Qt::AlignCenter, QString::number(t.robot.id));
         // Velocity.
         const Eigen::Vector2d tip = t.position_m + t.velocity_mps * kVelocityArrow_s;
         if (t.velocity_mps.norm() > 0.05) {
             p.setPen(QPen(QColor(255, 255, 255, 200), 1.5));
             p.drawLine(c, toWidget(tip));
         }
-        if (m_selected && *m_selected == r.robot) {
+        if (m_selected && *m_selected == t.robot) {
             p.setPen(QPen(QColor(0, 255, 255), 2));
             p.setBrush(Qt::NoBrush);
             p.drawEllipse(c, rpx + 5, rpx + 5);
@@ -338,13 +337,11 @@ std::optional<RobotId> FieldView::robotAt(const QPointF &w) const
     const double reach = std::max(kRobotRadius_m, 8.0 / m_scale);
     std::optional<RobotId> best;
     double bestD = reach;
-    for (const auto &r : m_snapshot->robots) {
-        if (!r.tracked)
-            continue;
-        const double d = (r.tracked->position_m - f).norm();
+    for (const auto &t : m_snapshot->tracked.robots) {
+        const double d = (t.position_m - f).norm();
         if (d <= bestD) {
             bestD = d;
-            best = r.robot;
+            best = t.robot;
         }
     }
     return best;

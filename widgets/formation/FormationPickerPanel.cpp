@@ -1,5 +1,6 @@
 #include "widgets/formation/FormationPickerPanel.h"
 
+#include "ai/formation/FormationSetup.h"
 #include "ai/formation/FormationSolver.h"
 #include "ai/formation/FormationTemplateFile.h"
 #include "ai/formation/HungarianAssignment.h"
@@ -26,22 +27,8 @@ namespace ssl::widgets {
 using namespace ssl::ai;
 
 namespace {
-constexpr double kArrivalGap_m = 0.02; // targets this much wider apart than the planner's clearance
-constexpr const char *kAsDrawn = "as_drawn"; // custom points kept where drawn, optimal assignment only
-
 enum Column { ColMethod, ColTotal, ColMax, ColSpacing, ColTime, ColToFormation, ColCount };
 
-FormationShape solverShape(FormationPickerPanel::Shape s)
-{
-    switch (s) {
-    case FormationPickerPanel::Shape::Line:
-        return FormationShape::Line;
-    case FormationPickerPanel::Shape::Circle:
-        return FormationShape::Circle;
-    default:
-        return FormationShape::Template;
-    }
-}
 } // namespace
 
 FormationPickerPanel::FormationPickerPanel(QWidget *parent) : QWidget(parent)
@@ -57,7 +44,11 @@ FormationPickerPanel::FormationPickerPanel(QWidget *parent) : QWidget(parent)
 
     auto *shapeBox = new QGroupBox(tr("Shape and constraints"));
     m_shape = new QComboBox;
-    m_shape->addItems({tr("Line"), tr("Circle"), tr("Template file"), tr("Custom (field view)")});
+    // Items carry their FormationKind: nothing reads the shape from an index.
+    m_shape->addItem(tr("Line"), static_cast<int>(FormationKind::Line));
+    m_shape->addItem(tr("Circle"), static_cast<int>(FormationKind::Circle));
+    m_shape->addItem(tr("Template file"), static_cast<int>(FormationKind::Template));
+    m_shape->addItem(tr("Custom (field view)"), static_cast<int>(FormationKind::Custom));
     m_templateLabel = new QLabel(tr("no template"));
     m_loadTemplate = new QPushButton(tr("Load template…"));
     m_minSpacing = new QDoubleSpinBox;
@@ -190,9 +181,9 @@ std::vector<int> FormationPickerPanel::selectedRobots() const
     return ids;
 }
 
-void FormationPickerPanel::setShape(Shape shape) { m_shape->setCurrentIndex(static_cast<int>(shape)); }
+void FormationPickerPanel::setShape(Shape shape) { m_shape->setCurrentIndex(m_shape->findData(static_cast<int>(shape))); }
 
-FormationPickerPanel::Shape FormationPickerPanel::shape() const { return static_cast<Shape>(m_shape->currentIndex()); }
+FormationPickerPanel::Shape FormationPickerPanel::shape() const { return static_cast<Shape>(m_shape->currentData().toInt()); }
 
 bool FormationPickerPanel::loadTemplate(const QString &path)
 {
@@ -235,9 +226,7 @@ void FormationPickerPanel::setMinSpacing(double metres) { m_minSpacing->setValue
 QStringList FormationPickerPanel::methodNames() const
 {
     QStringList names;
-    if (shape() == Shape::Custom)
-        names << kAsDrawn;
-    for (const auto &m : FormationSolver::methods(solverShape(shape())))
+    for (const auto &m : FormationSetup::methods(shape()))
         names << QString::fromStdString(m);
     return names;
 }
@@ -285,35 +274,38 @@ void FormationPickerPanel::showStatus(const QString &text, bool error)
     m_status->setStyleSheet(error ? QStringLiteral("color: #b00020") : QString());
 }
 
+FormationIntent FormationPickerPanel::currentIntent(const std::string &method) const
+{
+    FormationIntent intent;
+    for (const int id : selectedRobots())
+        for (const auto &r : m_robots)
+            if (r.id == id)
+                intent.robots.push_back({m_team, id});
+    intent.kind = shape();
+    intent.method = method;
+    intent.minSpacing_m = m_minSpacing->value();
+    intent.templatePoints = m_templatePoints;
+    intent.templateScaling = m_templateScaling;
+    intent.customPoints = m_customPoints;
+    intent.limits.maxSpeed = m_maxSpeed->value();
+    intent.limits.maxAcceleration = m_maxAcceleration->value();
+    return intent;
+}
+
 void FormationPickerPanel::recompute()
 {
     m_previews.clear();
     m_table->setRowCount(0);
-    FormationRequest request;
-    request.shape = solverShape(shape());
-    request.minSpacing = m_minSpacing->value();
+    // The live preview from the positions the panel was given; the engine
+    // solves again from the tracked state when Execute sends the request.
     std::vector<int> ids;
+    Points2 starts;
     for (const int id : selectedRobots())
         for (const auto &r : m_robots)
             if (r.id == id) {
                 ids.push_back(id);
-                request.positions.push_back(r.position_m);
+                starts.push_back(r.position_m);
             }
-    if (shape() == Shape::Template) {
-        request.templatePoints = m_templatePoints;
-        request.templateScaling = m_templateScaling;
-    } else if (shape() == Shape::Custom) {
-        request.templatePoints = m_customPoints;
-        request.templateScaling = true;
-    }
-    m_limits.maxSpeed = m_maxSpeed->value();
-    m_limits.maxAcceleration = m_maxAcceleration->value();
-    // The planner keeps robots apart by up to its default margin, less than the targets' spacing.
-    m_limits.margin =
-        std::max(0.0, std::min(FormationTrajectoryPlanner::Limits{}.margin,
-                               request.minSpacing - 2 * m_limits.robotRadius - kArrivalGap_m));
-    const FormationTrajectoryPlanner planner(m_limits);
-
     QString problem;
     if (ids.empty())
         problem = tr("Select robots.");
@@ -324,39 +316,7 @@ void FormationPickerPanel::recompute()
     for (QCheckBox *c : m_methodChecks) {
         if (!problem.isEmpty() || !c->isChecked())
             continue;
-        const std::string method = c->text().toStdString();
-        FormationPreview p;
-        p.robotIds = ids;
-        p.starts = request.positions;
-        if (method == kAsDrawn) {
-            const auto start = std::chrono::steady_clock::now();
-            if (m_customPoints.size() < ids.size()) {
-                p.result = FormationResult::failure(method, "fewer drawn points than robots");
-            } else {
-                Eigen::MatrixXd cost(static_cast<Eigen::Index>(ids.size()), static_cast<Eigen::Index>(m_customPoints.size()));
-                for (size_t i = 0; i < ids.size(); ++i)
-                    for (size_t k = 0; k < m_customPoints.size(); ++k)
-                        cost(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) =
-                            (request.positions[i] - m_customPoints[k]).norm();
-                const std::vector<int> slot = HungarianAssignment::solve(cost);
-                Points2 targets;
-                for (const int k : slot)
-                    targets.push_back(m_customPoints[static_cast<size_t>(k)]);
-                p.result = FormationResult::fromTargets(method, request.positions, targets);
-                p.result.description = "the drawn points, optimal assignment";
-            }
-            p.result.time_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-        } else {
-            p.result = FormationSolver::solve(request, method);
-        }
-        if (p.result.ok()) {
-            const FormationPlan plan = planner.plan(p.starts, p.result.targets);
-            if (plan.collisionFree)
-                p.timeToFormation = plan.timeToFormation;
-            else
-                p.planError = plan.error;
-        }
-        m_previews.push_back(p);
+        m_previews.push_back(FormationSetup::preview(currentIntent(c->text().toStdString()), ids, starts));
     }
     for (const auto &p : m_previews) {
         const int row = m_table->rowCount();
@@ -401,23 +361,15 @@ void FormationPickerPanel::execute()
         showStatus(tr("Nothing to execute: method %1 has no result.").arg(chosenMethod()), true);
         return;
     }
-    const FormationPlan plan = FormationTrajectoryPlanner(m_limits).plan(chosen->starts, chosen->result.targets);
-    if (!plan.collisionFree) {
-        showStatus(tr("Not executed: %1").arg(QString::fromStdString(plan.error)), true);
+    if (!chosen->plan.collisionFree) {
+        showStatus(tr("Not executed: %1").arg(QString::fromStdString(chosen->planError)), true);
         return;
     }
-    FormationIntent intent;
-    intent.robotIds = chosen->robotIds;
-    intent.targets = chosen->result.targets;
-    intent.method = method;
-    static const char *const kShapes[] = {"line", "circle", "template", "custom"};
-    intent.shape = kShapes[static_cast<int>(shape())];
-    intent.trajectories = plan.trajectories;
-    intent.timeToFormation = plan.timeToFormation;
-    showStatus(tr("Executing %1: %2 robots, %3 s to formation.")
+    const FormationIntent intent = currentIntent(method);
+    showStatus(tr("Executing %1: %2 robots, about %3 s to formation (planned again from the tracked positions).")
                    .arg(chosenMethod())
-                   .arg(intent.robotIds.size())
-                   .arg(plan.timeToFormation, 0, 'f', 2),
+                   .arg(intent.robots.size())
+                   .arg(chosen->timeToFormation, 0, 'f', 2),
                false);
     Q_EMIT executeRequested(intent);
 }

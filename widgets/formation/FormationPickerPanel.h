@@ -24,10 +24,11 @@ namespace ssl::widgets {
 // (line, circle, a template file, or custom points the field view provides),
 // the methods to compare and the constraints. Every checked method is solved
 // and planned at once; the table shows their metrics and previewsChanged()
-// hands the targets and assignments to the field view. Execute emits a
-// FormationIntent for the chosen method (with collision-free trajectories),
-// Cancel emits cancelRequested(). The panel computes nothing itself: numbers
-// come from ai::FormationSolver and ai::FormationTrajectoryPlanner.
+// hands the targets and assignments to the field view. Execute emits the
+// FormationIntent (robots, shape, method, constraints) for the engine, which
+// plans it from the tracked state and executes it; Cancel emits
+// cancelRequested(). The panel computes nothing itself: its previews come
+// from ai::FormationSetup, the function the engine runs too.
 // Every change re-solves all checked methods (the grids take tens of ms): feed
 // setRobots() when the operator opens the panel or asks for a refresh, not at
 // the camera rate.
@@ -35,7 +36,7 @@ class FormationPickerPanel : public QWidget
 {
     Q_OBJECT
 public:
-    enum class Shape { Line, Circle, Template, Custom };
+    using Shape = ai::FormationKind;
 
     explicit FormationPickerPanel(QWidget *parent = nullptr);
 
@@ -45,6 +46,8 @@ public:
     bool loadTemplate(const QString &path);
     void setCustomPoints(const ai::Points2 &points_m);
     void setSelectedRobots(const std::vector<int> &ids);
+    // The team whose robots setRobots() offers (the station's own).
+    void setTeam(Team team) { m_team = team; }
     std::vector<int> selectedRobots() const;
     void setMinSpacing(double metres);
     void setMethodChecked(const QString &method, bool checked);
@@ -72,8 +75,10 @@ private:
     void rebuildMethods();
     void showStatus(const QString &text, bool error);
     QStringList methodNames() const;
+    ai::FormationIntent currentIntent(const std::string &method) const;
 
     std::vector<ai::FormationRobot> m_robots;
+    Team m_team = Team::Blue;
     ai::Points2 m_templatePoints;
     bool m_templateScaling = true;
     QString m_templateName;

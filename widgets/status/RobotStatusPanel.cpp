@@ -89,7 +89,8 @@ void RobotStatusPanel::refresh()
             set(Position, QStringLiteral("—"), true);
             set(Velocity, QStringLiteral("—"), true);
         }
-        set(Task, r.arrived ? tr("%1 (arrived)").arg(r.task) : r.task, false);
+        const QString task = loop::taskName(r.task);
+        set(Task, r.arrived ? tr("%1 (arrived)").arg(task) : task, false);
         if (r.telemetry) {
             const auto &rep = r.telemetry->report;
             QStringList wheels;

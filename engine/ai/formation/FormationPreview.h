@@ -1,5 +1,6 @@
 #pragma once
 
+#include "FormationPlan.h"
 #include "FormationResult.h"
 
 #include <vector>
@@ -15,6 +16,7 @@ struct FormationPreview
     FormationResult result;       // method name, targets, metrics
     double timeToFormation = -1;  // s, from the trajectory planner; < 0: no collision-free plan
     std::string planError;
+    FormationPlan plan;           // the trajectories (collisionFree: safe to execute)
 };
 
 } // namespace ssl::ai

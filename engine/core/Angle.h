@@ -1,0 +1,32 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cmath>
+
+namespace ssl {
+
+// One angle wrap and one frame rotation for the whole engine.
+
+// a wrapped to (−π, π].
+inline double wrapAngle(double a_rad)
+{
+    constexpr double kTwoPi = 6.283185307179586476925;
+    return std::remainder(a_rad, kTwoPi);
+}
+
+// A field-frame vector seen from a robot heading `heading_rad` (robot frame:
+// x forward, y left), and back.
+inline Eigen::Vector2d toRobotFrame(const Eigen::Vector2d &field, double heading_rad)
+{
+    const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+    return {c * field.x() + s * field.y(), -s * field.x() + c * field.y()};
+}
+
+inline Eigen::Vector2d toFieldFrame(const Eigen::Vector2d &robot, double heading_rad)
+{
+    const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+    return {c * robot.x() - s * robot.y(), s * robot.x() + c * robot.y()};
+}
+
+} // namespace ssl

@@ -1,0 +1,80 @@
+#include "loop/SafetyStage.h"
+
+#include "core/Angle.h"
+#include "motion/FieldBoundaryGuard.h"
+
+namespace ssl::loop {
+
+int SafetyStage::apply(std::vector<MotionCommand> &commands, const Input &in) const
+{
+    const World &w = *in.world;
+    int changed = 0;
+    const double brake = in.limits.maxDeceleration_mps2;
+
+    // Manual drive under STOP: robot frame → field frame, limited, and back.
+    if (in.keepOut)
+        for (MotionCommand &c : commands) {
+            const auto *pr = w.predicted.robot(c.robot);
+            if (c.halt || c.fieldVelocity_mps || !pr || c.robotVelocity_mps.isZero())
+                continue;
+            const double h = pr->orientation_rad;
+            const Eigen::Vector2d field = toFieldFrame(c.robotVelocity_mps, h);
+            const Eigen::Vector2d limited = in.keepOut->limitVelocity(pr->position_m, field, brake);
+            if (limited != field) {
+                c.robotVelocity_mps = toRobotFrame(limited, h);
+                ++changed;
+            }
+        }
+
+    if (w.mode == GameMode::Halted)
+        return changed;
+
+    // Collision guard: every tracked robot is an obstacle; ours with a
+    // chosen velocity may give way.
+    std::vector<motion::CollisionGuard::Body> bodies;
+    std::vector<MotionCommand *> driven;
+    bodies.reserve(w.predicted.robots.size());
+    for (const auto &r : w.predicted.robots) {
+        motion::CollisionGuard::Body b;
+        b.position_m = r.position_m;
+        b.velocity_mps = r.velocity_mps;
+        MotionCommand *mine = nullptr;
+        for (MotionCommand &c : commands)
+            if (c.robot == r.robot && c.fieldVelocity_mps && !c.halt)
+                mine = &c;
+        if (mine) {
+            b.velocity_mps = *mine->fieldVelocity_mps;
+            b.driven = true;
+        }
+        bodies.push_back(b);
+        driven.push_back(mine);
+    }
+    if (m_guard.apply(bodies) > 0)
+        for (std::size_t i = 0; i < bodies.size(); ++i)
+            if (driven[i] && bodies[i].velocity_mps != *driven[i]->fieldVelocity_mps) {
+                driven[i]->fieldVelocity_mps = bodies[i].velocity_mps;
+                ++changed;
+            }
+
+    // Last word on the skills' velocities: the ball's circle under STOP, the
+    // wall, the speed limit.
+    const motion::FieldBoundaryGuard boundary(w.field, w.robotSpec.radius_m);
+    for (MotionCommand &c : commands) {
+        const auto *pr = w.predicted.robot(c.robot);
+        if (!pr || !c.fieldVelocity_mps || c.halt)
+            continue;
+        Eigen::Vector2d v = *c.fieldVelocity_mps;
+        if (in.keepOut)
+            v = in.keepOut->limitVelocity(pr->position_m, v, brake);
+        v = boundary.limitVelocity(pr->position_m, v, brake);
+        if (v.norm() > in.limits.maxSpeed_mps)
+            v *= in.limits.maxSpeed_mps / v.norm();
+        if (v != *c.fieldVelocity_mps) {
+            c.fieldVelocity_mps = v;
+            ++changed;
+        }
+    }
+    return changed;
+}
+
+} // namespace ssl::loop
