@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/RobotSpec.h"
+
 #include "core/RobotPatternColor.h"
 #include "core/Team.h"
 
@@ -52,7 +54,7 @@ public:
 
     // The top plate: a 0.09 m circle with the flat front SSL robots have
     // (kicker/dribbler side), 0.075 m ahead of the centre (chord ≈ 0.10 m).
-    static constexpr double kTopRadius_m = 0.09;
+    static constexpr double kTopRadius_m = RobotSpec::kSslRadius_m;
     static constexpr double kFrontCutDistance_m = 0.075;
 
     enum Corner { FrontLeft = 0, FrontRight = 1, RearRight = 2, RearLeft = 3 };

@@ -250,6 +250,7 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     si.world = &world;
     si.reporting = m_radio.reporting();
     si.arrivedBefore = m_arrived;
+    si.atTargetBefore = m_atTarget;
     const std::vector<SkillRequest> requests = m_strategy.step(si);
     const qint64 afterStrategy = m_wall.nsecsElapsed();
 
@@ -298,8 +299,11 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
         m_world.recordCommand(m.robot, takenAt, v, m.halt ? 0.0 : m.omega_radps);
     }
     m_arrived.clear();
-    for (const MotionCommand &m : motion)
+    m_atTarget.clear();
+    for (const MotionCommand &m : motion) {
         m_arrived[m.robot] = m.arrived;
+        m_atTarget[m.robot] = m.atTarget;
+    }
     const qint64 afterOutput = m_wall.nsecsElapsed();
 
     // Capture → command leaving the sink: the age of the frame when it was
@@ -494,6 +498,7 @@ void Engine::simulator(const SimulatorRequest &request)
                               m_lastMotion.clear();
                               m_lastCommands.clear();
                               m_arrived.clear();
+                              m_atTarget.clear();
                           }},
                request);
 }

@@ -148,7 +148,8 @@ private:
     std::optional<World> m_lastWorld;
     std::vector<MotionCommand> m_lastMotion;
     std::vector<RobotCommand> m_lastCommands;
-    std::map<RobotId, bool> m_arrived;
+    std::map<RobotId, bool> m_arrived;  // last frame's task verdicts
+    std::map<RobotId, bool> m_atTarget; // last frame: on the target
 
     QTimer *m_timer = nullptr;
     QElapsedTimer m_wall;

@@ -27,7 +27,8 @@ struct MotionCommand
     bool chip = false;
     double dribbler_rpm = 0.0;
     // For the snapshot.
-    bool arrived = false;
+    bool arrived = false;  // the task is done (a patrol never is; a trajectory at its end)
+    bool atTarget = false; // on this frame's target, whatever the task
     std::optional<Pose> target;
     std::vector<Eigen::Vector2d> path;
 };

@@ -51,6 +51,7 @@ MotionCommand MotionStage::driveTo(RobotMotion &m, const SkillRequest &request, 
     out.frameHeading_rad = state.orientation_rad + 0.5 * c.omega_radps * dt_s;
     const bool direct = (via - goal.position_m).norm() < kSameGoal_m;
     out.arrived = c.arrived && direct;
+    out.atTarget = out.arrived;
     out.target = goal;
     if (!direct)
         out.path = {via, goal.position_m};

@@ -74,7 +74,7 @@ TaskKind RobotTask::kind() const
                       m_task);
 }
 
-SkillRequest RobotTask::request(const tracking::TrackedRobot *predicted, double now_s, bool arrivedLastFrame)
+SkillRequest RobotTask::request(const tracking::TrackedRobot *predicted, double now_s, bool atTargetLastFrame)
 {
     SkillRequest r;
     r.robot = m_robot;
@@ -99,7 +99,7 @@ SkillRequest RobotTask::request(const tracking::TrackedRobot *predicted, double 
         return r;
     }
     if (auto *p = std::get_if<Patrol>(&m_task)) {
-        if (arrivedLastFrame) {
+        if (atTargetLastFrame) {
             if (p->dwellUntil_s < 0.0)
                 p->dwellUntil_s = now_s + kPatrolDwell_s;
             else if (now_s >= p->dwellUntil_s) {

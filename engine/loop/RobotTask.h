@@ -26,10 +26,10 @@ public:
     void assign(const IdleIntent &intent, double now_s);
 
     // predicted: the robot at the moment the command takes effect (nullptr
-    // when it is not tracked). arrivedLastFrame: the motion stage's verdict
+    // when it is not tracked). atTargetLastFrame: the motion stage's verdict
     // on the previous frame's request (a patrol moves on from a waypoint
     // once the robot has stood on it for a while).
-    SkillRequest request(const tracking::TrackedRobot *predicted, double now_s, bool arrivedLastFrame);
+    SkillRequest request(const tracking::TrackedRobot *predicted, double now_s, bool atTargetLastFrame);
 
     TaskKind kind() const;
     RobotId robot() const { return m_robot; }

@@ -49,7 +49,9 @@ int SafetyStage::apply(std::vector<MotionCommand> &commands, const Input &in) co
         bodies.push_back(b);
         driven.push_back(mine);
     }
-    if (m_guard.apply(bodies) > 0)
+    motion::CollisionGuard::Params guardParams;
+    guardParams.robotRadius_m = w.robotSpec.radius_m;
+    if (motion::CollisionGuard(guardParams).apply(bodies) > 0)
         for (std::size_t i = 0; i < bodies.size(); ++i)
             if (driven[i] && bodies[i].velocity_mps != *driven[i]->fieldVelocity_mps) {
                 driven[i]->fieldVelocity_mps = bodies[i].velocity_mps;

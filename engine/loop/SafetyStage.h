@@ -30,10 +30,7 @@ public:
     // Changes `commands` in place; returns how many velocities it changed.
     int apply(std::vector<MotionCommand> &commands, const Input &input) const;
 
-    motion::CollisionGuard &guard() { return m_guard; }
-
 private:
-    motion::CollisionGuard m_guard;
 };
 
 } // namespace ssl::loop

@@ -138,10 +138,11 @@ std::vector<SkillRequest> StrategyStage::step(const Input &in)
 {
     const World &w = *in.world;
     std::vector<SkillRequest> out;
-    const auto arrivedBefore = [&](RobotId r) {
-        const auto it = in.arrivedBefore.find(r);
-        return it != in.arrivedBefore.end() && it->second;
+    const auto lookup = [](const std::map<RobotId, bool> &m, RobotId r) {
+        const auto it = m.find(r);
+        return it != m.end() && it->second;
     };
+    const auto arrivedBefore = [&](RobotId r) { return lookup(in.arrivedBefore, r); };
     for (RobotId id : ourRobots(w, in.reporting)) {
         SkillRequest r;
         r.robot = id;
@@ -157,7 +158,7 @@ std::vector<SkillRequest> StrategyStage::step(const Input &in)
             r.target = Pose{*at, std::nullopt};
             r.arrivalCounts = last;
         } else {
-            r = task(id).request(pr, w.time_s, arrivedBefore(id));
+            r = task(id).request(pr, w.time_s, lookup(in.atTargetBefore, id));
         }
         out.push_back(std::move(r));
     }

@@ -26,7 +26,8 @@ public:
     {
         const World *world = nullptr;
         std::vector<RobotId> reporting;        // our robots whose telemetry arrived
-        std::map<RobotId, bool> arrivedBefore; // the motion stage's verdict last frame
+        std::map<RobotId, bool> arrivedBefore;  // last frame: the task was done (motion's verdict)
+        std::map<RobotId, bool> atTargetBefore; // last frame: on the frame's target
     };
 
     explicit StrategyStage(Team ourTeam = Team::Blue) : m_ourTeam(ourTeam) {}

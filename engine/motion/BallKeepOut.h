@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/RobotSpec.h"
+
 #include <Eigen/Core>
 
 namespace ssl::motion {
@@ -35,7 +37,7 @@ public:
     struct Params
     {
         double distance_m = 0.5;    // SSL rules under STOP (RefereeState::kStopBallDistance_m)
-        double robotRadius_m = 0.09;
+        double robotRadius_m = RobotSpec::kSslRadius_m;
         double margin_m = 0.05;     // tracking error, latency, the firmware's overshoot
         double tolerance_m = 0.01;  // band inside the circle that counts as on it
     };

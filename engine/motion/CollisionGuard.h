@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/RobotSpec.h"
+
 #include <Eigen/Core>
 
 #include <vector>
@@ -18,7 +20,7 @@ class CollisionGuard
 public:
     struct Params
     {
-        double robotRadius_m = 0.09;
+        double robotRadius_m = RobotSpec::kSslRadius_m;
         double margin_m = 0.04;       // extra clearance between two robot bodies
         double reactionTime_s = 0.35; // gap / this = the closing speed still allowed
         double sidestepGain = 0.6;    // share of the removed speed turned sideways

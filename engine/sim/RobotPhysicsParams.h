@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/RobotSpec.h"
+
 namespace ssl::sim {
 
 // Body and tyre parameters of a simulated robot (thesis 5.2, 1.2.1). The
@@ -9,7 +11,7 @@ namespace ssl::sim {
 struct RobotPhysicsParams
 {
     double mass_kg = 2.2;
-    double radius_m = 0.09;
+    double radius_m = RobotSpec::kSslRadius_m;
     double height_m = 0.15;
     double inertiaLambda = 0.5;   // I = λ M R² (thesis eq. 5.18), R = wheel distance
     // Tyre: force per wheel f = k (wheel surface speed − ground speed at the

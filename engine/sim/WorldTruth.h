@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/RobotSpec.h"
+
 #include "core/Team.h"
 
 #include <Eigen/Core>
@@ -18,7 +20,7 @@ struct RobotTruth
     double orientation_rad = 0.0;                         // front direction, from +x
     Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
     double angularVelocity_radps = 0.0;
-    double radius_m = 0.09;
+    double radius_m = RobotSpec::kSslRadius_m;
     double height_m = 0.15; // the pattern is on top, at this height
 };
 

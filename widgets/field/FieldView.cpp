@@ -1,5 +1,6 @@
 #include "widgets/field/FieldView.h"
 
+#include "core/RobotSpec.h"
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QDateTime>
@@ -14,7 +15,7 @@ namespace ssl::widgets {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kRobotRadius_m = 0.09;
+constexpr double kRobotRadius_m = RobotSpec::kSslRadius_m;
 constexpr double kFrontHalfAngle_rad = 0.7; // the flat front of an SSL robot
 constexpr int kRepaintInterval_ms = 16;
 constexpr int kManualInterval_ms = 50;     // repeat well inside ManualDriveIntent::kHold_s

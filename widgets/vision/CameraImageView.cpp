@@ -1,5 +1,6 @@
 #include "widgets/vision/CameraImageView.h"
 
+#include "core/RobotSpec.h"
 #include <opencv2/imgproc.hpp>
 
 #include <QMouseEvent>
@@ -12,7 +13,7 @@ namespace ssl::widgets {
 namespace {
 constexpr double kArrowLength_px = 14.0;
 constexpr double kArrowAhead_m = 0.12;
-constexpr double kRobotRadius_m = 0.09;
+constexpr double kRobotRadius_m = RobotSpec::kSslRadius_m;
 constexpr int kDragThreshold_px = 3;
 
 QColor classColor(const vision::ColorClass &c)

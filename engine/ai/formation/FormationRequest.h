@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/RobotSpec.h"
+
 #include "CircleBruteForce.h"
 #include "CircleExact.h"
 #include "CircleHeuristic.h"
@@ -14,7 +16,7 @@ enum class FormationShape { Line, Circle, Template };
 // Everything a formation solve needs. Lengths in one unit (metres in the engine).
 struct FormationRequest
 {
-    static constexpr double kRobotRadius_m = 0.09;    // SSL robot, thesis ch. 4
+    static constexpr double kRobotRadius_m = RobotSpec::kSslRadius_m; // SSL robot, thesis ch. 4
     // Gap between two robot bodies in the formation: the planner keeps 0.02 m while
     // moving (FormationTrajectoryPlanner::Limits::margin), the targets 0.02 m more, so
     // robots can arrive side by side (and go-to-point has room for its tracking error).

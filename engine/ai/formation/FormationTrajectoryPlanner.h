@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/RobotSpec.h"
+
 #include "FormationPlan.h"
 
 namespace ssl::ai {
@@ -20,7 +22,7 @@ public:
     {
         double maxSpeed = 2.0;        // m/s
         double maxAcceleration = 3.0; // m/s²
-        double robotRadius = 0.09;    // m
+        double robotRadius = RobotSpec::kSslRadius_m; // m
         double margin = 0.02;         // m, gap between robot bodies
         double timeStep = 0.01;       // s, collision check
         double delayStep = 0.05;      // s, start delays tried
