@@ -64,6 +64,15 @@ void SnapshotBuilder::fill(WorldSnapshot &s, const Input &in) const
         }
         s.robots.push_back(std::move(r));
     }
+    // Formation progress as of this frame's motion (the strategy saw last frame's).
+    if (in.motion && !s.formation.robots.empty()) {
+        int arrived = 0;
+        for (RobotId id : s.formation.robots)
+            for (const MotionCommand &m : *in.motion)
+                if (m.robot == id && m.arrived)
+                    ++arrived;
+        s.formation.arrived = arrived;
+    }
 }
 
 } // namespace ssl::loop

@@ -23,7 +23,7 @@ sim::Scenario fiveRobots()
     sim::Scenario s = *load.scenario;
     s.robots.clear();
     for (int i = 0; i < 5; ++i)
-        s.robots.push_back({{Team::Blue, i}, {-2.0 + 0.5 * i, -1.2}, 0.0});
+        s.robots.push_back({{Team::Blue, i}, {-2.0 + 0.45 * i + 0.07 * (i % 2), -1.2 + 0.13 * (i % 3)}, 0.0});
     s.robots.push_back({{Team::Yellow, 0}, {2.0, 1.5}, 0.0}); // theirs: tracked, never asked
     s.ball.reset();
     return s;
@@ -68,8 +68,10 @@ private Q_SLOTS:
         const ai::FormationPreview stale = ai::FormationSetup::preview(intent, ids, seen);
         QVERIFY(stale.plan.collisionFree);
         // …then the robots are moved before the request reaches the engine.
+        // Irregular, so the optimum is unique (a symmetric start has mirror optima).
+        const ai::Points2 moved{{-1.0, 1.3}, {-0.4, 1.05}, {0.3, 1.45}, {0.75, 0.9}, {1.3, 1.2}};
         for (int i = 0; i < 5; ++i)
-            session->placeRobot({Team::Blue, i}, {-1.0 + 0.5 * i, 1.3}, 0.0);
+            session->placeRobot({Team::Blue, i}, moved[static_cast<size_t>(i)], 0.0);
         engine.runFor(0.3);
         const ai::Points2 now = truthPositions(session->truth(), intent.robots);
         const ai::FormationPreview fresh = ai::FormationSetup::preview(intent, ids, now);
@@ -94,8 +96,20 @@ private Q_SLOTS:
 
         engine.runFor(fresh.timeToFormation + 3.0);
         s = engine.snapshot();
-        QCOMPARE(s->formation.state, ai::FormationExecution::State::Done);
-        QCOMPARE(s->formation.arrived, 5);
+        QString why = QStringLiteral("state %1, %2 arrived, elapsed %3 of %4 s;")
+                          .arg(ai::FormationExecution::stateName(s->formation.state))
+                          .arg(s->formation.arrived)
+                          .arg(s->formation.elapsed_s)
+                          .arg(s->formation.timeToFormation_s);
+        for (size_t i = 0; i < s->formation.robots.size(); ++i) {
+            const auto *r = s->robot(s->formation.robots[i]);
+            why += QStringLiteral(" %1: %2 m off, arrived %3;")
+                       .arg(i)
+                       .arg((r->tracked->position_m - s->formation.targets[i]).norm())
+                       .arg(r->arrived);
+        }
+        QVERIFY2(s->formation.state == ai::FormationExecution::State::Done, qPrintable(why));
+        QVERIFY2(s->formation.arrived == 5, qPrintable(why));
         const ai::Points2 end = truthPositions(session->truth(), intent.robots);
         for (size_t i = 0; i < 5; ++i)
             QVERIFY2((end[i] - s->formation.targets[i]).norm() < 0.03,
@@ -123,7 +137,10 @@ private Q_SLOTS:
         QCOMPARE(s->formation.state, ai::FormationExecution::State::Cancelled);
         for (int i = 0; i < 5; ++i) {
             QCOMPARE(s->robot({Team::Blue, i})->task, TaskKind::Idle);
-            QVERIFY(s->robot({Team::Blue, i})->tracked->velocity_mps.norm() < 0.05);
+            // Stands still (the truth: the tracker's velocity at rest is noise of ~0.1 m/s here).
+            QVERIFY(s->truth->robots[static_cast<size_t>(i)].velocity_mps.norm() < 0.02);
+            QVERIFY(s->robot({Team::Blue, i})->command && !s->robot({Team::Blue, i})->command->halt);
+            QCOMPARE(s->robot({Team::Blue, i})->command->vx_mps, 0.0);
         }
     }
 

@@ -205,7 +205,7 @@ private Q_SLOTS:
         QUdpSocket grSim;               // …commands to a grSim on loopback
         QVERIFY(grSim.bind(QHostAddress::LocalHost, freeLoopbackPort()));
         net::GrSimSink::Options o;
-        o.target = net::UdpEndpoint{QHostAddress::LocalHost, grSim.localPort()};
+        o.target = net::UdpEndpoint{QHostAddress::LocalHost, grSim.localPort(), {}};
         auto sink = std::make_shared<net::GrSimSink>(o);
         engine.setSink(sink);
         engine.setIntent(GoToIntent{kYellow0, {{0.5, -1.0}, std::nullopt}});
