@@ -178,10 +178,10 @@ void MainWindow::restart(const sim::Scenario &scenario)
         m_cameraTuning->setField(scenario.field);
 }
 
-void MainWindow::setComboSilently(QComboBox *box, int data)
+void MainWindow::setComboSilently(QComboBox *box, int itemData)
 {
     const QSignalBlocker block(box);
-    box->setCurrentIndex(box->findData(data));
+    box->setCurrentIndex(box->findData(itemData));
 }
 
 void MainWindow::showSinkSpec(const QString &spec)

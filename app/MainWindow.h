@@ -119,7 +119,7 @@ private:
     SourceKind m_shownSource = SourceKind::SimDetections; // what the Source combo showed before the last choice
     SinkKind m_shownSink = SinkKind::Simulator;
     // Selects the item whose data is `data`, without its signal.
-    void setComboSilently(QComboBox *box, int data);
+    void setComboSilently(QComboBox *box, int itemData);
     void showSinkSpec(const QString &spec);
 };
 
