@@ -1,0 +1,187 @@
+#include "motion/ObstacleSet.h"
+
+#include "core/FieldGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ssl::motion {
+
+namespace {
+constexpr double kDeeperTolerance_m = 1e-6;
+
+double rectangleDistance(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi, const Eigen::Vector2d &p)
+{
+    const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
+    const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
+    if (dx > 0.0 || dy > 0.0)
+        return std::hypot(dx, dy);
+    return -std::min({p.x() - lo.x(), hi.x() - p.x(), p.y() - lo.y(), hi.y() - p.y()});
+}
+
+double boundaryDistance(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi, const Eigen::Vector2d &p)
+{
+    return std::min({p.x() - lo.x(), hi.x() - p.x(), p.y() - lo.y(), hi.y() - p.y()});
+}
+} // namespace
+
+void ObstacleSet::clear()
+{
+    m_moving.clear();
+    m_trajectories.clear();
+    m_circles.clear();
+    m_rectangles.clear();
+    m_boundary.reset();
+}
+
+bool ObstacleSet::empty() const
+{
+    return m_moving.empty() && m_trajectories.empty() && m_circles.empty() && m_rectangles.empty() && !m_boundary;
+}
+
+void ObstacleSet::addField(const FieldGeometry &f, const FieldOptions &o)
+{
+    const double hl = f.halfLength(), m = o.defenseAreaMargin_m;
+    const double halfDefense = 0.5 * f.defenseAreaWidth_m;
+    for (const double side : {o.ownGoalSign, -o.ownGoalSign}) {
+        const bool own = side == o.ownGoalSign;
+        if ((own && o.ownDefenseArea) || (!own && o.opponentDefenseArea)) {
+            // From the goal line inwards, grown by the margin (also past the goal line).
+            const double inner = side * (hl - f.defenseAreaDepth_m - m), outer = side * (hl + m);
+            addRectangle({{std::min(inner, outer), -halfDefense - m}, {std::max(inner, outer), halfDefense + m}});
+        }
+        if (o.goalWalls) {
+            const double g = 0.5 * f.goalWidth_m, t = f.goalWallThickness_m, d = f.goalDepth_m;
+            auto box = [&](double x0, double x1, double y0, double y1) {
+                addRectangle({{std::min(side * x0, side * x1), y0}, {std::max(side * x0, side * x1), y1}});
+            };
+            box(hl, hl + d + t, g, g + t);           // side walls
+            box(hl, hl + d + t, -g - t, -g);
+            box(hl + d, hl + d + t, -g - t, g + t);   // back wall
+        }
+    }
+    if (o.boundary) {
+        const double runOff = o.runOff_m < 0.0 ? f.boundaryWidth_m : o.runOff_m;
+        setBoundary({{-hl - runOff, -f.halfWidth() - runOff}, {hl + runOff, f.halfWidth() + runOff}});
+    }
+}
+
+double ObstacleSet::clearance(Kind kind, int index, const Eigen::Vector2d &p, double t, double r) const
+{
+    const auto i = static_cast<size_t>(index);
+    switch (kind) {
+    case Kind::MovingCircle: {
+        const MovingCircle &c = m_moving[i];
+        return (p - (c.position_m + c.velocity_mps * t)).norm() - c.radius_m - c.radiusGrowth_mps * t - r;
+    }
+    case Kind::Trajectory: {
+        const TrajectoryObstacle &o = m_trajectories[i];
+        return (p - o.trajectory.position(t)).norm() - o.radius_m - r;
+    }
+    case Kind::Circle:
+        return (p - m_circles[i].center_m).norm() - m_circles[i].radius_m - r;
+    case Kind::Rectangle:
+        return rectangleDistance(m_rectangles[i].min_m, m_rectangles[i].max_m, p) - r;
+    case Kind::Boundary:
+        return m_boundary ? boundaryDistance(m_boundary->min_m, m_boundary->max_m, p) - r
+                          : std::numeric_limits<double>::infinity();
+    }
+    return std::numeric_limits<double>::infinity();
+}
+
+double ObstacleSet::clearance(const Eigen::Vector2d &p, double t, double r) const
+{
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < static_cast<int>(m_moving.size()); ++i)
+        best = std::min(best, clearance(Kind::MovingCircle, i, p, t, r));
+    for (int i = 0; i < static_cast<int>(m_trajectories.size()); ++i)
+        best = std::min(best, clearance(Kind::Trajectory, i, p, t, r));
+    for (int i = 0; i < static_cast<int>(m_circles.size()); ++i)
+        best = std::min(best, clearance(Kind::Circle, i, p, t, r));
+    for (int i = 0; i < static_cast<int>(m_rectangles.size()); ++i)
+        best = std::min(best, clearance(Kind::Rectangle, i, p, t, r));
+    return std::min(best, clearance(Kind::Boundary, 0, p, t, r));
+}
+
+std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTrajectory &traj, double r, double horizon,
+                                                            double step) const
+{
+    // Obstacles the robot starts in: how deep it may still be (rises as it gets out).
+    struct Escape
+    {
+        Kind kind;
+        int index;
+        double allowed;
+    };
+    std::vector<Escape> escapes;
+    const Eigen::Vector2d p0 = traj.position(0.0);
+    auto noteStart = [&](Kind kind, int count) {
+        for (int i = 0; i < count; ++i) {
+            const double c = clearance(kind, i, p0, 0.0, r);
+            if (c < 0.0)
+                escapes.push_back({kind, i, c});
+        }
+    };
+    noteStart(Kind::MovingCircle, static_cast<int>(m_moving.size()));
+    noteStart(Kind::Trajectory, static_cast<int>(m_trajectories.size()));
+    noteStart(Kind::Circle, static_cast<int>(m_circles.size()));
+    noteStart(Kind::Rectangle, static_cast<int>(m_rectangles.size()));
+    if (m_boundary)
+        noteStart(Kind::Boundary, 1);
+
+    // Inside an obstacle (cheap test failed): a collision unless it is one
+    // being escaped (those are checked on their own, below).
+    auto collides = [&](Kind kind, int index) {
+        for (const Escape &e : escapes)
+            if (e.kind == kind && e.index == index)
+                return false;
+        return true;
+    };
+
+    const double end = std::min(horizon, traj.totalTime());
+    step = std::max(step, 1e-4);
+    const int steps = static_cast<int>(std::ceil(end / step - 1e-9));
+    for (int k = 0; k <= steps; ++k) {
+        const double t = std::min(end, k * step);
+        const Eigen::Vector2d p = traj.position(t);
+        for (Escape &e : escapes) {
+            const double c = clearance(e.kind, e.index, p, t, r);
+            if (c < e.allowed - kDeeperTolerance_m)
+                return Hit{t, e.kind, e.index};
+            e.allowed = std::max(e.allowed, std::min(c, 0.0));
+        }
+        for (int i = 0; i < static_cast<int>(m_moving.size()); ++i) {
+            const MovingCircle &c = m_moving[static_cast<size_t>(i)];
+            const double reach = c.radius_m + c.radiusGrowth_mps * t + r;
+            if ((p - (c.position_m + c.velocity_mps * t)).squaredNorm() < reach * reach &&
+                collides(Kind::MovingCircle, i))
+                return Hit{t, Kind::MovingCircle, i};
+        }
+        for (int i = 0; i < static_cast<int>(m_trajectories.size()); ++i) {
+            const TrajectoryObstacle &o = m_trajectories[static_cast<size_t>(i)];
+            const double reach = o.radius_m + r;
+            if ((p - o.trajectory.position(t)).squaredNorm() < reach * reach && collides(Kind::Trajectory, i))
+                return Hit{t, Kind::Trajectory, i};
+        }
+        for (int i = 0; i < static_cast<int>(m_circles.size()); ++i) {
+            const Circle &c = m_circles[static_cast<size_t>(i)];
+            const double reach = c.radius_m + r;
+            if ((p - c.center_m).squaredNorm() < reach * reach && collides(Kind::Circle, i))
+                return Hit{t, Kind::Circle, i};
+        }
+        for (int i = 0; i < static_cast<int>(m_rectangles.size()); ++i) {
+            const Rectangle &b = m_rectangles[static_cast<size_t>(i)];
+            if (p.x() > b.min_m.x() - r && p.x() < b.max_m.x() + r && p.y() > b.min_m.y() - r &&
+                p.y() < b.max_m.y() + r && rectangleDistance(b.min_m, b.max_m, p) < r &&
+                collides(Kind::Rectangle, i))
+                return Hit{t, Kind::Rectangle, i};
+        }
+        if (m_boundary && boundaryDistance(m_boundary->min_m, m_boundary->max_m, p) < r &&
+            collides(Kind::Boundary, 0))
+            return Hit{t, Kind::Boundary, 0};
+    }
+    return std::nullopt;
+}
+
+} // namespace ssl::motion

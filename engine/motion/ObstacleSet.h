@@ -1,0 +1,111 @@
+#pragma once
+
+#include "motion/PlannedTrajectory.h"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <vector>
+
+namespace ssl {
+struct FieldGeometry;
+}
+
+namespace ssl::motion {
+
+// Everything one robot must keep clear of, as functions of time t ≥ 0 from
+// the planning instant (a value type, built per robot per frame):
+// - moving circles: opponents predicted by the tracker at constant velocity,
+//   the radius growing with the prediction's uncertainty (r0 + growth·t);
+// - trajectories: our robots planned earlier this frame (priority order);
+// - circles: the ball when the skill asks to avoid it, the STOP circle;
+// - rectangles: defense areas with the rule's margin, goal walls;
+// - a boundary the robot must stay inside (field plus run-off).
+// Sizes are the obstacles' own; the robot's radius is added when checking.
+// A robot that starts inside an obstacle may leave it: inside one, only
+// getting deeper than it has been counts as a collision (once out, any
+// entry does).
+class ObstacleSet
+{
+public:
+    enum class Kind { MovingCircle, Trajectory, Circle, Rectangle, Boundary };
+    struct MovingCircle
+    {
+        Eigen::Vector2d position_m = Eigen::Vector2d::Zero(); // at t = 0
+        Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
+        double radius_m = 0.09;
+        double radiusGrowth_mps = 0.0; // uncertainty: the radius grows by this per second of prediction
+    };
+    struct TrajectoryObstacle
+    {
+        PlannedTrajectory trajectory;
+        double radius_m = 0.09;
+    };
+    struct Circle
+    {
+        Eigen::Vector2d center_m = Eigen::Vector2d::Zero();
+        double radius_m = 0.0;
+    };
+    struct Rectangle // axis-aligned, keep out
+    {
+        Eigen::Vector2d min_m = Eigen::Vector2d::Zero();
+        Eigen::Vector2d max_m = Eigen::Vector2d::Zero();
+    };
+    struct Boundary // axis-aligned, stay inside
+    {
+        Eigen::Vector2d min_m = Eigen::Vector2d::Zero();
+        Eigen::Vector2d max_m = Eigen::Vector2d::Zero();
+    };
+    struct FieldOptions
+    {
+        bool ownDefenseArea = true;      // false for our goalie
+        bool opponentDefenseArea = true;
+        double defenseAreaMargin_m = 0.2; // around the painted area (SSL rules: keep 0.2 m in STOP and free kicks)
+        bool goalWalls = true;
+        bool boundary = true;
+        double runOff_m = -1.0;          // beyond the lines; < 0: up to the wall (the field's boundary width)
+        double ownGoalSign = -1.0;       // our goal at x < 0 (−1) or x > 0 (+1)
+    };
+    struct Hit
+    {
+        double time_s = 0.0;
+        Kind kind = Kind::Circle;
+        int index = 0; // within its kind
+    };
+
+    void addMovingCircle(const MovingCircle &c) { m_moving.push_back(c); }
+    void addTrajectory(const TrajectoryObstacle &t) { m_trajectories.push_back(t); }
+    void addCircle(const Circle &c) { m_circles.push_back(c); }
+    void addRectangle(const Rectangle &r) { m_rectangles.push_back(r); }
+    void setBoundary(const Boundary &b) { m_boundary = b; }
+    void clearBoundary() { m_boundary.reset(); }
+    // Defense areas, goal walls and the boundary of this field.
+    void addField(const FieldGeometry &field, const FieldOptions &options);
+    void clear();
+
+    const std::vector<MovingCircle> &movingCircles() const { return m_moving; }
+    const std::vector<TrajectoryObstacle> &trajectories() const { return m_trajectories; }
+    const std::vector<Circle> &circles() const { return m_circles; }
+    const std::vector<Rectangle> &rectangles() const { return m_rectangles; }
+    const std::optional<Boundary> &boundary() const { return m_boundary; }
+    bool empty() const;
+
+    // Distance from a robot of this radius at p, at time t, to the nearest
+    // obstacle's surface (< 0: overlapping by that much).
+    double clearance(const Eigen::Vector2d &p_m, double t_s, double robotRadius_m) const;
+    // The same for one obstacle.
+    double clearance(Kind kind, int index, const Eigen::Vector2d &p_m, double t_s, double robotRadius_m) const;
+    // The first time the trajectory collides, checked every step_s from 0 to
+    // min(horizon, its end) (and at that end).
+    std::optional<Hit> firstCollision(const PlannedTrajectory &trajectory, double robotRadius_m, double horizon_s,
+                                      double step_s) const;
+
+private:
+    std::vector<MovingCircle> m_moving;
+    std::vector<TrajectoryObstacle> m_trajectories;
+    std::vector<Circle> m_circles;
+    std::vector<Rectangle> m_rectangles;
+    std::optional<Boundary> m_boundary;
+};
+
+} // namespace ssl::motion

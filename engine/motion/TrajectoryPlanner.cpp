@@ -1,0 +1,129 @@
+#include "motion/TrajectoryPlanner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace ssl::motion {
+
+namespace {
+constexpr double kTwoPow32 = 4294967296.0;
+constexpr double kMinSwitchFraction = 0.3;
+constexpr double kNearGoal_m = 1e-3;
+} // namespace
+
+TrajectoryPlanner::TrajectoryPlanner(std::uint32_t seed) : m_rng(seed) {}
+
+TrajectoryPlanner::TrajectoryPlanner(std::uint32_t seed, const Config &config) : m_config(config), m_rng(seed) {}
+
+void TrajectoryPlanner::reset(std::uint32_t seed)
+{
+    m_rng.seed(seed);
+    m_lastSub.reset();
+    m_lastSwitchFraction = 1.0;
+}
+
+const char *TrajectoryPlanner::stateName(State s)
+{
+    switch (s) {
+    case State::Direct:
+        return "direct";
+    case State::Detour:
+        return "detour";
+    case State::Braking:
+        return "braking";
+    }
+    return "?";
+}
+
+// Uniform in [lo, hi) from the raw 32-bit output (std::uniform_real_distribution
+// differs between standard libraries; this does not).
+double TrajectoryPlanner::uniform(double lo, double hi)
+{
+    return lo + (hi - lo) * (static_cast<double>(m_rng()) / kTwoPow32);
+}
+
+TrajectoryPlanner::Candidate TrajectoryPlanner::makeCandidate(const Request &r, const Eigen::Vector2d &sub,
+                                                              double switchFraction) const
+{
+    const Trajectory2D first(r.position_m, r.velocity_mps, sub, r.limits);
+    const double tSwitch = switchFraction * first.totalTime();
+    const Trajectory2D second(first.position(tSwitch), first.velocity(tSwitch), r.goal_m, r.limits);
+    return {sub, switchFraction, tSwitch + second.totalTime(), PlannedTrajectory(first, tSwitch, second)};
+}
+
+TrajectoryPlanner::Plan TrajectoryPlanner::plan(const Request &r, const ObstacleSet &obstacles)
+{
+    const Config &c = m_config;
+    const double radius = c.robotRadius_m + c.safetyMargin_m;
+    Plan plan;
+    plan.heading = AngleTrajectory(r.orientation_rad, r.angularVelocity_radps,
+                                   r.goalOrientation_rad.value_or(r.orientation_rad), r.limits);
+
+    const PlannedTrajectory direct(Trajectory2D(r.position_m, r.velocity_mps, r.goal_m, r.limits));
+    plan.timeToTarget_s = direct.totalTime();
+    const auto directHit = obstacles.firstCollision(direct, radius, c.horizon_s, c.timeStep_s);
+    plan.candidatesChecked = 1;
+    auto finish = [&](Plan &p) -> Plan & {
+        p.commandVelocity_mps = p.trajectory.velocity(r.latency_s);
+        p.commandOmega_radps = p.heading.angularVelocity(r.latency_s);
+        return p;
+    };
+    if (!directHit) {
+        plan.state = State::Direct;
+        plan.trajectory = direct;
+        m_lastSub.reset();
+        return finish(plan);
+    }
+    plan.directCollision_s = directHit->time_s;
+
+    // Sub-destinations around the direct path: along it, beside it on either
+    // side; last frame's best first. Every sample draws the same number of
+    // random values, so the sequence depends only on the seed and the frame count.
+    std::vector<Candidate> candidates;
+    candidates.reserve(static_cast<size_t>(c.samples) + 1);
+    if (m_lastSub)
+        candidates.push_back(makeCandidate(r, *m_lastSub, m_lastSwitchFraction));
+    const Eigen::Vector2d toGoal = r.goal_m - r.position_m;
+    const double length = toGoal.norm();
+    const Eigen::Vector2d along = length > kNearGoal_m ? Eigen::Vector2d(toGoal / length)
+                                  : r.velocity_mps.norm() > 0.0 ? Eigen::Vector2d(r.velocity_mps.normalized())
+                                                                : Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d beside(-along.y(), along.x());
+    const Eigen::Vector2d hitPoint = direct.position(directHit->time_s);
+    const double hitAlong = (hitPoint - r.position_m).dot(along);
+    for (int i = 0; i < c.samples; ++i) {
+        // Half the samples beside the point of the first collision, half anywhere along the path.
+        const double u = uniform(0.0, 1.0), lateral = uniform(c.minLateral_m, c.maxLateral_m);
+        const double side = uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+        const double fraction = uniform(kMinSwitchFraction, 1.0);
+        const double s = (i % 2 == 0) ? hitAlong + (u - 0.5) * 0.5 : u * std::max(length, 0.5);
+        Eigen::Vector2d sub = r.position_m + along * s + beside * side * lateral;
+        if (const auto &b = obstacles.boundary()) {
+            sub.x() = std::clamp(sub.x(), b->min_m.x() + radius, b->max_m.x() - radius);
+            sub.y() = std::clamp(sub.y(), b->min_m.y() + radius, b->max_m.y() - radius);
+        }
+        candidates.push_back(makeCandidate(r, sub, fraction));
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate &a, const Candidate &b) { return a.time_s < b.time_s; });
+    for (const Candidate &k : candidates) {
+        ++plan.candidatesChecked;
+        if (!obstacles.firstCollision(k.trajectory, radius, c.horizon_s, c.timeStep_s)) {
+            plan.state = State::Detour;
+            plan.trajectory = k.trajectory;
+            plan.timeToTarget_s = k.time_s;
+            plan.subDestination_m = k.subDestination;
+            m_lastSub = k.subDestination;
+            m_lastSwitchFraction = k.switchFraction;
+            return finish(plan);
+        }
+    }
+
+    plan.state = State::Braking;
+    plan.trajectory = PlannedTrajectory(Trajectory2D::braking(r.position_m, r.velocity_mps, r.limits));
+    m_lastSub.reset();
+    return finish(plan);
+}
+
+} // namespace ssl::motion

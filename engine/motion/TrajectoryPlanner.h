@@ -1,0 +1,95 @@
+#pragma once
+
+#include "motion/AngleTrajectory.h"
+#include "motion/ObstacleSet.h"
+#include "motion/PlannedTrajectory.h"
+#include "motion/TrajectoryLimits.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <optional>
+#include <random>
+
+namespace ssl::motion {
+
+// One robot's motion planner, called once per frame (keep one object per
+// robot: it remembers last frame's best detour and owns its seeded random
+// sequence, so a given seed and input sequence give the same plans).
+//
+// Each frame: the direct time-optimal trajectory to the goal is checked
+// against the obstacles every timeStep over the horizon. Free: Direct. Else
+// sub-destinations are sampled around the direct path (plus last frame's
+// best), each giving "towards the sub-destination, then from the state at a
+// sampled switch time on to the goal"; the candidates are sorted by arrival
+// time and the first collision-free one is taken: Detour. If none is free:
+// Braking — full braking along the current velocity, the shortest stop there
+// is, so no collision later than the stopping time can happen while moving.
+// The command is the plan's velocity at t = latency (field frame).
+class TrajectoryPlanner
+{
+public:
+    enum class State { Direct, Detour, Braking };
+    struct Config
+    {
+        double horizon_s = 2.0;     // obstacles are checked this far ahead …
+        double timeStep_s = 0.025;  // … at this spacing
+        double robotRadius_m = 0.09;
+        double safetyMargin_m = 0.02; // added to the robot's radius
+        int samples = 16;            // random sub-destinations per frame (plus last frame's best)
+        double maxLateral_m = 1.5;   // sub-destinations up to this far beside the direct path …
+        double minLateral_m = 0.15;  // … and at least this far
+    };
+    struct Request
+    {
+        Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+        Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero(); // field frame
+        double orientation_rad = 0.0;
+        double angularVelocity_radps = 0.0;
+        Eigen::Vector2d goal_m = Eigen::Vector2d::Zero();
+        std::optional<double> goalOrientation_rad; // unset: keep the current heading
+        TrajectoryLimits limits;
+        double latency_s = 0.0; // when the command takes effect, from the state's time
+    };
+    struct Plan
+    {
+        State state = State::Direct;
+        PlannedTrajectory trajectory;
+        AngleTrajectory heading;
+        double timeToTarget_s = 0.0; // Braking: the direct trajectory's time, as if it were free
+        std::optional<Eigen::Vector2d> subDestination_m; // Detour only
+        std::optional<double> directCollision_s;          // when the direct trajectory would collide
+        Eigen::Vector2d commandVelocity_mps = Eigen::Vector2d::Zero(); // field frame, at t = latency
+        double commandOmega_radps = 0.0;
+        int candidatesChecked = 0; // trajectories checked against the obstacles (cost indicator)
+    };
+
+    explicit TrajectoryPlanner(std::uint32_t seed = 1);
+    TrajectoryPlanner(std::uint32_t seed, const Config &config);
+    void setConfig(const Config &config) { m_config = config; }
+    const Config &config() const { return m_config; }
+    // Forget last frame's best and restart the random sequence.
+    void reset(std::uint32_t seed);
+
+    Plan plan(const Request &request, const ObstacleSet &obstacles);
+
+    static const char *stateName(State s);
+
+private:
+    struct Candidate
+    {
+        Eigen::Vector2d subDestination;
+        double switchFraction; // of the first leg's duration
+        double time_s;
+        PlannedTrajectory trajectory;
+    };
+    double uniform(double lo, double hi);
+    Candidate makeCandidate(const Request &r, const Eigen::Vector2d &sub, double switchFraction) const;
+
+    Config m_config;
+    std::mt19937 m_rng;
+    std::optional<Eigen::Vector2d> m_lastSub;
+    double m_lastSwitchFraction = 1.0;
+};
+
+} // namespace ssl::motion
