@@ -7,6 +7,8 @@ namespace ssl::motion {
 
 namespace {
 constexpr double kMinRate = 1e-9; // accelerations and speeds are clamped above this (no division by zero)
+// A stopping distance this much past the target is rounding, not an overshoot.
+constexpr double kStopSlack_m = 1e-9;
 
 struct Builder
 {
@@ -70,7 +72,7 @@ int BangBang1D::phases(double distance, double v0, double vMax, double aAcc, dou
         forward(b, d, 0.0, vMax, aAcc, aDec, 1.0);
     } else {
         const double stopping = u0 * u0 / (2.0 * aDec);
-        if (stopping > d) {
+        if (stopping > d + kStopSlack_m) {
             // Cannot stop in time: brake to rest past the target, come back from rest.
             b.push(u0 / aDec, -aDec);
             forward(b, stopping - d, 0.0, vMax, aAcc, aDec, -1.0);
