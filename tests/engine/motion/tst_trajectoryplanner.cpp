@@ -1,0 +1,243 @@
+// The planner and its obstacles: clearances by hand, a robot on the straight
+// path forces a detour that is free against the obstacle's predicted motion
+// (checked every millisecond, independently of the planner's time steps),
+// defense areas, our earlier-planned robots, the braking fallback when boxed
+// in, back to direct once free, determinism for a seed.
+#include "motion/TrajectoryPlanner.h"
+
+#include "core/FieldGeometry.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace ssl::motion;
+
+namespace {
+using Planner = TrajectoryPlanner;
+
+// Smallest distance between the robot's centre and the obstacle's predicted
+// centre over the whole trajectory, every millisecond.
+double closestApproach(const PlannedTrajectory &t, const ObstacleSet::MovingCircle &o, double until_s)
+{
+    double best = 1e9;
+    for (double s = 0.0; s <= until_s; s += 1e-3)
+        best = std::min(best, (t.position(s) - (o.position_m + o.velocity_mps * s)).norm() - o.radiusGrowth_mps * s);
+    return best;
+}
+
+Planner::Config wideHorizon()
+{
+    Planner::Config c;
+    c.horizon_s = 4.0;
+    return c;
+}
+} // namespace
+
+class TestTrajectoryPlanner : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void clearancesByHand()
+    {
+        ObstacleSet o;
+        o.addCircle({{1.0, 0.0}, 0.5});
+        QVERIFY(std::abs(o.clearance({3.0, 0.0}, 0.0, 0.1) - 1.4) < 1e-12);
+        o.clear();
+        o.addMovingCircle({{0.0, 0.0}, {1.0, 0.0}, 0.2, 0.1});
+        // At t = 2: centre (2, 0), radius 0.4; from (2, 1) with r = 0.1: 1 − 0.4 − 0.1.
+        QVERIFY(std::abs(o.clearance({2.0, 1.0}, 2.0, 0.1) - 0.5) < 1e-12);
+        o.clear();
+        o.addRectangle({{0.0, 0.0}, {1.0, 2.0}});
+        QVERIFY(std::abs(o.clearance({4.0, 6.0}, 0.0, 0.0) - 5.0) < 1e-12); // corner (1, 2): 3-4-5
+        QVERIFY(std::abs(o.clearance({0.5, 0.3}, 0.0, 0.0) + 0.3) < 1e-12); // inside, 0.3 from the edge
+        o.clear();
+        o.setBoundary({{-2.0, -1.0}, {2.0, 1.0}});
+        QVERIFY(std::abs(o.clearance({1.5, 0.0}, 0.0, 0.1) - 0.4) < 1e-12);
+        QVERIFY(o.clearance({2.5, 0.0}, 0.0, 0.0) < 0.0);
+    }
+
+    void fieldObstaclesFollowTheGeometry()
+    {
+        const ssl::FieldGeometry f = ssl::FieldGeometry::divisionB(); // 9 × 6, defense 1 × 2, run-off 0.3
+        ObstacleSet o;
+        ObstacleSet::FieldOptions opt;
+        opt.goalWalls = false;
+        o.addField(f, opt);
+        QCOMPARE(int(o.rectangles().size()), 2);
+        // Own (x < 0) defense area grown by 0.2: x ∈ [−4.7, −3.3], y ∈ [−1.2, 1.2].
+        const auto &own = o.rectangles()[0];
+        QVERIFY(std::abs(own.min_m.x() + 4.7) < 1e-12 && std::abs(own.max_m.x() + 3.3) < 1e-12);
+        QVERIFY(std::abs(own.min_m.y() + 1.2) < 1e-12 && std::abs(own.max_m.y() - 1.2) < 1e-12);
+        QVERIFY(std::abs(o.boundary()->max_m.x() - 4.8) < 1e-12 && std::abs(o.boundary()->min_m.y() + 3.3) < 1e-12);
+        ObstacleSet walls;
+        ObstacleSet::FieldOptions onlyWalls;
+        onlyWalls.ownDefenseArea = onlyWalls.opponentDefenseArea = onlyWalls.boundary = false;
+        walls.addField(f, onlyWalls);
+        QCOMPARE(int(walls.rectangles().size()), 6);
+        QVERIFY(walls.clearance({4.5 + 0.19, 0.0}, 0.0, 0.0) < 0.0);  // back wall at 4.68–4.70
+        QVERIFY(walls.clearance({4.6, 0.0}, 0.0, 0.0) > 0.0);         // inside the goal
+    }
+
+    void emptyFieldIsDirectAndCommandsTheVelocityAtTheLatency()
+    {
+        Planner p(1);
+        Planner::Request r;
+        r.position_m = {-2.0, 0.0};
+        r.goal_m = {2.0, 1.0};
+        r.latency_s = 0.1;
+        const auto plan = p.plan(r, ObstacleSet{});
+        QCOMPARE(plan.state, Planner::State::Direct);
+        QVERIFY(!plan.subDestination_m);
+        const Trajectory2D direct(r.position_m, r.velocity_mps, r.goal_m, r.limits);
+        QVERIFY(std::abs(plan.timeToTarget_s - direct.totalTime()) < 1e-12);
+        // 0.1 s from rest at 4 m/s² along the line: 0.4 m/s towards the goal.
+        const Eigen::Vector2d expected = Eigen::Vector2d(4.0, 1.0).normalized() * 0.4;
+        QVERIFY((plan.commandVelocity_mps - expected).norm() < 1e-9);
+        QCOMPARE(plan.candidatesChecked, 1);
+    }
+
+    void opponentOnTheStraightPathForcesAFreeDetour()
+    {
+        Planner p(42, wideHorizon());
+        Planner::Request r;
+        r.position_m = {-2.0, 0.0};
+        r.goal_m = {2.0, 0.0};
+        // An opponent crossing the line: at t ≈ 1.3 s (when we would pass x = 0) it is there.
+        const ObstacleSet::MovingCircle opp{{0.0, -0.65}, {0.0, 0.5}, 0.09, 0.05};
+        ObstacleSet o;
+        o.addMovingCircle(opp);
+        const double need = 0.09 + p.config().robotRadius_m; // touching distance
+        QVERIFY(closestApproach(PlannedTrajectory(Trajectory2D(r.position_m, {0, 0}, r.goal_m, r.limits)), opp, 3.0) < need);
+        const auto plan = p.plan(r, o);
+        QCOMPARE(plan.state, Planner::State::Detour);
+        QVERIFY(plan.directCollision_s && *plan.directCollision_s > 0.5 && *plan.directCollision_s < 2.0);
+        QVERIFY(plan.subDestination_m);
+        QVERIFY((plan.trajectory.finalPosition() - r.goal_m).norm() < 1e-9);
+        QVERIFY(closestApproach(plan.trajectory, opp, plan.trajectory.totalTime()) >= need);
+        QVERIFY(plan.timeToTarget_s >= Trajectory2D(r.position_m, {0, 0}, r.goal_m, r.limits).totalTime());
+        QVERIFY(plan.timeToTarget_s < 4.0);
+        // Next frame the opponent has gone: straight back to direct.
+        const auto free = p.plan(r, ObstacleSet{});
+        QCOMPARE(free.state, Planner::State::Direct);
+    }
+
+    void ourEarlierPlannedRobotIsAvoided()
+    {
+        // Robot A crosses first (planned first); B's direct path meets A's trajectory.
+        Planner a(1, wideHorizon()), b(2, wideHorizon());
+        Planner::Request ra;
+        ra.position_m = {0.0, -2.0};
+        ra.goal_m = {0.0, 2.0};
+        const auto planA = a.plan(ra, ObstacleSet{});
+        Planner::Request rb;
+        rb.position_m = {-2.0, 0.0};
+        rb.goal_m = {2.0, 0.0};
+        ObstacleSet o;
+        o.addTrajectory({planA.trajectory, 0.09});
+        const auto planB = b.plan(rb, o);
+        QVERIFY(planB.state != Planner::State::Direct);
+        QCOMPARE(planB.state, Planner::State::Detour);
+        double closest = 1e9;
+        for (double s = 0.0; s <= planB.trajectory.totalTime(); s += 1e-3)
+            closest = std::min(closest, (planB.trajectory.position(s) - planA.trajectory.position(s)).norm());
+        QVERIFY(closest >= 0.09 + 0.09);
+    }
+
+    void defenseAreasAreRespected()
+    {
+        const ssl::FieldGeometry f = ssl::FieldGeometry::divisionB();
+        ObstacleSet::FieldOptions opt; // own goal at x < 0, margin 0.2
+        ObstacleSet o;
+        o.addField(f, opt);
+        Planner p(3, wideHorizon());
+        Planner::Request r;
+        r.position_m = {-3.25, 1.6};
+        r.goal_m = {-3.25, -1.6}; // straight down passes 0.05 m beside the grown area: the robot (0.09 + 0.02) would touch it
+        const auto plan = p.plan(r, o);
+        QCOMPARE(plan.state, Planner::State::Detour);
+        const auto &area = o.rectangles()[0];
+        for (double s = 0.0; s <= plan.trajectory.totalTime(); s += 1e-3) {
+            const Eigen::Vector2d q = plan.trajectory.position(s);
+            // Distance to the grown area by hand: it lies at x ≤ −3.3.
+            const bool besideArea = q.y() > area.min_m.y() && q.y() < area.max_m.y();
+            if (besideArea)
+                QVERIFY2(q.x() - area.max_m.x() >= 0.09, qPrintable(QString("t %1 x %2").arg(s).arg(q.x())));
+        }
+        // Our goalie may go in: direct.
+        ObstacleSet goalie;
+        opt.ownDefenseArea = false;
+        goalie.addField(f, opt);
+        Planner g(3, wideHorizon());
+        QCOMPARE(g.plan(r, goalie).state, Planner::State::Direct);
+    }
+
+    void boxedInBrakesAndStopsBeforeAnyCollision()
+    {
+        // 16 robots on a 0.5 m ring: gaps of 0.016 m, nothing gets out.
+        ObstacleSet o;
+        for (int i = 0; i < 16; ++i) {
+            const double a = 2.0 * M_PI * i / 16.0;
+            o.addCircle({{0.5 * std::cos(a), 0.5 * std::sin(a)}, 0.09});
+        }
+        Planner p(4);
+        Planner::Request r;
+        r.velocity_mps = {1.0, 0.0};
+        r.goal_m = {3.0, 0.0};
+        r.latency_s = 0.05;
+        const auto plan = p.plan(r, o);
+        QCOMPARE(plan.state, Planner::State::Braking);
+        QCOMPARE(plan.candidatesChecked, 1 + p.config().samples);
+        // Full braking at 5 m/s²: stops after 0.2 s on (0.1, 0); the ring is 0.3 m away.
+        QVERIFY(std::abs(plan.trajectory.totalTime() - 0.2) < 1e-9);
+        QVERIFY((plan.trajectory.finalPosition() - Eigen::Vector2d(0.1, 0.0)).norm() < 1e-9);
+        QVERIFY((plan.commandVelocity_mps - Eigen::Vector2d(0.75, 0.0)).norm() < 1e-9);
+        QVERIFY(!o.firstCollision(plan.trajectory, 0.11, 2.0, 1e-3));
+    }
+
+    void startingInsideAnObstacleMayLeaveIt()
+    {
+        ObstacleSet o;
+        o.addCircle({{0.0, 0.0}, 0.5}); // the STOP circle around the ball; we are in it
+        const PlannedTrajectory out(Trajectory2D({0.2, 0.0}, {0, 0}, {1.5, 0.0}, TrajectoryLimits{}));
+        QVERIFY(!o.firstCollision(out, 0.1, 2.0, 0.01));
+        const PlannedTrajectory in(Trajectory2D({0.2, 0.0}, {0, 0}, {-0.1, 0.0}, TrajectoryLimits{}));
+        QVERIFY(o.firstCollision(in, 0.1, 2.0, 0.01));
+        // Out, then back in: the second entry counts.
+        const PlannedTrajectory back(Trajectory2D({0.2, 0.0}, {0, 0}, {1.5, 0.0}, TrajectoryLimits{}), 1.0,
+                                     Trajectory2D({1.5, 0.0}, {0, 0}, {0.45, 0.0}, TrajectoryLimits{}));
+        QVERIFY(o.firstCollision(back, 0.1, 4.0, 0.01));
+    }
+
+    void sameSeedSamePlans()
+    {
+        auto run = [](std::uint32_t seed) {
+            Planner p(seed);
+            std::vector<Eigen::Vector2d> subs;
+            Planner::Request r;
+            r.position_m = {-3.0, 0.2};
+            r.goal_m = {3.0, 0.0};
+            for (int frame = 0; frame < 60; ++frame) {
+                ObstacleSet o;
+                for (int k = 0; k < 5; ++k)
+                    o.addMovingCircle({{-1.0 + k, 0.8 * std::sin(0.1 * frame + k)}, {0.0, 0.3}, 0.09, 0.1});
+                const auto plan = p.plan(r, o);
+                subs.push_back(plan.subDestination_m.value_or(Eigen::Vector2d(1e9, 1e9)));
+                r.position_m = plan.trajectory.position(1.0 / 60.0);
+                r.velocity_mps = plan.trajectory.velocity(1.0 / 60.0);
+            }
+            return subs;
+        };
+        const auto a = run(9), b = run(9);
+        QCOMPARE(a.size(), b.size());
+        int detours = 0;
+        for (size_t i = 0; i < a.size(); ++i) {
+            QVERIFY(a[i] == b[i]); // bit for bit
+            detours += a[i].x() < 1e8 ? 1 : 0;
+        }
+        QVERIFY(detours > 0); // the comparison covered sampled sub-destinations
+    }
+};
+
+QTEST_APPLESS_MAIN(TestTrajectoryPlanner)
+#include "tst_trajectoryplanner.moc"
