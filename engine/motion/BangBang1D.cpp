@@ -85,14 +85,36 @@ int BangBang1D::phases(double distance, double v0, double vMax, double aAcc, dou
     return b.count;
 }
 
+// The same cases as phases(), summing the durations only (the hot path of
+// the 2-D synchronisation).
 double BangBang1D::duration(double x0, double v0, double target, double vMax, double aAcc, double aDec)
 {
-    Phases p;
-    const int n = phases(target - x0, v0, vMax, aAcc, aDec, p);
-    double t = 0.0;
-    for (int i = 0; i < n; ++i)
-        t += p[static_cast<size_t>(i)].duration_s;
-    return t;
+    vMax = std::max(vMax, kMinRate);
+    aAcc = std::max(aAcc, kMinRate);
+    aDec = std::max(aDec, kMinRate);
+    const double distance = target - x0;
+    const double s = distance < 0.0 ? -1.0 : 1.0;
+    double d = s * distance, u0 = s * v0, t = 0.0;
+    if (u0 < 0.0) {
+        t = -u0 / aDec;
+        d += u0 * u0 / (2.0 * aDec);
+        u0 = 0.0;
+    } else {
+        const double stopping = u0 * u0 / (2.0 * aDec);
+        if (stopping > d + kStopSlack_m) {
+            t = u0 / aDec;
+            d = stopping - d;
+            u0 = 0.0;
+        }
+    }
+    if (u0 > vMax)
+        return t + (u0 - vMax) / aDec + std::max(0.0, d - u0 * u0 / (2.0 * aDec)) / vMax + vMax / aDec;
+    const double vp2 = (2.0 * aAcc * aDec * d + aDec * u0 * u0) / (aAcc + aDec);
+    const double vp = std::sqrt(std::max(vp2, u0 * u0));
+    if (vp <= vMax)
+        return t + (vp - u0) / aAcc + vp / aDec;
+    return t + (vMax - u0) / aAcc +
+           std::max(0.0, d - (vMax * vMax - u0 * u0) / (2.0 * aAcc) - vMax * vMax / (2.0 * aDec)) / vMax + vMax / aDec;
 }
 
 BangBang1D::BangBang1D(double x0, double v0, double target, double vMax, double aAcc, double aDec)

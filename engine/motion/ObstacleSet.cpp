@@ -3,6 +3,7 @@
 #include "core/FieldGeometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +11,31 @@ namespace ssl::motion {
 
 namespace {
 constexpr double kDeeperTolerance_m = 1e-6;
+constexpr int kMaxSteps = 400; // check times per trajectory (the step grows for longer horizons)
+constexpr int kMaxRelevant = 64;
+
+// The obstacles of one kind worth checking; past kMaxRelevant, all of them.
+class Relevant
+{
+public:
+    void add(int index, bool relevant)
+    {
+        if (!relevant)
+            return;
+        if (m_count < kMaxRelevant)
+            m_index[static_cast<size_t>(m_count)] = index;
+        else
+            m_all = true;
+        ++m_count;
+    }
+    int count(size_t total) const { return m_all ? static_cast<int>(total) : m_count; }
+    int at(int n) const { return m_all ? n : m_index[static_cast<size_t>(n)]; }
+
+private:
+    std::array<int, kMaxRelevant> m_index{};
+    int m_count = 0;
+    bool m_all = false;
+};
 
 double rectangleDistance(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi, const Eigen::Vector2d &p)
 {
@@ -139,19 +165,51 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
         return true;
     };
 
+    // The robot's positions at the check times, and their bounding box: an
+    // obstacle whose swept box over the horizon misses it is not looked at.
     const double end = std::min(horizon, traj.totalTime());
-    step = std::max(step, 1e-4);
-    const int steps = static_cast<int>(std::ceil(end / step - 1e-9));
+    step = std::max({step, 1e-4, end / kMaxSteps});
+    const int steps = std::min(kMaxSteps, static_cast<int>(std::ceil(end / step - 1e-9)));
+    std::array<Eigen::Vector2d, kMaxSteps + 1> path;
+    Eigen::Vector2d lo = p0, hi = p0;
+    for (int k = 0; k <= steps; ++k) {
+        path[static_cast<size_t>(k)] = traj.position(std::min(end, k * step));
+        lo = lo.cwiseMin(path[static_cast<size_t>(k)]);
+        hi = hi.cwiseMax(path[static_cast<size_t>(k)]);
+    }
+    lo.array() -= r;
+    hi.array() += r;
+    auto overlaps = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
+        return a.x() <= hi.x() && b.x() >= lo.x() && a.y() <= hi.y() && b.y() >= lo.y();
+    };
+    Relevant moving, circles, rectangles;
+    for (int i = 0; i < static_cast<int>(m_moving.size()); ++i) {
+        const MovingCircle &c = m_moving[static_cast<size_t>(i)];
+        const Eigen::Vector2d q = c.position_m + c.velocity_mps * end;
+        const double reach = c.radius_m + c.radiusGrowth_mps * end;
+        moving.add(i, overlaps(c.position_m.cwiseMin(q).array() - reach, c.position_m.cwiseMax(q).array() + reach));
+    }
+    for (int i = 0; i < static_cast<int>(m_circles.size()); ++i) {
+        const Circle &c = m_circles[static_cast<size_t>(i)];
+        circles.add(i, overlaps(c.center_m.array() - c.radius_m, c.center_m.array() + c.radius_m));
+    }
+    for (int i = 0; i < static_cast<int>(m_rectangles.size()); ++i)
+        rectangles.add(i, overlaps(m_rectangles[static_cast<size_t>(i)].min_m, m_rectangles[static_cast<size_t>(i)].max_m));
+    const bool boundaryMatters =
+        m_boundary && !(lo.x() > m_boundary->min_m.x() && hi.x() < m_boundary->max_m.x() &&
+                        lo.y() > m_boundary->min_m.y() && hi.y() < m_boundary->max_m.y());
+
     for (int k = 0; k <= steps; ++k) {
         const double t = std::min(end, k * step);
-        const Eigen::Vector2d p = traj.position(t);
+        const Eigen::Vector2d &p = path[static_cast<size_t>(k)];
         for (Escape &e : escapes) {
             const double c = clearance(e.kind, e.index, p, t, r);
             if (c < e.allowed - kDeeperTolerance_m)
                 return Hit{t, e.kind, e.index};
             e.allowed = std::max(e.allowed, std::min(c, 0.0));
         }
-        for (int i = 0; i < static_cast<int>(m_moving.size()); ++i) {
+        for (int n = 0; n < moving.count(m_moving.size()); ++n) {
+            const int i = moving.at(n);
             const MovingCircle &c = m_moving[static_cast<size_t>(i)];
             const double reach = c.radius_m + c.radiusGrowth_mps * t + r;
             if ((p - (c.position_m + c.velocity_mps * t)).squaredNorm() < reach * reach &&
@@ -164,20 +222,21 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
             if ((p - o.trajectory.position(t)).squaredNorm() < reach * reach && collides(Kind::Trajectory, i))
                 return Hit{t, Kind::Trajectory, i};
         }
-        for (int i = 0; i < static_cast<int>(m_circles.size()); ++i) {
+        for (int n = 0; n < circles.count(m_circles.size()); ++n) {
+            const int i = circles.at(n);
             const Circle &c = m_circles[static_cast<size_t>(i)];
             const double reach = c.radius_m + r;
             if ((p - c.center_m).squaredNorm() < reach * reach && collides(Kind::Circle, i))
                 return Hit{t, Kind::Circle, i};
         }
-        for (int i = 0; i < static_cast<int>(m_rectangles.size()); ++i) {
+        for (int n = 0; n < rectangles.count(m_rectangles.size()); ++n) {
+            const int i = rectangles.at(n);
             const Rectangle &b = m_rectangles[static_cast<size_t>(i)];
             if (p.x() > b.min_m.x() - r && p.x() < b.max_m.x() + r && p.y() > b.min_m.y() - r &&
-                p.y() < b.max_m.y() + r && rectangleDistance(b.min_m, b.max_m, p) < r &&
-                collides(Kind::Rectangle, i))
+                p.y() < b.max_m.y() + r && rectangleDistance(b.min_m, b.max_m, p) < r && collides(Kind::Rectangle, i))
                 return Hit{t, Kind::Rectangle, i};
         }
-        if (m_boundary && boundaryDistance(m_boundary->min_m, m_boundary->max_m, p) < r &&
+        if (boundaryMatters && boundaryDistance(m_boundary->min_m, m_boundary->max_m, p) < r &&
             collides(Kind::Boundary, 0))
             return Hit{t, Kind::Boundary, 0};
     }

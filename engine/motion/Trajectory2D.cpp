@@ -8,6 +8,7 @@ namespace ssl::motion {
 namespace {
 constexpr double kHalfPi = 1.57079632679489661923;
 constexpr double kEdge_rad = 1e-4; // keep both axes a sliver of the limits (no zero acceleration)
+constexpr double kMinBracket_rad = 1e-4; // no root inside (a jump in tx − ty): stop here
 } // namespace
 
 Trajectory2D::Trajectory2D(const Eigen::Vector2d &p0, const Eigen::Vector2d &v0, const Eigen::Vector2d &target,
@@ -35,33 +36,37 @@ Trajectory2D::Trajectory2D(const Eigen::Vector2d &p0, const Eigen::Vector2d &v0,
         ty = BangBang1D::duration(p0.y(), v0.y(), target.y(), capSpeed * std::sin(beta), aAcc * s, aDec * s);
     };
 
-    // Start where a move from rest is exact, then bisect on tx − ty (tx grows
-    // with α, ty shrinks), keeping the best split seen (the difference need
-    // not be monotonic for moving starts).
+    // Start where a move from rest is exact, then a safeguarded fixed-point
+    // search on tx = ty: with T ∝ 1/share (speed-limited moves) the split
+    // that equalises the times is tan α' = (ty/tx)·tan α; the proposal is
+    // kept inside the bracket [lo, hi] of the sign change (tx grows with α,
+    // ty shrinks), else bisected. The best split seen is kept (the
+    // difference need not be monotonic for moving starts).
     const Eigen::Vector2d d = target - p0;
     double alpha = std::clamp(std::atan2(std::abs(d.y()), std::abs(d.x())), kEdge_rad, kHalfPi - kEdge_rad);
     double tx, ty;
     times(alpha, tx, ty);
     double best = alpha, bestTime = std::max(tx, ty);
-    if (std::abs(tx - ty) > kSyncTolerance_s) {
-        double lo = kEdge_rad, hi = kHalfPi - kEdge_rad;
-        if (tx > ty)
+    double lo = kEdge_rad, hi = kHalfPi - kEdge_rad;
+    double prevAlpha = 0.0, prevF = 0.0;
+    for (int i = 0; i < kMaxSyncIterations && std::abs(tx - ty) > kSyncTolerance_s && hi - lo > kMinBracket_rad; ++i) {
+        const double f = tx - ty;
+        if (f > 0.0)
             hi = alpha;
         else
             lo = alpha;
-        for (int i = 0; i < kMaxSyncIterations; ++i) {
-            const double mid = 0.5 * (lo + hi);
-            times(mid, tx, ty);
-            if (std::max(tx, ty) < bestTime) {
-                bestTime = std::max(tx, ty);
-                best = mid;
-            }
-            if (std::abs(tx - ty) <= kSyncTolerance_s)
-                break;
-            if (tx > ty)
-                hi = mid;
-            else
-                lo = mid;
+        // First the fixed point, then secant steps; bisect when they leave the bracket.
+        double next = i == 0 || f == prevF ? std::atan2(ty * std::sin(alpha), tx * std::cos(alpha))
+                                           : alpha - f * (alpha - prevAlpha) / (f - prevF);
+        if (!(next > lo && next < hi))
+            next = 0.5 * (lo + hi);
+        prevAlpha = alpha;
+        prevF = f;
+        alpha = next;
+        times(alpha, tx, ty);
+        if (std::max(tx, ty) < bestTime) {
+            bestTime = std::max(tx, ty);
+            best = alpha;
         }
     }
     m_alpha = best;
