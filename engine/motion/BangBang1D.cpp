@@ -137,6 +137,27 @@ BangBang1D::BangBang1D(double x0, double v0, double target, double vMax, double 
     }
 }
 
+void BangBang1D::range(double &lo, double &hi) const
+{
+    lo = hi = m_segments[0].x0;
+    auto note = [&](double x) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+    };
+    for (int i = 0; i < m_count; ++i) {
+        const Segment &s = m_segments[static_cast<size_t>(i)];
+        const double length = (i + 1 < m_count ? m_segments[static_cast<size_t>(i + 1)].t0_s : m_total_s) - s.t0_s;
+        note(s.x0 + s.v0 * length + 0.5 * s.a * length * length);
+        if (s.a != 0.0) { // a turning point inside the phase
+            const double tTurn = -s.v0 / s.a;
+            if (tTurn > 0.0 && tTurn < length)
+                note(s.x0 + 0.5 * s.v0 * tTurn);
+        }
+    }
+    if (m_count > 0)
+        note(m_target);
+}
+
 int BangBang1D::find(double t_s) const
 {
     int i = 0;

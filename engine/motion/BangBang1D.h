@@ -27,6 +27,8 @@ public:
     double totalTime() const { return m_total_s; }
     double target() const { return m_target; }
     int phaseCount() const { return m_count; }
+    // Smallest and largest position over the whole profile (t ≥ 0).
+    void range(double &lo, double &hi) const;
 
 private:
     struct Phase

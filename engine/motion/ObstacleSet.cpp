@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace ssl::motion {
 
@@ -52,8 +53,17 @@ double boundaryDistance(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi, co
 }
 } // namespace
 
+void ObstacleSet::addTrajectory(const TrajectoryObstacle &t)
+{
+    m_trajectories.push_back(t);
+    TrajectoryCache cache;
+    t.trajectory.bounds(cache.lo, cache.hi);
+    m_trajectoryCache.push_back(std::move(cache));
+}
+
 void ObstacleSet::clear()
 {
+    m_trajectoryCache.clear();
     m_moving.clear();
     m_trajectories.clear();
     m_circles.clear();
@@ -165,24 +175,34 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
         return true;
     };
 
-    // The robot's positions at the check times, and their bounding box: an
+    // The box the robot's whole trajectory stays in (closed form): an
     // obstacle whose swept box over the horizon misses it is not looked at.
     const double end = std::min(horizon, traj.totalTime());
     step = std::max({step, 1e-4, end / kMaxSteps});
     const int steps = std::min(kMaxSteps, static_cast<int>(std::ceil(end / step - 1e-9)));
-    std::array<Eigen::Vector2d, kMaxSteps + 1> path;
-    Eigen::Vector2d lo = p0, hi = p0;
-    for (int k = 0; k <= steps; ++k) {
-        path[static_cast<size_t>(k)] = traj.position(std::min(end, k * step));
-        lo = lo.cwiseMin(path[static_cast<size_t>(k)]);
-        hi = hi.cwiseMax(path[static_cast<size_t>(k)]);
-    }
+    Eigen::Vector2d lo, hi;
+    traj.bounds(lo, hi);
     lo.array() -= r;
     hi.array() += r;
     auto overlaps = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
         return a.x() <= hi.x() && b.x() >= lo.x() && a.y() <= hi.y() && b.y() >= lo.y();
     };
-    Relevant moving, circles, rectangles;
+    Relevant moving, circles, rectangles, trajectories;
+    for (int i = 0; i < static_cast<int>(m_trajectories.size()); ++i) {
+        TrajectoryCache &cache = m_trajectoryCache[static_cast<size_t>(i)];
+        const double reach = m_trajectories[static_cast<size_t>(i)].radius_m;
+        const bool relevant = overlaps(cache.lo.array() - reach, cache.hi.array() + reach);
+        trajectories.add(i, relevant);
+        if (!relevant)
+            continue;
+        if (cache.step_s != step) {
+            cache.positions.clear();
+            cache.step_s = step;
+        }
+        const PlannedTrajectory &other = m_trajectories[static_cast<size_t>(i)].trajectory;
+        for (int k = static_cast<int>(cache.positions.size()); k <= steps; ++k)
+            cache.positions.push_back(other.position(k * step));
+    }
     for (int i = 0; i < static_cast<int>(m_moving.size()); ++i) {
         const MovingCircle &c = m_moving[static_cast<size_t>(i)];
         const Eigen::Vector2d q = c.position_m + c.velocity_mps * end;
@@ -201,7 +221,7 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
 
     for (int k = 0; k <= steps; ++k) {
         const double t = std::min(end, k * step);
-        const Eigen::Vector2d &p = path[static_cast<size_t>(k)];
+        const Eigen::Vector2d p = k == 0 ? p0 : traj.position(t);
         for (Escape &e : escapes) {
             const double c = clearance(e.kind, e.index, p, t, r);
             if (c < e.allowed - kDeeperTolerance_m)
@@ -216,10 +236,16 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
                 collides(Kind::MovingCircle, i))
                 return Hit{t, Kind::MovingCircle, i};
         }
-        for (int i = 0; i < static_cast<int>(m_trajectories.size()); ++i) {
+        for (int n = 0; n < trajectories.count(m_trajectories.size()); ++n) {
+            const int i = trajectories.at(n);
             const TrajectoryObstacle &o = m_trajectories[static_cast<size_t>(i)];
+            const TrajectoryCache &cache = m_trajectoryCache[static_cast<size_t>(i)];
             const double reach = o.radius_m + r;
-            if ((p - o.trajectory.position(t)).squaredNorm() < reach * reach && collides(Kind::Trajectory, i))
+            // On the grid from the cache; the last check time (the end) directly.
+            const Eigen::Vector2d q = k * step <= end && static_cast<size_t>(k) < cache.positions.size()
+                                          ? cache.positions[static_cast<size_t>(k)]
+                                          : o.trajectory.position(t);
+            if ((p - q).squaredNorm() < reach * reach && collides(Kind::Trajectory, i))
                 return Hit{t, Kind::Trajectory, i};
         }
         for (int n = 0; n < circles.count(m_circles.size()); ++n) {

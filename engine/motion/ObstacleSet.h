@@ -74,7 +74,7 @@ public:
     };
 
     void addMovingCircle(const MovingCircle &c) { m_moving.push_back(c); }
-    void addTrajectory(const TrajectoryObstacle &t) { m_trajectories.push_back(t); }
+    void addTrajectory(const TrajectoryObstacle &t);
     void addCircle(const Circle &c) { m_circles.push_back(c); }
     void addRectangle(const Rectangle &r) { m_rectangles.push_back(r); }
     void setBoundary(const Boundary &b) { m_boundary = b; }
@@ -96,7 +96,8 @@ public:
     // The same for one obstacle.
     double clearance(Kind kind, int index, const Eigen::Vector2d &p_m, double t_s, double robotRadius_m) const;
     // The first time the trajectory collides, checked every step_s from 0 to
-    // min(horizon, its end) (and at that end).
+    // min(horizon, its end) (and at that end). Not for concurrent calls on
+    // one set: it caches the trajectory obstacles' positions at the check times.
     std::optional<Hit> firstCollision(const PlannedTrajectory &trajectory, double robotRadius_m, double horizon_s,
                                       double step_s) const;
 
@@ -106,6 +107,13 @@ private:
     std::vector<Circle> m_circles;
     std::vector<Rectangle> m_rectangles;
     std::optional<Boundary> m_boundary;
+    struct TrajectoryCache
+    {
+        Eigen::Vector2d lo, hi;                 // bounding box of the whole trajectory
+        std::vector<Eigen::Vector2d> positions; // at k·step
+        double step_s = 0.0;
+    };
+    mutable std::vector<TrajectoryCache> m_trajectoryCache; // parallel to m_trajectories
 };
 
 } // namespace ssl::motion

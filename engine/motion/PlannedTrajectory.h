@@ -38,6 +38,19 @@ public:
     double totalTime() const { return m_twoLegs ? m_switch_s + m_second.totalTime() : m_first.totalTime(); }
     Eigen::Vector2d finalPosition() const { return m_twoLegs ? m_second.finalPosition() : m_first.finalPosition(); }
 
+    // An axis-aligned box the trajectory stays in (for a detour, the union of
+    // both legs' whole moves: conservative).
+    void bounds(Eigen::Vector2d &lo, Eigen::Vector2d &hi) const
+    {
+        m_first.bounds(lo, hi);
+        if (m_twoLegs) {
+            Eigen::Vector2d lo2, hi2;
+            m_second.bounds(lo2, hi2);
+            lo = lo.cwiseMin(lo2);
+            hi = hi.cwiseMax(hi2);
+        }
+    }
+
     bool hasTwoLegs() const { return m_twoLegs; }
     double switchTime_s() const { return m_switch_s; } // +inf for one leg
     const Trajectory2D &first() const { return m_first; }

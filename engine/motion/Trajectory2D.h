@@ -33,6 +33,12 @@ public:
     Eigen::Vector2d acceleration(double t_s) const { return {m_x.acceleration(t_s), m_y.acceleration(t_s)}; }
     double totalTime() const { return std::max(m_x.totalTime(), m_y.totalTime()); }
     Eigen::Vector2d finalPosition() const { return {m_x.target(), m_y.target()}; }
+    // The axis-aligned box the whole move stays in.
+    void bounds(Eigen::Vector2d &lo, Eigen::Vector2d &hi) const
+    {
+        m_x.range(lo.x(), hi.x());
+        m_y.range(lo.y(), hi.y());
+    }
     const BangBang1D &x() const { return m_x; }
     const BangBang1D &y() const { return m_y; }
     double accelerationSplit_rad() const { return m_alpha; }
