@@ -43,6 +43,29 @@ double TrajectoryPlanner::uniform(double lo, double hi)
     return lo + (hi - lo) * (static_cast<double>(m_rng()) / kTwoPow32);
 }
 
+const char *TrajectoryPlanner::inputError(const Request &r)
+{
+    if (!r.position_m.allFinite())
+        return "position_m";
+    if (!r.velocity_mps.allFinite())
+        return "velocity_mps";
+    if (!std::isfinite(r.orientation_rad))
+        return "orientation_rad";
+    if (!std::isfinite(r.angularVelocity_radps))
+        return "angularVelocity_radps";
+    if (!r.goal_m.allFinite())
+        return "goal_m";
+    if (r.goalOrientation_rad && !std::isfinite(*r.goalOrientation_rad))
+        return "goalOrientation_rad";
+    if (!r.limits.valid() || !std::isfinite(r.limits.maxSpeed_mps + r.limits.maxAcceleration_mps2 +
+                                            r.limits.maxDeceleration_mps2 + r.limits.maxAngularSpeed_radps +
+                                            r.limits.maxAngularAcceleration_radps2))
+        return "limits";
+    if (!std::isfinite(r.latency_s) || r.latency_s < 0.0)
+        return "latency_s";
+    return nullptr;
+}
+
 TrajectoryPlanner::Candidate TrajectoryPlanner::makeCandidate(const Request &r, const Eigen::Vector2d &sub,
                                                               double switchFraction) const
 {
@@ -57,6 +80,20 @@ TrajectoryPlanner::Plan TrajectoryPlanner::plan(const Request &r, const Obstacle
     const Config &c = m_config;
     const double radius = c.robotRadius_m + c.safetyMargin_m;
     Plan plan;
+    if (const char *error = inputError(r)) {
+        // Keep whatever is usable: brake from a finite state, else stand still.
+        plan.inputError = error;
+        plan.state = State::Braking;
+        const bool stateOk = r.position_m.allFinite() && r.velocity_mps.allFinite();
+        const TrajectoryLimits limits = r.limits.valid() ? r.limits : TrajectoryLimits{};
+        plan.trajectory = PlannedTrajectory(
+            stateOk ? Trajectory2D::braking(r.position_m, r.velocity_mps, limits) : Trajectory2D());
+        plan.timeToTarget_s = 0.0;
+        plan.commandVelocity_mps = stateOk ? plan.trajectory.velocity(std::isfinite(r.latency_s) ? r.latency_s : 0.0)
+                                           : Eigen::Vector2d::Zero();
+        m_lastSub.reset();
+        return plan;
+    }
     plan.heading = AngleTrajectory(r.orientation_rad, r.angularVelocity_radps,
                                    r.goalOrientation_rad.value_or(r.orientation_rad), r.limits);
 

@@ -62,6 +62,9 @@ public:
         Eigen::Vector2d commandVelocity_mps = Eigen::Vector2d::Zero(); // field frame, at t = latency
         double commandOmega_radps = 0.0;
         int candidatesChecked = 0; // trajectories checked against the obstacles (cost indicator)
+        // Bad input (non-finite state or goal, limits ≤ 0): the field at fault;
+        // the plan is then a full stop (Braking) and commands no speed-up.
+        const char *inputError = nullptr;
     };
 
     explicit TrajectoryPlanner(std::uint32_t seed = 1);
@@ -74,6 +77,8 @@ public:
     Plan plan(const Request &request, const ObstacleSet &obstacles);
 
     static const char *stateName(State s);
+    // The first field of the request that cannot be planned with, or null.
+    static const char *inputError(const Request &r);
 
 private:
     struct Candidate

@@ -10,6 +10,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <limits>
 
 using namespace ssl::motion;
 
@@ -117,6 +118,11 @@ private Q_SLOTS:
         QVERIFY(closestApproach(plan.trajectory, opp, plan.trajectory.totalTime()) >= need);
         QVERIFY(plan.timeToTarget_s >= Trajectory2D(r.position_m, {0, 0}, r.goal_m, r.limits).totalTime());
         QVERIFY(plan.timeToTarget_s < 4.0);
+        // The detour keeps the limits, and its velocity is continuous at the switch.
+        for (double s = 0.0; s <= plan.trajectory.totalTime(); s += 1e-3)
+            QVERIFY(plan.trajectory.velocity(s).norm() <= r.limits.maxSpeed_mps + 1e-9);
+        const double ts = plan.trajectory.switchTime_s();
+        QVERIFY((plan.trajectory.velocity(ts - 1e-9) - plan.trajectory.velocity(ts)).norm() < 1e-6);
         // Next frame the opponent has gone: straight back to direct.
         const auto free = p.plan(r, ObstacleSet{});
         QCOMPARE(free.state, Planner::State::Direct);
@@ -207,6 +213,29 @@ private Q_SLOTS:
         const PlannedTrajectory back(Trajectory2D({0.2, 0.0}, {0, 0}, {1.5, 0.0}, TrajectoryLimits{}), 1.0,
                                      Trajectory2D({1.5, 0.0}, {0, 0}, {0.45, 0.0}, TrajectoryLimits{}));
         QVERIFY(o.firstCollision(back, 0.1, 4.0, 0.01));
+    }
+
+    void badInputStopsWithTheFieldNamed()
+    {
+        Planner p(1);
+        Planner::Request r;
+        r.velocity_mps = {1.0, 0.0};
+        r.goal_m = {std::nan(""), 0.0};
+        auto plan = p.plan(r, ObstacleSet{});
+        QCOMPARE(QString(plan.inputError), QString("goal_m"));
+        QCOMPARE(plan.state, Planner::State::Braking);
+        QVERIFY(plan.commandVelocity_mps.norm() <= 1.0); // braking, never speeding up
+        r.goal_m = {1.0, 0.0};
+        r.limits.maxSpeed_mps = 0.0;
+        plan = p.plan(r, ObstacleSet{});
+        QCOMPARE(QString(plan.inputError), QString("limits"));
+        r.limits = {};
+        r.position_m.x() = std::numeric_limits<double>::infinity();
+        plan = p.plan(r, ObstacleSet{});
+        QCOMPARE(QString(plan.inputError), QString("position_m"));
+        QVERIFY(plan.commandVelocity_mps.isZero());
+        r.position_m.x() = 0.0;
+        QVERIFY(!p.plan(r, ObstacleSet{}).inputError);
     }
 
     void sameSeedSamePlans()
