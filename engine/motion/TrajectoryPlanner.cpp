@@ -112,13 +112,29 @@ TrajectoryPlanner::Plan TrajectoryPlanner::plan(const Request &r, const Obstacle
         m_lastSub.reset();
         return finish(plan);
     }
-    plan.directCollision_s = directHit->time_s;
+    plan.directHit = directHit;
+
+    // Hopeless: the direct trajectory is already in an obstacle (one it did
+    // not start in) deeper than any other trajectory from this state can
+    // deviate by then (|Δa| ≤ 2·a_max gives |Δp| ≤ a_max·t²): everything
+    // collides, brake without searching.
+    const double aMax = std::max(r.limits.maxAcceleration_mps2, r.limits.maxDeceleration_mps2);
+    const double tHit = directHit->time_s;
+    const bool hopeless =
+        obstacles.clearance(directHit->kind, directHit->index, r.position_m, 0.0, radius) >= 0.0 &&
+        -obstacles.clearance(directHit->kind, directHit->index, direct.position(tHit), tHit, radius) > aMax * tHit * tHit;
+    if (hopeless) {
+        plan.state = State::Braking;
+        plan.trajectory = PlannedTrajectory(Trajectory2D::braking(r.position_m, r.velocity_mps, r.limits));
+        m_lastSub.reset();
+        return finish(plan);
+    }
 
     // Sub-destinations around the direct path: along it, beside it on either
     // side; last frame's best first. Every sample draws the same number of
     // random values, so the sequence depends only on the seed and the frame count.
-    std::vector<Candidate> candidates;
-    candidates.reserve(static_cast<size_t>(c.samples) + 1);
+    std::vector<Candidate> &candidates = m_candidates; // kept between frames: no allocation per plan
+    candidates.clear();
     if (m_lastSub)
         candidates.push_back(makeCandidate(r, *m_lastSub, m_lastSwitchFraction));
     const Eigen::Vector2d toGoal = r.goal_m - r.position_m;
@@ -142,9 +158,15 @@ TrajectoryPlanner::Plan TrajectoryPlanner::plan(const Request &r, const Obstacle
         }
         candidates.push_back(makeCandidate(r, sub, fraction));
     }
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [](const Candidate &a, const Candidate &b) { return a.time_s < b.time_s; });
-    for (const Candidate &k : candidates) {
+    // Fastest first (ties: sampling order), sorting indices, not trajectories.
+    m_order.resize(candidates.size());
+    for (size_t i = 0; i < m_order.size(); ++i)
+        m_order[i] = i;
+    std::sort(m_order.begin(), m_order.end(), [&](size_t a, size_t b) {
+        return candidates[a].time_s < candidates[b].time_s || (candidates[a].time_s == candidates[b].time_s && a < b);
+    });
+    for (const size_t index : m_order) {
+        const Candidate &k = candidates[index];
         ++plan.candidatesChecked;
         if (!obstacles.firstCollision(k.trajectory, radius, c.horizon_s, c.timeStep_s)) {
             plan.state = State::Detour;

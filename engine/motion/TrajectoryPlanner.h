@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <vector>
 
 namespace ssl::motion {
 
@@ -58,7 +59,7 @@ public:
         AngleTrajectory heading;
         double timeToTarget_s = 0.0; // Braking: the direct trajectory's time, as if it were free
         std::optional<Eigen::Vector2d> subDestination_m; // Detour only
-        std::optional<double> directCollision_s;          // when the direct trajectory would collide
+        std::optional<ObstacleSet::Hit> directHit;       // when and with what the direct trajectory would collide
         Eigen::Vector2d commandVelocity_mps = Eigen::Vector2d::Zero(); // field frame, at t = latency
         double commandOmega_radps = 0.0;
         int candidatesChecked = 0; // trajectories checked against the obstacles (cost indicator)
@@ -93,6 +94,8 @@ private:
 
     Config m_config;
     std::mt19937 m_rng;
+    std::vector<Candidate> m_candidates; // scratch, reused every frame
+    std::vector<size_t> m_order;
     std::optional<Eigen::Vector2d> m_lastSub;
     double m_lastSwitchFraction = 1.0;
 };

@@ -105,6 +105,17 @@ Eigen::Vector2d randomPoint(std::mt19937 &rng, double hx, double hy)
     return {ux(rng), uy(rng)};
 }
 
+// A goal a skill could give: inside the field, outside both defense areas
+// (with their margin) and the goal walls.
+Eigen::Vector2d randomGoal(std::mt19937 &rng, double hx, double hy, const ObstacleSet &field, double radius)
+{
+    for (;;) {
+        const Eigen::Vector2d p = randomPoint(rng, hx, hy);
+        if (field.clearance(p, 0.0, radius) > 0.0)
+            return p;
+    }
+}
+
 double restTime(double d, double v, double aAcc, double aDec)
 {
     const double vp = std::sqrt(2.0 * aAcc * aDec * d / (aAcc + aDec));
@@ -133,7 +144,10 @@ int main(int argc, char **argv)
             std::uniform_real_distribution<double> u(-1.5, 1.5);
             m.v = {u(rng), u(rng)};
         }
+        ObstacleSet fieldOnly;
+        fieldOnly.addField(field, fieldOptions);
         TrajectoryPlanner planner(7);
+        const double radius = planner.config().robotRadius_m + planner.config().safetyMargin_m;
         TrajectoryPlanner::Request r;
         r.position_m = {-3.0, 0.0};
         r.goal_m = {3.0, 0.0};
@@ -142,6 +156,7 @@ int main(int argc, char **argv)
         const CollisionGuard guard;
         std::vector<double> planUs, planCpuUs, baselineUs, baselineCpuUs, candidates;
         int states[3] = {0, 0, 0};
+        int brakingSoon = 0, brakingStill = 0; // braking: direct hit within 0.3 s; robot (nearly) standing
         for (int f = 0; f < frames; ++f) {
             for (Mover &m : movers)
                 m.step(kFrame_s, hx, hy, rng);
@@ -163,17 +178,23 @@ int main(int argc, char **argv)
             watch.lap(baselineUs, baselineCpuUs);
             candidates.push_back(plan.candidatesChecked);
             ++states[static_cast<int>(plan.state)];
+            if (plan.state == TrajectoryPlanner::State::Braking) {
+                brakingSoon += plan.directHit && plan.directHit->time_s < 0.3 ? 1 : 0;
+                brakingStill += r.velocity_mps.norm() < 0.1 ? 1 : 0;
+            }
             r.position_m = plan.trajectory.position(kFrame_s);
             r.velocity_mps = plan.trajectory.velocity(kFrame_s);
             if ((r.position_m - r.goal_m).norm() < 0.05 || f % 300 == 299) {
-                r.goal_m = randomPoint(rng, hx, hy);
+                r.goal_m = randomGoal(rng, hx, hy, fieldOnly, radius);
                 gtp.retarget();
             }
         }
         std::printf("\n1 robot among 21 moving obstacles (+ defense areas, goal walls, boundary), %d frames\n", frames);
         printTimes("planner per replan", planUs, planCpuUs, " (target: median <= 30, p99 <= 100)");
-        std::printf("  states: direct %d, detour %d, braking %d; trajectories checked per replan: median %.0f, p99 %.0f\n",
-                    states[0], states[1], states[2], percentile(candidates, 0.5), percentile(candidates, 0.99));
+        std::printf("  states: direct %d, detour %d, braking %d (of which: direct path hit within 0.3 s %d, robot standing %d);"
+                    " trajectories checked per replan: median %.0f, p99 %.0f\n",
+                    states[0], states[1], states[2], brakingSoon, brakingStill, percentile(candidates, 0.5),
+                    percentile(candidates, 0.99));
         printTimes("baseline, go-to-point + collision guard (same frames)", baselineUs, baselineCpuUs, "");
         std::printf("  planner / baseline (CPU median): %.0fx\n",
                     percentile(planCpuUs, 0.5) / std::max(1e-3, percentile(baselineCpuUs, 0.5)));
@@ -189,12 +210,15 @@ int main(int argc, char **argv)
             std::uniform_real_distribution<double> u(-1.5, 1.5);
             m.v = {u(rng), u(rng)};
         }
+        ObstacleSet fieldOnly;
+        fieldOnly.addField(field, fieldOptions);
+        const double radius = TrajectoryPlanner::Config{}.robotRadius_m + TrajectoryPlanner::Config{}.safetyMargin_m;
         std::vector<TrajectoryPlanner> planners;
         std::vector<TrajectoryPlanner::Request> robots(11);
         for (int i = 0; i < 11; ++i) {
             planners.emplace_back(static_cast<std::uint32_t>(100 + i));
-            robots[static_cast<size_t>(i)].position_m = randomPoint(rng, hx, hy);
-            robots[static_cast<size_t>(i)].goal_m = randomPoint(rng, hx, hy);
+            robots[static_cast<size_t>(i)].position_m = randomGoal(rng, hx, hy, fieldOnly, radius);
+            robots[static_cast<size_t>(i)].goal_m = randomGoal(rng, hx, hy, fieldOnly, radius);
             robots[static_cast<size_t>(i)].latency_s = 0.05;
         }
         std::vector<double> frameUs, frameCpuUs, robotUs, robotCpuUs;
@@ -226,7 +250,7 @@ int main(int argc, char **argv)
                 robots[i].position_m = plans[i].trajectory.position(kFrame_s);
                 robots[i].velocity_mps = plans[i].trajectory.velocity(kFrame_s);
                 if ((robots[i].position_m - robots[i].goal_m).norm() < 0.05 || (f + 37 * int(i)) % 400 == 0)
-                    robots[i].goal_m = randomPoint(rng, hx, hy);
+                    robots[i].goal_m = randomGoal(rng, hx, hy, fieldOnly, radius);
             }
         }
         fieldOptions.ownDefenseArea = true;

@@ -112,7 +112,8 @@ private Q_SLOTS:
         QVERIFY(closestApproach(PlannedTrajectory(Trajectory2D(r.position_m, {0, 0}, r.goal_m, r.limits)), opp, 3.0) < need);
         const auto plan = p.plan(r, o);
         QCOMPARE(plan.state, Planner::State::Detour);
-        QVERIFY(plan.directCollision_s && *plan.directCollision_s > 0.5 && *plan.directCollision_s < 2.0);
+        QVERIFY(plan.directHit && plan.directHit->time_s > 0.5 && plan.directHit->time_s < 2.0);
+        QVERIFY(plan.directHit->kind == ObstacleSet::Kind::MovingCircle && plan.directHit->index == 0);
         QVERIFY(plan.subDestination_m);
         QVERIFY((plan.trajectory.finalPosition() - r.goal_m).norm() < 1e-9);
         QVERIFY(closestApproach(plan.trajectory, opp, plan.trajectory.totalTime()) >= need);
