@@ -239,6 +239,53 @@ private Q_SLOTS:
         QVERIFY(!p.plan(r, ObstacleSet{}).inputError);
     }
 
+    void sixRobotsSwapSidesWithoutContact()
+    {
+        // Six of our robots cross through the centre to the opposite corners
+        // of a 4 × 2.5 m box, planned every frame in priority order (earlier
+        // robots as trajectories, later ones at constant velocity), each
+        // following its plan exactly. Contact = centres closer than 2 × 0.09 m,
+        // checked every millisecond.
+        constexpr int n = 6;
+        constexpr double dt = 1.0 / 60.0;
+        std::vector<Planner> planners;
+        std::vector<Planner::Request> robots(n);
+        for (int i = 0; i < n; ++i) {
+            planners.emplace_back(static_cast<std::uint32_t>(i + 1));
+            robots[size_t(i)].position_m = {-2.0, -1.25 + 0.5 * i};
+            robots[size_t(i)].goal_m = {2.0, 1.25 - 0.5 * i};
+        }
+        std::vector<Planner::Plan> plans(n);
+        double closest = 1e9;
+        int frame = 0;
+        bool allArrived = false;
+        for (; frame < 600 && !allArrived; ++frame) {
+            for (size_t i = 0; i < n; ++i) {
+                ObstacleSet o;
+                for (size_t j = 0; j < n; ++j) {
+                    if (j < i)
+                        o.addTrajectory({plans[j].trajectory, 0.09});
+                    else if (j > i)
+                        o.addMovingCircle({robots[j].position_m, robots[j].velocity_mps, 0.09, 0.0});
+                }
+                plans[i] = planners[i].plan(robots[i], o);
+            }
+            for (double s = 0.0; s < dt; s += 1e-3)
+                for (size_t i = 0; i < n; ++i)
+                    for (size_t j = i + 1; j < n; ++j)
+                        closest = std::min(closest, (plans[i].trajectory.position(s) - plans[j].trajectory.position(s)).norm());
+            allArrived = true;
+            for (size_t i = 0; i < n; ++i) {
+                robots[i].position_m = plans[i].trajectory.position(dt);
+                robots[i].velocity_mps = plans[i].trajectory.velocity(dt);
+                allArrived = allArrived && (robots[i].position_m - robots[i].goal_m).norm() < 0.005;
+            }
+        }
+        QVERIFY2(closest >= 0.18, qPrintable(QString("closest %1 m").arg(closest)));
+        QVERIFY2(allArrived, qPrintable(QString("after %1 frames").arg(frame)));
+        qInfo("six robots swapped sides in %.2f s, closest centres %.3f m", frame * dt, closest);
+    }
+
     void sameSeedSamePlans()
     {
         auto run = [](std::uint32_t seed) {
