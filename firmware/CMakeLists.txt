@@ -40,6 +40,19 @@ set(SSL_FW_CORE_SOURCES
     core/StepTest.cpp
     core/WheelMixer.cpp)
 # The plant model runs on the host and, on-chip, in the QEMU image.
+# STM32F405 drivers: in the MCU images and, for the register-level host
+# tests, in ssl_fw_stm32_drivers.
+set(SSL_FW_STM32_SOURCES
+    ports/stm32f405/AdvancedTimerPwm.cpp
+    ports/stm32f405/ClockTree.cpp
+    ports/stm32f405/Console.cpp
+    ports/stm32f405/CycleCounter.cpp
+    ports/stm32f405/ExtiHallCapture.cpp
+    ports/stm32f405/Iwdg.cpp
+    ports/stm32f405/StmAdc.cpp
+    ports/stm32f405/StmUsart.cpp
+    ports/stm32f405/TimerKicker.cpp
+    ports/stm32f405/TimerTick.cpp)
 set(SSL_FW_SIM_SOURCES
     ports/host/SimulatedDrive.cpp
     ports/host/SimulatedPower.cpp
@@ -49,8 +62,34 @@ if(CMAKE_CROSSCOMPILING)
     # ---------------------------------------------------------------- MCU image
     set(SSL_FW_ROBOT_ID 0 CACHE STRING "Robot id (0..15) baked into the image")
     set(SSL_FW_TEAM 0 CACHE STRING "Team (0 blue, 1 yellow) baked into the image")
-    set(ld "${CMAKE_CURRENT_SOURCE_DIR}/ports/mps2-an386/mps2-an386.ld")
-    add_executable(ssl_fw_mps2
+    # One MCU image: sources, linker script; prints flash/RAM after the link.
+    function(ssl_fw_image name ld)
+        add_executable(${name} ${ARGN})
+        # Linked by the C driver: Debian ships no libstdc++ for arm-none-eabi by
+        # default, and the firmware uses none of it (startup.cpp supplies the two
+        # ABI hooks C++ needs).
+        set_target_properties(${name} PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${ld}" LINKER_LANGUAGE C)
+        # Includes name their module: "firmware/core/…", "firmware/protocol/…", so
+        # they cannot collide with the station's own core/ headers.
+        target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+        target_compile_definitions(${name} PRIVATE
+            SSL_FW_ROBOT_ID=${SSL_FW_ROBOT_ID} SSL_FW_TEAM=${SSL_FW_TEAM})
+        target_compile_options(${name} PRIVATE ${SSL_FW_WARNINGS} -Wdouble-promotion)
+        # No heap: any use of malloc & co. fails the link ("undefined __wrap_malloc").
+        target_link_options(${name} PRIVATE
+            -T${ld} -L${CMAKE_CURRENT_SOURCE_DIR}/ports/stm32f405
+            -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=_malloc_r,--wrap=_free_r
+            -Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map
+            -Wl,--print-memory-usage)
+        target_link_libraries(${name} PRIVATE m)
+        add_custom_command(TARGET ${name} POST_BUILD
+            COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:${name}> $<TARGET_FILE_DIR:${name}>/${name}.bin
+            COMMAND ${CMAKE_COMMAND} -E echo "${name} flash = text + data, RAM = data + bss (incl. 8 KiB stack):"
+            COMMAND ${CMAKE_SIZE} $<TARGET_FILE:${name}>
+            VERBATIM)
+    endfunction()
+
+    ssl_fw_image(ssl_fw_mps2 "${CMAKE_CURRENT_SOURCE_DIR}/ports/mps2-an386/mps2-an386.ld"
         ${SSL_FW_CORE_SOURCES}
         ${SSL_FW_SIM_SOURCES}
         ports/mps2-an386/CmsdkUart.cpp
@@ -58,28 +97,21 @@ if(CMAKE_CROSSCOMPILING)
         ports/mps2-an386/SysTickSource.cpp
         ports/mps2-an386/main.cpp
         ports/mps2-an386/startup.cpp)
-    # Linked by the C driver: Debian ships no libstdc++ for arm-none-eabi by
-    # default, and the firmware uses none of it (startup.cpp supplies the two
-    # ABI hooks C++ needs).
-    set_target_properties(ssl_fw_mps2 PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${ld}" LINKER_LANGUAGE C)
-    # Includes name their module: "firmware/core/…", "firmware/protocol/…", so
-    # they cannot collide with the station's own core/ headers.
-    target_include_directories(ssl_fw_mps2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-    target_compile_definitions(ssl_fw_mps2 PRIVATE
-        SSL_FW_ROBOT_ID=${SSL_FW_ROBOT_ID} SSL_FW_TEAM=${SSL_FW_TEAM})
-    target_compile_options(ssl_fw_mps2 PRIVATE ${SSL_FW_WARNINGS} -Wdouble-promotion)
-    # No heap: any use of malloc & co. fails the link ("undefined __wrap_malloc").
-    target_link_options(ssl_fw_mps2 PRIVATE
-        -T${ld}
-        -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=_malloc_r,--wrap=_free_r
-        -Wl,-Map=$<TARGET_FILE_DIR:ssl_fw_mps2>/ssl_fw_mps2.map
-        -Wl,--print-memory-usage)
-    target_link_libraries(ssl_fw_mps2 PRIVATE m)
-    add_custom_command(TARGET ssl_fw_mps2 POST_BUILD
-        COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:ssl_fw_mps2> $<TARGET_FILE_DIR:ssl_fw_mps2>/ssl_fw_mps2.bin
-        COMMAND ${CMAKE_COMMAND} -E echo "ssl_fw_mps2 flash = text + data, RAM = data + bss (incl. 8 KiB stack):"
-        COMMAND ${CMAKE_SIZE} $<TARGET_FILE:ssl_fw_mps2>
-        VERBATIM)
+
+    # STM32F405: the QEMU board (netduinoplus2, simulated drive on-chip) and a
+    # robot board (real PWM, Hall, DMA receive). Same sources, another header.
+    set(stm32_ld "${CMAKE_CURRENT_SOURCE_DIR}/ports/stm32f405/stm32f405.ld")
+    set(stm32_qemu_ld "${CMAKE_CURRENT_SOURCE_DIR}/ports/stm32f405/stm32f405-qemu.ld")
+    ssl_fw_image(ssl_fw_stm32f405 "${stm32_qemu_ld}"
+        ${SSL_FW_CORE_SOURCES} ${SSL_FW_SIM_SOURCES} ${SSL_FW_STM32_SOURCES}
+        ports/stm32f405/main.cpp ports/stm32f405/startup.cpp)
+    target_compile_definitions(ssl_fw_stm32f405 PRIVATE SSL_FW_SIMULATED_DRIVE
+        SSL_FW_STM32_BOARD="firmware/ports/stm32f405/boards/Netduinoplus2Qemu.h")
+    ssl_fw_image(ssl_fw_stm32f405_robot "${stm32_ld}"
+        ${SSL_FW_CORE_SOURCES} ${SSL_FW_STM32_SOURCES}
+        ports/stm32f405/main.cpp ports/stm32f405/startup.cpp)
+    target_compile_definitions(ssl_fw_stm32f405_robot PRIVATE
+        SSL_FW_STM32_BOARD="firmware/ports/stm32f405/boards/SslRobotF405.h")
     return()
 endif()
 
