@@ -7,7 +7,10 @@
 #      ssl_fw_core     (control code: Hall, speed loop, mixing, failsafe, radio)
 #      ssl_fw_host     (ports/host: simulated wheel plant, HostWheel, HostRobot)
 #    and, if arm-none-eabi-gcc and qemu-system-arm are installed, the MCU image
-#    through ExternalProject (SSL_FW_MPS2_ELF, target ssl_fw_mps2_image).
+#    through ExternalProject (target ssl_fw_mps2_image): SSL_FW_MPS2_ELF,
+#    SSL_FW_STM32F405_ELF (netduinoplus2 under QEMU) and ssl_fw_stm32f405_robot.elf
+#  * ssl_fw_stm32_drivers: the STM32F405 drivers built for the host, for the
+#    register-level tests (tests/firmware/stm32/)
 cmake_minimum_required(VERSION 3.16)
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
@@ -135,6 +138,11 @@ target_link_libraries(ssl_fw_host PUBLIC ssl_fw_core)
 target_compile_options(ssl_fw_host PRIVATE ${SSL_FW_WARNINGS} ${SSL_FW_CXX_FLAGS})
 set_target_properties(ssl_fw_host PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The STM32F405 drivers on the host, pointed at register blocks in RAM by tests.
+add_library(ssl_fw_stm32_drivers STATIC ${SSL_FW_STM32_SOURCES})
+target_link_libraries(ssl_fw_stm32_drivers PUBLIC ssl_fw_protocol)
+target_compile_options(ssl_fw_stm32_drivers PRIVATE ${SSL_FW_WARNINGS} ${SSL_FW_CXX_FLAGS})
+
 if(SSL_FW_STANDALONE)
     return()
 endif()
@@ -143,6 +151,7 @@ endif()
 find_program(SSL_ARM_GCC arm-none-eabi-gcc)
 find_program(SSL_QEMU_ARM qemu-system-arm)
 set(SSL_FW_MPS2_ELF "" PARENT_SCOPE)
+set(SSL_FW_STM32F405_ELF "" PARENT_SCOPE)
 if(SSL_ARM_GCC AND SSL_QEMU_ARM)
     include(ExternalProject)
     set(mcu_dir "${CMAKE_BINARY_DIR}/firmware-mps2")
@@ -156,11 +165,13 @@ if(SSL_ARM_GCC AND SSL_QEMU_ARM)
             -DSSL_FW_ROBOT_ID=3
         BUILD_ALWAYS ON
         INSTALL_COMMAND ""
-        BUILD_BYPRODUCTS "${mcu_dir}/ssl_fw_mps2.elf"
+        BUILD_BYPRODUCTS "${mcu_dir}/ssl_fw_mps2.elf" "${mcu_dir}/ssl_fw_stm32f405.elf"
+                         "${mcu_dir}/ssl_fw_stm32f405_robot.elf"
         USES_TERMINAL_BUILD ON)
     set(SSL_FW_MPS2_ELF "${mcu_dir}/ssl_fw_mps2.elf" PARENT_SCOPE)
+    set(SSL_FW_STM32F405_ELF "${mcu_dir}/ssl_fw_stm32f405.elf" PARENT_SCOPE)
     set(SSL_QEMU_ARM "${SSL_QEMU_ARM}" PARENT_SCOPE)
-    message(STATUS "firmware: MCU image for mps2-an386 will be built (QEMU test enabled)")
+    message(STATUS "firmware: MCU images for mps2-an386 and stm32f405 will be built (QEMU tests enabled)")
 else()
     message(STATUS "firmware: arm-none-eabi-gcc or qemu-system-arm not found; no MCU image, no QEMU test")
 endif()

@@ -21,19 +21,29 @@ foreach(t IN LISTS fw_unit_tests)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 
-if(SSL_FW_MPS2_ELF)
-    ssl_add_test(tst_fw_qemu_e2e
+# The same end-to-end test per QEMU image: (name machine image console?).
+function(ssl_fw_qemu_test name machine elf console)
+    ssl_add_test(${name}
         SOURCES tst_qemu_e2e.cpp StationSide.h
         LIBS ssl_fw_protocol ssl_fw_core Qt5::Network
         LABELS qemu firmware
         TIMEOUT 120)
-    target_compile_options(tst_fw_qemu_e2e PRIVATE ${SSL_WARNINGS})
-    target_include_directories(tst_fw_qemu_e2e PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(tst_fw_qemu_e2e PRIVATE
-        SSL_FW_MPS2_ELF="${SSL_FW_MPS2_ELF}"
+    target_compile_options(${name} PRIVATE ${SSL_WARNINGS})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE
+        SSL_FW_QEMU_MACHINE="${machine}"
+        SSL_FW_QEMU_ELF="${elf}"
+        SSL_FW_QEMU_CONSOLE=${console}
         SSL_QEMU_SYSTEM_ARM="${SSL_QEMU_ARM}"
         SSL_FW_QEMU_ROBOT_ID=3)
-    add_dependencies(tst_fw_qemu_e2e ssl_fw_mps2_image)
+    add_dependencies(${name} ssl_fw_mps2_image)
     # QEMU runs in wall-clock time; keep CPU-heavy tests from starving it.
-    set_tests_properties(tst_fw_qemu_e2e PROPERTIES RUN_SERIAL ON)
+    set_tests_properties(${name} PROPERTIES RUN_SERIAL ON)
+endfunction()
+
+if(SSL_FW_MPS2_ELF)
+    ssl_fw_qemu_test(tst_fw_qemu_e2e mps2-an386 "${SSL_FW_MPS2_ELF}" 0)
+endif()
+if(SSL_FW_STM32F405_ELF)
+    ssl_fw_qemu_test(tst_fw_qemu_e2e_stm32f405 netduinoplus2 "${SSL_FW_STM32F405_ELF}" 1)
 endif()

@@ -1,7 +1,12 @@
-// End to end on the emulated MCU: boots the cross-compiled image in
-// qemu-system-arm -M mps2-an386 with UART0 on a TCP socket at 127.0.0.1,
-// plays the robot's XBee module (0x90 frames in, 0x10 frames out), and checks
+// End to end on the emulated MCU: boots a cross-compiled image in
+// qemu-system-arm with the radio UART on a TCP socket at 127.0.0.1, plays the
+// robot's XBee module (0x90 frames in, 0x10 frames out), and checks
 // closed-loop speeds, the failsafe and rejection of corrupted input.
+// Built once per image (tests/firmware/CMakeLists.txt):
+//   SSL_FW_QEMU_MACHINE  mps2-an386 | netduinoplus2
+//   SSL_FW_QEMU_ELF      the image
+//   SSL_FW_QEMU_CONSOLE  1 if the image prints a console on a second UART
+//                        (stm32f405: clock report, measured costs)
 //
 // Timing: QEMU does not run in lockstep with the host clock (it can run
 // faster or stall under load), so every timing assertion uses the firmware's
@@ -13,13 +18,16 @@
 
 #include "firmware/core/MotorUnits.h"
 #include "firmware/protocol/RadioCommand.h"
+#include "firmware/protocol/SetGains.h"
 #include "firmware/protocol/StepTestRequest.h"
 
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QProcess>
 #include <QTcpServer>
 #include <QTcpSocket>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <algorithm>
@@ -65,6 +73,14 @@ private:
     QTcpSocket m_socket;
     fwtest::RobotOutput m_out;
     uint16_t m_sequence = 100;
+    QTemporaryDir m_tmp;
+
+    QString consolePath() const { return m_tmp.filePath("console.txt"); }
+    QString console() const
+    {
+        QFile f(consolePath());
+        return f.open(QIODevice::ReadOnly) ? QString::fromLatin1(f.readAll()) : QString();
+    }
 
     void pump(int ms)
     {
@@ -102,9 +118,19 @@ private:
         }
         const quint16 port = probe.serverPort();
         probe.close();
-        const QStringList args = {"-M", "mps2-an386", "-nographic", "-monitor", "none",
-                                  "-serial", QString("tcp:127.0.0.1:%1,server=on,wait=off").arg(port),
-                                  "-kernel", SSL_FW_MPS2_ELF};
+        QStringList args = {"-M", SSL_FW_QEMU_MACHINE, "-nographic", "-monitor", "none",
+                            "-serial", QString("tcp:127.0.0.1:%1,server=on,wait=off").arg(port)};
+        if (SSL_FW_QEMU_CONSOLE) {
+            args << "-serial" << QString("file:%1").arg(consolePath());
+        }
+        // Optional: SSL_FW_QEMU_ICOUNT=0 runs the guest at one instruction per
+        // virtual ns (-icount shift=0), so the stm32 image's cost report counts
+        // instructions (firmware/README.md, "Measured").
+        const QByteArray icount = qgetenv("SSL_FW_QEMU_ICOUNT");
+        if (!icount.isEmpty()) {
+            args << "-icount" << QString("shift=%1").arg(QString::fromLatin1(icount));
+        }
+        args << "-kernel" << SSL_FW_QEMU_ELF;
         m_qemu.setProcessChannelMode(QProcess::MergedChannels);
         m_qemu.start(SSL_QEMU_SYSTEM_ARM, args);
         if (!m_qemu.waitForStarted(5000)) {
@@ -129,7 +155,8 @@ private:
 private Q_SLOTS:
     void initTestCase()
     {
-        QVERIFY2(QFileInfo::exists(SSL_FW_MPS2_ELF), SSL_FW_MPS2_ELF);
+        QVERIFY2(QFileInfo::exists(SSL_FW_QEMU_ELF), SSL_FW_QEMU_ELF);
+        QVERIFY(m_tmp.isValid());
         bool started = false;
         for (int attempt = 0; attempt < 3 && !started; ++attempt) {
             started = startQemu(); // retry: another process may take the probed port
@@ -430,6 +457,76 @@ private Q_SLOTS:
         const double last = m_out.chunks.back().hallDeciHz[7] / 10.0;
         QVERIFY2(std::abs(last - 532.3) < 3.0, qPrintable(QString::number(last)));
         QVERIFY(!(m_out.telemetry.back().status & kStatusWatchdogReset));
+    }
+
+    // Gains service over the link: accepted gains are echoed (gains_sequence),
+    // gains outside the Jury region of eq. 3.46 (Kd_dis 0.2 > 0.10889 -
+    // 0.001 Kp_dis) are refused and flagged; the thesis gains are restored.
+    void gainsServiceOverTheLink()
+    {
+        const auto sendGains = [this](uint16_t sequence, int32_t kp, int32_t kd) {
+            SetGains g;
+            g.address = {TeamColor::Blue, kRobotId};
+            g.sequence = sequence;
+            g.kpDisMicro = kp;
+            g.kdDisMicro = kd;
+            send(fwtest::frameFor(g));
+            // the answer: a report with either the echo or the rejection flag
+            const size_t before = m_out.telemetry.size();
+            QElapsedTimer wall;
+            wall.start();
+            while (wall.elapsed() < 3000
+                   && (m_out.telemetry.size() < before + 2
+                       || (m_out.telemetry.back().gainsSequence != sequence
+                           && !(m_out.telemetry.back().status & kStatusGainsRejected)))) {
+                pump(10);
+            }
+        };
+        sendGains(77, 100000, 2000);
+        QCOMPARE(m_out.telemetry.back().gainsSequence, uint16_t(77));
+        QVERIFY(!(m_out.telemetry.back().status & kStatusGainsRejected));
+        sendGains(78, 100000, 200000);
+        QVERIFY(m_out.telemetry.back().status & kStatusGainsRejected);
+        QCOMPARE(m_out.telemetry.back().gainsSequence, uint16_t(77));
+        sendGains(79, 210000, 4000); // the thesis's design again
+        QCOMPARE(m_out.telemetry.back().gainsSequence, uint16_t(79));
+        QVERIFY(!(m_out.telemetry.back().status & kStatusGainsRejected));
+        QCOMPARE(m_out.badFrames, 0);
+    }
+
+    // stm32f405 image: the clock-timeout path ran (QEMU models no RCC, so
+    // HSERDY never comes and the image must run on the 16 MHz HSI and say so),
+    // the tick timer and the ADC ran, and the cost report is printed.
+    void consoleReport()
+    {
+        if (!SSL_FW_QEMU_CONSOLE) {
+            QSKIP("this image has no console");
+        }
+        QElapsedTimer wall;
+        wall.start();
+        while (!console().contains("cost ticks=") && wall.elapsed() < 10000) {
+            pump(50);
+        }
+        const QString text = console();
+        for (const QString& line : text.split('\n').mid(0, 3)) {
+            qInfo("%s", qPrintable(line.trimmed()));
+        }
+        const QStringList costs = text.split('\n').filter("cost ticks=");
+        QVERIFY2(!costs.isEmpty(), qPrintable(text));
+        qInfo("%s", qPrintable(costs.last().trimmed()));
+        QVERIFY2(text.contains("source=HSI fallback=timeout:HSE ready"), qPrintable(text));
+        QVERIFY(text.contains("sysclk_hz=16000000"));
+        QVERIFY(text.contains("radio_rx=interrupt"));
+        // every tick read one ADC conversion; QEMU never sets EOC
+        const QRegularExpression ticksRe("ticks=(\\d+) ");
+        const QRegularExpression eocRe("adc_eoc_missing=(\\d+)");
+        const uint ticks = ticksRe.match(costs.last()).captured(1).toUInt();
+        QVERIFY(ticks >= 500);
+        const uint eocMissing = eocRe.match(costs.last()).captured(1).toUInt();
+        QVERIFY2(eocMissing >= ticks && eocMissing <= ticks + 2, qPrintable(costs.last())); // a tick may land mid-line
+        // the radio bytes of this test came through the RX interrupt
+        const QRegularExpression rxRe("rx_bytes=(\\d+) ");
+        QVERIFY(rxRe.match(costs.last()).captured(1).toUInt() > 1000);
     }
 };
 

@@ -94,6 +94,8 @@ RobotFirmware g_firmware(FirmwareHal{g_pwmHal, g_hallHal, g_radio, g_tick, g_iwd
 CostStats g_plantCost; // plant + ADC service (plant only on the simulated drive)
 CostStats g_tickCost;  // RobotFirmware::controlTick()
 CostStats g_rxCost;    // one RX interrupt (one byte)
+CostStats g_period;    // from one tick to the next
+uint32_t g_lastTickAt;
 volatile uint32_t g_ticks;
 
 void onTick()
@@ -102,6 +104,10 @@ void onTick()
         return;
     }
     const uint32_t t0 = g_cycles.now();
+    if (g_ticks != 0) {
+        g_period.add(t0 - g_lastTickAt);
+    }
+    g_lastTickAt = t0;
 #if defined(SSL_FW_SIMULATED_DRIVE)
     g_drive.advance(kControlPeriodUs);
 #endif
@@ -156,6 +162,8 @@ void reportCosts()
 {
     g_console.print("cost ");
     g_console.field("ticks", g_ticks);
+    g_console.field("period_mean", g_period.mean());
+    g_console.field("period_max", g_period.max);
     g_console.field("tick_max", g_tickCost.max);
     g_console.field("tick_mean", g_tickCost.mean());
     g_console.field("plant_max", g_plantCost.max);
