@@ -21,6 +21,15 @@ foreach(t IN LISTS fw_unit_tests)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 
+# The STM32F405 drivers against register blocks in RAM (stm32/FakeRegisters.h).
+foreach(t IN ITEMS tst_stm32_clock tst_stm32_pwm tst_stm32_hall tst_stm32_usart tst_stm32_peripherals)
+    string(REPLACE "tst_" "tst_fw_" name ${t})
+    ssl_add_test(${name} SOURCES stm32/${t}.cpp stm32/FakeRegisters.h
+                 LIBS ssl_fw_stm32_drivers ssl_fw_core LABELS unit firmware TIMEOUT 60)
+    target_compile_options(${name} PRIVATE ${SSL_WARNINGS})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/stm32)
+endforeach()
+
 # The same end-to-end test per QEMU image: (name machine image console?).
 function(ssl_fw_qemu_test name machine elf console)
     ssl_add_test(${name}

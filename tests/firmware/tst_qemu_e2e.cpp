@@ -513,7 +513,7 @@ private Q_SLOTS:
         }
         const QStringList costs = text.split('\n').filter("cost ticks=");
         QVERIFY2(!costs.isEmpty(), qPrintable(text));
-        qInfo("%s", qPrintable(costs.last().trimmed()));
+        qInfo("%d reports; last: %s", int(costs.size()), qPrintable(costs.last().trimmed()));
         QVERIFY2(text.contains("source=HSI fallback=timeout:HSE ready"), qPrintable(text));
         QVERIFY(text.contains("sysclk_hz=16000000"));
         QVERIFY(text.contains("radio_rx=interrupt"));
