@@ -502,9 +502,17 @@ private Q_SLOTS:
         if (!SSL_FW_QEMU_CONSOLE) {
             QSKIP("this image has no console");
         }
+        // wait for a report that covers all the traffic of the slots before
+        // (reports come every 500 ticks = 1 s of firmware time)
+        const uint targetTicks = m_out.telemetry.back().uptimeMs / 2;
+        const QRegularExpression ticksRe("ticks=(\\d+) ");
+        const auto lastTicks = [&](const QString& text) {
+            const QStringList lines = text.split('\n').filter("cost ticks=");
+            return lines.isEmpty() ? 0u : ticksRe.match(lines.last()).captured(1).toUInt();
+        };
         QElapsedTimer wall;
         wall.start();
-        while (!console().contains("cost ticks=") && wall.elapsed() < 10000) {
+        while (lastTicks(console()) < targetTicks && wall.elapsed() < 10000) {
             pump(50);
         }
         const QString text = console();
@@ -518,7 +526,6 @@ private Q_SLOTS:
         QVERIFY(text.contains("sysclk_hz=16000000"));
         QVERIFY(text.contains("radio_rx=interrupt"));
         // every tick read one ADC conversion; QEMU never sets EOC
-        const QRegularExpression ticksRe("ticks=(\\d+) ");
         const QRegularExpression eocRe("adc_eoc_missing=(\\d+)");
         const uint ticks = ticksRe.match(costs.last()).captured(1).toUInt();
         QVERIFY(ticks >= 500);
