@@ -42,7 +42,7 @@ SECTIONS
         *(COMMON)
         . = ALIGN(4);
         _ebss = .;
-    } > RAM
+    } > RAM AT > RAM /* own segment: a loader must not zero-fill it into flash */
 
     /* zeroed by startup; .ccm sections only (never a DMA target) */
     .ccm (NOLOAD) : ALIGN(4)
