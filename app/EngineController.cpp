@@ -328,6 +328,28 @@ void EngineController::setThresholds(const vision::ColorThresholds &thresholds)
     });
 }
 
+void EngineController::setCalibration(int cameraId, const vision::CameraCalibration &calibration)
+{
+    QPointer<EngineController> self(this);
+    auto vision = m_vision;
+    post([self, vision, cameraId, calibration](loop::Engine &e) {
+        bool applied = false;
+        if (vision)
+            applied = vision->setCalibration(cameraId, calibration);
+        else if (auto *v = dynamic_cast<vision::VisionDetectionSource *>(e.source()))
+            applied = v->setCalibration(cameraId, calibration);
+        if (applied)
+            return;
+        QMetaObject::invokeMethod(
+            self.data(),
+            [self, cameraId] {
+                if (self)
+                    Q_EMIT self->message(tr("calibration not applied: the source has no camera %1").arg(cameraId));
+            },
+            Qt::QueuedConnection);
+    });
+}
+
 void EngineController::setIntent(const loop::Intent &intent)
 {
     post([intent](loop::Engine &e) { e.setIntent(intent); });

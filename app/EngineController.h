@@ -6,6 +6,7 @@
 #include "loop/WorldSnapshot.h"
 #include "sim/Scenario.h"
 #include "sim/SimulationSession.h"
+#include "vision/CameraCalibration.h"
 #include "vision/ColorThresholds.h"
 #include "vision/VisionSnapshot.h"
 
@@ -73,6 +74,10 @@ public:
     std::optional<vision::VisionSnapshot> visionSnapshot(int cameraId, double scale) const;
     std::vector<int> cameraIds() const;
     void setThresholds(const vision::ColorThresholds &thresholds);
+    // A camera's new calibration (the camera panel's fit) for its pipeline,
+    // queued onto the engine thread and used from the camera's next frame;
+    // an unknown camera or a source without vision is reported by message().
+    void setCalibration(int cameraId, const vision::CameraCalibration &calibration);
     // Live camera source (`camera:`): its frames live on the engine thread,
     // so the panel asks for one and gets it back as liveVisionSnapshot().
     // Also reports the live cameras' ids through liveCameraIds().

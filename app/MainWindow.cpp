@@ -297,6 +297,12 @@ void MainWindow::buildCameraDock()
     addDockWidget(Qt::RightDockWidgetArea, m_cameraDock);
     m_cameraDock->hide();
     connect(m_cameraTuning, &widgets::CameraTuningPanel::thresholdsChanged, m_engine, &EngineController::setThresholds);
+    // A calibration fitted in the panel is for the camera it shows.
+    connect(m_cameraTuning, &widgets::CameraTuningPanel::calibrationChanged, this,
+            [this](int, const vision::CameraCalibration &calibration) {
+                m_engine->setCalibration(m_cameraBox->count() ? m_cameraBox->currentData().toInt() : calibration.cameraId(),
+                                         calibration);
+            });
     connect(m_engine, &EngineController::liveVisionSnapshot, m_cameraTuning, &widgets::CameraTuningPanel::showSnapshot);
     connect(m_engine, &EngineController::liveCameraIds, this, [this](const std::vector<int> &ids) {
         if (m_cameraBox->count() == static_cast<int>(ids.size()))

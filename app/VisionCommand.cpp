@@ -7,12 +7,13 @@
 #include "sim/camera/SyntheticCamera.h"
 #include "sim/camera/AccuracyEvaluator.h"
 #include "vision/CalibrationFile.h"
-#include "vision/CameraMerger.h"
 #include "vision/FrameSourceFactory.h"
 #include "sim/camera/SimCameraBridge.h"
+#include "sim/camera/SyntheticFrameSource.h"
 #include "sim/SyntheticScene.h"
 #include "vision/ThresholdsFile.h"
 #include "vision/VisionConfigFile.h"
+#include "vision/VisionRunner.h"
 
 #include <QCommandLineParser>
 #include <QJsonArray>
@@ -21,6 +22,7 @@
 #include <QNetworkInterface>
 #include <QRegularExpression>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -321,16 +323,42 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
     }
     const bool json = p.isSet("json");
 
-    // Per camera: a pipeline and where its frames come from.
-    struct Camera
-    {
-        std::unique_ptr<VisionPipeline> pipeline;
-        std::optional<sim::SyntheticCamera> synthetic;
-        std::unique_ptr<FrameSource> source;
-    };
-    std::vector<Camera> cameras;
+    // Per camera: a pipeline and where its frames come from, run by the one
+    // vision path (VisionRunner), grabbing on this thread, one frame per camera and step.
+    VisionRunner::Options runnerOptions;
+    runnerOptions.maxFramesPerStep = 1;
+    runnerOptions.parallel = false; // per-frame timings of one camera at a time
+    VisionRunner runner(*th.thresholds, config, runnerOptions);
+    std::vector<sim::SyntheticFrameSource *> synthetic; // sim: the cameras, for their ground truth
     std::optional<sim::SyntheticScene> scene;
     std::optional<sim::Scenario> scenario;
+    // sim: the world of each frame (the first in the scenario's poses, then
+    // placed at random), the same for every camera: made once per frame.
+    std::optional<std::pair<std::uint64_t, sim::WorldTruth>> worldCache;
+    const sim::SyntheticFrameSource::WorldProvider world = [&](std::uint64_t n) {
+        if (!worldCache || worldCache->first != n) {
+            sim::WorldTruth w;
+            if (n == 0 && scenario) {
+                w.time_s = 0.0;
+                for (const auto &r : scenario->robots) {
+                    sim::RobotTruth t;
+                    t.robot = r.id;
+                    t.position_m = r.position_m;
+                    t.orientation_rad = r.orientation_rad;
+                    w.robots.push_back(t);
+                }
+                if (scenario->ball) {
+                    sim::BallTruth b;
+                    b.position_m = {scenario->ball->x(), scenario->ball->y(), b.radius_m};
+                    w.ball = b;
+                }
+            } else {
+                w = scene->next(double(n) / sim::CameraRig::kDefaultFrameRate_hz);
+            }
+            worldCache.emplace(n, std::move(w));
+        }
+        return worldCache->second;
+    };
     int width = 0, height = 0;
     if (sim) {
         std::vector<RobotId> ids = sim::SyntheticScene::twelveRobots();
@@ -369,49 +397,45 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         try {
             const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
             for (const auto &c : rig.cameras()) {
-                Camera cam;
                 CameraCalibration calib = sim::SimCameraBridge::calibrationOf(c.id, c.model);
                 if (calibFile && calibFile->cameraId() == c.id)
                     calib = *calibFile;
-                cam.pipeline = std::make_unique<VisionPipeline>(c.id, *th.thresholds, calib, config);
-                cam.synthetic.emplace(c.id, c.model, so);
-                cameras.push_back(std::move(cam));
+                auto camera = std::make_unique<sim::SyntheticFrameSource>(sim::SyntheticCamera(c.id, c.model, so), world);
+                synthetic.push_back(camera.get());
+                runner.addCamera(c.id, std::move(camera), calib, VisionRunner::Capture::Inline);
             }
         } catch (const std::exception &e) {
             return usage(QString::fromUtf8(e.what()));
         }
         scene.emplace(field, ids, ball, seed);
     } else {
-        Camera cam;
-        cam.source = FrameSourceFactory::create(source);
+        const CameraCalibration calib = calibFile ? *calibFile : CameraCalibration{};
         QString error;
-        if (!cam.source->open(error))
+        if (!runner.addCamera(calib.cameraId(), FrameSourceFactory::create(source), calib, VisionRunner::Capture::Inline,
+                              {}, &error))
             return failure(error);
-        CameraCalibration calib = calibFile ? *calibFile : CameraCalibration{};
         if (!calibFile)
             err << me << "no --calib: blobs are found but not mapped to the field (no detections)\n";
-        cam.pipeline = std::make_unique<VisionPipeline>(calib.cameraId(), *th.thresholds, calib, config);
-        cameras.push_back(std::move(cam));
     }
+    const std::vector<int> cameraIds = runner.cameraIds();
 
     // Every camera's published id must be a valid SSL id, not only the first.
-    if (cameraIdBase >= 0 && cameraIdBase + int(cameras.size()) - 1 > kMaxCameraId)
+    if (cameraIdBase >= 0 && cameraIdBase + runner.cameraCount() - 1 > kMaxCameraId)
         return usage(QStringLiteral("--camera-id %1: this source has %2 cameras, so ids %1-%3, above %4")
                          .arg(cameraIdBase)
-                         .arg(cameras.size())
-                         .arg(cameraIdBase + int(cameras.size()) - 1)
+                         .arg(runner.cameraCount())
+                         .arg(cameraIdBase + runner.cameraCount() - 1)
                          .arg(kMaxCameraId));
 
     // Build the look-up tables now, not inside the first frame's timing.
-    for (Camera &cam : cameras)
-        cam.pipeline->warmUp(sim ? sim::SimCameraBridge::formatOf(format) : ImageFormat::Bgr);
+    runner.warmUp(sim ? sim::SimCameraBridge::formatOf(format) : ImageFormat::Bgr);
     sim::AccuracyEvaluator::Options eo;
     if (sim) {
         eo.width_px = width;
         eo.height_px = height;
         // Robots whose whole top (0.09 m) is in the image: 0.1 m in pixels at the image centre.
         const double footprint =
-            cameras.front().pipeline->calibration().pixelFootprint_m2({0.5 * width, 0.5 * height}, config.robotHeight_m);
+            runner.pipeline(cameraIds.front())->calibration().pixelFootprint_m2({0.5 * width, 0.5 * height}, config.robotHeight_m);
         eo.margin_px = footprint > 0.0 ? 0.1 / std::sqrt(footprint) : 0.0;
     }
     sim::AccuracyEvaluator accuracy(eo);
@@ -445,68 +469,22 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                                                           std::chrono::duration<double>(double(frame) / rate_hz)));
         if (publish && geometryEvery > 0 && frame > 0 && frame % geometryEvery == 0)
             sendGeometry();
-        std::vector<DetectionFrame> thisFrame;
-        bool ended = false;
-        sim::WorldTruth world;
-        if (sim) {
-            if (frame == 0 && scenario) {
-                world.time_s = 0.0;
-                for (const auto &r : scenario->robots) {
-                    sim::RobotTruth t;
-                    t.robot = r.id;
-                    t.position_m = r.position_m;
-                    t.orientation_rad = r.orientation_rad;
-                    world.robots.push_back(t);
-                }
-                if (scenario->ball) {
-                    sim::BallTruth b;
-                    b.position_m = {scenario->ball->x(), scenario->ball->y(), b.radius_m};
-                    world.ball = b;
-                }
-            } else {
-                world = scene->next(double(frame) / sim::CameraRig::kDefaultFrameRate_hz);
-            }
+        VisionRunner::Step step = runner.step();
+        for (const VisionRunner::Event &e : step.events) {
+            if (e.kind == VisionRunner::Event::Kind::ProcessError)
+                return failure(QStringLiteral("%1: %2").arg(source, e.message));
+            if (e.kind != VisionRunner::Event::Kind::GrabError)
+                continue;
+            err << me << e.message << "\n";
+            lastError = e.message;
+            ++badFrames;
+            if (e.live)
+                return failure(e.message);
         }
-        for (size_t ci = 0; ci < cameras.size(); ++ci) {
-            Camera &cam = cameras[ci];
-            Frame f;
-            std::vector<sim::ObjectTruth> truth;
-            try {
-                if (sim) {
-                    sim::CameraFrame cf = cam.synthetic->render(world, std::uint64_t(frame));
-                    f.image = cf.image;
-                    f.format = sim::SimCameraBridge::formatOf(cf.format);
-                    f.cameraId = cf.cameraId;
-                    f.frameNumber = cf.frameNumber;
-                    f.captureTime_s = cf.captureTime_s;
-                    truth = std::move(cf.truth);
-                } else {
-                    QString error;
-                    const FrameSource::Grab g = cam.source->grab(f, error);
-                    if (g == FrameSource::Grab::End) {
-                        ended = true;
-                        break;
-                    }
-                    if (g == FrameSource::Grab::Error) {
-                        err << me << error << "\n";
-                        lastError = error;
-                        ++badFrames;
-                        if (cam.source->isLive())
-                            return failure(error);
-                        continue;
-                    }
-                }
-            } catch (const std::exception &e) {
-                return failure(QString::fromUtf8(e.what()));
-            }
-            // t_capture: when the image was in hand (a live grab blocks until the frame arrives).
-            const double captureUnix_s = unixNow_s();
-            VisionResult r;
-            try {
-                r = cam.pipeline->process(f.image, f.format, static_cast<std::uint32_t>(f.frameNumber), f.captureTime_s);
-            } catch (const std::exception &e) {
-                return failure(QStringLiteral("%1: %2").arg(source, QString::fromUtf8(e.what())));
-            }
+        for (VisionRunner::CameraResult &cr : step.cameras) {
+            const std::size_t ci =
+                std::size_t(std::find(cameraIds.begin(), cameraIds.end(), cr.cameraId) - cameraIds.begin());
+            VisionResult &r = cr.result;
             ++cameraFrames;
             // A service runs for hours: timings and accuracy are kept for the
             // first kMaxStatsCameraFrames only, so memory stays bounded.
@@ -516,7 +494,7 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                 regions.push_back(r.timings.regions_ms);
                 identify.push_back(r.timings.identify_ms);
                 if (sim)
-                    accuracy.add(r.detections, truth);
+                    accuracy.add(r.detections, synthetic[ci]->lastTruth());
             }
             robots += std::int64_t(r.detections.robots.size());
             balls += std::int64_t(r.detections.balls.size());
@@ -525,9 +503,10 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             if (json && !quiet)
                 out << QJsonDocument(frameJson(r, *th.thresholds)).toJson(QJsonDocument::Compact) << "\n";
             if (publisher) {
-                // SSL-Vision's timestamps are Unix seconds; ours (sim: virtual time) stay in the JSON.
+                // SSL-Vision's timestamps are Unix seconds (t_capture: when the
+                // image was in hand); ours (sim: virtual time) stay in the JSON.
                 DetectionFrame wire = r.detections;
-                wire.captureTime_s = captureUnix_s;
+                wire.captureTime_s = cr.grabbedUnix_s;
                 wire.sentTime_s = unixNow_s();
                 QString error;
                 if (publisher->publish(wire, &error)) {
@@ -538,11 +517,11 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                     lastPublishError = error;
                 }
             }
-            thisFrame.push_back(r.detections);
         }
+        const bool ended = step.ended;
         if (ended)
             break;
-        const DetectionFrame merged = CameraMerger::merge(thisFrame);
+        const DetectionFrame &merged = step.merged;
         mergedRobots += std::int64_t(merged.robots.size());
         mergedBalls += std::int64_t(merged.balls.size());
     }

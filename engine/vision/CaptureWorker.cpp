@@ -10,6 +10,8 @@ namespace ssl::vision {
 namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kFpsSmoothing = 0.1;
+// A polled source without a new frame is asked again after this long.
+constexpr double kPollInterval_s = 0.002;
 } // namespace
 
 CaptureWorker::CaptureWorker(std::unique_ptr<FrameSource> source, const Options &options)
@@ -115,6 +117,11 @@ void CaptureWorker::run()
             m_status.state = Status::State::Ended;
             m_cv.notify_all();
             break;
+        }
+        if (g == FrameSource::Grab::NoFrame) {
+            if (!sleepFor(kPollInterval_s))
+                break;
+            continue;
         }
         if (g == FrameSource::Grab::Error) {
             hadError = true;

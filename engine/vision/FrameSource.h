@@ -17,6 +17,7 @@ public:
         Frame, // `out` holds a new frame
         End,   // a finite source (file, folder) has no more frames
         Error, // the source failed or disappeared; reopen to retry
+        NoFrame, // a polled source (the simulator's cameras) has no new frame yet; ask again later
     };
 
     virtual ~FrameSource() = default;

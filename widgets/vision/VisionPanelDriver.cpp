@@ -3,30 +3,28 @@
 #include "widgets/vision/CameraTuningPanel.h"
 #include "vision/VisionLog.h"
 
-#include <opencv2/imgproc.hpp>
-
 namespace ssl::widgets {
 
 using namespace ssl::vision;
 
 VisionPanelDriver::VisionPanelDriver(CameraTuningPanel *panel, std::unique_ptr<FrameSource> source,
                                      VisionPipeline pipeline, QObject *parent)
-    : QObject(parent), m_panel(panel), m_capture(std::make_unique<CaptureWorker>(std::move(source))),
-      m_pipeline(std::make_unique<VisionPipeline>(std::move(pipeline)))
+    : QObject(parent), m_panel(panel), m_cameraId(pipeline.cameraId()),
+      m_runner(std::make_unique<VisionRunner>(pipeline.thresholds(), pipeline.config()))
 {
-    m_panel->setThresholds(m_pipeline->thresholds());
-    m_panel->setCalibration(m_pipeline->calibration());
+    m_panel->setThresholds(pipeline.thresholds());
+    m_panel->setCalibration(pipeline.calibration());
+    m_runner->addCamera(std::move(pipeline), std::move(source), VisionRunner::Capture::Threaded);
     connect(m_panel, &CameraTuningPanel::thresholdsChanged, this,
-            [this](const ColorThresholds &t) { m_pipeline->setThresholds(t); });
+            [this](const ColorThresholds &t) { m_runner->setThresholds(t, false); });
     connect(m_panel, &CameraTuningPanel::calibrationChanged, this,
-            [this](int, const CameraCalibration &c) { m_pipeline->setCalibration(c); });
+            [this](int, const CameraCalibration &c) { m_runner->setCalibration(m_cameraId, c); });
     connect(&m_timer, &QTimer::timeout, this, [this] { tick(); });
-    m_capture->start();
 }
 
 VisionPanelDriver::~VisionPanelDriver()
 {
-    m_capture->stop();
+    m_runner->stop();
 }
 
 void VisionPanelDriver::start(int interval_ms)
@@ -41,24 +39,15 @@ void VisionPanelDriver::stop()
 
 bool VisionPanelDriver::tick()
 {
-    std::optional<Frame> f = m_capture->takeLatest();
-    if (!f)
+    const VisionRunner::Step step = m_runner->step();
+    for (const VisionRunner::Event &e : step.events)
+        qCWarning(lcVision) << "panel driver: frame skipped:" << e.message;
+    if (step.cameras.empty())
         return false;
-    VisionSnapshot s;
-    s.cameraId = m_pipeline->cameraId();
-    try {
-        s.result = m_pipeline->process(f->image, f->format, static_cast<std::uint32_t>(f->frameNumber), f->captureTime_s);
-    } catch (const std::exception &e) {
-        qCWarning(lcVision) << "panel driver: frame skipped:" << e.what();
+    std::optional<VisionSnapshot> s = m_runner->snapshot(m_cameraId, 1.0);
+    if (!s)
         return false;
-    }
-    switch (f->format) {
-    case ImageFormat::Bgr: s.image = f->image; break;
-    case ImageFormat::Yuyv: cv::cvtColor(f->image, s.image, cv::COLOR_YUV2BGR_YUYV); break;
-    case ImageFormat::BayerBg: cv::cvtColor(f->image, s.image, cv::COLOR_BayerBG2BGR); break;
-    }
-    s.status = m_capture->status();
-    m_panel->showSnapshot(s);
+    m_panel->showSnapshot(*s);
     ++m_shown;
     return true;
 }

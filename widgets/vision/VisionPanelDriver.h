@@ -1,7 +1,6 @@
 #pragma once
 
-#include "vision/CaptureWorker.h"
-#include "vision/VisionPipeline.h"
+#include "vision/VisionRunner.h"
 
 #include <QObject>
 #include <QTimer>
@@ -12,10 +11,10 @@ namespace ssl::widgets {
 
 class CameraTuningPanel;
 
-// Standalone use of the tuning panel (and its test): runs one pipeline on a
-// frame source (captured on its own thread) on a timer and shows every new
-// frame in the panel; the panel's new thresholds and calibration go straight
-// into the pipeline. In the station the engine does this instead.
+// Standalone use of the tuning panel (and its test): runs the vision runner
+// with one camera (captured on its own thread) on a timer and shows every
+// new frame in the panel; the panel's new thresholds and calibration go
+// straight into the pipeline. In the station the engine does this instead.
 class VisionPanelDriver : public QObject
 {
     Q_OBJECT
@@ -28,14 +27,14 @@ public:
     void stop();
     // Processes the newest frame now, if there is one; true when it did.
     bool tick();
-    const vision::VisionPipeline &pipeline() const { return *m_pipeline; }
+    const vision::VisionPipeline &pipeline() const { return *m_runner->pipeline(m_cameraId); }
     int framesShown() const { return m_shown; }
-    vision::CaptureWorker::Status captureStatus() const { return m_capture->status(); }
+    vision::CaptureWorker::Status captureStatus() const { return *m_runner->status(m_cameraId); }
 
 private:
     CameraTuningPanel *m_panel;
-    std::unique_ptr<vision::CaptureWorker> m_capture;
-    std::unique_ptr<vision::VisionPipeline> m_pipeline;
+    int m_cameraId;
+    std::unique_ptr<vision::VisionRunner> m_runner;
     QTimer m_timer;
     int m_shown = 0;
 };

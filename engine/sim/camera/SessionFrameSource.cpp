@@ -1,0 +1,50 @@
+#include "sim/camera/SessionFrameSource.h"
+
+#include "sim/SimulationSession.h"
+#include "sim/camera/SimCameraBridge.h"
+
+#include <stdexcept>
+
+namespace ssl::sim {
+
+std::vector<std::unique_ptr<SessionFrameSource>>
+SessionFrameSource::forEveryCamera(std::shared_ptr<SimulationSession> session)
+{
+    const CameraRig *rig = session ? session->rig() : nullptr;
+    if (!rig)
+        throw std::invalid_argument("the simulation produces no camera frames (Output::Detections)");
+    auto feed = std::make_shared<Feed>();
+    feed->session = std::move(session);
+    std::vector<std::unique_ptr<SessionFrameSource>> out;
+    for (const auto &c : rig->cameras()) {
+        feed->queues[c.id];
+        out.emplace_back(new SessionFrameSource(feed, c.id));
+    }
+    return out;
+}
+
+vision::FrameSource::Grab SessionFrameSource::grab(vision::Frame &out, QString &)
+{
+    std::lock_guard<std::mutex> lock(m_feed->mutex);
+    std::deque<CameraFrame> &mine = m_feed->queues[m_cameraId];
+    if (mine.empty()) {
+        for (CameraFrame &f : m_feed->session->takeCameraFrames()) {
+            auto q = m_feed->queues.find(f.cameraId);
+            if (q != m_feed->queues.end())
+                q->second.push_back(std::move(f));
+        }
+    }
+    if (mine.empty())
+        return Grab::NoFrame;
+    CameraFrame f = std::move(mine.front());
+    mine.pop_front();
+    out.image = f.image;
+    out.format = SimCameraBridge::formatOf(f.format);
+    out.cameraId = f.cameraId;
+    out.frameNumber = f.frameNumber;
+    out.captureTime_s = f.captureTime_s;
+    m_lastTruth = std::move(f.truth);
+    return Grab::Frame;
+}
+
+} // namespace ssl::sim
