@@ -1,5 +1,7 @@
 #include "vision/CameraCalibration.h"
 
+#include "vision/LensModel.h"
+
 #include <Eigen/LU>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -17,24 +19,28 @@ CameraCalibration::CameraCalibration(int cameraId, const Intrinsics &intrinsics,
 
 void CameraCalibration::updatePose()
 {
-    cv::Matx33d R;
-    cv::Rodrigues(m_rvec, R);
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j)
-            m_R(i, j) = R(i, j);
+    m_R = LensModel::rotationOf(m_rvec);
+    for (int i = 0; i < 3; ++i)
         m_t(i) = m_tvec[i];
-    }
     m_center = -m_R.transpose() * m_t;
+}
+
+LensModel CameraCalibration::lens() const
+{
+    LensModel l;
+    l.fx = m_k.fx, l.fy = m_k.fy, l.cx = m_k.cx, l.cy = m_k.cy;
+    l.k1 = m_k.k1, l.k2 = m_k.k2, l.p1 = m_k.p1, l.p2 = m_k.p2, l.k3 = m_k.k3;
+    return l;
 }
 
 cv::Matx33d CameraCalibration::cameraMatrix() const
 {
-    return {m_k.fx, 0.0, m_k.cx, 0.0, m_k.fy, m_k.cy, 0.0, 0.0, 1.0};
+    return lens().cameraMatrix();
 }
 
 cv::Mat CameraCalibration::distCoeffs() const
 {
-    return (cv::Mat_<double>(1, 5) << m_k.k1, m_k.k2, m_k.p1, m_k.p2, m_k.k3);
+    return lens().distCoeffs();
 }
 
 std::optional<CameraCalibration::ChessboardFit>
@@ -155,64 +161,29 @@ std::optional<double> CameraCalibration::fitExtrinsics(const std::vector<Eigen::
 
 Eigen::Vector2d CameraCalibration::distort(const Eigen::Vector2d &n) const
 {
-    const double x = n.x(), y = n.y();
-    const double r2 = x * x + y * y;
-    const double radial = 1.0 + r2 * (m_k.k1 + r2 * (m_k.k2 + r2 * m_k.k3));
-    const double xd = x * radial + 2.0 * m_k.p1 * x * y + m_k.p2 * (r2 + 2.0 * x * x);
-    const double yd = y * radial + m_k.p1 * (r2 + 2.0 * y * y) + 2.0 * m_k.p2 * x * y;
-    return {m_k.fx * xd + m_k.cx, m_k.fy * yd + m_k.cy};
+    return lens().distort(n);
 }
 
 Eigen::Vector2d CameraCalibration::undistort(const Eigen::Vector2d &pixel) const
 {
-    const double xd = (pixel.x() - m_k.cx) / m_k.fx, yd = (pixel.y() - m_k.cy) / m_k.fy;
-    double x = xd, y = yd;
-    for (int i = 0; i < 20; ++i) { // fixed point, as cv::undistortPoints
-        const double r2 = x * x + y * y;
-        const double radial = 1.0 + r2 * (m_k.k1 + r2 * (m_k.k2 + r2 * m_k.k3));
-        const double dx = 2.0 * m_k.p1 * x * y + m_k.p2 * (r2 + 2.0 * x * x);
-        const double dy = m_k.p1 * (r2 + 2.0 * y * y) + 2.0 * m_k.p2 * x * y;
-        x = (xd - dx) / radial;
-        y = (yd - dy) / radial;
-    }
-    // Newton on the forward model with a numeric Jacobian polishes the rest.
-    Eigen::Vector2d n(x, y);
-    for (int i = 0; i < 3; ++i) {
-        const Eigen::Vector2d f = distort(n) - pixel;
-        if (f.norm() < 1e-10)
-            break;
-        constexpr double h = 1e-7;
-        Eigen::Matrix2d J;
-        J.col(0) = (distort(n + Eigen::Vector2d(h, 0.0)) - distort(n - Eigen::Vector2d(h, 0.0))) / (2 * h);
-        J.col(1) = (distort(n + Eigen::Vector2d(0.0, h)) - distort(n - Eigen::Vector2d(0.0, h))) / (2 * h);
-        n -= J.inverse() * f;
-    }
-    return n;
+    return lens().undistort(pixel);
 }
 
 std::optional<Eigen::Vector2d> CameraCalibration::pixelToField(const Eigen::Vector2d &pixel, double height_m) const
 {
     if (!isValid())
         return std::nullopt;
-    const Eigen::Vector2d n = undistort(pixel);
-    const Eigen::Vector3d dir = m_R.transpose() * Eigen::Vector3d(n.x(), n.y(), 1.0); // ray in the field frame
-    if (std::abs(dir.z()) < 1e-12)
+    const std::optional<Eigen::Vector3d> p = lens().backProject(m_R, m_center, pixel, height_m);
+    if (!p)
         return std::nullopt;
-    const double s = (height_m - m_center.z()) / dir.z();
-    if (!(s > 0.0))
-        return std::nullopt;
-    const Eigen::Vector3d p = m_center + s * dir;
-    return Eigen::Vector2d(p.x(), p.y());
+    return Eigen::Vector2d(p->x(), p->y());
 }
 
 std::optional<Eigen::Vector2d> CameraCalibration::fieldToPixel(const Eigen::Vector3d &point_m) const
 {
     if (!isValid())
         return std::nullopt;
-    const Eigen::Vector3d c = m_R * point_m + m_t;
-    if (!(c.z() > 1e-9))
-        return std::nullopt;
-    return distort({c.x() / c.z(), c.y() / c.z()});
+    return lens().project(m_R, m_t, point_m);
 }
 
 double CameraCalibration::pixelFootprint_m2(const Eigen::Vector2d &pixel, double height_m) const

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "vision/LensModel.h"
+
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
@@ -48,6 +50,8 @@ public:
     bool isValid() const { return hasIntrinsics() && hasExtrinsics(); }
     const cv::Vec3d &rvec() const { return m_rvec; }
     const cv::Vec3d &tvec() const { return m_tvec; }
+    // The lens and its projection: the station's one camera model (vision::LensModel).
+    LensModel lens() const;
     cv::Matx33d cameraMatrix() const;
     cv::Mat distCoeffs() const; // 1×5 CV_64F
     // Optical centre in the field frame.
@@ -78,7 +82,7 @@ public:
     // Area on the plane z = height_m that one pixel around `pixel` covers, m².
     double pixelFootprint_m2(const Eigen::Vector2d &pixel, double height_m) const;
 
-    // Normalised undistorted coordinates of a pixel (the lens inverted:
+    // Normalised undistorted coordinates of a pixel (LensModel::undistort:
     // fixed-point iteration, then Newton on the forward model; exact to
     // ~1e-12 inside the image).
     Eigen::Vector2d undistort(const Eigen::Vector2d &pixel) const;

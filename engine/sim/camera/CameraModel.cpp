@@ -17,41 +17,22 @@ constexpr int kMinImageSize_px = 2;
 // centre is just outside the image still get a valid pixel (partial draws).
 constexpr double kValidRadiusMargin = 1.25;
 constexpr int kMonotonicitySamples = 400;
-// cv::undistortPoints stops after this many fixed-point iterations or when
-// the reprojection error falls below kUndistortEps_px.
-constexpr int kUndistortMaxIterations = 100;
-constexpr double kUndistortEps_px = 1e-9;
 constexpr int kNewtonPolishSteps = 3;
 
-struct DistortionJacobian
+// The lens, in the one model vision's calibration uses too.
+vision::LensModel lensOf(const CameraIntrinsics &k)
 {
-    Eigen::Vector2d value;
-    Eigen::Matrix2d jacobian;
-};
-
-// OpenCV's distortion (cv::projectPoints' model) and its Jacobian in the
-// normalised coordinates.
-DistortionJacobian distortWithJacobian(const CameraIntrinsics &k, const Eigen::Vector2d &n)
-{
-    const double x = n.x(), y = n.y();
-    const double r2 = x * x + y * y;
-    const double radial = 1.0 + r2 * (k.k1 + r2 * (k.k2 + r2 * k.k3));
-    const double g = 2.0 * k.k1 + r2 * (4.0 * k.k2 + 6.0 * k.k3 * r2); // d radial / d(r²) · 2
-    DistortionJacobian d;
-    d.value = {x * radial + 2.0 * k.p1 * x * y + k.p2 * (r2 + 2.0 * x * x),
-               y * radial + k.p1 * (r2 + 2.0 * y * y) + 2.0 * k.p2 * x * y};
-    d.jacobian << radial + g * x * x + 2.0 * k.p1 * y + 6.0 * k.p2 * x,
-        g * x * y + 2.0 * k.p1 * x + 2.0 * k.p2 * y,
-        g * x * y + 2.0 * k.p1 * x + 2.0 * k.p2 * y,
-        radial + g * y * y + 6.0 * k.p1 * y + 2.0 * k.p2 * x;
-    return d;
+    vision::LensModel l;
+    l.fx = k.fx_px, l.fy = k.fy_px, l.cx = k.cx_px, l.cy = k.cy_px;
+    l.k1 = k.k1, l.k2 = k.k2, l.p1 = k.p1, l.p2 = k.p2, l.k3 = k.k3;
+    return l;
 }
 
 } // namespace
 
 CameraModel::CameraModel(const CameraIntrinsics &intrinsics, const Eigen::Matrix3d &worldToCamera,
                          const Eigen::Vector3d &translation)
-    : m_k(intrinsics), m_R(worldToCamera), m_t(translation)
+    : m_k(intrinsics), m_lens(lensOf(intrinsics)), m_R(worldToCamera), m_t(translation)
 {
     m_center = -m_R.transpose() * m_t;
     validate();
@@ -120,7 +101,7 @@ void CameraModel::validate()
         // with positive determinant (no fold).
         for (int a = 0; a < 8; ++a) {
             const double phi = a * M_PI / 4.0;
-            const auto d = distortWithJacobian(k, {r * std::cos(phi), r * std::sin(phi)});
+            const auto d = m_lens.distortNormalized({r * std::cos(phi), r * std::sin(phi)});
             if (!(d.jacobian.determinant() > 0.0))
                 throw std::invalid_argument("camera distortion folds back inside the image "
                                             "(k1/k2/k3 too strong for this field of view)");
@@ -138,34 +119,15 @@ void CameraModel::validate()
     }
 }
 
-cv::Matx33d CameraModel::cameraMatrix() const
-{
-    return {m_k.fx_px, 0.0, m_k.cx_px, 0.0, m_k.fy_px, m_k.cy_px, 0.0, 0.0, 1.0};
-}
+cv::Matx33d CameraModel::cameraMatrix() const { return m_lens.cameraMatrix(); }
 
-cv::Mat CameraModel::distCoeffs() const
-{
-    return (cv::Mat_<double>(1, 5) << m_k.k1, m_k.k2, m_k.p1, m_k.p2, m_k.k3);
-}
+cv::Mat CameraModel::distCoeffs() const { return m_lens.distCoeffs(); }
 
-cv::Vec3d CameraModel::rvec() const
-{
-    cv::Matx33d R;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c)
-            R(r, c) = m_R(r, c);
-    cv::Vec3d rv;
-    cv::Rodrigues(R, rv);
-    return rv;
-}
+cv::Vec3d CameraModel::rvec() const { return vision::LensModel::rodriguesOf(m_R); }
 
 cv::Vec3d CameraModel::tvec() const { return {m_t.x(), m_t.y(), m_t.z()}; }
 
-Eigen::Vector2d CameraModel::distort(const Eigen::Vector2d &n) const
-{
-    const Eigen::Vector2d d = distortWithJacobian(m_k, n).value;
-    return {m_k.fx_px * d.x() + m_k.cx_px, m_k.fy_px * d.y() + m_k.cy_px};
-}
+Eigen::Vector2d CameraModel::distort(const Eigen::Vector2d &n) const { return m_lens.distort(n); }
 
 std::optional<Eigen::Vector2d> CameraModel::project(const Eigen::Vector3d &p) const
 {
@@ -187,41 +149,19 @@ bool CameraModel::inImage(const Eigen::Vector2d &px) const
 
 Eigen::Vector2d CameraModel::undistortIterated(const Eigen::Vector2d &pixel) const
 {
-    std::vector<cv::Point2d> src{{pixel.x(), pixel.y()}}, dst;
-    cv::undistortPoints(src, dst, cameraMatrix(), distCoeffs(), cv::noArray(), cv::noArray(),
-                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
-                                         kUndistortMaxIterations, kUndistortEps_px));
-    Eigen::Vector2d n(dst[0].x, dst[0].y);
-    // Newton polish on the forward model (undistortPoints' fixed-point
-    // iteration converges slowly in the corners of a wide-angle lens).
-    const Eigen::Vector2d target((pixel.x() - m_k.cx_px) / m_k.fx_px, (pixel.y() - m_k.cy_px) / m_k.fy_px);
-    for (int i = 0; i < kNewtonPolishSteps && n.allFinite(); ++i) {
-        const auto d = distortWithJacobian(m_k, n);
-        const double det = d.jacobian.determinant();
-        if (!(std::abs(det) > 1e-12))
-            break;
-        n -= d.jacobian.inverse() * (d.value - target);
-    }
-    return n;
+    return m_lens.undistort(pixel);
 }
 
 Eigen::Vector2d CameraModel::undistort(const Eigen::Vector2d &pixel) const
 {
-    return undistortIterated(pixel);
+    return m_lens.undistort(pixel);
 }
 
 std::optional<Eigen::Vector3d> CameraModel::backProject(const Eigen::Vector2d &pixel, double height_m) const
 {
-    if (!pixel.allFinite() || !std::isfinite(height_m) || !(height_m < m_center.z()))
+    if (!(height_m < m_center.z()))
         return std::nullopt;
-    const Eigen::Vector2d n = undistortIterated(pixel);
-    if (!n.allFinite())
-        return std::nullopt;
-    const Eigen::Vector3d d = m_R.transpose() * Eigen::Vector3d(n.x(), n.y(), 1.0);
-    if (!(d.z() < 0.0))
-        return std::nullopt;
-    const double s = (height_m - m_center.z()) / d.z();
-    return m_center + s * d;
+    return m_lens.backProject(m_R, m_center, pixel, height_m);
 }
 
 const cv::Mat &CameraModel::rayMap() const
@@ -245,7 +185,7 @@ const cv::Mat &CameraModel::rayMap() const
             Eigen::Vector2d n(c[0], c[1]);
             const Eigen::Vector2d target((u - m_k.cx_px) / m_k.fx_px, (v - m_k.cy_px) / m_k.fy_px);
             for (int i = 0; i < kNewtonPolishSteps; ++i) {
-                const auto d = distortWithJacobian(m_k, n);
+                const auto d = m_lens.distortNormalized(n);
                 n -= d.jacobian.inverse() * (d.value - target);
             }
             const Eigen::Vector3d d = Rt * Eigen::Vector3d(n.x(), n.y(), 1.0);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "sim/camera/CameraIntrinsics.h"
+#include "vision/LensModel.h"
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -14,10 +15,10 @@ namespace ssl::sim {
 // field, y across, z up, metres). A camera point is X_c = R · X_w + t, as in
 // cv::projectPoints (R from rvec by Rodrigues).
 //
-// project() is the full forward model (the same formula as cv::projectPoints,
-// written out so it is cheap per point); backProject() inverts it on the
-// plane z = height with cv::undistortPoints (iterated to convergence) and a
-// Newton polish on the forward model, so the round trip is < 1e-6 px.
+// The projection, distortion and undistortion are vision::LensModel's, the
+// model vision's calibration uses: project() is cv::projectPoints' formula
+// (written out so it is cheap per point); backProject() inverts it on the
+// plane z = height (fixed point + Newton), so the round trip is < 1e-6 px.
 class CameraModel
 {
 public:
@@ -37,6 +38,7 @@ public:
                                 double tiltX_rad = 0.0, double tiltY_rad = 0.0);
 
     const CameraIntrinsics &intrinsics() const { return m_k; }
+    const vision::LensModel &lens() const { return m_lens; }
     int width() const { return m_k.width_px; }
     int height() const { return m_k.height_px; }
     const Eigen::Matrix3d &rotation() const { return m_R; }
@@ -79,6 +81,7 @@ private:
     Eigen::Vector2d undistortIterated(const Eigen::Vector2d &pixel) const;
 
     CameraIntrinsics m_k;
+    vision::LensModel m_lens;
     Eigen::Matrix3d m_R;
     Eigen::Vector3d m_t;
     Eigen::Vector3d m_center;
