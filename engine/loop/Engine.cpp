@@ -611,8 +611,11 @@ void Engine::fillInputStats(WorldSnapshot &s) const
 {
     s.visionInput.reset();
     s.refereeInput.reset();
-    if (const auto *vision = dynamic_cast<const net::SslVisionReceiver *>(m_source.get()))
+    s.visionClocks.clear();
+    if (const auto *vision = dynamic_cast<const net::SslVisionReceiver *>(m_source.get())) {
         s.visionInput = vision->stats();
+        s.visionClocks = vision->clocks();
+    }
     if (m_referee)
         s.refereeInput = m_referee->stats();
 }

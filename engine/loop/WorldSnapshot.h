@@ -4,6 +4,7 @@
 #include "core/FieldGeometry.h"
 #include "core/RobotCommand.h"
 #include "core/RobotTelemetry.h"
+#include "core/SenderClock.h"
 #include "loop/Intent.h"
 #include "net/InputStats.h"
 #include "net/RefereeState.h"
@@ -17,6 +18,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -96,6 +98,8 @@ struct WorldSnapshot
     // by reason), when the source is SSL-Vision / a referee is attached.
     std::optional<net::InputStats> visionInput;
     std::optional<net::InputStats> refereeInput;
+    // SSL-Vision source: each camera's clock against ours (offset, drift, jumps), by camera id.
+    std::map<int, SenderClock::Status> visionClocks;
     // STOP with the ball tracked: robots keep this far from the ball
     // (tracked.ball) — the rule's distance, measured to the robot's body; 0: no circle.
     double ballKeepOut_m = 0.0;

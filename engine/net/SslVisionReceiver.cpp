@@ -5,6 +5,8 @@
 
 #include "ssl_vision_wrapper.pb.h"
 
+#include <chrono>
+
 namespace ssl::net {
 
 SslVisionReceiver::SslVisionReceiver(const Options &options, QObject *parent)
@@ -47,7 +49,28 @@ std::vector<DetectionFrame> SslVisionReceiver::takeDetections()
     return out;
 }
 
+namespace {
+double unixSeconds()
+{
+    using namespace std::chrono;
+    return duration<double>(system_clock::now().time_since_epoch()).count();
+}
+} // namespace
+
+std::map<int, SenderClock::Status> SslVisionReceiver::clocks() const
+{
+    std::map<int, SenderClock::Status> out;
+    for (const auto &[camera, clock] : m_clocks)
+        out.emplace(camera, clock.status());
+    return out;
+}
+
 bool SslVisionReceiver::processDatagram(const QByteArray &datagram)
+{
+    return processDatagram(datagram, m_options.clock ? m_options.clock() : unixSeconds());
+}
+
+bool SslVisionReceiver::processDatagram(const QByteArray &datagram, double received_s)
 {
     if (datagram.size() > m_options.maxDatagramBytes) {
         ++m_stats.oversized;
@@ -94,6 +117,7 @@ bool SslVisionReceiver::processDatagram(const QByteArray &datagram)
     ++m_stats.accepted;
     if (frame) {
         m_lastCapture_s[frame->cameraId] = frame->captureTime_s;
+        toOurClock(*frame, received_s);
         m_queue.push_back(std::move(*frame));
         while (m_queue.size() > m_options.maxQueuedFrames) {
             m_queue.pop_front();
@@ -106,6 +130,35 @@ bool SslVisionReceiver::processDatagram(const QByteArray &datagram)
         Q_EMIT geometryChanged(*geometry);
     }
     return true;
+}
+
+void SslVisionReceiver::toOurClock(DetectionFrame &f, double received_s)
+{
+    SenderClock &clock = m_clocks.try_emplace(f.cameraId, m_options.senderClock).first->second;
+    const double before = clock.status().offset_s;
+    const SenderClock::Sample r = clock.observe(f.sentTime_s, received_s);
+    if (m_options.convertStamps) {
+        f.captureTime_s = clock.lastToLocal(f.captureTime_s);
+        f.sentTime_s = clock.lastToLocal(f.sentTime_s);
+    }
+    if (r != SenderClock::Sample::Locked && r != SenderClock::Sample::Jump)
+        return;
+    const SenderClock::Status s = clock.status();
+    if (r == SenderClock::Sample::Jump)
+        qCWarning(lcSslVision).noquote() << QStringLiteral("camera %1: the sender's clock jumped by %2 (vision or simulator "
+                                                           "restarted, log looped, clock stepped): re-locked, offset %3")
+                                                .arg(f.cameraId)
+                                                .arg(SenderClock::formatOffset(s.offset_s - before),
+                                                     SenderClock::formatOffset(s.offset_s));
+    else
+        qCInfo(lcSslVision).noquote()
+            << QStringLiteral("camera %1: sender clock offset %2").arg(f.cameraId).arg(SenderClock::formatOffset(s.offset_s));
+    if (s.absurd)
+        qCWarning(lcSslVision).noquote()
+            << QStringLiteral("camera %1: the sender's clock is %2 off ours (grSim counts from its start; a machine "
+                              "without a set clock?): stamps are converted with the estimate")
+                   .arg(f.cameraId)
+                   .arg(SenderClock::formatOffset(s.offset_s));
 }
 
 } // namespace ssl::net

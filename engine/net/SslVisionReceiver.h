@@ -2,6 +2,7 @@
 
 #include "core/DetectionSource.h"
 #include "core/FieldGeometry.h"
+#include "core/SenderClock.h"
 #include "net/InputStats.h"
 #include "net/UdpEndpoint.h"
 #include "net/UdpInput.h"
@@ -9,6 +10,7 @@
 #include <QObject>
 
 #include <deque>
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -19,6 +21,14 @@ namespace ssl::net {
 // unicast. Detections from every camera are handed on as they came (the
 // tracker merges cameras); geometry packets update geometry(). Bad datagrams
 // are counted in stats() and dropped; nothing here blocks or throws.
+//
+// Stamps are the sender's (SSL-Vision: Unix time; grSim: seconds since it
+// started; a log: the time it was recorded; a camera machine: its own clock).
+// Each camera's clock is estimated from t_sent against the receive time on
+// our clock (SenderClock: offset, drift, jitter, jumps) and every frame's
+// t_capture and t_sent are converted to our clock before they are handed on,
+// so latency and prediction are right whatever the sender's clock says. An
+// absurd offset or a jump is logged as a warning, and the estimate re-locks.
 //
 // Owned by the engine thread: takeDetections() polls the socket itself, and
 // with an event loop running, readyRead also drains it.
@@ -37,6 +47,13 @@ public:
         double restartJump_s = 1.0;
         size_t maxQueuedFrames = 256; // beyond: the oldest are dropped
         FieldGeometry baseGeometry = FieldGeometry::divisionB();
+        // Our clock at receive time, seconds; empty: Unix time (the engine's live clock).
+        std::function<double()> clock;
+        SenderClock::Params senderClock;
+        // false: the sender's stamps are taken as our clock (SSL-Vision on a
+        // machine synchronised with ours, e.g. by PTP); the clocks are still
+        // estimated and reported.
+        bool convertStamps = true;
     };
 
     explicit SslVisionReceiver(const Options &options, QObject *parent = nullptr);
@@ -61,18 +78,26 @@ public:
     // One datagram's bytes, as if received (tests, fuzzing, log replay).
     // True if it was accepted.
     bool processDatagram(const QByteArray &datagram);
+    // … received at received_s on our clock.
+    bool processDatagram(const QByteArray &datagram, double received_s);
     void poll();
+
+    // Each camera's clock against ours, by camera id.
+    std::map<int, SenderClock::Status> clocks() const;
 
 Q_SIGNALS:
     void geometryChanged(const ssl::FieldGeometry &geometry);
     void detectionsAvailable();
 
 private:
+    void toOurClock(DetectionFrame &frame, double received_s);
+
     Options m_options;
     UdpInput m_input{this}; // a child: moveToThread() takes it along
     InputStats m_stats;
     std::deque<DetectionFrame> m_queue;
-    std::map<int, double> m_lastCapture_s; // per camera
+    std::map<int, double> m_lastCapture_s; // per camera, sender's clock
+    std::map<int, SenderClock> m_clocks;   // per camera
     std::optional<FieldGeometry> m_geometry;
     std::uint64_t m_geometryUpdates = 0;
 };

@@ -242,6 +242,40 @@ private Q_SLOTS:
         QCOMPARE(rx.stats().wrong, std::uint64_t(4));
     }
 
+    void stampsAreConvertedToOurClockPerCamera()
+    {
+        // Camera 0 stamps like grSim (seconds since it started), camera 1 like
+        // a machine 3.5 s ahead of ours; both frames take 4 ms from capture to
+        // sending (detectionPacket) and 1 ms on the wire. Our clock: 1.7e9 s.
+        SslVisionReceiver rx(loopbackOptions());
+        const double ours0 = 1.7e9;
+        for (int k = 0; k < 120; ++k) {
+            const double ours = ours0 + k / 60.0; // when the frames were captured, on our clock
+            QVERIFY(rx.processDatagram(bytesOf(detectionPacket(0, 12.0 + k / 60.0)), ours + 0.005));
+            QVERIFY(rx.processDatagram(bytesOf(detectionPacket(1, ours + 3.5)), ours + 0.005));
+        }
+        const auto frames = rx.takeDetections();
+        QCOMPARE(frames.size(), size_t(240));
+        for (const DetectionFrame &f : frames) {
+            // The wire's 1 ms floor counts as zero: the capture lands 4 ms
+            // before the packet arrived on our clock.
+            QVERIFY2(std::abs((f.sentTime_s - f.captureTime_s) - 0.004) < 1e-6, qPrintable(QString::number(f.sentTime_s - f.captureTime_s)));
+            QVERIFY(f.captureTime_s > ours0 - 0.01 && f.captureTime_s < ours0 + 2.1);
+        }
+        // The last frame of camera 0: captured at ours0 + 119/60, arrived 5 ms later.
+        QVERIFY(std::abs(frames[238].captureTime_s - (ours0 + 119 / 60.0 + 0.001)) < 1e-5);
+        QVERIFY(std::abs(frames[239].captureTime_s - (ours0 + 119 / 60.0 + 0.001)) < 1e-5);
+        const auto clocks = rx.clocks();
+        QCOMPARE(clocks.size(), size_t(2));
+        // sender − ours, less the 1 ms floor: 12 − 1.7e9 − 0.001 + 0.004 (t_sent is 4 ms after capture)
+        QVERIFY2(std::abs(clocks.at(0).offset_s - (12.0 - ours0 - 0.001)) < 1e-5, qPrintable(QString::number(clocks.at(0).offset_s, 'f', 6)));
+        QVERIFY(clocks.at(0).absurd);
+        QVERIFY2(std::abs(clocks.at(1).offset_s - (3.5 - 0.001)) < 1e-5, qPrintable(QString::number(clocks.at(1).offset_s, 'f', 6)));
+        QVERIFY(!clocks.at(1).absurd);
+        QCOMPARE(clocks.at(0).samples, std::uint64_t(120));
+        QCOMPARE(clocks.at(0).jumps, std::uint64_t(0));
+    }
+
     void survivesMutatedPackets()
     {
         // 20 000 mutations of a good packet (flipped bytes, cuts, splices):
