@@ -60,6 +60,11 @@ bool CommandLine::isHeadless(const QStringList &args) const
     return false;
 }
 
+void CommandLine::useUtf8(QTextStream &stream)
+{
+    stream.setCodec("UTF-8");
+}
+
 QString CommandLine::topLevelHelp() const
 {
     QString text = QStringLiteral("Usage: ssl-station [options] [command] [command options]\n"

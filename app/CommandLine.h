@@ -21,6 +21,9 @@ public:
     int runHeadless(const QStringList &args, QTextStream &out, QTextStream &err) const;
     // The top-level usage text, listing the commands.
     QString topLevelHelp() const;
+    // Every stream the command line writes through is UTF-8 (Qt 5 would use
+    // the locale's codec, Latin-1 under LANG=C: "12 × 9 m" came out as "12 Ã 9 m").
+    static void useUtf8(QTextStream &stream);
 
     const std::vector<std::unique_ptr<Subcommand>> &subcommands() const { return m_subcommands; }
 

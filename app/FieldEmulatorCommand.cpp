@@ -84,6 +84,11 @@ int FieldEmulatorCommand::run(const QStringList &args, QTextStream &out, QTextSt
         {"radio-loss", "Override the scenario's radio packet loss (0–1, each way).", "P"},
         {"radio-latency-ms", "Override the scenario's one-way radio latency.", "MS"},
         {"frame-rate", "Vision frames per second (default 60).", "HZ", "60"},
+        {"clock", "The clock vision stamps t_capture/t_sent with: unix (as SSL-Vision; default),\n"
+                  "since-start (seconds since the emulator started, as grSim), or offset:S[,drift:PPM]\n"
+                  "(Unix time S seconds off, running PPM parts per million fast: a camera machine's clock).",
+         "CLOCK", "unix"},
+        {"frames", "Stop after this many vision packets (and at the latest after --duration).", "N"},
     });
     auto usage = [&](const QString &message) {
         err << "ssl-station field-emulator: " << message << "\n";
@@ -118,6 +123,14 @@ int FieldEmulatorCommand::run(const QStringList &args, QTextStream &out, QTextSt
     if (!ok || !(options.frameRate_hz >= 1.0 && options.frameRate_hz <= 1000.0))
         return usage(QStringLiteral("--frame-rate must be in [1, 1000] Hz"));
     options.radioLinkPath = p.value("radio-link");
+    if (!sim::FieldEmulator::VisionClock::parse(p.value("clock"), options.visionClock, &error))
+        return usage(QStringLiteral("--%1").arg(error));
+    if (p.isSet("frames")) {
+        const qlonglong frames = p.value("frames").toLongLong(&ok);
+        if (!ok || frames < 1)
+            return usage(QStringLiteral("--frames must be a positive whole number of packets"));
+        options.frameLimit = static_cast<std::uint64_t>(frames);
+    }
 
     const sim::ScenarioLoad load = sim::ScenarioFile::load(scenarioPath(p.value("scenario")));
     if (!load.scenario) {
@@ -151,9 +164,10 @@ int FieldEmulatorCommand::run(const QStringList &args, QTextStream &out, QTextSt
     }
     const QString port = emulator.stationPort();
     out << QStringLiteral("field emulator: scenario %1, %2 robots\n").arg(scenario.name).arg(scenario.robots.size());
-    out << QStringLiteral("  vision: SSL-Vision packets to %1 at %2 Hz\n")
+    out << QStringLiteral("  vision: SSL-Vision packets to %1 at %2 Hz, stamped on the %3 clock\n")
                .arg(options.vision.toString())
-               .arg(options.frameRate_hz, 0, 'g', 4);
+               .arg(options.frameRate_hz, 0, 'g', 4)
+               .arg(options.visionClock.toString());
     out << QStringLiteral("  radio:  XBee serial port %1").arg(emulator.radioPort());
     if (!options.radioLinkPath.isEmpty())
         out << QStringLiteral(" (link %1)").arg(options.radioLinkPath);
@@ -168,7 +182,12 @@ int FieldEmulatorCommand::run(const QStringList &args, QTextStream &out, QTextSt
     out << "start the station against it (in another terminal):\n"
         << QStringLiteral("  ssl-station run --source ssl-vision:%1 --sink radio:%2%3 --duration 30\n")
                .arg(options.vision.toString(), port, gotoExample);
-    out << (duration > 0.0 ? QStringLiteral("running for %1 s\n").arg(duration) : QStringLiteral("running until Ctrl+C\n"));
+    if (options.frameLimit > 0)
+        out << QStringLiteral("running for %1 vision packets%2\n")
+                   .arg(options.frameLimit)
+                   .arg(duration > 0.0 ? QStringLiteral(" or %1 s").arg(duration) : QString());
+    else
+        out << (duration > 0.0 ? QStringLiteral("running for %1 s\n").arg(duration) : QStringLiteral("running until Ctrl+C\n"));
     out.flush();
 
     QEventLoop loop;
@@ -176,6 +195,7 @@ int FieldEmulatorCommand::run(const QStringList &args, QTextStream &out, QTextSt
         err << "ssl-station field-emulator: " << text << "\n";
         err.flush();
     });
+    QObject::connect(&emulator, &sim::FieldEmulator::frameLimitReached, &loop, &QEventLoop::quit, Qt::QueuedConnection);
     InterruptGuard interrupts;
     QTimer signalPoll;
     QObject::connect(&signalPoll, &QTimer::timeout, &loop, [&] {

@@ -1,5 +1,7 @@
 #include "ListenCommand.h"
 
+#include "ClockReport.h"
+
 #include "net/RefereeReceiver.h"
 #include "net/SslVisionReceiver.h"
 
@@ -39,7 +41,7 @@ int ListenCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         "Addresses: ADDR:PORT[@IFACE] (multicast joins the group on IFACE)."));
     p.addHelpOption();
     p.addOptions({
-        {"vision", "SSL-Vision address (default 224.5.23.2:10006; grSim: 224.5.23.3:10020).", "ADDR:PORT",
+        {"vision", "SSL-Vision address (default 224.5.23.2:10006; grSim: 224.5.23.2:10020).", "ADDR:PORT",
          UdpEndpoint::sslVision().toString()},
         {"referee", "Game controller address (default 224.5.23.1:10003).", "ADDR:PORT",
          UdpEndpoint::referee().toString()},
@@ -128,12 +130,15 @@ int ListenCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                 v["field_width_m"] = g->width_m;
             }
             v["stats"] = statsJson(vision.stats());
+            v["clock"] = ClockReport::json(vision.clocks());
             o["vision"] = v;
         }
         if (wantReferee) {
             QJsonObject r;
             r["address"] = ro.endpoint.toString();
             r["stats"] = statsJson(referee.stats());
+            if (referee.clock().locked)
+                r["clock"] = ClockReport::json(referee.clock());
             if (last) {
                 r["command"] = RefereeState::commandName(last->command);
                 r["stage"] = RefereeState::stageName(last->stage);
@@ -152,7 +157,10 @@ int ListenCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             out << ", camera " << cam << ": " << n;
         out << "\n";
         if (auto g = vision.geometry())
-            out << "  geometry: field " << g->length_m << " × " << g->width_m << " m\n";
+            out << QStringLiteral("  geometry: field %1 \u00d7 %2 m\n").arg(g->length_m).arg(g->width_m);
+        // Each camera's clock against ours: what latency and prediction use.
+        for (const auto &[cam, c] : vision.clocks())
+            out << QStringLiteral("  camera %1 clock: %2\n").arg(cam).arg(ClockReport::text(c));
         const InputStats &s = vision.stats();
         out << "  rejected: " << s.malformed << " malformed, " << s.oversized << " oversized, " << s.stale
             << " stale, " << s.wrong << " unusable\n";
@@ -163,6 +171,8 @@ int ListenCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             out << ", last " << RefereeState::commandName(last->command) << " in " << RefereeState::stageName(last->stage)
                 << ", score " << last->yellow.score << ":" << last->blue.score;
         out << "\n";
+        if (referee.clock().locked)
+            out << QStringLiteral("  game controller clock: %1\n").arg(ClockReport::text(referee.clock()));
     }
     return 0;
 }

@@ -53,7 +53,7 @@ int LogCommand::summarise(const QStringList &args, QTextStream &out, QTextStream
         return 0;
     }
     if (p.positionalArguments().size() != 1) {
-        err << "ssl-station log: give exactly one log FILE (or: ssl-station log record …)\n";
+        err << QStringLiteral("ssl-station log: give exactly one log FILE (or: ssl-station log record …)\n");
         return 2;
     }
     const QString path = p.positionalArguments().first();

@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include "ClockReport.h"
+
 #include "EngineController.h"
 #include "GuiOptions.h"
 #include "widgets/controller/ControllerDesignPanel.h"
@@ -623,7 +625,8 @@ void MainWindow::buildStatusBar()
     m_latencyLabel = new QLabel;
     m_refereeLabel = new QLabel;
     m_inputLabel = new QLabel;
-    for (QLabel *l : {m_inputLabel, m_refereeLabel, m_modeLabel, m_rateLabel, m_loopLabel, m_latencyLabel})
+    m_clockLabel = new QLabel;
+    for (QLabel *l : {m_inputLabel, m_clockLabel, m_refereeLabel, m_modeLabel, m_rateLabel, m_loopLabel, m_latencyLabel})
         statusBar()->addPermanentWidget(l);
 }
 
@@ -694,6 +697,16 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
     describe(tr("referee"), s->refereeInput);
     m_inputLabel->setText(inputs.join(QStringLiteral(" · ")));
     m_inputLabel->setToolTip(details.join(QLatin1Char('\n')));
+    // Senders' clocks: the camera furthest off ours, red on an absurd offset or a jump.
+    bool clockWarning = false;
+    const QString clock = ClockReport::compact(s->visionClocks, &clockWarning);
+    m_clockLabel->setText(clockWarning ? tr("<b style='color:#d22'>%1</b>").arg(clock.toHtmlEscaped()) : clock.toHtmlEscaped());
+    QStringList clocks;
+    for (const auto &[camera, c] : s->visionClocks)
+        clocks << tr("camera %1: %2").arg(camera).arg(ClockReport::text(c));
+    m_clockLabel->setToolTip(clocks.isEmpty() ? QString()
+                                              : tr("SSL-Vision stamps converted to the station's clock "
+                                                   "(sender − ours):\n%1").arg(clocks.join(QLatin1Char('\n'))));
     m_rateLabel->setText(tr("%1 fps").arg(s->frameRate_hz, 0, 'f', 0));
     m_loopLabel->setText(tr("loop %1 µs").arg(s->timings.total_us, 0, 'f', 0));
     m_latencyLabel->setText(tr("latency p50 %1 ms, p99 %2 ms")

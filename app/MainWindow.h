@@ -46,6 +46,7 @@ public:
     QDockWidget *logPlayerDock() const { return m_logDock; }
     QLabel *inputStatusLabel() const { return m_inputLabel; }
     QLabel *refereeStatusLabel() const { return m_refereeLabel; }
+    QLabel *clockStatusLabel() const { return m_clockLabel; }
     // Restarts the loop on the current scenario with the simulator's
     // detections (0) or its cameras + vision (1).
     void selectSource(int index);
@@ -106,6 +107,7 @@ private:
     QLabel *m_modeLabel = nullptr;
     QLabel *m_refereeLabel = nullptr;
     QLabel *m_inputLabel = nullptr; // network inputs: accepted / rejected datagrams
+    QLabel *m_clockLabel = nullptr; // SSL-Vision cameras' clocks against ours
 
     QAction *m_refereeAction = nullptr;
     int m_sourceIndex = 0; // what the Source combo showed before the last choice

@@ -1,5 +1,7 @@
 #include "RunCommand.h"
 
+#include "ClockReport.h"
+
 #include "loop/Engine.h"
 #include "loop/LogReplaySource.h"
 #include "loop/PortFactory.h"
@@ -113,7 +115,7 @@ const char *modeName(loop::GameMode m)
 // report is what came in and what went out.
 int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::PortFactory::SourceOptions &options,
             const std::optional<QString> &refereeSpec, const std::vector<Goal> &goals, double duration, bool json,
-            QTextStream &out, QTextStream &err)
+            std::optional<Team> team, QTextStream &out, QTextStream &err)
 {
     QString error;
     const auto source = loop::PortFactory::createSource(sourceSpec, options, &error);
@@ -121,7 +123,7 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
         err << "ssl-station run: " << error << "\n";
         return 2;
     }
-    const auto sink = loop::PortFactory::createSink(sinkSpec, nullptr, &error);
+    const auto sink = loop::PortFactory::createSink(sinkSpec, nullptr, &error, team);
     if (!sink) {
         err << "ssl-station run: " << error << "\n";
         return 2;
@@ -185,6 +187,8 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
     if (sink->grSim) {
         sent.insert("packets", double(sink->grSim->packetsSent()));
         sent.insert("send_errors", double(sink->grSim->sendErrors()));
+        sent.insert("other_team_dropped", double(sink->grSim->wrongTeam()));
+        sent.insert("convention", sink->grSim->convention());
     }
     if (sink->radio) {
         sent.insert("bytes_written", double(sink->radio->bytesWritten()));
@@ -201,6 +205,8 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
                        {"loop_us", snap ? latencyJson(snap->loopTime, 1e6) : QJsonObject{}}};
     if (engine.referee())
         result.insert("referee_state", refereeJson(*engine.referee()));
+    if (source->sslVision)
+        result.insert("clock", ClockReport::json(source->sslVision->clocks()));
     engine.setReferee(nullptr);
     if (json) {
         out << QJsonDocument(result).toJson(QJsonDocument::Indented);
@@ -210,6 +216,13 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
     out << QStringLiteral("  received: %1 frames used, %2 dropped (late)\n")
                .arg(snap ? snap->framesUsed : 0)
                .arg(snap ? snap->framesDropped : 0);
+    if (source->sslVision)
+        for (const auto &[camera, c] : source->sslVision->clocks())
+            out << QStringLiteral("  camera %1 clock: %2\n").arg(camera).arg(ClockReport::text(c));
+    if (snap)
+        out << QStringLiteral("  latency p50 %1 ms, p99 %2 ms\n")
+                   .arg(snap->latency.p50_s * 1e3, 0, 'f', 2)
+                   .arg(snap->latency.p99_s * 1e3, 0, 'f', 2);
     out << QStringLiteral("  sent: %1 commands to %2\n").arg(commands).arg(sink->description);
     for (const auto &v : robots) {
         const QJsonObject o = v.toObject();
@@ -252,6 +265,10 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         {"seed", "Override the scenario's seed.", "N"},
         {"vision-latency-ms", "Capture → detection delay of the simulated vision (e.g. 150 as in the thesis).", "MS"},
         {"json", "Print one JSON object instead of text."},
+        {"team", "Live sources with the grSim sink: send only this team's commands (blue or yellow).", "TEAM"},
+        {"vision-stamps", "ssl-vision sources: convert (default) the sender's t_capture to our clock with the\n"
+                          "estimated per-camera offset, or trust them as our clock (a synchronised machine).",
+         "convert|trust", "convert"},
     });
     if (!p.parse(args)) {
         err << "ssl-station run: " << p.errorText() << "\n";
@@ -277,11 +294,26 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     const bool simulated = loop::PortFactory::isSimulatorSource(source);
     const QString sinkSpec = p.isSet("sink") ? p.value("sink") : simulated ? QStringLiteral("simulator") : QStringLiteral("none");
     const std::optional<QString> refereeSpec = p.isSet("referee") ? std::optional<QString>(p.value("referee")) : std::nullopt;
+    std::optional<Team> team;
+    if (p.isSet("team")) {
+        if (p.value("team") == QLatin1String("blue"))
+            team = Team::Blue;
+        else if (p.value("team") == QLatin1String("yellow"))
+            team = Team::Yellow;
+        else
+            return usage(QStringLiteral("--team must be blue or yellow, not \"%1\"").arg(p.value("team")));
+        if (simulated || !sinkSpec.startsWith(QLatin1String("grsim")))
+            return usage(QStringLiteral("--team filters the grSim sink's commands: give --sink grsim[:ADDR:PORT]"));
+    }
+    const QString stamps = p.value("vision-stamps");
+    if (stamps != QLatin1String("convert") && stamps != QLatin1String("trust"))
+        return usage(QStringLiteral("--vision-stamps must be convert or trust, not \"%1\"").arg(stamps));
     if (!simulated) {
         loop::PortFactory::SourceOptions options;
         options.calibrationPath = p.value("calib");
         options.thresholdsPath = p.value("thresholds");
-        return runLive(source, sinkSpec, options, refereeSpec, goals, duration, p.isSet("json"), out, err);
+        options.trustVisionStamps = stamps == QLatin1String("trust");
+        return runLive(source, sinkSpec, options, refereeSpec, goals, duration, p.isSet("json"), team, out, err);
     }
     if (sinkSpec != QLatin1String("simulator") && sinkSpec != QLatin1String("none"))
         return usage(QStringLiteral("--sink: with the simulator as the source, the sink is simulator or none"));

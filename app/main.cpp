@@ -25,6 +25,8 @@ int main(int argc, char *argv[])
         QCoreApplication app(argc, argv);
         QTextStream out(stdout);
         QTextStream err(stderr);
+        ssl::app::CommandLine::useUtf8(out);
+        ssl::app::CommandLine::useUtf8(err);
         const int code = commandLine.runHeadless(app.arguments(), out, err);
         out.flush();
         err.flush();
@@ -38,6 +40,7 @@ int main(int argc, char *argv[])
         options = ssl::app::GuiOptions::parse(args, &why);
         if (!options) {
             QTextStream err(stderr);
+            ssl::app::CommandLine::useUtf8(err);
             err << "ssl-station gui: " << why << "\n(ssl-station gui --help lists the options)\n";
             return 2;
         }
@@ -48,6 +51,7 @@ int main(int argc, char *argv[])
         // A port that cannot be opened (radio unplugged, address taken) is
         // reported here and in the status bar; the window stays up on what works.
         QTextStream err(stderr);
+        ssl::app::CommandLine::useUtf8(err);
         for (const QString &problem : window.apply(*options))
             err << "ssl-station gui: " << problem << "\n";
     }

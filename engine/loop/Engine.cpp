@@ -28,6 +28,8 @@ constexpr double kRateWindow_s = 1.0;
 constexpr double kLossWindow_s = 1.0;
 constexpr std::uint64_t kMinCommandsForLoss = 10;
 constexpr double kNsPerUs = 1000.0;
+// No frame for this long (engine clock): the source is lost, robots get a stop.
+constexpr double kSourceLost_s = 0.25;
 
 template <class... Ts>
 struct Overloaded : Ts... { using Ts::operator()...; };
@@ -56,7 +58,10 @@ Engine::Engine(const EngineConfig &config, QObject *parent)
     m_wall.start();
 }
 
-Engine::~Engine() = default;
+Engine::~Engine()
+{
+    sendHalt(); // every sink stops the robots when the loop ends (run exits, window closes)
+}
 
 void Engine::useSimulation(std::shared_ptr<sim::SimulationSession> session)
 {
@@ -71,10 +76,13 @@ void Engine::setSource(std::shared_ptr<DetectionSource> source)
 {
     m_source = std::move(source);
     m_tracker.clear();
+    m_lastFrameAt = -1.0;
 }
 
 void Engine::setSink(std::shared_ptr<CommandSink> sink)
 {
+    if (m_sink && m_sink != sink)
+        sendHalt(); // the sink being let go stops what it drove
     m_sink = std::move(sink);
     m_radio.clear();
 }
@@ -93,6 +101,7 @@ void Engine::setClock(Clock clock)
     m_clock = std::move(clock);
     m_tracker.clear();
     m_lastCycleTime = -1.0;
+    m_lastFrameAt = -1.0;
 }
 
 void Engine::setReferee(std::shared_ptr<net::RefereeReceiver> referee)
@@ -194,7 +203,8 @@ void Engine::sendHalt()
     }
     for (auto &[id, t] : m_tasks)
         t.resetMotion();
-    m_sink->sendCommands(commands);
+    if (!commands.empty())
+        m_sink->sendCommands(commands);
 }
 
 void Engine::absorbTelemetry()
@@ -266,6 +276,13 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     absorbTelemetry();
 
     if (frames.empty()) {
+        // Source lost: a simulator (grSim) keeps a robot's last velocity, so
+        // every robot gets one stop; the next frame drives them again.
+        if (!m_sourceLostStopSent && m_lastFrameAt >= 0.0 && takenAt - m_lastFrameAt > kSourceLost_s) {
+            m_sourceLostStopSent = true;
+            qCWarning(lcEngine) << "no detections for" << kSourceLost_s << "s: robots stopped";
+            sendHalt();
+        }
         if (m_wall.nsecsElapsed() - m_lastPublish_ns > kIdlePublish_ns) {
             // Same picture, fresh simulator truth and telemetry; before the
             // first frame (a silent network source) an empty one.
@@ -297,6 +314,9 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
         }
         return;
     }
+
+    m_lastFrameAt = takenAt;
+    m_sourceLostStopSent = false;
 
     // Tracking.
     double latestCapture = -std::numeric_limits<double>::infinity();

@@ -163,6 +163,8 @@ private:
     bool m_virtualTime = false; // inside runFor(): latency on the simulation clock only, so runs are deterministic
     std::uint64_t m_framesUsed = 0;
     std::uint64_t m_framesDropped = 0;
+    double m_lastFrameAt = -1.0;       // engine clock of the last frame (lost-source stop)
+    bool m_sourceLostStopSent = false;
     std::deque<double> m_frameTimes; // engine clock of recent frames, for the rate
     std::deque<Eigen::Vector2d> m_ballTrail;
     LatencyStats m_latency;

@@ -64,6 +64,7 @@ std::optional<PortFactory::BuiltSource> PortFactory::createSource(const QString 
         net::SslVisionReceiver::Options o;
         if (!endpoint(QStringLiteral("source \"%1\"").arg(spec), rest, net::UdpEndpoint::sslVision(), o.endpoint, error))
             return std::nullopt;
+        o.convertStamps = !options.trustVisionStamps;
         auto receiver = std::make_shared<net::SslVisionReceiver>(o);
         QString why;
         if (!receiver->open(&why)) {
@@ -145,7 +146,8 @@ std::optional<PortFactory::BuiltSource> PortFactory::createSource(const QString 
 }
 
 std::optional<PortFactory::BuiltSink> PortFactory::createSink(const QString &spec,
-                                                               std::shared_ptr<CommandSink> simulator, QString *error)
+                                                               std::shared_ptr<CommandSink> simulator, QString *error,
+                                                               std::optional<Team> team)
 {
     BuiltSink b;
     QString rest;
@@ -170,9 +172,10 @@ std::optional<PortFactory::BuiltSink> PortFactory::createSink(const QString &spe
             fail(error, QStringLiteral("sink \"%1\": grSim needs an address and a port").arg(spec));
             return std::nullopt;
         }
+        o.team = team;
         b.grSim = std::make_shared<net::GrSimSink>(o);
         b.sink = b.grSim;
-        b.description = QStringLiteral("grSim %1").arg(o.target.toString());
+        b.description = b.grSim->sinkName();
         return b;
     }
     if (splitPrefix(spec, QStringLiteral("radio"), rest)) {

@@ -2,6 +2,7 @@
 
 #include "core/CommandSink.h"
 #include "core/DetectionSource.h"
+#include "core/Team.h"
 
 #include <QString>
 
@@ -41,6 +42,9 @@ public:
     {
         QString calibrationPath; // camera: required
         QString thresholdsPath;  // camera: empty = the default thresholds resource
+        // ssl-vision: take the sender's stamps as our clock (a synchronised
+        // machine) instead of converting them with the estimated offset.
+        bool trustVisionStamps = false;
     };
     struct BuiltSource
     {
@@ -64,8 +68,9 @@ public:
     }
     static std::optional<BuiltSource> createSource(const QString &spec, const SourceOptions &options,
                                                    QString *error);
+    // team: the grSim sink sends only this team's commands (others are dropped and counted).
     static std::optional<BuiltSink> createSink(const QString &spec, std::shared_ptr<CommandSink> simulator,
-                                               QString *error);
+                                               QString *error, std::optional<Team> team = std::nullopt);
     // Empty text: the league default.
     static std::shared_ptr<net::RefereeReceiver> createReferee(const QString &endpoint, QString *error);
 

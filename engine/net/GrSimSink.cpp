@@ -29,7 +29,19 @@ GrSimSink::~GrSimSink() = default;
 
 QString GrSimSink::sinkName() const
 {
-    return QStringLiteral("grSim %1").arg(m_options.target.toString());
+    return QStringLiteral("grSim %1, %2, %3").arg(m_options.target.toString(), teamText(), convention());
+}
+
+QString GrSimSink::teamText() const
+{
+    if (!m_options.team)
+        return QStringLiteral("both teams");
+    return QStringLiteral("%1 only").arg(teamName(*m_options.team));
+}
+
+QString GrSimSink::convention() const
+{
+    return m_options.wheelSpeeds ? QStringLiteral("wheel speeds") : QStringLiteral("local velocities");
 }
 
 grSim_Packet GrSimSink::commandPacket(Team team, const std::vector<RobotCommand> &commands, double timestamp_s,

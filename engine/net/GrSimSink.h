@@ -41,8 +41,13 @@ public:
     explicit GrSimSink(const Options &options, Clock clock = {}, QObject *parent = nullptr);
     ~GrSimSink() override;
 
-    // CommandSink
+    // CommandSink: "grSim ADDR:PORT, blue only, local velocities".
     QString sinkName() const override;
+    // Which team it drives ("blue only", "yellow only", "both teams") and
+    // the command convention ("local velocities": veltangent/velnormal/
+    // velangular in the robot frame; "wheel speeds": wheel1…4 in rad/s).
+    QString teamText() const;
+    QString convention() const;
     void sendCommands(const std::vector<RobotCommand> &commands) override;
     std::vector<RobotTelemetry> takeTelemetry() override { return {}; }
 

@@ -3,7 +3,19 @@
 #include "net/NetLogging.h"
 #include "net/RefereeConversion.h"
 
+#include <chrono>
+
 namespace ssl::net {
+
+namespace {
+// A packet stamped this much before the newest is a restart, not a stale packet.
+constexpr double kRestartJump_s = 1.0;
+double unixSeconds()
+{
+    using namespace std::chrono;
+    return duration<double>(system_clock::now().time_since_epoch()).count();
+}
+} // namespace
 
 RefereeReceiver::RefereeReceiver(const Options &options, QObject *parent)
     : QObject(parent)
@@ -48,11 +60,25 @@ bool RefereeReceiver::processDatagram(const QByteArray &datagram)
         qCDebug(lcReferee) << "malformed referee packet," << datagram.size() << "bytes";
         return false;
     }
-    if (m_latest && s.packetTime_s < m_latest->packetTime_s) {
+    // Older than the newest: stale — unless by more than a restart jump
+    // (the game controller restarted, or its clock was stepped back).
+    if (m_latest && s.packetTime_s < m_lastPacketStamp_s && m_lastPacketStamp_s - s.packetTime_s < kRestartJump_s) {
         ++m_stats.stale;
         return false;
     }
     ++m_stats.accepted;
+    m_lastPacketStamp_s = s.packetTime_s;
+    // The game controller's clock against ours; its stamps converted to ours.
+    if (s.packetTime_s > 0.0) {
+        const double received = m_options.clock ? m_options.clock() : unixSeconds();
+        const SenderClock::Sample r = m_clock.observe(s.packetTime_s, received);
+        if (r == SenderClock::Sample::Jump)
+            qCWarning(lcReferee).noquote() << "the game controller's clock jumped: re-locked, offset"
+                                           << SenderClock::formatOffset(m_clock.status().offset_s);
+        if (s.commandTime_s > 0.0)
+            s.commandTime_s = m_clock.lastToLocal(s.commandTime_s);
+        s.packetTime_s = m_clock.lastToLocal(s.packetTime_s);
+    }
     const bool changed = !m_latest || m_latest->commandCounter != s.commandCounter || m_latest->command != s.command;
     m_latest = s;
     Q_EMIT stateUpdated(s);

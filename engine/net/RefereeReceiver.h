@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/SenderClock.h"
 #include "net/InputStats.h"
 #include "net/RefereeState.h"
 #include "net/UdpEndpoint.h"
@@ -7,6 +8,7 @@
 
 #include <QObject>
 
+#include <functional>
 #include <optional>
 
 namespace ssl::net {
@@ -15,7 +17,8 @@ namespace ssl::net {
 // 224.5.23.1:10003). latest() is the newest state; commandChanged fires once
 // per new command (command_counter changed) — HALT and STOP also fire
 // haltRequested / stopRequested so the engine can act within the cycle.
-// Packets older than the newest accepted one are "stale".
+// Packets older than the newest accepted one are "stale" (by up to 1 s; more
+// is a restart of the game controller).
 class RefereeReceiver : public QObject
 {
     Q_OBJECT
@@ -24,6 +27,8 @@ public:
     {
         UdpEndpoint endpoint = UdpEndpoint::referee();
         int maxDatagramBytes = 8192;
+        // Our clock at receive time, seconds; empty: Unix time.
+        std::function<double()> clock;
     };
 
     explicit RefereeReceiver(const Options &options, QObject *parent = nullptr);
@@ -40,6 +45,9 @@ public:
     // States with a new command since the last call, oldest first.
     std::vector<RefereeState> takeCommandChanges();
     const InputStats &stats() const { return m_stats; }
+    // The game controller's clock (packet_timestamp) against ours; states
+    // carry their packet and command times converted to our clock.
+    SenderClock::Status clock() const { return m_clock.status(); }
 
     bool processDatagram(const QByteArray &datagram);
 
@@ -55,6 +63,8 @@ private:
     InputStats m_stats;
     std::optional<RefereeState> m_latest;
     std::vector<RefereeState> m_changes;
+    SenderClock m_clock;
+    double m_lastPacketStamp_s = 0.0; // the newest accepted, on the sender's clock
 };
 
 } // namespace ssl::net

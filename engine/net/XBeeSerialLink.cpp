@@ -10,6 +10,11 @@
 
 namespace ssl::net {
 
+namespace {
+// Waiting for the last bytes on close: a few frames at 115200 Bd take ~1 ms.
+constexpr int kFlushOnClose_ms = 100;
+} // namespace
+
 std::uint64_t XBeeSerialLink::defaultModuleAddress(RobotId id)
 {
     return 0x0013A20000000000ull | (static_cast<std::uint64_t>(id.team == Team::Yellow) << 8) |
@@ -63,6 +68,10 @@ void XBeeSerialLink::stop()
     m_running = false;
     m_retry.stop();
     if (m_port.isOpen()) {
+        // The last commands (the stop the engine sends on exit) go out
+        // before the port closes; close() would discard them.
+        if (m_port.bytesToWrite() > 0)
+            m_port.waitForBytesWritten(kFlushOnClose_ms);
         m_port.close();
         Q_EMIT connectedChanged(false);
     }

@@ -21,7 +21,67 @@ double unixSeconds()
     return duration<double>(system_clock::now().time_since_epoch()).count();
 }
 constexpr double kEps_s = 1e-9;
+constexpr double kPpm = 1e-6;
+constexpr double kMaxClockOffset_s = 100.0 * 365.25 * 86400.0;
+constexpr double kMaxClockDrift_ppm = 1e5;
 } // namespace
+
+bool FieldEmulator::VisionClock::parse(const QString &text, VisionClock &out, QString *error)
+{
+    auto fail = [&](const QString &why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    const QString t = text.trimmed();
+    VisionClock c;
+    if (t == QLatin1String("unix")) {
+        c.mode = Mode::Unix;
+    } else if (t == QLatin1String("since-start")) {
+        c.mode = Mode::SinceStart;
+    } else if (t.startsWith(QLatin1String("offset:"))) {
+        c.mode = Mode::Offset;
+        const QStringList parts = t.mid(7).split(QLatin1Char(','));
+        bool ok = false;
+        c.offset_s = parts.front().toDouble(&ok);
+        if (!ok || !std::isfinite(c.offset_s) || std::abs(c.offset_s) > kMaxClockOffset_s)
+            return fail(QStringLiteral("clock \"%1\": offset:S needs seconds (a number, at most 100 years)").arg(text));
+        if (parts.size() > 2 || (parts.size() == 2 && !parts[1].startsWith(QLatin1String("drift:"))))
+            return fail(QStringLiteral("clock \"%1\": after the offset only \",drift:PPM\"").arg(text));
+        if (parts.size() == 2) {
+            c.drift_ppm = parts[1].mid(6).toDouble(&ok);
+            if (!ok || !std::isfinite(c.drift_ppm) || std::abs(c.drift_ppm) > kMaxClockDrift_ppm)
+                return fail(QStringLiteral("clock \"%1\": drift:PPM needs parts per million (|PPM| ≤ 100000)").arg(text));
+        }
+    } else {
+        return fail(QStringLiteral("clock \"%1\": unix, since-start or offset:S[,drift:PPM]").arg(text));
+    }
+    out = c;
+    return true;
+}
+
+QString FieldEmulator::VisionClock::toString() const
+{
+    switch (mode) {
+    case Mode::Unix: return QStringLiteral("unix");
+    case Mode::SinceStart: return QStringLiteral("since-start");
+    case Mode::Offset:
+        return drift_ppm != 0.0 ? QStringLiteral("offset:%1,drift:%2").arg(offset_s).arg(drift_ppm)
+                                : QStringLiteral("offset:%1").arg(offset_s);
+    }
+    return {};
+}
+
+double FieldEmulator::visionStamp(double worldTime_s) const
+{
+    const VisionClock &c = m_options.visionClock;
+    switch (c.mode) {
+    case VisionClock::Mode::Unix: return m_unixEpoch_s + worldTime_s;
+    case VisionClock::Mode::SinceStart: return worldTime_s; // grSim: simulation seconds since it started
+    case VisionClock::Mode::Offset: return m_unixEpoch_s + worldTime_s + c.offset_s + c.drift_ppm * kPpm * worldTime_s;
+    }
+    return m_unixEpoch_s + worldTime_s;
+}
 
 FieldEmulator::FieldEmulator(const Scenario &scenario, const Options &options, QObject *parent)
     : QObject(parent)
@@ -209,8 +269,10 @@ void FieldEmulator::pump(double elapsed_s)
         while (m_publisher && !m_pending.empty() && m_pending.front().sentTime_s <= m_world->time() + kEps_s) {
             DetectionFrame f = std::move(m_pending.front());
             m_pending.pop_front();
-            f.captureTime_s += m_unixEpoch_s;
-            f.sentTime_s += m_unixEpoch_s;
+            if (m_options.frameLimit > 0 && m_stats.framesPublished >= m_options.frameLimit)
+                continue;
+            f.captureTime_s = visionStamp(f.captureTime_s);
+            f.sentTime_s = visionStamp(f.sentTime_s);
             const bool withGeometry = m_world->time() + kEps_s >= m_nextGeometry_s;
             if (withGeometry)
                 m_nextGeometry_s = m_world->time() + m_options.geometryPeriod_s;
@@ -218,6 +280,8 @@ void FieldEmulator::pump(double elapsed_s)
             const bool ok = withGeometry ? m_publisher->publish(f, m_scenario.field, &why) : m_publisher->publish(f, &why);
             if (ok) {
                 ++m_stats.framesPublished;
+                if (m_options.frameLimit > 0 && m_stats.framesPublished == m_options.frameLimit)
+                    Q_EMIT frameLimitReached();
             } else {
                 ++m_stats.publishErrors;
                 if (!m_reportedPublishError) { // once, not 60 times a second

@@ -26,7 +26,9 @@ namespace ssl::sim {
 //    as SimulationSession draws them) go out as SSL_WrapperPacket over UDP to
 //    a given ADDR:PORT (SslVisionPublisher), with the field geometry in the
 //    first packet and then once per geometry period; capture and sent times
-//    are Unix seconds, as SSL-Vision stamps them.
+//    are Unix seconds, as SSL-Vision stamps them, or (VisionClock) seconds
+//    since the start, as grSim stamps them, or a clock off by a given offset
+//    and drift, as a camera machine's may be.
 //  - Radio: the station's XBee module is a pseudo-terminal; the station opens
 //    its slave (/dev/pts/N, or a stable symlink to it) as its serial port and
 //    talks API frames to the robots' real firmware (WorldSimulator), with the
@@ -39,6 +41,19 @@ class FieldEmulator : public QObject
 {
     Q_OBJECT
 public:
+    // The clock vision stamps its frames with.
+    struct VisionClock
+    {
+        enum class Mode { Unix, SinceStart, Offset };
+        Mode mode = Mode::Unix;
+        double offset_s = 0.0;  // Offset: Unix time + this …
+        double drift_ppm = 0.0; // … + this much faster than real time (from the start)
+
+        // "unix", "since-start", "offset:S[,drift:PPM]". False with a message on bad text.
+        static bool parse(const QString &text, VisionClock &out, QString *error = nullptr);
+        QString toString() const;
+    };
+
     struct Options
     {
         net::UdpEndpoint vision;     // required; tests and one-laptop use: 127.0.0.1
@@ -52,6 +67,9 @@ public:
         double maxCatchUp_s = 0.1;
         // false: nothing runs by itself; the owner calls pump() (deterministic tests).
         bool wallClock = true;
+        VisionClock visionClock;
+        // > 0: no more vision packets after this many (frameLimitReached fires once).
+        std::uint64_t frameLimit = 0;
     };
 
     struct Stats
@@ -95,12 +113,15 @@ public:
     WorldSimulator &world() { return *m_world; }
     WorldTruth truth() const { return m_world->truth(); }
     double time() const { return m_world->time(); }
-    // Unix time of simulation time 0 (capture stamps are this + world time).
+    // Unix time of simulation time 0 (Unix capture stamps are this + world time).
     double unixEpoch_s() const { return m_unixEpoch_s; }
+    // A world time as vision stamps it (Options::visionClock).
+    double visionStamp(double worldTime_s) const;
     const Stats &stats() const { return m_stats; }
 
 Q_SIGNALS:
     void message(const QString &text);
+    void frameLimitReached();
 
 private:
     bool makeLink(QString *error);

@@ -1,4 +1,4 @@
-// ssl-station field-emulator in-process: one second of the thesis test bed
+// ssl-station field-emulator in-process: 180 vision packets of the thesis test bed
 // publishing SSL-Vision to 127.0.0.1 (received here by the station's own
 // SslVisionReceiver) while an XBeeSerialLink opened on the --radio-link name
 // drives blue 0 forward through the pty; and bad input.
@@ -52,9 +52,13 @@ private Q_SLOTS:
         });
         station.start(10);
 
+        // Count-based: the emulator stops after kFrames packets (3 s of its
+        // world), --duration only bounds a stuck run, so a loaded machine
+        // changes how long this takes, not what it sees.
+        constexpr int kFrames = 180;
         const CliRun r = runCommand(QStringLiteral("field-emulator"),
-                                    {"--scenario", "thesis-testbed", "--vision", vo.endpoint.toString(), "--duration",
-                                     "1.5", "--radio-link", link});
+                                    {"--scenario", "thesis-testbed", "--vision", vo.endpoint.toString(), "--frames",
+                                     QString::number(kFrames), "--duration", "120", "--radio-link", link});
         station.stop();
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("XBee serial port /dev/\\S+ \\(link ") +
@@ -66,9 +70,11 @@ private Q_SLOTS:
         QVERIFY2(r.out.contains(hint), qPrintable(r.out));
         QVERIFY(!QFileInfo(link).isSymLink()); // removed on the way out
 
-        // Vision: ~60 Hz for 1.5 s, both robots, the thesis field's geometry.
+        // Vision: kFrames packets sent (at most), both robots, the thesis field's geometry.
+        QVERIFY2(r.out.contains(QStringLiteral(": %1 vision packets (0 failed)").arg(kFrames)), qPrintable(r.out));
         const auto frames = vision.takeDetections();
-        QVERIFY2(frames.size() >= 30, qPrintable(QString::number(frames.size())));
+        // Loopback UDP may drop a few under load; none arrive beyond the limit.
+        QVERIFY2(frames.size() >= size_t(kFrames / 2) && frames.size() <= size_t(kFrames), qPrintable(QString::number(frames.size())));
         QCOMPARE(frames.front().robots.size(), size_t(2));
         QVERIFY(vision.geometry());
         QCOMPARE(vision.geometry()->length_m, 6.05);
@@ -113,6 +119,10 @@ private Q_SLOTS:
             {{"--vision", vision, "--duration", "-1"}, 2, "--duration"},
             {{"--vision", vision, "--duration", "1", "--radio-loss", "2"}, 2, "--radio-loss"},
             {{"--vision", vision, "--duration", "1", "--frame-rate", "0"}, 2, "--frame-rate"},
+            {{"--vision", vision, "--duration", "1", "--clock", "gps"}, 2, "--clock \"gps\": unix, since-start or offset"},
+            {{"--vision", vision, "--duration", "1", "--clock", "offset:abc"}, 2, "offset:S needs seconds"},
+            {{"--vision", vision, "--duration", "1", "--clock", "offset:1,drift:x"}, 2, "drift:PPM"},
+            {{"--vision", vision, "--frames", "0"}, 2, "--frames"},
             {{"--vision", vision, "--scenario", "no-such-scenario"}, 1, "no-such-scenario"},
             {{"--vision", vision, "--duration", "1", "--radio-link", file}, 1, "not a symbolic link"},
             {{"--vision", vision, "--duration", "1", "--radio-link", dir.filePath("missing/xbee")}, 1, "missing/xbee"},

@@ -4,6 +4,8 @@
 #include "net/RefereeConversion.h"
 #include "net/SslVisionPublisher.h"
 
+#include <QBuffer>
+#include <QRegularExpression>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTimer>
@@ -62,6 +64,47 @@ private Q_SLOTS:
         const QJsonObject ref = o["referee"].toObject();
         QCOMPARE(ref["command"].toString(), QStringLiteral("FORCE_START"));
         QCOMPARE(ref["score_blue"].toInt(), 3);
+    }
+
+    void textOutputIsUtf8WithClocks()
+    {
+        // One geometry packet and 30 frames from a "grSim": t_capture in
+        // seconds since its start, so ~56 years behind our (Unix) clock.
+        const quint16 vp = freeLoopbackPort();
+        QUdpSocket sender;
+        QTimer::singleShot(100, [&] {
+            for (int k = 0; k < 30; ++k) {
+                DetectionFrame f;
+                f.cameraId = 0;
+                f.captureTime_s = 10.0 + k / 60.0;
+                f.sentTime_s = f.captureTime_s + 0.001;
+                const FieldGeometry g = FieldGeometry::divisionA();
+                sender.writeDatagram(SslVisionPublisher::encode(&f, k == 0 ? &g : nullptr),
+                                     QHostAddress(QHostAddress::LocalHost), vp);
+            }
+        });
+        const Run r = run({"--vision", QStringLiteral("127.0.0.1:%1").arg(vp), "--no-referee", "--duration", "1"});
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.out.contains(QStringLiteral("field 12 \u00d7 9 m")), qPrintable(r.out));
+        QVERIFY2(r.out.contains(QRegularExpression(QStringLiteral("camera 0 clock: offset \u22125\\d\\.\\d years \\(absurd"))),
+                 qPrintable(r.out));
+
+        // The streams main() writes through encode × as UTF-8 (0xC3 0x97), whatever the locale.
+        QByteArray bytes;
+        QBuffer buffer(&bytes);
+        QVERIFY(buffer.open(QIODevice::WriteOnly));
+        QTextStream out(&buffer);
+        CommandLine::useUtf8(out);
+        out << QStringLiteral("12 \u00d7 9 m");
+        out.flush();
+        QCOMPARE(bytes, QByteArray("12 \xc3\x97 9 m"));
+    }
+
+    void helpNamesGrSimsVisionAddress()
+    {
+        const Run r = run({"--help"});
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.out.contains(QStringLiteral("grSim: 224.5.23.2:10020")), qPrintable(r.out));
     }
 
     void badUsage()

@@ -90,6 +90,13 @@ private Q_SLOTS:
         const QString referee = w.refereeStatusLabel()->text();
         QVERIFY2(referee.contains(QStringLiteral("Tigers 2 : 1 blue")), qPrintable(referee));
         QVERIFY2(referee.contains(QStringLiteral("1:23 left")), qPrintable(referee));
+        // The camera stamped 1.7e9 s (Nov 2023): years behind the station's
+        // clock, an absurd offset shown in red, with the details in the tooltip.
+        QTRY_VERIFY_WITH_TIMEOUT(w.clockStatusLabel()->text().contains(QStringLiteral(" years")), 5000);
+        const QString clock = w.clockStatusLabel()->text();
+        QVERIFY2(clock.contains(QStringLiteral("clock \u2212")) && clock.contains(QStringLiteral("#d22")), qPrintable(clock));
+        QVERIFY2(w.clockStatusLabel()->toolTip().contains(QStringLiteral("camera 0: offset \u2212")),
+                 qPrintable(w.clockStatusLabel()->toolTip()));
     }
 };
 

@@ -20,3 +20,12 @@ ssl_add_test(e2e_tst_field_in_a_box
     LABELS e2e
     TIMEOUT 300)
 target_compile_options(e2e_tst_field_in_a_box PRIVATE ${SSL_WARNINGS})
+
+# The station against vision stamped on other clocks (Unix, since start as
+# grSim, offset and drifting), through the field emulator on 127.0.0.1.
+ssl_add_test(e2e_tst_field_clocks
+    SOURCES tst_field_clocks.cpp
+    LIBS ssl_app
+    LABELS e2e
+    TIMEOUT 300)
+target_compile_options(e2e_tst_field_clocks PRIVATE ${SSL_WARNINGS})

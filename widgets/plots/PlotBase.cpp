@@ -129,6 +129,7 @@ QString PlotBase::exportCsv(const QString &path) const
     if (!file.open(QIODevice::WriteOnly | QIODevice::Text))
         return tr("%1: cannot write: %2").arg(path, file.errorString());
     QTextStream out(&file);
+    out.setCodec("UTF-8"); // curve names carry units and Greek letters
     out << "curve,x,y\n";
     for (const QwtPlotCurve *c : m_curves) {
         const QString name = c->title().text();

@@ -186,11 +186,33 @@ private Q_SLOTS:
         QVERIFY(!rx.processDatagram(QByteArray::fromStdString(missing.SerializePartialAsString())));
         QVERIFY(!rx.processDatagram(QByteArray(501, 'x')));
         QVERIFY(rx.processDatagram(bytesOf(message(Referee::STOP, 1, 5000000))));
-        QVERIFY(!rx.processDatagram(bytesOf(message(Referee::HALT, 2, 4000000)))); // older
+        QVERIFY(!rx.processDatagram(bytesOf(message(Referee::HALT, 2, 4600000)))); // 0.4 s older
         QCOMPARE(rx.stats().malformed, std::uint64_t(2));
         QCOMPARE(rx.stats().oversized, std::uint64_t(1));
         QCOMPARE(rx.stats().stale, std::uint64_t(1));
         QVERIFY(rx.latest()->isStop());
+        // 4 s older: the game controller restarted (its clock began again), not a stale packet.
+        QVERIFY(rx.processDatagram(bytesOf(message(Referee::HALT, 3, 1000000))));
+        QVERIFY(rx.latest()->isHalt());
+        QCOMPARE(rx.stats().stale, std::uint64_t(1));
+    }
+
+    void stampsConvertedToOurClock()
+    {
+        // The game controller's clock 1000 s behind ours; 2 ms on the wire.
+        double ours = 5000.0;
+        RefereeReceiver::Options o;
+        o.clock = [&ours] { return ours; };
+        RefereeReceiver rx(o);
+        for (int k = 0; k < 20; ++k) {
+            const double sent = 5000.0 + k * 0.1;
+            ours = sent + 0.002;
+            QVERIFY(rx.processDatagram(bytesOf(message(Referee::STOP, 1, static_cast<std::uint64_t>((sent - 1000.0) * 1e6)))));
+        }
+        // sender − ours, less the floor: −1000 − 0.002; the last packet's time in ours is its arrival.
+        QVERIFY2(std::abs(rx.clock().offset_s - (-1000.002)) < 1e-5, qPrintable(QString::number(rx.clock().offset_s, 'f', 6)));
+        QVERIFY(std::abs(rx.latest()->packetTime_s - ours) < 1e-5);
+        QVERIFY(!rx.clock().absurd);
     }
 };
 

@@ -1,0 +1,57 @@
+#include "ClockReport.h"
+
+#include <cmath>
+
+namespace ssl::app {
+
+QJsonObject ClockReport::json(const SenderClock::Status &c)
+{
+    return {{"offset_s", c.offset_s},
+            {"drift_ppm", c.drift_ppm},
+            {"jitter_ms", c.jitter_s * 1e3},
+            {"jumps", double(c.jumps)},
+            {"suspects", double(c.suspects)},
+            {"absurd", c.absurd},
+            {"samples", double(c.samples)}};
+}
+
+QJsonObject ClockReport::json(const std::map<int, SenderClock::Status> &cameras)
+{
+    QJsonObject o;
+    for (const auto &[camera, c] : cameras)
+        o.insert(QStringLiteral("camera_%1").arg(camera), json(c));
+    return o;
+}
+
+QString ClockReport::text(const SenderClock::Status &c)
+{
+    if (!c.locked)
+        return QStringLiteral("no stamps yet");
+    return QStringLiteral("offset %1%2, drift %3 ppm, jitter %4 ms, %5 jump%6")
+        .arg(SenderClock::formatOffset(c.offset_s),
+             c.absurd ? QStringLiteral(" (absurd: converted with the estimate)") : QString())
+        .arg(c.drift_ppm, 0, 'f', 1)
+        .arg(c.jitter_s * 1e3, 0, 'f', 2)
+        .arg(c.jumps)
+        .arg(c.jumps == 1 ? QString() : QStringLiteral("s"));
+}
+
+QString ClockReport::compact(const std::map<int, SenderClock::Status> &cameras, bool *warn)
+{
+    if (warn)
+        *warn = false;
+    const SenderClock::Status *worst = nullptr;
+    for (const auto &[camera, c] : cameras) {
+        if (!c.locked)
+            continue;
+        if (warn && (c.absurd || c.jumps > 0))
+            *warn = true;
+        if (!worst || std::abs(c.offset_s) > std::abs(worst->offset_s))
+            worst = &c;
+    }
+    if (!worst)
+        return {};
+    return QStringLiteral("clock %1").arg(SenderClock::formatOffset(worst->offset_s));
+}
+
+} // namespace ssl::app
