@@ -112,15 +112,18 @@ void SenderClock::refit()
         }
     }
     // Level: the delay floor over the window, with the drift taken out.
+    auto residual = [this](const Point &q) { return q.d_s - m_slope * (q.stamp_s - m_stampRef_s); };
     double floor = std::numeric_limits<double>::infinity();
+    for (const Point &q : m_window)
+        floor = std::min(floor, residual(q));
+    m_floor_s = floor;
+    // Jitter about the floor (d is ~1e9 s for a grSim: squares of it would cancel).
     double sum = 0.0, sum2 = 0.0;
     for (const Point &q : m_window) {
-        const double r = q.d_s - m_slope * (q.stamp_s - m_stampRef_s);
-        floor = std::min(floor, r);
+        const double r = residual(q) - floor;
         sum += r;
         sum2 += r * r;
     }
-    m_floor_s = floor;
     const double n = static_cast<double>(m_window.size());
     const double mean = sum / n;
     m_jitter_s = std::sqrt(std::max(0.0, sum2 / n - mean * mean));

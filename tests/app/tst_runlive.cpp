@@ -1,13 +1,17 @@
 // ssl-station run on non-simulator sources: a match log written here with
-// MatchLogWriter replayed on the wall clock, and bad source / sink specs.
+// MatchLogWriter replayed on the wall clock, the grSim sink's stop when run
+// ends (read from a loopback socket), and bad source / sink specs.
 #include "CliRun.h"
 
 #include "net/MatchLogWriter.h"
+
+#include "grSim_Packet.pb.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
+#include <QUdpSocket>
 #include <QtTest>
 
 using namespace ssl;
@@ -79,6 +83,65 @@ private Q_SLOTS:
         QVERIFY(std::abs(blue3["y_m"].toDouble() - 0.2) < 0.005);
         QVERIFY(std::abs(blue3["orientation_deg"].toDouble() - 90.0) < 0.5);
         QCOMPARE(o["sent"].toObject()["sink"].toString(), QStringLiteral("none"));
+    }
+
+    void grSimSinkStopsTheRobotsWhenRunEnds()
+    {
+        // A 2 s log drives blue 3 towards (1.5, 0.2) through the grSim sink for
+        // 0.6 s (the log still running); grSim's port is a socket here.
+        QTemporaryDir dir;
+        const QString log = writeLog(dir.path());
+        QUdpSocket grSim;
+        QVERIFY(grSim.bind(QHostAddress(QHostAddress::LocalHost), 0));
+        const QString sink = QStringLiteral("grsim:127.0.0.1:%1").arg(grSim.localPort());
+        const Run r = run({"--source", "log:" + log, "--sink", sink, "--team", "blue", "--goto", "blue3:1.5,0.2",
+                           "--duration", "0.6", "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject sent = QJsonDocument::fromJson(r.out.toUtf8()).object()["sent"].toObject();
+        QCOMPARE(sent["convention"].toString(), QStringLiteral("local velocities"));
+        QVERIFY2(sent["sink"].toString().contains(QStringLiteral("blue only, local velocities")), qPrintable(sent["sink"].toString()));
+
+        std::vector<grSim_Packet> packets;
+        while (grSim.hasPendingDatagrams()) {
+            QByteArray d(static_cast<int>(grSim.pendingDatagramSize()), '\0');
+            grSim.readDatagram(d.data(), d.size());
+            grSim_Packet p;
+            QVERIFY(p.ParseFromArray(d.constData(), d.size()));
+            packets.push_back(p);
+        }
+        QVERIFY2(packets.size() >= 2, qPrintable(QString::number(packets.size())));
+        bool moved = false;
+        for (size_t i = 0; i + 1 < packets.size(); ++i)
+            for (const auto &c : packets[i].commands().robot_commands())
+                moved = moved || c.veltangent() != 0.0f || c.velnormal() != 0.0f;
+        QVERIFY(moved); // it was driving while run ran
+        // The last packet, after run ended: blue 3 told to stand still.
+        const grSim_Commands &last = packets.back().commands();
+        QVERIFY(!last.isteamyellow());
+        QCOMPARE(last.robot_commands_size(), 1);
+        const grSim_Robot_Command &c = last.robot_commands(0);
+        QCOMPARE(c.id(), 3u);
+        QCOMPARE(c.veltangent(), 0.0f);
+        QCOMPARE(c.velnormal(), 0.0f);
+        QCOMPARE(c.velangular(), 0.0f);
+        QCOMPARE(c.kickspeedx(), 0.0f);
+        QCOMPARE(c.kickspeedz(), 0.0f);
+        QVERIFY(!c.spinner());
+    }
+
+    void teamNeedsTheGrSimSink()
+    {
+        QTemporaryDir dir;
+        const QString log = writeLog(dir.path());
+        Run r = run({"--source", "log:" + log, "--team", "green", "--sink", "grsim", "--duration", "1"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("--team must be blue or yellow")), qPrintable(r.err));
+        r = run({"--source", "log:" + log, "--team", "blue", "--duration", "1"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("--sink grsim")), qPrintable(r.err));
+        r = run({"--source", "log:" + log, "--vision-stamps", "maybe", "--duration", "1"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("--vision-stamps must be convert or trust")), qPrintable(r.err));
     }
 
     void badSpecsExitWithTwo()
