@@ -104,7 +104,9 @@ private Q_SLOTS:
     {
         const Run r = run({"--help"});
         QCOMPARE(r.code, 0);
-        QVERIFY2(r.out.contains(QStringLiteral("grSim: 224.5.23.2:10020")), qPrintable(r.out));
+        const QString help = r.out.simplified(); // the help text wraps lines
+        QVERIFY2(help.contains(QStringLiteral("grSim: 224.5.23.2:10020")), qPrintable(r.out));
+        QVERIFY(!help.contains(QStringLiteral("224.5.23.3")));
     }
 
     void badUsage()
