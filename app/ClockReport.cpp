@@ -7,7 +7,7 @@ namespace ssl::app {
 QJsonObject ClockReport::json(const SenderClock::Status &c)
 {
     return {{"offset_s", c.offset_s},
-            {"drift_ppm", c.drift_ppm},
+            {"drift_ppm", c.driftKnown ? QJsonValue(c.drift_ppm) : QJsonValue(QJsonValue::Null)},
             {"jitter_ms", c.jitter_s * 1e3},
             {"jumps", double(c.jumps)},
             {"suspects", double(c.suspects)},
@@ -27,10 +27,10 @@ QString ClockReport::text(const SenderClock::Status &c)
 {
     if (!c.locked)
         return QStringLiteral("no stamps yet");
-    return QStringLiteral("offset %1%2, drift %3 ppm, jitter %4 ms, %5 jump%6")
+    return QStringLiteral("offset %1%2, drift %3, jitter %4 ms, %5 jump%6")
         .arg(SenderClock::formatOffset(c.offset_s),
-             c.absurd ? QStringLiteral(" (absurd: converted with the estimate)") : QString())
-        .arg(c.drift_ppm, 0, 'f', 1)
+             c.absurd ? QStringLiteral(" (absurd: converted with the estimate)") : QString(),
+             c.driftKnown ? QStringLiteral("%1 ppm").arg(c.drift_ppm, 0, 'f', 1) : QStringLiteral("not yet (10 s)"))
         .arg(c.jitter_s * 1e3, 0, 'f', 2)
         .arg(c.jumps)
         .arg(c.jumps == 1 ? QString() : QStringLiteral("s"));

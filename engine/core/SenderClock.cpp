@@ -91,6 +91,7 @@ void SenderClock::refit()
     // Drift: least squares through the bins' minima (x about the reference
     // stamp, which keeps the sums precise with Unix-sized stamps).
     m_slope = 0.0;
+    m_slopeKnown = false;
     if (m_bins.size() >= kMinBinsForDrift &&
         m_bins.back().min.stamp_s - m_bins.front().min.stamp_s >= m_params.minDriftSpan_s) {
         double sx = 0.0, sy = 0.0;
@@ -109,6 +110,7 @@ void SenderClock::refit()
         if (sxx > 0.0) {
             const double limit = m_params.maxDrift_ppm * kPpm;
             m_slope = std::clamp(sxy / sxx, -limit, limit);
+            m_slopeKnown = true;
         }
     }
     // Level: the delay floor over the window, with the drift taken out.
@@ -160,6 +162,7 @@ SenderClock::Status SenderClock::status() const
     const double at = m_window.empty() ? m_stampRef_s : m_window.back().stamp_s;
     s.offset_s = -predicted(at);
     s.drift_ppm = -m_slope / kPpm;
+    s.driftKnown = m_slopeKnown;
     s.jitter_s = m_jitter_s;
     s.absurd = std::abs(s.offset_s) > m_params.absurdOffset_s;
     return s;

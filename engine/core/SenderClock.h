@@ -54,6 +54,7 @@ public:
         bool locked = false;
         double offset_s = 0.0;  // sender clock − our clock (incl. the delay floor, which counts as zero)
         double drift_ppm = 0.0; // how much faster the sender's clock runs than ours
+        bool driftKnown = false; // the minima span minDriftSpan_s (before: drift 0, not applied)
         double jitter_s = 0.0;  // standard deviation of the delay above the floor, over the window
         std::uint64_t samples = 0;
         std::uint64_t jumps = 0;   // re-locks after a jump
@@ -106,6 +107,7 @@ private:
     bool m_locked = false;
     double m_stampRef_s = 0.0; // x origin of the drift line (precision)
     double m_slope = 0.0;      // d per second of stamp (= −drift)
+    bool m_slopeKnown = false;
     double m_floor_s = 0.0;    // minimum over the window of d − slope·(stamp − ref)
     double m_jitter_s = 0.0;
     std::deque<Point> m_window;

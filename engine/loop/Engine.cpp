@@ -195,7 +195,8 @@ void Engine::sendHalt()
     if (!m_sink)
         return;
     std::vector<RobotCommand> commands;
-    for (RobotId id : knownRobots(m_tracker.world(now()))) {
+    // Which robots, not where: no clock needed (the destructor's clock may be gone).
+    for (RobotId id : knownRobots(m_tracker.world(std::max(0.0, m_lastCycleTime)))) {
         RobotCommand c = RobotCommand::stop(id);
         c.halt = true;
         commands.push_back(finish(c));

@@ -53,7 +53,7 @@ private Q_SLOTS:
         SenderClock clock;
         const double t0 = 1000.0;
         double worstLate = 0.0, worstEarly = 0.0;
-        for (int k = 0; k < 600; ++k) {
+        for (int k = 0; k < 900; ++k) { // 15 s
             const double sent = t0 + k / kRate_hz;
             const double received = sent + s.delay();
             const auto r = clock.observe(s.senderAt(sent), received);
@@ -77,9 +77,10 @@ private Q_SLOTS:
         QVERIFY2(st.jitter_s > 0.6 * kMeanJitter_s && st.jitter_s < 1.5 * kMeanJitter_s, qPrintable(QString::number(st.jitter_s)));
         QCOMPARE(st.jumps, std::uint64_t(0));
         QCOMPARE(st.suspects, std::uint64_t(0));
-        QCOMPARE(st.samples, std::uint64_t(600));
+        QCOMPARE(st.samples, std::uint64_t(900));
         QCOMPARE(st.absurd, std::abs(offset) > 6 * 3600.0);
         QVERIFY(std::abs(st.drift_ppm) < 20.0);
+        QVERIFY(st.driftKnown); // more than 10 s of minima
     }
 
     void drift()
@@ -181,6 +182,7 @@ private Q_SLOTS:
     {
         SenderClock clock;
         QVERIFY(!clock.status().locked);
+        QVERIFY(!clock.status().driftKnown);
         QCOMPARE(clock.toLocal(12.5), 12.5);
     }
 
