@@ -46,6 +46,7 @@ public:
     QDockWidget *logPlayerDock() const { return m_logDock; }
     QLabel *inputStatusLabel() const { return m_inputLabel; }
     QLabel *refereeStatusLabel() const { return m_refereeLabel; }
+    QLabel *clockStatusLabel() const { return m_clockLabel; }
     // Restarts the loop on the current scenario with the simulator's
     // detections (0) or its cameras + vision (1).
     // The toolbar's choices; combo items carry these as their data.
@@ -114,6 +115,7 @@ private:
     QLabel *m_modeLabel = nullptr;
     QLabel *m_refereeLabel = nullptr;
     QLabel *m_inputLabel = nullptr; // network inputs: accepted / rejected datagrams
+    QLabel *m_clockLabel = nullptr; // SSL-Vision cameras' clocks against ours
 
     QAction *m_refereeAction = nullptr;
     SourceKind m_shownSource = SourceKind::SimDetections; // what the Source combo showed before the last choice

@@ -24,6 +24,8 @@ constexpr int kPollInterval_ms = 1;
 // snapshot this often.
 constexpr qint64 kIdlePublish_ns = 33'000'000;
 constexpr double kNsPerUs = 1000.0;
+// No frame for this long (engine clock): the source is lost, robots get a stop.
+constexpr double kSourceLost_s = 0.25;
 
 template <class... Ts>
 struct Overloaded : Ts... { using Ts::operator()...; };
@@ -58,7 +60,10 @@ Engine::Engine(const EngineConfig &config, QObject *parent)
     m_wall.start();
 }
 
-Engine::~Engine() = default;
+Engine::~Engine()
+{
+    sendHalt(); // every sink stops the robots when the loop ends (run exits, window closes)
+}
 
 void Engine::useSimulation(std::shared_ptr<sim::SimulationSession> session)
 {
@@ -74,10 +79,13 @@ void Engine::setSource(std::shared_ptr<DetectionSource> source)
 {
     m_source = std::move(source);
     m_world.tracker().clear();
+    m_lastFrameAt = -1.0;
 }
 
 void Engine::setSink(std::shared_ptr<CommandSink> sink)
 {
+    if (m_sink && m_sink != sink)
+        sendHalt(); // the sink being let go stops what it drove
     m_sink = std::move(sink);
     m_radio.clear();
     // An external simulator that can place robots takes the window's
@@ -99,6 +107,7 @@ void Engine::setClock(Clock clock)
 {
     m_clock = std::move(clock);
     m_world.reset();
+    m_lastFrameAt = -1.0;
 }
 
 void Engine::setReferee(std::shared_ptr<net::RefereeReceiver> referee)
@@ -164,7 +173,8 @@ void Engine::sendHalt()
         m_radio.countSent(id);
     }
     m_motion.resetAll();
-    m_sink->sendCommands(commands);
+    if (!commands.empty())
+        m_sink->sendCommands(commands);
 }
 
 void Engine::cycle()
@@ -223,10 +233,20 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
         m_radio.absorb(m_sink->takeTelemetry());
 
     if (frames.empty()) {
+        // Source lost: a simulator (grSim) keeps a robot's last velocity, so
+        // every robot gets one stop; the next frame drives them again.
+        if (!m_sourceLostStopSent && m_lastFrameAt >= 0.0 && takenAt - m_lastFrameAt > kSourceLost_s) {
+            m_sourceLostStopSent = true;
+            qCWarning(lcEngine) << "no detections for" << kSourceLost_s << "s: robots stopped";
+            sendHalt();
+        }
         if (m_wall.nsecsElapsed() - m_lastPublish_ns > kIdlePublish_ns)
             publishBetweenFrames(takenAt);
         return;
     }
+
+    m_lastFrameAt = takenAt;
+    m_sourceLostStopSent = false;
 
     // 1 World.
     double latestCapture = -std::numeric_limits<double>::infinity();
@@ -507,8 +527,11 @@ void Engine::fillInputStats(WorldSnapshot &s) const
 {
     s.visionInput.reset();
     s.refereeInput.reset();
-    if (const auto *vision = dynamic_cast<const net::SslVisionReceiver *>(m_source.get()))
+    s.visionClocks.clear();
+    if (const auto *vision = dynamic_cast<const net::SslVisionReceiver *>(m_source.get())) {
         s.visionInput = vision->stats();
+        s.visionClocks = vision->clocks();
+    }
     if (m_referee)
         s.refereeInput = m_referee->stats();
 }
