@@ -1,5 +1,7 @@
 #include "RunCommand.h"
 
+#include "ClockReport.h"
+
 #include "loop/Engine.h"
 #include "loop/LogReplaySource.h"
 #include "loop/PortFactory.h"
@@ -121,7 +123,9 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
         err << "ssl-station run: " << error << "\n";
         return 2;
     }
-    const auto sink = loop::PortFactory::createSink(sinkSpec, nullptr, &error);
+    // The grSim sink filters by team too (it would otherwise freeze the
+    // other team with our zero commands).
+    const auto sink = loop::PortFactory::createSink(sinkSpec, nullptr, &error, config.ourTeam);
     if (!sink) {
         err << "ssl-station run: " << error << "\n";
         return 2;
@@ -185,6 +189,8 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
     if (sink->grSim) {
         sent.insert("packets", double(sink->grSim->packetsSent()));
         sent.insert("send_errors", double(sink->grSim->sendErrors()));
+        sent.insert("other_team_dropped", double(sink->grSim->wrongTeam()));
+        sent.insert("convention", sink->grSim->convention());
     }
     if (sink->radio) {
         sent.insert("bytes_written", double(sink->radio->bytesWritten()));
@@ -201,6 +207,8 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
                        {"loop_us", snap ? latencyJson(snap->loopTime, 1e6) : QJsonObject{}}};
     if (engine.referee())
         result.insert("referee_state", refereeJson(*engine.referee()));
+    if (source->sslVision)
+        result.insert("clock", ClockReport::json(source->sslVision->clocks()));
     engine.setReferee(nullptr);
     if (json) {
         out << QJsonDocument(result).toJson(QJsonDocument::Indented);
@@ -210,6 +218,13 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
     out << QStringLiteral("  received: %1 frames used, %2 dropped (late)\n")
                .arg(snap ? snap->framesUsed : 0)
                .arg(snap ? snap->framesDropped : 0);
+    if (source->sslVision)
+        for (const auto &[camera, c] : source->sslVision->clocks())
+            out << QStringLiteral("  camera %1 clock: %2\n").arg(camera).arg(ClockReport::text(c));
+    if (snap)
+        out << QStringLiteral("  latency p50 %1 ms, p99 %2 ms\n")
+                   .arg(snap->latency.p50_s * 1e3, 0, 'f', 2)
+                   .arg(snap->latency.p99_s * 1e3, 0, 'f', 2);
     out << QStringLiteral("  sent: %1 commands to %2\n").arg(commands).arg(sink->description);
     for (const auto &v : robots) {
         const QJsonObject o = v.toObject();
@@ -254,6 +269,9 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         {"seed", "Override the scenario's seed.", "N"},
         {"vision-latency-ms", "Capture → detection delay of the simulated vision (e.g. 150 as in the thesis).", "MS"},
         {"json", "Print one JSON object instead of text."},
+        {"vision-stamps", "ssl-vision sources: convert (default) the sender's t_capture to our clock with the\n"
+                          "estimated per-camera offset, or trust them as our clock (a synchronised machine).",
+         "convert|trust", "convert"},
     });
     if (!p.parse(args)) {
         err << "ssl-station run: " << p.errorText() << "\n";
@@ -295,10 +313,14 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     const bool simulated = loop::PortFactory::isSimulatorSource(source);
     const QString sinkSpec = p.isSet("sink") ? p.value("sink") : simulated ? QStringLiteral("simulator") : QStringLiteral("none");
     const std::optional<QString> refereeSpec = p.isSet("referee") ? std::optional<QString>(p.value("referee")) : std::nullopt;
+    const QString stamps = p.value("vision-stamps");
+    if (stamps != QLatin1String("convert") && stamps != QLatin1String("trust"))
+        return usage(QStringLiteral("--vision-stamps must be convert or trust, not \"%1\"").arg(stamps));
     if (!simulated) {
         loop::PortFactory::SourceOptions options;
         options.calibrationPath = p.value("calib");
         options.thresholdsPath = p.value("thresholds");
+        options.trustVisionStamps = stamps == QLatin1String("trust");
         config.ourTeam = team.value_or(Team::Blue);
         if (const QString bad = checkGoals(config.ourTeam); !bad.isEmpty())
             return usage(bad);

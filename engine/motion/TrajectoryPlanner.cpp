@@ -1,0 +1,188 @@
+#include "motion/TrajectoryPlanner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace ssl::motion {
+
+namespace {
+constexpr double kTwoPow32 = 4294967296.0;
+constexpr double kMinSwitchFraction = 0.3;
+constexpr double kNearGoal_m = 1e-3;
+} // namespace
+
+TrajectoryPlanner::TrajectoryPlanner(std::uint32_t seed) : m_rng(seed) {}
+
+TrajectoryPlanner::TrajectoryPlanner(std::uint32_t seed, const Config &config) : m_config(config), m_rng(seed) {}
+
+void TrajectoryPlanner::reset(std::uint32_t seed)
+{
+    m_rng.seed(seed);
+    m_lastSub.reset();
+    m_lastSwitchFraction = 1.0;
+}
+
+const char *TrajectoryPlanner::stateName(State s)
+{
+    switch (s) {
+    case State::Direct:
+        return "direct";
+    case State::Detour:
+        return "detour";
+    case State::Braking:
+        return "braking";
+    }
+    return "?";
+}
+
+// Uniform in [lo, hi) from the raw 32-bit output (std::uniform_real_distribution
+// differs between standard libraries; this does not).
+double TrajectoryPlanner::uniform(double lo, double hi)
+{
+    return lo + (hi - lo) * (static_cast<double>(m_rng()) / kTwoPow32);
+}
+
+const char *TrajectoryPlanner::inputError(const Request &r)
+{
+    if (!r.position_m.allFinite())
+        return "position_m";
+    if (!r.velocity_mps.allFinite())
+        return "velocity_mps";
+    if (!std::isfinite(r.orientation_rad))
+        return "orientation_rad";
+    if (!std::isfinite(r.angularVelocity_radps))
+        return "angularVelocity_radps";
+    if (!r.goal_m.allFinite())
+        return "goal_m";
+    if (r.goalOrientation_rad && !std::isfinite(*r.goalOrientation_rad))
+        return "goalOrientation_rad";
+    if (!r.limits.valid() || !std::isfinite(r.limits.maxSpeed_mps + r.limits.maxAcceleration_mps2 +
+                                            r.limits.maxDeceleration_mps2 + r.limits.maxAngularSpeed_radps +
+                                            r.limits.maxAngularAcceleration_radps2))
+        return "limits";
+    if (!std::isfinite(r.latency_s) || r.latency_s < 0.0)
+        return "latency_s";
+    return nullptr;
+}
+
+TrajectoryPlanner::Candidate TrajectoryPlanner::makeCandidate(const Request &r, const Eigen::Vector2d &sub,
+                                                              double switchFraction) const
+{
+    const Trajectory2D first(r.position_m, r.velocity_mps, sub, r.limits);
+    const double tSwitch = switchFraction * first.totalTime();
+    const Trajectory2D second(first.position(tSwitch), first.velocity(tSwitch), r.goal_m, r.limits);
+    return {sub, switchFraction, tSwitch + second.totalTime(), PlannedTrajectory(first, tSwitch, second)};
+}
+
+TrajectoryPlanner::Plan TrajectoryPlanner::plan(const Request &r, const ObstacleSet &obstacles)
+{
+    const Config &c = m_config;
+    const double radius = c.robotRadius_m + c.safetyMargin_m;
+    Plan plan;
+    if (const char *error = inputError(r)) {
+        // Keep whatever is usable: brake from a finite state, else stand still.
+        plan.inputError = error;
+        plan.state = State::Braking;
+        const bool stateOk = r.position_m.allFinite() && r.velocity_mps.allFinite();
+        const TrajectoryLimits limits = r.limits.valid() ? r.limits : TrajectoryLimits{};
+        plan.trajectory = PlannedTrajectory(
+            stateOk ? Trajectory2D::braking(r.position_m, r.velocity_mps, limits) : Trajectory2D());
+        plan.timeToTarget_s = 0.0;
+        plan.commandVelocity_mps = stateOk ? plan.trajectory.velocity(std::isfinite(r.latency_s) ? r.latency_s : 0.0)
+                                           : Eigen::Vector2d::Zero();
+        m_lastSub.reset();
+        return plan;
+    }
+    plan.heading = AngleTrajectory(r.orientation_rad, r.angularVelocity_radps,
+                                   r.goalOrientation_rad.value_or(r.orientation_rad), r.limits);
+
+    const PlannedTrajectory direct(Trajectory2D(r.position_m, r.velocity_mps, r.goal_m, r.limits));
+    plan.timeToTarget_s = direct.totalTime();
+    const auto directHit = obstacles.firstCollision(direct, radius, c.horizon_s, c.timeStep_s);
+    plan.candidatesChecked = 1;
+    auto finish = [&](Plan &p) -> Plan & {
+        p.commandVelocity_mps = p.trajectory.velocity(r.latency_s);
+        p.commandOmega_radps = p.heading.angularVelocity(r.latency_s);
+        return p;
+    };
+    if (!directHit) {
+        plan.state = State::Direct;
+        plan.trajectory = direct;
+        m_lastSub.reset();
+        return finish(plan);
+    }
+    plan.directHit = directHit;
+
+    // Hopeless: the direct trajectory is already in an obstacle (one it did
+    // not start in) deeper than any other trajectory from this state can
+    // deviate by then (|Δa| ≤ 2·a_max gives |Δp| ≤ a_max·t²): everything
+    // collides, brake without searching.
+    const double aMax = std::max(r.limits.maxAcceleration_mps2, r.limits.maxDeceleration_mps2);
+    const double tHit = directHit->time_s;
+    const bool hopeless =
+        obstacles.clearance(directHit->kind, directHit->index, r.position_m, 0.0, radius) >= 0.0 &&
+        -obstacles.clearance(directHit->kind, directHit->index, direct.position(tHit), tHit, radius) > aMax * tHit * tHit;
+    if (hopeless) {
+        plan.state = State::Braking;
+        plan.trajectory = PlannedTrajectory(Trajectory2D::braking(r.position_m, r.velocity_mps, r.limits));
+        m_lastSub.reset();
+        return finish(plan);
+    }
+
+    // Sub-destinations around the direct path: along it, beside it on either
+    // side; last frame's best first. Every sample draws the same number of
+    // random values, so the sequence depends only on the seed and the frame count.
+    std::vector<Candidate> &candidates = m_candidates; // kept between frames: no allocation per plan
+    candidates.clear();
+    if (m_lastSub)
+        candidates.push_back(makeCandidate(r, *m_lastSub, m_lastSwitchFraction));
+    const Eigen::Vector2d toGoal = r.goal_m - r.position_m;
+    const double length = toGoal.norm();
+    const Eigen::Vector2d along = length > kNearGoal_m ? Eigen::Vector2d(toGoal / length)
+                                  : r.velocity_mps.norm() > 0.0 ? Eigen::Vector2d(r.velocity_mps.normalized())
+                                                                : Eigen::Vector2d(1.0, 0.0);
+    const Eigen::Vector2d beside(-along.y(), along.x());
+    const Eigen::Vector2d hitPoint = direct.position(directHit->time_s);
+    const double hitAlong = (hitPoint - r.position_m).dot(along);
+    for (int i = 0; i < c.samples; ++i) {
+        // Half the samples beside the point of the first collision, half anywhere along the path.
+        const double u = uniform(0.0, 1.0), lateral = uniform(c.minLateral_m, c.maxLateral_m);
+        const double side = uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+        const double fraction = uniform(kMinSwitchFraction, 1.0);
+        const double s = (i % 2 == 0) ? hitAlong + (u - 0.5) * 0.5 : u * std::max(length, 0.5);
+        Eigen::Vector2d sub = r.position_m + along * s + beside * side * lateral;
+        if (const auto &b = obstacles.boundary()) {
+            sub.x() = std::clamp(sub.x(), b->min_m.x() + radius, b->max_m.x() - radius);
+            sub.y() = std::clamp(sub.y(), b->min_m.y() + radius, b->max_m.y() - radius);
+        }
+        candidates.push_back(makeCandidate(r, sub, fraction));
+    }
+    // Fastest first (ties: sampling order), sorting indices, not trajectories.
+    m_order.resize(candidates.size());
+    for (size_t i = 0; i < m_order.size(); ++i)
+        m_order[i] = i;
+    std::sort(m_order.begin(), m_order.end(), [&](size_t a, size_t b) {
+        return candidates[a].time_s < candidates[b].time_s || (candidates[a].time_s == candidates[b].time_s && a < b);
+    });
+    for (const size_t index : m_order) {
+        const Candidate &k = candidates[index];
+        ++plan.candidatesChecked;
+        if (!obstacles.firstCollision(k.trajectory, radius, c.horizon_s, c.timeStep_s)) {
+            plan.state = State::Detour;
+            plan.trajectory = k.trajectory;
+            plan.timeToTarget_s = k.time_s;
+            plan.subDestination_m = k.subDestination;
+            m_lastSub = k.subDestination;
+            m_lastSwitchFraction = k.switchFraction;
+            return finish(plan);
+        }
+    }
+
+    plan.state = State::Braking;
+    plan.trajectory = PlannedTrajectory(Trajectory2D::braking(r.position_m, r.velocity_mps, r.limits));
+    m_lastSub.reset();
+    return finish(plan);
+}
+
+} // namespace ssl::motion
