@@ -1,19 +1,15 @@
 #include "motion/AngleTrajectory.h"
 
+#include "core/Angle.h"
+
 #include <cmath>
 
 namespace ssl::motion {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
 
 double AngleTrajectory::wrap(double a)
 {
-    a = std::fmod(a + kPi, 2.0 * kPi);
-    if (a <= 0.0)
-        a += 2.0 * kPi;
-    return a - kPi;
+    return wrapAngle(a); // (−π, π]
 }
 
 AngleTrajectory::AngleTrajectory(double theta0, double omega0, double target, const TrajectoryLimits &L)

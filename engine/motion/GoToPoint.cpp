@@ -7,10 +7,6 @@
 
 namespace ssl::motion {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
-
 double GoToPoint::wrapAngle(double a)
 {
     return ssl::wrapAngle(a);

@@ -1,6 +1,7 @@
 #include "net/RadioLinkBook.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ssl::net {
 
@@ -10,11 +11,45 @@ constexpr double kLossWindow_s = 1.0;
 constexpr std::uint64_t kMinCommandsForLoss = 10;
 } // namespace
 
+void RadioLinkBook::countSent(RobotId robot)
+{
+    Entry &e = m_pages[robot];
+    ++e.page.sent;
+    e.page.quality.robot = robot;
+    ++e.page.quality.commandsSent;
+}
+
+void RadioLinkBook::accountQuality(Entry &e, const RobotTelemetry &t) const
+{
+    RadioLinkQuality &q = e.page.quality;
+    q.robot = t.robot;
+    q.lastSeen_s = t.receivedAt_s;
+    ++q.reports;
+    const std::uint32_t uptime = t.report.uptimeMs;
+    if (e.havePrevious && uptime > e.uptimeMs) {
+        const double periodMs = std::max(1.0, m_period_s * 1000.0);
+        const auto expected =
+            static_cast<std::uint64_t>(std::max(1L, std::lround((uptime - e.uptimeMs) / periodMs)));
+        q.reportsExpected += expected;
+        const std::uint16_t dSeq = static_cast<std::uint16_t>(t.report.lastSequence - e.lastSequence);
+        const std::uint16_t dOk = static_cast<std::uint16_t>(t.report.rxFramesOk - e.lastRxOk.value_or(0));
+        q.commandsCounted += dSeq;
+        q.commandsDelivered += std::min(dOk, dSeq);
+    } else {
+        // First report, or the firmware restarted (uptime went back): new baseline.
+        ++q.reportsExpected;
+    }
+    e.havePrevious = true;
+    e.uptimeMs = uptime;
+    e.lastSequence = t.report.lastSequence;
+}
+
 void RadioLinkBook::absorb(std::vector<RobotTelemetry> reports)
 {
     for (RobotTelemetry &t : reports) {
         Entry &e = m_pages[t.robot];
         ++e.page.received;
+        accountQuality(e, t);
         if (e.lastRxOk)
             e.rxOk += static_cast<std::uint16_t>(t.report.rxFramesOk - *e.lastRxOk);
         e.lastRxOk = t.report.rxFramesOk;
@@ -42,6 +77,14 @@ std::vector<RobotId> RadioLinkBook::reporting() const
         if (e.page.telemetry)
             ids.push_back(id);
     return ids;
+}
+
+std::vector<RadioLinkQuality> RadioLinkBook::quality() const
+{
+    std::vector<RadioLinkQuality> out;
+    for (const auto &[id, e] : m_pages)
+        out.push_back(e.page.quality);
+    return out;
 }
 
 } // namespace ssl::net

@@ -26,6 +26,7 @@ XBeeSerialLink::XBeeSerialLink(const Options &options, Clock clock, QObject *par
     , m_options(options)
     , m_clock(std::move(clock))
     , m_codec(options.addresses ? options.addresses : XBeeStationCodec::AddressBook(&defaultModuleAddress))
+    , m_book(options.telemetryPeriod_s)
 {
     if (!m_clock) {
         auto timer = std::make_shared<QElapsedTimer>();
@@ -126,8 +127,7 @@ void XBeeSerialLink::sendCommands(const std::vector<RobotCommand> &commands)
     for (const RobotCommand &c : commands) {
         const auto frame = m_codec.encode(c);
         bytes.insert(bytes.end(), frame.begin(), frame.end());
-        ++m_links[c.robot].quality.commandsSent;
-        m_links[c.robot].quality.robot = c.robot;
+        m_book.countSent(c.robot);
     }
     if (!m_port.isOpen() || m_port.bytesToWrite() > m_options.maxBacklogBytes) {
         m_commandsDropped += commands.size();
@@ -148,38 +148,12 @@ void XBeeSerialLink::onReadyRead()
                                   static_cast<size_t>(data.size()), m_clock());
     if (reports.empty())
         return;
-    for (const RobotTelemetry &t : reports)
-        account(t);
+    m_book.absorb(reports);
     m_telemetry.insert(m_telemetry.end(), reports.begin(), reports.end());
     constexpr size_t kMaxQueued = 4096; // nobody takes them: keep the newest
     if (m_telemetry.size() > kMaxQueued)
         m_telemetry.erase(m_telemetry.begin(), m_telemetry.end() - kMaxQueued);
     Q_EMIT telemetryAvailable();
-}
-
-void XBeeSerialLink::account(const RobotTelemetry &t)
-{
-    Tracking &k = m_links[t.robot];
-    k.quality.robot = t.robot;
-    k.quality.lastSeen_s = t.receivedAt_s;
-    ++k.quality.reports;
-    const std::uint32_t uptime = t.report.uptimeMs;
-    if (k.havePrevious && uptime > k.uptimeMs) {
-        const double periodMs = std::max(1.0, m_options.telemetryPeriod_s * 1000.0);
-        const auto expected = static_cast<std::uint64_t>(std::max(1L, std::lround((uptime - k.uptimeMs) / periodMs)));
-        k.quality.reportsExpected += expected;
-        const std::uint16_t dSeq = static_cast<std::uint16_t>(t.report.lastSequence - k.lastSequence);
-        const std::uint16_t dOk = static_cast<std::uint16_t>(t.report.rxFramesOk - k.framesOk);
-        k.quality.commandsCounted += dSeq;
-        k.quality.commandsDelivered += std::min(dOk, dSeq);
-    } else {
-        // First report, or the firmware restarted (uptime went back): new baseline.
-        ++k.quality.reportsExpected;
-    }
-    k.havePrevious = true;
-    k.uptimeMs = uptime;
-    k.lastSequence = t.report.lastSequence;
-    k.framesOk = t.report.rxFramesOk;
 }
 
 std::vector<RobotTelemetry> XBeeSerialLink::takeTelemetry()
@@ -189,10 +163,7 @@ std::vector<RobotTelemetry> XBeeSerialLink::takeTelemetry()
 
 std::vector<RadioLinkQuality> XBeeSerialLink::linkQuality() const
 {
-    std::vector<RadioLinkQuality> out;
-    for (const auto &[id, k] : m_links)
-        out.push_back(k.quality);
-    return out;
+    return m_book.quality();
 }
 
 } // namespace ssl::net

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/CommandSink.h"
+#include "net/RadioLinkBook.h"
 #include "net/RadioLinkQuality.h"
 #include "net/XBeeStationCodec.h"
 
@@ -78,16 +79,6 @@ private:
     void onReadyRead();
     void onError(QSerialPort::SerialPortError error);
     void scheduleReconnect();
-    void account(const RobotTelemetry &t);
-
-    struct Tracking
-    {
-        RadioLinkQuality quality;
-        bool havePrevious = false;
-        std::uint32_t uptimeMs = 0;
-        std::uint16_t lastSequence = 0;
-        std::uint16_t framesOk = 0;
-    };
 
     Options m_options;
     Clock m_clock;
@@ -99,7 +90,7 @@ private:
     std::uint64_t m_reconnects = 0;
     std::uint64_t m_bytesWritten = 0, m_bytesRead = 0, m_commandsDropped = 0;
     std::vector<RobotTelemetry> m_telemetry;
-    std::map<RobotId, Tracking> m_links;
+    RadioLinkBook m_book; // the station's one radio accounting (net/RadioLinkBook)
 };
 
 } // namespace ssl::net

@@ -1,5 +1,6 @@
 #include "sim/DetectionSimulator.h"
 
+#include "core/Angle.h"
 #include <cmath>
 
 namespace ssl::sim {
@@ -29,7 +30,7 @@ DetectionFrame DetectionSimulator::detect(const WorldTruth &truth)
         RobotDetection d;
         d.robot = r.robot;
         d.position_m = r.position_m + m_noise.position_m * Eigen::Vector2d(nx, ny);
-        d.orientation_rad = std::remainder(r.orientation_rad + m_noise.orientation_rad * na, 2.0 * M_PI);
+        d.orientation_rad = wrapAngle(r.orientation_rad + m_noise.orientation_rad * na);
         d.height_m = r.height_m;
         f.robots.push_back(d);
     }

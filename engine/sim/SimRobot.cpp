@@ -1,5 +1,6 @@
 #include "sim/SimRobot.h"
 
+#include "core/Angle.h"
 #include "sim/SimBall.h"
 
 #include <algorithm>
@@ -50,7 +51,7 @@ void SimRobot::place(const Eigen::Vector2d &position, double orientation, const 
                      double angularVelocity)
 {
     m_position = position;
-    m_orientation = std::remainder(orientation, 2.0 * M_PI);
+    m_orientation = wrapAngle(orientation);
     m_velocity = velocity;
     m_angularVelocity = angularVelocity;
 }
@@ -107,7 +108,7 @@ void SimRobot::bodyStep(double dt)
         m_angularVelocity += torque / m_inertia * h;
         m_position += m_velocity * h;
         m_forceTime += h;
-        m_orientation = std::remainder(m_orientation + m_angularVelocity * h, 2.0 * M_PI);
+        m_orientation = wrapAngle(m_orientation + m_angularVelocity * h);
     }
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/Angle.h"
+
 #include <Eigen/Core>
 #include <Eigen/LU>
 
@@ -107,14 +109,7 @@ public:
     const Covariance &covariance() const { return m_p; }
     double time() const { return m_time; }
 
-    static double wrapAngle(double a)
-    {
-        constexpr double kPi = 3.14159265358979323846;
-        a = std::fmod(a + kPi, 2.0 * kPi);
-        if (a < 0.0)
-            a += 2.0 * kPi;
-        return a - kPi;
-    }
+    static double wrapAngle(double a) { return ssl::wrapAngle(a); }
 
 private:
     void wrap(State &x) const

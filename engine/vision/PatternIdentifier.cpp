@@ -1,5 +1,6 @@
 #include "vision/PatternIdentifier.h"
 
+#include "core/Angle.h"
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,11 +12,6 @@ namespace {
 constexpr double kMarkerRadius_m = 0.065; // SSL dots' centres from the pattern centre: hypot(35, 54.77) mm
 constexpr double kResidualScale_m = 0.02; // rigid-fit RMS at which confidence reaches its floor
 constexpr double kMinConfidence = 0.1;
-
-double wrap(double a)
-{
-    return std::atan2(std::sin(a), std::cos(a));
-}
 
 } // namespace
 
@@ -139,7 +135,7 @@ std::vector<RobotDetection> PatternIdentifier::ssl(Team team, const std::vector<
         RobotDetection r;
         r.robot = {team, id};
         r.position_m = t;
-        r.orientation_rad = wrap(theta);
+        r.orientation_rad = wrapAngle(theta);
         r.height_m = config.robotHeight_m;
         r.pixel = c.blob ? c.blob->centroid : Eigen::Vector2d::Zero();
         r.confidence = std::clamp(1.0 - rms / kResidualScale_m, kMinConfidence, 1.0);

@@ -1,5 +1,6 @@
 #include "sim/camera/AccuracyEvaluator.h"
 
+#include "core/Angle.h"
 #include <algorithm>
 #include <cmath>
 
@@ -35,8 +36,7 @@ void AccuracyEvaluator::add(const DetectionFrame &d, const std::vector<ObjectTru
                 continue;
             ++m_counts.robotsCorrect;
             m_robotPos_mm.push_back(1e3 * bestDist);
-            const double e = std::atan2(std::sin(best->orientation_rad - t.orientation_rad),
-                                        std::cos(best->orientation_rad - t.orientation_rad));
+            const double e = wrapAngle(best->orientation_rad - t.orientation_rad);
             m_orient_deg.push_back(std::abs(e) * 180.0 / M_PI);
         } else {
             ++m_counts.ballFrames;
