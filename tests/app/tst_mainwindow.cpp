@@ -62,7 +62,7 @@ private Q_SLOTS:
     {
         app::MainWindow w;
         w.show();
-        w.selectSource(1);
+        w.selectSource(ssl::app::MainWindow::SourceKind::SimCameras);
         QTRY_COMPARE_WITH_TIMEOUT(w.engine()->source(), app::EngineController::Source::SimCameras, 3000);
         w.engine()->halt();
         QTRY_VERIFY_WITH_TIMEOUT(w.engine()->latest() && w.engine()->latest()->mode == loop::GameMode::Halted, 3000);

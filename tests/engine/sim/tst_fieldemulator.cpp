@@ -91,6 +91,9 @@ private Q_SLOTS:
         s.vision.latency_s = 0.025;
         net::SslVisionReceiver::Options vo;
         vo.endpoint = {QHostAddress(QHostAddress::LocalHost), freePort(), {}};
+        // The emulator runs faster than the wall clock here: read its stamps
+        // as sent (the receiver would otherwise map them onto our clock).
+        vo.convertStamps = false;
         net::SslVisionReceiver receiver(vo);
         QVERIFY(receiver.open());
         FieldEmulator emu(s, manual(vo.endpoint.port));
