@@ -20,11 +20,6 @@ fw::FirmwareConfig firmwareConfigFor(RobotId id)
     return c;
 }
 
-Eigen::Vector2d rotate(const Eigen::Vector2d &v, double angle)
-{
-    const double c = std::cos(angle), s = std::sin(angle);
-    return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
 } // namespace
 
 SimRobot::SimRobot(RobotId id, const RobotPhysicsParams &body, const fw::WheelPlantParams &wheels)
@@ -77,7 +72,7 @@ double SimRobot::wheelSurfaceSpeed(int wheel)
 
 double SimRobot::groundSpeedAtWheel(int i) const
 {
-    const Eigen::Vector2d v = rotate(m_velocity, -m_orientation); // robot frame
+    const Eigen::Vector2d v = toRobotFrame(m_velocity, m_orientation);
     return m_cos[i] * v.x() + m_sin[i] * v.y() + m_wheelDistance * m_angularVelocity; // eq. 5.29
 }
 
@@ -91,7 +86,7 @@ void SimRobot::bodyStep(double dt)
     for (int i = 0; i < 4; ++i)
         w[i] = wheelSurfaceSpeed(i);
     for (int s = 0; s < kSubsteps; ++s) {
-        const Eigen::Vector2d vr = rotate(m_velocity, -m_orientation);
+        const Eigen::Vector2d vr = toRobotFrame(m_velocity, m_orientation);
         double fx = 0.0, fy = 0.0, torque = 0.0;
         for (int i = 0; i < 4; ++i) {
             const double ground = m_cos[i] * vr.x() + m_sin[i] * vr.y() + m_wheelDistance * m_angularVelocity;
@@ -102,7 +97,7 @@ void SimRobot::bodyStep(double dt)
             torque += f * m_wheelDistance; // eq. 5.16
         }
         const Eigen::Vector2d accel =
-            rotate(Eigen::Vector2d(fx, fy) / m_body.mass_kg, m_orientation) - m_drag_Nspm / m_body.mass_kg * m_velocity;
+            toFieldFrame(Eigen::Vector2d(fx, fy) / m_body.mass_kg, m_orientation) - m_drag_Nspm / m_body.mass_kg * m_velocity;
         m_peakAcceleration = std::max(m_peakAcceleration, accel.norm());
         m_velocity += accel * h;
         m_angularVelocity += torque / m_inertia * h;

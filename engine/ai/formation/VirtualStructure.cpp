@@ -1,5 +1,7 @@
 #include "VirtualStructure.h"
 
+#include "core/Angle.h"
+
 #include <cmath>
 
 namespace ssl::ai {
@@ -31,11 +33,10 @@ VirtualStructure::Pose VirtualStructure::poseAt(double t) const
 
 Points2 VirtualStructure::targetsFor(const Pose &pose) const
 {
-    const double c = std::cos(pose.heading), s = std::sin(pose.heading);
     Points2 out;
     out.reserve(m_slots.size());
     for (const auto &q : m_slots)
-        out.emplace_back(pose.position + Eigen::Vector2d(c * q.x() - s * q.y(), s * q.x() + c * q.y()));
+        out.emplace_back(pose.position + toFieldFrame(q, pose.heading));
     return out;
 }
 
@@ -44,10 +45,9 @@ Points2 VirtualStructure::targetsAt(double t) const { return targetsFor(poseAt(t
 Points2 VirtualStructure::velocitiesAt(double t) const
 {
     const Pose p = poseAt(t);
-    const double c = std::cos(p.heading), s = std::sin(p.heading);
     Points2 out;
     for (const auto &q : m_slots) {
-        const Eigen::Vector2d r(c * q.x() - s * q.y(), s * q.x() + c * q.y());
+        const Eigen::Vector2d r = toFieldFrame(q, p.heading);
         out.emplace_back(m_velocity + m_angularRate * Eigen::Vector2d(-r.y(), r.x())); // v + ω × r
     }
     return out;
