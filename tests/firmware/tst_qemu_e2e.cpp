@@ -506,8 +506,11 @@ private Q_SLOTS:
         // (reports come every 500 ticks = 1 s of firmware time)
         const uint targetTicks = m_out.telemetry.back().uptimeMs / 2;
         const QRegularExpression ticksRe("ticks=(\\d+) ");
+        // Complete lines only: on a loaded machine the console arrives in
+        // pieces, and a report line can be cut anywhere.
+        const auto complete = [](const QString& text) { return text.left(text.lastIndexOf('\n') + 1); };
         const auto lastTicks = [&](const QString& text) {
-            const QStringList lines = text.split('\n').filter("cost ticks=");
+            const QStringList lines = complete(text).split('\n').filter("cost ticks=");
             return lines.isEmpty() ? 0u : ticksRe.match(lines.last()).captured(1).toUInt();
         };
         QElapsedTimer wall;
@@ -515,7 +518,7 @@ private Q_SLOTS:
         while (lastTicks(console()) < targetTicks && wall.elapsed() < 10000) {
             pump(50);
         }
-        const QString text = console();
+        const QString text = complete(console());
         for (const QString& line : text.split('\n').mid(0, 3)) {
             qInfo("%s", qPrintable(line.trimmed()));
         }
