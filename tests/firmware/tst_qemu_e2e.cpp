@@ -494,14 +494,12 @@ private Q_SLOTS:
         QCOMPARE(m_out.badFrames, 0);
     }
 
+#if SSL_FW_QEMU_CONSOLE
     // stm32f405 image: the clock-timeout path ran (QEMU models no RCC, so
     // HSERDY never comes and the image must run on the 16 MHz HSI and say so),
     // the tick timer and the ADC ran, and the cost report is printed.
     void consoleReport()
     {
-        if (!SSL_FW_QEMU_CONSOLE) {
-            QSKIP("this image has no console");
-        }
         // wait for a report that covers all the traffic of the slots before
         // (reports come every 500 ticks = 1 s of firmware time)
         const uint targetTicks = m_out.telemetry.back().uptimeMs / 2;
@@ -538,6 +536,7 @@ private Q_SLOTS:
         const QRegularExpression rxRe("rx_bytes=(\\d+) ");
         QVERIFY(rxRe.match(costs.last()).captured(1).toUInt() > 1000);
     }
+#endif // only images with a console have a report to check (mps2 has none)
 };
 
 QTEST_GUILESS_MAIN(TestQemuE2e)

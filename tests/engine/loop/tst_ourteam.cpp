@@ -6,6 +6,7 @@
 #include "net/GrSimSink.h"
 #include "net/XBeeSerialLink.h"
 #include "sim/ScenarioFile.h"
+#include "sim/PseudoTerminal.h"
 #include "sim/SimulationSession.h"
 #include "sim/WorldSimulator.h"
 
@@ -19,10 +20,6 @@
 
 #include <set>
 
-#include <fcntl.h>
-#include <pty.h>
-#include <termios.h>
-#include <unistd.h>
 
 using namespace ssl;
 using namespace ssl::loop;
@@ -68,32 +65,6 @@ public:
 
 private:
     std::shared_ptr<CommandSink> m_inner;
-};
-
-struct Pty
-{
-    int master = -1;
-    QString slavePath;
-    bool open()
-    {
-        int slave = -1;
-        char name[256] = {};
-        if (::openpty(&master, &slave, name, nullptr, nullptr) != 0)
-            return false;
-        termios t{};
-        ::tcgetattr(slave, &t);
-        ::cfmakeraw(&t);
-        ::tcsetattr(slave, TCSANOW, &t);
-        ::close(slave);
-        ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-        slavePath = QString::fromLocal8Bit(name);
-        return true;
-    }
-    ~Pty()
-    {
-        if (master >= 0)
-            ::close(master);
-    }
 };
 
 } // namespace
@@ -239,30 +210,26 @@ private Q_SLOTS:
         config.ourTeam = Team::Yellow;
         Engine engine(config);
         engine.useSimulation(session);
-        Pty pty;
-        QVERIFY(pty.open());
+        sim::PseudoTerminal pty; // the project's own pty pair (the field emulator's radio line)
+        QString ptyError;
+        QVERIFY2(pty.open(&ptyError), qPrintable(ptyError));
         sim::WorldSimulator far;
         for (RobotId id : {kBlue0, kBlue1, kYellow0, kYellow1})
             far.addRobot(id, {0.0, 0.0}, 0.0);
         net::XBeeSerialLink::Options o;
-        o.portName = pty.slavePath;
+        o.portName = pty.slavePath();
         o.baud = 230400;
         auto link = std::make_shared<net::XBeeSerialLink>(o, [&] { return session->time(); });
         QString error;
         QVERIFY2(link->start(&error), qPrintable(error));
         engine.setSink(link);
         engine.setIntent(GoToIntent{kYellow0, {{0.5, -1.0}, std::nullopt}});
-        std::uint8_t buf[4096];
         for (int i = 0; i < 60; ++i) {
             engine.runFor(1.0 / 60.0);
             for (int k = 0; k < 3; ++k)
                 QCoreApplication::processEvents();
-            for (;;) {
-                const ssize_t n = ::read(pty.master, buf, sizeof buf);
-                if (n <= 0)
-                    break;
-                far.stationTransmit(buf, static_cast<size_t>(n));
-            }
+            const std::vector<std::uint8_t> bytes = pty.read();
+            far.stationTransmit(bytes.data(), bytes.size());
             far.advance(1.0 / 60.0);
             (void)far.stationReceive();
         }
