@@ -70,6 +70,7 @@ bool EngineController::startLive(const QString &sourceSpec, const QString &sinkS
     thread->setObjectName(QStringLiteral("engine"));
     loop::EngineConfig ours = config;
     ours.ourTeam = m_ourTeam;
+    ours.motionMode = m_motionMode;
     auto *engine = new loop::Engine(ours);
     engine->moveToThread(thread);
     thread->start();
@@ -226,6 +227,7 @@ void EngineController::startSimulation(const sim::Scenario &scenario, Source sou
     if (scenario.ourTeam)
         m_ourTeam = *scenario.ourTeam;
     ours.ourTeam = m_ourTeam;
+    ours.motionMode = m_motionMode;
     ours.ourSide = scenario.ourSide.value_or(ours.ourSide);
     m_engine = new loop::Engine(ours);
     m_engine->useSimulation(m_session);
@@ -341,6 +343,16 @@ void EngineController::setOurTeam(Team team)
     post([team](loop::Engine &e) {
         loop::EngineConfig c = e.config();
         c.ourTeam = team;
+        e.setConfig(c);
+    });
+}
+
+void EngineController::setMotionMode(loop::MotionMode mode)
+{
+    m_motionMode = mode;
+    post([mode](loop::Engine &e) {
+        loop::EngineConfig c = e.config();
+        c.motionMode = mode;
         e.setConfig(c);
     });
 }

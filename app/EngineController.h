@@ -91,6 +91,9 @@ public:
     // The team the station plays, for this engine and every one started after.
     void setOurTeam(Team team);
     Team ourTeam() const { return m_ourTeam; }
+    // Planned trajectories or the thesis's go-to-point, for this and every later engine.
+    void setMotionMode(loop::MotionMode mode);
+    loop::MotionMode motionMode() const { return m_motionMode; }
     void halt() { setIntent(loop::HaltIntent{}); }
     void stopGame() { setIntent(loop::StopIntent{}); }
     void resume() { setIntent(loop::ResumeIntent{}); }
@@ -132,6 +135,7 @@ private:
     std::shared_ptr<net::LogPlayer> m_logPlayer;
     void setLogPlayer(std::shared_ptr<net::LogPlayer> player);
     Team m_ourTeam = Team::Blue;
+    loop::MotionMode m_motionMode = loop::MotionMode::Planned;
 };
 
 } // namespace ssl::app

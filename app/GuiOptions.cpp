@@ -22,6 +22,8 @@ struct Parser
                             "radio:PORT[@BAUD] (an XBee on a serial port).",
                             "SPEC"};
     QCommandLineOption team{"team", "The team the station plays: blue or yellow (default: the last one).", "TEAM"};
+    QCommandLineOption motion{"motion", "How goals are driven: planned (default) or thesis (go-to-point).",
+                              "planned|thesis"};
     QCommandLineOption referee{"referee", "Follow the game controller (default group 224.5.23.1:10003)."};
     QCommandLineOption refereeAt{"referee-at", "Follow the game controller on this ADDR:PORT[@IFACE].", "ADDR:PORT"};
 
@@ -30,7 +32,7 @@ struct Parser
         p.setApplicationDescription(QStringLiteral("Opens the station's window on the given ports."));
         p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
         p.addHelpOption();
-        for (const QCommandLineOption *o : {&scenario, &source, &calib, &sink, &team, &referee, &refereeAt})
+        for (const QCommandLineOption *o : {&scenario, &source, &calib, &sink, &team, &motion, &referee, &refereeAt})
             p.addOption(*o);
     }
 };
@@ -96,6 +98,11 @@ std::optional<GuiOptions> GuiOptions::parse(const QStringList &args, QString *er
         o.team = parseTeam(p.p.value(p.team));
         if (!o.team)
             return fail(QStringLiteral("--team must be blue or yellow, not \"%1\"").arg(p.p.value(p.team)));
+    }
+    if (p.p.isSet(p.motion)) {
+        o.motion = loop::parseMotionMode(p.p.value(p.motion));
+        if (!o.motion)
+            return fail(QStringLiteral("--motion must be planned or thesis, not \"%1\"").arg(p.p.value(p.motion)));
     }
     o.referee = p.p.isSet(p.referee) || p.p.isSet(p.refereeAt);
     o.refereeEndpoint = p.p.value(p.refereeAt);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/Team.h"
+#include "loop/MotionMode.h"
 
 #include <QString>
 #include <QStringList>
@@ -22,6 +23,7 @@ struct GuiOptions
     QString calibration;   // camera: source's calibration file
     QString sink;          // simulator | none | grsim[:ADDR:PORT] | radio:PORT[@BAUD]; empty: the source's default
     std::optional<Team> team; // the team the station plays; unset: the last one
+    std::optional<loop::MotionMode> motion; // planned | thesis; unset: planned
     bool referee = false;  // follow the game controller
     QString refereeEndpoint; // ADDR:PORT; empty: the league's 224.5.23.1:10003
 

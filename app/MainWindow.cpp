@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "core/Angle.h"
 #include "ClockReport.h"
 
 #include "EngineController.h"
@@ -14,6 +15,7 @@
 #include "widgets/status/RobotStatusPanel.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -38,7 +40,6 @@
 namespace ssl::app {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 MainWindow::MainWindow(QWidget *parent)
@@ -350,6 +351,18 @@ void MainWindow::refreshCameraView()
         m_cameraTuning->showSnapshot(*s);
 }
 
+void MainWindow::setMotionMode(loop::MotionMode mode)
+{
+    m_engine->setMotionMode(mode);
+    if (m_motionGroup)
+        for (QAction *a : m_motionGroup->actions())
+            if (a->data().toInt() == static_cast<int>(mode)) {
+                const QSignalBlocker block(a);
+                a->setChecked(true);
+            }
+    statusBar()->showMessage(tr("Motion: %1").arg(loop::motionModeName(mode)), 5000);
+}
+
 QStringList MainWindow::apply(const GuiOptions &o)
 {
     QStringList problems;
@@ -358,6 +371,8 @@ QStringList MainWindow::apply(const GuiOptions &o)
         problems << tr("scenario \"%1\": %2").arg(o.scenario, why);
     if (o.team)
         setOurTeam(*o.team);
+    if (o.motion)
+        setMotionMode(*o.motion);
     if (o.source == QLatin1String("sim-frames"))
         selectSource(SourceKind::SimCameras);
     else if (o.source == QLatin1String("sim") && m_shownSource != SourceKind::SimDetections)
@@ -623,6 +638,26 @@ void MainWindow::buildMenus()
     view->addAction(tr("Fit field"), m_fieldView, &widgets::FieldView::fitField, QKeySequence(tr("Ctrl+0")));
     if (m_drawAction)
         view->addAction(m_drawAction);
+    auto *plans = view->addAction(tr("Show &plans"));
+    plans->setCheckable(true);
+    plans->setChecked(m_fieldView->showPlans());
+    plans->setShortcut(QKeySequence(tr("Ctrl+Shift+P")));
+    plans->setToolTip(tr("Each robot's planned trajectory and sub-destination, and the obstacles of the selected "
+                         "robot's plan"));
+    connect(plans, &QAction::toggled, m_fieldView, &widgets::FieldView::setShowPlans);
+
+    QMenu *motionMenu = menuBar()->addMenu(tr("&Motion"));
+    auto *motionGroup = new QActionGroup(this);
+    for (const auto &[mode, text] : {std::pair{loop::MotionMode::Planned, tr("&Planned trajectories (around moving robots)")},
+                                     std::pair{loop::MotionMode::Thesis, tr("&Thesis go-to-point + collision guard")}}) {
+        QAction *a = motionMenu->addAction(text);
+        a->setCheckable(true);
+        a->setChecked(m_engine->motionMode() == mode);
+        a->setData(static_cast<int>(mode));
+        motionGroup->addAction(a);
+        connect(a, &QAction::triggered, this, [this, mode = mode] { setMotionMode(mode); });
+    }
+    m_motionGroup = motionGroup;
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About ssl-station"), this, [this] {

@@ -6,6 +6,7 @@
 #include <QMainWindow>
 
 class QLabel;
+class QActionGroup;
 class QComboBox;
 class QDoubleSpinBox;
 class QAction;
@@ -55,6 +56,8 @@ public:
     void selectSource(SourceKind kind);
     // The team the station plays (toolbar, --team, scenario).
     void setOurTeam(Team team);
+    // Planned trajectories or the thesis's go-to-point (the Motion menu, --motion).
+    void setMotionMode(loop::MotionMode mode);
     // `ssl-station gui …`: scenario, source, sink and referee in that order.
     // Returns what could not be done (each also shown in the status bar);
     // what failed keeps the window on what it had.
@@ -107,6 +110,7 @@ private:
     QComboBox *m_sourceBox = nullptr;
     QComboBox *m_sinkBox = nullptr;
     QComboBox *m_teamBox = nullptr;
+    QActionGroup *m_motionGroup = nullptr;
     QAction *m_pauseAction = nullptr;
     QDoubleSpinBox *m_speedBox = nullptr;
     QLabel *m_rateLabel = nullptr;

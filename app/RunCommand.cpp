@@ -1,5 +1,6 @@
 #include "RunCommand.h"
 
+#include "core/Angle.h"
 #include "ClockReport.h"
 
 #include "loop/Engine.h"
@@ -31,7 +32,6 @@ namespace ssl::app {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadToDeg = 180.0 / kPi;
 // "Reached": within these of the goal, and staying there to the end.
 constexpr double kReachDistance_m = 0.02;
@@ -85,7 +85,6 @@ struct RobotRecord
     bool hasLast = false;
 };
 
-
 QJsonObject refereeJson(const net::RefereeState &r)
 {
     return {{"stage", net::RefereeState::stageName(r.stage)},
@@ -113,6 +112,31 @@ const char *modeName(loop::GameMode m)
 
 // A live or replayed source on the wall clock: no ground truth, so the
 // report is what came in and what went out.
+QJsonObject plannerJson(const loop::Engine &engine)
+{
+    const loop::PlannerSummary p = engine.plannerSummary();
+    return {{"motion", loop::motionModeName(engine.config().motionMode)},
+            {"time_us", QJsonObject{{"p50", p.p50_us}, {"p99", p.p99_us}, {"frame_p99", p.frameP99_us}}},
+            {"states", QJsonObject{{"direct", double(p.direct)}, {"detour", double(p.detour)}, {"braking", double(p.braking)}}},
+            {"goal_blocked", double(p.blocked)}};
+}
+
+QString plannerText(const loop::Engine &engine)
+{
+    if (engine.config().motionMode == loop::MotionMode::Thesis)
+        return QStringLiteral("  motion: thesis go-to-point with the collision guard\n");
+    const loop::PlannerSummary p = engine.plannerSummary();
+    return QStringLiteral("  motion: planned, %1 us p50 / %2 us p99 per robot replan, %3 us p99 per frame;"
+                          " robot-frames direct %4, detour %5, braking %6, goal blocked %7\n")
+        .arg(p.p50_us, 0, 'f', 1)
+        .arg(p.p99_us, 0, 'f', 1)
+        .arg(p.frameP99_us, 0, 'f', 1)
+        .arg(p.direct)
+        .arg(p.detour)
+        .arg(p.braking)
+        .arg(p.blocked);
+}
+
 int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::PortFactory::SourceOptions &options,
             const std::optional<QString> &refereeSpec, const std::vector<Goal> &goals, double duration, bool json,
             const loop::EngineConfig &config, QTextStream &out, QTextStream &err)
@@ -204,7 +228,8 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
                        {"received", received},
                        {"sent", sent},
                        {"latency_ms", snap ? latencyJson(snap->latency, 1e3) : QJsonObject{}},
-                       {"loop_us", snap ? latencyJson(snap->loopTime, 1e6) : QJsonObject{}}};
+                       {"loop_us", snap ? latencyJson(snap->loopTime, 1e6) : QJsonObject{}},
+                       {"planner", plannerJson(engine)}};
     if (engine.referee())
         result.insert("referee_state", refereeJson(*engine.referee()));
     if (source->sslVision)
@@ -226,6 +251,7 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
                    .arg(snap->latency.p50_s * 1e3, 0, 'f', 2)
                    .arg(snap->latency.p99_s * 1e3, 0, 'f', 2);
     out << QStringLiteral("  sent: %1 commands to %2\n").arg(commands).arg(sink->description);
+    out << plannerText(engine);
     for (const auto &v : robots) {
         const QJsonObject o = v.toObject();
         out << QStringLiteral("  %1 %2: %3 commands").arg(o["team"].toString()).arg(o["id"].toInt()).arg(o["commands_sent"].toDouble());
@@ -264,6 +290,9 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         {"referee", "Listen to the game controller on ADDR:PORT (e.g. 224.5.23.1:10003).", "ADDR:PORT"},
         {"team", "The team the station plays: blue or yellow (default: the scenario's, else blue).\n"
                  "Only its robots get commands; the other team is tracked and avoided.", "TEAM"},
+        {"motion", "How goals are driven: planned (default: time-optimal trajectories around the\n"
+                   "other robots, replanned every frame) or thesis (go-to-point + collision guard).",
+         "planned|thesis", "planned"},
         {"goto", "Goals, e.g. \"blue0:1,0.5,90;blue1:-1,0\" (our team's robots only).", "GOALS"},
         {"duration", "Simulated time, s (default 5).", "S", "5"},
         {"seed", "Override the scenario's seed.", "N"},
@@ -310,6 +339,10 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         return {};
     };
     loop::EngineConfig config;
+    if (const auto mode = loop::parseMotionMode(p.value("motion")))
+        config.motionMode = *mode;
+    else
+        return usage(QStringLiteral("--motion must be planned or thesis, not \"%1\"").arg(p.value("motion")));
     const bool simulated = loop::PortFactory::isSimulatorSource(source);
     const QString sinkSpec = p.isSet("sink") ? p.value("sink") : simulated ? QStringLiteral("simulator") : QStringLiteral("none");
     const std::optional<QString> refereeSpec = p.isSet("referee") ? std::optional<QString>(p.value("referee")) : std::nullopt;
@@ -465,6 +498,7 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         {"loop_us", snap ? latencyJson(snap->loopTime, 1e6) : QJsonObject{}},
         {"frames", QJsonObject{{"used", double(snap ? snap->framesUsed : 0)}, {"dropped", double(snap ? snap->framesDropped : 0)}}},
         {"tracking", tracking},
+        {"planner", plannerJson(engine)},
     };
     if (p.isSet("json")) {
         out << QJsonDocument(result).toJson(QJsonDocument::Indented);
@@ -496,6 +530,7 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
                    .arg(snap->latency.p99_s * 1e3, 0, 'f', 2)
                    .arg(snap->loopTime.p50_s * 1e6, 0, 'f', 1)
                    .arg(snap->loopTime.p99_s * 1e6, 0, 'f', 1);
+    out << plannerText(engine);
     out << QStringLiteral("  tracking: raw %1 mm, tracked %2 mm, predicted 150 ms %3 mm, at horizon %4 mm (RMSE)\n")
                .arg(thesis.rawRmse_m * 1e3, 0, 'f', 2)
                .arg(thesis.trackedRmse_m * 1e3, 0, 'f', 2)

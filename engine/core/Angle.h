@@ -8,10 +8,12 @@ namespace ssl {
 
 // One angle wrap and one frame rotation for the whole engine.
 
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kTwoPi = 2.0 * kPi;
+
 // a wrapped to (−π, π].
 inline double wrapAngle(double a_rad)
 {
-    constexpr double kTwoPi = 6.283185307179586476925;
     return std::remainder(a_rad, kTwoPi);
 }
 

@@ -289,13 +289,30 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     mi.requests = &requests;
     mi.limits = limits;
     mi.keepOut = keepOut ? &*keepOut : nullptr;
+    mi.mode = m_config.motionMode;
+    mi.trajectoryLimits = m_config.trajectoryLimits;
+    mi.robotLimits = &m_config.robotLimits;
+    mi.goalieId = world.referee ? (world.ourTeam == Team::Blue ? world.referee->blue.goalkeeper
+                                                              : world.referee->yellow.goalkeeper)
+                                : m_config.goalieId;
+    mi.lookahead_s = m_config.planLookahead_s;
     std::vector<MotionCommand> motion = m_motion.step(mi);
     const qint64 afterMotion = m_wall.nsecsElapsed();
+    recordPlans(motion);
 
     // 4 Safety.
     SafetyStage::Input fi;
     fi.world = &world;
     fi.limits = limits;
+    if (m_config.motionMode == MotionMode::Planned && world.mode != GameMode::Stopped) {
+        // The planner drives at its own limits (the fastest robot's). Under
+        // STOP go-to-point drives, with its own.
+        double fastest = m_config.trajectoryLimits.maxSpeed_mps;
+        for (const auto &[robot, l] : m_config.robotLimits)
+            fastest = std::max(fastest, l.maxSpeed_mps);
+        fi.limits.maxSpeed_mps = fastest;
+        fi.limits.maxDeceleration_mps2 = m_config.trajectoryLimits.maxDeceleration_mps2;
+    }
     fi.keepOut = mi.keepOut;
     m_safety.apply(motion, fi);
     m_motion.commit(motion);
@@ -396,6 +413,8 @@ void Engine::fillCommon(WorldSnapshot &s) const
     s.ballTrail.assign(m_ballTrail.begin(), m_ballTrail.end());
     s.timings = m_timings;
     s.latency = summarise(m_latency);
+    s.motionMode = m_config.motionMode;
+    s.planner = summarisePlanner(m_planTime, m_planFrameTime);
     s.loopTime = summarise(m_loopTime);
     s.frameRate_hz = m_world.frameRate_hz();
     s.framesUsed = m_world.framesUsed();
@@ -408,6 +427,51 @@ void Engine::fillCommon(WorldSnapshot &s) const
         s.simPaused = m_simControl->simulatorPaused();
         s.simSpeed = m_simControl->simulatorSpeed();
     }
+}
+
+void Engine::recordPlans(const std::vector<MotionCommand> &motion)
+{
+    double frame_us = 0.0;
+    bool any = false;
+    for (const MotionCommand &m : motion) {
+        if (!m.plan)
+            continue;
+        any = true;
+        frame_us += m.plan->planTime_us;
+        m_planTime.add(m.plan->planTime_us);
+        m_planTimeRun.add(m.plan->planTime_us);
+        switch (m.plan->state) {
+        case motion::TrajectoryPlanner::State::Direct:
+            ++m_planStates.direct;
+            break;
+        case motion::TrajectoryPlanner::State::Detour:
+            ++m_planStates.detour;
+            break;
+        case motion::TrajectoryPlanner::State::Braking:
+            ++m_planStates.braking;
+            break;
+        }
+        if (m.plan->goalBlocked)
+            ++m_planStates.blocked;
+    }
+    if (any) {
+        m_planFrameTime.add(frame_us);
+        m_planFrameTimeRun.add(frame_us);
+    }
+}
+
+PlannerSummary Engine::summarisePlanner(const LatencyStats &perRobot, const LatencyStats &perFrame) const
+{
+    PlannerSummary p = m_planStates;
+    p.p50_us = perRobot.percentile(50.0);
+    p.p99_us = perRobot.percentile(99.0);
+    p.frameP99_us = perFrame.percentile(99.0);
+    return p;
+}
+
+PlannerSummary Engine::plannerSummary() const
+{
+    return summarisePlanner(m_planTimeRun, m_planFrameTimeRun);
 }
 
 void Engine::publish(WorldSnapshot snapshot)

@@ -101,6 +101,8 @@ public:
     WorldSnapshotPtr snapshot() const { return m_latest; }
     const tracking::Tracker &tracker() const { return m_world.tracker(); }
     const EngineConfig &config() const { return m_config; }
+    // The planner over the whole run: time per replan and per frame, states.
+    PlannerSummary plannerSummary() const;
     GameMode mode() const { return m_strategy.mode(); }
     const SimulatorControl *simulatorControl() const { return m_simControl; }
     double now() const;
@@ -127,6 +129,8 @@ private:
     motion::BallKeepOut::Params ballKeepOutParams() const;
     void publish(WorldSnapshot snapshot);
     void fillCommon(WorldSnapshot &s) const;
+    void recordPlans(const std::vector<MotionCommand> &motion);
+    PlannerSummary summarisePlanner(const LatencyStats &perRobot, const LatencyStats &perFrame) const;
     void fillInputStats(WorldSnapshot &s) const;
     void reportRefusal(const QString &why);
 
@@ -164,6 +168,12 @@ private:
     std::deque<Eigen::Vector2d> m_ballTrail;
     LatencyStats m_latency;
     LatencyStats m_loopTime;
+    // The planner's time per robot and per frame: recent (snapshot) and the
+    // whole run (plannerSummary(), up to kRunSamples).
+    static constexpr size_t kRunSamples = 250000;
+    LatencyStats m_planTime, m_planFrameTime;
+    LatencyStats m_planTimeRun{kRunSamples}, m_planFrameTimeRun{kRunSamples};
+    PlannerSummary m_planStates; // counts since the start
     StageTimings m_timings;
     WorldSnapshotPtr m_latest;
     Clock m_clock;

@@ -1,11 +1,14 @@
 #pragma once
 
-#include "motion/MotionLimits.h"
 #include "core/FieldSide.h"
 #include "core/RobotSpec.h"
 #include "core/Team.h"
+#include "loop/MotionMode.h"
+#include "motion/MotionLimits.h"
+#include "motion/TrajectoryLimits.h"
 #include "tracking/TrackerConfig.h"
 
+#include <map>
 #include <set>
 
 namespace ssl::loop {
@@ -20,7 +23,20 @@ struct EngineConfig
     // Our robots' body (radius for the keep-out, the guard and the boundary).
     RobotSpec robot;
     tracking::TrackerConfig tracker;
+    // How go-to goals are driven (planned trajectories, or the thesis's go-to-point).
+    MotionMode motionMode = MotionMode::Planned;
+    // Go-to-point's limits and both modes' arrival tolerances.
     motion::MotionLimits limits;
+    // The planner's limits, for every robot of ours without its own entry.
+    motion::TrajectoryLimits trajectoryLimits;
+    std::map<RobotId, motion::TrajectoryLimits> robotLimits;
+    // Our goalie until the referee names one (it may enter our defense area).
+    int goalieId = 0;
+    // A planned robot is told the plan's velocity this far ahead of the
+    // predicted state, so its speed loop is already on the way when the
+    // plan asks for a change (about the speed loop's response, robotResponse_s:
+    // 0.05 s gave the least overshoot, < 10 mm, on the simulated robots).
+    double planLookahead_s = 0.05;
     // SSL rules: under STOP no robot may exceed 1.5 m/s.
     double stopSpeed_mps = 1.5;
     // … and every robot at least this far from the ball (its body: the centre

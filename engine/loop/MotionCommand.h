@@ -2,6 +2,7 @@
 
 #include "core/Team.h"
 #include "loop/Intent.h"
+#include "loop/PlanStatus.h"
 
 #include <Eigen/Core>
 
@@ -31,6 +32,10 @@ struct MotionCommand
     bool atTarget = false; // on this frame's target, whatever the task
     std::optional<Pose> target;
     std::vector<Eigen::Vector2d> path;
+    // The goal lay on another robot or in an area it may not enter: the
+    // robot goes as near as it may and the task does not count as arrived.
+    bool goalBlocked = false;
+    std::optional<PlanStatus> plan; // Planned mode, robots with a goal
 };
 
 } // namespace ssl::loop

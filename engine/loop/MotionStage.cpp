@@ -10,13 +10,93 @@ namespace {
 // steer() returns the goal itself when the way is free; a waypoint round the
 // ball is metres away from it, never within a micrometre.
 constexpr double kSameGoal_m = 1e-6;
+// Thesis mode: a goal closer than this to another robot's centre is on it
+// (two bodies plus the collision guard's margin), and is moved out to it.
+constexpr double kRobotGoalMargin_m = 0.05;
 } // namespace
 
 void MotionStage::retarget(RobotId robot)
 {
     auto &m = m_robots[robot];
     m.stopSide.reset();
+    m.heldHeading.reset();
+    m.freeGoal.reset();
     m.controller.retarget();
+    m_planned.reset(robot);
+}
+
+motion::TrajectoryLimits MotionStage::limitsFor(RobotId robot, const Input &in) const
+{
+    motion::TrajectoryLimits l = in.trajectoryLimits;
+    if (in.robotLimits)
+        if (const auto it = in.robotLimits->find(robot); it != in.robotLimits->end())
+            l = it->second;
+    return in.keepOut || in.world->mode == GameMode::Stopped ? l.forStop() : l;
+}
+
+bool MotionStage::moveOffRobots(const World &w, RobotId self, const Eigen::Vector2d &from, Eigen::Vector2d &goal,
+                                std::optional<Eigen::Vector2d> &latched)
+{
+    const double keep = 2.0 * w.robotSpec.radius_m + kRobotGoalMargin_m;
+    const auto onRobot = [&](const Eigen::Vector2d &p, double slack) {
+        for (const auto &r : w.predicted.robots)
+            if (r.robot != self && (p - r.position_m).norm() < keep - slack)
+                return &r;
+        return static_cast<const tracking::TrackedRobot *>(nullptr);
+    };
+    const tracking::TrackedRobot *other = onRobot(goal, 0.0);
+    if (!other) {
+        latched.reset();
+        return false;
+    }
+    // The point chosen before stays while it is free (else the goal would
+    // follow the robot round the other one, the guard pushing it sideways).
+    if (latched && !onRobot(*latched, kRobotGoalMargin_m)) {
+        goal = *latched;
+        return true;
+    }
+    // Out on the side the robot comes from (or the goal's side, if it is on the other robot).
+    const Eigen::Vector2d d = goal - other->position_m;
+    const Eigen::Vector2d side = d.norm() > 1e-3 ? d : from - other->position_m;
+    goal = other->position_m + (side.norm() > 1e-9 ? Eigen::Vector2d(side.normalized()) : Eigen::Vector2d(1.0, 0.0)) * keep;
+    latched = goal;
+    return true;
+}
+
+MotionCommand MotionStage::followPlan(RobotMotion &m, const SkillRequest &request, const tracking::TrackedRobot &state,
+                                      const PlannedDrive::Result &result, const Input &in)
+{
+    MotionCommand out;
+    out.robot = request.robot;
+    out.target = result.goal;
+    out.plan = result.status;
+    out.goalBlocked = result.status.goalBlocked;
+    const auto &plan = result.plan;
+    const motion::TrajectoryLimits lim = limitsFor(request.robot, in);
+    const double dt = in.world->dt_s;
+    const double distance = (result.goal.position_m - state.position_m).norm();
+    if (!plan.inputError && plan.state == motion::TrajectoryPlanner::State::Direct && distance < kFinalApproach_m) {
+        // Its tolerances and heading control, the planner's translation
+        // limits (the heading settles on go-to-point's gentler ones: the
+        // planner's 30 rad/s² makes it dither by ±2° at the Hall floor).
+        motion::MotionLimits ml = in.limits;
+        ml.maxSpeed_mps = lim.maxSpeed_mps;
+        ml.maxAcceleration_mps2 = lim.maxAcceleration_mps2;
+        ml.maxDeceleration_mps2 = std::min(lim.maxDeceleration_mps2, lim.maxAcceleration_mps2); // its curve needs a_dec ≤ a_max
+        m.controller.setLimits(ml);
+        const auto c = m.controller.step({state.position_m, state.orientation_rad},
+                                         {result.goal.position_m, result.goal.orientation_rad}, dt);
+        out.fieldVelocity_mps = c.fieldVelocity_mps;
+        out.omega_radps = c.omega_radps;
+        out.atTarget = c.arrived;
+        out.arrived = c.arrived && !out.goalBlocked;
+    } else {
+        m.controller.retarget(); // no arrival held from an earlier approach
+        out.fieldVelocity_mps = plan.commandVelocity_mps;
+        out.omega_radps = std::clamp(plan.commandOmega_radps, -lim.maxAngularSpeed_radps, lim.maxAngularSpeed_radps);
+    }
+    out.frameHeading_rad = state.orientation_rad + 0.5 * out.omega_radps * dt;
+    return out;
 }
 
 void MotionStage::resetMotion(RobotId robot)
@@ -30,7 +110,7 @@ void MotionStage::resetAll()
         m.controller.reset();
 }
 
-MotionCommand MotionStage::driveTo(RobotMotion &m, const SkillRequest &request, const tracking::TrackedRobot &state,
+MotionCommand MotionStage::driveTo(RobotMotion &m, const World &world, const SkillRequest &request, const tracking::TrackedRobot &state,
                                    const Pose &target, double dt_s, const motion::MotionLimits &limits,
                                    const motion::BallKeepOut *keepOut)
 {
@@ -43,6 +123,11 @@ MotionCommand MotionStage::driveTo(RobotMotion &m, const SkillRequest &request, 
         goal.position_m = keepOut->goal(target.position_m, keepOut->ball() + *m.stopSide);
         via = keepOut->steer(state.position_m, goal.position_m);
     }
+    Eigen::Vector2d free = goal.position_m;
+    const bool blocked = moveOffRobots(world, request.robot, state.position_m, free, m.freeGoal);
+    if (blocked && (via - goal.position_m).norm() < kSameGoal_m)
+        via = free;
+    goal.position_m = free;
     const auto c = m.controller.step({state.position_m, state.orientation_rad}, {via, target.orientation_rad}, dt_s);
     MotionCommand out;
     out.robot = request.robot;
@@ -50,8 +135,9 @@ MotionCommand MotionStage::driveTo(RobotMotion &m, const SkillRequest &request, 
     out.omega_radps = c.omega_radps;
     out.frameHeading_rad = state.orientation_rad + 0.5 * c.omega_radps * dt_s;
     const bool direct = (via - goal.position_m).norm() < kSameGoal_m;
-    out.arrived = c.arrived && direct;
-    out.atTarget = out.arrived;
+    out.atTarget = c.arrived && direct;
+    out.arrived = out.atTarget && !blocked;
+    out.goalBlocked = blocked;
     out.target = goal;
     if (!direct)
         out.path = {via, goal.position_m};
@@ -60,6 +146,47 @@ MotionCommand MotionStage::driveTo(RobotMotion &m, const SkillRequest &request, 
 
 std::vector<MotionCommand> MotionStage::step(const Input &in)
 {
+    // Planned: every robot with a goal at once, in priority order against
+    // each other's trajectories.
+    std::vector<PlannedDrive::Result> plans;
+    const auto planFor = [&](RobotId r) -> const PlannedDrive::Result * {
+        for (const auto &p : plans)
+            if (p.robot == r)
+                return &p;
+        return nullptr;
+    };
+    // Under STOP the go-to-point path with the keep-out's steering round the
+    // ball's circle drives (tested against the rule's distance); the planner
+    // drives whenever the game runs.
+    if (in.mode == MotionMode::Planned && !in.keepOut) {
+        PlannedDrive::Input pi;
+        pi.world = in.world;
+        pi.keepOut = in.keepOut;
+        pi.goalieId = in.goalieId;
+        pi.lookahead_s = in.lookahead_s;
+        for (const SkillRequest &req : *in.requests) {
+            const tracking::TrackedRobot *pr = in.world->predicted.robot(req.robot);
+            if (!pr)
+                continue;
+            RobotMotion &m = m_robots[req.robot];
+            if (req.skill == SkillRequest::Skill::GoTo) {
+                // No heading asked: keep the one it had when the goal was given.
+                Pose target = req.target;
+                if (!target.orientation_rad) {
+                    if (!m.heldHeading)
+                        m.heldHeading = pr->orientation_rad;
+                    target.orientation_rad = m.heldHeading;
+                }
+                pi.goals.push_back({req.robot, target, req.avoidBall, limitsFor(req.robot, in)});
+            } else {
+                m.heldHeading.reset();
+            }
+            if (req.skill == SkillRequest::Skill::Idle && in.keepOut && in.keepOut->inside(pr->position_m))
+                pi.goals.push_back({req.robot, Pose{pr->position_m, std::nullopt}, false, limitsFor(req.robot, in)});
+        }
+        plans = m_planned.plan(pi);
+    }
+
     std::vector<MotionCommand> out;
     out.reserve(in.requests->size());
     for (const SkillRequest &req : *in.requests) {
@@ -67,6 +194,7 @@ std::vector<MotionCommand> MotionStage::step(const Input &in)
         if (!in.keepOut)
             m.stopSide.reset();
         const tracking::TrackedRobot *pr = in.world->predicted.robot(req.robot);
+        const PlannedDrive::Result *plan = planFor(req.robot);
         MotionCommand c;
         c.robot = req.robot;
         switch (req.skill) {
@@ -86,9 +214,11 @@ std::vector<MotionCommand> MotionStage::step(const Input &in)
             break;
         }
         case SkillRequest::Skill::Idle:
-            if (in.keepOut && pr && in.keepOut->inside(pr->position_m)) {
+            if (plan) {
+                c = followPlan(m, req, *pr, *plan, in); // STOP: out of the ball's circle, then stand
+            } else if (in.keepOut && pr && in.keepOut->inside(pr->position_m)) {
                 // STOP: an idle robot inside the circle drives out, then stands.
-                c = driveTo(m, req, *pr, Pose{pr->position_m, std::nullopt}, in.world->dt_s, in.limits, in.keepOut);
+                c = driveTo(m, *in.world, req, *pr, Pose{pr->position_m, std::nullopt}, in.world->dt_s, in.limits, in.keepOut);
             } else {
                 m.controller.reset();
                 c.target = req.shownTarget;
@@ -100,7 +230,8 @@ std::vector<MotionCommand> MotionStage::step(const Input &in)
                 c.target = req.target;
                 break;
             }
-            c = driveTo(m, req, *pr, req.target, in.world->dt_s, in.limits, in.keepOut);
+            c = plan ? followPlan(m, req, *pr, *plan, in)
+                     : driveTo(m, *in.world, req, *pr, req.target, in.world->dt_s, in.limits, in.keepOut);
             c.arrived = c.arrived && req.arrivalCounts;
             break;
         }

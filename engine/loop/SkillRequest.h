@@ -30,6 +30,7 @@ struct SkillRequest
     // GoTo: whether reaching target counts as the task being done (a patrol
     // never ends; a trajectory only at its last sample).
     bool arrivalCounts = true;
+    bool avoidBall = false; // GoTo, planned: keep clear of the ball (a skill that must not touch it)
     std::vector<Eigen::Vector2d> pathAhead; // for the field view (patrol waypoints, trajectory samples)
     Eigen::Vector2d manualVelocity_mps = Eigen::Vector2d::Zero(); // Manual: robot frame
     double manualOmega_radps = 0.0;

@@ -38,6 +38,8 @@ void SnapshotBuilder::fill(WorldSnapshot &s, const Input &in) const
                     r.target = m.target;
                     r.path = m.path;
                     r.arrived = m.arrived;
+                    r.goalBlocked = m.goalBlocked;
+                    r.plan = m.plan;
                 }
         if (in.commands)
             for (const RobotCommand &c : *in.commands)

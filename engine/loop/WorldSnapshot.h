@@ -8,6 +8,9 @@
 #include "core/FieldSide.h"
 #include "core/SenderClock.h"
 #include "loop/Intent.h"
+#include "loop/MotionMode.h"
+#include "loop/PlanStatus.h"
+#include "loop/PlannerSummary.h"
 #include "loop/TaskKind.h"
 #include "net/InputStats.h"
 #include "net/RefereeState.h"
@@ -38,6 +41,8 @@ struct RobotStatus
     std::optional<Pose> target;
     std::vector<Eigen::Vector2d> path;   // planned positions ahead (patrol waypoints, trajectory samples)
     bool arrived = false;
+    bool goalBlocked = false;            // its goal is on a robot or in an area it may not enter
+    std::optional<PlanStatus> plan;      // planned motion: state, time to target, trajectory, obstacles
     std::optional<RobotCommand> command; // sent this cycle
     // Radio and firmware.
     std::optional<RobotTelemetry> telemetry; // latest report
@@ -98,6 +103,8 @@ struct WorldSnapshot
     ai::FormationExecution::Status formation; // the formation being executed (state None: none)
     std::vector<Eigen::Vector2d> ballTrail; // oldest first
 
+    MotionMode motionMode = MotionMode::Planned;
+    PlannerSummary planner;                 // the last 600 replans
     StageTimings timings;
     LatencySummary latency;                 // capture → command leaving the sink
     LatencySummary loopTime;                // one iteration, wall clock

@@ -8,7 +8,6 @@
 namespace ssl::motion {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // Below this, a point counts as on the ball (no direction to it).
 constexpr double kOnBall_m = 1e-6;
 // A goal this close to the ball is (partly) "on the ball": it goes out on

@@ -1,5 +1,7 @@
 #include "motion/OmniKinematics.h"
 
+#include "core/Angle.h"
+
 #include <Eigen/LU>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 namespace ssl::motion {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSecondsPerMinute = 60.0;
 } // namespace
 

@@ -1,5 +1,6 @@
 #include "net/GrSimSink.h"
 
+#include "core/Angle.h"
 #include "net/NetLogging.h"
 
 #include "grSim_Packet.pb.h"
@@ -11,7 +12,6 @@
 namespace ssl::net {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kChipAngle_rad = kPi / 4.0; // grSim chips along kickspeedx/kickspeedz
 constexpr double kDegPerRad = 180.0 / kPi;
 } // namespace

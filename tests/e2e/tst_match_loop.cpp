@@ -16,7 +16,6 @@ using namespace ssl;
 using namespace ssl::loop;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 sim::Scenario testbed()
 {

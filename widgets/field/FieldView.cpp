@@ -1,5 +1,6 @@
 #include "widgets/field/FieldView.h"
 
+#include "core/Angle.h"
 #include "core/RobotSpec.h"
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -14,7 +15,6 @@
 namespace ssl::widgets {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRobotRadius_m = RobotSpec::kSslRadius_m;
 constexpr double kFrontHalfAngle_rad = 0.7; // the flat front of an SSL robot
 constexpr int kRepaintInterval_ms = 16;
@@ -132,6 +132,51 @@ void FieldView::resizeEvent(QResizeEvent *)
         fitField();
 }
 
+void FieldView::setShowPlans(bool on)
+{
+    m_showPlans = on;
+    m_dirty = true;
+    update();
+}
+
+void FieldView::paintPlans(QPainter &p, const loop::WorldSnapshot &s)
+{
+    const double px = m_scale;
+    // Obstacles of the selected robot's plan (else of every planned robot).
+    for (const auto &r : s.robots) {
+        if (!r.plan || (m_selected && r.robot != *m_selected))
+            continue;
+        p.setPen(QPen(QColor(255, 120, 60, 150), 1, Qt::DashLine));
+        p.setBrush(QColor(255, 120, 60, 25));
+        for (const auto &c : r.plan->circles)
+            p.drawEllipse(toWidget(c.center_m), c.radius_m * px, c.radius_m * px);
+        for (const auto &rect : r.plan->rectangles)
+            p.drawRect(QRectF(toWidget(rect.min_m), toWidget(rect.max_m)).normalized());
+        if (!m_selected)
+            break; // every robot's set holds the same field and opponents: draw one
+    }
+    for (const auto &r : s.robots) {
+        if (!r.plan || r.plan->trajectory_m.size() < 2)
+            continue;
+        const QColor c = teamColor(r.robot.team).lighter(140);
+        QPolygonF poly;
+        for (const auto &pt : r.plan->trajectory_m)
+            poly << toWidget(pt);
+        const bool detour = r.plan->state == motion::TrajectoryPlanner::State::Detour;
+        const bool braking = r.plan->state == motion::TrajectoryPlanner::State::Braking;
+        p.setPen(QPen(braking ? QColor(255, 80, 80) : c, detour ? 2 : 1.5, Qt::SolidLine));
+        p.setBrush(Qt::NoBrush);
+        p.drawPolyline(poly);
+        if (r.plan->subDestination_m) {
+            const QPointF d = toWidget(*r.plan->subDestination_m);
+            p.setPen(QPen(c, 1.5));
+            QPolygonF diamond;
+            diamond << d + QPointF(0, -6) << d + QPointF(6, 0) << d + QPointF(0, 6) << d + QPointF(-6, 0);
+            p.drawPolygon(diamond);
+        }
+    }
+}
+
 void FieldView::paintEvent(QPaintEvent *)
 {
     if (!m_userZoomed) {
@@ -212,6 +257,9 @@ void FieldView::paintEvent(QPaintEvent *)
             p.drawPath(robotShape(toWidget(r.position_m), rpx, -r.orientation_rad));
     }
 
+    if (m_showPlans)
+        paintPlans(p, s);
+
     // Targets and paths first, so robots sit on top.
     for (const auto &r : s.robots) {
         const QColor c = teamColor(r.robot.team);
@@ -233,7 +281,13 @@ void FieldView::paintEvent(QPaintEvent *)
                 const double a = *r.target->orientation_rad;
                 p.drawLine(t, t + QPointF(std::cos(a), -std::sin(a)) * 16.0);
             }
-            if (r.tracked && !r.arrived) {
+            if (r.goalBlocked) {
+                // Its goal is on a robot or in a forbidden area: it waits here.
+                p.setPen(QPen(QColor(255, 80, 80), 2));
+                p.setBrush(Qt::NoBrush);
+                p.drawEllipse(t, 9.0, 9.0);
+            }
+            if (r.tracked && !r.arrived && !(m_showPlans && r.plan)) {
                 p.setPen(QPen(QColor(255, 255, 255, 120), 1, Qt::DashLine));
                 p.drawLine(toWidget(r.tracked->position_m), t);
             }

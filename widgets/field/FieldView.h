@@ -10,6 +10,8 @@
 
 #include <optional>
 
+class QPainter;
+
 namespace ssl::widgets {
 
 // The field as the engine sees it, to scale: lines, robots (id, heading,
@@ -51,6 +53,11 @@ public:
     bool drawMode() const { return m_drawMode; }
     const std::vector<Eigen::Vector2d> &drawnPoints() const { return m_drawn; }
     void clearDrawnPoints();
+    // The motion planner's view: each robot's planned trajectory and
+    // sub-destination, and the obstacles the selected robot (else every
+    // planned one) was checked against.
+    void setShowPlans(bool on);
+    bool showPlans() const { return m_showPlans; }
 
     // Widget pixel ↔ field metres.
     QPointF toWidget(const Eigen::Vector2d &field) const;
@@ -84,6 +91,7 @@ private:
     std::optional<RobotId> robotAt(const QPointF &widget) const;
     bool ballAt(const QPointF &widget) const;
     void sendManualDrive();
+    void paintPlans(QPainter &p, const loop::WorldSnapshot &s);
     FieldGeometry field() const;
 
     loop::WorldSnapshotPtr m_snapshot;
@@ -103,6 +111,7 @@ private:
     QSet<int> m_keys;
     std::vector<Overlay> m_overlays;
     bool m_drawMode = false;
+    bool m_showPlans = true;
     std::vector<Eigen::Vector2d> m_drawn;
 };
 

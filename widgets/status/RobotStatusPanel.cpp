@@ -27,7 +27,7 @@ RobotStatusPanel::RobotStatusPanel(QWidget *parent)
     , m_table(new QTableWidget(0, ColumnCount, this))
 {
     m_table->setHorizontalHeaderLabels({tr("Robot"), tr("Seen"), tr("Position [m]"), tr("Speed [m/s]"), tr("Task"),
-                                        tr("Wheels cmd / meas [Hz]"), tr("Battery"), tr("Link loss"), tr("Failsafe"),
+                                        tr("Motion"), tr("Wheels cmd / meas [Hz]"), tr("Battery"), tr("Link loss"), tr("Failsafe"),
                                         tr("Hall"), tr("Kicker")});
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -91,6 +91,20 @@ void RobotStatusPanel::refresh()
         }
         const QString task = loop::taskName(r.task);
         set(Task, r.arrived ? tr("%1 (arrived)").arg(task) : task, false);
+        // The planner's state and time to target; a goal it cannot reach stands out.
+        if (r.plan) {
+            QString text = r.arrived ? tr("arrived")
+                                       : tr("%1, %2 s").arg(QLatin1String(loop::planStateName(r.plan->state)))
+                                             .arg(r.plan->timeToTarget_s, 0, 'f', 1);
+            if (r.goalBlocked)
+                text = tr("goal blocked, ") + text;
+            set(Motion, text, false,
+                r.goalBlocked || r.plan->state == motion::TrajectoryPlanner::State::Braking ? std::optional<QColor>(kWarn)
+                                                                                             : std::nullopt);
+        } else {
+            set(Motion, r.goalBlocked ? tr("goal blocked") : QStringLiteral("—"), !r.goalBlocked,
+                r.goalBlocked ? std::optional<QColor>(kWarn) : std::nullopt);
+        }
         if (r.telemetry) {
             const auto &rep = r.telemetry->report;
             QStringList wheels;

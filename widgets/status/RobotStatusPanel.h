@@ -19,7 +19,7 @@ class RobotStatusPanel : public QWidget
     Q_OBJECT
 public:
     static constexpr double kStale_s = 0.3;
-    enum Column { Robot, Seen, Position, Velocity, Task, Wheels, Battery, Link, Failsafe, Hall, Kicker, ColumnCount };
+    enum Column { Robot, Seen, Position, Velocity, Task, Motion, Wheels, Battery, Link, Failsafe, Hall, Kicker, ColumnCount };
 
     explicit RobotStatusPanel(QWidget *parent = nullptr);
     void setSnapshot(loop::WorldSnapshotPtr snapshot) { m_snapshot = std::move(snapshot); }

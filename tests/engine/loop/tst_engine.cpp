@@ -15,7 +15,6 @@ using namespace ssl::loop;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 sim::Scenario builtIn(const char *name)
 {
@@ -126,8 +125,8 @@ private Q_SLOTS:
         Engine engine;
         engine.useSimulation(session);
         engine.runFor(0.2);
-        engine.setIntent(GoToIntent{{Team::Blue, 0}, {{2.5, -0.5}, std::nullopt}});
-        engine.setIntent(GoToIntent{{Team::Blue, 1}, {{2.5, 0.5}, std::nullopt}});
+        engine.setIntent(GoToIntent{{Team::Blue, 0}, {{2.5, -0.8}, std::nullopt}});
+        engine.setIntent(GoToIntent{{Team::Blue, 1}, {{2.5, 0.8}, std::nullopt}});
         engine.runFor(1.0);
         const double speedBefore = session->truth().robots[0].velocity_mps.norm();
         QVERIFY(speedBefore > 1.0);
@@ -148,7 +147,7 @@ private Q_SLOTS:
         // Resume: the tasks continue from rest.
         engine.setIntent(ResumeIntent{});
         engine.runFor(3.0);
-        QVERIFY((session->truth().robots[0].position_m - Eigen::Vector2d(2.5, -0.5)).norm() < 0.02);
+        QVERIFY((session->truth().robots[0].position_m - Eigen::Vector2d(2.5, -0.8)).norm() < 0.02);
     }
 
     void aNewTargetWhileMovingDoesNotJerkToAStop()
@@ -158,7 +157,7 @@ private Q_SLOTS:
         engine.useSimulation(session);
         const RobotId a{Team::Blue, 0};
         engine.runFor(0.2);
-        engine.setIntent(GoToIntent{a, {{2.5, -0.5}, std::nullopt}});
+        engine.setIntent(GoToIntent{a, {{2.5, -0.8}, std::nullopt}});
         engine.runFor(1.0);
         const auto *before = engine.snapshot()->robot(a);
         const double speed = std::hypot(before->command->vx_mps, before->command->vy_mps);
@@ -166,8 +165,34 @@ private Q_SLOTS:
         engine.setIntent(GoToIntent{a, {{2.5, 1.0}, std::nullopt}});
         engine.runFor(1.0 / 60.0 + 0.001); // one frame
         const auto *after = engine.snapshot()->robot(a);
-        // The acceleration limit holds across the change of target: at most
-        // 3 m/s² × one 60 Hz frame = 0.05 m/s less.
+        // The limits hold across the change of target: the new plan starts
+        // from the robot's velocity and brakes at most 5 m/s² — over one 60 Hz
+        // frame and the planner's 0.05 s lookahead, 0.33 m/s less (go-to-point:
+        // 3 m/s² × one frame = 0.05 m/s, see the thesis-mode test).
+        const EngineConfig defaults;
+        const double allowed = defaults.trajectoryLimits.maxDeceleration_mps2 * (1.0 / 60.0 + defaults.planLookahead_s);
+        QVERIFY2(std::hypot(after->command->vx_mps, after->command->vy_mps) > speed - allowed - 0.01,
+                 qPrintable(QString::number(std::hypot(after->command->vx_mps, after->command->vy_mps))));
+    }
+
+    void aNewTargetWhileMovingDoesNotJerkToAStopThesis()
+    {
+        auto session = std::make_shared<sim::SimulationSession>(builtIn("thesis-testbed"));
+        EngineConfig config;
+        config.motionMode = MotionMode::Thesis;
+        Engine engine(config);
+        engine.useSimulation(session);
+        const RobotId a{Team::Blue, 0};
+        engine.runFor(0.2);
+        engine.setIntent(GoToIntent{a, {{2.5, -0.8}, std::nullopt}});
+        engine.runFor(1.0);
+        const auto *before = engine.snapshot()->robot(a);
+        const double speed = std::hypot(before->command->vx_mps, before->command->vy_mps);
+        QVERIFY(speed > 1.0);
+        engine.setIntent(GoToIntent{a, {{2.5, 1.0}, std::nullopt}});
+        engine.runFor(1.0 / 60.0 + 0.001); // one frame
+        const auto *after = engine.snapshot()->robot(a);
+        // Go-to-point's acceleration limit: at most 3 m/s² × one 60 Hz frame = 0.05 m/s less.
         QVERIFY2(std::hypot(after->command->vx_mps, after->command->vy_mps) > speed - 0.06,
                  qPrintable(QString::number(std::hypot(after->command->vx_mps, after->command->vy_mps))));
     }
@@ -252,7 +277,7 @@ private Q_SLOTS:
         engine.useSimulation(session);
         const RobotId a{Team::Blue, 0};
         engine.runFor(0.2);
-        engine.setIntent(GoToIntent{a, {{2.5, -0.5}, std::nullopt}});
+        engine.setIntent(GoToIntent{a, {{2.5, -0.8}, std::nullopt}});
         engine.runFor(0.8);
         const auto healthy = engine.snapshot()->robot(a);
         QVERIFY(healthy->telemetry && !healthy->telemetry->failsafe());
@@ -272,7 +297,7 @@ private Q_SLOTS:
         session->world().setRadioParams(radio);
         engine.runFor(3.0);
         QVERIFY(!engine.snapshot()->robot(a)->telemetry->failsafe());
-        QVERIFY((session->truth().robots[0].position_m - Eigen::Vector2d(2.5, -0.5)).norm() < 0.02);
+        QVERIFY((session->truth().robots[0].position_m - Eigen::Vector2d(2.5, -0.8)).norm() < 0.02);
     }
 
     void thesisWheelModeRobotsGetWheelSpeeds()

@@ -184,7 +184,7 @@ private Q_SLOTS:
         const auto &session = rig.session;
         // Running: heads for (2.5, 0) at full speed, through the ball's circle.
         engine.setIntent(GoToIntent{a, {{2.5, 0.0}, std::nullopt}});
-        engine.runFor(1.0);
+        engine.runFor(0.7); // the planner's robot is past 1.5 m/s by then, still well left of the circle
         const auto *r = truthOf(session->truth(), a);
         QVERIFY2(r->velocity_mps.norm() > 1.5, QByteArray::number(r->velocity_mps.norm())); // faster than STOP allows
         QVERIFY(r->position_m.x() < -kAim_m - 0.3);

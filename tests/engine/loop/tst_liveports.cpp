@@ -123,7 +123,11 @@ private Q_SLOTS:
         auto referee = loop::PortFactory::createReferee(QStringLiteral("127.0.0.1:%1").arg(refereePort), &error);
         QVERIFY2(referee, qPrintable(error));
 
-        loop::Engine engine;
+        // Go-to-point: the first command's direction is the goal's (the
+        // planner would stop short of the goal's defense area).
+        loop::EngineConfig config;
+        config.motionMode = loop::MotionMode::Thesis;
+        loop::Engine engine(config);
         loop::PortFactory::attach(engine, *source);
         engine.setSink(sink->sink);
         engine.setReferee(referee);

@@ -1,0 +1,211 @@
+#include "loop/PlannedDrive.h"
+
+#include "core/Angle.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace ssl::loop {
+
+namespace {
+constexpr int kSearchAngles = 16;
+
+double elapsedUs(std::chrono::steady_clock::time_point since)
+{
+    return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - since).count();
+}
+
+void describe(const motion::ObstacleSet &o, double t, PlanStatus &s)
+{
+    s.circles.clear();
+    s.rectangles.clear();
+    for (const auto &c : o.movingCircles())
+        s.circles.push_back({c.position_m + c.velocity_mps * t, c.radius_m});
+    for (const auto &c : o.trajectories())
+        s.circles.push_back({c.trajectory.position(t), c.radius_m});
+    for (const auto &c : o.circles())
+        s.circles.push_back({c.center_m, c.radius_m});
+    for (const auto &r : o.rectangles())
+        s.rectangles.push_back({r.min_m, r.max_m});
+}
+} // namespace
+
+motion::TrajectoryPlanner &PlannedDrive::plannerFor(RobotId robot)
+{
+    auto it = m_planners.find(robot);
+    if (it == m_planners.end()) {
+        const auto seed = m_config.seed + static_cast<std::uint32_t>(robot.team == Team::Yellow ? 16 : 0) +
+                          static_cast<std::uint32_t>(robot.id);
+        it = m_planners.emplace(robot, motion::TrajectoryPlanner(seed, m_config.planner)).first;
+    }
+    return it->second;
+}
+
+void PlannedDrive::reset(RobotId robot)
+{
+    m_latches.erase(robot);
+    auto it = m_planners.find(robot);
+    if (it != m_planners.end()) {
+        const auto seed = m_config.seed + static_cast<std::uint32_t>(robot.team == Team::Yellow ? 16 : 0) +
+                          static_cast<std::uint32_t>(robot.id);
+        it->second.reset(seed);
+    }
+}
+
+std::optional<Eigen::Vector2d> PlannedDrive::nearestFree(const motion::ObstacleSet &o, const Eigen::Vector2d &goal,
+                                                         const Eigen::Vector2d &from, double t, double radius)
+{
+    if (o.clearance(goal, t, radius) >= 0.0)
+        return goal;
+    // Found points keep a margin, so vision noise on the obstacle does not
+    // make them blocked again on the next frame.
+    // Rings around the goal, the first angle towards the robot: the nearest
+    // free ring, and on it the point closest to the robot.
+    const Eigen::Vector2d toRobot = from - goal;
+    const double a0 = toRobot.norm() > 1e-9 ? std::atan2(toRobot.y(), toRobot.x()) : 0.0;
+    for (double r = kSearchStep_m; r <= kMaxSearch_m + 1e-9; r += kSearchStep_m) {
+        std::optional<Eigen::Vector2d> best;
+        double bestDistance = 0.0;
+        for (int k = 0; k < kSearchAngles; ++k) {
+            const double a = a0 + 2.0 * kPi * k / kSearchAngles;
+            const Eigen::Vector2d p = goal + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+            if (o.clearance(p, t, radius) < kFreeMargin_m)
+                continue;
+            const double d = (p - from).norm();
+            if (!best || d < bestDistance) {
+                best = p;
+                bestDistance = d;
+            }
+        }
+        if (best)
+            return best;
+    }
+    return std::nullopt;
+}
+
+motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie) const
+{
+    const World &w = *in.world;
+    motion::ObstacleSet o;
+    motion::ObstacleSet::FieldOptions fo;
+    fo.ownDefenseArea = !goalie;
+    fo.ownGoalSign = w.ourGoalSign();
+    // The rules' 0.2 m from the defense areas holds in STOP (and free
+    // kicks); while running, touching them is the foul: a small margin.
+    fo.defenseAreaMargin_m = w.mode == GameMode::Stopped ? m_config.stopDefenseAreaMargin_m : m_config.defenseAreaMargin_m;
+    o.addField(w.field, fo);
+    // The prediction's uncertainty grows with the opponent's speed: one
+    // standing still stays where it is, one running may turn.
+    for (const auto &r : w.predicted.robots)
+        if (!w.isOurs(r.robot))
+            o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m,
+                               m_config.opponentUncertainty_mps * std::min(1.0, r.velocity_mps.norm() / kFullUncertaintySpeed_mps)});
+    if (in.keepOut) {
+        // The circle keeps robot centres keepOut->radius() from the ball; the
+        // planner adds its own radius and margin to every obstacle.
+        // A goal BallKeepOut::goal() put on the circle stays free (its tolerance band).
+        const double own = m_config.planner.robotRadius_m + m_config.planner.safetyMargin_m;
+        o.addCircle({in.keepOut->ball(), std::max(0.0, in.keepOut->radius() - own - kCircleTolerance_m)});
+    }
+    return o;
+}
+
+std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
+{
+    const World &w = *in.world;
+    std::vector<Result> results(in.goals.size());
+    // Priority: the goalie first, then by id (deterministic).
+    std::vector<size_t> order(in.goals.size());
+    for (size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    const auto isGoalie = [&](const Goal &g) { return in.goalieId && g.robot.id == *in.goalieId; };
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+        const Goal &ga = in.goals[a], &gb = in.goals[b];
+        if (isGoalie(ga) != isGoalie(gb))
+            return isGoalie(ga);
+        return ga.robot.id < gb.robot.id;
+    });
+
+    std::optional<motion::ObstacleSet> fieldPlayers, goalieSet;
+    std::vector<const Result *> planned;
+    const double radius = m_config.planner.robotRadius_m + m_config.planner.safetyMargin_m;
+    for (const size_t index : order) {
+        const auto start = std::chrono::steady_clock::now();
+        const Goal &g = in.goals[index];
+        Result &res = results[index];
+        res.robot = g.robot;
+        res.goal = g.target;
+        const tracking::TrackedRobot *me = w.predicted.robot(g.robot);
+        if (!me)
+            continue; // MotionStage does not ask for untracked robots
+
+        const bool goalie = isGoalie(g);
+        std::optional<motion::ObstacleSet> &base = goalie ? goalieSet : fieldPlayers;
+        if (!base)
+            base = baseObstacles(in, goalie);
+        motion::ObstacleSet o = *base;
+        if (g.avoidBall && w.predicted.ball)
+            o.addCircle({w.predicted.ball->position_m, m_config.ballAvoidRadius_m});
+        for (const auto &r : w.predicted.robots) {
+            if (!w.isOurs(r.robot) || r.robot == g.robot)
+                continue;
+            const auto earlier = std::find_if(planned.begin(), planned.end(),
+                                              [&](const Result *p) { return p->robot == r.robot; });
+            if (earlier != planned.end())
+                o.addTrajectory({(*earlier)->plan.trajectory, m_config.opponentRadius_m});
+            else
+                o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m, 0.0});
+        }
+
+        motion::TrajectoryPlanner::Request rq;
+        rq.position_m = me->position_m;
+        rq.velocity_mps = me->velocity_mps;
+        rq.orientation_rad = me->orientation_rad;
+        rq.angularVelocity_radps = me->angularVelocity_radps;
+        rq.goalOrientation_rad = g.target.orientation_rad;
+        rq.limits = g.limits;
+        rq.latency_s = in.lookahead_s;
+        Eigen::Vector2d goal = g.target.position_m;
+        if (in.keepOut)
+            goal = in.keepOut->goal(goal, me->position_m);
+        // Is the goal free now? (Where the others are now: a robot passing
+        // over the goal is the planner's business, one standing on it is not.)
+        // The free point found last frame for the same goal is kept while it
+        // stays free, so the robot does not wander round the obstacle.
+        bool blocked = false;
+        Latch &latch = m_latches[g.robot];
+        if (o.clearance(goal, 0.0, radius) < 0.0) {
+            blocked = true;
+            if (latch.free && (latch.goal - goal).norm() < kLatchSameGoal_m &&
+                o.clearance(*latch.free, 0.0, radius) >= -kFreeMargin_m)
+                goal = *latch.free;
+            else if (const auto free = nearestFree(o, goal, me->position_m, 0.0, radius))
+                latch = {goal, free}, goal = *free;
+            else
+                latch = {goal, std::nullopt}, goal = me->position_m; // nowhere near is free: stay (and brake) where it is
+        } else {
+            latch = {};
+        }
+        rq.goal_m = goal;
+        res.goal.position_m = goal;
+
+        res.plan = plannerFor(g.robot).plan(rq, o);
+        PlanStatus &s = res.status;
+        s.state = res.plan.state;
+        s.timeToTarget_s = res.plan.timeToTarget_s;
+        s.goalBlocked = blocked;
+        s.goal_m = goal;
+        s.subDestination_m = res.plan.subDestination_m;
+        const double end = std::min(res.plan.trajectory.totalTime(), PlanStatus::kSample_s * PlanStatus::kMaxSamples);
+        for (double t = 0.0; t < end; t += PlanStatus::kSample_s)
+            s.trajectory_m.push_back(res.plan.trajectory.position(t));
+        s.trajectory_m.push_back(res.plan.trajectory.position(end));
+        describe(o, 0.0, s);
+        planned.push_back(&res);
+        s.planTime_us = elapsedUs(start);
+    }
+    return results;
+}
+
+} // namespace ssl::loop

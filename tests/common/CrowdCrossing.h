@@ -1,0 +1,179 @@
+#pragma once
+// A crowd crossing in the simulator with the robots' firmware in the loop:
+// n of our robots (blue) start on a column left of the centre circle and
+// swap to the mirrored column on the right (top ↔ bottom), through n
+// opponents (yellow) wandering the centre at constant speed, bouncing off a
+// box and turning now and then (seeded). The opponents get their commands
+// straight through the simulator's radio; the station never commands them.
+// Shared by loop_tst_plannedmotion (short) and bench_motion (100 seeds).
+#include "core/Angle.h"
+#include "loop/Engine.h"
+#include "sim/ScenarioFile.h"
+#include "sim/SimulationSession.h"
+#include "sim/WorldSimulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace ssl::testing {
+
+struct CrowdResult
+{
+    int ourContacts = 0;           // contacts of one of ours with any robot
+    double minClearance_m = std::numeric_limits<double>::infinity(); // ours ↔ anyone, centre distance − 2 R
+    double allArrived_s = -1.0;    // when the last of ours first arrived (−1: not all did)
+    int arrived = 0;
+    double longestStuck_s = 0.0;   // longest time one of ours, not arrived, moved < 5 cm
+    double planTrackingP99_m = 0.0; // |planned position − true position| one lookahead later, p99 (planned mode)
+};
+
+inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode mode, double duration_s,
+                                    double opponentSpeed_mps = 0.8, double visionLatency_s = 0.0)
+{
+    sim::Scenario s;
+    s.name = QStringLiteral("crowd-crossing");
+    s.field = FieldGeometry::divisionB();
+    s.seed = seed;
+    s.vision.position_m = 0.002;
+    s.vision.orientation_rad = 0.5 * kPi / 180.0;
+    s.vision.latency_s = visionLatency_s;
+    s.radio.latency_s = visionLatency_s > 0.0 ? 0.004 : 0.0;
+    const double spacing = 3.0 / std::max(1, n - 1);
+    std::vector<Eigen::Vector2d> goals;
+    for (int i = 0; i < n; ++i) {
+        const double y = n == 1 ? 0.0 : -1.5 + spacing * i;
+        s.robots.push_back({RobotId{Team::Blue, i}, {-1.6, y}, 0.0});
+        goals.push_back({1.6, -y});
+    }
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> ux(-0.8, 0.8), uy(-1.6, 1.6), ua(-kPi, kPi);
+    std::vector<Eigen::Vector2d> heading(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        s.robots.push_back({RobotId{Team::Yellow, i}, {ux(rng), uy(rng)}, 0.0});
+        const double a = ua(rng);
+        heading[static_cast<size_t>(i)] = {std::cos(a), std::sin(a)};
+    }
+    auto session = std::make_shared<sim::SimulationSession>(s);
+    loop::EngineConfig config;
+    config.motionMode = mode;
+    loop::Engine engine(config);
+    engine.useSimulation(session);
+    engine.runFor(0.1);
+    for (int i = 0; i < n; ++i)
+        engine.setIntent(loop::GoToIntent{RobotId{Team::Blue, i}, {goals[static_cast<size_t>(i)], std::nullopt}});
+
+    CrowdResult out;
+    const double R = s.body.radius_m;
+    const double step = session->world().config().physicsStep_s;
+    constexpr double kFrame_s = 1.0 / 60.0;
+    std::set<std::pair<int, int>> touching;
+    std::map<int, std::pair<Eigen::Vector2d, double>> still; // ours: where and since when it moved < 5 cm
+    std::map<int, double> firstArrived;
+    std::vector<double> trackingErrors;
+    std::vector<std::pair<double, std::vector<Eigen::Vector2d>>> pendingPlans; // (due time, planned position per robot)
+    std::uint64_t lastCycle = 0;
+    const double start = session->time();
+    while (session->time() - start < duration_s) {
+        // The opponents: constant speed, bouncing off |x| < 1, |y| < 1.8, turning now and then.
+        const sim::WorldTruth truth = session->truth();
+        std::vector<RobotCommand> theirs;
+        for (const auto &r : truth.robots) {
+            if (r.robot.team != Team::Yellow)
+                continue;
+            Eigen::Vector2d &h = heading[static_cast<size_t>(r.robot.id)];
+            if ((r.position_m.x() > 1.0 && h.x() > 0) || (r.position_m.x() < -1.0 && h.x() < 0))
+                h.x() = -h.x();
+            if ((r.position_m.y() > 1.8 && h.y() > 0) || (r.position_m.y() < -1.8 && h.y() < 0))
+                h.y() = -h.y();
+            if (rng() % 180 == 0) {
+                const double a = ua(rng);
+                h = {std::cos(a), std::sin(a)};
+            }
+            const Eigen::Vector2d v = toRobotFrame(h * opponentSpeed_mps, r.orientation_rad);
+            RobotCommand c;
+            c.robot = r.robot;
+            c.vx_mps = v.x();
+            c.vy_mps = v.y();
+            theirs.push_back(c);
+        }
+        session->sendCommands(theirs);
+        const double frameEnd = session->time() + kFrame_s;
+        while (session->time() < frameEnd - 1e-9) {
+            engine.runFor(step);
+            const sim::WorldTruth t = session->truth();
+            for (size_t i = 0; i < t.robots.size(); ++i)
+                for (size_t j = i + 1; j < t.robots.size(); ++j) {
+                    const auto &a = t.robots[i], &b = t.robots[j];
+                    if (a.robot.team != Team::Blue && b.robot.team != Team::Blue)
+                        continue;
+                    const double gap = (a.position_m - b.position_m).norm() - 2.0 * R;
+                    out.minClearance_m = std::min(out.minClearance_m, gap);
+                    const auto key = std::make_pair(int(i), int(j));
+                    if (gap < 0.0) {
+                        if (touching.insert(key).second)
+                            ++out.ourContacts;
+                    } else {
+                        touching.erase(key);
+                    }
+                }
+        }
+        const auto snap = engine.snapshot();
+        const sim::WorldTruth t = session->truth();
+        if (!snap || snap->cycle == lastCycle)
+            continue;
+        lastCycle = snap->cycle;
+        // Plan tracking: where the plan put each robot one frame ahead vs where it was.
+        for (auto it = pendingPlans.begin(); it != pendingPlans.end();) {
+            if (it->first > t.time_s + 1e-9) {
+                ++it;
+                continue;
+            }
+            for (int i = 0; i < n; ++i)
+                for (const auto &r : t.robots)
+                    if (r.robot == RobotId{Team::Blue, i} && it->second[static_cast<size_t>(i)].allFinite())
+                        trackingErrors.push_back((r.position_m - it->second[static_cast<size_t>(i)]).norm());
+            it = pendingPlans.erase(it);
+        }
+        std::vector<Eigen::Vector2d> planned(static_cast<size_t>(n), Eigen::Vector2d::Constant(std::nan("")));
+        for (int i = 0; i < n; ++i) {
+            const auto *r = snap->robot(RobotId{Team::Blue, i});
+            if (!r)
+                continue;
+            if (r->arrived)
+                firstArrived.try_emplace(i, t.time_s - start);
+            // The plan starts at the predicted state (capture + horizon); its
+            // sample one 50 ms step later is compared with the truth then.
+            if (r->plan && r->plan->trajectory_m.size() > 1 && !r->arrived)
+                planned[static_cast<size_t>(i)] = r->plan->trajectory_m[1];
+        }
+        pendingPlans.push_back({snap->tracked.time_s + snap->predictionHorizon_s + loop::PlanStatus::kSample_s, planned});
+        for (const auto &r : t.robots) {
+            if (r.robot.team != Team::Blue)
+                continue;
+            const auto *st = snap->robot(r.robot);
+            auto &[where, since] = still.try_emplace(r.robot.id, r.position_m, t.time_s).first->second;
+            if ((r.position_m - where).norm() > 0.05 || (st && st->arrived)) {
+                where = r.position_m;
+                since = t.time_s;
+            }
+            if (!firstArrived.count(r.robot.id))
+                out.longestStuck_s = std::max(out.longestStuck_s, t.time_s - since);
+        }
+    }
+    out.arrived = static_cast<int>(firstArrived.size());
+    if (out.arrived == n)
+        for (const auto &[id, at] : firstArrived)
+            out.allArrived_s = std::max(out.allArrived_s, at);
+    if (!trackingErrors.empty()) {
+        std::sort(trackingErrors.begin(), trackingErrors.end());
+        out.planTrackingP99_m = trackingErrors[static_cast<size_t>(0.99 * double(trackingErrors.size() - 1))];
+    }
+    return out;
+}
+
+} // namespace ssl::testing

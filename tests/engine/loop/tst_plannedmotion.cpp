@@ -1,0 +1,283 @@
+// The engine drives with the motion planner (MotionMode::Planned): robots
+// reach their goals at the planner's limits, go round an opponent standing
+// on the straight path, stop next to a goal that lies on an opponent (goal
+// blocked) instead of circling it, keep out of the defense areas, and cross
+// through each other without contact. Virtual time, the simulator with the
+// robots' firmware in the loop.
+#include "loop/Engine.h"
+#include "sim/ScenarioFile.h"
+#include "../../common/CrowdCrossing.h"
+#include "sim/SimulationSession.h"
+#include "sim/WorldSimulator.h"
+
+#include <QtTest>
+
+#include <cstdio>
+
+Q_DECLARE_METATYPE(Eigen::Vector2d)
+
+using namespace ssl;
+using namespace ssl::loop;
+
+namespace {
+
+const RobotId kBlue0{Team::Blue, 0}, kBlue1{Team::Blue, 1};
+
+sim::Scenario testbed()
+{
+    const sim::ScenarioLoad load = sim::ScenarioFile::load(sim::ScenarioFile::builtInPath(QStringLiteral("thesis-testbed")));
+    if (!load.scenario)
+        qFatal("%s", qPrintable(load.error));
+    return *load.scenario;
+}
+
+const sim::RobotTruth *truthOf(const sim::WorldTruth &w, RobotId id)
+{
+    for (const auto &r : w.robots)
+        if (r.robot == id)
+            return &r;
+    return nullptr;
+}
+
+const RobotId kYellow0{Team::Yellow, 0};
+
+// One engine on its own simulation of `scenario`.
+struct Rig
+{
+    explicit Rig(const sim::Scenario &scenario, MotionMode mode = MotionMode::Planned)
+        : session(std::make_shared<sim::SimulationSession>(scenario))
+    {
+        EngineConfig config;
+        config.motionMode = mode;
+        engine = std::make_unique<Engine>(config);
+        engine->useSimulation(session);
+        engine->runFor(0.2);
+    }
+    sim::RobotTruth truth(RobotId id) const
+    {
+        const sim::WorldTruth w = session->truth();
+        for (const auto &r : w.robots)
+            if (r.robot == id)
+                return r;
+        return {};
+    }
+    std::shared_ptr<sim::SimulationSession> session;
+    std::unique_ptr<Engine> engine;
+};
+
+sim::Scenario withOpponent(const Eigen::Vector2d &opponent)
+{
+    sim::Scenario s = testbed();
+    s.robots = {{kBlue0, {-1.5, 0.0}, 0.0}, {kYellow0, opponent, kPi}};
+    return s;
+}
+
+} // namespace
+
+class TestPlannedMotion : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    // On an empty field the planner's robot arrives sooner than go-to-point's
+    // (thesis limits 2 m/s, 2 m/s² braking; the planner's 3 m/s, 4 up, 5
+    // down), without overshooting more than 12 mm — never sooner than the 1-D
+    // time-optimal bound at the planner's limits.
+    void fasterThanGoToPointOnTheSameMove_data()
+    {
+        QTest::addColumn<Eigen::Vector2d>("from");
+        QTest::addColumn<Eigen::Vector2d>("to");
+        QTest::addColumn<double>("maxRatio");
+        // Along the robot's x (its strongest axis): the planner's limits are
+        // what the robot can do; at least 25 % sooner.
+        QTest::newRow("straight, 3.5 m along x") << Eigen::Vector2d(-2.0, -0.5) << Eigen::Vector2d(1.5, -0.5) << 0.75;
+        QTest::newRow("straight, 1.1 m along x") << Eigen::Vector2d(-1.0, 0.5) << Eigen::Vector2d(-2.1, 0.5) << 0.75;
+        // Diagonal: the simulated robot accelerates sideways less than the
+        // planner assumes, so it falls behind the plan; still sooner.
+        QTest::newRow("diagonal, 3.7 m") << Eigen::Vector2d(-2.0, -0.5) << Eigen::Vector2d(1.5, 0.8) << 0.97;
+    }
+    void fasterThanGoToPointOnTheSameMove()
+    {
+        QFETCH(Eigen::Vector2d, from);
+        QFETCH(Eigen::Vector2d, to);
+        QFETCH(double, maxRatio);
+        double times[2] = {0, 0};
+        for (const MotionMode mode : {MotionMode::Planned, MotionMode::Thesis}) {
+            sim::Scenario s = testbed();
+            s.robots = {{kBlue0, from, 0.0}};
+            Rig rig(s, mode);
+            rig.engine->setIntent(GoToIntent{kBlue0, {to, std::nullopt}});
+            double overshoot = 0.0;
+            const Eigen::Vector2d dir = (to - from).normalized();
+            const double start = rig.session->time();
+            double arrivedAt = -1.0;
+            while (rig.session->time() - start < 6.0 && arrivedAt < 0.0) {
+                rig.engine->runFor(1.0 / 120.0);
+                overshoot = std::max(overshoot, (rig.truth(kBlue0).position_m - to).dot(dir));
+                if (rig.engine->snapshot()->robot(kBlue0)->arrived)
+                    arrivedAt = rig.session->time() - start;
+            }
+            QVERIFY2(arrivedAt > 0.0, qPrintable(motionModeName(mode)));
+            QVERIFY2(overshoot < 0.012, qPrintable(QStringLiteral("%1 overshoots %2 m").arg(motionModeName(mode)).arg(overshoot)));
+            QVERIFY((rig.truth(kBlue0).position_m - to).norm() < 0.01);
+            times[mode == MotionMode::Planned ? 0 : 1] = arrivedAt;
+        }
+        qInfo("planned %.2f s, go-to-point %.2f s (ratio %.2f)", times[0], times[1], times[0] / times[1]);
+        QVERIFY(times[0] < maxRatio * times[1]);
+        const double d = (to - from).norm(), v = 3.0;
+        const double bound = d > v * v / 8.0 + v * v / 10.0 ? v / 4.0 + v / 5.0 + (d - v * v / 8.0 - v * v / 10.0) / v
+                                                             : std::sqrt(2.0 * d * (1.0 / 4.0 + 1.0 / 5.0));
+        // A sanity check, not a tight one: the commands lead the plan by the
+        // lookahead, "arrived" counts 5 mm early and the simulated robot can
+        // briefly exceed 4 m/s², so it may beat the bound by a few frames.
+        QVERIFY2(times[0] > 0.9 * bound, qPrintable(QString::number(bound)));
+    }
+
+    // An opponent standing on the straight path: the robot goes round it
+    // (a detour, never touching it) and arrives.
+    void detoursAroundAnOpponentOnThePath()
+    {
+        Rig rig(withOpponent({0.0, 0.0}));
+        rig.engine->setIntent(GoToIntent{kBlue0, {{1.5, 0.0}, std::nullopt}});
+        double closest = 1e9;
+        bool sawDetour = false;
+        const double start = rig.session->time();
+        double arrivedAt = -1.0;
+        while (rig.session->time() - start < 6.0 && arrivedAt < 0.0) {
+            rig.engine->runFor(1.0 / 120.0);
+            closest = std::min(closest, (rig.truth(kBlue0).position_m - rig.truth(kYellow0).position_m).norm());
+            const auto *r = rig.engine->snapshot()->robot(kBlue0);
+            sawDetour = sawDetour || (r->plan && r->plan->state == PlanStatus::State::Detour);
+            if (r->arrived)
+                arrivedAt = rig.session->time() - start;
+        }
+        QVERIFY(sawDetour);
+        QVERIFY2(arrivedAt > 0.0 && arrivedAt < 3.0, qPrintable(QString::number(arrivedAt)));
+        QVERIFY2(closest > 2.0 * RobotSpec::kSslRadius_m + 0.01, qPrintable(QString::number(closest)));
+        QCOMPARE(rig.session->world().robotCollisions(), std::uint64_t(0));
+    }
+
+    // A goal on top of an opponent cannot be reached: the robot stops next to
+    // it (nearest free point), says "goal blocked", never counts as arrived
+    // and does not circle it — in both modes.
+    void goalOnAnOpponentIsBlockedNotCircled()
+    {
+        for (const MotionMode mode : {MotionMode::Planned, MotionMode::Thesis}) {
+            Rig rig(withOpponent({0.5, 0.3}), mode);
+            rig.engine->setIntent(GoToIntent{kBlue0, {{0.5, 0.3}, std::nullopt}});
+            rig.engine->runFor(4.0);
+            const Eigen::Vector2d settled = rig.truth(kBlue0).position_m;
+            double wander = 0.0; // circling would carry it round the opponent, metres away
+            for (int i = 0; i < 240; ++i) {
+                rig.engine->runFor(1.0 / 120.0);
+                wander = std::max(wander, (rig.truth(kBlue0).position_m - settled).norm());
+            }
+            const auto *r = rig.engine->snapshot()->robot(kBlue0);
+            const QString name = motionModeName(mode);
+            QVERIFY2(r->goalBlocked, qPrintable(name));
+            QVERIFY2(!r->arrived, qPrintable(name));
+            QVERIFY2(wander < 0.02, qPrintable(QStringLiteral("%1: %2 m from where it settled, 2 s later").arg(name).arg(wander)));
+            const double gap = (settled - Eigen::Vector2d(0.5, 0.3)).norm();
+            QVERIFY2(gap > 2.0 * RobotSpec::kSslRadius_m && gap < 0.35, qPrintable(QStringLiteral("%1: %2 m").arg(name).arg(gap)));
+            QCOMPARE(rig.session->world().robotCollisions(), std::uint64_t(0));
+        }
+    }
+
+    // A goal inside the opponents' defense area: the robot waits at its edge
+    // (with the margin) and never enters.
+    void defenseAreaIsRespected()
+    {
+        sim::Scenario s = testbed();
+        s.robots = {{kBlue1, {1.0, 0.0}, 0.0}};
+        Rig rig(s);
+        const FieldGeometry f = s.field;
+        const double areaX = f.halfLength() - f.defenseAreaDepth_m; // our goal at −x: theirs at +x
+        rig.engine->setIntent(GoToIntent{kBlue1, {{f.halfLength() - 0.1, 0.0}, std::nullopt}});
+        double deepest = -1e9;
+        for (int i = 0; i < 480; ++i) {
+            rig.engine->runFor(1.0 / 120.0);
+            deepest = std::max(deepest, rig.truth(kBlue1).position_m.x() + RobotSpec::kSslRadius_m - areaX);
+        }
+        QVERIFY2(deepest < 0.0, qPrintable(QStringLiteral("body %1 m into the area").arg(deepest)));
+        QVERIFY(deepest > -0.15); // it did get there: at the edge with the margin
+        QVERIFY(rig.engine->snapshot()->robot(kBlue1)->goalBlocked);
+    }
+
+    // Boxed in by a ring of opponents too tight to pass: the planner brakes
+    // and the robot stays inside without touching any of them.
+    void brakesWhenBoxedIn()
+    {
+        sim::Scenario s = testbed();
+        s.robots = {{kBlue0, {0.0, 0.0}, 0.0}};
+        for (int i = 0; i < 8; ++i) {
+            const double a = 2.0 * kPi * i / 8;
+            s.robots.push_back({RobotId{Team::Yellow, i}, {0.3 * std::cos(a), 0.3 * std::sin(a)}, 0.0});
+        }
+        Rig rig(s);
+        rig.engine->setIntent(GoToIntent{kBlue0, {{1.5, 0.2}, std::nullopt}});
+        bool braking = false;
+        for (int i = 0; i < 240; ++i) {
+            rig.engine->runFor(1.0 / 120.0);
+            const auto *r = rig.engine->snapshot()->robot(kBlue0);
+            braking = braking || (r->plan && r->plan->state == PlanStatus::State::Braking);
+        }
+        QVERIFY(braking);
+        QVERIFY(rig.truth(kBlue0).position_m.norm() < 0.05);
+        QCOMPARE(rig.session->world().robotCollisions(), std::uint64_t(0));
+    }
+
+    // Six of ours swap sides through six wandering opponents: no contact,
+    // everyone arrives, nobody stuck; the planner's states and cost reach
+    // the snapshot and the engine's summary.
+    void crowdCrossingWithoutContact()
+    {
+        const testing::CrowdResult planned = testing::runCrowdCrossing(6, 3, MotionMode::Planned, 12.0);
+        const testing::CrowdResult thesis = testing::runCrowdCrossing(6, 3, MotionMode::Thesis, 12.0);
+        qInfo("6 through 6, seed 3: planned %d contacts, all arrived at %.2f s, stuck %.2f s, closest %.3f m, plan "
+              "tracking p99 %.1f mm | go-to-point + guard %d contacts, all arrived at %.2f s, stuck %.2f s",
+              planned.ourContacts, planned.allArrived_s, planned.longestStuck_s, planned.minClearance_m,
+              planned.planTrackingP99_m * 1e3, thesis.ourContacts, thesis.allArrived_s, thesis.longestStuck_s);
+        QCOMPARE(planned.ourContacts, 0);
+        QVERIFY(planned.allArrived_s > 0.0);
+        QVERIFY(planned.longestStuck_s < 2.0);
+    }
+
+    void trace()
+    {
+        // SSL_TRACE=1|thesis [SSL_GX, SSL_GY, SSL_GA (deg), SSL_ACC, SSL_DEC, SSL_LOOK]: blue 1's
+        // move from (−1, 0.5) in the thesis test bed, one line per frame.
+        if (qEnvironmentVariableIsEmpty("SSL_TRACE"))
+            QSKIP("diagnostic trace: SSL_TRACE=1");
+        auto session = std::make_shared<sim::SimulationSession>(testbed());
+        EngineConfig config;
+        config.motionMode = qgetenv("SSL_TRACE") == "thesis" ? MotionMode::Thesis : MotionMode::Planned;
+        if (!qEnvironmentVariableIsEmpty("SSL_ACC"))
+            config.trajectoryLimits.maxAcceleration_mps2 = qEnvironmentVariable("SSL_ACC").toDouble();
+        if (!qEnvironmentVariableIsEmpty("SSL_DEC"))
+            config.trajectoryLimits.maxDeceleration_mps2 = qEnvironmentVariable("SSL_DEC").toDouble();
+        if (!qEnvironmentVariableIsEmpty("SSL_LOOK"))
+            config.planLookahead_s = qEnvironmentVariable("SSL_LOOK").toDouble();
+        const double gx = qEnvironmentVariableIsEmpty("SSL_GX") ? -2.1 : qEnvironmentVariable("SSL_GX").toDouble();
+        Engine engine(config);
+        engine.useSimulation(session);
+        engine.runFor(0.2);
+        const double gy = qEnvironmentVariableIsEmpty("SSL_GY") ? 0.5 : qEnvironmentVariable("SSL_GY").toDouble();
+        std::optional<double> ga;
+        if (!qEnvironmentVariableIsEmpty("SSL_GA"))
+            ga = qEnvironmentVariable("SSL_GA").toDouble() * kPi / 180.0;
+        engine.setIntent(GoToIntent{kBlue1, {{gx, gy}, ga}});
+        for (int i = 0; i < 240; ++i) {
+            engine.runFor(1.0 / 60.0);
+            const auto snap = engine.snapshot();
+            const auto *t = truthOf(session->truth(), kBlue1);
+            const auto *r = snap->robot(kBlue1);
+            std::printf("%.3f x %.3f y %.3f th %.2f vx %.3f | cmd %.3f w %.2f state %s ttt %.2f arrived %d\n", session->time(), t->position_m.x(),
+                        t->position_m.y(), t->orientation_rad * 180 / kPi,
+                        t->velocity_mps.x(), r && r->command ? r->command->vx_mps : 0.0, r && r->command ? r->command->omega_radps : 0.0,
+                        r && r->plan ? planStateName(r->plan->state) : "-", r && r->plan ? r->plan->timeToTarget_s : 0.0,
+                        r ? int(r->arrived) : 0);
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestPlannedMotion)
+#include "tst_plannedmotion.moc"
