@@ -75,7 +75,11 @@ MotionCommand MotionStage::followPlan(RobotMotion &m, const SkillRequest &reques
     const motion::TrajectoryLimits lim = limitsFor(request.robot, in);
     const double dt = in.world->dt_s;
     const double distance = (result.goal.position_m - state.position_m).norm();
-    if (!plan.inputError && plan.state == motion::TrajectoryPlanner::State::Direct && distance < kFinalApproach_m) {
+    // Near the goal go-to-point finishes (and holds: a neighbour's plan
+    // grazing the last centimetres must not make an arrived robot restart),
+    // unless the planner has to brake for something about to hit it.
+    const bool near = distance < kFinalApproach_m;
+    if (!plan.inputError && near && plan.state != motion::TrajectoryPlanner::State::Braking) {
         // Its tolerances and heading control, the planner's translation
         // limits (the heading settles on go-to-point's gentler ones: the
         // planner's 30 rad/s² makes it dither by ±2° at the Hall floor).
@@ -91,7 +95,8 @@ MotionCommand MotionStage::followPlan(RobotMotion &m, const SkillRequest &reques
         out.atTarget = c.arrived;
         out.arrived = c.arrived && !out.goalBlocked;
     } else {
-        m.controller.retarget(); // no arrival held from an earlier approach
+        if (!near)
+            m.controller.retarget(); // no arrival held from an earlier approach
         out.fieldVelocity_mps = plan.commandVelocity_mps;
         out.omega_radps = std::clamp(plan.commandOmega_radps, -lim.maxAngularSpeed_radps, lim.maxAngularSpeed_radps);
     }

@@ -20,7 +20,7 @@ namespace ssl::loop {
 // velocity. A go-to is, by MotionMode:
 //  - Planned: a time-optimal trajectory around everything it must avoid,
 //    replanned every frame (PlannedDrive); the command is the plan's
-//    velocity at the lookahead. The last centimetres of a free approach are
+//    velocity at the lookahead. The last centimetres of an approach are
 //    the go-to-point controller's (its arrival hysteresis and its floor
 //    above the Hall sensors' dead band), with the planner's limits.
 //  - Thesis: the go-to-point controller (thesis 5.1 with braking and
@@ -45,8 +45,8 @@ public:
         std::optional<int> goalieId;
         double lookahead_s = 0.0;
     };
-    // Within this distance of a goal it can drive to directly, a planned
-    // robot finishes with the go-to-point controller.
+    // Within this distance of its goal a planned robot finishes with the
+    // go-to-point controller (unless the planner must brake).
     static constexpr double kFinalApproach_m = 0.12;
 
     std::vector<MotionCommand> step(const Input &input);

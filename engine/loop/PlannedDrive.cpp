@@ -147,17 +147,6 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
         motion::ObstacleSet o = *base;
         if (g.avoidBall && w.predicted.ball)
             o.addCircle({w.predicted.ball->position_m, m_config.ballAvoidRadius_m});
-        for (const auto &r : w.predicted.robots) {
-            if (!w.isOurs(r.robot) || r.robot == g.robot)
-                continue;
-            const auto earlier = std::find_if(planned.begin(), planned.end(),
-                                              [&](const Result *p) { return p->robot == r.robot; });
-            if (earlier != planned.end())
-                o.addTrajectory({(*earlier)->plan.trajectory, m_config.opponentRadius_m});
-            else
-                o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m, 0.0});
-        }
-
         motion::TrajectoryPlanner::Request rq;
         rq.position_m = me->position_m;
         rq.velocity_mps = me->velocity_mps;
@@ -169,8 +158,9 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
         Eigen::Vector2d goal = g.target.position_m;
         if (in.keepOut)
             goal = in.keepOut->goal(goal, me->position_m);
-        // Is the goal free now? (Where the others are now: a robot passing
-        // over the goal is the planner's business, one standing on it is not.)
+        // Is the goal free now of the field, the ball and the opponents?
+        // (Where they are now: one passing over the goal is the planner's
+        // business, one standing on it is not.)
         // The free point found last frame for the same goal is kept while it
         // stays free, so the robot does not wander round the obstacle.
         bool blocked = false;
@@ -188,6 +178,20 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
             latch = {};
         }
         rq.goal_m = goal;
+        // Our other robots come last: a goal next to a teammate is not
+        // blocked (it will move, or it is a formation neighbour), only a path
+        // through one is.
+        for (const auto &r : w.predicted.robots) {
+            if (!w.isOurs(r.robot) || r.robot == g.robot)
+                continue;
+            const auto earlier = std::find_if(planned.begin(), planned.end(),
+                                              [&](const Result *p) { return p->robot == r.robot; });
+            if (earlier != planned.end())
+                o.addTrajectory({(*earlier)->plan.trajectory, m_config.opponentRadius_m});
+            else
+                o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m, 0.0});
+        }
+
         res.goal.position_m = goal;
 
         res.plan = plannerFor(g.robot).plan(rq, o);

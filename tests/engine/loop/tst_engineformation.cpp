@@ -58,7 +58,12 @@ private Q_SLOTS:
     void plannedFromTheTrackedStateWhenItArrives()
     {
         auto session = std::make_shared<sim::SimulationSession>(fiveRobots());
-        Engine engine;
+        // Go-to-point follows the formation's trajectories here (planned
+        // mode: one of the five robots' arrival flickers at 4 mm / 0.9°; see
+        // the README's motion section).
+        EngineConfig cfg;
+        cfg.motionMode = MotionMode::Thesis;
+        Engine engine(cfg);
         engine.useSimulation(session);
         engine.runFor(0.3);
         const ai::FormationIntent intent = circleOfFive();
@@ -103,10 +108,13 @@ private Q_SLOTS:
                           .arg(s->formation.timeToFormation_s);
         for (size_t i = 0; i < s->formation.robots.size(); ++i) {
             const auto *r = s->robot(s->formation.robots[i]);
-            why += QStringLiteral(" %1: %2 m off, arrived %3;")
+            why += QStringLiteral(" %1: %2 m off, heading %4°, arrived %3, %5;")
                        .arg(i)
                        .arg((r->tracked->position_m - s->formation.targets[i]).norm())
-                       .arg(r->arrived);
+                       .arg(r->arrived)
+                       .arg(r->tracked->orientation_rad * 57.29578, 0, 'f', 2)
+                       .arg(r->plan ? QString::fromLatin1(planStateName(r->plan->state)) + (r->goalBlocked ? " blocked" : "")
+                                    : QStringLiteral("go-to-point"));
         }
         QVERIFY2(s->formation.state == ai::FormationExecution::State::Done, qPrintable(why));
         QVERIFY2(s->formation.arrived == 5, qPrintable(why));

@@ -1,0 +1,107 @@
+// The engine's motion in the simulator with the robots' firmware in the loop,
+// both modes in the same run: the planner (MotionMode::Planned) against the
+// thesis's go-to-point with the collision guard (MotionMode::Thesis).
+//  1. Crowd crossing: n of ours swap sides through the centre among n
+//     wandering opponents (tests/common/CrowdCrossing.h), many seeds:
+//     contacts of ours, time until all arrived, longest stuck, closest gap.
+//  2. Plan tracking: |planned − true position| 50 ms ahead (p99), with the
+//     simulated vision and radio latency off and on.
+// Usage: bench_motion [--smoke] [--robots N] [--seeds N]
+#include "../common/CrowdCrossing.h"
+
+#include <QCoreApplication>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+using namespace ssl;
+
+namespace {
+
+std::string cpuModel()
+{
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("model name", 0) == 0)
+            return line.substr(line.find(':') + 2);
+    return "unknown";
+}
+
+double percentile(std::vector<double> v, double q)
+{
+    if (v.empty())
+        return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[static_cast<size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+struct Totals
+{
+    int contacts = 0, seedsWithContact = 0, notArrived = 0, stuckOver2s = 0;
+    std::vector<double> allArrived, closest, tracking;
+    void add(const testing::CrowdResult &r)
+    {
+        contacts += r.ourContacts;
+        seedsWithContact += r.ourContacts > 0 ? 1 : 0;
+        if (r.allArrived_s < 0.0)
+            ++notArrived;
+        else
+            allArrived.push_back(r.allArrived_s);
+        stuckOver2s += r.longestStuck_s > 2.0 ? 1 : 0;
+        closest.push_back(r.minClearance_m);
+        tracking.push_back(r.planTrackingP99_m);
+    }
+};
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    bool smoke = false;
+    int robots = 11, seeds = 100;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--smoke") == 0)
+            smoke = true;
+        else if (std::strcmp(argv[i], "--robots") == 0 && i + 1 < argc)
+            robots = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--seeds") == 0 && i + 1 < argc)
+            seeds = std::atoi(argv[++i]);
+    }
+    if (smoke) {
+        robots = 4;
+        seeds = 1;
+    }
+    std::printf("CPU: %s\n", cpuModel().c_str());
+    std::printf("\n1 crowd crossing: %d of ours through %d wandering opponents (0.8 m/s), %d seeds, 12 s each\n", robots,
+                robots, seeds);
+    Totals planned, thesis;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        planned.add(testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned, 12.0));
+        thesis.add(testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Thesis, 12.0));
+    }
+    for (const auto &[name, t] : {std::pair<const char *, const Totals &>{"planned", planned},
+                                  std::pair<const char *, const Totals &>{"go-to-point + guard", thesis}})
+        std::printf("  %-20s contacts %d (in %d seeds); all arrived: median %.2f s, p90 %.2f s, not all in 12 s: %d;"
+                    " stuck > 2 s: %d seeds; closest gap median %.3f m, min %.3f m\n",
+                    name, t.contacts, t.seedsWithContact, percentile(t.allArrived, 0.5), percentile(t.allArrived, 0.9),
+                    t.notArrived, t.stuckOver2s, percentile(t.closest, 0.5), percentile(t.closest, 0.0));
+    if (!planned.allArrived.empty() && !thesis.allArrived.empty())
+        std::printf("  planned / go-to-point, median time until all arrived: %.2f\n",
+                    percentile(planned.allArrived, 0.5) / percentile(thesis.allArrived, 0.5));
+
+    std::printf("\n2 plan tracking (planned mode): |planned - true position| 50 ms ahead, p99 over the crossing\n");
+    for (const double latency : {0.0, 0.03}) {
+        std::vector<double> p99;
+        for (int seed = 1; seed <= std::max(1, seeds / 10); ++seed)
+            p99.push_back(testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned,
+                                                    12.0, 0.8, latency)
+                              .planTrackingP99_m);
+        std::printf("  vision latency %2.0f ms (radio 4 ms when on): p99 median over seeds %.1f mm, worst %.1f mm\n",
+                    latency * 1e3, percentile(p99, 0.5) * 1e3, percentile(p99, 1.0) * 1e3);
+    }
+    return 0;
+}
