@@ -24,13 +24,19 @@ struct Parser
     QCommandLineOption team{"team", "The team the station plays: blue or yellow (default: the last one).", "TEAM"};
     QCommandLineOption referee{"referee", "Follow the game controller (default group 224.5.23.1:10003)."};
     QCommandLineOption refereeAt{"referee-at", "Follow the game controller on this ADDR:PORT[@IFACE].", "ADDR:PORT"};
+    QCommandLineOption layout{"layout",
+                              "Window layout: match, vision, controller, formations, replay (default: the last one).",
+                              "NAME"};
+    QCommandLineOption highContrast{"high-contrast", "High-contrast colours for a bright hall."};
+    QCommandLineOption normalContrast{"normal-contrast", "The normal colours."};
 
     Parser()
     {
         p.setApplicationDescription(QStringLiteral("Opens the station's window on the given ports."));
         p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
         p.addHelpOption();
-        for (const QCommandLineOption *o : {&scenario, &source, &calib, &sink, &team, &referee, &refereeAt})
+        for (const QCommandLineOption *o : {&scenario, &source, &calib, &sink, &team, &referee, &refereeAt, &layout,
+                                          &highContrast, &normalContrast})
             p.addOption(*o);
     }
 };
@@ -99,6 +105,14 @@ std::optional<GuiOptions> GuiOptions::parse(const QStringList &args, QString *er
     }
     o.referee = p.p.isSet(p.referee) || p.p.isSet(p.refereeAt);
     o.refereeEndpoint = p.p.value(p.refereeAt);
+    o.layout = p.p.value(p.layout);
+    static const QStringList layouts{"match", "vision", "controller", "formations", "replay"};
+    if (p.p.isSet(p.layout) && !layouts.contains(o.layout))
+        return fail(QStringLiteral("--layout must be one of %1, not \"%2\"").arg(layouts.join(QStringLiteral(", ")), o.layout));
+    if (p.p.isSet(p.highContrast) && p.p.isSet(p.normalContrast))
+        return fail(QStringLiteral("--high-contrast and --normal-contrast exclude each other"));
+    if (p.p.isSet(p.highContrast) || p.p.isSet(p.normalContrast))
+        o.highContrast = p.p.isSet(p.highContrast);
     for (const auto &[name, value] : {std::pair{QStringLiteral("--scenario"), o.scenario},
                                       std::pair{QStringLiteral("--source"), o.source},
                                       std::pair{QStringLiteral("--calib"), o.calibration},
@@ -129,7 +143,10 @@ QString GuiOptions::help()
                                 "\nExamples:\n"
                                 "  ssl-station gui --scenario thesis-testbed\n"
                                 "  ssl-station gui --source ssl-vision --sink radio:/dev/ttyUSB0@115200 --referee\n"
-                                "  ssl-station gui --source log:match.log.gz\n");
+                                "  ssl-station gui --source log:match.log.gz --layout replay\n"
+                                "\nWhat the options do not set comes from the last session (window, layouts,\n"
+                                "source, sink, team, files in use); a remembered file that cannot be read is\n"
+                                "reported and skipped.\n");
 }
 
 } // namespace ssl::app

@@ -24,6 +24,8 @@ struct GuiOptions
     std::optional<Team> team; // the team the station plays; unset: the last one
     bool referee = false;  // follow the game controller
     QString refereeEndpoint; // ADDR:PORT; empty: the league's 224.5.23.1:10003
+    QString layout;        // match | vision | controller | formations | replay; empty: the last one
+    std::optional<bool> highContrast; // --high-contrast / --normal-contrast; unset: the last one
 
     // args: the whole command line ("ssl-station", "gui", options…), Qt's own
     // window options (-platform …) already removed by QApplication or not.

@@ -4,6 +4,7 @@
 
 #include "EngineController.h"
 #include "GuiOptions.h"
+#include "WindowLayouts.h"
 #include "widgets/controller/ControllerDesignPanel.h"
 #include "widgets/field/FieldView.h"
 #include "widgets/formation/FormationPickerPanel.h"
@@ -26,6 +27,8 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -33,12 +36,51 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ssl::app {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+constexpr QSize kPreferredSize(1500, 950);
+// Title bar and frame a window manager adds around the client area.
+constexpr int kFrameAllowance_px = 40;
+// The field view never gets narrower / lower than this share of the screen,
+// whatever docks are open.
+constexpr double kFieldMinShare = 1.0 / 3.0;
+
+// A panel in a dock scrolls when the dock is smaller than the panel's
+// minimum size: the dock's own minimum stays small, so no panel makes the
+// window taller or wider than the screen, and no control is squeezed.
+QScrollArea *scrolling(QWidget *panel)
+{
+    auto *area = new QScrollArea;
+    area->setWidget(panel);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    return area;
+}
+} // namespace
+
+void MainWindow::fitToScreen()
+{
+    const QScreen *screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen();
+    if (!screen)
+        return;
+    const QRect available = screen->availableGeometry();
+    m_fieldView->setMinimumSize(std::max(320, static_cast<int>(kFieldMinShare * available.width())),
+                                std::max(240, static_cast<int>(kFieldMinShare * available.height())));
+    QSize size = isVisible() || testAttribute(Qt::WA_Resized) ? this->size() : kPreferredSize;
+    size = size.boundedTo(QSize(available.width(), available.height() - kFrameAllowance_px));
+    if (size != this->size())
+        resize(size);
+    QRect frame = frameGeometry();
+    if (!available.contains(frame)) {
+        frame.moveTopLeft(QPoint(std::clamp(frame.left(), available.left(), std::max(available.left(), available.right() - frame.width())),
+                                 std::clamp(frame.top(), available.top(), std::max(available.top(), available.bottom() - frame.height()))));
+        move(frame.topLeft());
+    }
 }
 
 MainWindow::MainWindow(QWidget *parent)
@@ -59,9 +101,8 @@ MainWindow::MainWindow(QWidget *parent)
 
     auto *design = new QDockWidget(tr("Controller design (wheel speed loop)"), this);
     design->setObjectName(QStringLiteral("controllerDesignDock"));
-    design->setWidget(m_controllerDesign);
+    design->setWidget(scrolling(m_controllerDesign));
     addDockWidget(Qt::RightDockWidgetArea, design);
-    design->hide(); // View menu; the field is what a match needs first
 
     connect(m_engine, &EngineController::snapshotUpdated, this, &MainWindow::onSnapshot);
     connect(m_engine, &EngineController::message, this, [this](const QString &m) { statusBar()->showMessage(m, 5000); });
@@ -86,14 +127,16 @@ MainWindow::MainWindow(QWidget *parent)
     buildCameraDock();
     buildFormationDock();
     buildLogDock();
+    m_layouts = new WindowLayouts(this, {status, m_cameraDock, design, m_formationDock, m_logDock});
     buildToolbar();
     buildMenus();
     buildStatusBar();
 
-    resize(1500, 950);
+    fitToScreen();
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    fitToScreen(); // a geometry remembered from a larger screen is brought back onto this one
+    m_layouts->apply(WindowLayouts::taskOf(settings.value(QStringLiteral("layouts/current")).toString()));
 
     const QString last = settings.value(QStringLiteral("scenario/last")).toString();
     if (last.isEmpty() || !openScenario(last))
@@ -309,9 +352,8 @@ void MainWindow::buildCameraDock()
     layout->addWidget(m_cameraTuning, 1);
     m_cameraDock = new QDockWidget(tr("Camera and colour thresholds"), this);
     m_cameraDock->setObjectName(QStringLiteral("cameraDock"));
-    m_cameraDock->setWidget(box);
+    m_cameraDock->setWidget(scrolling(box));
     addDockWidget(Qt::RightDockWidgetArea, m_cameraDock);
-    m_cameraDock->hide();
     connect(m_cameraTuning, &widgets::CameraTuningPanel::thresholdsChanged, m_engine, &EngineController::setThresholds);
     // A calibration fitted in the panel is for the camera it shows.
     connect(m_cameraTuning, &widgets::CameraTuningPanel::calibrationChanged, this,
@@ -375,6 +417,8 @@ QStringList MainWindow::apply(const GuiOptions &o)
             problems << tr("referee: %1").arg(why);
         }
     }
+    if (!o.layout.isEmpty())
+        m_layouts->apply(WindowLayouts::taskOf(o.layout));
     if (!problems.isEmpty())
         statusBar()->showMessage(problems.join(QStringLiteral("; ")), 15000);
     return problems;
@@ -388,15 +432,17 @@ void MainWindow::buildLogDock()
     m_logPlayer->setAutoAdvance(false);
     m_logDock = new QDockWidget(tr("Log player"), this);
     m_logDock->setObjectName(QStringLiteral("logPlayerDock"));
-    m_logDock->setWidget(m_logPlayer);
+    m_logDock->setWidget(scrolling(m_logPlayer));
     addDockWidget(Qt::BottomDockWidgetArea, m_logDock);
-    m_logDock->hide();
     connect(m_engine, &EngineController::logPlayerChanged, this, [this] {
         const std::shared_ptr<net::LogPlayer> player = m_engine->logPlayer();
         m_logPlayer->setPlayer(player);
-        if (player)
-            m_logDock->show(); // a log was opened: its transport is what the operator needs
-        else
+        // A log was opened: its transport is what the operator needs.
+        if (player && m_layouts->current() != WindowLayouts::Task::LogReplay)
+            m_layouts->apply(WindowLayouts::Task::LogReplay);
+        else if (!player && m_layouts->current() == WindowLayouts::Task::LogReplay)
+            m_layouts->apply(WindowLayouts::Task::Match);
+        else if (!player)
             m_logDock->hide();
     });
 }
@@ -406,9 +452,8 @@ void MainWindow::buildFormationDock()
     m_formationPicker = new widgets::FormationPickerPanel;
     m_formationDock = new QDockWidget(tr("Formation"), this);
     m_formationDock->setObjectName(QStringLiteral("formationDock"));
-    m_formationDock->setWidget(m_formationPicker);
-    addDockWidget(Qt::LeftDockWidgetArea, m_formationDock);
-    m_formationDock->hide();
+    m_formationDock->setWidget(scrolling(m_formationPicker));
+    addDockWidget(Qt::RightDockWidgetArea, m_formationDock);
     // The robots' positions go to the picker when it is opened and every two
     // seconds while open (each update re-solves every method: tens of ms).
     auto feed = [this] {
@@ -556,6 +601,7 @@ void MainWindow::buildToolbar()
     bar->addWidget(m_teamBox);
     m_refereeAction = bar->addAction(tr("Referee"));
     m_refereeAction->setCheckable(true);
+    m_refereeAction->setShortcut(QKeySequence(tr("Ctrl+G")));
     m_refereeAction->setToolTip(tr("Follow the game controller (HALT, STOP, restarts) on the referee multicast "
                                    "group (default 224.5.23.1:10003; settings key referee/endpoint)"));
     connect(m_refereeAction, &QAction::toggled, this, [this](bool on) {
@@ -567,8 +613,9 @@ void MainWindow::buildToolbar()
             m_refereeAction->setChecked(m_engine->refereeAttached());
         }
     });
-    bar->addSeparator();
 
+    bar = addToolBar(tr("Simulator"));
+    bar->setObjectName(QStringLiteral("simulatorToolbar"));
     m_pauseAction = bar->addAction(tr("Pause"));
     m_pauseAction->setCheckable(true);
     m_pauseAction->setShortcut(QKeySequence(tr("Ctrl+P")));
@@ -586,7 +633,19 @@ void MainWindow::buildToolbar()
     m_speedBox->setSuffix(QStringLiteral(" ×"));
     connect(m_speedBox, qOverload<double>(&QDoubleSpinBox::valueChanged), m_engine, &EngineController::setSimSpeed);
     bar->addWidget(m_speedBox);
-    bar->addAction(tr("Reset"), m_engine, &EngineController::resetSim);
+    auto *reset = bar->addAction(tr("Reset"), m_engine, &EngineController::resetSim);
+    reset->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
+    reset->setToolTip(tr("Put the simulator back to the scenario's start (Ctrl+Shift+R)"));
+    m_pauseAction->setToolTip(tr("Pause the simulator (Ctrl+P)"));
+    step->setToolTip(tr("One simulator step, paused (Ctrl+.)"));
+
+    // The layouts sit in the menu bar's row, which is empty but for three
+    // menus: no extra toolbar row on a 768-pixel screen.
+    m_layoutBar = new QToolBar(tr("Layouts"), this);
+    m_layoutBar->setObjectName(QStringLiteral("layoutToolbar"));
+    for (int i = 0; i < WindowLayouts::kTaskCount; ++i)
+        m_layoutBar->addAction(m_layouts->action(static_cast<WindowLayouts::Task>(i)));
+    menuBar()->setCornerWidget(m_layoutBar, Qt::TopRightCorner);
 }
 
 void MainWindow::buildMenus()
@@ -618,6 +677,13 @@ void MainWindow::buildMenus()
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
+    QMenu *layouts = view->addMenu(tr("&Layout"));
+    for (int i = 0; i < WindowLayouts::kTaskCount; ++i)
+        layouts->addAction(m_layouts->action(static_cast<WindowLayouts::Task>(i)));
+    layouts->addSeparator();
+    layouts->addAction(m_layouts->resetAction());
+    addAction(m_layouts->resetAction());
+    view->addSeparator();
     for (QDockWidget *dock : findChildren<QDockWidget *>())
         view->addAction(dock->toggleViewAction());
     view->addAction(tr("Fit field"), m_fieldView, &widgets::FieldView::fitField, QKeySequence(tr("Ctrl+0")));
@@ -754,7 +820,7 @@ void MainWindow::closeEvent(QCloseEvent *event)
 {
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("window/state"), saveState());
+    m_layouts->save();
     event->accept();
 }
 

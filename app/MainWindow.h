@@ -10,6 +10,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QAction;
 class QDockWidget;
+class QToolBar;
 
 namespace ssl::widgets {
 class CameraTuningPanel;
@@ -24,6 +25,7 @@ namespace ssl::app {
 
 class EngineController;
 struct GuiOptions;
+class WindowLayouts;
 
 // The station's window: the field view in the middle, panels in docks, the
 // match controls in a toolbar (HALT on the space bar), and the loop's health
@@ -67,6 +69,7 @@ public:
     // none, simulator, grsim[:A:P], radio:PORT[@BAUD]; false (message) keeps the sink.
     bool selectSink(const QString &spec, QString *error = nullptr);
     EngineController *engine() const { return m_engine; }
+    WindowLayouts *layouts() const { return m_layouts; }
 
     // Loads a scenario file and restarts the loop on it; false (and a
     // message) if the file is bad, keeping the running one.
@@ -77,6 +80,9 @@ protected:
     void closeEvent(QCloseEvent *event) override;
 
 private:
+    // Keeps the window inside the screen's available area (and the field
+    // view's minimum at its share of the screen).
+    void fitToScreen();
     void buildMenus();
     void buildToolbar();
     void buildStatusBar();
@@ -89,6 +95,8 @@ private:
     void restart(const sim::Scenario &scenario);
 
     EngineController *m_engine;
+    WindowLayouts *m_layouts = nullptr;
+    QToolBar *m_layoutBar = nullptr;
     widgets::FieldView *m_fieldView;
     widgets::RobotStatusPanel *m_robotStatus;
     widgets::ControllerDesignPanel *m_controllerDesign;

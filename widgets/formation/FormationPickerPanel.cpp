@@ -66,6 +66,7 @@ FormationPickerPanel::FormationPickerPanel(QWidget *parent) : QWidget(parent)
     m_maxAcceleration->setSuffix(QStringLiteral(" m/s²"));
     m_maxAcceleration->setValue(m_limits.maxAcceleration);
     auto *form = new QFormLayout(shapeBox);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows); // a narrow dock: fields under their labels
     form->addRow(tr("Shape"), m_shape);
     auto *templateRow = new QHBoxLayout;
     templateRow->addWidget(m_templateLabel, 1);
@@ -93,11 +94,18 @@ FormationPickerPanel::FormationPickerPanel(QWidget *parent) : QWidget(parent)
     m_cancel = new QPushButton(tr("Cancel"));
     m_status = new QLabel;
     m_status->setWordWrap(true);
-    auto *actions = new QHBoxLayout;
-    actions->addWidget(new QLabel(tr("Method")));
-    actions->addWidget(m_chosen, 1);
-    actions->addWidget(m_execute);
-    actions->addWidget(m_cancel);
+    // Method, then its buttons, on two rows: the panel fits a dock beside a
+    // field that keeps half the window.
+    auto *actions = new QVBoxLayout;
+    auto *method = new QHBoxLayout;
+    method->addWidget(new QLabel(tr("Method")));
+    method->addWidget(m_chosen, 1);
+    auto *buttons = new QHBoxLayout;
+    buttons->addStretch(1);
+    buttons->addWidget(m_execute);
+    buttons->addWidget(m_cancel);
+    actions->addLayout(method);
+    actions->addLayout(buttons);
 
     auto *left = new QVBoxLayout;
     left->addWidget(robotsBox, 1);

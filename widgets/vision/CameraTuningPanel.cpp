@@ -17,10 +17,13 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QStyle>
 #include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ssl::widgets {
@@ -31,6 +34,7 @@ namespace {
 const char *const kChannelNames[3] = {"Y", "Cr", "Cb"};
 constexpr int kFieldModelSamples = 24; // per line segment (distortion bends them)
 constexpr std::size_t kMaxUndo = 100;
+constexpr int kSideWidth_px = 340; // the controls column, unless its widest row needs more
 } // namespace
 
 CameraTuningPanel::CameraTuningPanel(QWidget *parent) : QWidget(parent)
@@ -128,7 +132,6 @@ void CameraTuningPanel::buildUi()
     m_calibLabel = new QLabel(tr("click field points on the image, then Fit"), this);
     m_calibLabel->setWordWrap(true);
     auto *calibRow = new QHBoxLayout;
-    calibRow->addWidget(m_fieldPoint, 1);
     calibRow->addWidget(fit);
     calibRow->addWidget(clear);
 
@@ -152,10 +155,13 @@ void CameraTuningPanel::buildUi()
         if (!folder.isEmpty())
             calibrateLens(folder);
     });
+    // The board and square size on a row of their own, under the button: one
+    // row of all three is wider than the side column and squeezed the sliders.
     auto *lensRow = new QHBoxLayout;
-    lensRow->addWidget(lens, 1);
+    lensRow->addWidget(new QLabel(tr("Board"), this));
     lensRow->addWidget(m_boardEdit);
-    lensRow->addWidget(m_squareSpin);
+    lensRow->addWidget(new QLabel(tr("Square"), this));
+    lensRow->addWidget(m_squareSpin, 1);
 
     m_cameraLabel = new QLabel(tr("no camera"), this);
     m_cameraLabel->setWordWrap(true);
@@ -173,7 +179,9 @@ void CameraTuningPanel::buildUi()
     side->addLayout(buttons);
     side->addSpacing(8);
     side->addWidget(m_calibBox);
+    side->addWidget(m_fieldPoint);
     side->addLayout(calibRow);
+    side->addWidget(lens);
     side->addLayout(lensRow);
     side->addWidget(m_calibLabel);
     side->addSpacing(8);
@@ -181,13 +189,23 @@ void CameraTuningPanel::buildUi()
     side->addWidget(m_cameraLabel);
     side->addStretch(1);
     side->addWidget(m_statusLabel);
-    auto *sideWidget = new QWidget(this);
+    auto *sideWidget = new QWidget;
     sideWidget->setLayout(side);
-    sideWidget->setFixedWidth(340);
+    // The side column scrolls instead of squeezing its controls when the dock
+    // is shorter than the column (a 768-pixel screen); never narrower than
+    // its widest row, so a slider never overlaps its spin box.
+    auto *sideScroll = new QScrollArea(this);
+    sideScroll->setObjectName(QStringLiteral("cameraControls"));
+    sideScroll->setWidget(sideWidget);
+    sideScroll->setWidgetResizable(true);
+    sideScroll->setFrameShape(QFrame::NoFrame);
+    sideScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    const int scrollBar = sideScroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent);
+    sideScroll->setFixedWidth(std::max(kSideWidth_px, sideWidget->minimumSizeHint().width() + scrollBar + 2));
 
     auto *layout = new QHBoxLayout(this);
     layout->addWidget(m_view, 1);
-    layout->addWidget(sideWidget);
+    layout->addWidget(sideScroll);
 }
 
 int CameraTuningPanel::selectedClass() const

@@ -59,6 +59,8 @@ public:
     bool loadThresholds(const QString &path);
     bool saveThresholds(const QString &path);
     void revert(); // back to the last loaded/saved thresholds
+    // The file the thresholds were last loaded from or saved to (empty: the default resource).
+    QString thresholdsPath() const { return m_path; }
     QString statusText() const;
 
     // Calibration mode: clicks assign the selected field point's pixel.
