@@ -335,6 +335,19 @@ void EngineController::setThresholds(const vision::ColorThresholds &thresholds)
     });
 }
 
+void EngineController::setVisionConfig(const vision::VisionConfig &config)
+{
+    auto vision = m_vision;
+    if (vision) {
+        post([vision, config](loop::Engine &) { vision->runner().setConfig(config); });
+        return;
+    }
+    post([config](loop::Engine &e) {
+        if (auto *v = dynamic_cast<vision::VisionDetectionSource *>(e.source()))
+            v->setConfig(config);
+    });
+}
+
 void EngineController::setOurTeam(Team team)
 {
     m_ourTeam = team;

@@ -8,6 +8,7 @@
 #include "sim/SimulationSession.h"
 #include "vision/CameraCalibration.h"
 #include "vision/ColorThresholds.h"
+#include "vision/VisionConfig.h"
 #include "vision/VisionSnapshot.h"
 
 #include <QObject>
@@ -74,6 +75,9 @@ public:
     std::optional<vision::VisionSnapshot> visionSnapshot(int cameraId, double scale) const;
     std::vector<int> cameraIds() const;
     void setThresholds(const vision::ColorThresholds &thresholds);
+    // The vision pipeline's configuration (patterns, geometry checks) for
+    // the camera paths (simulated cameras or camera:), from the next frame.
+    void setVisionConfig(const vision::VisionConfig &config);
     // A camera's new calibration (the camera panel's fit) for its pipeline,
     // queued onto the engine thread and used from the camera's next frame;
     // an unknown camera or a source without vision is reported by message().

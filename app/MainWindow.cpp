@@ -12,6 +12,10 @@
 #include "net/LogPlayer.h"
 #include "widgets/vision/CameraTuningPanel.h"
 #include "sim/ScenarioFile.h"
+#include "lti/WheelMotorConfigFile.h"
+#include "vision/CalibrationFile.h"
+#include "vision/ThresholdsFile.h"
+#include "vision/VisionConfigFile.h"
 #include "widgets/status/RobotStatusPanel.h"
 
 #include <QAction>
@@ -24,6 +28,7 @@
 #include <QSignalBlocker>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -44,6 +49,7 @@ namespace ssl::app {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr QSize kPreferredSize(1500, 950);
+constexpr int kRecentFiles = 10;
 // Title bar and frame a window manager adds around the client area.
 constexpr int kFrameAllowance_px = 40;
 // The field view never gets narrower / lower than this share of the screen,
@@ -83,7 +89,7 @@ void MainWindow::fitToScreen()
     }
 }
 
-MainWindow::MainWindow(QWidget *parent)
+MainWindow::MainWindow(QWidget *parent, const GuiOptions *options)
     : QMainWindow(parent)
     , m_engine(new EngineController(this))
     , m_fieldView(new widgets::FieldView)
@@ -133,14 +139,208 @@ MainWindow::MainWindow(QWidget *parent)
     buildStatusBar();
 
     fitToScreen();
+    restoreSession(options);
+    if (options)
+        m_startupProblems << apply(*options);
+    if (!m_startupProblems.isEmpty())
+        statusBar()->showMessage(m_startupProblems.join(QStringLiteral("; ")), 15000);
+}
+
+void MainWindow::restoreSession(const GuiOptions *o)
+{
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     fitToScreen(); // a geometry remembered from a larger screen is brought back onto this one
     m_layouts->apply(WindowLayouts::taskOf(settings.value(QStringLiteral("layouts/current")).toString()));
 
+    auto problem = [this](const QString &what, const QString &why) {
+        m_startupProblems << tr("remembered %1 skipped: %2").arg(what, why);
+    };
+    QString why;
     const QString last = settings.value(QStringLiteral("scenario/last")).toString();
-    if (last.isEmpty() || !openScenario(last))
+    bool started = false;
+    if (!last.isEmpty() && !(o && !o->scenario.isEmpty())) {
+        started = openScenario(last, &why);
+        if (!started)
+            problem(tr("scenario"), why);
+    }
+    if (!started)
         startDemo();
+    if (!(o && o->team))
+        if (const auto team = parseTeam(settings.value(QStringLiteral("session/team")).toString()))
+            setOurTeam(*team);
+    const QString source = settings.value(QStringLiteral("session/source")).toString();
+    if (!(o && !o->source.isEmpty()) && !source.isEmpty() && source != QLatin1String("sim")) {
+        if (source == QLatin1String("sim-frames"))
+            selectSource(SourceKind::SimCameras);
+        else if (!startLiveSource(source, settings.value(QStringLiteral("session/calibration")).toString(), &why))
+            problem(tr("source %1").arg(source), why);
+    }
+    const QString sink = settings.value(QStringLiteral("session/sink")).toString();
+    if (!(o && !o->sink.isEmpty()) && !sink.isEmpty() && sink != m_engine->sinkSpec() && !selectSink(sink, &why))
+        problem(tr("sink %1").arg(sink), why);
+    // The files in use.
+    const std::pair<FileKind, QString> files[] = {{FileKind::MotorConfig, QStringLiteral("files/motorConfig")},
+                                                  {FileKind::Thresholds, QStringLiteral("files/thresholds")},
+                                                  {FileKind::VisionConfig, QStringLiteral("files/visionConfig")}};
+    for (const auto &[kind, key] : files) {
+        const QString path = settings.value(key).toString();
+        if (!path.isEmpty() && !openFile(kind, path, &why)) {
+            problem(tr("file %1").arg(path), why);
+            settings.remove(key);
+        }
+    }
+    settings.beginGroup(QStringLiteral("files/calibration"));
+    const QStringList cameras = settings.childKeys();
+    settings.endGroup();
+    for (const QString &camera : cameras) {
+        const QString key = QStringLiteral("files/calibration/") + camera;
+        const QString path = settings.value(key).toString();
+        if (!openFile(FileKind::Calibration, path, &why, camera.toInt())) {
+            problem(tr("calibration of camera %1 (%2)").arg(camera, path), why);
+            settings.remove(key);
+        }
+    }
+}
+
+void MainWindow::saveSession() const
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    m_layouts->save();
+    settings.setValue(QStringLiteral("session/source"), m_engine->sourceSpec());
+    settings.setValue(QStringLiteral("session/calibration"), m_liveCalibration);
+    settings.setValue(QStringLiteral("session/sink"), m_engine->sinkSpec());
+    settings.setValue(QStringLiteral("session/team"), teamName(m_engine->ourTeam()).toLower());
+}
+
+int MainWindow::shownCamera() const
+{
+    return m_cameraBox && m_cameraBox->count() ? m_cameraBox->currentData().toInt() : -1;
+}
+
+bool MainWindow::openFile(FileKind kind, const QString &path, QString *error, int cameraId)
+{
+    QString why;
+    bool ok = false;
+    switch (kind) {
+    case FileKind::Scenario:
+        ok = openScenario(path, &why);
+        break;
+    case FileKind::MotorConfig: {
+        const lti::WheelMotorConfigLoad load = lti::WheelMotorConfigFile::load(path);
+        why = load.error;
+        ok = load.config && m_controllerDesign->loadConfig(path);
+        break;
+    }
+    case FileKind::Thresholds: {
+        const vision::ThresholdsLoad load = vision::ThresholdsFile::load(path);
+        why = load.error;
+        ok = load.thresholds && m_cameraTuning->loadThresholds(path); // its thresholdsChanged reaches the engine
+        break;
+    }
+    case FileKind::VisionConfig: {
+        const vision::VisionConfigLoad load = vision::VisionConfigFile::load(path);
+        why = load.error;
+        if ((ok = load.config.has_value())) {
+            m_visionConfig = *load.config;
+            m_engine->setVisionConfig(*load.config);
+        }
+        break;
+    }
+    case FileKind::Calibration: {
+        const vision::CalibrationLoad load = vision::CalibrationFile::load(path);
+        why = load.error;
+        if ((ok = load.calibration.has_value())) {
+            if (cameraId < 0)
+                cameraId = shownCamera() >= 0 ? shownCamera() : load.calibration->cameraId();
+            m_calibrations[cameraId] = *load.calibration;
+            m_engine->setCalibration(cameraId, *load.calibration);
+            if (cameraId == shownCamera() || shownCamera() < 0)
+                m_cameraTuning->setCalibration(*load.calibration);
+        }
+        break;
+    }
+    case FileKind::Log:
+        ok = startLiveSource(QStringLiteral("log:") + path, {}, &why);
+        break;
+    }
+    if (!ok) {
+        if (why.isEmpty())
+            why = tr("%1: not usable").arg(path);
+        if (error)
+            *error = why;
+        statusBar()->showMessage(why, 10000);
+        return false;
+    }
+    rememberFile(kind, path, cameraId);
+    return true;
+}
+
+void MainWindow::rememberFile(FileKind kind, const QString &path, int cameraId)
+{
+    QSettings settings;
+    switch (kind) {
+    case FileKind::Scenario: settings.setValue(QStringLiteral("scenario/last"), path); break;
+    case FileKind::MotorConfig: settings.setValue(QStringLiteral("files/motorConfig"), path); break;
+    case FileKind::Thresholds: settings.setValue(QStringLiteral("files/thresholds"), path); break;
+    case FileKind::VisionConfig: settings.setValue(QStringLiteral("files/visionConfig"), path); break;
+    case FileKind::Calibration:
+        settings.setValue(QStringLiteral("files/calibration/%1").arg(cameraId), path);
+        break;
+    case FileKind::Log: break; // the source spec is remembered with the session
+    }
+    if (path.startsWith(QLatin1Char(':')))
+        return; // built-in resources are not "recent files"
+    QStringList recent = settings.value(QStringLiteral("files/recent")).toStringList();
+    const QString entry = QStringLiteral("%1\t%2\t%3").arg(static_cast<int>(kind)).arg(cameraId).arg(path);
+    recent.removeAll(entry);
+    recent.prepend(entry);
+    while (recent.size() > kRecentFiles)
+        recent.removeLast();
+    settings.setValue(QStringLiteral("files/recent"), recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    if (!m_recentMenu)
+        return;
+    m_recentMenu->clear();
+    static const char *const kinds[] = {QT_TR_NOOP("scenario"), QT_TR_NOOP("motor config"), QT_TR_NOOP("thresholds"),
+                                        QT_TR_NOOP("calibration"), QT_TR_NOOP("vision config"), QT_TR_NOOP("log")};
+    for (const QString &entry : QSettings().value(QStringLiteral("files/recent")).toStringList()) {
+        const QStringList parts = entry.split(QLatin1Char('\t'));
+        if (parts.size() != 3)
+            continue;
+        const int kind = parts[0].toInt();
+        if (kind < 0 || kind > static_cast<int>(FileKind::Log))
+            continue;
+        const int camera = parts[1].toInt();
+        const QString path = parts[2];
+        QString label = tr("%1: %2").arg(tr(kinds[kind]), QFileInfo(path).fileName());
+        if (static_cast<FileKind>(kind) == FileKind::Calibration)
+            label += tr(" (camera %1)").arg(camera);
+        QAction *a = m_recentMenu->addAction(label, this, [this, kind, camera, path] {
+            QString error;
+            if (!openFile(static_cast<FileKind>(kind), path, &error, camera))
+                QMessageBox::warning(this, tr("File not opened"), error);
+        });
+        a->setToolTip(path);
+    }
+    m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
+}
+
+void MainWindow::reapplyVisionFiles()
+{
+    if (!m_cameraTuning->thresholdsPath().isEmpty())
+        m_engine->setThresholds(m_cameraTuning->thresholds());
+    if (m_visionConfig)
+        m_engine->setVisionConfig(*m_visionConfig);
+    const std::vector<int> ids = m_engine->cameraIds();
+    for (const auto &[camera, calibration] : m_calibrations)
+        if (std::find(ids.begin(), ids.end(), camera) != ids.end())
+            m_engine->setCalibration(camera, calibration);
 }
 
 MainWindow::~MainWindow()
@@ -179,7 +379,7 @@ bool MainWindow::openScenario(const QString &path, QString *error)
     }
     m_demo = false;
     restart(*load.scenario);
-    QSettings().setValue(QStringLiteral("scenario/last"), path);
+    rememberFile(FileKind::Scenario, path);
     setWindowTitle(tr("ssl-station — %1").arg(load.scenario->name));
     return true;
 }
@@ -221,6 +421,7 @@ void MainWindow::restart(const sim::Scenario &scenario)
     }
     if (m_cameraTuning)
         m_cameraTuning->setField(scenario.field);
+    reapplyVisionFiles();
 }
 
 void MainWindow::setComboSilently(QComboBox *box, int itemData)
@@ -264,6 +465,8 @@ bool MainWindow::startLiveSource(const QString &spec, const QString &calibration
     m_shownSource = kind;
     if (m_cameraBox)
         m_cameraBox->clear();
+    m_liveCalibration = calibration;
+    reapplyVisionFiles();
     return true;
 }
 
@@ -355,6 +558,12 @@ void MainWindow::buildCameraDock()
     m_cameraDock->setWidget(scrolling(box));
     addDockWidget(Qt::RightDockWidgetArea, m_cameraDock);
     connect(m_cameraTuning, &widgets::CameraTuningPanel::thresholdsChanged, m_engine, &EngineController::setThresholds);
+    // Loaded or saved by the panel's own buttons: remembered as the file in use.
+    connect(m_cameraTuning, &widgets::CameraTuningPanel::thresholdsChanged, this, [this] {
+        const QString path = m_cameraTuning->thresholdsPath();
+        if (!path.isEmpty() && QSettings().value(QStringLiteral("files/thresholds")).toString() != path)
+            rememberFile(FileKind::Thresholds, path);
+    });
     // A calibration fitted in the panel is for the camera it shows.
     connect(m_cameraTuning, &widgets::CameraTuningPanel::calibrationChanged, this,
             [this](int, const vision::CameraCalibration &calibration) {
@@ -662,10 +871,37 @@ void MainWindow::buildMenus()
         startDemo();
     });
     file->addSeparator();
-    file->addAction(tr("&Open motor config…"), m_controllerDesign, &widgets::ControllerDesignPanel::openConfigDialog,
-                    QKeySequence::Open);
-    file->addAction(tr("&Save motor config…"), m_controllerDesign, &widgets::ControllerDesignPanel::saveConfigDialog,
-                    QKeySequence::Save);
+    auto dialog = [this](FileKind kind, const QString &title, const QString &filter, const QString &key) {
+        const QString path = QFileDialog::getOpenFileName(this, title, QSettings().value(key).toString(), filter);
+        QString error;
+        if (!path.isEmpty() && !openFile(kind, path, &error))
+            QMessageBox::warning(this, tr("File not opened"), error);
+    };
+    file->addAction(tr("&Open motor config…"), this, [this, dialog] {
+        dialog(FileKind::MotorConfig, tr("Open motor config"), tr("Motor configs (*.json);;All files (*)"),
+               QStringLiteral("files/motorConfig"));
+    }, QKeySequence::Open);
+    file->addAction(tr("&Save motor config…"), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save motor config"),
+                                                          QSettings().value(QStringLiteral("files/motorConfig")).toString(),
+                                                          tr("Motor configs (*.json)"));
+        if (!path.isEmpty() && m_controllerDesign->saveConfig(path))
+            rememberFile(FileKind::MotorConfig, path);
+    }, QKeySequence::Save);
+    file->addAction(tr("Open &thresholds…"), this, [dialog] {
+        dialog(FileKind::Thresholds, tr("Open colour thresholds"), tr("Thresholds (*.json);;All files (*)"),
+               QStringLiteral("files/thresholds"));
+    });
+    file->addAction(tr("Open camera &calibration…"), this, [dialog] {
+        dialog(FileKind::Calibration, tr("Open calibration of the camera shown"), tr("Calibration (*.json);;All files (*)"),
+               QStringLiteral("source/calibration"));
+    });
+    file->addAction(tr("Open &vision config…"), this, [dialog] {
+        dialog(FileKind::VisionConfig, tr("Open vision config"), tr("Vision config (*.json);;All files (*)"),
+               QStringLiteral("files/visionConfig"));
+    });
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    rebuildRecentMenu();
     file->addAction(tr("&Import step response CSV…"), m_controllerDesign,
                     &widgets::ControllerDesignPanel::importStepCsvDialog, QKeySequence(tr("Ctrl+I")));
     file->addSeparator();
@@ -818,9 +1054,7 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    QSettings settings;
-    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    m_layouts->save();
+    saveSession();
     event->accept();
 }
 

@@ -2,6 +2,11 @@
 
 #include "loop/WorldSnapshot.h"
 #include "sim/Scenario.h"
+#include "vision/CameraCalibration.h"
+#include "vision/VisionConfig.h"
+
+#include <map>
+#include <optional>
 
 #include <QMainWindow>
 
@@ -9,6 +14,7 @@ class QLabel;
 class QComboBox;
 class QDoubleSpinBox;
 class QAction;
+class QMenu;
 class QDockWidget;
 class QToolBar;
 
@@ -36,8 +42,21 @@ class MainWindow : public QMainWindow
 {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget *parent = nullptr);
+    // options: `ssl-station gui …`; what they set overrides the remembered
+    // session (window, layouts, source, sink, team, files in use), which is
+    // restored otherwise. Nothing remembered blocks the start: a file that
+    // cannot be read is reported (startupProblems(), status bar, alert strip)
+    // and skipped.
+    explicit MainWindow(QWidget *parent = nullptr, const GuiOptions *options = nullptr);
     ~MainWindow() override;
+    QStringList startupProblems() const { return m_startupProblems; }
+
+    // The files the station works with, remembered per kind (calibrations per camera).
+    enum class FileKind { Scenario, MotorConfig, Thresholds, Calibration, VisionConfig, Log };
+    // Opens a file as the File menu does and remembers it (File → Open recent);
+    // false with a message naming the file if it cannot be used.
+    bool openFile(FileKind kind, const QString &path, QString *error = nullptr, int cameraId = -1);
+    QMenu *recentFilesMenu() const { return m_recentMenu; }
 
     widgets::ControllerDesignPanel *controllerDesign() const { return m_controllerDesign; }
     widgets::FieldView *fieldView() const { return m_fieldView; }
@@ -83,6 +102,13 @@ private:
     // Keeps the window inside the screen's available area (and the field
     // view's minimum at its share of the screen).
     void fitToScreen();
+    void restoreSession(const GuiOptions *options);
+    void saveSession() const;
+    void rememberFile(FileKind kind, const QString &path, int cameraId = -1);
+    void rebuildRecentMenu();
+    // Thresholds, vision config and calibrations in use, for a source just started.
+    void reapplyVisionFiles();
+    int shownCamera() const;
     void buildMenus();
     void buildToolbar();
     void buildStatusBar();
@@ -95,6 +121,11 @@ private:
     void restart(const sim::Scenario &scenario);
 
     EngineController *m_engine;
+    QStringList m_startupProblems;
+    QMenu *m_recentMenu = nullptr;
+    std::optional<vision::VisionConfig> m_visionConfig;
+    std::map<int, vision::CameraCalibration> m_calibrations; // loaded from files, by camera
+    QString m_liveCalibration; // the camera: source's calibration file
     WindowLayouts *m_layouts = nullptr;
     QToolBar *m_layoutBar = nullptr;
     widgets::FieldView *m_fieldView;

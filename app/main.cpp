@@ -1,6 +1,7 @@
 #include "CommandLine.h"
 #include "GuiOptions.h"
 #include "MainWindow.h"
+#include "QuitOnSignal.h"
 
 #include <QApplication>
 #include <QCoreApplication>
@@ -46,13 +47,17 @@ int main(int argc, char *argv[])
         }
     }
     QApplication app(argc, argv);
-    ssl::app::MainWindow window;
-    if (options) {
-        // A port that cannot be opened (radio unplugged, address taken) is
-        // reported here and in the status bar; the window stays up on what works.
+    // SIGTERM / SIGINT close the window as Quit does (settings saved, ports closed).
+    ssl::app::QuitOnSignal quitOnSignal;
+    // The remembered session, then the options over it. A port that cannot
+    // be opened (radio unplugged, address taken) or a remembered file that
+    // cannot be read is reported here and in the window; it stays up on what works.
+    ssl::app::MainWindow window(nullptr, options ? &*options : nullptr);
+    QObject::connect(&quitOnSignal, &ssl::app::QuitOnSignal::received, &window, &QWidget::close);
+    {
         QTextStream err(stderr);
         ssl::app::CommandLine::useUtf8(err);
-        for (const QString &problem : window.apply(*options))
+        for (const QString &problem : window.startupProblems())
             err << "ssl-station gui: " << problem << "\n";
     }
     window.show();
