@@ -5,6 +5,8 @@
 #include "EngineController.h"
 #include "GuiOptions.h"
 #include "WindowLayouts.h"
+#include "AlertMonitor.h"
+#include "widgets/status/AlertStrip.h"
 #include "widgets/controller/ControllerDesignPanel.h"
 #include "widgets/field/FieldView.h"
 #include "widgets/formation/FormationPickerPanel.h"
@@ -22,7 +24,13 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QTableWidget>
+#include <QWidgetAction>
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QSignalBlocker>
@@ -50,6 +58,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr QSize kPreferredSize(1500, 950);
 constexpr int kRecentFiles = 10;
+constexpr int kBlink_ms = 250; // alert flashing half-period
 // Title bar and frame a window manager adds around the client area.
 constexpr int kFrameAllowance_px = 40;
 // The field view never gets narrower / lower than this share of the screen,
@@ -98,7 +107,15 @@ MainWindow::MainWindow(QWidget *parent, const GuiOptions *options)
 {
     setWindowTitle(tr("ssl-station"));
     setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
-    setCentralWidget(m_fieldView);
+    // The alert strip over the field: what needs the operator now is where they look.
+    auto *central = new QWidget;
+    auto *centralLayout = new QVBoxLayout(central);
+    centralLayout->setContentsMargins(0, 0, 0, 0);
+    centralLayout->setSpacing(0);
+    m_alertStrip = new widgets::AlertStrip;
+    centralLayout->addWidget(m_alertStrip);
+    centralLayout->addWidget(m_fieldView, 1);
+    setCentralWidget(central);
 
     auto *status = new QDockWidget(tr("Robots"), this);
     status->setObjectName(QStringLiteral("robotStatusDock"));
@@ -135,6 +152,7 @@ MainWindow::MainWindow(QWidget *parent, const GuiOptions *options)
     buildLogDock();
     m_layouts = new WindowLayouts(this, {status, m_cameraDock, design, m_formationDock, m_logDock});
     buildToolbar();
+    buildAlerts();
     buildMenus();
     buildStatusBar();
 
@@ -142,8 +160,178 @@ MainWindow::MainWindow(QWidget *parent, const GuiOptions *options)
     restoreSession(options);
     if (options)
         m_startupProblems << apply(*options);
+    const bool contrast = options && options->highContrast ? *options->highContrast
+                                                          : QSettings().value(QStringLiteral("view/highContrast"), false).toBool();
+    setHighContrast(contrast);
     if (!m_startupProblems.isEmpty())
         statusBar()->showMessage(m_startupProblems.join(QStringLiteral("; ")), 15000);
+    m_notices = m_startupProblems;
+    refreshAlerts();
+}
+
+void MainWindow::buildAlerts()
+{
+    m_alerts = std::make_unique<AlertMonitor>();
+    m_alerts->setThresholds(AlertThresholds::load(QSettings()));
+    connect(m_alertStrip, &widgets::AlertStrip::dismissed, this, [this](const QString &key) {
+        if (key.startsWith(QLatin1String("notice:"))) {
+            m_notices.removeAt(key.mid(7).toInt());
+        } else if (const auto k = AlertMonitor::parseKey(key)) {
+            m_alerts->dismiss(k->first, k->second);
+        }
+        refreshAlerts();
+    });
+    // Flashing rows and markers, and the strip's texts, four times a second.
+    auto *blink = new QTimer(this);
+    blink->setInterval(kBlink_ms);
+    connect(blink, &QTimer::timeout, this, [this] {
+        m_flashPhase = !m_flashPhase;
+        refreshAlerts();
+    });
+    blink->start();
+}
+
+void MainWindow::refreshAlerts()
+{
+    std::vector<widgets::AlertStrip::Item> items;
+    for (const AlertMonitor::Alert &a : m_alerts->alerts())
+        items.push_back({AlertMonitor::key(a.kind, a.robot), a.text,
+                         a.severity == AlertMonitor::Severity::Critical ? widgets::AlertStrip::Severity::Critical
+                                                                         : widgets::AlertStrip::Severity::Warning});
+    // The start's notices are the oldest: last.
+    for (int i = 0; i < m_notices.size(); ++i)
+        items.push_back({QStringLiteral("notice:%1").arg(i), m_notices[i], widgets::AlertStrip::Severity::Notice});
+    m_alertStrip->setItems(items);
+    const std::vector<RobotId> flashing = m_alerts->flashingRobots();
+    m_fieldView->setFlashing(flashing, m_flashPhase);
+    m_robotStatus->setFlashing(flashing, m_flashPhase);
+}
+
+void MainWindow::setHighContrast(bool on)
+{
+    m_highContrast = on;
+    if (m_highContrastAction && m_highContrastAction->isChecked() != on) {
+        const QSignalBlocker block(m_highContrastAction);
+        m_highContrastAction->setChecked(on);
+    }
+    // Bright hall: black on white, a saturated selection; the field view and
+    // the alert strip take their own strong colours.
+    QPalette palette = QApplication::style()->standardPalette();
+    if (on) {
+        for (auto role : {QPalette::Window, QPalette::Base, QPalette::Button, QPalette::AlternateBase, QPalette::ToolTipBase})
+            palette.setColor(role, Qt::white);
+        for (auto role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText, QPalette::ToolTipText})
+            palette.setColor(role, Qt::black);
+        palette.setColor(QPalette::Highlight, QColor(0, 0, 180));
+        palette.setColor(QPalette::HighlightedText, Qt::white);
+        palette.setColor(QPalette::Mid, Qt::black);
+        palette.setColor(QPalette::Dark, Qt::black);
+    }
+    setPalette(palette);
+    m_fieldView->setHighContrast(on);
+    m_alertStrip->setHighContrast(on);
+    QFont f = font();
+    f.setBold(on);
+    statusBar()->setFont(f);
+}
+
+QList<QToolBar *> MainWindow::toolBars() const
+{
+    QList<QToolBar *> bars = findChildren<QToolBar *>(QString(), Qt::FindDirectChildrenOnly);
+    if (m_layoutBar && !bars.contains(m_layoutBar))
+        bars << m_layoutBar;
+    return bars;
+}
+
+QList<QAction *> MainWindow::shortcutActions() const
+{
+    QList<QAction *> out = m_toolbarActions;
+    auto collect = [&out](const QList<QAction *> &actions, auto &&self) -> void {
+        for (QAction *a : actions) {
+            if (a->menu())
+                self(a->menu()->actions(), self);
+            else if (!a->isSeparator() && !a->shortcut().isEmpty() && !out.contains(a))
+                out << a;
+        }
+    };
+    collect(menuBar()->actions(), collect);
+    collect(actions(), collect);
+    return out;
+}
+
+void MainWindow::showShortcuts()
+{
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Keyboard shortcuts"));
+    auto *layout = new QVBoxLayout(&dialog);
+    auto *table = new QTableWidget(0, 2, &dialog);
+    table->setObjectName(QStringLiteral("shortcutTable"));
+    table->setHorizontalHeaderLabels({tr("Action"), tr("Shortcut")});
+    table->verticalHeader()->hide();
+    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    for (QAction *a : shortcutActions()) {
+        const int row = table->rowCount();
+        table->insertRow(row);
+        table->setItem(row, 0, new QTableWidgetItem(QString(a->text()).remove(QLatin1Char('&'))));
+        table->setItem(row, 1, new QTableWidgetItem(a->shortcut().toString(QKeySequence::NativeText)));
+    }
+    table->resizeColumnsToContents();
+    table->horizontalHeader()->setStretchLastSection(true);
+    layout->addWidget(new QLabel(tr("In the field view: W A S D / Q E drive the selected robot; "
+                                    "Backspace / Escape edit a drawn shape; double-click fits the field.")));
+    layout->addWidget(table);
+    auto *close = new QDialogButtonBox(QDialogButtonBox::Close);
+    connect(close, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    layout->addWidget(close);
+    dialog.resize(520, 600);
+    dialog.exec();
+}
+
+void MainWindow::editAlertThresholds()
+{
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Alert thresholds"));
+    auto *form = new QFormLayout(&dialog);
+    AlertThresholds t = m_alerts->thresholds();
+    auto spin = [&](double value, double lo, double hi, double step, const QString &suffix) {
+        auto *box = new QDoubleSpinBox(&dialog);
+        box->setRange(lo, hi);
+        box->setSingleStep(step);
+        box->setDecimals(step < 0.1 ? 2 : 1);
+        box->setSuffix(suffix);
+        box->setValue(value);
+        return box;
+    };
+    auto *notSeen = spin(t.notSeen_s, 0.05, 10.0, 0.05, tr(" s"));
+    auto *battery = spin(t.lowBattery_V, 0.0, 30.0, 0.1, tr(" V"));
+    auto *kicker = spin(t.kickerCharge_s, 0.5, 60.0, 0.5, tr(" s"));
+    auto *loss = spin(100.0 * t.radioLoss, 0.0, 100.0, 1.0, tr(" %"));
+    auto *telemetry = spin(t.noTelemetry_s, 0.1, 30.0, 0.1, tr(" s"));
+    auto *rate = spin(t.minFrameRate_hz, 0.0, 500.0, 1.0, tr(" frames/s"));
+    auto *referee = spin(t.refereeSilence_s, 0.1, 30.0, 0.1, tr(" s"));
+    form->addRow(tr("Robot not seen for more than"), notSeen);
+    form->addRow(tr("Battery under"), battery);
+    form->addRow(tr("Kicker not ready for more than"), kicker);
+    form->addRow(tr("Radio loss above"), loss);
+    form->addRow(tr("No telemetry for more than"), telemetry);
+    form->addRow(tr("Vision frame rate under"), rate);
+    form->addRow(tr("Referee silent for more than"), referee);
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form->addRow(buttons);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    t.notSeen_s = notSeen->value();
+    t.lowBattery_V = battery->value();
+    t.kickerCharge_s = kicker->value();
+    t.radioLoss = loss->value() / 100.0;
+    t.noTelemetry_s = telemetry->value();
+    t.minFrameRate_hz = rate->value();
+    t.refereeSilence_s = referee->value();
+    m_alerts->setThresholds(t);
+    QSettings settings;
+    t.save(settings);
 }
 
 void MainWindow::restoreSession(const GuiOptions *o)
@@ -186,7 +374,7 @@ void MainWindow::restoreSession(const GuiOptions *o)
     for (const auto &[kind, key] : files) {
         const QString path = settings.value(key).toString();
         if (!path.isEmpty() && !openFile(kind, path, &why)) {
-            problem(tr("file %1").arg(path), why);
+            problem(tr("file"), why);
             settings.remove(key);
         }
     }
@@ -855,6 +1043,12 @@ void MainWindow::buildToolbar()
     for (int i = 0; i < WindowLayouts::kTaskCount; ++i)
         m_layoutBar->addAction(m_layouts->action(static_cast<WindowLayouts::Task>(i)));
     menuBar()->setCornerWidget(m_layoutBar, Qt::TopRightCorner);
+
+    // The toolbars' actions (not their combo boxes), HALT first: the shortcut table's order.
+    for (QToolBar *b : toolBars())
+        for (QAction *a : b->actions())
+            if (!a->isSeparator() && !qobject_cast<QWidgetAction *>(a))
+                m_toolbarActions << a;
 }
 
 void MainWindow::buildMenus()
@@ -926,7 +1120,24 @@ void MainWindow::buildMenus()
     if (m_drawAction)
         view->addAction(m_drawAction);
 
+    m_highContrastAction = view->addAction(tr("&High contrast"));
+    m_highContrastAction->setCheckable(true);
+    m_highContrastAction->setShortcut(QKeySequence(tr("Ctrl+Shift+H")));
+    connect(m_highContrastAction, &QAction::toggled, this, [this](bool on) {
+        setHighContrast(on);
+        QSettings().setValue(QStringLiteral("view/highContrast"), on);
+    });
+
+    QMenu *settingsMenu = menuBar()->addMenu(tr("&Settings"));
+    settingsMenu->addAction(tr("&Alert thresholds…"), this, &MainWindow::editAlertThresholds, QKeySequence(tr("Ctrl+,")));
+    settingsMenu->addAction(tr("&Clear all alerts"), this, [this] {
+        m_alerts->dismissAll();
+        m_notices.clear();
+        refreshAlerts();
+    }, QKeySequence(tr("Ctrl+Shift+A")));
+
     QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts, QKeySequence(Qt::Key_F1));
     help->addAction(tr("&About ssl-station"), this, [this] {
         QMessageBox::about(this, tr("About ssl-station"),
                            tr("<b>ssl-station %1</b><p>Control station for a RoboCup Small Size League team.</p>"
@@ -987,6 +1198,7 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
 {
     m_fieldView->setSnapshot(s);
     m_robotStatus->setSnapshot(s);
+    m_alerts->update(*s);
     showFormationProgress(s->formation);
     m_modeLabel->setText(s->mode == loop::GameMode::Halted    ? tr("<b style='color:#d22'>HALTED</b>")
                          : s->mode == loop::GameMode::Stopped ? tr("<b style='color:#b80'>STOP</b>")

@@ -6,6 +6,7 @@
 #include "vision/VisionConfig.h"
 
 #include <map>
+#include <memory>
 #include <optional>
 
 #include <QMainWindow>
@@ -22,6 +23,7 @@ namespace ssl::widgets {
 class CameraTuningPanel;
 class ControllerDesignPanel;
 class FieldView;
+class AlertStrip;
 class FormationPickerPanel;
 class LogPlayerPanel;
 class RobotStatusPanel;
@@ -29,6 +31,7 @@ class RobotStatusPanel;
 
 namespace ssl::app {
 
+class AlertMonitor;
 class EngineController;
 struct GuiOptions;
 class WindowLayouts;
@@ -57,6 +60,17 @@ public:
     // false with a message naming the file if it cannot be used.
     bool openFile(FileKind kind, const QString &path, QString *error = nullptr, int cameraId = -1);
     QMenu *recentFilesMenu() const { return m_recentMenu; }
+
+    // Alerts from the snapshots (and the start's problems as notices) in the strip above the field.
+    AlertMonitor *alerts() const { return m_alerts.get(); }
+    widgets::AlertStrip *alertStrip() const { return m_alertStrip; }
+    // Evaluated snapshots → strip, flashing rows and markers (a timer does it 4 times a second).
+    void refreshAlerts();
+    // Every action with a keyboard shortcut, as Help → Keyboard shortcuts lists them: HALT first.
+    QList<QAction *> shortcutActions() const;
+    QList<QToolBar *> toolBars() const;
+    void setHighContrast(bool on);
+    bool highContrast() const { return m_highContrast; }
 
     widgets::ControllerDesignPanel *controllerDesign() const { return m_controllerDesign; }
     widgets::FieldView *fieldView() const { return m_fieldView; }
@@ -102,6 +116,9 @@ private:
     // Keeps the window inside the screen's available area (and the field
     // view's minimum at its share of the screen).
     void fitToScreen();
+    void buildAlerts();
+    void showShortcuts();
+    void editAlertThresholds();
     void restoreSession(const GuiOptions *options);
     void saveSession() const;
     void rememberFile(FileKind kind, const QString &path, int cameraId = -1);
@@ -122,6 +139,13 @@ private:
 
     EngineController *m_engine;
     QStringList m_startupProblems;
+    std::unique_ptr<AlertMonitor> m_alerts;
+    widgets::AlertStrip *m_alertStrip = nullptr;
+    QStringList m_notices; // shown in the strip until cleared
+    bool m_flashPhase = false;
+    bool m_highContrast = false;
+    QAction *m_highContrastAction = nullptr;
+    QList<QAction *> m_toolbarActions; // in toolbar order, HALT first
     QMenu *m_recentMenu = nullptr;
     std::optional<vision::VisionConfig> m_visionConfig;
     std::map<int, vision::CameraCalibration> m_calibrations; // loaded from files, by camera

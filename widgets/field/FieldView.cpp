@@ -26,6 +26,8 @@ constexpr double kDragThreshold_px = 5.0;
 
 const QColor kCarpet(22, 110, 45);
 const QColor kOutside(14, 80, 32);
+const QColor kCarpetHighContrast(0, 70, 20); // bright hall: darker carpet under thicker lines
+const QColor kOutsideHighContrast(0, 0, 0);
 const QColor kLine(240, 240, 240);
 const QColor kBlue(40, 110, 240);
 const QColor kYellow(240, 210, 40);
@@ -100,6 +102,21 @@ void FieldView::clearDrawnPoints()
     update();
 }
 
+void FieldView::setFlashing(const std::vector<RobotId> &robots, bool on)
+{
+    if (robots == m_flashing && on == m_flashOn)
+        return;
+    m_flashing = robots;
+    m_flashOn = on;
+    update();
+}
+
+void FieldView::setHighContrast(bool on)
+{
+    m_highContrast = on;
+    update();
+}
+
 void FieldView::setOverlays(std::vector<Overlay> overlays)
 {
     m_overlays = std::move(overlays);
@@ -143,13 +160,14 @@ void FieldView::paintEvent(QPaintEvent *)
     }
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
-    p.fillRect(rect(), kOutside);
+    const bool hc = m_highContrast;
+    p.fillRect(rect(), hc ? kOutsideHighContrast : kOutside);
     const FieldGeometry f = field();
     const double px = m_scale;
 
     // Carpet to the walls, then the markings.
-    p.fillRect(QRectF(toWidget({-f.wallX(), f.wallY()}), toWidget({f.wallX(), -f.wallY()})), kCarpet);
-    QPen line(kLine, std::max(1.0, f.lineWidth_m * px));
+    p.fillRect(QRectF(toWidget({-f.wallX(), f.wallY()}), toWidget({f.wallX(), -f.wallY()})), hc ? kCarpetHighContrast : kCarpet);
+    QPen line(kLine, std::max(hc ? 3.0 : 1.0, f.lineWidth_m * px));
     p.setPen(line);
     for (const auto &s : f.lineSegments())
         p.drawLine(toWidget(s.a), toWidget(s.b));
@@ -281,7 +299,7 @@ void FieldView::paintEvent(QPaintEvent *)
             p.drawPath(robotShape(toWidget(pr->position_m), rpx, -pr->orientation_rad));
         }
         const bool fault = r && r->telemetry && (r->telemetry->failsafe() || r->telemetry->hallFault());
-        p.setPen(QPen(fault ? QColor(255, 40, 40) : QColor(20, 20, 20), fault ? 3 : 1.5));
+        p.setPen(QPen(fault ? QColor(255, 40, 40) : QColor(0, 0, 0), fault ? 3 : hc ? 3 : 1.5));
         p.setBrush(fill);
         p.drawPath(robotShape(c, rpx, -t.orientation_rad));
         p.setPen(t.robot.team == Team::Blue ? Qt::white : Qt::black);
@@ -292,6 +310,11 @@ void FieldView::paintEvent(QPaintEvent *)
             p.setPen(QPen(QColor(255, 255, 255, 200), 1.5));
             p.drawLine(c, toWidget(tip));
         }
+        if (m_flashOn && std::find(m_flashing.begin(), m_flashing.end(), t.robot) != m_flashing.end()) {
+            p.setPen(QPen(QColor(255, 30, 30), 4));
+            p.setBrush(Qt::NoBrush);
+            p.drawEllipse(c, rpx + 9, rpx + 9);
+        }
         if (m_selected && *m_selected == t.robot) {
             p.setPen(QPen(QColor(0, 255, 255), 2));
             p.setBrush(Qt::NoBrush);
@@ -301,7 +324,8 @@ void FieldView::paintEvent(QPaintEvent *)
 
     // Head-up text.
     QFont hud = font();
-    hud.setPixelSize(13);
+    hud.setPixelSize(hc ? 16 : 13);
+    hud.setBold(hc);
     p.setFont(hud);
     p.setPen(Qt::white);
     const QString modeText = s.mode == loop::GameMode::Halted  ? tr("HALTED")

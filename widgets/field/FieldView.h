@@ -57,6 +57,13 @@ public:
     Eigen::Vector2d toField(const QPointF &widget) const;
     void fitField();
     double pixelsPerMetre() const { return m_scale; }
+    // Robots with an alert: a red ring around their marker while `on` (the caller blinks it).
+    void setFlashing(const std::vector<RobotId> &robots, bool on);
+    const std::vector<RobotId> &flashing() const { return m_flashing; }
+    bool flashOn() const { return m_flashOn; }
+    // Bright hall: darker carpet, thicker white lines, black robot outlines, larger text.
+    void setHighContrast(bool on);
+    bool highContrast() const { return m_highContrast; }
 
 Q_SIGNALS:
     void robotSelected(ssl::RobotId robot);
@@ -104,6 +111,9 @@ private:
     std::vector<Overlay> m_overlays;
     bool m_drawMode = false;
     std::vector<Eigen::Vector2d> m_drawn;
+    std::vector<RobotId> m_flashing;
+    bool m_flashOn = false;
+    bool m_highContrast = false;
 };
 
 } // namespace ssl::widgets

@@ -4,6 +4,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ssl::widgets {
@@ -15,6 +16,7 @@ constexpr double kHighLoss = 0.2;
 const QColor kFault(255, 90, 90);
 const QColor kWarn(255, 200, 80);
 const QColor kStaleText(150, 150, 150);
+const QColor kFlash(255, 40, 40); // the robot's row while it has an alert (blinking)
 
 QString robotName(RobotId r)
 {
@@ -46,6 +48,24 @@ RobotStatusPanel::RobotStatusPanel(QWidget *parent)
     m_timer.start();
 }
 
+void RobotStatusPanel::setFlashing(const std::vector<RobotId> &robots, bool on)
+{
+    if (robots == m_flashing && on == m_flashOn)
+        return;
+    m_flashing = robots;
+    m_flashOn = on;
+    m_shown.reset(); // repaint the rows with the next refresh
+}
+
+bool RobotStatusPanel::flashShown(RobotId robot) const
+{
+    for (std::size_t row = 0; row < m_rows.size(); ++row)
+        if (m_rows[row] == robot)
+            if (const QTableWidgetItem *item = m_table->item(static_cast<int>(row), Robot))
+                return item->background().color() == kFlash && item->background().style() != Qt::NoBrush;
+    return false;
+}
+
 void RobotStatusPanel::refresh()
 {
     if (!m_snapshot || m_snapshot == m_shown)
@@ -69,7 +89,8 @@ void RobotStatusPanel::refresh()
             item->setForeground(stale ? kStaleText : palette().color(QPalette::Text));
             item->setBackground(background ? QBrush(*background) : QBrush());
         };
-        set(Robot, robotName(r.robot), false);
+        const bool flash = m_flashOn && std::find(m_flashing.begin(), m_flashing.end(), r.robot) != m_flashing.end();
+        set(Robot, robotName(r.robot), false, flash ? std::optional<QColor>(kFlash) : std::nullopt);
         if (r.tracked) {
             const double age = s.tracked.time_s - r.tracked->lastSeen_s;
             set(Seen, seen ? tr("yes") : tr("%1 s ago").arg(std::max(0.0, age), 0, 'f', 1), !seen,

@@ -26,6 +26,9 @@ public:
     QTableWidget *table() const { return m_table; }
     // Applies the latest snapshot now (the timer does it 10 times a second).
     void refresh();
+    // Rows of robots with an alert flash: highlighted while `on`.
+    void setFlashing(const std::vector<RobotId> &robots, bool on);
+    bool flashShown(RobotId robot) const;
 
 Q_SIGNALS:
     void robotActivated(ssl::RobotId robot);
@@ -36,6 +39,8 @@ private:
     loop::WorldSnapshotPtr m_snapshot;
     loop::WorldSnapshotPtr m_shown;
     std::vector<RobotId> m_rows;
+    std::vector<RobotId> m_flashing;
+    bool m_flashOn = false;
 };
 
 } // namespace ssl::widgets
