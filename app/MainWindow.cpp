@@ -23,6 +23,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QAbstractItemView>
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -59,6 +60,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr QSize kPreferredSize(1500, 950);
 constexpr int kRecentFiles = 10;
 constexpr int kBlink_ms = 250; // alert flashing half-period
+constexpr int kComboChrome_px = 40; // a combo box's frame and arrow beside its text
 // Title bar and frame a window manager adds around the client area.
 constexpr int kFrameAllowance_px = 40;
 // The field view never gets narrower / lower than this share of the screen,
@@ -68,6 +70,14 @@ constexpr double kFieldMinShare = 1.0 / 3.0;
 // A panel in a dock scrolls when the dock is smaller than the panel's
 // minimum size: the dock's own minimum stays small, so no panel makes the
 // window taller or wider than the screen, and no control is squeezed.
+// A toolbar's caption for the control after it.
+QLabel *toolLabel(const QString &text)
+{
+    auto *label = new QLabel(text);
+    label->setContentsMargins(2, 0, 1, 0);
+    return label;
+}
+
 QScrollArea *scrolling(QWidget *panel)
 {
     auto *area = new QScrollArea;
@@ -941,7 +951,7 @@ void MainWindow::buildToolbar()
     go->setToolTip(tr("Back to normal play (Ctrl+R)"));
     bar->addSeparator();
 
-    bar->addWidget(new QLabel(tr(" Source ")));
+    bar->addWidget(toolLabel(tr("Source")));
     m_sourceBox = new QComboBox;
     // Items carry their SourceKind / SinkKind: nothing reads a choice from an index.
     m_sourceBox->addItem(tr("Simulator (detections)"), static_cast<int>(SourceKind::SimDetections));
@@ -953,8 +963,16 @@ void MainWindow::buildToolbar()
                                "the vision pipeline (open View → Camera to tune the thresholds)"));
     connect(m_sourceBox, qOverload<int>(&QComboBox::currentIndexChanged), this,
             [this] { selectSource(static_cast<SourceKind>(m_sourceBox->currentData().toInt())); });
+    // Narrower than the longest item (the list shows it whole): both toolbars fit a 1366-pixel screen.
+    auto narrow = [](QComboBox *box, const QString &widest) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(1);
+        box->setFixedWidth(box->fontMetrics().horizontalAdvance(widest) + kComboChrome_px);
+        box->view()->setMinimumWidth(box->view()->sizeHintForColumn(0) + kComboChrome_px);
+    };
+    narrow(m_sourceBox, tr("Simulator (detections)"));
     bar->addWidget(m_sourceBox);
-    bar->addWidget(new QLabel(tr(" Sink ")));
+    bar->addWidget(toolLabel(tr("Sink")));
     m_sinkBox = new QComboBox;
     m_sinkBox->addItem(tr("Simulator radio"), static_cast<int>(SinkKind::Simulator));
     m_sinkBox->addItem(tr("None"), static_cast<int>(SinkKind::None));
@@ -986,8 +1004,9 @@ void MainWindow::buildToolbar()
         }
         selectSink(spec);
     });
+    narrow(m_sinkBox, tr("Simulator radio"));
     bar->addWidget(m_sinkBox);
-    bar->addWidget(new QLabel(tr(" Team ")));
+    bar->addWidget(toolLabel(tr("Team")));
     m_teamBox = new QComboBox;
     m_teamBox->addItem(tr("Blue"), static_cast<int>(Team::Blue));
     m_teamBox->addItem(tr("Yellow"), static_cast<int>(Team::Yellow));
@@ -1022,12 +1041,12 @@ void MainWindow::buildToolbar()
         m_engine->stepSim();
     });
     step->setShortcut(QKeySequence(tr("Ctrl+.")));
-    bar->addWidget(new QLabel(tr(" Speed ")));
     m_speedBox = new QDoubleSpinBox;
     m_speedBox->setRange(0.05, 20.0);
     m_speedBox->setSingleStep(0.25);
     m_speedBox->setValue(1.0);
     m_speedBox->setSuffix(QStringLiteral(" ×"));
+    m_speedBox->setToolTip(tr("Simulation speed, times real time"));
     connect(m_speedBox, qOverload<double>(&QDoubleSpinBox::valueChanged), m_engine, &EngineController::setSimSpeed);
     bar->addWidget(m_speedBox);
     auto *reset = bar->addAction(tr("Reset"), m_engine, &EngineController::resetSim);
