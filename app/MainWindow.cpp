@@ -240,9 +240,6 @@ void MainWindow::setHighContrast(bool on)
     setPalette(palette);
     m_fieldView->setHighContrast(on);
     m_alertStrip->setHighContrast(on);
-    QFont f = font();
-    f.setBold(on);
-    statusBar()->setFont(f);
 }
 
 QList<QToolBar *> MainWindow::toolBars() const
