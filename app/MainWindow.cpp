@@ -6,6 +6,8 @@
 #include "GuiOptions.h"
 #include "WindowLayouts.h"
 #include "AlertMonitor.h"
+#include "AlertThresholdsDialog.h"
+#include "ShortcutsDialog.h"
 #include "widgets/status/AlertStrip.h"
 #include "widgets/controller/ControllerDesignPanel.h"
 #include "widgets/field/FieldView.h"
@@ -25,12 +27,7 @@
 #include <QCloseEvent>
 #include <QAbstractItemView>
 #include <QComboBox>
-#include <QDialog>
-#include <QDialogButtonBox>
 #include <QDockWidget>
-#include <QFormLayout>
-#include <QHeaderView>
-#include <QTableWidget>
 #include <QWidgetAction>
 #include <QInputDialog>
 #include <QLineEdit>
@@ -268,77 +265,17 @@ QList<QAction *> MainWindow::shortcutActions() const
 
 void MainWindow::showShortcuts()
 {
-    QDialog dialog(this);
-    dialog.setWindowTitle(tr("Keyboard shortcuts"));
-    auto *layout = new QVBoxLayout(&dialog);
-    auto *table = new QTableWidget(0, 2, &dialog);
-    table->setObjectName(QStringLiteral("shortcutTable"));
-    table->setHorizontalHeaderLabels({tr("Action"), tr("Shortcut")});
-    table->verticalHeader()->hide();
-    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    for (QAction *a : shortcutActions()) {
-        const int row = table->rowCount();
-        table->insertRow(row);
-        table->setItem(row, 0, new QTableWidgetItem(QString(a->text()).remove(QLatin1Char('&'))));
-        table->setItem(row, 1, new QTableWidgetItem(a->shortcut().toString(QKeySequence::NativeText)));
-    }
-    table->resizeColumnsToContents();
-    table->horizontalHeader()->setStretchLastSection(true);
-    layout->addWidget(new QLabel(tr("In the field view: W A S D / Q E drive the selected robot; "
-                                    "Backspace / Escape edit a drawn shape; double-click fits the field.")));
-    layout->addWidget(table);
-    auto *close = new QDialogButtonBox(QDialogButtonBox::Close);
-    connect(close, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    layout->addWidget(close);
-    dialog.resize(520, 600);
+    ShortcutsDialog dialog(shortcutActions(), this);
     dialog.exec();
 }
 
 void MainWindow::editAlertThresholds()
 {
-    QDialog dialog(this);
-    dialog.setWindowTitle(tr("Alert thresholds"));
-    auto *form = new QFormLayout(&dialog);
-    AlertThresholds t = m_alerts->thresholds();
-    auto spin = [&](double value, double lo, double hi, double step, const QString &suffix) {
-        auto *box = new QDoubleSpinBox(&dialog);
-        box->setRange(lo, hi);
-        box->setSingleStep(step);
-        box->setDecimals(step < 0.1 ? 2 : 1);
-        box->setSuffix(suffix);
-        box->setValue(value);
-        return box;
-    };
-    auto *notSeen = spin(t.notSeen_s, 0.05, 10.0, 0.05, tr(" s"));
-    auto *battery = spin(t.lowBattery_V, 0.0, 30.0, 0.1, tr(" V"));
-    auto *kicker = spin(t.kickerCharge_s, 0.5, 60.0, 0.5, tr(" s"));
-    auto *loss = spin(100.0 * t.radioLoss, 0.0, 100.0, 1.0, tr(" %"));
-    auto *telemetry = spin(t.noTelemetry_s, 0.1, 30.0, 0.1, tr(" s"));
-    auto *rate = spin(t.minFrameRate_hz, 0.0, 500.0, 1.0, tr(" frames/s"));
-    auto *referee = spin(t.refereeSilence_s, 0.1, 30.0, 0.1, tr(" s"));
-    form->addRow(tr("Robot not seen for more than"), notSeen);
-    form->addRow(tr("Battery under"), battery);
-    form->addRow(tr("Kicker not ready for more than"), kicker);
-    form->addRow(tr("Radio loss above"), loss);
-    form->addRow(tr("No telemetry for more than"), telemetry);
-    form->addRow(tr("Vision frame rate under"), rate);
-    form->addRow(tr("Referee silent for more than"), referee);
-    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    form->addRow(buttons);
-    if (dialog.exec() != QDialog::Accepted)
-        return;
-    t.notSeen_s = notSeen->value();
-    t.lowBattery_V = battery->value();
-    t.kickerCharge_s = kicker->value();
-    t.radioLoss = loss->value() / 100.0;
-    t.noTelemetry_s = telemetry->value();
-    t.minFrameRate_hz = rate->value();
-    t.refereeSilence_s = referee->value();
-    m_alerts->setThresholds(t);
-    QSettings settings;
-    t.save(settings);
+    if (const auto t = AlertThresholdsDialog::edit(m_alerts->thresholds(), this)) {
+        m_alerts->setThresholds(*t);
+        QSettings settings;
+        t->save(settings);
+    }
 }
 
 void MainWindow::restoreSession(const GuiOptions *o)

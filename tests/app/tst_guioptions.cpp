@@ -48,6 +48,14 @@ private Q_SLOTS:
         QVERIFY2(qt, qPrintable(why));
         QCOMPARE(qt->source, QStringLiteral("log:x.log"));
         QVERIFY(!CommandLine().isHeadless({"ssl-station", "-style", "Fusion", "gui", "--source", "sim"}));
+        // Layout and contrast: unset means "the last one".
+        const auto look = GuiOptions::parse({"ssl-station", "gui", "--layout", "formations", "--high-contrast"}, &why);
+        QVERIFY2(look, qPrintable(why));
+        QCOMPARE(look->layout, QStringLiteral("formations"));
+        QCOMPARE(look->highContrast, std::optional<bool>(true));
+        const auto plain = GuiOptions::parse({"ssl-station", "gui", "--normal-contrast"}, &why);
+        QVERIFY(plain && plain->highContrast == std::optional<bool>(false) && plain->layout.isEmpty());
+        QVERIFY(!GuiOptions::parse({"ssl-station", "gui"}, &why)->highContrast);
     }
 
     void refusesClearly_data()
@@ -61,6 +69,8 @@ private Q_SLOTS:
         QTest::newRow("scenario with log") << QStringList{"--scenario", "thesis-testbed", "--source", "log:x.log"}
                                            << "--scenario is for the simulator";
         QTest::newRow("camera without calib") << QStringList{"--source", "camera:0"} << "needs --calib";
+        QTest::newRow("unknown layout") << QStringList{"--layout", "cinema"} << "--layout must be one of match, vision";
+        QTest::newRow("both contrasts") << QStringList{"--high-contrast", "--normal-contrast"} << "exclude each other";
         QTest::newRow("calib without camera") << QStringList{"--calib", "c.json"} << "--calib is for a camera";
         QTest::newRow("simulator sink, live source") << QStringList{"--source", "ssl-vision", "--sink", "simulator"}
                                                      << "needs the simulator";

@@ -5,12 +5,18 @@
 // alerts from a crafted snapshot show and end, every toolbar action has a
 // shortcut and none is taken twice, SIGTERM closes the window as Quit does.
 #include "AlertMonitor.h"
+#include "AlertThresholdsDialog.h"
+#include "ShortcutsDialog.h"
 #include "EngineController.h"
 #include "GuiOptions.h"
 #include "MainWindow.h"
 #include "QuitOnSignal.h"
 #include "WindowLayouts.h"
 #include "lti/WheelMotorConfigFile.h"
+#include "sim/camera/CameraRig.h"
+#include "sim/camera/SimCameraBridge.h"
+#include "vision/CalibrationFile.h"
+#include "vision/VisionConfigFile.h"
 #include "vision/ThresholdsFile.h"
 #include "widgets/controller/ControllerDesignPanel.h"
 #include "widgets/field/FieldView.h"
@@ -255,6 +261,40 @@ private Q_SLOTS:
         QVERIFY(recent.contains(motor) && recent.contains(thresholds));
     }
 
+    // A camera's calibration and the vision config are files in use too:
+    // remembered per camera, applied again in the next window.
+    void calibrationPerCameraAndVisionConfigRemembered()
+    {
+        const QString calibration = m_dir.filePath(QStringLiteral("camera1.json"));
+        const QString visionConfig = m_dir.filePath(QStringLiteral("vision.json"));
+        const sim::CameraRig rig = sim::CameraRig::thesisPair(FieldGeometry::divisionB());
+        const vision::CameraCalibration truth = sim::SimCameraBridge::calibrationOf(1, rig.camera(1));
+        QVERIFY(vision::CalibrationFile::save(truth, calibration).isEmpty());
+        {
+            QFile in(vision::VisionConfigFile::defaultPath());
+            QVERIFY(in.open(QIODevice::ReadOnly));
+            QFile out(visionConfig);
+            QVERIFY(out.open(QIODevice::WriteOnly));
+            out.write(in.readAll());
+        }
+        {
+            MainWindow w;
+            QVERIFY(w.openFile(MainWindow::FileKind::Calibration, calibration, nullptr, 1));
+            QVERIFY(w.openFile(MainWindow::FileKind::VisionConfig, visionConfig));
+            QString why;
+            QVERIFY(!w.openFile(MainWindow::FileKind::VisionConfig, m_dir.filePath(QStringLiteral("none.json")), &why));
+            QVERIFY2(why.contains(QLatin1String("none.json")), qPrintable(why));
+        }
+        QSettings s;
+        QCOMPARE(s.value(QStringLiteral("files/calibration/1")).toString(), calibration);
+        QCOMPARE(s.value(QStringLiteral("files/visionConfig")).toString(), visionConfig);
+        MainWindow w;
+        QVERIFY2(w.startupProblems().isEmpty(), qPrintable(w.startupProblems().join('\n')));
+        // No camera shown on the detections source: the panel shows the file's calibration.
+        QCOMPARE(w.cameraTuning()->calibration().cameraId(), truth.cameraId());
+        QCOMPARE(w.cameraTuning()->calibration().tvec()[2], truth.tvec()[2]);
+    }
+
     void commandLineOverridesTheRememberedSession()
     {
         {
@@ -395,6 +435,34 @@ private Q_SLOTS:
         for (int i = 0; i < WindowLayouts::kTaskCount; ++i)
             QCOMPARE(w.layouts()->action(static_cast<Task>(i))->shortcut(),
                      QKeySequence(QStringLiteral("Ctrl+%1").arg(i + 1)));
+        // Help → Keyboard shortcuts shows exactly this list, HALT on Space first.
+        app::ShortcutsDialog dialog(listed);
+        QCOMPARE(dialog.table()->rowCount(), listed.size());
+        QCOMPARE(dialog.table()->item(0, 0)->text(), QStringLiteral("HALT"));
+        QCOMPARE(dialog.table()->item(0, 1)->text(), QKeySequence(Qt::Key_Space).toString(QKeySequence::NativeText));
+    }
+
+    void alertThresholdsDialogRoundTrip()
+    {
+        app::AlertThresholds t;
+        t.notSeen_s = 0.8;
+        t.lowBattery_V = 15.2;
+        t.radioLoss = 0.35;
+        t.minFrameRate_hz = 45.0;
+        const app::AlertThresholds back = app::AlertThresholdsDialog(t).thresholds();
+        QCOMPARE(back.notSeen_s, 0.8);
+        QCOMPARE(back.lowBattery_V, 15.2);
+        QCOMPARE(back.radioLoss, 0.35);
+        QCOMPARE(back.minFrameRate_hz, 45.0);
+        QCOMPARE(back.kickerCharge_s, app::AlertThresholds{}.kickerCharge_s);
+        // Kept in the settings: the next window's monitor uses them.
+        {
+            QSettings s;
+            back.save(s);
+        }
+        MainWindow w;
+        QCOMPARE(w.alerts()->thresholds().lowBattery_V, 15.2);
+        QCOMPARE(w.alerts()->thresholds().radioLoss, 0.35);
     }
 
     void sigtermClosesTheWindowAsQuitDoes()
