@@ -5,6 +5,11 @@
 
 #include "EngineController.h"
 #include "GuiOptions.h"
+#include "WindowLayouts.h"
+#include "AlertMonitor.h"
+#include "AlertThresholdsDialog.h"
+#include "ShortcutsDialog.h"
+#include "widgets/status/AlertStrip.h"
 #include "widgets/controller/ControllerDesignPanel.h"
 #include "widgets/field/FieldView.h"
 #include "widgets/formation/FormationPickerPanel.h"
@@ -12,22 +17,31 @@
 #include "net/LogPlayer.h"
 #include "widgets/vision/CameraTuningPanel.h"
 #include "sim/ScenarioFile.h"
+#include "lti/WheelMotorConfigFile.h"
+#include "vision/CalibrationFile.h"
+#include "vision/ThresholdsFile.h"
+#include "vision/VisionConfigFile.h"
 #include "widgets/status/RobotStatusPanel.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QAbstractItemView>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QWidgetAction>
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QSignalBlocker>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -35,14 +49,64 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ssl::app {
 
 namespace {
+constexpr QSize kPreferredSize(1500, 950);
+constexpr int kRecentFiles = 10;
+constexpr int kBlink_ms = 250; // alert flashing half-period
+constexpr int kComboChrome_px = 40; // a combo box's frame and arrow beside its text
+// Title bar and frame a window manager adds around the client area.
+constexpr int kFrameAllowance_px = 40;
+// The field view never gets narrower / lower than this share of the screen,
+// whatever docks are open.
+constexpr double kFieldMinShare = 1.0 / 3.0;
+
+// A panel in a dock scrolls when the dock is smaller than the panel's
+// minimum size: the dock's own minimum stays small, so no panel makes the
+// window taller or wider than the screen, and no control is squeezed.
+// A toolbar's caption for the control after it.
+QLabel *toolLabel(const QString &text)
+{
+    auto *label = new QLabel(text);
+    label->setContentsMargins(2, 0, 1, 0);
+    return label;
 }
 
-MainWindow::MainWindow(QWidget *parent)
+QScrollArea *scrolling(QWidget *panel)
+{
+    auto *area = new QScrollArea;
+    area->setWidget(panel);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    return area;
+}
+} // namespace
+
+void MainWindow::fitToScreen()
+{
+    const QScreen *screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen();
+    if (!screen)
+        return;
+    const QRect available = screen->availableGeometry();
+    m_fieldView->setMinimumSize(std::max(320, static_cast<int>(kFieldMinShare * available.width())),
+                                std::max(240, static_cast<int>(kFieldMinShare * available.height())));
+    QSize size = isVisible() || testAttribute(Qt::WA_Resized) ? this->size() : kPreferredSize;
+    size = size.boundedTo(QSize(available.width(), available.height() - kFrameAllowance_px));
+    if (size != this->size())
+        resize(size);
+    QRect frame = frameGeometry();
+    if (!available.contains(frame)) {
+        frame.moveTopLeft(QPoint(std::clamp(frame.left(), available.left(), std::max(available.left(), available.right() - frame.width())),
+                                 std::clamp(frame.top(), available.top(), std::max(available.top(), available.bottom() - frame.height()))));
+        move(frame.topLeft());
+    }
+}
+
+MainWindow::MainWindow(QWidget *parent, const GuiOptions *options)
     : QMainWindow(parent)
     , m_engine(new EngineController(this))
     , m_fieldView(new widgets::FieldView)
@@ -51,7 +115,15 @@ MainWindow::MainWindow(QWidget *parent)
 {
     setWindowTitle(tr("ssl-station"));
     setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
-    setCentralWidget(m_fieldView);
+    // The alert strip over the field: what needs the operator now is where they look.
+    auto *central = new QWidget;
+    auto *centralLayout = new QVBoxLayout(central);
+    centralLayout->setContentsMargins(0, 0, 0, 0);
+    centralLayout->setSpacing(0);
+    m_alertStrip = new widgets::AlertStrip;
+    centralLayout->addWidget(m_alertStrip);
+    centralLayout->addWidget(m_fieldView, 1);
+    setCentralWidget(central);
 
     auto *status = new QDockWidget(tr("Robots"), this);
     status->setObjectName(QStringLiteral("robotStatusDock"));
@@ -60,9 +132,8 @@ MainWindow::MainWindow(QWidget *parent)
 
     auto *design = new QDockWidget(tr("Controller design (wheel speed loop)"), this);
     design->setObjectName(QStringLiteral("controllerDesignDock"));
-    design->setWidget(m_controllerDesign);
+    design->setWidget(scrolling(m_controllerDesign));
     addDockWidget(Qt::RightDockWidgetArea, design);
-    design->hide(); // View menu; the field is what a match needs first
 
     connect(m_engine, &EngineController::snapshotUpdated, this, &MainWindow::onSnapshot);
     connect(m_engine, &EngineController::message, this, [this](const QString &m) { statusBar()->showMessage(m, 5000); });
@@ -87,18 +158,322 @@ MainWindow::MainWindow(QWidget *parent)
     buildCameraDock();
     buildFormationDock();
     buildLogDock();
+    m_layouts = new WindowLayouts(this, {status, m_cameraDock, design, m_formationDock, m_logDock});
     buildToolbar();
+    buildAlerts();
     buildMenus();
     buildStatusBar();
 
-    resize(1500, 950);
+    fitToScreen();
+    restoreSession(options);
+    if (options)
+        m_startupProblems << apply(*options);
+    const bool contrast = options && options->highContrast ? *options->highContrast
+                                                          : QSettings().value(QStringLiteral("view/highContrast"), false).toBool();
+    setHighContrast(contrast);
+    if (!m_startupProblems.isEmpty())
+        statusBar()->showMessage(m_startupProblems.join(QStringLiteral("; ")), 15000);
+    m_notices = m_startupProblems;
+    refreshAlerts();
+}
+
+void MainWindow::buildAlerts()
+{
+    m_alerts = std::make_unique<AlertMonitor>();
+    m_alerts->setThresholds(AlertThresholds::load(QSettings()));
+    connect(m_alertStrip, &widgets::AlertStrip::dismissed, this, [this](const QString &key) {
+        if (key.startsWith(QLatin1String("notice:"))) {
+            m_notices.removeAt(key.mid(7).toInt());
+        } else if (const auto k = AlertMonitor::parseKey(key)) {
+            m_alerts->dismiss(k->first, k->second);
+        }
+        refreshAlerts();
+    });
+    // Flashing rows and markers, and the strip's texts, four times a second.
+    auto *blink = new QTimer(this);
+    blink->setInterval(kBlink_ms);
+    connect(blink, &QTimer::timeout, this, [this] {
+        m_flashPhase = !m_flashPhase;
+        refreshAlerts();
+    });
+    blink->start();
+}
+
+void MainWindow::refreshAlerts()
+{
+    std::vector<widgets::AlertStrip::Item> items;
+    for (const AlertMonitor::Alert &a : m_alerts->alerts())
+        items.push_back({AlertMonitor::key(a.kind, a.robot), a.text,
+                         a.severity == AlertMonitor::Severity::Critical ? widgets::AlertStrip::Severity::Critical
+                                                                         : widgets::AlertStrip::Severity::Warning});
+    // The start's notices are the oldest: last.
+    for (int i = 0; i < m_notices.size(); ++i)
+        items.push_back({QStringLiteral("notice:%1").arg(i), m_notices[i], widgets::AlertStrip::Severity::Notice});
+    m_alertStrip->setItems(items);
+    const std::vector<RobotId> flashing = m_alerts->flashingRobots();
+    m_fieldView->setFlashing(flashing, m_flashPhase);
+    m_robotStatus->setFlashing(flashing, m_flashPhase);
+}
+
+void MainWindow::setHighContrast(bool on)
+{
+    m_highContrast = on;
+    if (m_highContrastAction && m_highContrastAction->isChecked() != on) {
+        const QSignalBlocker block(m_highContrastAction);
+        m_highContrastAction->setChecked(on);
+    }
+    // Bright hall: black on white, a saturated selection; the field view and
+    // the alert strip take their own strong colours.
+    QPalette palette = QApplication::style()->standardPalette();
+    if (on) {
+        for (auto role : {QPalette::Window, QPalette::Base, QPalette::Button, QPalette::AlternateBase, QPalette::ToolTipBase})
+            palette.setColor(role, Qt::white);
+        for (auto role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText, QPalette::ToolTipText})
+            palette.setColor(role, Qt::black);
+        palette.setColor(QPalette::Highlight, QColor(0, 0, 180));
+        palette.setColor(QPalette::HighlightedText, Qt::white);
+        palette.setColor(QPalette::Mid, Qt::black);
+        palette.setColor(QPalette::Dark, Qt::black);
+    }
+    setPalette(palette);
+    m_fieldView->setHighContrast(on);
+    m_alertStrip->setHighContrast(on);
+}
+
+QList<QToolBar *> MainWindow::toolBars() const
+{
+    QList<QToolBar *> bars = findChildren<QToolBar *>(QString(), Qt::FindDirectChildrenOnly);
+    if (m_layoutBar && !bars.contains(m_layoutBar))
+        bars << m_layoutBar;
+    return bars;
+}
+
+QList<QAction *> MainWindow::shortcutActions() const
+{
+    QList<QAction *> out = m_toolbarActions;
+    auto collect = [&out](const QList<QAction *> &actions, auto &&self) -> void {
+        for (QAction *a : actions) {
+            if (a->menu())
+                self(a->menu()->actions(), self);
+            else if (!a->isSeparator() && !a->shortcut().isEmpty() && !out.contains(a))
+                out << a;
+        }
+    };
+    collect(menuBar()->actions(), collect);
+    collect(actions(), collect);
+    return out;
+}
+
+void MainWindow::showShortcuts()
+{
+    ShortcutsDialog dialog(shortcutActions(), this);
+    dialog.exec();
+}
+
+void MainWindow::editAlertThresholds()
+{
+    if (const auto t = AlertThresholdsDialog::edit(m_alerts->thresholds(), this)) {
+        m_alerts->setThresholds(*t);
+        QSettings settings;
+        t->save(settings);
+    }
+}
+
+void MainWindow::restoreSession(const GuiOptions *o)
+{
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    fitToScreen(); // a geometry remembered from a larger screen is brought back onto this one
+    m_layouts->apply(WindowLayouts::taskOf(settings.value(QStringLiteral("layouts/current")).toString()));
 
+    auto problem = [this](const QString &what, const QString &why) {
+        m_startupProblems << tr("remembered %1 skipped: %2").arg(what, why);
+    };
+    QString why;
     const QString last = settings.value(QStringLiteral("scenario/last")).toString();
-    if (last.isEmpty() || !openScenario(last))
+    bool started = false;
+    if (!last.isEmpty() && !(o && !o->scenario.isEmpty())) {
+        started = openScenario(last, &why);
+        if (!started)
+            problem(tr("scenario"), why);
+    }
+    if (!started)
         startDemo();
+    if (!(o && o->team))
+        if (const auto team = parseTeam(settings.value(QStringLiteral("session/team")).toString()))
+            setOurTeam(*team);
+    const QString source = settings.value(QStringLiteral("session/source")).toString();
+    if (!(o && !o->source.isEmpty()) && !source.isEmpty() && source != QLatin1String("sim")) {
+        if (source == QLatin1String("sim-frames"))
+            selectSource(SourceKind::SimCameras);
+        else if (!startLiveSource(source, settings.value(QStringLiteral("session/calibration")).toString(), &why))
+            problem(tr("source %1").arg(source), why);
+    }
+    const QString sink = settings.value(QStringLiteral("session/sink")).toString();
+    if (!(o && !o->sink.isEmpty()) && !sink.isEmpty() && sink != m_engine->sinkSpec() && !selectSink(sink, &why))
+        problem(tr("sink %1").arg(sink), why);
+    // The files in use.
+    const std::pair<FileKind, QString> files[] = {{FileKind::MotorConfig, QStringLiteral("files/motorConfig")},
+                                                  {FileKind::Thresholds, QStringLiteral("files/thresholds")},
+                                                  {FileKind::VisionConfig, QStringLiteral("files/visionConfig")}};
+    for (const auto &[kind, key] : files) {
+        const QString path = settings.value(key).toString();
+        if (!path.isEmpty() && !openFile(kind, path, &why)) {
+            problem(tr("file"), why);
+            settings.remove(key);
+        }
+    }
+    settings.beginGroup(QStringLiteral("files/calibration"));
+    const QStringList cameras = settings.childKeys();
+    settings.endGroup();
+    for (const QString &camera : cameras) {
+        const QString key = QStringLiteral("files/calibration/") + camera;
+        const QString path = settings.value(key).toString();
+        if (!openFile(FileKind::Calibration, path, &why, camera.toInt())) {
+            problem(tr("calibration of camera %1 (%2)").arg(camera, path), why);
+            settings.remove(key);
+        }
+    }
+}
+
+void MainWindow::saveSession() const
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    m_layouts->save();
+    settings.setValue(QStringLiteral("session/source"), m_engine->sourceSpec());
+    settings.setValue(QStringLiteral("session/calibration"), m_liveCalibration);
+    settings.setValue(QStringLiteral("session/sink"), m_engine->sinkSpec());
+    settings.setValue(QStringLiteral("session/team"), teamName(m_engine->ourTeam()).toLower());
+}
+
+int MainWindow::shownCamera() const
+{
+    return m_cameraBox && m_cameraBox->count() ? m_cameraBox->currentData().toInt() : -1;
+}
+
+bool MainWindow::openFile(FileKind kind, const QString &path, QString *error, int cameraId)
+{
+    QString why;
+    bool ok = false;
+    switch (kind) {
+    case FileKind::Scenario:
+        ok = openScenario(path, &why);
+        break;
+    case FileKind::MotorConfig: {
+        const lti::WheelMotorConfigLoad load = lti::WheelMotorConfigFile::load(path);
+        why = load.error;
+        ok = load.config && m_controllerDesign->loadConfig(path);
+        break;
+    }
+    case FileKind::Thresholds: {
+        const vision::ThresholdsLoad load = vision::ThresholdsFile::load(path);
+        why = load.error;
+        ok = load.thresholds && m_cameraTuning->loadThresholds(path); // its thresholdsChanged reaches the engine
+        break;
+    }
+    case FileKind::VisionConfig: {
+        const vision::VisionConfigLoad load = vision::VisionConfigFile::load(path);
+        why = load.error;
+        if ((ok = load.config.has_value())) {
+            m_visionConfig = *load.config;
+            m_engine->setVisionConfig(*load.config);
+        }
+        break;
+    }
+    case FileKind::Calibration: {
+        const vision::CalibrationLoad load = vision::CalibrationFile::load(path);
+        why = load.error;
+        if ((ok = load.calibration.has_value())) {
+            if (cameraId < 0)
+                cameraId = shownCamera() >= 0 ? shownCamera() : load.calibration->cameraId();
+            m_calibrations[cameraId] = *load.calibration;
+            m_engine->setCalibration(cameraId, *load.calibration);
+            if (cameraId == shownCamera() || shownCamera() < 0)
+                m_cameraTuning->setCalibration(*load.calibration);
+        }
+        break;
+    }
+    case FileKind::Log:
+        ok = startLiveSource(QStringLiteral("log:") + path, {}, &why);
+        break;
+    }
+    if (!ok) {
+        if (why.isEmpty())
+            why = tr("%1: not usable").arg(path);
+        if (error)
+            *error = why;
+        statusBar()->showMessage(why, 10000);
+        return false;
+    }
+    rememberFile(kind, path, cameraId);
+    return true;
+}
+
+void MainWindow::rememberFile(FileKind kind, const QString &path, int cameraId)
+{
+    QSettings settings;
+    switch (kind) {
+    case FileKind::Scenario: settings.setValue(QStringLiteral("scenario/last"), path); break;
+    case FileKind::MotorConfig: settings.setValue(QStringLiteral("files/motorConfig"), path); break;
+    case FileKind::Thresholds: settings.setValue(QStringLiteral("files/thresholds"), path); break;
+    case FileKind::VisionConfig: settings.setValue(QStringLiteral("files/visionConfig"), path); break;
+    case FileKind::Calibration:
+        settings.setValue(QStringLiteral("files/calibration/%1").arg(cameraId), path);
+        break;
+    case FileKind::Log: break; // the source spec is remembered with the session
+    }
+    if (path.startsWith(QLatin1Char(':')))
+        return; // built-in resources are not "recent files"
+    QStringList recent = settings.value(QStringLiteral("files/recent")).toStringList();
+    const QString entry = QStringLiteral("%1\t%2\t%3").arg(static_cast<int>(kind)).arg(cameraId).arg(path);
+    recent.removeAll(entry);
+    recent.prepend(entry);
+    while (recent.size() > kRecentFiles)
+        recent.removeLast();
+    settings.setValue(QStringLiteral("files/recent"), recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    if (!m_recentMenu)
+        return;
+    m_recentMenu->clear();
+    static const char *const kinds[] = {QT_TR_NOOP("scenario"), QT_TR_NOOP("motor config"), QT_TR_NOOP("thresholds"),
+                                        QT_TR_NOOP("calibration"), QT_TR_NOOP("vision config"), QT_TR_NOOP("log")};
+    for (const QString &entry : QSettings().value(QStringLiteral("files/recent")).toStringList()) {
+        const QStringList parts = entry.split(QLatin1Char('\t'));
+        if (parts.size() != 3)
+            continue;
+        const int kind = parts[0].toInt();
+        if (kind < 0 || kind > static_cast<int>(FileKind::Log))
+            continue;
+        const int camera = parts[1].toInt();
+        const QString path = parts[2];
+        QString label = tr("%1: %2").arg(tr(kinds[kind]), QFileInfo(path).fileName());
+        if (static_cast<FileKind>(kind) == FileKind::Calibration)
+            label += tr(" (camera %1)").arg(camera);
+        QAction *a = m_recentMenu->addAction(label, this, [this, kind, camera, path] {
+            QString error;
+            if (!openFile(static_cast<FileKind>(kind), path, &error, camera))
+                QMessageBox::warning(this, tr("File not opened"), error);
+        });
+        a->setToolTip(path);
+    }
+    m_recentMenu->setEnabled(!m_recentMenu->isEmpty());
+}
+
+void MainWindow::reapplyVisionFiles()
+{
+    if (!m_cameraTuning->thresholdsPath().isEmpty())
+        m_engine->setThresholds(m_cameraTuning->thresholds());
+    if (m_visionConfig)
+        m_engine->setVisionConfig(*m_visionConfig);
+    const std::vector<int> ids = m_engine->cameraIds();
+    for (const auto &[camera, calibration] : m_calibrations)
+        if (std::find(ids.begin(), ids.end(), camera) != ids.end())
+            m_engine->setCalibration(camera, calibration);
 }
 
 MainWindow::~MainWindow()
@@ -137,7 +512,7 @@ bool MainWindow::openScenario(const QString &path, QString *error)
     }
     m_demo = false;
     restart(*load.scenario);
-    QSettings().setValue(QStringLiteral("scenario/last"), path);
+    rememberFile(FileKind::Scenario, path);
     setWindowTitle(tr("ssl-station — %1").arg(load.scenario->name));
     return true;
 }
@@ -179,6 +554,7 @@ void MainWindow::restart(const sim::Scenario &scenario)
     }
     if (m_cameraTuning)
         m_cameraTuning->setField(scenario.field);
+    reapplyVisionFiles();
 }
 
 void MainWindow::setComboSilently(QComboBox *box, int itemData)
@@ -222,6 +598,8 @@ bool MainWindow::startLiveSource(const QString &spec, const QString &calibration
     m_shownSource = kind;
     if (m_cameraBox)
         m_cameraBox->clear();
+    m_liveCalibration = calibration;
+    reapplyVisionFiles();
     return true;
 }
 
@@ -310,10 +688,15 @@ void MainWindow::buildCameraDock()
     layout->addWidget(m_cameraTuning, 1);
     m_cameraDock = new QDockWidget(tr("Camera and colour thresholds"), this);
     m_cameraDock->setObjectName(QStringLiteral("cameraDock"));
-    m_cameraDock->setWidget(box);
+    m_cameraDock->setWidget(scrolling(box));
     addDockWidget(Qt::RightDockWidgetArea, m_cameraDock);
-    m_cameraDock->hide();
     connect(m_cameraTuning, &widgets::CameraTuningPanel::thresholdsChanged, m_engine, &EngineController::setThresholds);
+    // Loaded or saved by the panel's own buttons: remembered as the file in use.
+    connect(m_cameraTuning, &widgets::CameraTuningPanel::thresholdsChanged, this, [this] {
+        const QString path = m_cameraTuning->thresholdsPath();
+        if (!path.isEmpty() && QSettings().value(QStringLiteral("files/thresholds")).toString() != path)
+            rememberFile(FileKind::Thresholds, path);
+    });
     // A calibration fitted in the panel is for the camera it shows.
     connect(m_cameraTuning, &widgets::CameraTuningPanel::calibrationChanged, this,
             [this](int, const vision::CameraCalibration &calibration) {
@@ -390,6 +773,8 @@ QStringList MainWindow::apply(const GuiOptions &o)
             problems << tr("referee: %1").arg(why);
         }
     }
+    if (!o.layout.isEmpty())
+        m_layouts->apply(WindowLayouts::taskOf(o.layout));
     if (!problems.isEmpty())
         statusBar()->showMessage(problems.join(QStringLiteral("; ")), 15000);
     return problems;
@@ -403,15 +788,17 @@ void MainWindow::buildLogDock()
     m_logPlayer->setAutoAdvance(false);
     m_logDock = new QDockWidget(tr("Log player"), this);
     m_logDock->setObjectName(QStringLiteral("logPlayerDock"));
-    m_logDock->setWidget(m_logPlayer);
+    m_logDock->setWidget(scrolling(m_logPlayer));
     addDockWidget(Qt::BottomDockWidgetArea, m_logDock);
-    m_logDock->hide();
     connect(m_engine, &EngineController::logPlayerChanged, this, [this] {
         const std::shared_ptr<net::LogPlayer> player = m_engine->logPlayer();
         m_logPlayer->setPlayer(player);
-        if (player)
-            m_logDock->show(); // a log was opened: its transport is what the operator needs
-        else
+        // A log was opened: its transport is what the operator needs.
+        if (player && m_layouts->current() != WindowLayouts::Task::LogReplay)
+            m_layouts->apply(WindowLayouts::Task::LogReplay);
+        else if (!player && m_layouts->current() == WindowLayouts::Task::LogReplay)
+            m_layouts->apply(WindowLayouts::Task::Match);
+        else if (!player)
             m_logDock->hide();
     });
 }
@@ -421,9 +808,8 @@ void MainWindow::buildFormationDock()
     m_formationPicker = new widgets::FormationPickerPanel;
     m_formationDock = new QDockWidget(tr("Formation"), this);
     m_formationDock->setObjectName(QStringLiteral("formationDock"));
-    m_formationDock->setWidget(m_formationPicker);
-    addDockWidget(Qt::LeftDockWidgetArea, m_formationDock);
-    m_formationDock->hide();
+    m_formationDock->setWidget(scrolling(m_formationPicker));
+    addDockWidget(Qt::RightDockWidgetArea, m_formationDock);
     // The robots' positions go to the picker when it is opened and every two
     // seconds while open (each update re-solves every method: tens of ms).
     auto feed = [this] {
@@ -514,7 +900,7 @@ void MainWindow::buildToolbar()
     go->setToolTip(tr("Back to normal play (Ctrl+R)"));
     bar->addSeparator();
 
-    bar->addWidget(new QLabel(tr(" Source ")));
+    bar->addWidget(toolLabel(tr("Source")));
     m_sourceBox = new QComboBox;
     // Items carry their SourceKind / SinkKind: nothing reads a choice from an index.
     m_sourceBox->addItem(tr("Simulator (detections)"), static_cast<int>(SourceKind::SimDetections));
@@ -526,8 +912,16 @@ void MainWindow::buildToolbar()
                                "the vision pipeline (open View → Camera to tune the thresholds)"));
     connect(m_sourceBox, qOverload<int>(&QComboBox::currentIndexChanged), this,
             [this] { selectSource(static_cast<SourceKind>(m_sourceBox->currentData().toInt())); });
+    // Narrower than the longest item (the list shows it whole): both toolbars fit a 1366-pixel screen.
+    auto narrow = [](QComboBox *box, const QString &widest) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(1);
+        box->setFixedWidth(box->fontMetrics().horizontalAdvance(widest) + kComboChrome_px);
+        box->view()->setMinimumWidth(box->view()->sizeHintForColumn(0) + kComboChrome_px);
+    };
+    narrow(m_sourceBox, tr("Simulator (detections)"));
     bar->addWidget(m_sourceBox);
-    bar->addWidget(new QLabel(tr(" Sink ")));
+    bar->addWidget(toolLabel(tr("Sink")));
     m_sinkBox = new QComboBox;
     m_sinkBox->addItem(tr("Simulator radio"), static_cast<int>(SinkKind::Simulator));
     m_sinkBox->addItem(tr("None"), static_cast<int>(SinkKind::None));
@@ -559,8 +953,9 @@ void MainWindow::buildToolbar()
         }
         selectSink(spec);
     });
+    narrow(m_sinkBox, tr("Simulator radio"));
     bar->addWidget(m_sinkBox);
-    bar->addWidget(new QLabel(tr(" Team ")));
+    bar->addWidget(toolLabel(tr("Team")));
     m_teamBox = new QComboBox;
     m_teamBox->addItem(tr("Blue"), static_cast<int>(Team::Blue));
     m_teamBox->addItem(tr("Yellow"), static_cast<int>(Team::Yellow));
@@ -571,6 +966,7 @@ void MainWindow::buildToolbar()
     bar->addWidget(m_teamBox);
     m_refereeAction = bar->addAction(tr("Referee"));
     m_refereeAction->setCheckable(true);
+    m_refereeAction->setShortcut(QKeySequence(tr("Ctrl+G")));
     m_refereeAction->setToolTip(tr("Follow the game controller (HALT, STOP, restarts) on the referee multicast "
                                    "group (default 224.5.23.1:10003; settings key referee/endpoint)"));
     connect(m_refereeAction, &QAction::toggled, this, [this](bool on) {
@@ -582,8 +978,9 @@ void MainWindow::buildToolbar()
             m_refereeAction->setChecked(m_engine->refereeAttached());
         }
     });
-    bar->addSeparator();
 
+    bar = addToolBar(tr("Simulator"));
+    bar->setObjectName(QStringLiteral("simulatorToolbar"));
     m_pauseAction = bar->addAction(tr("Pause"));
     m_pauseAction->setCheckable(true);
     m_pauseAction->setShortcut(QKeySequence(tr("Ctrl+P")));
@@ -593,15 +990,33 @@ void MainWindow::buildToolbar()
         m_engine->stepSim();
     });
     step->setShortcut(QKeySequence(tr("Ctrl+.")));
-    bar->addWidget(new QLabel(tr(" Speed ")));
     m_speedBox = new QDoubleSpinBox;
     m_speedBox->setRange(0.05, 20.0);
     m_speedBox->setSingleStep(0.25);
     m_speedBox->setValue(1.0);
     m_speedBox->setSuffix(QStringLiteral(" ×"));
+    m_speedBox->setToolTip(tr("Simulation speed, times real time"));
     connect(m_speedBox, qOverload<double>(&QDoubleSpinBox::valueChanged), m_engine, &EngineController::setSimSpeed);
     bar->addWidget(m_speedBox);
-    bar->addAction(tr("Reset"), m_engine, &EngineController::resetSim);
+    auto *reset = bar->addAction(tr("Reset"), m_engine, &EngineController::resetSim);
+    reset->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
+    reset->setToolTip(tr("Put the simulator back to the scenario's start (Ctrl+Shift+R)"));
+    m_pauseAction->setToolTip(tr("Pause the simulator (Ctrl+P)"));
+    step->setToolTip(tr("One simulator step, paused (Ctrl+.)"));
+
+    // The layouts sit in the menu bar's row, which is empty but for three
+    // menus: no extra toolbar row on a 768-pixel screen.
+    m_layoutBar = new QToolBar(tr("Layouts"), this);
+    m_layoutBar->setObjectName(QStringLiteral("layoutToolbar"));
+    for (int i = 0; i < WindowLayouts::kTaskCount; ++i)
+        m_layoutBar->addAction(m_layouts->action(static_cast<WindowLayouts::Task>(i)));
+    menuBar()->setCornerWidget(m_layoutBar, Qt::TopRightCorner);
+
+    // The toolbars' actions (not their combo boxes), HALT first: the shortcut table's order.
+    for (QToolBar *b : toolBars())
+        for (QAction *a : b->actions())
+            if (!a->isSeparator() && !qobject_cast<QWidgetAction *>(a))
+                m_toolbarActions << a;
 }
 
 void MainWindow::buildMenus()
@@ -618,10 +1033,37 @@ void MainWindow::buildMenus()
         startDemo();
     });
     file->addSeparator();
-    file->addAction(tr("&Open motor config…"), m_controllerDesign, &widgets::ControllerDesignPanel::openConfigDialog,
-                    QKeySequence::Open);
-    file->addAction(tr("&Save motor config…"), m_controllerDesign, &widgets::ControllerDesignPanel::saveConfigDialog,
-                    QKeySequence::Save);
+    auto dialog = [this](FileKind kind, const QString &title, const QString &filter, const QString &key) {
+        const QString path = QFileDialog::getOpenFileName(this, title, QSettings().value(key).toString(), filter);
+        QString error;
+        if (!path.isEmpty() && !openFile(kind, path, &error))
+            QMessageBox::warning(this, tr("File not opened"), error);
+    };
+    file->addAction(tr("&Open motor config…"), this, [this, dialog] {
+        dialog(FileKind::MotorConfig, tr("Open motor config"), tr("Motor configs (*.json);;All files (*)"),
+               QStringLiteral("files/motorConfig"));
+    }, QKeySequence::Open);
+    file->addAction(tr("&Save motor config…"), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save motor config"),
+                                                          QSettings().value(QStringLiteral("files/motorConfig")).toString(),
+                                                          tr("Motor configs (*.json)"));
+        if (!path.isEmpty() && m_controllerDesign->saveConfig(path))
+            rememberFile(FileKind::MotorConfig, path);
+    }, QKeySequence::Save);
+    file->addAction(tr("Open &thresholds…"), this, [dialog] {
+        dialog(FileKind::Thresholds, tr("Open colour thresholds"), tr("Thresholds (*.json);;All files (*)"),
+               QStringLiteral("files/thresholds"));
+    });
+    file->addAction(tr("Open camera &calibration…"), this, [dialog] {
+        dialog(FileKind::Calibration, tr("Open calibration of the camera shown"), tr("Calibration (*.json);;All files (*)"),
+               QStringLiteral("source/calibration"));
+    });
+    file->addAction(tr("Open &vision config…"), this, [dialog] {
+        dialog(FileKind::VisionConfig, tr("Open vision config"), tr("Vision config (*.json);;All files (*)"),
+               QStringLiteral("files/visionConfig"));
+    });
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    rebuildRecentMenu();
     file->addAction(tr("&Import step response CSV…"), m_controllerDesign,
                     &widgets::ControllerDesignPanel::importStepCsvDialog, QKeySequence(tr("Ctrl+I")));
     file->addSeparator();
@@ -633,6 +1075,13 @@ void MainWindow::buildMenus()
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
+    QMenu *layouts = view->addMenu(tr("&Layout"));
+    for (int i = 0; i < WindowLayouts::kTaskCount; ++i)
+        layouts->addAction(m_layouts->action(static_cast<WindowLayouts::Task>(i)));
+    layouts->addSeparator();
+    layouts->addAction(m_layouts->resetAction());
+    addAction(m_layouts->resetAction());
+    view->addSeparator();
     for (QDockWidget *dock : findChildren<QDockWidget *>())
         view->addAction(dock->toggleViewAction());
     view->addAction(tr("Fit field"), m_fieldView, &widgets::FieldView::fitField, QKeySequence(tr("Ctrl+0")));
@@ -659,7 +1108,24 @@ void MainWindow::buildMenus()
     }
     m_motionGroup = motionGroup;
 
+    m_highContrastAction = view->addAction(tr("&High contrast"));
+    m_highContrastAction->setCheckable(true);
+    m_highContrastAction->setShortcut(QKeySequence(tr("Ctrl+Shift+H")));
+    connect(m_highContrastAction, &QAction::toggled, this, [this](bool on) {
+        setHighContrast(on);
+        QSettings().setValue(QStringLiteral("view/highContrast"), on);
+    });
+
+    QMenu *settingsMenu = menuBar()->addMenu(tr("&Settings"));
+    settingsMenu->addAction(tr("&Alert thresholds…"), this, &MainWindow::editAlertThresholds, QKeySequence(tr("Ctrl+,")));
+    settingsMenu->addAction(tr("&Clear all alerts"), this, [this] {
+        m_alerts->dismissAll();
+        m_notices.clear();
+        refreshAlerts();
+    }, QKeySequence(tr("Ctrl+Shift+A")));
+
     QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts, QKeySequence(Qt::Key_F1));
     help->addAction(tr("&About ssl-station"), this, [this] {
         QMessageBox::about(this, tr("About ssl-station"),
                            tr("<b>ssl-station %1</b><p>Control station for a RoboCup Small Size League team.</p>"
@@ -720,6 +1186,7 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
 {
     m_fieldView->setSnapshot(s);
     m_robotStatus->setSnapshot(s);
+    m_alerts->update(*s);
     showFormationProgress(s->formation);
     m_modeLabel->setText(s->mode == loop::GameMode::Halted    ? tr("<b style='color:#d22'>HALTED</b>")
                          : s->mode == loop::GameMode::Stopped ? tr("<b style='color:#b80'>STOP</b>")
@@ -787,9 +1254,7 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    QSettings settings;
-    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-    settings.setValue(QStringLiteral("window/state"), saveState());
+    saveSession();
     event->accept();
 }
 

@@ -2,6 +2,12 @@
 
 #include "loop/WorldSnapshot.h"
 #include "sim/Scenario.h"
+#include "vision/CameraCalibration.h"
+#include "vision/VisionConfig.h"
+
+#include <map>
+#include <memory>
+#include <optional>
 
 #include <QMainWindow>
 
@@ -10,12 +16,15 @@ class QActionGroup;
 class QComboBox;
 class QDoubleSpinBox;
 class QAction;
+class QMenu;
 class QDockWidget;
+class QToolBar;
 
 namespace ssl::widgets {
 class CameraTuningPanel;
 class ControllerDesignPanel;
 class FieldView;
+class AlertStrip;
 class FormationPickerPanel;
 class LogPlayerPanel;
 class RobotStatusPanel;
@@ -23,8 +32,10 @@ class RobotStatusPanel;
 
 namespace ssl::app {
 
+class AlertMonitor;
 class EngineController;
 struct GuiOptions;
+class WindowLayouts;
 
 // The station's window: the field view in the middle, panels in docks, the
 // match controls in a toolbar (HALT on the space bar), and the loop's health
@@ -35,8 +46,32 @@ class MainWindow : public QMainWindow
 {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget *parent = nullptr);
+    // options: `ssl-station gui …`; what they set overrides the remembered
+    // session (window, layouts, source, sink, team, files in use), which is
+    // restored otherwise. Nothing remembered blocks the start: a file that
+    // cannot be read is reported (startupProblems(), status bar, alert strip)
+    // and skipped.
+    explicit MainWindow(QWidget *parent = nullptr, const GuiOptions *options = nullptr);
     ~MainWindow() override;
+    QStringList startupProblems() const { return m_startupProblems; }
+
+    // The files the station works with, remembered per kind (calibrations per camera).
+    enum class FileKind { Scenario, MotorConfig, Thresholds, Calibration, VisionConfig, Log };
+    // Opens a file as the File menu does and remembers it (File → Open recent);
+    // false with a message naming the file if it cannot be used.
+    bool openFile(FileKind kind, const QString &path, QString *error = nullptr, int cameraId = -1);
+    QMenu *recentFilesMenu() const { return m_recentMenu; }
+
+    // Alerts from the snapshots (and the start's problems as notices) in the strip above the field.
+    AlertMonitor *alerts() const { return m_alerts.get(); }
+    widgets::AlertStrip *alertStrip() const { return m_alertStrip; }
+    // Evaluated snapshots → strip, flashing rows and markers (a timer does it 4 times a second).
+    void refreshAlerts();
+    // Every action with a keyboard shortcut, as Help → Keyboard shortcuts lists them: HALT first.
+    QList<QAction *> shortcutActions() const;
+    QList<QToolBar *> toolBars() const;
+    void setHighContrast(bool on);
+    bool highContrast() const { return m_highContrast; }
 
     widgets::ControllerDesignPanel *controllerDesign() const { return m_controllerDesign; }
     widgets::FieldView *fieldView() const { return m_fieldView; }
@@ -70,6 +105,7 @@ public:
     // none, simulator, grsim[:A:P], radio:PORT[@BAUD]; false (message) keeps the sink.
     bool selectSink(const QString &spec, QString *error = nullptr);
     EngineController *engine() const { return m_engine; }
+    WindowLayouts *layouts() const { return m_layouts; }
 
     // Loads a scenario file and restarts the loop on it; false (and a
     // message) if the file is bad, keeping the running one.
@@ -80,6 +116,19 @@ protected:
     void closeEvent(QCloseEvent *event) override;
 
 private:
+    // Keeps the window inside the screen's available area (and the field
+    // view's minimum at its share of the screen).
+    void fitToScreen();
+    void buildAlerts();
+    void showShortcuts();
+    void editAlertThresholds();
+    void restoreSession(const GuiOptions *options);
+    void saveSession() const;
+    void rememberFile(FileKind kind, const QString &path, int cameraId = -1);
+    void rebuildRecentMenu();
+    // Thresholds, vision config and calibrations in use, for a source just started.
+    void reapplyVisionFiles();
+    int shownCamera() const;
     void buildMenus();
     void buildToolbar();
     void buildStatusBar();
@@ -92,6 +141,20 @@ private:
     void restart(const sim::Scenario &scenario);
 
     EngineController *m_engine;
+    QStringList m_startupProblems;
+    std::unique_ptr<AlertMonitor> m_alerts;
+    widgets::AlertStrip *m_alertStrip = nullptr;
+    QStringList m_notices; // shown in the strip until cleared
+    bool m_flashPhase = false;
+    bool m_highContrast = false;
+    QAction *m_highContrastAction = nullptr;
+    QList<QAction *> m_toolbarActions; // in toolbar order, HALT first
+    QMenu *m_recentMenu = nullptr;
+    std::optional<vision::VisionConfig> m_visionConfig;
+    std::map<int, vision::CameraCalibration> m_calibrations; // loaded from files, by camera
+    QString m_liveCalibration; // the camera: source's calibration file
+    WindowLayouts *m_layouts = nullptr;
+    QToolBar *m_layoutBar = nullptr;
     widgets::FieldView *m_fieldView;
     widgets::RobotStatusPanel *m_robotStatus;
     widgets::ControllerDesignPanel *m_controllerDesign;

@@ -64,6 +64,13 @@ public:
     Eigen::Vector2d toField(const QPointF &widget) const;
     void fitField();
     double pixelsPerMetre() const { return m_scale; }
+    // Robots with an alert: a red ring around their marker while `on` (the caller blinks it).
+    void setFlashing(const std::vector<RobotId> &robots, bool on);
+    const std::vector<RobotId> &flashing() const { return m_flashing; }
+    bool flashOn() const { return m_flashOn; }
+    // Bright hall: darker carpet, thicker white lines, black robot outlines, larger text.
+    void setHighContrast(bool on);
+    bool highContrast() const { return m_highContrast; }
 
 Q_SIGNALS:
     void robotSelected(ssl::RobotId robot);
@@ -113,6 +120,9 @@ private:
     bool m_drawMode = false;
     bool m_showPlans = true;
     std::vector<Eigen::Vector2d> m_drawn;
+    std::vector<RobotId> m_flashing;
+    bool m_flashOn = false;
+    bool m_highContrast = false;
 };
 
 } // namespace ssl::widgets
