@@ -86,7 +86,7 @@ bool EngineController::startLive(const QString &sourceSpec, const QString &sinkS
             const auto source = loop::PortFactory::createSource(sourceSpec, options, &why);
             if (!source)
                 return;
-            const auto sink = loop::PortFactory::createSink(sinkSpec, nullptr, &why);
+            const auto sink = loop::PortFactory::createSink(sinkSpec, nullptr, &why, ours.ourTeam);
             if (!sink)
                 return;
             loop::PortFactory::attach(*engine, *source);
@@ -140,8 +140,9 @@ bool EngineController::setSinkSpec(const QString &spec, QString *error)
     bool ok = false;
     std::shared_ptr<net::XBeeSerialLink> radio;
     auto session = m_session;
+    const Team team = m_ourTeam;
     blocking([&](loop::Engine &e) {
-        const auto sink = loop::PortFactory::createSink(spec, session, &why);
+        const auto sink = loop::PortFactory::createSink(spec, session, &why, team);
         if (!sink)
             return;
         e.setSink(sink->sink);
@@ -343,6 +344,9 @@ void EngineController::setOurTeam(Team team)
         c.ourTeam = team;
         e.setConfig(c);
     });
+    // The simulation protocol has a port per team: its sink follows our team.
+    if (m_sinkSpec.startsWith(QLatin1String("sim-protocol")))
+        setSinkSpec(m_sinkSpec);
 }
 
 void EngineController::setCalibration(int cameraId, const vision::CameraCalibration &calibration)

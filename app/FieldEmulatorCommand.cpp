@@ -1,5 +1,7 @@
 #include "FieldEmulatorCommand.h"
 
+#include "InterruptGuard.h"
+
 #include "net/UdpEndpoint.h"
 #include "sim/FieldEmulator.h"
 #include "sim/ScenarioFile.h"
@@ -19,38 +21,6 @@ namespace {
 
 constexpr double kMaxDuration_s = 7.0 * 24 * 3600;
 constexpr int kSignalPoll_ms = 100;
-
-volatile std::sig_atomic_t g_interrupted = 0;
-void onInterrupt(int)
-{
-    g_interrupted = 1;
-}
-
-// Ctrl+C / SIGTERM end the run cleanly (the pty closed, the link removed)
-// instead of killing the process; the previous handlers come back after.
-class InterruptGuard
-{
-public:
-    InterruptGuard()
-    {
-        g_interrupted = 0;
-        struct sigaction sa{};
-        sa.sa_handler = &onInterrupt;
-        sigemptyset(&sa.sa_mask);
-        ::sigaction(SIGINT, &sa, &m_oldInt);
-        ::sigaction(SIGTERM, &sa, &m_oldTerm);
-    }
-    ~InterruptGuard()
-    {
-        ::sigaction(SIGINT, &m_oldInt, nullptr);
-        ::sigaction(SIGTERM, &m_oldTerm, nullptr);
-    }
-    InterruptGuard(const InterruptGuard &) = delete;
-    InterruptGuard &operator=(const InterruptGuard &) = delete;
-
-private:
-    struct sigaction m_oldInt{}, m_oldTerm{};
-};
 
 QString scenarioPath(const QString &arg)
 {
@@ -199,7 +169,7 @@ int FieldEmulatorCommand::run(const QStringList &args, QTextStream &out, QTextSt
     InterruptGuard interrupts;
     QTimer signalPoll;
     QObject::connect(&signalPoll, &QTimer::timeout, &loop, [&] {
-        if (g_interrupted)
+        if (InterruptGuard::interrupted())
             loop.quit();
     });
     signalPoll.start(kSignalPoll_ms);

@@ -191,6 +191,7 @@ void MainWindow::showSinkSpec(const QString &spec)
     const SinkKind kind = spec == QLatin1String("simulator")        ? SinkKind::Simulator
                           : spec == QLatin1String("none")           ? SinkKind::None
                           : spec.startsWith(QLatin1String("grsim")) ? SinkKind::GrSim
+                          : spec.startsWith(QLatin1String("sim-protocol")) ? SinkKind::SimProtocol
                                                                     : SinkKind::Radio;
     if (m_sinkBox)
         setComboSilently(m_sinkBox, static_cast<int>(kind));
@@ -518,6 +519,7 @@ void MainWindow::buildToolbar()
     m_sinkBox->addItem(tr("None"), static_cast<int>(SinkKind::None));
     m_sinkBox->addItem(tr("grSim…"), static_cast<int>(SinkKind::GrSim));
     m_sinkBox->addItem(tr("Radio (XBee)…"), static_cast<int>(SinkKind::Radio));
+    m_sinkBox->addItem(tr("Simulation protocol…"), static_cast<int>(SinkKind::SimProtocol));
     connect(m_sinkBox, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
         const auto kind = static_cast<SinkKind>(m_sinkBox->currentData().toInt());
         QSettings settings;
@@ -530,6 +532,16 @@ void MainWindow::buildToolbar()
             spec = QStringLiteral("grsim:") + address;
             if (ok)
                 settings.setValue(QStringLiteral("sink/grsim"), address);
+        } else if (kind == SinkKind::SimProtocol) {
+            const QString address = QInputDialog::getText(
+                this, tr("Simulation protocol"),
+                tr("Simulator ADDR[@PORT] (grSim, ER-Force, ssl-station sim --serve; empty port: 10301 blue / "
+                   "10302 yellow by our team)"),
+                QLineEdit::Normal, settings.value(QStringLiteral("sink/sim-protocol"), QStringLiteral("127.0.0.1")).toString(),
+                &ok);
+            spec = address.isEmpty() ? QStringLiteral("sim-protocol") : QStringLiteral("sim-protocol:") + address;
+            if (ok)
+                settings.setValue(QStringLiteral("sink/sim-protocol"), address);
         } else if (kind == SinkKind::Radio) {
             const QString port = QInputDialog::getText(
                 this, tr("Radio (XBee)"), tr("Serial port PORT[@BAUD]"), QLineEdit::Normal,

@@ -51,7 +51,7 @@ public:
     // detections (0) or its cameras + vision (1).
     // The toolbar's choices; combo items carry these as their data.
     enum class SourceKind { SimDetections, SimCameras, Camera, SslVision, Log };
-    enum class SinkKind { Simulator, None, GrSim, Radio };
+    enum class SinkKind { Simulator, None, GrSim, Radio, SimProtocol };
     void selectSource(SourceKind kind);
     // The team the station plays (toolbar, --team, scenario).
     void setOurTeam(Team team);
@@ -64,7 +64,7 @@ public:
     // log:FILE. The sink stays unless it is the simulator, which becomes none.
     // False with a message if the spec is bad; the running loop keeps going.
     bool startLiveSource(const QString &spec, const QString &calibration = {}, QString *error = nullptr);
-    // none, simulator, grsim[:A:P], radio:PORT[@BAUD]; false (message) keeps the sink.
+    // none, simulator, grsim[:A:P], sim-protocol[:A][@P], radio:PORT[@BAUD]; false (message) keeps the sink.
     bool selectSink(const QString &spec, QString *error = nullptr);
     EngineController *engine() const { return m_engine; }
 

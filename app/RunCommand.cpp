@@ -7,6 +7,7 @@
 #include "loop/PortFactory.h"
 #include "loop/SimulatedVisionSource.h"
 #include "net/GrSimSink.h"
+#include "net/SimProtocolSink.h"
 #include "net/RefereeReceiver.h"
 #include "net/SslVisionReceiver.h"
 #include "net/XBeeSerialLink.h"
@@ -192,6 +193,22 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
         sent.insert("other_team_dropped", double(sink->grSim->wrongTeam()));
         sent.insert("convention", sink->grSim->convention());
     }
+    if (sink->simProtocol) {
+        sink->simProtocol->poll();
+        const SinkFeedback &fb = sink->simProtocol->replies();
+        QJsonObject contact;
+        for (const auto &[id, c] : fb.ballContact)
+            contact.insert(QStringLiteral("%1%2").arg(teamName(id.team)).arg(id.id), c);
+        sent.insert("packets", double(sink->simProtocol->packetsSent()));
+        sent.insert("send_errors", double(sink->simProtocol->sendErrors()));
+        sent.insert("other_team_dropped", double(sink->simProtocol->wrongTeam()));
+        sent.insert("convention", sink->simProtocol->convention());
+        sent.insert("responses", double(fb.responses));
+        sent.insert("simulator_errors", double(fb.simulatorErrors));
+        sent.insert("malformed_replies", double(fb.malformedReplies));
+        sent.insert("last_error", fb.lastError);
+        sent.insert("ball_contact", contact);
+    }
     if (sink->radio) {
         sent.insert("bytes_written", double(sink->radio->bytesWritten()));
         sent.insert("commands_dropped", double(sink->radio->commandsDropped()));
@@ -258,7 +275,8 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
                    "camera:SPEC (index, /dev/videoN, file, folder, pattern, URL; needs --calib),\n"
                    "ssl-vision[:ADDR:PORT] (default 224.5.23.2:10006) or log:FILE.", "SRC", "sim"},
         {"sink", "simulator (default with sim sources), none (default otherwise), grsim[:ADDR:PORT]\n"
-                 "(default 127.0.0.1:20011) or radio:PORT[@BAUD].", "SINK"},
+                 "(default 127.0.0.1:20011), sim-protocol[:ADDR][@PORT] (the league's simulation protocol;\n"
+                 "default 127.0.0.1, port 10301 blue / 10302 yellow by --team) or radio:PORT[@BAUD].", "SINK"},
         {"calib", "Camera calibration file (camera sources).", "FILE"},
         {"thresholds", "Colour thresholds file (camera sources; default: the built-in one).", "FILE"},
         {"referee", "Listen to the game controller on ADDR:PORT (e.g. 224.5.23.1:10003).", "ADDR:PORT"},

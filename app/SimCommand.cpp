@@ -1,5 +1,7 @@
 #include "SimCommand.h"
 
+#include "SimServe.h"
+
 #include "sim/ScenarioFile.h"
 #include "sim/SimulationSession.h"
 #include "sim/camera/PixelFormatConverter.h"
@@ -56,7 +58,8 @@ int SimCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     p.setApplicationDescription(QStringLiteral(
         "Run the built-in simulator: robots with their real firmware, the ball, the radio link,\n"
         "and noisy detections or rendered camera frames. Built-in scenarios: thesis-testbed,\n"
-        "thesis-table-5-2, division-b-11v11; or a scenario JSON file."));
+        "thesis-table-5-2, division-b-11v11; or a scenario JSON file. With --serve: a server of the\n"
+        "league's simulation protocol on the wall clock (SSL-Vision out, RobotControl and SimulatorCommand in)."));
     p.addHelpOption();
     p.addOptions({
         {"scenario", "Scenario name or file (default: thesis-testbed).", "NAME|FILE", "thesis-testbed"},
@@ -71,6 +74,7 @@ int SimCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         {"seed", "Override the scenario's seed.", "N"},
         {"json", "Print one JSON object instead of text."},
     });
+    p.addOptions(SimServe::options());
     if (!p.parse(args)) {
         err << "ssl-station sim: " << p.errorText() << "\n";
         return 2;
@@ -144,6 +148,10 @@ int SimCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
             return usage(QStringLiteral("--seed must be a non-negative integer"));
         scenario.seed = static_cast<std::uint64_t>(seed);
     }
+    if (!SimServe::applyRealism(p, scenario, error))
+        return usage(error);
+    if (p.isSet("serve"))
+        return SimServe::run(p, scenario, out, err);
     for (const RobotCommand &c : drive) {
         bool known = false;
         for (const auto &r : scenario.robots)

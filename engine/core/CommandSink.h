@@ -2,9 +2,11 @@
 
 #include "core/RobotCommand.h"
 #include "core/RobotTelemetry.h"
+#include "core/SinkFeedback.h"
 
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 namespace ssl {
@@ -21,6 +23,8 @@ public:
     virtual void sendCommands(const std::vector<RobotCommand> &commands) = 0;
     // Reports received since the last call, oldest first.
     virtual std::vector<RobotTelemetry> takeTelemetry() = 0;
+    // A simulator's replies (ball contact, errors); nullopt for links without them.
+    virtual std::optional<SinkFeedback> feedback() const { return std::nullopt; }
 };
 
 } // namespace ssl

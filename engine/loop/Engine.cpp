@@ -43,6 +43,19 @@ LatencySummary summarise(const LatencyStats &s)
     return {s.last(), s.percentile(50.0), s.percentile(99.0), s.max(), s.count()};
 }
 
+// The sink's simulator replies into the snapshot, ball contact on each robot's row.
+void fillSinkFeedback(WorldSnapshot &s, const CommandSink *sink)
+{
+    s.sinkFeedback = sink ? sink->feedback() : std::nullopt;
+    if (!s.sinkFeedback)
+        return;
+    for (RobotStatus &r : s.robots) {
+        const auto it = s.sinkFeedback->ballContact.find(r.robot);
+        if (it != s.sinkFeedback->ballContact.end())
+            r.ballContact = it->second;
+    }
+}
+
 double us(qint64 from_ns, qint64 to_ns)
 {
     return static_cast<double>(to_ns - from_ns) / kNsPerUs;
@@ -361,6 +374,7 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     fillCommon(s);
     SnapshotBuilder::Input bi{&*m_lastWorld, &m_lastMotion, &m_lastCommands, &m_strategy, &m_radio, takenAt};
     m_snapshots.fill(s, bi);
+    fillSinkFeedback(s, m_sink.get());
     if (keepOut)
         s.ballKeepOut_m = m_config.stopBallDistance_m;
     s.detections = std::move(used);
@@ -380,6 +394,7 @@ void Engine::publishBetweenFrames(double takenAt)
     SnapshotBuilder::Input bi{m_lastWorld ? &*m_lastWorld : nullptr, &m_lastMotion, &m_lastCommands, &m_strategy,
                               &m_radio, takenAt};
     m_snapshots.fill(s, bi);
+    fillSinkFeedback(s, m_sink.get());
     if (s.mode != GameMode::Stopped)
         s.ballKeepOut_m = 0.0;
     s.detections.clear();

@@ -4,6 +4,7 @@
 #include "loop/LogReplaySource.h"
 #include "net/GrSimSink.h"
 #include "net/RefereeReceiver.h"
+#include "net/SimProtocolSink.h"
 #include "net/SslVisionReceiver.h"
 #include "net/UdpEndpoint.h"
 #include "net/XBeeSerialLink.h"
@@ -178,6 +179,19 @@ std::optional<PortFactory::BuiltSink> PortFactory::createSink(const QString &spe
         b.description = b.grSim->sinkName();
         return b;
     }
+    if (splitPrefix(spec, QStringLiteral("sim-protocol"), rest)) {
+        net::SimProtocolSink::Options o;
+        o.team = team.value_or(Team::Blue);
+        QString why;
+        if (!net::SimProtocolSink::parseSpec(rest, o, &why)) {
+            fail(error, QStringLiteral("sink \"%1\": %2").arg(spec, why));
+            return std::nullopt;
+        }
+        b.simProtocol = std::make_shared<net::SimProtocolSink>(o);
+        b.sink = b.simProtocol;
+        b.description = b.simProtocol->sinkName();
+        return b;
+    }
     if (splitPrefix(spec, QStringLiteral("radio"), rest)) {
         net::XBeeSerialLink::Options o;
         const int at = rest.lastIndexOf(QLatin1Char('@'));
@@ -213,7 +227,7 @@ std::optional<PortFactory::BuiltSink> PortFactory::createSink(const QString &spe
         b.description = QStringLiteral("XBee radio %1 @ %2").arg(o.portName).arg(o.baud);
         return b;
     }
-    fail(error, QStringLiteral("unknown sink \"%1\" (none, simulator, grsim[:ADDR:PORT], radio:PORT[@BAUD])").arg(spec));
+    fail(error, QStringLiteral("unknown sink \"%1\" (none, simulator, grsim[:ADDR:PORT], sim-protocol[:ADDR][@PORT], radio:PORT[@BAUD])").arg(spec));
     return std::nullopt;
 }
 

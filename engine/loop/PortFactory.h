@@ -13,6 +13,7 @@ namespace ssl::net {
 class SslVisionReceiver;
 class RefereeReceiver;
 class GrSimSink;
+class SimProtocolSink;
 class XBeeSerialLink;
 }
 namespace ssl::vision {
@@ -30,6 +31,8 @@ class LogReplaySource;
 //            ssl-vision[:ADDR:PORT] (default 224.5.23.2:10006)
 //            log:FILE              (a match log, plain or .gz)
 //   sinks:   none | simulator (given) | grsim[:ADDR:PORT] (default 127.0.0.1:20011) | radio:PORT[@BAUD]
+//            sim-protocol[:ADDR][@PORT] (the league's simulation protocol; default 127.0.0.1, port
+//            10301 for blue / 10302 for yellow by our team, control port 10300)
 //   referee: ADDR:PORT            (default 224.5.23.1:10003)
 // ("sim" and "sim-frames" need a scenario; the caller handles them.)
 // Sockets and serial ports belong to the thread that calls this: call it on
@@ -58,6 +61,7 @@ public:
     {
         std::shared_ptr<CommandSink> sink; // null for "none"
         std::shared_ptr<net::GrSimSink> grSim;
+        std::shared_ptr<net::SimProtocolSink> simProtocol;
         std::shared_ptr<net::XBeeSerialLink> radio;
         QString description;
     };
@@ -68,7 +72,8 @@ public:
     }
     static std::optional<BuiltSource> createSource(const QString &spec, const SourceOptions &options,
                                                    QString *error);
-    // team: the grSim sink sends only this team's commands (others are dropped and counted).
+    // team: the grSim sink sends only this team's commands (others are dropped and counted);
+    // the sim-protocol sink drives this team (blue when unset).
     static std::optional<BuiltSink> createSink(const QString &spec, std::shared_ptr<CommandSink> simulator,
                                                QString *error, std::optional<Team> team = std::nullopt);
     // Empty text: the league default.

@@ -4,6 +4,7 @@
 #include "core/FieldGeometry.h"
 #include "core/RobotCommand.h"
 #include "core/RobotTelemetry.h"
+#include "core/SinkFeedback.h"
 #include "ai/formation/FormationExecution.h"
 #include "core/FieldSide.h"
 #include "core/SenderClock.h"
@@ -52,6 +53,8 @@ struct RobotStatus
     double packetLoss = std::numeric_limits<double>::quiet_NaN(); // 0…1 of commands that did not arrive
     std::uint64_t commandsSent = 0;
     std::uint64_t telemetryReceived = 0;
+    // The simulator's dribbler ball contact (league simulation protocol sink); unset: not reported.
+    std::optional<bool> ballContact;
 };
 
 // Wall-clock time of each stage in the last frame (engine/loop: World →
@@ -114,6 +117,8 @@ struct WorldSnapshot
     // STOP with the ball tracked: robots keep this far from the ball
     // (tracked.ball) — the rule's distance, measured to the robot's body; 0: no circle.
     double ballKeepOut_m = 0.0;
+    // The sink's simulator replies (sim-protocol: responses, SimulatorErrors, ball contact).
+    std::optional<SinkFeedback> sinkFeedback;
 
     // Simulator only.
     bool simulated = false;

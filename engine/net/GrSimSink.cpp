@@ -23,6 +23,10 @@ GrSimSink::GrSimSink(const Options &options, Clock clock, QObject *parent)
 {
     if (!m_clock)
         m_clock = [] { return static_cast<double>(QDateTime::currentMSecsSinceEpoch()) / 1000.0; };
+    // Which convention: grSim reads veltangent/velnormal/velangular or wheel1…4 by the wheelsspeed flag.
+    qCInfo(lcGrSim).noquote() << "grSim commands to" << m_options.target.toString() << "-" << teamText() << "-"
+                              << convention()
+                              << (m_options.wheelSpeeds ? "(wheel1…4, rad/s)" : "(veltangent, velnormal, velangular)");
 }
 
 GrSimSink::~GrSimSink() = default;

@@ -2,6 +2,8 @@
 
 #include "core/RobotSpec.h"
 
+#include <limits>
+
 namespace ssl::sim {
 
 // Body and tyre parameters of a simulated robot (thesis 5.2, 1.2.1). The
@@ -37,6 +39,13 @@ struct RobotPhysicsParams
     double frontDistance_m = 0.075;
     double kickerWidth_m = 0.06;
     double kickSpeedPerPulseUs_mps = 0.001; // ball speed per µs of solenoid pulse: the firmware pulses 1 µs per mm/s
+    // Realism knobs (scenario "robot"; `sim --serve`). σ of Gaussian noise on
+    // every kick's ball speed [m/s]; 0: exact.
+    double kickSpeedNoise_mps = 0.0;
+    // Dribbler strength: the largest acceleration the spinning dribbler
+    // gives the ball towards the velocity of its hold point [m/s²]; a robot
+    // that accelerates harder leaves the ball behind. Infinite: glued.
+    double dribblerMaxAcceleration_mps2 = std::numeric_limits<double>::infinity();
 };
 
 } // namespace ssl::sim

@@ -11,6 +11,7 @@ std::unique_ptr<WorldSimulator> Scenario::instantiate() const
     c.radio = radio;
     c.seed = seed;
     c.body = body;
+    c.ball = ballPhysics;
     c.wheels.deadTimeS = static_cast<float>(wheelResponseDelay_s);
     auto world = std::make_unique<WorldSimulator>(c);
     for (const Robot &r : robots)

@@ -6,6 +6,8 @@
 #include "sim/DetectionSimulator.h"
 #include "sim/RadioLinkModel.h"
 #include "sim/RobotPhysicsParams.h"
+#include "sim/SimBall.h"
+#include "sim/VisionRealism.h"
 
 #include <Eigen/Core>
 
@@ -39,6 +41,17 @@ struct Scenario
     std::optional<Eigen::Vector2d> ball;
     RadioLinkParams radio;
     DetectionNoise vision;
+    VisionRealism visionRealism;        // cameras, jitter, edge misses, false balls (sim --serve)
+    SimBall::Params ballPhysics;        // rolling friction, bounces
+    // The league simulation protocol server's own link per team, before the
+    // robots' radio: every RobotControl is delayed / dropped (sim --serve).
+    struct CommandLink
+    {
+        double delay_s = 0.0;  // mean [s]
+        double jitter_s = 0.0; // uniform ± [s]
+        double loss = 0.0;     // probability a RobotControl is dropped [0–1]
+    };
+    CommandLink blueLink, yellowLink;
     double wheelResponseDelay_s = 0.0; // the 25 ms of thesis Fig. 3.6, if wanted
     RobotPhysicsParams body;           // mass, inertia, tyres of every robot
     // The team the station plays in this scenario and the half its goal is

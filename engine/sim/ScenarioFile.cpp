@@ -38,7 +38,7 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
     QJsonObject root;
     if (!StrictJsonFile::header(in, text, root, kFormat, kVersion,
                                 {"format", "version", "name", "description", "field", "seed", "robots", "ball", "radio",
-                                 "vision", "wheels", "robot", "our_team", "our_side"}))
+                                 "vision", "wheels", "robot", "our_team", "our_side", "ball_physics", "command_link"}))
         return {std::nullopt, in.error()};
 
     Scenario s;
@@ -109,11 +109,44 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
     }
     if (in.ok() && root.contains("vision")) {
         const QJsonObject v = in.object(root, {}, "vision");
-        in.allowOnly(v, "vision", {"latency_ms", "position_noise_mm", "orientation_noise_deg", "miss_probability"});
+        in.allowOnly(v, "vision", {"latency_ms", "position_noise_mm", "orientation_noise_deg", "miss_probability",
+                                   "cameras", "camera_overlap_mm", "jitter_ms", "edge_miss_probability",
+                                   "edge_width_mm", "false_balls_per_s", "camera_noise_mm"});
         s.vision.latency_s = in.number(v, "vision", "latency_ms", 0.0, 10000.0) * 1e-3;
         s.vision.position_m = in.number(v, "vision", "position_noise_mm", 0.0, 1000.0) * 1e-3;
         s.vision.orientation_rad = in.number(v, "vision", "orientation_noise_deg", 0.0, 180.0) * kDegToRad;
         s.vision.missProbability = in.number(v, "vision", "miss_probability", 0.0, 1.0);
+        // The realism knobs (sim --serve), each optional.
+        VisionRealism &r = s.visionRealism;
+        if (v.contains("cameras")) {
+            r.cameras = in.integer(v, "vision", "cameras", 1, 4);
+            if (in.ok() && r.cameras == 3)
+                in.fail("vision.cameras", QStringLiteral("must be 1, 2 or 4"));
+        }
+        if (v.contains("camera_overlap_mm"))
+            r.overlap_m = in.number(v, "vision", "camera_overlap_mm", 0.0, 5000.0) * 1e-3;
+        if (v.contains("jitter_ms"))
+            r.jitter_s = in.number(v, "vision", "jitter_ms", 0.0, 10000.0) * 1e-3;
+        if (v.contains("edge_miss_probability"))
+            r.edgeMissProbability = in.number(v, "vision", "edge_miss_probability", 0.0, 1.0);
+        if (v.contains("edge_width_mm"))
+            r.edgeWidth_m = in.number(v, "vision", "edge_width_mm", 0.0, 5000.0) * 1e-3;
+        if (v.contains("false_balls_per_s"))
+            r.falseBallRate_hz = in.number(v, "vision", "false_balls_per_s", 0.0, 1000.0);
+        if (in.ok() && v.contains("camera_noise_mm")) {
+            const QJsonValue list = v.value("camera_noise_mm");
+            if (!list.isArray()) {
+                in.fail("vision.camera_noise_mm", QStringLiteral("must be an array of σ in mm, one per camera"));
+            } else {
+                for (const QJsonValue &n : list.toArray()) {
+                    if (!n.isDouble() || !(n.toDouble() >= 0.0) || n.toDouble() > 1000.0) {
+                        in.fail("vision.camera_noise_mm", QStringLiteral("each σ must be a number in [0, 1000] mm"));
+                        break;
+                    }
+                    r.cameraNoise_m.push_back(n.toDouble() * 1e-3);
+                }
+            }
+        }
     }
     if (in.ok() && root.contains("wheels")) {
         const QJsonObject w = in.object(root, {}, "wheels");
@@ -122,7 +155,12 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
     }
     if (in.ok() && root.contains("robot")) {
         const QJsonObject r = in.object(root, {}, "robot");
-        in.allowOnly(r, "robot", {"mass_kg", "inertia_lambda", "friction", "top_speed_mps"});
+        in.allowOnly(r, "robot", {"mass_kg", "inertia_lambda", "friction", "top_speed_mps", "kick_speed_noise_mps",
+                                  "dribbler_max_accel_mps2"});
+        if (r.contains("kick_speed_noise_mps"))
+            s.body.kickSpeedNoise_mps = in.number(r, "robot", "kick_speed_noise_mps", 0.0, 10.0);
+        if (r.contains("dribbler_max_accel_mps2"))
+            s.body.dribblerMaxAcceleration_mps2 = in.number(r, "robot", "dribbler_max_accel_mps2", 0.0, 1000.0);
         if (r.contains("mass_kg"))
             s.body.mass_kg = in.number(r, "robot", "mass_kg", 0.1, 100.0);
         if (r.contains("inertia_lambda"))
@@ -131,6 +169,34 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
             s.body.frictionCoefficient = in.number(r, "robot", "friction", 0.0, 5.0, true);
         if (r.contains("top_speed_mps"))
             s.body.topSpeed_mps = in.number(r, "robot", "top_speed_mps", 0.1, 20.0);
+    }
+    if (in.ok() && root.contains("ball_physics")) {
+        const QJsonObject b = in.object(root, {}, "ball_physics");
+        in.allowOnly(b, "ball_physics", {"rolling_deceleration_mps2", "floor_restitution", "wall_restitution"});
+        if (b.contains("rolling_deceleration_mps2"))
+            s.ballPhysics.rollingDeceleration_mps2 = in.number(b, "ball_physics", "rolling_deceleration_mps2", 0.0, 20.0);
+        if (b.contains("floor_restitution"))
+            s.ballPhysics.floorRestitution = in.number(b, "ball_physics", "floor_restitution", 0.0, 1.0);
+        if (b.contains("wall_restitution"))
+            s.ballPhysics.wallRestitution = in.number(b, "ball_physics", "wall_restitution", 0.0, 1.0);
+    }
+    if (in.ok() && root.contains("command_link")) {
+        const QJsonObject c = in.object(root, {}, "command_link");
+        in.allowOnly(c, "command_link", {"blue", "yellow"});
+        for (const char *team : {"blue", "yellow"}) {
+            if (!in.ok() || !c.contains(QLatin1String(team)))
+                continue;
+            const QString path = QStringLiteral("command_link.%1").arg(QLatin1String(team));
+            const QJsonObject t = in.object(c, "command_link", team);
+            in.allowOnly(t, path, {"delay_ms", "jitter_ms", "loss"});
+            Scenario::CommandLink &link = QLatin1String(team) == QLatin1String("blue") ? s.blueLink : s.yellowLink;
+            if (t.contains("delay_ms"))
+                link.delay_s = in.number(t, path, "delay_ms", 0.0, 10000.0) * 1e-3;
+            if (t.contains("jitter_ms"))
+                link.jitter_s = in.number(t, path, "jitter_ms", 0.0, 10000.0) * 1e-3;
+            if (t.contains("loss"))
+                link.loss = in.number(t, path, "loss", 0.0, 1.0);
+        }
     }
     if (!in.ok())
         return {std::nullopt, in.error()};

@@ -24,7 +24,15 @@ struct ScenarioLoad
 //                 "orientation_noise_deg": 0.5, "miss_probability": 0 },     (optional)
 //     "wheels": { "response_delay_ms": 0 },                                  (optional)
 //     "robot": { "mass_kg": 2.2, "inertia_lambda": 0.5,                      (optional, each)
-//                "friction": 1.25, "top_speed_mps": 3.0 } }
+//                "friction": 1.25, "top_speed_mps": 3.0,
+//                "kick_speed_noise_mps": 0, "dribbler_max_accel_mps2": ∞ },
+//     realism knobs (optional, each; README "Realism knobs"):
+//     "vision": { …, "cameras": 1|2|4, "camera_overlap_mm": 300, "jitter_ms": 0,
+//                 "edge_miss_probability": 0, "edge_width_mm": 300,
+//                 "false_balls_per_s": 0, "camera_noise_mm": [2, 4] },
+//     "ball_physics": { "rolling_deceleration_mps2": 0.5, "floor_restitution": 0.5,
+//                       "wall_restitution": 0.6 },
+//     "command_link": { "blue": { "delay_ms": 0, "jitter_ms": 0, "loss": 0 }, "yellow": { … } } }
 class ScenarioFile
 {
 public:

@@ -19,7 +19,7 @@ void SimBall::step(double dt, double wallX, double wallY)
         m_position += m_velocity * dt;
         if (m_position.z() < kRadius_m) {
             m_position.z() = kRadius_m;
-            m_velocity.z() = -m_velocity.z() * kFloorRestitution;
+            m_velocity.z() = -m_velocity.z() * m_params.floorRestitution;
             if (m_velocity.z() < 0.3) // too small a hop to fly again: it rolls
                 m_velocity.z() = 0.0;
         }
@@ -27,7 +27,7 @@ void SimBall::step(double dt, double wallX, double wallY)
         // Rolling: constant deceleration against the direction of motion, to rest.
         Eigen::Vector2d v = m_velocity.head<2>();
         const double speed = v.norm();
-        const double dv = kRollingDeceleration_mps2 * dt;
+        const double dv = m_params.rollingDeceleration_mps2 * dt;
         v = speed <= dv ? Eigen::Vector2d::Zero() : Eigen::Vector2d(v * (1.0 - dv / speed));
         // Trapezoidal position update keeps the stopping distance exact: v²/(2a).
         m_position.head<2>() += 0.5 * (m_velocity.head<2>() + v) * dt;
@@ -40,12 +40,12 @@ void SimBall::step(double dt, double wallX, double wallY)
     if (std::abs(m_position.x()) > limX) {
         m_position.x() = std::copysign(limX, m_position.x());
         if (m_velocity.x() * m_position.x() > 0.0)
-            m_velocity.x() = -m_velocity.x() * kWallRestitution;
+            m_velocity.x() = -m_velocity.x() * m_params.wallRestitution;
     }
     if (std::abs(m_position.y()) > limY) {
         m_position.y() = std::copysign(limY, m_position.y());
         if (m_velocity.y() * m_position.y() > 0.0)
-            m_velocity.y() = -m_velocity.y() * kWallRestitution;
+            m_velocity.y() = -m_velocity.y() * m_params.wallRestitution;
     }
 }
 

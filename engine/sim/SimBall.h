@@ -16,6 +16,16 @@ public:
     static constexpr double kFloorRestitution = 0.5;
     static constexpr double kWallRestitution = 0.6;
 
+    // Realism knobs (scenario "ball"; `sim --serve --ball-*`): the defaults are the constants above.
+    struct Params
+    {
+        double rollingDeceleration_mps2 = kRollingDeceleration_mps2; // rolling friction, a = μr g [m/s²]
+        double floorRestitution = kFloorRestitution;                 // bounce after a chip [0–1]
+        double wallRestitution = kWallRestitution;                   // bounce off the field walls [0–1]
+    };
+    void setParams(const Params &params) { m_params = params; }
+    const Params &params() const { return m_params; }
+
     void place(const Eigen::Vector3d &position, const Eigen::Vector3d &velocity = Eigen::Vector3d::Zero());
     void step(double dt, double wallX, double wallY);
 
@@ -29,6 +39,7 @@ public:
 private:
     Eigen::Vector3d m_position{0.0, 0.0, kRadius_m};
     Eigen::Vector3d m_velocity = Eigen::Vector3d::Zero();
+    Params m_params;
 };
 
 } // namespace ssl::sim

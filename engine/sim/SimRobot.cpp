@@ -107,20 +107,31 @@ void SimRobot::bodyStep(double dt)
     }
 }
 
-void SimRobot::interactWithBall(SimBall &ball)
+bool SimRobot::ballAtDribbler(const SimBall &ball) const
 {
     const Eigen::Vector2d heading(std::cos(m_orientation), std::sin(m_orientation));
     const Eigen::Vector2d side(-heading.y(), heading.x());
     const Eigen::Vector2d rel = ball.position().head<2>() - m_position;
     const double along = rel.dot(heading), across = rel.dot(side);
-    const bool atKicker = ball.position().z() < m_body.height_m && std::abs(across) < 0.5 * m_body.kickerWidth_m &&
-                          along > 0.0 && along < m_body.frontDistance_m + SimBall::kRadius_m + 0.01;
+    return ball.position().z() < m_body.height_m && std::abs(across) < 0.5 * m_body.kickerWidth_m && along > 0.0 &&
+           along < m_body.frontDistance_m + SimBall::kRadius_m + 0.01;
+}
+
+void SimRobot::interactWithBall(SimBall &ball, double dt, std::mt19937_64 &rng)
+{
+    const Eigen::Vector2d heading(std::cos(m_orientation), std::sin(m_orientation));
+    const Eigen::Vector2d side(-heading.y(), heading.x());
+    const double across = (ball.position().head<2>() - m_position).dot(side);
+    const bool atKicker = ballAtDribbler(ball);
+    m_holding = false;
 
     const fw::SimulatedPower &power = m_firmware.power();
     if (power.kicks() != m_kicksSeen) {
         m_kicksSeen = power.kicks();
         if (atKicker) {
-            const double speed = power.lastPulseUs() * m_body.kickSpeedPerPulseUs_mps;
+            double speed = power.lastPulseUs() * m_body.kickSpeedPerPulseUs_mps;
+            if (m_body.kickSpeedNoise_mps > 0.0)
+                speed = std::max(0.0, speed + std::normal_distribution<double>(0.0, m_body.kickSpeedNoise_mps)(rng));
             Eigen::Vector3d v(heading.x() * speed, heading.y() * speed, 0.0);
             if (power.lastChip()) // 45° chip
                 v = Eigen::Vector3d(heading.x() * speed * M_SQRT1_2, heading.y() * speed * M_SQRT1_2, speed * M_SQRT1_2);
@@ -130,11 +141,22 @@ void SimRobot::interactWithBall(SimBall &ball)
         }
     }
     if (atKicker && m_firmware.drive().dribblerDuty() != 0 && ball.onFloor()) {
-        // The spinning dribbler holds the ball against the front.
+        // The spinning dribbler holds the ball against the front: it pulls
+        // the ball to the hold point's velocity with at most the dribbler's
+        // strength; within it the ball is held there.
         const Eigen::Vector2d held = m_position + heading * (m_body.frontDistance_m + SimBall::kRadius_m) + side * across * 0.5;
-        ball.setPosition(Eigen::Vector3d(held.x(), held.y(), SimBall::kRadius_m));
         const Eigen::Vector2d v = m_velocity + m_angularVelocity * Eigen::Vector2d(-(held - m_position).y(), (held - m_position).x());
-        ball.setVelocity(Eigen::Vector3d(v.x(), v.y(), 0.0));
+        const Eigen::Vector2d ballVelocity = ball.velocity().head<2>();
+        const Eigen::Vector2d dv = v - ballVelocity;
+        const double pull = dt > 0.0 ? m_body.dribblerMaxAcceleration_mps2 * dt : 0.0; // ∞ for the default
+        if (dv.norm() <= pull) {
+            ball.setPosition(Eigen::Vector3d(held.x(), held.y(), SimBall::kRadius_m));
+            ball.setVelocity(Eigen::Vector3d(v.x(), v.y(), 0.0));
+            m_holding = true;
+        } else {
+            const Eigen::Vector2d pulled = ballVelocity + dv.normalized() * pull;
+            ball.setVelocity(Eigen::Vector3d(pulled.x(), pulled.y(), 0.0));
+        }
     }
 }
 

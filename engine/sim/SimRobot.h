@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <random>
 #include <vector>
 
 namespace ssl::sim {
@@ -33,8 +34,12 @@ public:
     void firmwareStep();
     // Body dynamics for dt (≤ 1 ms), with the wheel speeds of the last firmware step.
     void bodyStep(double dt);
-    // Kicks and dribbles the ball when it is at the front.
-    void interactWithBall(SimBall &ball);
+    // Kicks and dribbles the ball when it is at the front (dt: the physics
+    // step, for the dribbler's hold; rng: kick speed noise).
+    void interactWithBall(SimBall &ball, double dt, std::mt19937_64 &rng);
+    // The ball touches the dribbler (at the flat front, within the kicker's width, on the floor or low).
+    bool ballAtDribbler(const SimBall &ball) const;
+    bool dribbling() const { return m_holding; }
 
     // Radio: bytes the robot's XBee module hands the MCU, and what the MCU sends.
     void deliverRadio(const uint8_t *data, size_t length) { m_firmware.deliver(data, length); }
@@ -73,6 +78,7 @@ private:
     Eigen::Vector2d m_velocity = Eigen::Vector2d::Zero(); // world frame
     double m_angularVelocity = 0.0;
     uint32_t m_kicksSeen = 0;
+    bool m_holding = false; // the dribbler held the ball last step
     std::vector<uint8_t> m_radioOut;
     double m_peakAcceleration = 0.0;
 };

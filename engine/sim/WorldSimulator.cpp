@@ -76,11 +76,13 @@ private:
 WorldSimulator::WorldSimulator(const WorldSimulatorConfig &config)
     : m_config(config)
     , m_radio(config.radio, config.seed)
+    , m_rng(config.seed ^ 0x6b69636bull)
     , m_stationFrames(std::make_unique<StationFrames>(*this))
 {
     if (!(config.physicsStep_s > 0.0) || config.physicsStep_s > 0.001 + 1e-12)
         throw std::invalid_argument("physics step must be in (0, 1 ms]");
     m_stepsPerFirmwareTick = std::max(1, static_cast<int>(std::lround(0.002 / config.physicsStep_s)));
+    m_ball.setParams(config.ball);
 }
 
 WorldSimulator::~WorldSimulator() = default;
@@ -153,7 +155,7 @@ void WorldSimulator::step()
         collideWalls(*r);
     if (m_hasBall) {
         for (auto &r : m_robots) {
-            r->interactWithBall(m_ball);
+            r->interactWithBall(m_ball, dt, m_rng);
             collideBall(*r);
         }
         m_ball.step(dt, m_config.field.wallX(), m_config.field.wallY());

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <random>
 #include <vector>
 
 namespace ssl::sim {
@@ -32,6 +33,7 @@ struct WorldSimulatorConfig
     RobotPhysicsParams body;
     fw::WheelPlantParams wheels = simulatorWheels(); // the chapter-3 plant of every wheel
     RadioLinkParams radio;
+    SimBall::Params ball;
     std::uint64_t seed = 1;
     double physicsStep_s = 0.001; // ≤ 1 ms; the firmware runs every 2 ms of it
 };
@@ -103,6 +105,7 @@ private:
     std::uint64_t m_steps = 0;
     int m_stepsPerFirmwareTick = 2;
     RadioLinkModel m_radio;
+    std::mt19937_64 m_rng; // kick noise
     fw::XBeeParser m_stationParser;
     std::unique_ptr<StationFrames> m_stationFrames;
     std::vector<fw::XBeeParser> m_robotParsers;

@@ -28,7 +28,7 @@ RobotStatusPanel::RobotStatusPanel(QWidget *parent)
 {
     m_table->setHorizontalHeaderLabels({tr("Robot"), tr("Seen"), tr("Position [m]"), tr("Speed [m/s]"), tr("Task"),
                                         tr("Wheels cmd / meas [Hz]"), tr("Battery"), tr("Link loss"), tr("Failsafe"),
-                                        tr("Hall"), tr("Kicker")});
+                                        tr("Hall"), tr("Kicker"), tr("Ball")});
     m_table->verticalHeader()->hide();
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -110,7 +110,10 @@ void RobotStatusPanel::refresh()
             for (int c : {Wheels, Battery, Failsafe, Hall, Kicker})
                 set(c, QStringLiteral("—"), true);
         }
-        if (telemetryStale && r.commandsSent > 0)
+        set(Ball, r.ballContact ? (*r.ballContact ? tr("contact") : tr("no")) : QStringLiteral("—"), !r.ballContact);
+        if (r.ballContact && !r.telemetry)
+            set(Link, tr("simulator"), false); // the simulator answers, not a radio
+        else if (telemetryStale && r.commandsSent > 0)
             set(Link, r.telemetry ? tr("no reply %1 s").arg(r.telemetryAge_s, 0, 'f', 1) : tr("no reply"), true, kFault);
         else if (std::isnan(r.packetLoss))
             set(Link, QStringLiteral("—"), true);

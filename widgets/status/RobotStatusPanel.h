@@ -11,7 +11,8 @@ namespace ssl::widgets {
 
 // One row per robot: seen by vision / last seen, position, velocity, task,
 // commanded vs measured wheel speeds, battery, radio packet loss, failsafe
-// and Hall-fault flags, kicker charge. Values older than kStale_s are
+// and Hall-fault flags, kicker charge, dribbler ball contact (a simulator
+// reached over the league's simulation protocol reports it). Values older than kStale_s are
 // greyed; faults are highlighted red. Refreshes from the latest snapshot on
 // its own timer.
 class RobotStatusPanel : public QWidget
@@ -19,7 +20,7 @@ class RobotStatusPanel : public QWidget
     Q_OBJECT
 public:
     static constexpr double kStale_s = 0.3;
-    enum Column { Robot, Seen, Position, Velocity, Task, Wheels, Battery, Link, Failsafe, Hall, Kicker, ColumnCount };
+    enum Column { Robot, Seen, Position, Velocity, Task, Wheels, Battery, Link, Failsafe, Hall, Kicker, Ball, ColumnCount };
 
     explicit RobotStatusPanel(QWidget *parent = nullptr);
     void setSnapshot(loop::WorldSnapshotPtr snapshot) { m_snapshot = std::move(snapshot); }

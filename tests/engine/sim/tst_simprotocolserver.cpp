@@ -1,0 +1,594 @@
+// The built-in simulator as a server of the league's simulation protocol
+// (sim::SimProtocolServer) and the station's client of it (net::
+// SimProtocolSink), everything on 127.0.0.1 with ports the system picks. The
+// server runs on virtual time here (wallClock = false, pump() by the test),
+// so no assertion depends on how fast the machine is. Expected numbers come
+// from the protocol's definition and the knobs' meaning (a miss rate p leaves
+// 1 − p of the detections; σ of a static object's detections is the set
+// noise; a ball decelerating at a stops after v²/2a), not from the code.
+#include "../../common/LoopbackPort.h"
+
+#include "net/SimProtocolSink.h"
+#include "net/SslVisionReceiver.h"
+#include "sim/ScenarioFile.h"
+#include "sim/SimProtocolServer.h"
+#include "sim/SimulationSession.h"
+
+#include "ssl_simulation_control.pb.h"
+#include "ssl_simulation_robot_control.pb.h"
+#include "ssl_simulation_robot_feedback.pb.h"
+
+#include <QNetworkDatagram>
+#include <QtTest>
+
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+using namespace ssl;
+
+namespace {
+
+constexpr double kStep_s = 0.005; // wall time per pump (the server's physics step is 1 ms)
+const RobotId kBlue0{Team::Blue, 0}, kBlue1{Team::Blue, 1};
+
+sim::Scenario testbed()
+{
+    const sim::ScenarioLoad load = sim::ScenarioFile::load(sim::ScenarioFile::builtInPath(QStringLiteral("thesis-testbed")));
+    if (!load.scenario)
+        qFatal("%s", qPrintable(load.error));
+    return *load.scenario;
+}
+
+// A server, an SSL-Vision listener on its vision port, and a raw client socket.
+struct Rig
+{
+    std::unique_ptr<sim::SimProtocolServer> server;
+    std::unique_ptr<net::SslVisionReceiver> vision;
+    QUdpSocket raw;
+    std::vector<DetectionFrame> frames; // everything vision sent so far
+
+    explicit Rig(const sim::Scenario &scenario)
+    {
+        sim::SimProtocolServer::Options o;
+        o.vision = {QHostAddress(QHostAddress::LocalHost), freeLoopbackPort(), {}};
+        o.controlPort = o.bluePort = o.yellowPort = 0; // any free port
+        o.wallClock = false;
+        net::SslVisionReceiver::Options vo;
+        vo.endpoint = o.vision;
+        vo.convertStamps = false; // the server's stamps as sent
+        vo.maxQueuedFrames = 100000;
+        vision = std::make_unique<net::SslVisionReceiver>(vo);
+        QString error;
+        if (!vision->open(&error))
+            qFatal("%s", qPrintable(error));
+        server = std::make_unique<sim::SimProtocolServer>(scenario, o);
+        if (!server->start(&error))
+            qFatal("%s", qPrintable(error));
+        raw.bind(QHostAddress(QHostAddress::LocalHost), 0);
+    }
+    // Wall time, in pumps; every frame vision sends is collected.
+    void run(double seconds)
+    {
+        const int n = std::max(1, static_cast<int>(std::ceil(seconds / kStep_s - 1e-9)));
+        for (int i = 0; i < n; ++i) {
+            server->pump(seconds / n);
+            for (DetectionFrame &f : vision->takeDetections())
+                frames.push_back(std::move(f));
+        }
+    }
+    // One datagram to a server port; the reply (empty if none came).
+    QByteArray request(quint16 port, const QByteArray &bytes)
+    {
+        raw.writeDatagram(bytes, QHostAddress(QHostAddress::LocalHost), port);
+        server->pump(0.0);
+        if (!raw.hasPendingDatagrams())
+            raw.waitForReadyRead(2000);
+        return raw.hasPendingDatagrams() ? raw.receiveDatagram().data() : QByteArray();
+    }
+    template <class Message>
+    QByteArray request(quint16 port, const Message &m)
+    {
+        const std::string s = m.SerializePartialAsString(); // a client may send what does not parse
+        return request(port, QByteArray(s.data(), static_cast<int>(s.size())));
+    }
+    const sim::RobotTruth *robot(RobotId id) const
+    {
+        static sim::WorldTruth t;
+        t = server->truth();
+        for (const auto &r : t.robots)
+            if (r.robot == id)
+                return &r;
+        return nullptr;
+    }
+};
+
+net::SimProtocolSink::Options sinkOptions(const Rig &rig, Team team)
+{
+    net::SimProtocolSink::Options o;
+    o.team = team;
+    o.robotPort = team == Team::Blue ? rig.server->bluePort() : rig.server->yellowPort();
+    o.controlPort = rig.server->controlPort();
+    return o;
+}
+
+QStringList errorCodes(const google::protobuf::RepeatedPtrField<sslsim::SimulatorError> &errors)
+{
+    QStringList codes;
+    for (const auto &e : errors)
+        codes << QString::fromStdString(e.code());
+    return codes;
+}
+
+double mean(const std::vector<double> &v)
+{
+    return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+double stddev(const std::vector<double> &v)
+{
+    const double m = mean(v);
+    double s = 0.0;
+    for (double x : v)
+        s += (x - m) * (x - m);
+    return v.size() > 1 ? std::sqrt(s / static_cast<double>(v.size() - 1)) : 0.0;
+}
+
+// Robot detections of one robot, per camera.
+std::vector<Eigen::Vector2d> seen(const std::vector<DetectionFrame> &frames, RobotId id, int camera)
+{
+    std::vector<Eigen::Vector2d> out;
+    for (const DetectionFrame &f : frames)
+        if (f.cameraId == camera)
+            for (const RobotDetection &d : f.robots)
+                if (d.robot == id)
+                    out.push_back(d.position_m);
+    return out;
+}
+
+int framesOf(const std::vector<DetectionFrame> &frames, int camera)
+{
+    return static_cast<int>(std::count_if(frames.begin(), frames.end(), [camera](const DetectionFrame &f) { return f.cameraId == camera; }));
+}
+
+} // namespace
+
+class TestSimProtocolServer : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void visionOnePacketPerCameraWithGeometry()
+    {
+        sim::Scenario s = testbed();
+        s.visionRealism.cameras = 2;
+        Rig rig(s);
+        rig.run(1.0);
+        // 60 Hz for 1 s: 60 frames per camera (± one at the ends).
+        QVERIFY2(std::abs(framesOf(rig.frames, 0) - 60) <= 1, qPrintable(QString::number(framesOf(rig.frames, 0))));
+        QVERIFY(std::abs(framesOf(rig.frames, 1) - 60) <= 1);
+        QVERIFY(rig.vision->geometry().has_value());
+        QCOMPARE(rig.vision->geometry()->length_m, s.field.length_m);
+        // Both robots are at x = −1: camera 0 (x < 0.3) sees them, camera 1 (x > −0.3) does not.
+        QCOMPARE(static_cast<int>(seen(rig.frames, kBlue0, 0).size()), framesOf(rig.frames, 0));
+        QCOMPARE(static_cast<int>(seen(rig.frames, kBlue0, 1).size()), 0);
+        // Stamps are Unix seconds (SSL-Vision's convention): the server's epoch + simulated time.
+        const DetectionFrame &last = rig.frames.back();
+        QVERIFY(std::abs(last.captureTime_s - (rig.server->unixEpoch_s() + rig.server->time())) < 0.05);
+    }
+
+    void teleportAndSpeedTakeEffect()
+    {
+        Rig rig(testbed());
+        sslsim::SimulatorCommand c;
+        sslsim::TeleportRobot *t = c.mutable_control()->add_teleport_robot();
+        t->mutable_id()->set_id(0);
+        t->mutable_id()->set_team(sslsim::BLUE);
+        t->set_x(1.0f);
+        t->set_y(0.25f);
+        t->set_orientation(1.5f);
+        sslsim::TeleportBall *b = c.mutable_control()->mutable_teleport_ball();
+        b->set_x(-0.5f);
+        b->set_y(0.75f);
+        sslsim::SimulatorResponse r;
+        QVERIFY(r.ParseFromString(rig.request(rig.server->controlPort(), c).toStdString()));
+        QCOMPARE(r.errors_size(), 0);
+        QVERIFY(std::abs(rig.robot(kBlue0)->position_m.x() - 1.0) < 1e-6);
+        QVERIFY(std::abs(rig.robot(kBlue0)->position_m.y() - 0.25) < 1e-6);
+        QVERIFY(std::abs(rig.robot(kBlue0)->orientation_rad - 1.5) < 1e-6);
+        QVERIFY((rig.server->truth().ball->position_m.head<2>() - Eigen::Vector2d(-0.5, 0.75)).norm() < 1e-6);
+        // The robot the command did not name stays where it was.
+        QVERIFY((rig.robot(kBlue1)->position_m - Eigen::Vector2d(-1.0, 0.5)).norm() < 1e-3);
+        // Vision reports the new place.
+        rig.run(0.2);
+        const auto at = seen(rig.frames, kBlue0, 0);
+        QVERIFY(!at.empty());
+        QVERIFY((at.back() - Eigen::Vector2d(1.0, 0.25)).norm() < 0.01);
+
+        // Speed 2: 1 s of wall time is 2 s simulated; speed 0 pauses.
+        sslsim::SimulatorCommand speed;
+        speed.mutable_control()->set_simulation_speed(2.0f);
+        QVERIFY(r.ParseFromString(rig.request(rig.server->controlPort(), speed).toStdString()));
+        QCOMPARE(r.errors_size(), 0);
+        double t0 = rig.server->time();
+        rig.run(1.0);
+        QVERIFY2(std::abs(rig.server->time() - t0 - 2.0) < 0.002, qPrintable(QString::number(rig.server->time() - t0)));
+        speed.mutable_control()->set_simulation_speed(0.0f);
+        rig.request(rig.server->controlPort(), speed);
+        QVERIFY(rig.server->paused());
+        t0 = rig.server->time();
+        rig.run(0.5);
+        QCOMPARE(rig.server->time(), t0);
+
+        // Through the station's client (the window's simulator controls).
+        net::SimProtocolSink sink(sinkOptions(rig, Team::Blue));
+        QVERIFY(sink.simulatorCapabilities() & SimulatorControl::Speed);
+        sink.setSimulatorPaused(false);
+        sink.setSimulatorSpeed(0.5);
+        QVERIFY(sink.placeSimulatedRobot(kBlue1, Eigen::Vector2d(0.5, -0.5), 0.0));
+        QVERIFY(sink.placeSimulatedBall(Eigen::Vector2d(0.2, 0.1), Eigen::Vector2d::Zero()));
+        rig.server->pump(0.0);
+        QVERIFY(!rig.server->paused());
+        QCOMPARE(rig.server->speed(), 0.5);
+        QVERIFY((rig.robot(kBlue1)->position_m - Eigen::Vector2d(0.5, -0.5)).norm() < 1e-6);
+        QVERIFY((rig.server->truth().ball->position_m.head<2>() - Eigen::Vector2d(0.2, 0.1)).norm() < 1e-6);
+        QVERIFY_EXCEPTION_THROWN(sink.setSimulatorSpeed(0.0), std::invalid_argument);
+        sink.poll();
+        QCOMPARE(sink.replies().simulatorErrors, std::uint64_t{0});
+        QVERIFY(sink.replies().responses >= 3);
+    }
+
+    void malformedAndUnsupportedAreAnsweredAndCounted()
+    {
+        Rig rig(testbed());
+        sslsim::SimulatorResponse sr;
+        sslsim::RobotControlResponse rr;
+        // Bytes that are no message at all (an unterminated varint tag), on every port.
+        const QByteArray garbage("\xff\xff\xff", 3);
+        QVERIFY(sr.ParseFromString(rig.request(rig.server->controlPort(), garbage).toStdString()));
+        QCOMPARE(errorCodes(sr.errors()), QStringList{QStringLiteral("MALFORMED_SIMULATOR_COMMAND")});
+        QVERIFY(rr.ParseFromString(rig.request(rig.server->bluePort(), garbage).toStdString()));
+        QCOMPARE(errorCodes(rr.errors()), QStringList{QStringLiteral("MALFORMED_ROBOT_CONTROL")});
+        QVERIFY(rr.ParseFromString(rig.request(rig.server->yellowPort(), garbage).toStdString()));
+        QCOMPARE(rig.server->stats().malformed, std::uint64_t{3});
+        // A RobotControl field the protocol does not have (field 15, varint 1).
+        QVERIFY(rr.ParseFromString(rig.request(rig.server->bluePort(), QByteArray("\x78\x01", 2)).toStdString()));
+        QCOMPARE(errorCodes(rr.errors()), QStringList{QStringLiteral("UNKNOWN_FIELD")});
+        // A robot that is not on the field, a yellow robot on the blue port's team (none in this scenario).
+        sslsim::RobotControl rc;
+        rc.add_robot_commands()->set_id(9);
+        QVERIFY(rr.ParseFromString(rig.request(rig.server->bluePort(), rc).toStdString()));
+        QCOMPARE(errorCodes(rr.errors()), QStringList{QStringLiteral("UNKNOWN_ROBOT")});
+        QVERIFY(rr.ParseFromString(rig.request(rig.server->yellowPort(), [] {
+            sslsim::RobotControl y;
+            y.add_robot_commands()->set_id(0);
+            return y;
+        }()).toStdString()));
+        QCOMPARE(errorCodes(rr.errors()), QStringList{QStringLiteral("UNKNOWN_ROBOT")});
+        // Unsupported features and bad values.
+        sslsim::SimulatorCommand c;
+        c.mutable_control()->mutable_teleport_ball()->set_by_force(true);
+        c.mutable_control()->set_simulation_speed(-3.0f);
+        c.mutable_config()->add_robot_specs()->mutable_id()->set_id(0);
+        QVERIFY(sr.ParseFromString(rig.request(rig.server->controlPort(), c).toStdString()));
+        QCOMPARE(errorCodes(sr.errors()), (QStringList{QStringLiteral("UNSUPPORTED_BY_FORCE"), QStringLiteral("INVALID_SPEED"),
+                                                       QStringLiteral("UNSUPPORTED_ROBOT_SPECS")}));
+        sslsim::SimulatorCommand far;
+        sslsim::TeleportRobot *t = far.mutable_control()->add_teleport_robot();
+        t->mutable_id()->set_id(0);
+        t->mutable_id()->set_team(sslsim::BLUE);
+        t->set_x(std::nanf(""));
+        QVERIFY(sr.ParseFromString(rig.request(rig.server->controlPort(), far).toStdString()));
+        QCOMPARE(errorCodes(sr.errors()), QStringList{QStringLiteral("INVALID_TELEPORT")});
+        QCOMPARE(rig.server->stats().errorsSent, std::uint64_t{10});
+        // Still serving: the robot is where it was, a good command is answered without errors.
+        QVERIFY((rig.robot(kBlue0)->position_m - Eigen::Vector2d(-1.0, -0.5)).norm() < 1e-3);
+        sslsim::RobotControl ok;
+        ok.add_robot_commands()->set_id(0);
+        QVERIFY(rr.ParseFromString(rig.request(rig.server->bluePort(), ok).toStdString()));
+        QCOMPARE(rr.errors_size(), 0);
+        QCOMPARE(rr.feedback_size(), 1);
+
+        // The client counts the errors it is answered with.
+        net::SimProtocolSink::Options so = sinkOptions(rig, Team::Blue);
+        net::SimProtocolSink sink(so);
+        RobotCommand ghost = RobotCommand::stop({Team::Blue, 7});
+        sink.sendCommands({ghost});
+        rig.server->pump(0.0);
+        QTRY_VERIFY_WITH_TIMEOUT((sink.poll(), sink.replies().simulatorErrors == 1), 5000);
+        QVERIFY(sink.replies().lastError.startsWith(QStringLiteral("UNKNOWN_ROBOT")));
+        QVERIFY(sink.sinkName().contains(QStringLiteral("1 simulator errors")));
+    }
+
+    void clientDrivesOurTeamAndReportsBallContact()
+    {
+        Rig rig(testbed());
+        net::SimProtocolSink sink(sinkOptions(rig, Team::Blue));
+        // The ball just in front of blue 0 (front at 0.075 m, ball radius 21.5 mm).
+        QVERIFY(sink.placeSimulatedBall(Eigen::Vector2d(-1.0 + 0.075 + 0.0215, -0.5), Eigen::Vector2d::Zero()));
+        auto cycle = [&](double vx, double dribbler) {
+            RobotCommand c0 = RobotCommand::stop(kBlue0), c1 = RobotCommand::stop(kBlue1);
+            c0.vx_mps = vx;
+            c0.dribbler_rpm = dribbler;
+            RobotCommand other = RobotCommand::stop({Team::Yellow, 0});
+            sink.sendCommands({c0, c1, other});
+            rig.run(1.0 / 60.0);
+            sink.poll();
+        };
+        for (int i = 0; i < 30; ++i)
+            cycle(0.0, 8000.0);
+        const SinkFeedback fb = *sink.feedback();
+        QVERIFY(fb.ballContact.count(kBlue0) && fb.ballContact.at(kBlue0));
+        QVERIFY(fb.ballContact.count(kBlue1) && !fb.ballContact.at(kBlue1));
+        QCOMPARE(sink.wrongTeam(), std::uint64_t{30}); // the yellow command never left
+        QCOMPARE(rig.server->stats().robotControls[1], std::uint64_t{0});
+        // Dribbling forward for 1 s at 0.5 m/s: the ball stays at the dribbler and moves with the robot.
+        for (int i = 0; i < 60; ++i)
+            cycle(0.5, 8000.0);
+        QVERIFY(sink.feedback()->ballContact.at(kBlue0));
+        const double moved = rig.robot(kBlue0)->position_m.x() + 1.0;
+        QVERIFY2(moved > 0.3 && moved < 0.55, qPrintable(QString::number(moved)));
+        QVERIFY(std::abs(rig.server->truth().ball->position_m.x() - (rig.robot(kBlue0)->position_m.x() + 0.0965)) < 0.02);
+        // Stop: zero velocities (HALT) and the dribbler off; the ball contact is still reported (it lies there).
+        RobotCommand halt = RobotCommand::stop(kBlue0);
+        halt.halt = true;
+        sink.sendCommands({halt});
+        rig.run(0.5);
+        QVERIFY(rig.robot(kBlue0)->velocity_mps.norm() < 0.02);
+    }
+
+    void sameMotionAsTheInProcessSimulator()
+    {
+        // The same 1 s of commands in-process (SimulationSession) and over the
+        // protocol: the robot ends where it does in-process (the protocol adds
+        // no dynamics, only the same firmware commands a frame later at most).
+        const sim::Scenario s = testbed();
+        RobotCommand c = RobotCommand::stop(kBlue0);
+        c.vx_mps = 1.0;
+        c.vy_mps = 0.3;
+        c.omega_radps = 1.0;
+        sim::SimulationSession local(s);
+        for (int i = 0; i < 60; ++i) {
+            local.sendCommands({c});
+            local.advance((i + 1) / 60.0 - local.time()); // to the slice's end (no rounding drift)
+        }
+        Rig rig(s);
+        net::SimProtocolSink sink(sinkOptions(rig, Team::Blue));
+        for (int i = 0; i < 60; ++i) {
+            sink.sendCommands({c});
+            rig.run(1.0 / 60.0);
+        }
+        Eigen::Vector2d inProcess;
+        for (const auto &r : local.truth().robots)
+            if (r.robot == kBlue0)
+                inProcess = r.position_m;
+        const double diff = (rig.robot(kBlue0)->position_m - inProcess).norm();
+        qInfo("in-process (%.4f, %.4f) m, over the protocol (%.4f, %.4f) m: %.1f mm apart", inProcess.x(), inProcess.y(),
+              rig.robot(kBlue0)->position_m.x(), rig.robot(kBlue0)->position_m.y(), diff * 1e3);
+        QVERIFY((inProcess - Eigen::Vector2d(-1.0, -0.5)).norm() > 0.5); // it did drive
+        QVERIFY2(diff < 0.001, qPrintable(QString::number(diff)));
+    }
+
+    void missRateAndEdgeMisses()
+    {
+        sim::Scenario s = testbed();
+        s.vision.missProbability = 0.3;
+        Rig rig(s);
+        rig.run(10.0);
+        const int frames = framesOf(rig.frames, 0);
+        const double rate = static_cast<double>(seen(rig.frames, kBlue0, 0).size()) / frames;
+        // Binomial: 600 frames, p = 0.7, σ = 0.019.
+        QVERIFY2(std::abs(rate - 0.7) < 0.06, qPrintable(QString::number(rate)));
+
+        // Two cameras, edges: a robot at x = 0.1 is 0.2 m inside camera 0's
+        // edge (its view ends at 0.3) and 0.4 m from camera 1's (from −0.3).
+        sim::Scenario e = testbed();
+        e.visionRealism.cameras = 2;
+        e.visionRealism.edgeMissProbability = 1.0;
+        e.visionRealism.edgeWidth_m = 0.3;
+        e.robots[0].position_m = Eigen::Vector2d(0.1, 0.0);
+        Rig edge(e);
+        edge.run(2.0);
+        QCOMPARE(static_cast<int>(seen(edge.frames, kBlue0, 0).size()), 0);
+        QCOMPARE(static_cast<int>(seen(edge.frames, kBlue0, 1).size()), framesOf(edge.frames, 1));
+        QCOMPARE(static_cast<int>(seen(edge.frames, kBlue1, 0).size()), framesOf(edge.frames, 0)); // at x = −1: far from edges
+    }
+
+    void perCameraNoiseAndFalseBalls()
+    {
+        sim::Scenario s = testbed();
+        s.visionRealism.cameras = 2;
+        s.visionRealism.cameraNoise_m = {0.001, 0.02};
+        s.robots[0].position_m = Eigen::Vector2d(0.0, 0.0); // both cameras see it
+        s.ball.reset();
+        Rig rig(s);
+        rig.run(5.0);
+        std::vector<double> x0, x1;
+        for (const auto &p : seen(rig.frames, kBlue0, 0))
+            x0.push_back(p.x());
+        for (const auto &p : seen(rig.frames, kBlue0, 1))
+            x1.push_back(p.x());
+        // 300 samples: σ within ~10 %.
+        QVERIFY2(std::abs(stddev(x0) - 0.001) < 0.0002, qPrintable(QString::number(stddev(x0))));
+        QVERIFY2(std::abs(stddev(x1) - 0.02) < 0.004, qPrintable(QString::number(stddev(x1))));
+
+        sim::Scenario f = testbed();
+        f.ball.reset();
+        f.visionRealism.falseBallRate_hz = 30.0;
+        Rig fb(f);
+        fb.run(10.0);
+        std::size_t balls = 0;
+        for (const DetectionFrame &fr : fb.frames)
+            balls += fr.balls.size();
+        // Poisson, 30/s for 10 s: 300 ± 17.
+        QVERIFY2(balls > 240 && balls < 360, qPrintable(QString::number(balls)));
+    }
+
+    void visionDelayAndJitter()
+    {
+        sim::Scenario s = testbed();
+        s.vision.latency_s = 0.030;
+        s.visionRealism.jitter_s = 0.010;
+        Rig rig(s);
+        rig.run(5.0);
+        std::vector<double> delay;
+        for (const DetectionFrame &f : rig.frames)
+            delay.push_back(f.sentTime_s - f.captureTime_s);
+        QVERIFY(delay.size() > 250);
+        const auto [lo, hi] = std::minmax_element(delay.begin(), delay.end());
+        // Uniform ±10 ms around 30 ms: mean 30, σ = 10/√3 = 5.8 ms, all in [20, 40] ms (+ in-order holds).
+        QVERIFY2(std::abs(mean(delay) - 0.030) < 0.002, qPrintable(QString::number(mean(delay))));
+        QVERIFY2(std::abs(stddev(delay) - 0.0058) < 0.0015, qPrintable(QString::number(stddev(delay))));
+        QVERIFY(*lo >= 0.020 - 1e-6 && *hi <= 0.040 + 0.017);
+        // The packet left when its stamp says: a frame captured now is not out before 20 ms.
+        const double newest = rig.frames.back().captureTime_s - rig.server->unixEpoch_s();
+        QVERIFY(rig.server->time() - newest >= 0.020 - 1e-6);
+    }
+
+    void commandDelayAndLossPerTeam()
+    {
+        // Blue's commands 100 ms late, yellow's not: a step in velocity shows up that much later.
+        auto startOfMotion = [](double delay_s) {
+            sim::Scenario s = testbed();
+            s.blueLink.delay_s = delay_s;
+            Rig rig(s);
+            net::SimProtocolSink sink(sinkOptions(rig, Team::Blue));
+            RobotCommand c = RobotCommand::stop(kBlue0);
+            c.vx_mps = 1.0;
+            const double t0 = rig.server->time();
+            for (int i = 0; i < 30; ++i) {
+                sink.sendCommands({c});
+                for (int k = 0; k < 17; ++k) {
+                    rig.server->pump(0.001);
+                    if (rig.robot(kBlue0)->velocity_mps.norm() > 0.01)
+                        return rig.server->time() - t0;
+                }
+            }
+            return -1.0;
+        };
+        const double fast = startOfMotion(0.0), slow = startOfMotion(0.100);
+        QVERIFY(fast >= 0.0 && slow >= 0.0);
+        QVERIFY2(std::abs((slow - fast) - 0.100) < 0.004, qPrintable(QStringLiteral("%1 %2").arg(fast).arg(slow)));
+
+        sim::Scenario s = testbed();
+        s.blueLink.loss = 0.5;
+        Rig rig(s);
+        net::SimProtocolSink sink(sinkOptions(rig, Team::Blue));
+        for (int i = 0; i < 400; ++i) {
+            sink.sendCommands({RobotCommand::stop(kBlue0)});
+            rig.server->pump(0.001);
+        }
+        const auto &st = rig.server->stats();
+        const double lost = static_cast<double>(st.robotControlsLost[0]) / static_cast<double>(st.robotControls[0]);
+        QCOMPARE(st.robotControls[0], std::uint64_t{400});
+        QVERIFY2(std::abs(lost - 0.5) < 0.08, qPrintable(QString::number(lost))); // σ = 0.025
+    }
+
+    void ballFrictionAndBounce()
+    {
+        // Rolling at 1.5 m/s: stops after v²/2a — 2.25 m at 0.5 m/s², 1.125 m at 1 m/s².
+        auto rollDistance = [](double deceleration) {
+            sim::Scenario s = testbed();
+            s.ballPhysics.rollingDeceleration_mps2 = deceleration;
+            s.robots.clear();
+            Rig rig(s);
+            sslsim::SimulatorCommand c;
+            sslsim::TeleportBall *b = c.mutable_control()->mutable_teleport_ball();
+            b->set_x(-2.0f);
+            b->set_y(1.0f);
+            b->set_vx(1.5f);
+            b->set_vy(0.0f);
+            rig.request(rig.server->controlPort(), c);
+            rig.run(5.0);
+            // Where vision last saw it.
+            for (auto f = rig.frames.rbegin(); f != rig.frames.rend(); ++f)
+                if (!f->balls.empty())
+                    return f->balls.front().position_m.x() + 2.0;
+            return -1.0;
+        };
+        QVERIFY2(std::abs(rollDistance(0.5) - 2.25) < 0.02, qPrintable(QString::number(rollDistance(0.5))));
+        QVERIFY2(std::abs(rollDistance(1.0) - 1.125) < 0.02, qPrintable(QString::number(rollDistance(1.0))));
+
+        // Into the wall at 1 m/s (no friction): back at restitution × 1 m/s.
+        auto rebound = [](double restitution) {
+            sim::Scenario s = testbed();
+            s.ballPhysics.rollingDeceleration_mps2 = 0.0;
+            s.ballPhysics.wallRestitution = restitution;
+            s.robots.clear();
+            sim::SimProtocolServer::Options o;
+            Rig rig(s);
+            rig.server->world().placeBall({s.field.wallX() - 0.2, 0.0, 0.0}, {1.0, 0.0, 0.0});
+            rig.run(0.5);
+            return -rig.server->truth().ball->velocity_mps.x();
+        };
+        QVERIFY(std::abs(rebound(0.6) - 0.6) < 1e-6);
+        QVERIFY(std::abs(rebound(0.3) - 0.3) < 1e-6);
+    }
+
+    void dribblerStrengthAndKickNoise()
+    {
+        // Holding the ball, the robot brakes from 1 m/s to 0 in one frame's commands:
+        // a strong dribbler keeps the ball, a weak one (1 m/s²) loses it.
+        auto keepsBall = [](double maxAccel) {
+            sim::Scenario s = testbed();
+            s.body.dribblerMaxAcceleration_mps2 = maxAccel;
+            Rig rig(s);
+            net::SimProtocolSink sink(sinkOptions(rig, Team::Blue));
+            sink.placeSimulatedBall(Eigen::Vector2d(-1.0 + 0.075 + 0.0215, -0.5), Eigen::Vector2d::Zero());
+            RobotCommand c = RobotCommand::stop(kBlue0);
+            c.dribbler_rpm = 8000.0;
+            for (int i = 0; i < 20; ++i) {
+                sink.sendCommands({c});
+                rig.run(1.0 / 60.0);
+            }
+            c.vx_mps = 1.0;
+            for (int i = 0; i < 60; ++i) {
+                sink.sendCommands({c});
+                rig.run(1.0 / 60.0);
+            }
+            c.vx_mps = -1.0; // full reverse
+            for (int i = 0; i < 30; ++i) {
+                sink.sendCommands({c});
+                rig.run(1.0 / 60.0);
+            }
+            sink.poll();
+            return sink.feedback()->ballContact.at(kBlue0);
+        };
+        QVERIFY(keepsBall(std::numeric_limits<double>::infinity()));
+        QVERIFY(!keepsBall(1.0));
+
+        // Kick speed noise: σ of the kicked ball's speed over repeated kicks.
+        auto kickSpeeds = [](double noise) {
+            sim::Scenario s = testbed();
+            s.body.kickSpeedNoise_mps = noise;
+            Rig rig(s);
+            net::SimProtocolSink sink(sinkOptions(rig, Team::Blue));
+            std::vector<double> speeds;
+            for (int k = 0; k < 12; ++k) {
+                sink.placeSimulatedRobot(kBlue0, Eigen::Vector2d(-1.0, -0.5), 0.0);
+                sink.placeSimulatedBall(Eigen::Vector2d(-1.0 + 0.075 + 0.0215, -0.5), Eigen::Vector2d::Zero());
+                RobotCommand c = RobotCommand::stop(kBlue0);
+                // Kick speed 0 re-arms the kicker; the capacitor recharges (τ 0.8 s to 180 V: 1.4 s).
+                for (int i = 0; i < 120; ++i) {
+                    sink.sendCommands({c});
+                    rig.run(1.0 / 60.0);
+                }
+                c.kickSpeed_mps = 3.0;
+                double best = 0.0;
+                for (int i = 0; i < 30; ++i) {
+                    sink.sendCommands({c});
+                    rig.run(1.0 / 60.0);
+                    best = std::max(best, rig.server->truth().ball->velocity_mps.head<2>().norm());
+                }
+                speeds.push_back(best);
+            }
+            return speeds;
+        };
+        const std::vector<double> exact = kickSpeeds(0.0), noisy = kickSpeeds(0.3);
+        QVERIFY2(mean(exact) > 2.0, qPrintable(QString::number(mean(exact)))); // it kicked
+        QVERIFY2(stddev(exact) < 0.05, qPrintable(QString::number(stddev(exact))));
+        QVERIFY2(stddev(noisy) > 0.15 && stddev(noisy) < 0.5, qPrintable(QString::number(stddev(noisy))));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSimProtocolServer)
+#include "tst_simprotocolserver.moc"
