@@ -29,3 +29,12 @@ ssl_add_test(e2e_tst_field_clocks
     LABELS e2e
     TIMEOUT 300)
 target_compile_options(e2e_tst_field_clocks PRIVATE ${SSL_WARNINGS})
+
+# The station as a client of the league's simulation protocol against its own
+# simulator served on 127.0.0.1 (sim --serve), in lock step on simulated time.
+ssl_add_test(e2e_tst_sim_protocol
+    SOURCES tst_sim_protocol.cpp
+    LIBS ssl_engine
+    LABELS e2e
+    TIMEOUT 300)
+target_compile_options(e2e_tst_sim_protocol PRIVATE ${SSL_WARNINGS})
