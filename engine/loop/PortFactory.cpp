@@ -179,7 +179,9 @@ std::optional<PortFactory::BuiltSink> PortFactory::createSink(const QString &spe
         b.description = b.grSim->sinkName();
         return b;
     }
-    if (splitPrefix(spec, QStringLiteral("sim-protocol"), rest)) {
+    if (spec.startsWith(QLatin1String("sim-protocol@")))
+        rest = spec.mid(12); // "@PORT": the default address
+    if (spec.startsWith(QLatin1String("sim-protocol@")) || splitPrefix(spec, QStringLiteral("sim-protocol"), rest)) {
         net::SimProtocolSink::Options o;
         o.team = team.value_or(Team::Blue);
         QString why;
