@@ -19,7 +19,7 @@ struct Parser
     QCommandLineOption calib{"calib", "Calibration file of a camera: source.", "FILE"};
     QCommandLineOption sink{"sink",
                             "Command sink: simulator, none, grsim[:ADDR:PORT] (default 127.0.0.1:20011),\n"
-                            "sim-protocol[:ADDR][@PORT] (league simulation protocol; default 127.0.0.1,\n"
+                            "sim-protocol[:ADDR][@PORT[,CONTROL]] (league simulation protocol; default 127.0.0.1,\n"
                             "port 10301 blue / 10302 yellow), radio:PORT[@BAUD] (an XBee on a serial port).",
                             "SPEC"};
     QCommandLineOption team{"team", "The team the station plays: blue or yellow (default: the last one).", "TEAM"};

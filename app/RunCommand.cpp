@@ -275,7 +275,7 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
                    "camera:SPEC (index, /dev/videoN, file, folder, pattern, URL; needs --calib),\n"
                    "ssl-vision[:ADDR:PORT] (default 224.5.23.2:10006) or log:FILE.", "SRC", "sim"},
         {"sink", "simulator (default with sim sources), none (default otherwise), grsim[:ADDR:PORT]\n"
-                 "(default 127.0.0.1:20011), sim-protocol[:ADDR][@PORT] (the league's simulation protocol;\n"
+                 "(default 127.0.0.1:20011), sim-protocol[:ADDR][@PORT[,CONTROL]] (the league's simulation protocol;\n"
                  "default 127.0.0.1, port 10301 blue / 10302 yellow by --team) or radio:PORT[@BAUD].", "SINK"},
         {"calib", "Camera calibration file (camera sources).", "FILE"},
         {"thresholds", "Colour thresholds file (camera sources; default: the built-in one).", "FILE"},

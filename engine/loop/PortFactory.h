@@ -31,7 +31,7 @@ class LogReplaySource;
 //            ssl-vision[:ADDR:PORT] (default 224.5.23.2:10006)
 //            log:FILE              (a match log, plain or .gz)
 //   sinks:   none | simulator (given) | grsim[:ADDR:PORT] (default 127.0.0.1:20011) | radio:PORT[@BAUD]
-//            sim-protocol[:ADDR][@PORT] (the league's simulation protocol; default 127.0.0.1, port
+//            sim-protocol[:ADDR][@PORT[,CONTROL]] (the league's simulation protocol; default 127.0.0.1, port
 //            10301 for blue / 10302 for yellow by our team, control port 10300)
 //   referee: ADDR:PORT            (default 224.5.23.1:10003)
 // ("sim" and "sim-frames" need a scenario; the caller handles them.)

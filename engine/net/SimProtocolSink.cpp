@@ -71,11 +71,20 @@ bool SimProtocolSink::parseSpec(const QString &rest, Options &out, QString *erro
     const int at = rest.lastIndexOf(QLatin1Char('@'));
     const QString address = at >= 0 ? rest.left(at) : rest;
     if (at >= 0) {
-        bool ok = false;
-        const int port = rest.mid(at + 1).toInt(&ok);
-        if (!ok || port < 1 || port > 65535)
-            return fail(QStringLiteral("sim-protocol: port \"%1\" must be 1–65535").arg(rest.mid(at + 1)));
-        o.robotPort = static_cast<quint16>(port);
+        // PORT or PORT,CONTROL_PORT.
+        const QStringList ports = rest.mid(at + 1).split(QLatin1Char(','));
+        bool ok = ports.size() <= 2;
+        int values[2] = {0, 0};
+        for (int i = 0; ok && i < ports.size(); ++i) {
+            values[i] = ports[i].toInt(&ok);
+            ok = ok && values[i] >= 1 && values[i] <= 65535;
+        }
+        if (!ok)
+            return fail(QStringLiteral("sim-protocol: \"@%1\" must be @PORT or @PORT,CONTROL_PORT (1–65535)")
+                            .arg(rest.mid(at + 1)));
+        o.robotPort = static_cast<quint16>(values[0]);
+        if (ports.size() == 2)
+            o.controlPort = static_cast<quint16>(values[1]);
     }
     if (!address.isEmpty()) {
         const QHostAddress a(address);

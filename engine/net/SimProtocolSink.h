@@ -58,8 +58,8 @@ public:
     explicit SimProtocolSink(const Options &options, QObject *parent = nullptr);
     ~SimProtocolSink() override;
 
-    // "sim-protocol[:ADDR][@PORT]" (the part after the prefix): false with a
-    // message for anything else. The team is not part of the spec.
+    // "sim-protocol[:ADDR][@PORT[,CONTROL_PORT]]" (the part after the prefix):
+    // false with a message for anything else. The team is not part of the spec.
     static bool parseSpec(const QString &rest, Options &out, QString *error = nullptr);
 
     quint16 robotPort() const;

@@ -146,4 +146,12 @@ std::vector<RobotTelemetry> SimulationSession::takeTelemetry()
     return out;
 }
 
+std::optional<SinkFeedback> SimulationSession::feedback() const
+{
+    SinkFeedback f;
+    for (const auto &r : m_world->robots())
+        f.ballContact[r->id()] = m_world->hasBall() && r->ballAtDribbler(m_world->ball());
+    return f;
+}
+
 } // namespace ssl::sim

@@ -73,6 +73,8 @@ public:
     QString sinkName() const override { return QStringLiteral("simulator radio"); }
     void sendCommands(const std::vector<RobotCommand> &commands) override;
     std::vector<RobotTelemetry> takeTelemetry() override;
+    // Ball contact at each robot's dribbler, as the simulation protocol reports it.
+    std::optional<SinkFeedback> feedback() const override;
 
     // SimulatorControl: everything.
     unsigned simulatorCapabilities() const override { return Pause | Step | Speed | PlaceRobot | PlaceBall | Reset; }

@@ -73,6 +73,7 @@ public:
     void removeBall() { m_hasBall = false; }
     bool hasBall() const { return m_hasBall; }
     SimBall &ball() { return m_ball; }
+    const SimBall &ball() const { return m_ball; }
 
     void step();                   // one physics step
     void advance(double duration_s); // whole steps covering the duration

@@ -76,7 +76,11 @@ private Q_SLOTS:
         QVERIFY(SimProtocolSink::parseSpec(QStringLiteral("192.168.1.20@20301"), o, &error));
         QCOMPARE(o.address, QHostAddress(QStringLiteral("192.168.1.20")));
         QCOMPARE(*o.robotPort, quint16{20301});
-        for (const char *bad : {"224.5.23.2", "nowhere", "127.0.0.1@0", "127.0.0.1@70000", "@x"}) {
+        QCOMPARE(o.controlPort, quint16{10300});
+        QVERIFY(SimProtocolSink::parseSpec(QStringLiteral("@20302,20300"), o, &error));
+        QCOMPARE(*o.robotPort, quint16{20302});
+        QCOMPARE(o.controlPort, quint16{20300});
+        for (const char *bad : {"224.5.23.2", "nowhere", "127.0.0.1@0", "127.0.0.1@70000", "@x", "@1,2,3", "@10301,"}) {
             SimProtocolSink::Options b;
             QVERIFY2(!SimProtocolSink::parseSpec(QLatin1String(bad), b, &error), bad);
             QVERIFY(error.startsWith(QStringLiteral("sim-protocol")));
