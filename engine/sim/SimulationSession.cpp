@@ -21,6 +21,9 @@ void SimulationSession::build()
 {
     m_world = m_scenario.instantiate();
     m_detector.emplace(m_scenario.vision, m_scenario.seed);
+    m_cameraSplit.reset();
+    if (!m_scenario.visionRealism.isPlain())
+        m_cameraSplit.emplace(m_scenario.field, m_scenario.vision, m_scenario.visionRealism, m_scenario.seed);
     m_nextFrame_s = 0.0;
     m_frameNumber = 0;
     m_detections.clear();
@@ -80,8 +83,14 @@ void SimulationSession::produceFrames()
     const double period = 1.0 / m_options.frameRate_hz;
     m_nextFrame_s += period;
     const WorldTruth truth = m_world->truth();
-    if (m_options.output != Output::CameraFrames)
-        m_detections.push_back(m_detector->detect(truth));
+    if (m_options.output != Output::CameraFrames) {
+        if (m_cameraSplit) {
+            for (DetectionFrame &f : m_cameraSplit->detect(truth))
+                m_detections.push_back(std::move(f));
+        } else {
+            m_detections.push_back(m_detector->detect(truth));
+        }
+    }
     if (m_options.output != Output::Detections) {
         for (SyntheticCamera &c : m_cameras)
             m_frames.push_back(c.render(truth, m_frameNumber));

@@ -4,6 +4,7 @@
 #include "core/DetectionSource.h"
 #include "core/SimulatorControl.h"
 #include "net/XBeeStationCodec.h"
+#include "sim/CameraSplitDetector.h"
 #include "sim/DetectionSimulator.h"
 #include "sim/Scenario.h"
 #include "sim/WorldSimulator.h"
@@ -104,6 +105,7 @@ private:
     Options m_options;
     std::unique_ptr<WorldSimulator> m_world;
     std::optional<DetectionSimulator> m_detector;
+    std::optional<CameraSplitDetector> m_cameraSplit; // the scenario's vision realism, when it asks for any
     std::optional<CameraRig> m_rig;
     std::vector<SyntheticCamera> m_cameras;
     net::XBeeStationCodec m_codec{&WorldSimulator::moduleAddress};

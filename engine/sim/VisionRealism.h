@@ -6,7 +6,8 @@ namespace ssl::sim {
 
 // What makes simulated SSL-Vision look like a real one, beyond the Gaussian
 // noise, misses and latency of DetectionNoise (which it adds to). Used by
-// CameraSplitDetector (`ssl-station sim --serve`); scenario file "vision".
+// CameraSplitDetector: `ssl-station sim --serve` always, the in-process
+// SimulationSession when any of these is set (!isPlain()); scenario "vision".
 struct VisionRealism
 {
     int cameras = 1;                  // 1 (whole field), 2 (halves, x < 0 / x ≥ 0) or 4 (quadrants)
@@ -16,6 +17,13 @@ struct VisionRealism
     double edgeWidth_m = 0.3;         // [m]
     double falseBallRate_hz = 0.0;    // false ball detections per camera per second, uniform in its view [1/s]
     std::vector<double> cameraNoise_m; // σ of positions per camera id [m]; missing: DetectionNoise::position_m
+
+    // Nothing beyond DetectionNoise is asked for (one camera, no jitter, edge misses, false balls).
+    bool isPlain() const
+    {
+        return cameras == 1 && jitter_s == 0.0 && edgeMissProbability == 0.0 && falseBallRate_hz == 0.0 &&
+               cameraNoise_m.empty();
+    }
 };
 
 } // namespace ssl::sim

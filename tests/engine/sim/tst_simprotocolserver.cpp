@@ -176,6 +176,26 @@ private Q_SLOTS:
         QVERIFY(std::abs(last.captureTime_s - (rig.server->unixEpoch_s() + rig.server->time())) < 0.05);
     }
 
+    void inProcessSessionHasTheVisionKnobsToo()
+    {
+        // The in-process simulator with the same realism: two cameras and a 0.5 miss rate at the edge.
+        sim::Scenario s = testbed();
+        s.visionRealism.cameras = 2;
+        s.visionRealism.edgeMissProbability = 1.0;
+        s.robots[0].position_m = Eigen::Vector2d(0.1, 0.0); // in camera 0's edge band, not camera 1's
+        sim::SimulationSession session(s);
+        session.advance(1.0);
+        const std::vector<DetectionFrame> frames = session.takeDetections();
+        QVERIFY(std::abs(framesOf(frames, 0) - 60) <= 1 && std::abs(framesOf(frames, 1) - 60) <= 1);
+        QCOMPARE(static_cast<int>(seen(frames, kBlue0, 0).size()), 0);
+        QCOMPARE(static_cast<int>(seen(frames, kBlue0, 1).size()), framesOf(frames, 1));
+        // Plain scenarios keep the one-camera detector.
+        sim::SimulationSession plain(testbed());
+        plain.advance(0.5);
+        for (const DetectionFrame &f : plain.takeDetections())
+            QCOMPARE(f.cameraId, 0);
+    }
+
     void teleportAndSpeedTakeEffect()
     {
         Rig rig(testbed());
