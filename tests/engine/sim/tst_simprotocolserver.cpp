@@ -24,6 +24,7 @@
 #include <cmath>
 #include <memory>
 #include <numeric>
+#include <random>
 
 using namespace ssl;
 
@@ -176,6 +177,50 @@ private Q_SLOTS:
         QVERIFY(std::abs(last.captureTime_s - (rig.server->unixEpoch_s() + rig.server->time())) < 0.05);
     }
 
+    void realismKnobsFromTheScenarioFile()
+    {
+        const auto load = sim::ScenarioFile::parse(R"({"format": "ssl-station scenario", "version": 1, "name": "x",
+            "field": "b", "seed": 1, "robots": [],
+            "vision": {"latency_ms": 20, "position_noise_mm": 2, "orientation_noise_deg": 0.5, "miss_probability": 0.1,
+                       "cameras": 4, "camera_overlap_mm": 250, "jitter_ms": 5, "edge_miss_probability": 0.2,
+                       "edge_width_mm": 100, "false_balls_per_s": 3, "camera_noise_mm": [1, 2, 3, 4]},
+            "ball_physics": {"rolling_deceleration_mps2": 0.4, "floor_restitution": 0.7, "wall_restitution": 0.3},
+            "robot": {"kick_speed_noise_mps": 0.2, "dribbler_max_accel_mps2": 6},
+            "command_link": {"blue": {"delay_ms": 30, "loss": 0.1}, "yellow": {"jitter_ms": 4}}})", "k.json");
+        QVERIFY2(load.scenario, qPrintable(load.error));
+        const sim::Scenario &s = *load.scenario;
+        QCOMPARE(s.visionRealism.cameras, 4);
+        QCOMPARE(s.visionRealism.overlap_m, 0.25);
+        QCOMPARE(s.visionRealism.jitter_s, 0.005);
+        QCOMPARE(s.visionRealism.edgeMissProbability, 0.2);
+        QCOMPARE(s.visionRealism.edgeWidth_m, 0.1);
+        QCOMPARE(s.visionRealism.falseBallRate_hz, 3.0);
+        QCOMPARE(s.visionRealism.cameraNoise_m.size(), size_t{4});
+        QCOMPARE(s.visionRealism.cameraNoise_m[3], 0.004);
+        QCOMPARE(s.ballPhysics.rollingDeceleration_mps2, 0.4);
+        QCOMPARE(s.ballPhysics.floorRestitution, 0.7);
+        QCOMPARE(s.ballPhysics.wallRestitution, 0.3);
+        QCOMPARE(s.body.kickSpeedNoise_mps, 0.2);
+        QCOMPARE(s.body.dribblerMaxAcceleration_mps2, 6.0);
+        QCOMPARE(s.blueLink.delay_s, 0.03);
+        QCOMPARE(s.blueLink.loss, 0.1);
+        QCOMPARE(s.yellowLink.jitter_s, 0.004);
+        QCOMPARE(s.yellowLink.delay_s, 0.0);
+        QCOMPARE(s.instantiate()->ball().params().wallRestitution, 0.3);
+        // Bad values name their path.
+        auto error = [](const char *section) {
+            return sim::ScenarioFile::parse(QByteArray(R"({"format": "ssl-station scenario", "version": 1, "name": "x",
+                "field": "b", "seed": 1, "robots": [], )") + section + "}", "k.json").error;
+        };
+        QVERIFY(error(R"("vision": {"latency_ms": 0, "position_noise_mm": 2, "orientation_noise_deg": 0, "miss_probability": 0, "cameras": 3})")
+                    .contains("vision.cameras"));
+        QVERIFY(error(R"("vision": {"latency_ms": 0, "position_noise_mm": 2, "orientation_noise_deg": 0, "miss_probability": 0, "camera_noise_mm": [1, -2]})")
+                    .contains("vision.camera_noise_mm"));
+        QVERIFY(error(R"("ball_physics": {"floor_restitution": 1.5})").contains("ball_physics.floor_restitution"));
+        QVERIFY(error(R"("command_link": {"green": {}})").contains("command_link"));
+        QVERIFY(error(R"("command_link": {"blue": {"loss": 2}})").contains("command_link.blue.loss"));
+    }
+
     void inProcessSessionHasTheVisionKnobsToo()
     {
         // The in-process simulator with the same realism: two cameras and a 0.5 miss rate at the edge.
@@ -307,6 +352,20 @@ private Q_SLOTS:
         QVERIFY(rr.ParseFromString(rig.request(rig.server->bluePort(), ok).toStdString()));
         QCOMPARE(rr.errors_size(), 0);
         QCOMPARE(rr.feedback_size(), 1);
+
+        // Random datagrams (seeded) on every port: each is answered, none stops the server.
+        std::mt19937 rng(7);
+        const std::uint64_t answeredBefore = rig.server->stats().responsesSent;
+        for (int i = 0; i < 300; ++i) {
+            QByteArray junk(static_cast<int>(rng() % 64), '\0');
+            for (char &ch : junk)
+                ch = static_cast<char>(rng() & 0xff);
+            const quint16 port = i % 3 == 0 ? rig.server->controlPort() : i % 3 == 1 ? rig.server->bluePort() : rig.server->yellowPort();
+            rig.request(port, junk);
+        }
+        QCOMPARE(rig.server->stats().responsesSent - answeredBefore, std::uint64_t{300});
+        rig.run(0.1);
+        QVERIFY(rig.server->running());
 
         // The client counts the errors it is answered with.
         net::SimProtocolSink::Options so = sinkOptions(rig, Team::Blue);
@@ -542,6 +601,36 @@ private Q_SLOTS:
         };
         QVERIFY(std::abs(rebound(0.6) - 0.6) < 1e-6);
         QVERIFY(std::abs(rebound(0.3) - 0.3) < 1e-6);
+
+        // Dropped from 0.5 m (centre): after the first bounce it rises to e² of its fall (+ its radius).
+        auto apex = [](double restitution) {
+            sim::Scenario s = testbed();
+            s.ballPhysics.floorRestitution = restitution;
+            s.robots.clear();
+            sslsim::SimulatorCommand c;
+            sslsim::TeleportBall *b = c.mutable_control()->mutable_teleport_ball();
+            b->set_x(0.0f);
+            b->set_y(0.0f);
+            b->set_z(0.5f);
+            b->set_vz(0.0f);
+            Rig rig(s);
+            rig.request(rig.server->controlPort(), c);
+            double highest = 0.0;
+            bool bounced = false;
+            for (int i = 0; i < 1500; ++i) {
+                rig.server->pump(0.001);
+                const double z = rig.server->truth().ball->position_m.z(), vz = rig.server->truth().ball->velocity_mps.z();
+                bounced = bounced || vz > 0.0;
+                if (bounced)
+                    highest = std::max(highest, z);
+                if (bounced && vz < 0.0)
+                    break;
+            }
+            return highest;
+        };
+        const double fall = 0.5 - 0.0215;
+        QVERIFY2(std::abs(apex(0.5) - (0.25 * fall + 0.0215)) < 0.01, qPrintable(QString::number(apex(0.5))));
+        QVERIFY2(std::abs(apex(0.8) - (0.64 * fall + 0.0215)) < 0.01, qPrintable(QString::number(apex(0.8))));
     }
 
     void dribblerStrengthAndKickNoise()
