@@ -77,20 +77,22 @@ private Q_SLOTS:
         const double localA = errorOf(session->truth(), kA, kGoalA), localB = errorOf(session->truth(), kB, kGoalB);
 
         // Over the protocol.
+        // The listener first, on a port the system picks (no race with parallel tests).
+        sim::SimProtocolServer *serverPtr = nullptr;
+        auto clock = [&serverPtr] { return serverPtr ? serverPtr->unixEpoch_s() + serverPtr->time() : 0.0; };
+        net::SslVisionReceiver::Options vo;
+        vo.endpoint = {QHostAddress(QHostAddress::LocalHost), 0, {}};
+        vo.clock = clock;
+        auto vision = std::make_shared<net::SslVisionReceiver>(vo);
+        QString error;
+        QVERIFY2(vision->open(&error), qPrintable(error));
         sim::SimProtocolServer::Options so;
-        so.vision = {QHostAddress(QHostAddress::LocalHost), freeLoopbackPort(), {}};
+        so.vision = {QHostAddress(QHostAddress::LocalHost), vision->localPort(), {}};
         so.controlPort = so.bluePort = so.yellowPort = 0;
         so.wallClock = false;
         sim::SimProtocolServer server(scenario(), so);
-        QString error;
+        serverPtr = &server;
         QVERIFY2(server.start(&error), qPrintable(error));
-        auto clock = [&server] { return server.unixEpoch_s() + server.time(); };
-
-        net::SslVisionReceiver::Options vo;
-        vo.endpoint = so.vision;
-        vo.clock = clock;
-        auto vision = std::make_shared<net::SslVisionReceiver>(vo);
-        QVERIFY2(vision->open(&error), qPrintable(error));
         // The sink as `run --sink sim-protocol:127.0.0.1@PORT --team blue` builds it.
         const auto built = PortFactory::createSink(QStringLiteral("sim-protocol:127.0.0.1@%1").arg(server.bluePort()),
                                                    nullptr, &error, Team::Blue);

@@ -51,18 +51,18 @@ struct Rig
 
     explicit Rig(const sim::Scenario &scenario)
     {
-        sim::SimProtocolServer::Options o;
-        o.vision = {QHostAddress(QHostAddress::LocalHost), freeLoopbackPort(), {}};
-        o.controlPort = o.bluePort = o.yellowPort = 0; // any free port
-        o.wallClock = false;
         net::SslVisionReceiver::Options vo;
-        vo.endpoint = o.vision;
+        vo.endpoint = {QHostAddress(QHostAddress::LocalHost), 0, {}}; // a port the system picks
         vo.convertStamps = false; // the server's stamps as sent
         vo.maxQueuedFrames = 100000;
         vision = std::make_unique<net::SslVisionReceiver>(vo);
         QString error;
         if (!vision->open(&error))
             qFatal("%s", qPrintable(error));
+        sim::SimProtocolServer::Options o;
+        o.vision = {QHostAddress(QHostAddress::LocalHost), vision->localPort(), {}};
+        o.controlPort = o.bluePort = o.yellowPort = 0; // any free port
+        o.wallClock = false;
         server = std::make_unique<sim::SimProtocolServer>(scenario, o);
         if (!server->start(&error))
             qFatal("%s", qPrintable(error));
