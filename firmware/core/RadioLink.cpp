@@ -102,6 +102,14 @@ void RadioLink::dispatch(const uint8_t* rf, size_t length)
         }
         break;
     }
+    case MessageType::StepTestResend: {
+        StepTestResend request;
+        status = parseMessageBody(view, request);
+        if (status == ParseStatus::Ok) {
+            m_listener.onStepTestResend(request);
+        }
+        break;
+    }
     default:
         status = ParseStatus::WrongType; // robot->station types or unknown
         break;

@@ -2,6 +2,7 @@
 #include "firmware/protocol/RadioCommand.h"
 #include "firmware/protocol/SetGains.h"
 #include "firmware/protocol/StepTestRequest.h"
+#include "firmware/protocol/StepTestResend.h"
 
 namespace ssl::fw {
 
@@ -12,6 +13,7 @@ public:
     virtual void onRadioCommand(const RadioCommand& command) = 0;
     virtual void onSetGains(const SetGains& gains) = 0;
     virtual void onStepTestRequest(const StepTestRequest& request) = 0;
+    virtual void onStepTestResend(const StepTestResend& request) = 0;
 
 protected:
     ~RadioLinkListener() = default;

@@ -104,6 +104,7 @@ void RobotFirmware::processHall(uint16_t captureNow)
 void RobotFirmware::runSpeedLoops()
 {
     if (m_stepTest.armed()) {
+        m_controllers[m_stepTest.wheel()].reset(); // a closed-loop step starts from rest
         m_stepTest.begin(m_hallEstimators[m_stepTest.wheel()].hallHz());
     }
     const bool stepTest = m_stepTest.running();
@@ -114,7 +115,10 @@ void RobotFirmware::runSpeedLoops()
     const bool standstill = m_config.standstillAfterTicks != 0 && m_zeroSetpointTicks >= m_config.standstillAfterTicks;
     const bool off = !stepTest && (m_failsafe.engaged() || m_halted || standstill);
     for (int w = 0; w < kWheels; ++w) {
-        if (stepTest) {
+        if (stepTest && m_stepTest.closedLoop() && m_stepTest.wheel() == w) {
+            m_controllers[w].update(m_stepTest.setpointHz(), m_hallEstimators[w].hallHz());
+            m_duty[w] = m_controllers[w].dutySteps();
+        } else if (stepTest) {
             m_controllers[w].reset();
             m_duty[w] = m_stepTest.dutyFor(static_cast<uint8_t>(w));
         } else if (off) {
@@ -146,6 +150,7 @@ void RobotFirmware::runKicker()
 
 void RobotFirmware::sendReports()
 {
+    m_stepTest.service();
     if (m_stepTest.chunkReady()) {
         m_radio.send(m_stepTest.chunk());
         m_stepTest.chunkTaken();
@@ -279,6 +284,15 @@ void RobotFirmware::onStepTestRequest(const StepTestRequest& request)
         return;
     }
     m_stepTest.arm(request, m_config.address);
+}
+
+void RobotFirmware::onStepTestResend(const StepTestResend& request)
+{
+    if (request.address != m_config.address) {
+        ++m_otherRobot;
+        return;
+    }
+    m_stepTest.resend(request);
 }
 
 } // namespace ssl::fw

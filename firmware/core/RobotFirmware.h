@@ -74,6 +74,7 @@ private:
     void onRadioCommand(const RadioCommand& command) override;
     void onSetGains(const SetGains& gains) override;
     void onStepTestRequest(const StepTestRequest& request) override;
+    void onStepTestResend(const StepTestResend& request) override;
 
     void processHall(uint16_t captureNow);
     void runSpeedLoops();

@@ -30,6 +30,7 @@ enum class MessageType : uint8_t {
     RobotCommand = 0x01,
     SetGains = 0x02,
     StepTestRequest = 0x03,
+    StepTestResend = 0x04,
     // robot -> station
     Telemetry = 0x81,
     StepTestChunk = 0x82,

@@ -9,6 +9,7 @@
 #include "firmware/protocol/RadioCommand.h"
 #include "firmware/protocol/SetGains.h"
 #include "firmware/protocol/StepTestRequest.h"
+#include "firmware/protocol/StepTestResend.h"
 
 #include <QtTest>
 
@@ -356,6 +357,73 @@ private Q_SLOTS:
         // ends by itself: duty back to 0, flag cleared
         QCOMPARE(rig.robot.drive().commandedDuty(2), int16_t(0));
         QVERIFY(!(rig.last().status & kStatusStepTest));
+    }
+
+    // A lost chunk is asked for again; the very request again resends all.
+    void stepTestResendsLostChunks()
+    {
+        Rig rig;
+        StepTestRequest r;
+        r.sequence = 11;
+        r.wheel = 1;
+        r.dutySteps = 300;
+        r.sampleCount = 100;
+        rig.sendMessage(r);
+        rig.run(120);
+        QCOMPARE(rig.out.chunks.size(), size_t(4)); // ceil(100 / 32)
+        std::vector<int16_t> first(rig.out.chunks[1].hallDeciHz, rig.out.chunks[1].hallDeciHz + 32);
+        rig.out.chunks.clear();
+        StepTestResend again;
+        again.sequence = 11;
+        again.firstSample = 32;
+        again.count = 32;
+        rig.sendMessage(again);
+        rig.run(20);
+        QCOMPARE(rig.out.chunks.size(), size_t(1));
+        QCOMPARE(rig.out.chunks[0].firstSample, uint16_t(32));
+        QCOMPARE(rig.out.chunks[0].count, uint8_t(32));
+        QVERIFY(std::equal(first.begin(), first.end(), rig.out.chunks[0].hallDeciHz));
+        // another sequence: ignored; the test is not run again
+        again.sequence = 12;
+        rig.out.chunks.clear();
+        rig.sendMessage(again);
+        rig.run(20);
+        QVERIFY(rig.out.chunks.empty());
+        // the same request again: not re-run (duty stays 0), all 100 samples resent
+        rig.sendMessage(r);
+        rig.run(4);
+        QCOMPARE(rig.robot.drive().commandedDuty(1), int16_t(0));
+        rig.run(60);
+        QCOMPARE(rig.out.chunks.size(), size_t(4));
+        QCOMPARE(rig.out.chunks.back().firstSample, uint16_t(96));
+        QCOMPARE(rig.out.chunks.back().count, uint8_t(4));
+        // at most one resent chunk per 10 ms: 4 chunks took >= 30 ms
+        QCOMPARE(rig.robot.firmware().stepTest().chunksResent(), uint32_t(5));
+    }
+
+    // Closed loop: the tested wheel runs its speed controller towards the
+    // setpoint, the others stay at rest; first duty from rest with e = 200 Hz:
+    // Kp_dis e + Kd_dis e / Ts = 0.21 x 200 + 0.004 x 200 / 0.002 = 442.
+    void closedLoopStepTest()
+    {
+        Rig rig;
+        StepTestRequest r;
+        r.sequence = 21;
+        r.wheel = 3;
+        r.sampleCount = 300;
+        r.mode = StepTestMode::ClosedLoop;
+        r.setpointDeciHz = 2000;
+        rig.sendMessage(r);
+        rig.run(2);
+        QCOMPARE(rig.robot.drive().commandedDuty(3), int16_t(442));
+        QCOMPARE(rig.robot.drive().commandedDuty(0), int16_t(0));
+        rig.run(400);
+        QCOMPARE(rig.out.chunks.size(), size_t(10));
+        const StepTestChunk& last = rig.out.chunks.back();
+        // the PI has an integrator: no steady-state error
+        QVERIFY2(std::abs(last.hallDeciHz[last.count - 1] / 10.0 - 200.0) < 2.0,
+                 qPrintable(QString::number(last.hallDeciHz[last.count - 1] / 10.0)));
+        QCOMPARE(rig.robot.drive().commandedDuty(3), int16_t(0)); // at rest after the test
     }
 
     void haltAbortsStepTest()

@@ -5,6 +5,7 @@
 #include "firmware/protocol/SetGains.h"
 #include "firmware/protocol/StepTestChunk.h"
 #include "firmware/protocol/StepTestRequest.h"
+#include "firmware/protocol/StepTestResend.h"
 #include "firmware/protocol/Telemetry.h"
 
 #include <QtTest>
@@ -64,7 +65,9 @@ private Q_SLOTS:
     {
         static_assert(RadioCommand::kMaxBodySize == 24);
         static_assert(SetGains::kMaxBodySize == 12);
-        static_assert(StepTestRequest::kMaxBodySize == 9);
+        static_assert(StepTestRequest::kMinBodySize == 9);  // open loop: the original layout
+        static_assert(StepTestRequest::kMaxBodySize == 12); // + mode, setpoint
+        static_assert(StepTestResend::kMaxBodySize == 8);
         static_assert(Telemetry::kMaxBodySize == 59);
         static_assert(StepTestChunk::kMaxBodySize == 76);
         QCOMPARE(serialize(sampleCommand()).size(), size_t(28));
@@ -133,6 +136,58 @@ private Q_SLOTS:
         r.sampleCount = 300;
         const Bytes expected = {0x01, 0x03, 0x00, 0x02, 0x09, 0x00, 0x02, 0x58, 0x02, 0x2C, 0x01, 0x52, 0x90};
         QCOMPARE(serialize(r), expected);
+    }
+
+    void closedLoopStepRequestLayout()
+    {
+        StepTestRequest r;
+        r.address = {TeamColor::Blue, 2};
+        r.sequence = 9;
+        r.wheel = 1;
+        r.sampleCount = 300;
+        r.mode = StepTestMode::ClosedLoop;
+        r.setpointDeciHz = 2000; // 200 Hz
+        const Bytes b = serialize(r);
+        QCOMPARE(b.size(), size_t(2 + 12 + 2));
+        // body bytes 9..11: mode 1, setpoint 2000 = 0x07D0 LE
+        QCOMPARE(b[2 + 9], uint8_t(0x01));
+        QCOMPARE(b[2 + 10], uint8_t(0xD0));
+        QCOMPARE(b[2 + 11], uint8_t(0x07));
+        StepTestRequest back;
+        QCOMPARE(parseMessage(b.data(), b.size(), back), ParseStatus::Ok);
+        QVERIFY(back.closedLoop());
+        QCOMPARE(back.setpointDeciHz, int16_t(2000));
+        // a duty in closed loop, a setpoint past 540 Hz, an unknown mode: refused
+        StepTestRequest bad = r;
+        bad.dutySteps = 100;
+        Bytes bb = serialize(bad);
+        QCOMPARE(parseMessage(bb.data(), bb.size(), back), ParseStatus::BadField);
+        bad = r;
+        bad.setpointDeciHz = 5401;
+        bb = serialize(bad);
+        QCOMPARE(parseMessage(bb.data(), bb.size(), back), ParseStatus::BadField);
+        bb = serialize(r);
+        bb[2 + 9] = 2;
+        reseal(bb);
+        QCOMPARE(parseMessage(bb.data(), bb.size(), back), ParseStatus::BadField);
+    }
+
+    void stepTestResendLayout()
+    {
+        StepTestResend r;
+        r.address = {TeamColor::Yellow, 4};
+        r.sequence = 0x0102;
+        r.firstSample = 64;
+        r.count = 32;
+        const Bytes b = serialize(r);
+        const Bytes head = {0x01, 0x04, 0x01, 0x04, 0x02, 0x01, 0x40, 0x00, 0x20, 0x00};
+        QCOMPARE(Bytes(b.begin(), b.begin() + 10), head);
+        StepTestResend back;
+        QCOMPARE(parseMessage(b.data(), b.size(), back), ParseStatus::Ok);
+        QCOMPARE(back.firstSample, uint16_t(64));
+        r.count = 0;
+        const Bytes zero = serialize(r);
+        QCOMPARE(parseMessage(zero.data(), zero.size(), back), ParseStatus::BadField);
     }
 
     void telemetryOffsets()

@@ -11,6 +11,7 @@
 #include "firmware/protocol/SetGains.h"
 #include "firmware/protocol/StepTestChunk.h"
 #include "firmware/protocol/StepTestRequest.h"
+#include "firmware/protocol/StepTestResend.h"
 #include "firmware/protocol/Telemetry.h"
 #include "firmware/protocol/XBeeParser.h"
 #include "firmware/protocol/XBeeReceivePacket.h"
@@ -53,6 +54,7 @@ void messages(const uint8_t* rf, size_t length)
     roundTrip<RadioCommand>(rf, length);
     roundTrip<SetGains>(rf, length);
     roundTrip<StepTestRequest>(rf, length);
+    roundTrip<StepTestResend>(rf, length);
     roundTrip<Telemetry>(rf, length);
     roundTrip<StepTestChunk>(rf, length);
 }
@@ -100,6 +102,7 @@ struct Listener final : RadioLinkListener
     void onRadioCommand(const RadioCommand& c) override { check(c.address.robotId <= kMaxRobotId); }
     void onSetGains(const SetGains&) override {}
     void onStepTestRequest(const StepTestRequest& r) override { check(r.wheel <= 3 && r.sampleCount >= 1); }
+    void onStepTestResend(const StepTestResend& r) override { check(r.count >= 1); }
 };
 
 } // namespace
