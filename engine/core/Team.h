@@ -35,6 +35,29 @@ struct RobotId
     bool operator<(const RobotId &o) const { return team != o.team ? team < o.team : id < o.id; }
 };
 
+// "blue3", "yellow10": team and id, as the command line and files name robots.
+inline QString robotName(RobotId robot)
+{
+    return teamName(robot.team) + QString::number(robot.id);
+}
+
+// The inverse of robotName(), ids 0–15; nullopt for anything else.
+inline std::optional<RobotId> parseRobotName(const QString &text)
+{
+    const QString n = text.trimmed().toLower();
+    for (Team t : {Team::Blue, Team::Yellow}) {
+        const QString prefix = teamName(t);
+        if (!n.startsWith(prefix) || n.size() == prefix.size())
+            continue;
+        bool ok = false;
+        const int id = n.mid(prefix.size()).toInt(&ok);
+        constexpr int kMaxPatternId = 15;
+        if (ok && id >= 0 && id <= kMaxPatternId && n.mid(prefix.size()) == QString::number(id))
+            return RobotId{t, id};
+    }
+    return std::nullopt;
+}
+
 } // namespace ssl
 
 Q_DECLARE_METATYPE(ssl::RobotId)

@@ -3,9 +3,11 @@
 #include "core/Angle.h"
 #include "net/RefereeReceiver.h"
 #include "net/SslVisionReceiver.h"
+#include "net/StationRadioFrames.h"
 #include "sim/SimulationSession.h"
 
 #include <QLoggingCategory>
+#include <QRandomGenerator>
 #include <QTimer>
 
 #include <algorithm>
@@ -54,8 +56,12 @@ Engine::Engine(const EngineConfig &config, QObject *parent)
     , m_config(config)
     , m_world(config)
     , m_strategy(config.ourTeam)
+    // Robots keep their last step test across a station restart: start elsewhere.
+    , m_wheelTests(static_cast<std::uint16_t>(QRandomGenerator::global()->bounded(1, 0xFFFF)))
 {
     qRegisterMetaType<WorldSnapshotPtr>("ssl::loop::WorldSnapshotPtr");
+    qRegisterMetaType<WheelRequest>("ssl::loop::WheelRequest");
+    qRegisterMetaType<WheelTestReportPtr>("ssl::loop::WheelTestReportPtr");
     m_output.setWheelSpeedRobots(config.wheelSpeedRobots);
     m_wall.start();
 }
@@ -84,8 +90,11 @@ void Engine::setSource(std::shared_ptr<DetectionSource> source)
 
 void Engine::setSink(std::shared_ptr<CommandSink> sink)
 {
-    if (m_sink && m_sink != sink)
+    if (m_sink && m_sink != sink) {
+        if (m_wheelTests.abort(QStringLiteral("the sink changed")))
+            publishWheelTests();
         sendHalt(); // the sink being let go stops what it drove
+    }
     m_sink = std::move(sink);
     m_radio.clear();
     // An external simulator that can place robots takes the window's
@@ -153,8 +162,10 @@ void Engine::setIntent(const Intent &intent)
     if (!refused.isEmpty())
         return reportRefusal(refused);
     if (std::holds_alternative<HaltIntent>(intent)) {
-        sendHalt(); // now, not at the next frame
+        sendHalt(); // now, not at the next frame (the halt flag also stops a step test on board)
         qCInfo(lcEngine) << "HALT";
+        if (m_wheelTests.abort(QStringLiteral("HALT")))
+            publishWheelTests();
     }
     if (m_strategy.takeMotionReset())
         m_motion.resetAll();
@@ -231,6 +242,7 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     const qint64 afterSource = m_wall.nsecsElapsed();
     if (m_sink)
         m_radio.absorb(m_sink->takeTelemetry());
+    pollWheelTests(takenAt);
 
     if (frames.empty()) {
         // Source lost: a simulator (grSim) keeps a robot's last velocity, so
@@ -521,6 +533,55 @@ void Engine::simulator(const SimulatorRequest &request)
                               m_atTarget.clear();
                           }},
                request);
+}
+
+void Engine::wheelTest(const WheelRequest &request)
+{
+    ServiceLink *link = dynamic_cast<ServiceLink *>(m_sink.get());
+    QString refused;
+    std::visit(Overloaded{[&](const WheelStepRequest &r) {
+                              if (m_strategy.mode() == GameMode::Halted)
+                                  refused = m_wheelTests.refuse(QStringLiteral(
+                                      "step test: the game is halted (HALT stops every wheel); resume first"));
+                              else
+                                  refused = m_wheelTests.start(r, link, m_radio, now());
+                              // On the built-in simulator the confirmation lifts the robot.
+                              if (refused.isEmpty() && m_session)
+                                  if (sim::SimRobot *robot = m_session->world().robot(r.robot)) {
+                                      robot->setLifted(true);
+                                      m_liftedInSim = r.robot;
+                                  }
+                          },
+                          [&](const WheelGainsRequest &r) { refused = m_wheelTests.start(r, link, m_radio, now()); },
+                          [&](const WheelTestAbort &) {
+                              if (const auto robot = m_wheelTests.abort(QStringLiteral("stopped by the operator"))) {
+                                  if (m_sink) {
+                                      m_sink->sendCommands({m_output.halt(*robot)}); // the halt flag stops it on board
+                                      m_radio.countSent(*robot);
+                                  }
+                              }
+                          }},
+               request);
+    if (!refused.isEmpty())
+        reportRefusal(refused);
+    publishWheelTests();
+}
+
+void Engine::pollWheelTests(double now_s)
+{
+    if (m_wheelTests.poll(dynamic_cast<ServiceLink *>(m_sink.get()), m_radio, now_s))
+        publishWheelTests();
+}
+
+void Engine::publishWheelTests()
+{
+    if (m_liftedInSim && !m_wheelTests.stepRunning()) {
+        if (m_session)
+            if (sim::SimRobot *robot = m_session->world().robot(*m_liftedInSim))
+                robot->setLifted(false); // back on the ground
+        m_liftedInSim.reset();
+    }
+    Q_EMIT wheelTestChanged(std::make_shared<const WheelTestReport>(m_wheelTests.report()));
 }
 
 void Engine::fillInputStats(WorldSnapshot &s) const

@@ -15,6 +15,7 @@
 #include "loop/StrategyStage.h"
 #include "loop/WorldSnapshot.h"
 #include "loop/WorldStage.h"
+#include "loop/WheelTestService.h"
 #include "net/RadioLinkBook.h"
 #include "net/RefereeState.h"
 
@@ -104,6 +105,7 @@ public:
     GameMode mode() const { return m_strategy.mode(); }
     const SimulatorControl *simulatorControl() const { return m_simControl; }
     double now() const;
+    const WheelTestService &wheelTests() const { return m_wheelTests; }
 
 public Q_SLOTS:
     void start(); // wall-clock loop on this object's thread
@@ -114,9 +116,14 @@ public Q_SLOTS:
     // (the built-in one, or an external one whose sink can place robots);
     // a request the simulator cannot do gives a message.
     void simulator(const ssl::loop::SimulatorRequest &request);
+    // The wheel workflow (step test, gains) over the sink's radio; refusals
+    // come back in the report and as message().
+    void wheelTest(const ssl::loop::WheelRequest &request);
 
 Q_SIGNALS:
     void snapshotReady(ssl::loop::WorldSnapshotPtr snapshot);
+    // Whenever the wheel workflow's state changed (chunks, fit, verdicts).
+    void wheelTestChanged(ssl::loop::WheelTestReportPtr report);
     void message(const QString &text); // for the status bar / log
 
 private:
@@ -129,6 +136,8 @@ private:
     void fillCommon(WorldSnapshot &s) const;
     void fillInputStats(WorldSnapshot &s) const;
     void reportRefusal(const QString &why);
+    void pollWheelTests(double now_s);
+    void publishWheelTests();
 
     EngineConfig m_config;
     WorldStage m_world;
@@ -138,6 +147,8 @@ private:
     OutputStage m_output;
     SnapshotBuilder m_snapshots;
     net::RadioLinkBook m_radio;
+    WheelTestService m_wheelTests;
+    std::optional<RobotId> m_liftedInSim; // the simulated robot lifted for a step test
 
     std::shared_ptr<sim::SimulationSession> m_session;
     std::shared_ptr<DetectionSource> m_source;

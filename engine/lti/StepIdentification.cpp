@@ -135,6 +135,34 @@ QString StepIdentification::validate(const TimeSeries &d, double inputStep)
     return {};
 }
 
+TimeSeries StepIdentification::centreHallPeriods(const TimeSeries &d)
+{
+    // 1/(2f) to the middle of the period, 1/(12f) from the hold to the transition.
+    constexpr double kLagPeriods = 0.5 + 1.0 / 12.0;
+    TimeSeries out;
+    out.reserve(d.size());
+    double revolutions = 0.0;
+    bool moved = false;
+    for (size_t i = 0; i < d.size(); ++i) {
+        if (i > 0)
+            revolutions += std::abs(d.value[i - 1]) * (d.t[i] - d.t[i - 1]);
+        const double f = std::abs(d.value[i]);
+        moved = moved || f > 0.0;
+        if (!moved) {
+            if (i == 0)
+                out.append(d.t[i], d.value[i]); // at rest when the step is applied
+            continue; // 0 Hz: too few transitions yet, not a standing wheel
+        }
+        if (revolutions < kFullWindowRevolutions || !(f > 0.0))
+            continue;
+        const double t = d.t[i] - kLagPeriods / f;
+        if (!out.empty() && !(t > out.t.back()))
+            continue; // keeps time increasing (noise at a constant speed)
+        out.append(t, d.value[i]);
+    }
+    return out;
+}
+
 StepFit StepIdentification::fitLeastSquares(const TimeSeries &d, double inputStep)
 {
     StepFit fit;

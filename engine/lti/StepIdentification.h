@@ -47,6 +47,18 @@ public:
     // no dead time — as 3.2 does it, measuring from the step.
     static StepFit fitSixtyThreePercent(const TimeSeries &data, double inputStep);
 
+    // A Hall speed estimate is a period measurement (thesis eqs. 3.1–3.4:
+    // one electrical period, six transitions): the value held at time t is
+    // the mean frequency f over the period that ended at the last transition
+    // before t, so it describes the instant t − 1/(2f) − 1/(12f) on average
+    // (half the period, plus half the time between transitions). Returns the
+    // samples at those instants — the samples before the first movement
+    // (0 Hz) as they are, the ones during the first electrical periods
+    // (fewer transitions than a period, cumulative revolutions < kFullWindowRevolutions)
+    // left out — so a fit sees the wheel and not the estimator's lag.
+    static constexpr double kFullWindowRevolutions = 1.5;
+    static TimeSeries centreHallPeriods(const TimeSeries &hallHz);
+
 private:
     static QString validate(const TimeSeries &data, double inputStep);
 };

@@ -64,4 +64,16 @@ std::vector<std::uint8_t> StationRadioFrames::transmitRequest(const fw::RadioCom
     return out;
 }
 
+std::vector<std::uint8_t> StationRadioFrames::transmitRequest(const std::vector<std::uint8_t> &message,
+                                                              std::uint64_t destination64)
+{
+    fw::XBeeTransmitRequest t;
+    t.destination64 = destination64;
+    t.rfData = message.data();
+    t.rfLength = message.size();
+    std::vector<std::uint8_t> out(fw::kXBeeMaxFrameData + fw::kXBeeFrameOverhead);
+    out.resize(fw::encodeTransmitRequest(t, out.data(), out.size()));
+    return out;
+}
+
 } // namespace ssl::net

@@ -26,6 +26,16 @@ public:
     static fw::RadioCommand radioCommand(const RobotCommand &command, std::uint16_t sequence);
     // To one module (the simulator's are sim::WorldSimulator::moduleAddress), or to all.
     static std::vector<std::uint8_t> transmitRequest(const fw::RadioCommand &command, std::uint64_t destination64);
+    // Any message envelope (fw::serializeMessage output) to one module.
+    static std::vector<std::uint8_t> transmitRequest(const std::vector<std::uint8_t> &message, std::uint64_t destination64);
+    // A firmware-protocol message's envelope.
+    template <class T>
+    static std::vector<std::uint8_t> envelope(const T &message)
+    {
+        std::vector<std::uint8_t> rf(fw::kMaxRfPayload);
+        rf.resize(fw::serializeMessage(message, rf.data(), rf.size()));
+        return rf;
+    }
 };
 
 } // namespace ssl::net

@@ -138,6 +138,17 @@ void XBeeSerialLink::sendCommands(const std::vector<RobotCommand> &commands)
         m_bytesWritten += static_cast<std::uint64_t>(n);
 }
 
+bool XBeeSerialLink::sendServiceMessage(RobotId robot, const std::vector<std::uint8_t> &message)
+{
+    if (!m_port.isOpen() || m_port.bytesToWrite() > m_options.maxBacklogBytes)
+        return false;
+    const auto frame = m_codec.encodeService(robot, message);
+    const qint64 n = m_port.write(reinterpret_cast<const char *>(frame.data()), static_cast<qint64>(frame.size()));
+    if (n > 0)
+        m_bytesWritten += static_cast<std::uint64_t>(n);
+    return n == static_cast<qint64>(frame.size());
+}
+
 void XBeeSerialLink::onReadyRead()
 {
     const QByteArray data = m_port.readAll();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/CommandSink.h"
+#include "core/ServiceLink.h"
 #include "net/RadioLinkBook.h"
 #include "net/RadioLinkQuality.h"
 #include "net/XBeeStationCodec.h"
@@ -22,7 +23,7 @@ namespace ssl::net {
 //
 // Needs the event loop of the thread that owns it (the engine thread); tests
 // pump QCoreApplication::processEvents / QTRY_*.
-class XBeeSerialLink : public QObject, public CommandSink
+class XBeeSerialLink : public QObject, public CommandSink, public ServiceLink
 {
     Q_OBJECT
 public:
@@ -61,6 +62,9 @@ public:
     QString sinkName() const override;
     void sendCommands(const std::vector<RobotCommand> &commands) override;
     std::vector<RobotTelemetry> takeTelemetry() override;
+    // ServiceLink: gains and step tests; refused while disconnected or backlogged.
+    bool sendServiceMessage(RobotId robot, const std::vector<std::uint8_t> &message) override;
+    std::vector<ReceivedStepChunk> takeStepChunks() override { return m_codec.takeStepChunks(); }
 
     std::vector<RadioLinkQuality> linkQuality() const;
     const XBeeStationCodec &codec() const { return m_codec; }

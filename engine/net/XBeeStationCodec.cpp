@@ -6,6 +6,7 @@
 #include "firmware/protocol/XBeeReceivePacket.h"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 namespace ssl::net {
@@ -19,7 +20,22 @@ public:
         if (!fw::decodeReceivePacket(frameData, length, packet))
             return; // transmit status and other frame types: not telemetry
         fw::Telemetry t;
-        if (fw::parseMessage(packet.rfData, packet.rfLength, t) != fw::ParseStatus::Ok) {
+        const fw::ParseStatus status = fw::parseMessage(packet.rfData, packet.rfLength, t);
+        if (status == fw::ParseStatus::WrongType) {
+            fw::StepTestChunk c;
+            if (fw::parseMessage(packet.rfData, packet.rfLength, c) != fw::ParseStatus::Ok) {
+                ++badMessages;
+                return;
+            }
+            constexpr size_t kMaxChunksQueued = 4096; // nobody takes them: keep the newest
+            if (chunks.size() >= kMaxChunksQueued)
+                chunks.erase(chunks.begin());
+            chunks.push_back({{c.address.team == fw::TeamColor::Yellow ? Team::Yellow : Team::Blue, c.address.robotId},
+                              now,
+                              c});
+            return;
+        }
+        if (status != fw::ParseStatus::Ok) {
             ++badMessages;
             return;
         }
@@ -32,6 +48,7 @@ public:
     void onError(fw::XBeeParseError) override { ++badFrames; }
 
     std::vector<RobotTelemetry> out;
+    std::vector<ReceivedStepChunk> chunks;
     double now = 0.0;
     std::uint64_t badFrames = 0, badMessages = 0;
 };
@@ -57,6 +74,16 @@ std::vector<RobotTelemetry> XBeeStationCodec::decode(const std::uint8_t *data, s
     m_handler->out.clear();
     m_parser.feed(data, length, *m_handler);
     return std::move(m_handler->out);
+}
+
+std::vector<std::uint8_t> XBeeStationCodec::encodeService(RobotId robot, const std::vector<std::uint8_t> &message) const
+{
+    return StationRadioFrames::transmitRequest(message, m_addresses(robot));
+}
+
+std::vector<ReceivedStepChunk> XBeeStationCodec::takeStepChunks()
+{
+    return std::exchange(m_handler->chunks, {});
 }
 
 std::uint64_t XBeeStationCodec::badFrames() const

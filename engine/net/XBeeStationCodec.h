@@ -2,6 +2,7 @@
 
 #include "core/RobotCommand.h"
 #include "core/RobotTelemetry.h"
+#include "core/ServiceLink.h"
 
 #include "firmware/protocol/XBeeParser.h"
 
@@ -27,8 +28,12 @@ public:
     ~XBeeStationCodec();
 
     std::vector<std::uint8_t> encode(const RobotCommand &command);
-    // Feeds module output; returns the telemetry it completed.
+    // A service message envelope (ServiceLink) as a transmit request to the robot's module.
+    std::vector<std::uint8_t> encodeService(RobotId robot, const std::vector<std::uint8_t> &message) const;
+    // Feeds module output; returns the telemetry it completed. Step-test
+    // chunks it completes wait for takeStepChunks().
     std::vector<RobotTelemetry> decode(const std::uint8_t *data, size_t length, double now_s);
+    std::vector<ReceivedStepChunk> takeStepChunks();
 
     std::uint64_t badFrames() const; // XBee checksum/length errors
     std::uint64_t badMessages() const; // envelope/CRC/body errors inside good frames

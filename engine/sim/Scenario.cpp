@@ -12,6 +12,10 @@ std::unique_ptr<WorldSimulator> Scenario::instantiate() const
     c.seed = seed;
     c.body = body;
     c.wheels.deadTimeS = static_cast<float>(wheelResponseDelay_s);
+    if (wheelMotorTau_s)
+        c.wheels.motorTauS = static_cast<float>(*wheelMotorTau_s);
+    if (wheelMotorGain_HzPerV)
+        c.wheels.motorGainHzPerV = static_cast<float>(*wheelMotorGain_HzPerV);
     auto world = std::make_unique<WorldSimulator>(c);
     for (const Robot &r : robots)
         world->addRobot(r.id, r.position_m, r.orientation_rad);

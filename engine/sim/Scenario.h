@@ -40,6 +40,10 @@ struct Scenario
     RadioLinkParams radio;
     DetectionNoise vision;
     double wheelResponseDelay_s = 0.0; // the 25 ms of thesis Fig. 3.6, if wanted
+    // The wheel motors' constants (thesis eq. 3.22: K_m, τ_m) for a wheel
+    // unlike the thesis's, e.g. to identify it (unset: 45 Hz/V, 46.5 ms).
+    std::optional<double> wheelMotorTau_s;
+    std::optional<double> wheelMotorGain_HzPerV;
     RobotPhysicsParams body;           // mass, inertia, tyres of every robot
     // The team the station plays in this scenario and the half its goal is
     // on (unset: the station's own setting).

@@ -117,8 +117,12 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
     }
     if (in.ok() && root.contains("wheels")) {
         const QJsonObject w = in.object(root, {}, "wheels");
-        in.allowOnly(w, "wheels", {"response_delay_ms"});
+        in.allowOnly(w, "wheels", {"response_delay_ms", "motor_tau_ms", "motor_gain_hz_per_v"});
         s.wheelResponseDelay_s = in.number(w, "wheels", "response_delay_ms", 0.0, 200.0) * 1e-3;
+        if (w.contains("motor_tau_ms"))
+            s.wheelMotorTau_s = in.number(w, "wheels", "motor_tau_ms", 1.0, 1000.0) * 1e-3;
+        if (w.contains("motor_gain_hz_per_v"))
+            s.wheelMotorGain_HzPerV = in.number(w, "wheels", "motor_gain_hz_per_v", 1.0, 1000.0);
     }
     if (in.ok() && root.contains("robot")) {
         const QJsonObject r = in.object(root, {}, "robot");

@@ -90,7 +90,9 @@ void SimRobot::bodyStep(double dt)
         double fx = 0.0, fy = 0.0, torque = 0.0;
         for (int i = 0; i < 4; ++i) {
             const double ground = m_cos[i] * vr.x() + m_sin[i] * vr.y() + m_wheelDistance * m_angularVelocity;
-            const double f = std::clamp(m_body.tractionStiffness_Nspm * (w[i] - ground), -frictionLimit, frictionLimit);
+            const double f = m_lifted ? 0.0
+                                      : std::clamp(m_body.tractionStiffness_Nspm * (w[i] - ground), -frictionLimit,
+                                                   frictionLimit);
             m_forceSum[i] += f * h;
             fx += f * m_cos[i]; // eq. 5.14
             fy += f * m_sin[i]; // eq. 5.15

@@ -29,6 +29,10 @@ public:
     void place(const Eigen::Vector2d &position, double orientation, const Eigen::Vector2d &velocity = Eigen::Vector2d::Zero(),
                double angularVelocity = 0.0);
 
+    // Lifted off the ground (for a wheel step test): the tyres touch
+    // nothing, the wheels spin against their motors' own load only.
+    void setLifted(bool lifted) { m_lifted = lifted; }
+    bool lifted() const { return m_lifted; }
     // One firmware control period (2 ms) of the robot's electronics.
     void firmwareStep();
     // Body dynamics for dt (≤ 1 ms), with the wheel speeds of the last firmware step.
@@ -65,6 +69,7 @@ private:
     double m_wheelDistance, m_surfacePerHallHz;
     double m_inertia;
     double m_drag_Nspm; // F = −c v, see RobotPhysicsParams::topSpeed_mps
+    bool m_lifted = false;
     double m_forceSum[4] = {0, 0, 0, 0}; // tyre force integrated since the last firmware step, N·s
     double m_forceTime = 0.0;
 

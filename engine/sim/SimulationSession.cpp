@@ -139,6 +139,13 @@ void SimulationSession::sendCommands(const std::vector<RobotCommand> &commands)
     }
 }
 
+bool SimulationSession::sendServiceMessage(RobotId robot, const std::vector<std::uint8_t> &message)
+{
+    const std::vector<std::uint8_t> frame = m_codec.encodeService(robot, message);
+    m_world->stationTransmit(frame.data(), frame.size());
+    return true;
+}
+
 std::vector<RobotTelemetry> SimulationSession::takeTelemetry()
 {
     std::vector<RobotTelemetry> out;

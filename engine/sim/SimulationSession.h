@@ -2,6 +2,7 @@
 
 #include "core/CommandSink.h"
 #include "core/DetectionSource.h"
+#include "core/ServiceLink.h"
 #include "core/SimulatorControl.h"
 #include "net/XBeeStationCodec.h"
 #include "sim/DetectionSimulator.h"
@@ -25,7 +26,7 @@ namespace ssl::sim {
 // advance() runs as fast as the CPU allows; advanceWallClock() paces it to
 // real time × speed factor and honours pause. Controls for the GUI and tests:
 // pause, single step, speed factor, place robot/ball, reset to the scenario.
-class SimulationSession : public DetectionSource, public CommandSink, public SimulatorControl
+class SimulationSession : public DetectionSource, public CommandSink, public SimulatorControl, public ServiceLink
 {
 public:
     enum class Output { Detections, CameraFrames, Both };
@@ -73,6 +74,10 @@ public:
     QString sinkName() const override { return QStringLiteral("simulator radio"); }
     void sendCommands(const std::vector<RobotCommand> &commands) override;
     std::vector<RobotTelemetry> takeTelemetry() override;
+
+    // ServiceLink: gains and step tests over the same simulated radio.
+    bool sendServiceMessage(RobotId robot, const std::vector<std::uint8_t> &message) override;
+    std::vector<ReceivedStepChunk> takeStepChunks() override { return m_codec.takeStepChunks(); }
 
     // SimulatorControl: everything.
     unsigned simulatorCapabilities() const override { return Pause | Step | Speed | PlaceRobot | PlaceBall | Reset; }
