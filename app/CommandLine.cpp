@@ -11,6 +11,7 @@
 #include "VisionCommand.h"
 #include "CalibrateCommand.h"
 #include "FieldEmulatorCommand.h"
+#include "WheelCommand.h"
 
 #include <QCommandLineParser>
 
@@ -27,6 +28,7 @@ CommandLine::CommandLine()
     m_subcommands.push_back(std::make_unique<LogCommand>());
     m_subcommands.push_back(std::make_unique<ListenCommand>());
     m_subcommands.push_back(std::make_unique<FieldEmulatorCommand>());
+    m_subcommands.push_back(std::make_unique<WheelCommand>());
     m_subcommands.push_back(std::make_unique<GuiCommand>());
 }
 

@@ -58,7 +58,11 @@ void EngineController::install(QThread *thread, loop::Engine *engine)
         Q_EMIT snapshotUpdated(s);
     });
     connect(m_engine, &loop::Engine::message, this, &EngineController::message);
-    post([](loop::Engine &e) { e.start(); });
+    connect(m_engine, &loop::Engine::wheelTestChanged, this, &EngineController::wheelTestUpdated);
+    post([folder = m_robotConfigFolder](loop::Engine &e) {
+        e.setRobotConfigFolder(folder);
+        e.start();
+    });
 }
 
 bool EngineController::startLive(const QString &sourceSpec, const QString &sinkSpec,
@@ -370,6 +374,17 @@ void EngineController::setCalibration(int cameraId, const vision::CameraCalibrat
 void EngineController::setIntent(const loop::Intent &intent)
 {
     post([intent](loop::Engine &e) { e.setIntent(intent); });
+}
+
+void EngineController::wheelTest(const loop::WheelRequest &request)
+{
+    post([request](loop::Engine &e) { e.wheelTest(request); });
+}
+
+void EngineController::setRobotConfigFolder(const QString &folder)
+{
+    m_robotConfigFolder = folder;
+    post([folder](loop::Engine &e) { e.setRobotConfigFolder(folder); });
 }
 
 void EngineController::setSink(Sink sink)

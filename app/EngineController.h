@@ -3,6 +3,8 @@
 #include "loop/EngineConfig.h"
 #include "loop/Intent.h"
 #include "loop/PortFactory.h"
+#include "loop/WheelTestReport.h"
+#include "loop/WheelTestRequest.h"
 #include "loop/WorldSnapshot.h"
 #include "sim/Scenario.h"
 #include "sim/SimulationSession.h"
@@ -88,6 +90,10 @@ public:
     loop::WorldSnapshotPtr latest() const { return m_latest; }
 
     void setIntent(const loop::Intent &intent);
+    // The wheel workflow (step test, gains): answers come as wheelTestUpdated.
+    void wheelTest(const loop::WheelRequest &request);
+    // The per-robot wheel configuration folder, for this engine and every one started after.
+    void setRobotConfigFolder(const QString &folder);
     // The team the station plays, for this engine and every one started after.
     void setOurTeam(Team team);
     Team ourTeam() const { return m_ourTeam; }
@@ -104,6 +110,7 @@ public:
 
 Q_SIGNALS:
     void snapshotUpdated(ssl::loop::WorldSnapshotPtr snapshot);
+    void wheelTestUpdated(ssl::loop::WheelTestReportPtr report);
     void liveVisionSnapshot(const ssl::vision::VisionSnapshot &snapshot);
     void liveCameraIds(const std::vector<int> &ids);
     void message(const QString &text);
@@ -119,6 +126,7 @@ private:
 
     QThread *m_thread = nullptr;
     loop::Engine *m_engine = nullptr;
+    QString m_robotConfigFolder;
     std::shared_ptr<sim::SimulationSession> m_session;
     std::shared_ptr<loop::SimulatedVisionSource> m_vision;
     Source m_source = Source::SimDetections;

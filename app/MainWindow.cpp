@@ -5,6 +5,7 @@
 #include "EngineController.h"
 #include "GuiOptions.h"
 #include "widgets/controller/ControllerDesignPanel.h"
+#include "widgets/controller/WheelTestPanel.h"
 #include "widgets/field/FieldView.h"
 #include "widgets/formation/FormationPickerPanel.h"
 #include "widgets/log/LogPlayerPanel.h"
@@ -27,6 +28,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QTimer>
@@ -47,6 +49,7 @@ MainWindow::MainWindow(QWidget *parent)
     , m_fieldView(new widgets::FieldView)
     , m_robotStatus(new widgets::RobotStatusPanel)
     , m_controllerDesign(new widgets::ControllerDesignPanel)
+    , m_wheelTest(new widgets::WheelTestPanel(m_controllerDesign))
 {
     setWindowTitle(tr("ssl-station"));
     setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
@@ -62,6 +65,18 @@ MainWindow::MainWindow(QWidget *parent)
     design->setWidget(m_controllerDesign);
     addDockWidget(Qt::RightDockWidgetArea, design);
     design->hide(); // View menu; the field is what a match needs first
+
+    // The wheel workflow on a robot (step test, gains, verify), next to the design.
+    auto *wheel = new QDockWidget(tr("Wheel test (step, gains, verify)"), this);
+    wheel->setObjectName(QStringLiteral("wheelTestDock"));
+    wheel->setWidget(m_wheelTest);
+    addDockWidget(Qt::RightDockWidgetArea, wheel);
+    tabifyDockWidget(design, wheel);
+    wheel->hide();
+    connect(m_wheelTest, &widgets::WheelTestPanel::wheelRequest, m_engine, &EngineController::wheelTest);
+    m_engine->setRobotConfigFolder(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                                   QStringLiteral("/robots"));
+    connect(m_engine, &EngineController::wheelTestUpdated, m_wheelTest, &widgets::WheelTestPanel::setReport);
 
     connect(m_engine, &EngineController::snapshotUpdated, this, &MainWindow::onSnapshot);
     connect(m_engine, &EngineController::message, this, [this](const QString &m) { statusBar()->showMessage(m, 5000); });
@@ -685,6 +700,11 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
 {
     m_fieldView->setSnapshot(s);
     m_robotStatus->setSnapshot(s);
+    std::vector<RobotId> reporting;
+    for (const auto &r : s->robots)
+        if (r.telemetry)
+            reporting.push_back(r.robot);
+    m_wheelTest->setRobots(reporting);
     showFormationProgress(s->formation);
     m_modeLabel->setText(s->mode == loop::GameMode::Halted    ? tr("<b style='color:#d22'>HALTED</b>")
                          : s->mode == loop::GameMode::Stopped ? tr("<b style='color:#b80'>STOP</b>")

@@ -18,6 +18,7 @@ class FieldView;
 class FormationPickerPanel;
 class LogPlayerPanel;
 class RobotStatusPanel;
+class WheelTestPanel;
 }
 
 namespace ssl::app {
@@ -38,6 +39,7 @@ public:
     ~MainWindow() override;
 
     widgets::ControllerDesignPanel *controllerDesign() const { return m_controllerDesign; }
+    widgets::WheelTestPanel *wheelTest() const { return m_wheelTest; }
     widgets::FieldView *fieldView() const { return m_fieldView; }
     widgets::RobotStatusPanel *robotStatus() const { return m_robotStatus; }
     widgets::CameraTuningPanel *cameraTuning() const { return m_cameraTuning; }
@@ -92,6 +94,7 @@ private:
     widgets::FieldView *m_fieldView;
     widgets::RobotStatusPanel *m_robotStatus;
     widgets::ControllerDesignPanel *m_controllerDesign;
+    widgets::WheelTestPanel *m_wheelTest;
     widgets::CameraTuningPanel *m_cameraTuning = nullptr;
     widgets::FormationPickerPanel *m_formationPicker = nullptr;
     QComboBox *m_cameraBox = nullptr;

@@ -36,12 +36,12 @@ struct RobotId
 };
 
 // "blue3", "yellow10": team and id, as the command line and files name robots.
-inline QString robotName(RobotId robot)
+inline QString robotIdName(RobotId robot)
 {
     return teamName(robot.team) + QString::number(robot.id);
 }
 
-// The inverse of robotName(), ids 0–15; nullopt for anything else.
+// The inverse of robotIdName(), ids 0–15; nullopt for anything else.
 inline std::optional<RobotId> parseRobotName(const QString &text)
 {
     const QString n = text.trimmed().toLower();

@@ -569,8 +569,22 @@ void Engine::wheelTest(const WheelRequest &request)
 
 void Engine::pollWheelTests(double now_s)
 {
-    if (m_wheelTests.poll(dynamic_cast<ServiceLink *>(m_sink.get()), m_radio, now_s))
+    ServiceLink *link = dynamic_cast<ServiceLink *>(m_sink.get());
+    if (m_wheelTests.poll(link, m_radio, now_s)) {
         publishWheelTests();
+        for (const QString &m : m_robotConfigs.absorb(m_wheelTests.report()))
+            Q_EMIT message(m);
+    }
+    for (const QString &m : m_robotConfigs.poll(link, m_radio, now_s)) {
+        qCInfo(lcEngine).noquote() << m;
+        Q_EMIT message(m);
+    }
+}
+
+void Engine::setRobotConfigFolder(const QString &folder)
+{
+    for (const QString &e : m_robotConfigs.setFolder(folder))
+        reportRefusal(e);
 }
 
 void Engine::publishWheelTests()

@@ -15,6 +15,7 @@
 #include "loop/StrategyStage.h"
 #include "loop/WorldSnapshot.h"
 #include "loop/WorldStage.h"
+#include "loop/RobotWheelConfigBook.h"
 #include "loop/WheelTestService.h"
 #include "net/RadioLinkBook.h"
 #include "net/RefereeState.h"
@@ -106,6 +107,8 @@ public:
     const SimulatorControl *simulatorControl() const { return m_simControl; }
     double now() const;
     const WheelTestService &wheelTests() const { return m_wheelTests; }
+    const net::RadioLinkBook &radio() const { return m_radio; }
+    const RobotWheelConfigBook &robotConfigs() const { return m_robotConfigs; }
 
 public Q_SLOTS:
     void start(); // wall-clock loop on this object's thread
@@ -119,6 +122,10 @@ public Q_SLOTS:
     // The wheel workflow (step test, gains) over the sink's radio; refusals
     // come back in the report and as message().
     void wheelTest(const ssl::loop::WheelRequest &request);
+    // One wheel configuration file per robot (identified plant + gains) in
+    // this folder: stored gains go to a robot that reports others; accepted
+    // gains and fits are written back. Empty: none.
+    void setRobotConfigFolder(const QString &folder);
 
 Q_SIGNALS:
     void snapshotReady(ssl::loop::WorldSnapshotPtr snapshot);
@@ -148,6 +155,7 @@ private:
     SnapshotBuilder m_snapshots;
     net::RadioLinkBook m_radio;
     WheelTestService m_wheelTests;
+    RobotWheelConfigBook m_robotConfigs;
     std::optional<RobotId> m_liftedInSim; // the simulated robot lifted for a step test
 
     std::shared_ptr<sim::SimulationSession> m_session;

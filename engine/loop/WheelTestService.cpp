@@ -9,6 +9,7 @@
 
 #include <QLoggingCategory>
 
+#include <algorithm>
 #include <cmath>
 
 Q_LOGGING_CATEGORY(lcWheel, "ssl.wheel")
@@ -86,7 +87,7 @@ QString WheelTestService::start(const WheelStepRequest &r, ServiceLink *link, co
                                      "(use the simulator, radio:PORT or the field emulator)"));
     if (stepRunning())
         return refuse(QStringLiteral("step test: one is running on %1 wheel %2")
-                          .arg(robotName(m_report.step.robot))
+                          .arg(robotIdName(m_report.step.robot))
                           .arg(m_report.step.wheel));
     if (r.wheel < 0 || r.wheel > 3)
         return refuse(QStringLiteral("step test: wheel %1 out of range 0–3").arg(r.wheel));
@@ -104,9 +105,9 @@ QString WheelTestService::start(const WheelStepRequest &r, ServiceLink *link, co
                           .arg(r.duration_s)
                           .arg(fw::kStepTestMaxSamples * kSamplePeriod_s));
     if (!r.robotLifted)
-        return refuse(QStringLiteral("step test: confirm that %1 is lifted (its wheels off the ground)").arg(robotName(r.robot)));
+        return refuse(QStringLiteral("step test: confirm that %1 is lifted (its wheels off the ground)").arg(robotIdName(r.robot)));
     if (!reporting(radio, r.robot))
-        return refuse(QStringLiteral("step test: %1 does not report (no telemetry from it)").arg(robotName(r.robot)));
+        return refuse(QStringLiteral("step test: %1 does not report (no telemetry from it)").arg(robotIdName(r.robot)));
 
     fw::StepTestRequest m;
     m.address = addressOf(r.robot);
@@ -132,7 +133,7 @@ QString WheelTestService::start(const WheelStepRequest &r, ServiceLink *link, co
     s.sequence = m.sequence;
     s.totalSamples = m.sampleCount;
     s.startedAt_s = now_s;
-    s.message = QStringLiteral("step test on %1 wheel %2: requested").arg(robotName(r.robot)).arg(r.wheel);
+    s.message = QStringLiteral("step test on %1 wheel %2: requested").arg(robotIdName(r.robot)).arg(r.wheel);
     m_report.step = s;
     m_report.refusal.clear();
     m_samples.assign(m.sampleCount, std::nullopt);
@@ -160,7 +161,7 @@ QString WheelTestService::start(const WheelGainsRequest &r, ServiceLink *link, c
         return refuse(QStringLiteral("gains: no robot reports (no telemetry)"));
     for (RobotId id : robots)
         if (!reporting(radio, id))
-            return refuse(QStringLiteral("gains: %1 does not report (no telemetry from it)").arg(robotName(id)));
+            return refuse(QStringLiteral("gains: %1 does not report (no telemetry from it)").arg(robotIdName(id)));
     WheelGainsStatus g;
     g.kpDis = r.kpDis;
     g.kdDis = r.kdDis;
@@ -190,7 +191,7 @@ void WheelTestService::sendGains(GainsVerdict &v, double kpDis, double kdDis, Se
     v.sentAt_s = now_s;
     ++v.attempts;
     if (!link->sendServiceMessage(v.robot, net::StationRadioFrames::envelope(m)))
-        qCWarning(lcWheel).noquote() << "gains for" << robotName(v.robot) << ": the radio could not send them now";
+        qCWarning(lcWheel).noquote() << "gains for" << robotIdName(v.robot) << ": the radio could not send them now";
 }
 
 std::optional<RobotId> WheelTestService::abort(const QString &why)
@@ -199,7 +200,7 @@ std::optional<RobotId> WheelTestService::abort(const QString &why)
         return std::nullopt;
     m_report.step.state = WheelStepStatus::State::Aborted;
     m_report.step.message = QStringLiteral("step test on %1 wheel %2 aborted: %3")
-                                .arg(robotName(m_report.step.robot))
+                                .arg(robotIdName(m_report.step.robot))
                                 .arg(m_report.step.wheel)
                                 .arg(why);
     changed();
@@ -227,7 +228,7 @@ void WheelTestService::absorb(const ReceivedStepChunk &c)
         if (m_samples[i])
             s.samples.append(static_cast<double>(i) * kSamplePeriod_s, *m_samples[i] / kDeciHzPerHz);
     s.message = QStringLiteral("step test on %1 wheel %2: %3 of %4 samples")
-                    .arg(robotName(s.robot))
+                    .arg(robotIdName(s.robot))
                     .arg(s.wheel)
                     .arg(s.receivedSamples)
                     .arg(s.totalSamples);
@@ -239,9 +240,9 @@ void WheelTestService::retry(ServiceLink *link, double now_s)
     if (m_retries >= kMaxRetries) {
         s.state = WheelStepStatus::State::Failed;
         s.message = s.chunksReceived == 0
-                        ? QStringLiteral("step test on %1: no answer after %2 requests").arg(robotName(s.robot)).arg(m_retries + 1)
+                        ? QStringLiteral("step test on %1: no answer after %2 requests").arg(robotIdName(s.robot)).arg(m_retries + 1)
                         : QStringLiteral("step test on %1: %2 of %3 samples missing after %4 retries")
-                              .arg(robotName(s.robot))
+                              .arg(robotIdName(s.robot))
                               .arg(s.totalSamples - s.receivedSamples)
                               .arg(s.totalSamples)
                               .arg(m_retries);
@@ -282,7 +283,7 @@ void WheelTestService::finishStep()
 {
     WheelStepStatus &s = m_report.step;
     s.state = WheelStepStatus::State::Done;
-    s.message = QStringLiteral("step test on %1 wheel %2: %3 samples").arg(robotName(s.robot)).arg(s.wheel).arg(s.totalSamples);
+    s.message = QStringLiteral("step test on %1 wheel %2: %3 samples").arg(robotIdName(s.robot)).arg(s.wheel).arg(s.totalSamples);
     if (!s.closedLoop()) {
         s.fit = lti::StepIdentification::fitLeastSquares(lti::StepIdentification::centreHallPeriods(s.samples), s.dutySteps);
         s.fit63 = lti::StepIdentification::fitSixtyThreePercent(s.samples, s.dutySteps);
@@ -303,7 +304,15 @@ bool WheelTestService::poll(ServiceLink *link, const net::RadioLinkBook &radio, 
     if (link) {
         for (const ReceivedStepChunk &c : link->takeStepChunks())
             if (stepRunning()) {
+                const int samplesBefore = m_report.step.receivedSamples;
                 absorb(c);
+                if (m_report.step.receivedSamples > samplesBefore) {
+                    // Progress: the retries start over, and the robot gets
+                    // the time for what is still in flight (a slow link, an
+                    // emulated robot on a loaded machine).
+                    m_retries = 0;
+                    m_deadline_s = std::max(m_deadline_s, now_s + kAnswerMargin_s);
+                }
                 changed();
             }
     }
@@ -339,7 +348,7 @@ bool WheelTestService::poll(ServiceLink *link, const net::RadioLinkBook &radio, 
                     v.state = GainsVerdict::State::NoAnswer;
             }
             if (v.state != GainsVerdict::State::Pending) {
-                qCInfo(lcWheel).noquote() << "gains" << v.sequence << "for" << robotName(v.robot) << verdictName(v.state)
+                qCInfo(lcWheel).noquote() << "gains" << v.sequence << "for" << robotIdName(v.robot) << verdictName(v.state)
                                           << "(robot reports gains_sequence" << v.reportedSequence << ")";
                 changed();
             }

@@ -29,3 +29,21 @@ ssl_add_test(e2e_tst_field_clocks
     LABELS e2e
     TIMEOUT 300)
 target_compile_options(e2e_tst_field_clocks PRIVATE ${SSL_WARNINGS})
+
+# The wheel workflow (step test, fit, gains, closed-loop step) through the
+# station's XBee link on the pty QEMU makes for the booted mps2 image.
+if(SSL_FW_MPS2_ELF)
+    ssl_add_test(tst_fw_qemu_wheel
+        SOURCES tst_fw_qemu_wheel.cpp
+        LIBS ssl_engine
+        LABELS e2e qemu firmware
+        TIMEOUT 180)
+    target_compile_options(tst_fw_qemu_wheel PRIVATE ${SSL_WARNINGS})
+    target_compile_definitions(tst_fw_qemu_wheel PRIVATE
+        SSL_FW_QEMU_MACHINE="mps2-an386"
+        SSL_FW_QEMU_ELF="${SSL_FW_MPS2_ELF}"
+        SSL_QEMU_SYSTEM_ARM="${SSL_QEMU_ARM}"
+        SSL_FW_QEMU_ROBOT_ID=3)
+    add_dependencies(tst_fw_qemu_wheel ssl_fw_mps2_image)
+    set_tests_properties(tst_fw_qemu_wheel PROPERTIES RUN_SERIAL ON)
+endif()

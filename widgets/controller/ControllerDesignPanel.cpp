@@ -486,6 +486,7 @@ bool ControllerDesignPanel::loadConfig(const QString &path)
         return false;
     }
     setConfig(*load.config);
+    m_configPath = path;
     setStatus(tr("Loaded %1").arg(QFileInfo(path).fileName()), false);
     return true;
 }
@@ -493,6 +494,8 @@ bool ControllerDesignPanel::loadConfig(const QString &path)
 bool ControllerDesignPanel::saveConfig(const QString &path)
 {
     const QString error = WheelMotorConfigFile::save(m_config, path);
+    if (error.isEmpty())
+        m_configPath = path;
     setStatus(error.isEmpty() ? tr("Saved %1").arg(QFileInfo(path).fileName()) : error, !error.isEmpty());
     return error.isEmpty();
 }
@@ -523,13 +526,31 @@ bool ControllerDesignPanel::importStepCsv(const QString &path)
     return true;
 }
 
+void ControllerDesignPanel::setMeasuredStep(const TimeSeries &series, double inputStep, const StepFit &fit,
+                                            const QString &name)
+{
+    if (series.empty())
+        return;
+    m_measured = share(series);
+    m_measuredInput = inputStep;
+    m_fit = fit;
+    m_options.horizon_s = std::max(0.3, m_measured->t.back());
+    setStatus(tr("Measured step %1 (%2 samples, input step %3 duty)").arg(name).arg(series.size()).arg(inputStep),
+              false);
+    recompute();
+}
+
 void ControllerDesignPanel::useFitAsPlant()
 {
     if (!m_fit || !m_fit->model) {
         setStatus(tr("Import a measured step first."), true);
         return;
     }
-    const FopdtModel &f = *m_fit->model;
+    usePlantFit(*m_fit->model);
+}
+
+void ControllerDesignPanel::usePlantFit(const FopdtModel &f)
+{
     m_config.motorGain_HzPerV = f.gain / m_config.actuatorGain_VPerStep;
     m_config.motorTau_s = f.tau_s;
     m_config.responseDelay_s = f.delay_s;

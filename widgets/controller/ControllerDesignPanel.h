@@ -51,6 +51,13 @@ public:
     bool loadConfig(const QString &path);
     bool saveConfig(const QString &path);
     bool importStepCsv(const QString &path);
+    // A measured step from elsewhere (the robot's step test) with its fit.
+    void setMeasuredStep(const lti::TimeSeries &series, double inputStep, const lti::StepFit &fit,
+                         const QString &name);
+    // The plant from a fit: K → motor gain (actuator gain kept), τ, delay.
+    void usePlantFit(const lti::FopdtModel &fit);
+    // The motor configuration file last loaded or saved (empty: none yet).
+    QString configPath() const { return m_configPath; }
     bool exportPlot(const QString &path);   // the step plot, .png/.svg/.pdf
     bool exportData(const QString &path);   // the step plot's curves, .csv
     QString statusText() const;
@@ -99,6 +106,7 @@ private:
     std::shared_ptr<const lti::TimeSeries> m_measured;
     std::optional<lti::StepFit> m_fit;
     double m_measuredInput = 600.0;
+    QString m_configPath;
 
     QDoubleSpinBox *m_actuatorGain, *m_actuatorTau, *m_motorGain, *m_motorTau, *m_delay, *m_ts;
     QSpinBox *m_pwmSteps;

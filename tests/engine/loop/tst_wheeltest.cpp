@@ -7,9 +7,12 @@
 #include "loop/Engine.h"
 #include "lti/ClosedLoopVerification.h"
 #include "lti/ControllerDesign.h"
+#include "loop/RobotWheelConfigFile.h"
 #include "sim/ScenarioFile.h"
 #include "sim/SimulationSession.h"
 
+#include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <cmath>
@@ -240,6 +243,52 @@ private Q_SLOTS:
         rig.engine.runFor(0.02);
         QCOMPARE(rig.report().step.state, WheelStepStatus::State::Aborted);
         QCOMPARE(rig.firmware().drive().commandedDuty(1), int16_t(0));
+    }
+
+    // One file per robot: stored gains go to a robot that reports others
+    // (here: the boot gains, sequence 0); accepted gains are written back.
+    void perRobotFilesAreSentAndKept()
+    {
+        QTemporaryDir dir;
+        RobotWheelConfig c;
+        c.robot = kRobot;
+        c.plantGain_HzPerStep = 0.76;
+        c.plantTau_s = 0.07;
+        c.plantDelay_s = 0.0;
+        c.kpDis = 0.1;
+        c.kdDis = 0.002;
+        c.gainsSequence = 500;
+        QVERIFY(RobotWheelConfigFile::save(c, dir.filePath("blue0.json")).isEmpty());
+        QFile bad(dir.filePath("blue1.json"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write(R"({"format": "ssl-station robot wheel", "version": 1, "robot": "blue1", "gains": {"kp_dis": 0.1}})");
+        bad.close();
+
+        Rig rig;
+        QSignalSpy messages(&rig.engine, &Engine::message);
+        rig.engine.setRobotConfigFolder(dir.path());
+        QCOMPARE(messages.count(), 1); // blue1.json: gains.kd_dis missing
+        QVERIFY2(messages.at(0).at(0).toString().contains("kd_dis"), qPrintable(messages.at(0).at(0).toString()));
+        rig.engine.runFor(0.3);
+        QCOMPARE(rig.firmware().firmware().gains().kpDis, 0.1f);
+        QCOMPARE(rig.firmware().firmware().gains().kdDis, 0.002f);
+        QCOMPARE(rig.engine.radio().page(kRobot)->telemetry->report.gainsSequence, uint16_t(500));
+
+        WheelGainsRequest g;
+        g.robots = {kRobot};
+        g.kpDis = 0.15;
+        g.kdDis = 0.003;
+        rig.engine.wheelTest(g);
+        rig.runGains();
+        QCOMPARE(rig.report().gains->robots.at(0).state, GainsVerdict::State::Accepted);
+        const RobotWheelConfigLoad back = RobotWheelConfigFile::load(dir.filePath("blue0.json"));
+        QVERIFY2(back.config, qPrintable(back.error));
+        QCOMPARE(back.config->kpDis, 0.15);
+        QCOMPARE(back.config->gainsSequence, rig.report().gains->robots.at(0).sequence);
+        QCOMPARE(*back.config->plantTau_s, 0.07); // the plant is kept
+        // the station does not fight the new gains
+        rig.engine.runFor(1.5);
+        QCOMPARE(rig.firmware().firmware().gains().kpDis, 0.15f);
     }
 
     void badRequestsAreRefused_data()
