@@ -108,6 +108,13 @@ QString WheelTestService::start(const WheelStepRequest &r, ServiceLink *link, co
         return refuse(QStringLiteral("step test: confirm that %1 is lifted (its wheels off the ground)").arg(robotIdName(r.robot)));
     if (!reporting(radio, r.robot))
         return refuse(QStringLiteral("step test: %1 does not report (no telemetry from it)").arg(robotIdName(r.robot)));
+    // A step starts from rest (the fit assumes it; a turning wheel would not show the motor).
+    const std::int16_t turning = radio.page(r.robot)->telemetry->report.wheelSpeedDeciHz[r.wheel];
+    if (turning != 0)
+        return refuse(QStringLiteral("step test: %1 wheel %2 still turns (%3 Hz); a step starts from rest")
+                          .arg(robotIdName(r.robot))
+                          .arg(r.wheel)
+                          .arg(turning / kDeciHzPerHz));
 
     fw::StepTestRequest m;
     m.address = addressOf(r.robot);

@@ -1,7 +1,9 @@
 // The wheel workflow end to end on the cross-compiled firmware booted in
-// QEMU (mps2-an386: its on-chip plant is the thesis's wheel), the station's
-// own radio sink (XBeeSerialLink) on the pseudo-terminal QEMU makes for the
-// robot's UART: a step test whose fit recovers the thesis motor (K = 0.02 ×
+// QEMU (mps2-an386: its on-chip plant is the thesis's wheel). The robot's
+// UART is a pty QEMU makes; this test plays the two XBee modules between it
+// and the station's own radio sink (XBeeSerialLink), which opens the slave of
+// a sim::PseudoTerminal as its serial port — the robot's 0x10 frames reach
+// the station as 0x90 and the other way round. A step test whose fit recovers the thesis motor (K = 0.02 ×
 // 45 = 0.9 Hz per duty step, τ = 46.5 ms), gains accepted with the robot's
 // gains_sequence, gains outside the Jury region (eq. 3.46) rejected, and a
 // closed-loop step with the accepted gains. QEMU runs on the wall clock:
@@ -9,6 +11,15 @@
 // lines only (a loaded machine delivers them in pieces).
 #include "loop/Engine.h"
 #include "loop/PortFactory.h"
+#include "sim/PseudoTerminal.h"
+
+#include "firmware/protocol/XBeeParser.h"
+#include "firmware/protocol/XBeeReceivePacket.h"
+#include "firmware/protocol/XBeeTransmitRequest.h"
+
+#include <fcntl.h>
+#include <termios.h>
+#include <unistd.h>
 
 #include <QElapsedTimer>
 #include <QProcess>
@@ -27,6 +38,55 @@ constexpr int kWaitMs = 30000; // per step: generous, QEMU may run slower than r
 const RobotId kRobot{Team::Blue, SSL_FW_QEMU_ROBOT_ID};
 constexpr double kThesisGain_HzPerStep = 0.02 * 45.0;
 constexpr double kThesisTau_s = 0.0465;
+constexpr std::uint64_t kStationModule64 = 0x0013A20040A1B2C3ull;
+constexpr std::uint64_t kRobotModule64 = 0x0013A20040000003ull;
+
+// One XBee module's air side: the 0x10 transmit requests its host writes
+// come out of the other module as 0x90 receive packets.
+class AirHop final : public ssl::fw::XBeeFrameHandler
+{
+public:
+    explicit AirHop(std::uint64_t source64) : m_source64(source64) {}
+    std::vector<std::uint8_t> relay(const std::uint8_t *data, size_t length)
+    {
+        m_out.clear();
+        m_parser.feed(data, length, *this);
+        return m_out;
+    }
+    void onFrame(const std::uint8_t *frameData, size_t length) override
+    {
+        ssl::fw::XBeeTransmitRequest request;
+        if (!ssl::fw::decodeTransmitRequest(frameData, length, request))
+            return; // AT commands and the like: a module answers them itself
+        ssl::fw::XBeeReceivePacket packet;
+        packet.source64 = m_source64;
+        packet.rfData = request.rfData;
+        packet.rfLength = request.rfLength;
+        std::uint8_t frame[ssl::fw::kXBeeMaxFrameData + ssl::fw::kXBeeFrameOverhead];
+        const size_t n = ssl::fw::encodeReceivePacket(packet, frame, sizeof frame);
+        m_out.insert(m_out.end(), frame, frame + n);
+    }
+
+private:
+    std::uint64_t m_source64;
+    ssl::fw::XBeeParser m_parser;
+    std::vector<std::uint8_t> m_out;
+};
+
+// Writes all of it (a pty takes a few kB at a time).
+bool writeAll(int fd, const std::vector<std::uint8_t> &bytes)
+{
+    size_t done = 0;
+    for (int tries = 0; done < bytes.size() && tries < 1000; ++tries) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n > 0)
+            done += static_cast<size_t>(n);
+        else
+            ::usleep(1000);
+    }
+    return done == bytes.size();
+}
+
 } // namespace
 
 class TestFwQemuWheel : public QObject
@@ -36,14 +96,34 @@ class TestFwQemuWheel : public QObject
     QProcess m_qemu;
     QString m_pty;
     QByteArray m_output;
+    int m_robotUart = -1;              // QEMU's pty slave: the robot's UART
+    ssl::sim::PseudoTerminal m_station; // the station's XBee serial port
+    AirHop m_toStation{kRobotModule64}, m_toRobot{kStationModule64};
     std::unique_ptr<Engine> m_engine;
+
+    // Moves what both sides wrote across the air.
+    void pumpAir()
+    {
+        std::uint8_t buf[4096];
+        ssize_t n;
+        while ((n = ::read(m_robotUart, buf, sizeof buf)) > 0) {
+            const auto out = m_toStation.relay(buf, static_cast<size_t>(n));
+            if (!out.empty())
+                m_station.write(out.data(), out.size());
+        }
+        const std::vector<std::uint8_t> fromStation = m_station.read();
+        if (!fromStation.empty())
+            writeAll(m_robotUart, m_toRobot.relay(fromStation.data(), fromStation.size()));
+    }
 
     bool waitFor(const std::function<bool()> &done, int timeoutMs = kWaitMs)
     {
         QElapsedTimer t;
         t.start();
-        while (!done() && t.elapsed() < timeoutMs && m_qemu.state() == QProcess::Running)
-            QTest::qWait(10);
+        while (!done() && t.elapsed() < timeoutMs && m_qemu.state() == QProcess::Running) {
+            pumpAir();
+            QTest::qWait(2);
+        }
         return done();
     }
 
@@ -73,8 +153,15 @@ private Q_SLOTS:
             }
         }
         QVERIFY2(!m_pty.isEmpty(), "QEMU did not report its pty");
+        m_robotUart = ::open(m_pty.toLocal8Bit().constData(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+        QVERIFY2(m_robotUart >= 0, qPrintable(m_pty));
+        termios raw{};
+        QVERIFY(::tcgetattr(m_robotUart, &raw) == 0);
+        ::cfmakeraw(&raw);
+        QVERIFY(::tcsetattr(m_robotUart, TCSANOW, &raw) == 0);
         QString error;
-        const auto sink = PortFactory::createSink(QStringLiteral("radio:%1").arg(m_pty), nullptr, &error);
+        QVERIFY2(m_station.open(&error), qPrintable(error));
+        const auto sink = PortFactory::createSink(QStringLiteral("radio:%1").arg(m_station.slavePath()), nullptr, &error);
         QVERIFY2(sink, qPrintable(error));
         m_engine = std::make_unique<Engine>();
         m_engine->setSink(sink->sink);
@@ -89,6 +176,8 @@ private Q_SLOTS:
     void cleanupTestCase()
     {
         m_engine.reset(); // halts, closes the port
+        if (m_robotUart >= 0)
+            ::close(m_robotUart);
         m_qemu.kill();
         m_qemu.waitForFinished(5000);
     }

@@ -17,14 +17,16 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace ssl;
 using namespace ssl::widgets;
 
 namespace {
-constexpr double kMotorTau_s = 0.060;
-constexpr double kMotorGain_HzPerV = 40.0; // K = 0.02 × 40 = 0.8 Hz per duty step
+// The operating point of tst_wheeltest's verification (loop/tst_wheeltest).
+constexpr double kMotorTau_s = 0.070;
+constexpr double kMotorGain_HzPerV = 38.0; // K = 0.02 × 38 = 0.76 Hz per duty step
 const RobotId kRobot{Team::Blue, 1};
 } // namespace
 
@@ -81,7 +83,7 @@ private Q_SLOTS:
         QCOMPARE(panel.progress()->value(), 100);
         QCOMPARE(panel.plot()->curveSamples("measured").size(), 400);
         QVERIFY(panel.plot()->hasCurve("fit"));
-        QVERIFY2(panel.fitText().contains("K = 0.80"), qPrintable(panel.fitText()));
+        QVERIFY2(panel.fitText().contains("K = 0.76"), qPrintable(panel.fitText()));
 
         // The record next to the motor configuration, with its header.
         QVERIFY(QFile::exists(panel.lastCsvPath()));
@@ -101,7 +103,7 @@ private Q_SLOTS:
         QVERIFY(std::abs(design.config().motorGain_HzPerV / kMotorGain_HzPerV - 1.0) < 0.05);
 
         // Gains by hand from the fit (crossover 1/(50 ms), PI zero at 2/τ; eq. 3.45).
-        const double kp = kMotorTau_s / (0.8 * 0.05);
+        const double kp = kMotorTau_s / (0.76 * 0.05);
         design.setMode(ControllerDesignPanel::Mode::IncrementalPd);
         design.setGains(2.0 * kp / kMotorTau_s * 0.002, kp * 0.002);
         panel.sendToRobot();
@@ -113,8 +115,14 @@ private Q_SLOTS:
         QCOMPARE(v->item(0, 2)->text(), QString("stable"));
         QCOMPARE(v->item(0, 3)->text(), QString::number(engine.wheelTests().report().gains->robots[0].sequence));
 
-        // Verification step over the prediction.
+        // Verification step over the prediction, from rest: a turning wheel is refused.
         panel.setVerifySetpoint(300.0);
+        const auto wheel2 = [&] { return engine.radio().page(kRobot)->telemetry->report.wheelSpeedDeciHz[2]; };
+        if (wheel2() != 0) {
+            panel.runVerification();
+            QVERIFY2(panel.statusText().contains("still turns"), qPrintable(panel.statusText()));
+        }
+        runUntil([&] { return wheel2() == 0; });
         panel.runVerification();
         runUntil([&] { return engine.wheelTests().report().step.finished(); });
         QVERIFY(panel.plot()->hasCurve("predicted (design, as measured)"));
@@ -123,12 +131,18 @@ private Q_SLOTS:
             QVERIFY(t->item(r, 0) && t->item(r, 1));
         const double measuredOvershoot = t->item(1, 0)->text().section(' ', 0, 0).toDouble();
         const double predictedOvershoot = t->item(1, 1)->text().section(' ', 0, 0).toDouble();
-        QVERIFY2(std::abs(measuredOvershoot - predictedOvershoot) <= 2.0,
+        // The measured column is the record's own overshoot (10 % … past the setpoint).
+        const lti::TimeSeries &rec = engine.wheelTests().report().step.samples;
+        const double peak = *std::max_element(rec.value.begin(), rec.value.end());
+        QVERIFY(std::abs(measuredOvershoot - (peak - 300.0) / 300.0 * 100.0) < 0.01);
+        // Close to the prediction (the tight check, 2 points from a start at rest,
+        // is loop/tst_wheeltest; here the wheel has just coasted down).
+        QVERIFY2(std::abs(measuredOvershoot - predictedOvershoot) <= 5.0,
                  qPrintable(QString("%1 vs %2").arg(measuredOvershoot).arg(predictedOvershoot)));
         panel.grab().save(QDir::temp().filePath("wheeltestpanel.png"));
 
         // Outside the region: both sides say no, side by side.
-        design.setGains(0.1, 0.2);
+        design.setGains(0.1, 0.5); // far outside both: the thesis plant (robot) and the fitted one (station)
         panel.sendToAll();
         runUntil([&] { return engine.wheelTests().report().gains && engine.wheelTests().report().gains->finished(); });
         QCOMPARE(v->rowCount(), 2);
