@@ -21,6 +21,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -64,7 +65,16 @@ WheelTestPanel::WheelTestPanel(ControllerDesignPanel *design, QWidget *parent)
         return QMessageBox::question(this, tr("Step test"), q) == QMessageBox::Yes;
     })
 {
-    auto *layout = new QVBoxLayout(this);
+    // Everything in a scroll area: the dock may be shorter than the panel.
+    auto *outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    auto *scroll = new QScrollArea;
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto *content = new QWidget;
+    scroll->setWidget(content);
+    outer->addWidget(scroll);
+    auto *layout = new QVBoxLayout(content);
 
     auto *test = new QGroupBox(tr("Step test (robot lifted)"));
     auto *form = new QFormLayout(test);
@@ -107,7 +117,7 @@ WheelTestPanel::WheelTestPanel(ControllerDesignPanel *design, QWidget *parent)
 
     m_plot = new PlotBase(tr("Wheel step"));
     m_plot->setAxisTitles(tr("time [ms]"), tr("Hall frequency [Hz]"));
-    m_plot->setMinimumHeight(200);
+    m_plot->setMinimumHeight(260);
     layout->addWidget(m_plot, 1);
 
     auto *gains = new QGroupBox(tr("Gains (the design panel's Kp_dis, Kd_dis)"));
@@ -123,7 +133,8 @@ WheelTestPanel::WheelTestPanel(ControllerDesignPanel *design, QWidget *parent)
     m_verdicts->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_verdicts->verticalHeader()->hide();
     m_verdicts->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_verdicts->setMaximumHeight(120);
+    m_verdicts->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    m_verdicts->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     gl->addWidget(m_verdicts);
     layout->addWidget(gains);
 
@@ -144,7 +155,8 @@ WheelTestPanel::WheelTestPanel(ControllerDesignPanel *design, QWidget *parent)
     m_verifyTable->setVerticalHeaderLabels({tr("Rise 10–90 %"), tr("Overshoot"), tr("Settling 2 %")});
     m_verifyTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_verifyTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_verifyTable->setMaximumHeight(110);
+    m_verifyTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    m_verifyTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     vl->addWidget(m_verifyTable);
     layout->addWidget(verify);
 
