@@ -155,7 +155,7 @@ int WheelStepCommand::run(const QStringList &args, QTextStream &out, QTextStream
                        .arg(m.rmse, 0, 'f', 2);
         }
         if (s.fit63 && s.fit63->model)
-            out << QStringLiteral("  63 %% rule: K = %1 Hz/step, tau = %2 ms\n")
+            out << QStringLiteral("  63 % rule: K = %1 Hz/step, tau = %2 ms\n")
                        .arg(s.fit63->model->gain, 0, 'f', 4)
                        .arg(s.fit63->model->tau_s * 1e3, 0, 'f', 2);
         if (p.isSet("csv"))

@@ -371,7 +371,7 @@ void WheelTestPanel::showStep(const WheelStepStatus &s)
                            .arg(ms(f.tau_s), ms(f.delay_s))
                            .arg(f.rmse, 0, 'f', 2);
         if (s.fit63 && s.fit63->model)
-            text += tr("; 63 %% rule: K = %1, τ = %2").arg(s.fit63->model->gain, 0, 'f', 4).arg(ms(s.fit63->model->tau_s));
+            text += tr("; 63 % rule: K = %1, τ = %2").arg(s.fit63->model->gain, 0, 'f', 4).arg(ms(s.fit63->model->tau_s));
         if (m_roundFits.size() > 1) {
             // All four in turn: the plant is their mean.
             lti::FopdtModel mean;
