@@ -15,6 +15,8 @@
 #include "loop/StrategyStage.h"
 #include "loop/WorldSnapshot.h"
 #include "loop/WorldStage.h"
+#include "loop/RobotWheelConfigBook.h"
+#include "loop/WheelTestService.h"
 #include "net/RadioLinkBook.h"
 #include "net/RefereeState.h"
 
@@ -106,6 +108,9 @@ public:
     GameMode mode() const { return m_strategy.mode(); }
     const SimulatorControl *simulatorControl() const { return m_simControl; }
     double now() const;
+    const WheelTestService &wheelTests() const { return m_wheelTests; }
+    const net::RadioLinkBook &radio() const { return m_radio; }
+    const RobotWheelConfigBook &robotConfigs() const { return m_robotConfigs; }
 
 public Q_SLOTS:
     void start(); // wall-clock loop on this object's thread
@@ -116,9 +121,18 @@ public Q_SLOTS:
     // (the built-in one, or an external one whose sink can place robots);
     // a request the simulator cannot do gives a message.
     void simulator(const ssl::loop::SimulatorRequest &request);
+    // The wheel workflow (step test, gains) over the sink's radio; refusals
+    // come back in the report and as message().
+    void wheelTest(const ssl::loop::WheelRequest &request);
+    // One wheel configuration file per robot (identified plant + gains) in
+    // this folder: stored gains go to a robot that reports others; accepted
+    // gains and fits are written back. Empty: none.
+    void setRobotConfigFolder(const QString &folder);
 
 Q_SIGNALS:
     void snapshotReady(ssl::loop::WorldSnapshotPtr snapshot);
+    // Whenever the wheel workflow's state changed (chunks, fit, verdicts).
+    void wheelTestChanged(ssl::loop::WheelTestReportPtr report);
     void message(const QString &text); // for the status bar / log
 
 private:
@@ -133,6 +147,8 @@ private:
     PlannerSummary summarisePlanner(const LatencyStats &perRobot, const LatencyStats &perFrame) const;
     void fillInputStats(WorldSnapshot &s) const;
     void reportRefusal(const QString &why);
+    void pollWheelTests(double now_s);
+    void publishWheelTests();
 
     EngineConfig m_config;
     WorldStage m_world;
@@ -142,6 +158,9 @@ private:
     OutputStage m_output;
     SnapshotBuilder m_snapshots;
     net::RadioLinkBook m_radio;
+    WheelTestService m_wheelTests;
+    RobotWheelConfigBook m_robotConfigs;
+    std::optional<RobotId> m_liftedInSim; // the simulated robot lifted for a step test
 
     std::shared_ptr<sim::SimulationSession> m_session;
     std::shared_ptr<DetectionSource> m_source;

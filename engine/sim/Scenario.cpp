@@ -13,6 +13,10 @@ std::unique_ptr<WorldSimulator> Scenario::instantiate() const
     c.body = body;
     c.ball = ballPhysics;
     c.wheels.deadTimeS = static_cast<float>(wheelResponseDelay_s);
+    if (wheelMotorTau_s)
+        c.wheels.motorTauS = static_cast<float>(*wheelMotorTau_s);
+    if (wheelMotorGain_HzPerV)
+        c.wheels.motorGainHzPerV = static_cast<float>(*wheelMotorGain_HzPerV);
     auto world = std::make_unique<WorldSimulator>(c);
     for (const Robot &r : robots)
         world->addRobot(r.id, r.position_m, r.orientation_rad);

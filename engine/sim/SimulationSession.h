@@ -2,6 +2,7 @@
 
 #include "core/CommandSink.h"
 #include "core/DetectionSource.h"
+#include "core/ServiceLink.h"
 #include "core/SimulatorControl.h"
 #include "net/XBeeStationCodec.h"
 #include "sim/CameraSplitDetector.h"
@@ -26,7 +27,7 @@ namespace ssl::sim {
 // advance() runs as fast as the CPU allows; advanceWallClock() paces it to
 // real time × speed factor and honours pause. Controls for the GUI and tests:
 // pause, single step, speed factor, place robot/ball, reset to the scenario.
-class SimulationSession : public DetectionSource, public CommandSink, public SimulatorControl
+class SimulationSession : public DetectionSource, public CommandSink, public SimulatorControl, public ServiceLink
 {
 public:
     enum class Output { Detections, CameraFrames, Both };
@@ -76,6 +77,10 @@ public:
     std::vector<RobotTelemetry> takeTelemetry() override;
     // Ball contact at each robot's dribbler, as the simulation protocol reports it.
     std::optional<SinkFeedback> feedback() const override;
+
+    // ServiceLink: gains and step tests over the same simulated radio.
+    bool sendServiceMessage(RobotId robot, const std::vector<std::uint8_t> &message) override;
+    std::vector<ReceivedStepChunk> takeStepChunks() override { return m_codec.takeStepChunks(); }
 
     // SimulatorControl: everything.
     unsigned simulatorCapabilities() const override { return Pause | Step | Speed | PlaceRobot | PlaceBall | Reset; }
