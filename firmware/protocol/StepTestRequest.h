@@ -17,7 +17,8 @@
 //   5  i16  duty_steps       -600..600 (sign = direction)   [PWM duty steps]
 //                            open loop; must be 0 in closed loop
 //   7  u16  sample_count     1..kStepTestMaxSamples         [samples of 1 ms]
-//   9  u8   mode             0 open loop, 1 closed loop          (12-byte body)
+//   9  u8   mode             1 closed loop (12-byte body; open loop
+//                            is always the 9-byte body)
 //  10  i16  setpoint_dhz     closed loop: speed setpoint,
 //                            |.| <= 5400                    [0.1 Hz]
 #include "firmware/protocol/Message.h"
@@ -82,7 +83,8 @@ struct StepTestRequest
             }
             const uint8_t mode = r.u8();
             s.setpointDeciHz = r.i16();
-            if (mode > static_cast<uint8_t>(StepTestMode::ClosedLoop)) {
+            // One encoding per request: open loop is the 9-byte layout only.
+            if (mode != static_cast<uint8_t>(StepTestMode::ClosedLoop)) {
                 return ParseStatus::BadField;
             }
             s.mode = static_cast<StepTestMode>(mode);
