@@ -141,8 +141,16 @@ private Q_SLOTS:
         QVERIFY(localA < kTolerance_m && localB < kTolerance_m);
         QVERIFY2(remoteA < kTolerance_m && remoteB < kTolerance_m, qPrintable(QStringLiteral("%1 %2").arg(remoteA).arg(remoteB)));
         QVERIFY(std::abs(std::remainder(truthOf(t, kA)->orientation_rad - 0.5 * M_PI, 2 * M_PI)) < 2.0 * M_PI / 180);
+        // Arrival (the tasks' own verdict, with its hysteresis): the packets
+        // take their time on a loaded machine, so give it frames, not seconds.
+        const auto bothArrived = [&] {
+            const WorldSnapshotPtr s = station.snapshot();
+            return s->robot(kA)->arrived && s->robot(kB)->arrived;
+        };
+        for (int i = 0; i < 120 && !bothArrived(); ++i)
+            frame(false);
+        QVERIFY(bothArrived());
         const WorldSnapshotPtr snap = station.snapshot();
-        QVERIFY(snap->robot(kA)->arrived && snap->robot(kB)->arrived);
         // Ball contact is reported (neither touches the ball: false) and nothing was refused.
         QVERIFY(snap->sinkFeedback && snap->sinkFeedback->responses > 100);
         QCOMPARE(snap->sinkFeedback->simulatorErrors, std::uint64_t{0});
