@@ -12,7 +12,6 @@
 
 #include <QtTest>
 
-#include <cstdio>
 
 Q_DECLARE_METATYPE(Eigen::Vector2d)
 
@@ -29,14 +28,6 @@ sim::Scenario testbed()
     if (!load.scenario)
         qFatal("%s", qPrintable(load.error));
     return *load.scenario;
-}
-
-const sim::RobotTruth *truthOf(const sim::WorldTruth &w, RobotId id)
-{
-    for (const auto &r : w.robots)
-        if (r.robot == id)
-            return &r;
-    return nullptr;
 }
 
 const RobotId kYellow0{Team::Yellow, 0};
@@ -239,43 +230,6 @@ private Q_SLOTS:
         QCOMPARE(planned.ourContacts, 0);
         QVERIFY(planned.allArrived_s > 0.0);
         QVERIFY(planned.longestStuck_s < 2.0);
-    }
-
-    void trace()
-    {
-        // SSL_TRACE=1|thesis [SSL_GX, SSL_GY, SSL_GA (deg), SSL_ACC, SSL_DEC, SSL_LOOK]: blue 1's
-        // move from (−1, 0.5) in the thesis test bed, one line per frame.
-        if (qEnvironmentVariableIsEmpty("SSL_TRACE"))
-            QSKIP("diagnostic trace: SSL_TRACE=1");
-        auto session = std::make_shared<sim::SimulationSession>(testbed());
-        EngineConfig config;
-        config.motionMode = qgetenv("SSL_TRACE") == "thesis" ? MotionMode::Thesis : MotionMode::Planned;
-        if (!qEnvironmentVariableIsEmpty("SSL_ACC"))
-            config.trajectoryLimits.maxAcceleration_mps2 = qEnvironmentVariable("SSL_ACC").toDouble();
-        if (!qEnvironmentVariableIsEmpty("SSL_DEC"))
-            config.trajectoryLimits.maxDeceleration_mps2 = qEnvironmentVariable("SSL_DEC").toDouble();
-        if (!qEnvironmentVariableIsEmpty("SSL_LOOK"))
-            config.planLookahead_s = qEnvironmentVariable("SSL_LOOK").toDouble();
-        const double gx = qEnvironmentVariableIsEmpty("SSL_GX") ? -2.1 : qEnvironmentVariable("SSL_GX").toDouble();
-        Engine engine(config);
-        engine.useSimulation(session);
-        engine.runFor(0.2);
-        const double gy = qEnvironmentVariableIsEmpty("SSL_GY") ? 0.5 : qEnvironmentVariable("SSL_GY").toDouble();
-        std::optional<double> ga;
-        if (!qEnvironmentVariableIsEmpty("SSL_GA"))
-            ga = qEnvironmentVariable("SSL_GA").toDouble() * kPi / 180.0;
-        engine.setIntent(GoToIntent{kBlue1, {{gx, gy}, ga}});
-        for (int i = 0; i < 240; ++i) {
-            engine.runFor(1.0 / 60.0);
-            const auto snap = engine.snapshot();
-            const auto *t = truthOf(session->truth(), kBlue1);
-            const auto *r = snap->robot(kBlue1);
-            std::printf("%.3f x %.3f y %.3f th %.2f vx %.3f | cmd %.3f w %.2f state %s ttt %.2f arrived %d\n", session->time(), t->position_m.x(),
-                        t->position_m.y(), t->orientation_rad * 180 / kPi,
-                        t->velocity_mps.x(), r && r->command ? r->command->vx_mps : 0.0, r && r->command ? r->command->omega_radps : 0.0,
-                        r && r->plan ? planStateName(r->plan->state) : "-", r && r->plan ? r->plan->timeToTarget_s : 0.0,
-                        r ? int(r->arrived) : 0);
-        }
     }
 };
 
