@@ -150,36 +150,26 @@ private Q_SLOTS:
         QVERIFY((session->truth().robots[0].position_m - Eigen::Vector2d(2.5, -0.8)).norm() < 0.02);
     }
 
+    // The limits hold across a change of target. Go-to-point: at most
+    // 3 m/s² × one 60 Hz frame = 0.05 m/s less. Planned: the new plan starts
+    // from the robot's velocity and brakes at most 5 m/s² over one frame and
+    // the 0.05 s lookahead = 0.33 m/s less.
+    void aNewTargetWhileMovingDoesNotJerkToAStop_data()
+    {
+        const EngineConfig defaults;
+        QTest::addColumn<int>("mode");
+        QTest::addColumn<double>("allowedDrop");
+        QTest::newRow("thesis") << int(MotionMode::Thesis) << defaults.limits.maxAcceleration_mps2 / 60.0;
+        QTest::newRow("planned") << int(MotionMode::Planned)
+                                 << defaults.trajectoryLimits.maxDeceleration_mps2 * (1.0 / 60.0 + defaults.planLookahead_s);
+    }
     void aNewTargetWhileMovingDoesNotJerkToAStop()
     {
-        auto session = std::make_shared<sim::SimulationSession>(builtIn("thesis-testbed"));
-        Engine engine;
-        engine.useSimulation(session);
-        const RobotId a{Team::Blue, 0};
-        engine.runFor(0.2);
-        engine.setIntent(GoToIntent{a, {{2.5, -0.8}, std::nullopt}});
-        engine.runFor(1.0);
-        const auto *before = engine.snapshot()->robot(a);
-        const double speed = std::hypot(before->command->vx_mps, before->command->vy_mps);
-        QVERIFY(speed > 1.0);
-        engine.setIntent(GoToIntent{a, {{2.5, 1.0}, std::nullopt}});
-        engine.runFor(1.0 / 60.0 + 0.001); // one frame
-        const auto *after = engine.snapshot()->robot(a);
-        // The limits hold across the change of target: the new plan starts
-        // from the robot's velocity and brakes at most 5 m/s² — over one 60 Hz
-        // frame and the planner's 0.05 s lookahead, 0.33 m/s less (go-to-point:
-        // 3 m/s² × one frame = 0.05 m/s, see the thesis-mode test).
-        const EngineConfig defaults;
-        const double allowed = defaults.trajectoryLimits.maxDeceleration_mps2 * (1.0 / 60.0 + defaults.planLookahead_s);
-        QVERIFY2(std::hypot(after->command->vx_mps, after->command->vy_mps) > speed - allowed - 0.01,
-                 qPrintable(QString::number(std::hypot(after->command->vx_mps, after->command->vy_mps))));
-    }
-
-    void aNewTargetWhileMovingDoesNotJerkToAStopThesis()
-    {
+        QFETCH(int, mode);
+        QFETCH(double, allowedDrop);
         auto session = std::make_shared<sim::SimulationSession>(builtIn("thesis-testbed"));
         EngineConfig config;
-        config.motionMode = MotionMode::Thesis;
+        config.motionMode = static_cast<MotionMode>(mode);
         Engine engine(config);
         engine.useSimulation(session);
         const RobotId a{Team::Blue, 0};
@@ -192,8 +182,7 @@ private Q_SLOTS:
         engine.setIntent(GoToIntent{a, {{2.5, 1.0}, std::nullopt}});
         engine.runFor(1.0 / 60.0 + 0.001); // one frame
         const auto *after = engine.snapshot()->robot(a);
-        // Go-to-point's acceleration limit: at most 3 m/s² × one 60 Hz frame = 0.05 m/s less.
-        QVERIFY2(std::hypot(after->command->vx_mps, after->command->vy_mps) > speed - 0.06,
+        QVERIFY2(std::hypot(after->command->vx_mps, after->command->vy_mps) > speed - allowedDrop - 0.01,
                  qPrintable(QString::number(std::hypot(after->command->vx_mps, after->command->vy_mps))));
     }
 
