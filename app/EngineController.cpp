@@ -544,6 +544,8 @@ void EngineController::setSimReferee(bool automatic)
 
 void EngineController::startMatch(loop::Playbook opponent, bool divisionA, loop::Playbook ours)
 {
+    // The match's playbook is ours from now on (startSimulation takes m_playbook).
+    m_playbook = ours;
     loop::EngineConfig config;
     config.playbook = ours;
     config.ourSide = m_ourTeam == Team::Blue ? FieldSide::Negative : FieldSide::Positive; // the scenario's sides

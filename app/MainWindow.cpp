@@ -767,13 +767,18 @@ void MainWindow::setMotionMode(loop::MotionMode mode)
 void MainWindow::setPlaybook(loop::Playbook playbook)
 {
     m_engine->setPlaybook(playbook);
+    showPlaybook(playbook);
+    statusBar()->showMessage(tr("Playbook: %1").arg(loop::playbookName(playbook)), 5000);
+}
+
+void MainWindow::showPlaybook(loop::Playbook playbook)
+{
     if (m_playbookGroup)
         for (QAction *a : m_playbookGroup->actions())
             if (a->data().toInt() == static_cast<int>(playbook)) {
                 const QSignalBlocker block(a);
                 a->setChecked(true);
             }
-    statusBar()->showMessage(tr("Playbook: %1").arg(loop::playbookName(playbook)), 5000);
 }
 
 QStringList MainWindow::apply(const GuiOptions &o)
@@ -852,6 +857,7 @@ void MainWindow::startMatch(loop::Playbook opponent, bool divisionA)
 {
     m_demo = false;
     m_engine->startMatch(opponent, divisionA);
+    showPlaybook(m_engine->playbook());
     setComboSilently(m_sourceBox, static_cast<int>(SourceKind::SimDetections));
     setComboSilently(m_sinkBox, static_cast<int>(SinkKind::Simulator));
     m_refereeDock->show();

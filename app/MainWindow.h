@@ -127,6 +127,8 @@ protected:
     void closeEvent(QCloseEvent *event) override;
 
 private:
+    // The Play menu's check mark follows the engine's playbook (no engine call).
+    void showPlaybook(loop::Playbook playbook);
     // Keeps the window inside the screen's available area (and the field
     // view's minimum at its share of the screen).
     void fitToScreen();

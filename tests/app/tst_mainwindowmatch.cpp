@@ -38,6 +38,20 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(w.refereePanel()->commandText().startsWith("PREPARE_KICKOFF_BLUE"), 15000);
         QVERIFY(w.refereePanel()->automaticBox()->isChecked());
         QCOMPARE(w.refereePanel()->scoreText(), QStringLiteral("0 : 0"));
+        // The window's own engine plays our team with the match AI (not the
+        // operator's idle playbook): a play for the kickoff, a role per robot.
+        QCOMPARE(w.engine()->playbook(), loop::Playbook::Station);
+        QTRY_COMPARE_WITH_TIMEOUT(w.engine()->latest()->playbook, loop::Playbook::Station, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.engine()->latest()->play != ai::PlayKind::None, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            [&] {
+                const auto s = w.engine()->latest();
+                int withRole = 0;
+                for (const auto &r : s->robots)
+                    withRole += r.task == loop::TaskKind::Play && r.role != ai::Role::None ? 1 : 0;
+                return withRole == 6;
+            }(),
+            10000);
         // HALT from the dock reaches the engine.
         w.refereePanel()->button(Command::Halt)->click();
         QTRY_VERIFY_WITH_TIMEOUT(w.engine()->latest()->referee->command == Command::Halt, 5000);
