@@ -52,8 +52,17 @@ void printText(const loop::MatchResult &r, QTextStream &out)
     if (!r.placementTimes_s.empty())
         out << ", median " << QString::number(r.placementMedian_s, 'f', 2) << " s";
     out << "\n";
-    out << "strategy (all stages before the output) per frame: p50 " << QString::number(r.strategyP50_ms, 'f', 3)
-        << " ms, p99 " << QString::number(r.strategyP99_ms, 'f', 3) << " ms\n";
+    out << "strategy (all stages before the output) per frame, thread CPU: p50 " << QString::number(r.strategyP50_ms, 'f', 3)
+        << " ms, p99 " << QString::number(r.strategyP99_ms, 'f', 3) << " ms (wall clock p99 "
+        << QString::number(r.strategyWallP99_ms, 'f', 3) << " ms)\n";
+    if (!r.incidents.empty())
+        out << "incidents (fouls and stalls):\n";
+    for (const loop::MatchIncident &i : r.incidents)
+        out << "  " << QString::number(i.time_s, 'f', 1) << " s  " << i.kind
+            << (i.team ? QStringLiteral(" %1%2").arg(teamName(*i.team), i.robot ? QString::number(i.robot->id) : QString())
+                       : QString())
+            << (i.duration_s > 0.0 ? QStringLiteral(" for %1 s").arg(i.duration_s, 0, 'f', 1) : QString()) << " in "
+            << i.command << "\n";
     out << "stalls (> 20 s without the ball moving outside HALT/STOP): " << r.stalls << ", longest still "
         << QString::number(r.longestStill_s, 'f', 1) << " s\n";
     out << "referee commands: " << r.commands << "\n";

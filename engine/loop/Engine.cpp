@@ -1,6 +1,7 @@
 #include "loop/Engine.h"
 
 #include "core/Angle.h"
+#include "core/ThreadCpuClock.h"
 #include "net/RefereeReceiver.h"
 #include "net/SslVisionReceiver.h"
 #include "net/StationRadioFrames.h"
@@ -256,6 +257,7 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
             frames.push_back(std::move(f));
     }
     const qint64 afterSource = m_wall.nsecsElapsed();
+    const double cpuAfterSource_us = threadCpuTime_us();
     if (m_sink)
         m_radio.absorb(m_sink->takeTelemetry());
     pollWheelTests(takenAt);
@@ -345,6 +347,7 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     m_safety.apply(motion, fi);
     m_motion.commit(motion);
     const qint64 afterSafety = m_wall.nsecsElapsed();
+    const double cpuBeforeOutput_us = threadCpuTime_us() - cpuAfterSource_us;
 
     // 5 Output.
     std::vector<RobotCommand> commands = m_output.toRobots(motion);
@@ -388,6 +391,7 @@ void Engine::process(std::vector<DetectionFrame> frames, double takenAt, qint64 
     m_timings.output_us = us(afterSafety, afterOutput);
     m_timings.snapshot_us = m_lastSnapshot_us;
     m_timings.total_us = us(wallStart, afterOutput);
+    m_timings.beforeOutputCpu_us = cpuBeforeOutput_us;
     m_beforeOutput.add(static_cast<double>(afterSafety - afterSource) * 1e-9);
     m_beforeOutputRun.add(static_cast<double>(afterSafety - afterSource) * 1e-9);
 

@@ -104,7 +104,8 @@ void Match::collectTimings()
         m_lastCycle[i] = s->cycle;
         // "Strategy cost": every stage before the output (world, strategy, motion, safety).
         const StageTimings &t = s->timings;
-        m_stats.addStrategyTime(engines[i]->config().ourTeam, t.world_us + t.strategy_us + t.motion_us + t.safety_us);
+        m_stats.addStrategyTime(engines[i]->config().ourTeam, t.beforeOutputCpu_us,
+                                t.world_us + t.strategy_us + t.motion_us + t.safety_us);
     }
 }
 

@@ -28,6 +28,18 @@ QJsonObject MatchResult::toJson() const
             o.insert(k, QJsonObject{{"awarded", c.awarded}, {"taken", c.taken}, {"timed_out", c.timedOut}, {"goals", c.goals}});
         return o;
     };
+    QJsonArray log;
+    for (const MatchIncident &i : incidents) {
+        QJsonObject o{{"time_s", i.time_s}, {"kind", i.kind}, {"command", i.command},
+                      {"x_m", i.position_m.x()}, {"y_m", i.position_m.y()}};
+        if (i.duration_s > 0.0)
+            o.insert("duration_s", i.duration_s);
+        if (i.team)
+            o.insert("team", teamName(*i.team));
+        if (i.robot)
+            o.insert("robot", i.robot->id);
+        log.append(o);
+    }
     QJsonArray times;
     for (double t : placementTimes_s)
         times.append(t);
@@ -57,8 +69,11 @@ QJsonObject MatchResult::toJson() const
                       })}}},
         {"referee_commands", commands},
         {"strategy_ms", QJsonObject{{"p50", strategyP50_ms}, {"p99", strategyP99_ms},
-                                    {"blue_p99", strategyBlueP99_ms}, {"yellow_p99", strategyYellowP99_ms}}},
+                                    {"blue_p99", strategyBlueP99_ms}, {"yellow_p99", strategyYellowP99_ms},
+                                    {"clock", "thread_cpu"}}},
+        {"strategy_wall_ms", QJsonObject{{"p50", strategyWallP50_ms}, {"p99", strategyWallP99_ms}}},
         {"stalls", QJsonObject{{"count", stalls}, {"longest_still_s", longestStill_s}}},
+        {"incidents", log},
     };
 }
 

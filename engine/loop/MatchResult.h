@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/Team.h"
+#include "loop/MatchIncident.h"
 #include "loop/Playbook.h"
 
 #include <QJsonObject>
@@ -50,10 +51,14 @@ struct MatchResult
     double placementMedian_s = 0.0;        // successful placements, issued → done
     std::vector<double> placementTimes_s;  // every successful one
     int commands = 0;                      // referee commands issued
-    double strategyP50_ms = 0.0, strategyP99_ms = 0.0; // world + strategy + motion + safety per frame, both teams
+    // World + strategy + motion + safety per frame, both teams: the engine
+    // thread's CPU time (one core's budget) and the wall clock.
+    double strategyP50_ms = 0.0, strategyP99_ms = 0.0;
     double strategyBlueP99_ms = 0.0, strategyYellowP99_ms = 0.0;
+    double strategyWallP50_ms = 0.0, strategyWallP99_ms = 0.0;
     int stalls = 0;                 // > 20 s without the ball moving, outside HALT and STOP
     double longestStill_s = 0.0;    // the longest such stretch
+    std::vector<MatchIncident> incidents; // every foul and stall, in time order
 
     const TeamMatchResult &team(Team t) const { return t == Team::Blue ? blue : yellow; }
     TeamMatchResult &team(Team t) { return t == Team::Blue ? blue : yellow; }

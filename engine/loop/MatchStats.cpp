@@ -75,9 +75,17 @@ void MatchStats::update(const sim::WorldTruth &truth, const std::vector<sim::Sim
     if (referee.ballInPlay() && m_lastTouch)
         m_possession_s[index(*m_lastTouch)] += dt;
 
+    // A foul is seen in the referee's update that may also change the
+    // command (a failed placement calls STOP): it happened under the one before.
+    const Command before = m_previousCommand.value_or(command);
+    m_previousCommand = command;
+    for (; m_foulsSeen < referee.fouls().size(); ++m_foulsSeen)
+        m_foulCommands.push_back(net::RefereeState::commandName(before));
+
     if (truth.ball && !stoppedOrHalted(command)) {
         const Eigen::Vector2d b = truth.ball->position_m.head<2>();
         if (!m_stillAnchor || (b - *m_stillAnchor).norm() > kStillDistance_m) {
+            closeStall(now);
             m_stillAnchor = b;
             m_stillSince_s = now;
             m_stallCounted = false;
@@ -87,17 +95,34 @@ void MatchStats::update(const sim::WorldTruth &truth, const std::vector<sim::Sim
             if (still > kStall_s && !m_stallCounted) {
                 m_stallCounted = true;
                 ++m_stalls;
+                MatchIncident i;
+                i.time_s = m_stillSince_s;
+                i.kind = QStringLiteral("stall");
+                i.position_m = b;
+                i.command = net::RefereeState::commandName(command);
+                m_openStall = i;
             }
         }
     } else {
+        closeStall(now);
         m_stillAnchor.reset(); // HALT and STOP do not count; the clock starts again after them
     }
 }
 
-void MatchStats::addStrategyTime(Team team, double us)
+void MatchStats::closeStall(double now_s)
 {
-    m_strategy.add(us);
-    m_strategyTeam[index(team)].add(us);
+    if (!m_openStall)
+        return;
+    m_openStall->duration_s = now_s - m_openStall->time_s;
+    m_stallLog.push_back(*m_openStall);
+    m_openStall.reset();
+}
+
+void MatchStats::addStrategyTime(Team team, double cpu_us, double wall_us)
+{
+    m_strategy.add(cpu_us);
+    m_strategyTeam[index(team)].add(cpu_us);
+    m_strategyWall.add(wall_us);
 }
 
 MatchResult MatchStats::result(const sim::SimReferee &referee) const
@@ -154,8 +179,30 @@ MatchResult MatchStats::result(const sim::SimReferee &referee) const
     r.strategyP99_ms = m_strategy.percentile(99.0) * kMsPerUs;
     r.strategyBlueP99_ms = m_strategyTeam[0].percentile(99.0) * kMsPerUs;
     r.strategyYellowP99_ms = m_strategyTeam[1].percentile(99.0) * kMsPerUs;
+    r.strategyWallP50_ms = m_strategyWall.percentile(50.0) * kMsPerUs;
+    r.strategyWallP99_ms = m_strategyWall.percentile(99.0) * kMsPerUs;
     r.stalls = m_stalls;
     r.longestStill_s = m_longestStill_s;
+    const std::vector<sim::RefereeFoul> &fouls = referee.fouls();
+    for (size_t k = 0; k < fouls.size(); ++k) {
+        const sim::RefereeFoul &f = fouls[k];
+        MatchIncident i;
+        i.time_s = f.time_s;
+        i.kind = sim::foulName(f.kind);
+        i.team = f.team;
+        i.robot = f.robot;
+        i.position_m = f.position_m;
+        i.command = k < m_foulCommands.size() ? m_foulCommands[k] : QString();
+        r.incidents.push_back(i);
+    }
+    r.incidents.insert(r.incidents.end(), m_stallLog.begin(), m_stallLog.end());
+    if (m_openStall) {
+        MatchIncident open = *m_openStall;
+        open.duration_s = m_time_s - open.time_s;
+        r.incidents.push_back(open);
+    }
+    std::stable_sort(r.incidents.begin(), r.incidents.end(),
+                     [](const MatchIncident &a, const MatchIncident &b) { return a.time_s < b.time_s; });
     return r;
 }
 

@@ -26,8 +26,9 @@ public:
     static constexpr double kShotMinSpeed_mps = 1.0;
 
     void update(const sim::WorldTruth &truth, const std::vector<sim::SimEvent> &events, const sim::SimReferee &referee);
-    // One engine frame's time of the stages before the output, µs.
-    void addStrategyTime(Team team, double us);
+    // One engine frame's time of the stages before the output, µs: the
+    // thread's CPU time (the budget) and the wall clock (what a loaded machine adds).
+    void addStrategyTime(Team team, double cpu_us, double wall_us);
     MatchResult result(const sim::SimReferee &referee) const;
 
 private:
@@ -46,10 +47,19 @@ private:
     bool m_stallCounted = false;
     int m_stalls = 0;
     double m_longestStill_s = 0.0;
+    // The stall being counted (its incident is closed when the ball moves or play stops).
+    std::optional<MatchIncident> m_openStall;
+    std::vector<MatchIncident> m_stallLog;
+    // The referee's command at each foul (the referee logs fouls, not commands).
+    size_t m_foulsSeen = 0;
+    std::vector<QString> m_foulCommands;
+    std::optional<net::RefereeState::Command> m_previousCommand;
+    void closeStall(double now_s);
     double m_time_s = 0.0;
     // A 5-minute match is 36 000 frames of both engines; longer ones keep the latest.
     static constexpr size_t kTimingSamples = 1u << 17;
     LatencyStats m_strategy{kTimingSamples}, m_strategyTeam[2]{LatencyStats{kTimingSamples}, LatencyStats{kTimingSamples}};
+    LatencyStats m_strategyWall{kTimingSamples};
 };
 
 } // namespace ssl::loop

@@ -81,6 +81,9 @@ struct StageTimings
     double output_us = 0.0;   // robot frame, wheel mixing, the sink
     double snapshot_us = 0.0; // building the previous frame's snapshot
     double total_us = 0.0;
+    // World + strategy + motion + safety in the engine thread's CPU time
+    // (the match AI's budget on one core, whatever the machine's load).
+    double beforeOutputCpu_us = 0.0;
 };
 
 struct LatencySummary

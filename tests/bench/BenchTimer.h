@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/ThreadCpuClock.h"
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -38,9 +40,7 @@ inline double percentile(std::vector<double> v, double q)
 // scheduler gives to other processes (the machine is shared).
 inline double threadCpuUs()
 {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+    return ssl::threadCpuTime_us();
 }
 
 // /proc/cpuinfo's model name, which every reported figure names.

@@ -2,6 +2,7 @@
 
 #include "ai/skills/BallContact.h"
 #include "ai/skills/BallPath.h"
+#include "ai/skills/BallRollout.h"
 #include "ai/skills/Dribble.h"
 #include "ai/skills/GoToPose.h"
 #include "ai/skills/GoalWindow.h"
@@ -163,8 +164,12 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
             orderOf(*m_goalie)->role = Role::Goalie;
         break;
     case PlayKind::Stop: {
-        formation(v, rule, 0.0);
-        goalieOrder(v, false, false, &rule);
+        // A ball still rolling (out over a line and back off the wall) is
+        // kept 0.5 m from all the way to where it rests.
+        PlayGeometry::Constraints c = rule;
+        c.path = rollout(v);
+        formation(v, c, 0.0);
+        goalieOrder(v, false, false, &c);
         // The rule's 1.5 m/s with a margin: the firmware's speed loop overshoots a little.
         for (RobotOrder &o : m_orders)
             o.maxSpeed_mps = std::min(o.maxSpeed_mps.value_or(kStopSpeed_mps), kStopSpeed_mps);
@@ -220,17 +225,20 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
         formation(v, rule, 0.0, m_kicker);
         goalieOrder(v, false, false);
         break;
-    case PlayKind::FreeKickTheirs:
-        formation(v, rule, kRuleClearance_m);
-        goalieOrder(v, false, false, &rule);
+    case PlayKind::FreeKickTheirs: {
+        PlayGeometry::Constraints c = rule;
+        c.path = rollout(v);
+        formation(v, c, kRuleClearance_m);
+        goalieOrder(v, false, false, &c);
         break;
+    }
     case PlayKind::PlacementOurs:
         placement(v);
         break;
     case PlayKind::PlacementTheirs: {
         PlayGeometry::Constraints c = rule;
         if (v.referee && v.referee->designatedPosition_m)
-            c.segmentTo = *v.referee->designatedPosition_m;
+            c.path = {*v.referee->designatedPosition_m};
         formation(v, c, kRuleClearance_m);
         goalieOrder(v, false, false, &c);
         break;
@@ -239,6 +247,15 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
     for (const RobotOrder &o : m_orders)
         noteKick(o.robot, o, v.time_s);
     return m_orders;
+}
+
+std::vector<Eigen::Vector2d> MatchPlaybook::rollout(const MatchView &v) const
+{
+    const tracking::TrackedBall *b = v.ball();
+    const Eigen::Vector2d vel = v.ballVelocity();
+    if (!b || vel.norm() < kRollingBall_mps)
+        return {};
+    return BallRollout::path(b->position_m, vel, *v.field, BallPath::kRollingDeceleration_mps2);
 }
 
 void MatchPlaybook::goalieOrder(const MatchView &v, bool onLine, bool mayClear, const PlayGeometry::Constraints *c)
@@ -427,7 +444,7 @@ void MatchPlaybook::placement(const MatchView &v)
     // The others: out of the way of the ball and its path.
     PlayGeometry::Constraints c;
     c.ball = b->position_m;
-    c.segmentTo = target;
+    c.path = {target};
     const std::optional<RobotId> except = placer;
     formation(v, c, kRuleClearance_m, except);
     if (!m_goalie || placer != *m_goalie)

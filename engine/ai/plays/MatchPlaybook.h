@@ -42,6 +42,7 @@ public:
     static constexpr double kPlacementTolerance_m = 0.05; // aim (the rule allows 0.15 m)
     static constexpr double kReleaseWait_s = 0.3;
     static constexpr double kFastBall_mps = 1.0;
+    static constexpr double kRollingBall_mps = 0.2; // STOP and their free kicks keep clear of its rollout
     static constexpr double kStopSpeed_mps = 1.3; // STOP: the rule's 1.5 m/s less the planner's 0.2 m/s margin
     static constexpr double kSpotGap_m = 2.0 * RobotSpec::kSslRadius_m + 0.1; // between two robots' spots
 
@@ -86,6 +87,8 @@ private:
     void setPieceKicker(const MatchView &v, bool kick, bool penalty);
     void placement(const MatchView &v);
     void goalieOrder(const MatchView &v, bool onLine, bool mayClear, const PlayGeometry::Constraints *c = nullptr);
+    // The rolling ball's way until it rests (BallRollout), empty when it is (nearly) still.
+    std::vector<Eigen::Vector2d> rollout(const MatchView &v) const;
     RobotOrder attackerOrder(const MatchView &v, const tracking::TrackedRobot &me, const std::vector<RobotId> &supporters);
     std::optional<RobotId> nearestToBall(const MatchView &v, const std::vector<RobotId> &from) const;
 

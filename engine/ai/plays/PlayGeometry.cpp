@@ -17,6 +17,30 @@ Eigen::Vector2d closestOnSegment(const Eigen::Vector2d &p, const Eigen::Vector2d
     return a + t * ab;
 }
 
+// The point of the polyline a → path[0] → path[1] … nearest to p, and the
+// unit normal of its segment (fallback when the polyline is a point).
+Eigen::Vector2d closestOnPath(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const std::vector<Eigen::Vector2d> &path,
+                              Eigen::Vector2d *normal, const Eigen::Vector2d &fallback)
+{
+    Eigen::Vector2d best = a;
+    double bestD = (p - a).norm();
+    *normal = fallback;
+    Eigen::Vector2d from = a;
+    for (const Eigen::Vector2d &to : path) {
+        const Eigen::Vector2d q = closestOnSegment(p, from, to);
+        const double d = (p - q).norm();
+        const Eigen::Vector2d seg = to - from;
+        if (d < bestD - 1e-9 || (d <= bestD + 1e-9 && seg.norm() > 1e-6 && *normal == fallback)) {
+            best = q;
+            bestD = d;
+            if (seg.norm() > 1e-6)
+                *normal = Eigen::Vector2d(-seg.y(), seg.x()).normalized();
+        }
+        from = to;
+    }
+    return best;
+}
+
 // Push p out of the circle around c (radius r), away from c (or along `fallback` when on it).
 Eigen::Vector2d pushOut(const Eigen::Vector2d &p, const Eigen::Vector2d &c, double r, const Eigen::Vector2d &fallback)
 {
@@ -126,10 +150,9 @@ Eigen::Vector2d PlayGeometry::project(Eigen::Vector2d p, const Constraints &c) c
         if (c.ball) {
             const double r = c.ballDistance_m + R + kBallMargin_m;
             const Eigen::Vector2d away = Eigen::Vector2d(s, 0.0);
-            if (c.segmentTo) {
-                const Eigen::Vector2d q = closestOnSegment(p, *c.ball, *c.segmentTo);
-                const Eigen::Vector2d seg = *c.segmentTo - *c.ball;
-                const Eigen::Vector2d normal = seg.norm() > 1e-6 ? Eigen::Vector2d(-seg.y(), seg.x()).normalized() : away;
+            if (!c.path.empty()) {
+                Eigen::Vector2d normal;
+                const Eigen::Vector2d q = closestOnPath(p, *c.ball, c.path, &normal, away);
                 p = pushOut(p, q, r, normal);
             } else {
                 p = pushOut(p, *c.ball, r, away);
@@ -157,7 +180,8 @@ bool PlayGeometry::legal(const Eigen::Vector2d &p, const Constraints &c, double 
     if (m_view.inDefenseArea(p, false, R + 0.2 - slack))
         return false;
     if (c.ball) {
-        const Eigen::Vector2d q = c.segmentTo ? closestOnSegment(p, *c.ball, *c.segmentTo) : *c.ball;
+        Eigen::Vector2d normal;
+        const Eigen::Vector2d q = closestOnPath(p, *c.ball, c.path, &normal, Eigen::Vector2d::UnitX());
         if ((p - q).norm() < c.ballDistance_m + R - slack)
             return false;
     }

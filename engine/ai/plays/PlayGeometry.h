@@ -26,7 +26,9 @@ public:
     {
         std::optional<Eigen::Vector2d> ball;             // keep ballDistance_m (body to ball centre) from it
         double ballDistance_m = 0.5;
-        std::optional<Eigen::Vector2d> segmentTo;        // … and from the segment ball → this (ball placement)
+        // … and from the ball's way ahead, ball → path[0] → path[1] …: the
+        // placement's segment to the target, a rolling ball's rollout.
+        std::vector<Eigen::Vector2d> path;
         bool ownHalf = false;                            // body entirely in our half
         bool outsideCentreCircle = false;                // body outside the centre circle
         std::optional<double> behindBall_m;              // at least this far behind the ball (x, away from `behindGoalSign`'s goal)…

@@ -12,14 +12,17 @@ namespace ssl::ai {
 Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::Vector2d &ball, const Eigen::Vector2d &wanted,
                                            bool goalie)
 {
-    const double behind = BallContact::contactDistance(view.robot) + kApproachGap_m;
-    const auto ok = [&](const Eigen::Vector2d &dir) {
-        const Eigen::Vector2d p = ball - dir * behind;
+    const double contact = BallContact::contactDistance(view.robot);
+    const double body = view.robot.radius_m + kAreaBodyClearance_m;
+    const auto clear = [&](const Eigen::Vector2d &p) {
         if (!view.field->insideWalls(p, view.robot.radius_m + 0.03))
             return false;
-        if (view.inDefenseArea(p, false, 0.05))
+        if (view.inDefenseArea(p, false, body))
             return false;
-        return goalie || !view.inDefenseArea(p, true, 0.05);
+        return goalie || !view.inDefenseArea(p, true, body);
+    };
+    const auto ok = [&](const Eigen::Vector2d &dir) {
+        return clear(ball - dir * (contact + kApproachGap_m)) && clear(ball - dir * contact);
     };
     if (ok(wanted))
         return wanted;

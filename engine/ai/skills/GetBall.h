@@ -17,6 +17,10 @@ public:
     static constexpr double kCaptureSpeed_mps = 0.8;
     static constexpr double kAlignEnter_m = 0.05, kAlignLeave_m = 0.09;       // lateral / position error
     static constexpr double kHeadingEnter_rad = 0.2, kHeadingLeave_rad = 0.5;
+    // The robot's body keeps this from a defense area it may not enter: the
+    // planner's margin round the areas (0.05 m) plus its safety margin and a
+    // little — a behind point the planner refuses is a robot waiting forever.
+    static constexpr double kAreaBodyClearance_m = 0.08;
 
     // direction: unit, where the robot should face with the ball (ball → aim).
     RobotOrder step(const MatchView &view, const tracking::TrackedRobot &me, const Eigen::Vector2d &ball_m,
@@ -24,9 +28,9 @@ public:
     Phase phase() const { return m_phase; }
     void reset() { m_phase = Phase::Approach; }
 
-    // A direction the robot can come from: `wanted` unless the point behind
-    // the ball lies beyond the wall or in a defense area it may not enter,
-    // then towards the field's inside.
+    // A direction the robot can come from: `wanted` unless the robot's body,
+    // behind the ball or holding it, would be beyond the wall or touch a
+    // defense area it may not enter; then the nearest direction that works.
     static Eigen::Vector2d feasibleDirection(const MatchView &view, const Eigen::Vector2d &ball_m,
                                              const Eigen::Vector2d &wanted, bool goalie);
 

@@ -1,8 +1,14 @@
 // The skills' geometry against hand calculations: the ball's rolling path,
 // kick and chip speeds, the time to reach a point, the earliest intercept
 // on a rolling ball's path (against a brute-force search with a fine step),
-// the widest open part of the goal, the goalie's block point.
+// the widest open part of the goal, the goalie's block point; a rolling
+// ball's rollout off the walls, positions kept off it, approach directions
+// that keep the robot's body out of a defense area.
+#include "ai/plays/PlayGeometry.h"
+#include "ai/skills/BallContact.h"
 #include "ai/skills/BallFilter.h"
+#include "ai/skills/BallRollout.h"
+#include "ai/skills/GetBall.h"
 #include "ai/skills/BallPath.h"
 #include "ai/skills/GoalWindow.h"
 #include "ai/skills/GoalieSkill.h"
@@ -56,6 +62,81 @@ private Q_SLOTS:
         QVERIFY((p.position(10.0) - p.stopPosition()).norm() < 1e-12);
         // To arrive 3 m away at 1.5 m/s: v0² = 2.25 + 2·0.5·3 = 5.25.
         QCOMPARE(BallPath::kickSpeedFor(3.0, 1.5, 0.5), std::sqrt(5.25));
+    }
+
+    void ballRolloutBouncesOffTheWall()
+    {
+        const FieldGeometry f = FieldGeometry::divisionB(); // walls at x ±4.8, y ±3.3
+        const double r = BallRollout::kBallRadius_m, e = 0.6, a = 0.5;
+        // Straight at the side wall: 2 m/s from y = 2 reaches the wall's face
+        // (3.3 − r) with v² = 4 − 2a·1.2785, comes back at e·v and rests v'²/2a further.
+        {
+            const auto path = BallRollout::path({0.0, 2.0}, {0.0, 2.0}, f, a, e);
+            QCOMPARE(path.size(), size_t(2));
+            const double face = 3.3 - r, d = face - 2.0;
+            const double back = e * std::sqrt(4.0 - 2.0 * a * d);
+            QVERIFY((path[0] - Eigen::Vector2d(0.0, face)).norm() < 1e-9);
+            QVERIFY((path[1] - Eigen::Vector2d(0.0, face - back * back / (2.0 * a))).norm() < 1e-9);
+        }
+        // Diagonally into the goal-line wall: reflected in x only.
+        {
+            const auto path = BallRollout::path({4.0, 0.0}, {1.0, 1.0}, f, a, e);
+            QCOMPARE(path.size(), size_t(2));
+            const double face = 4.8 - r, d = (face - 4.0) * std::sqrt(2.0); // along the 45° line
+            QVERIFY((path[0] - Eigen::Vector2d(face, face - 4.0)).norm() < 1e-9);
+            const double v = std::sqrt(2.0 - 2.0 * a * d) / std::sqrt(2.0); // each component
+            const Eigen::Vector2d after(-e * v, v);
+            const Eigen::Vector2d rest = path[0] + after.normalized() * (after.squaredNorm() / (2.0 * a));
+            QVERIFY((path[1] - rest).norm() < 1e-9);
+        }
+        // A slow ball stops before any wall; a resting one has no path.
+        QCOMPARE(BallRollout::path({0.0, 0.0}, {0.5, 0.0}, f, a, e).size(), size_t(1));
+        QVERIFY(BallRollout::path({0.0, 0.0}, {0.0, 0.0}, f, a, e).empty());
+    }
+
+    void positionsKeepClearOfTheWholeRollout()
+    {
+        View s;
+        tracking::TrackedBall b;
+        b.position_m = {0.0, 2.0};
+        s.world.ball = b;
+        const MatchView v = s.view();
+        PlayGeometry g(v);
+        PlayGeometry::Constraints c;
+        c.ball = b.position_m;
+        c.path = {{0.0, 3.0}, {2.0, 3.0}}; // up to the wall, then along it
+        const double R = v.robot.radius_m;
+        // 0.3 m below the second leg, far from the ball itself: illegal, and moved off it.
+        const Eigen::Vector2d p(1.5, 2.7);
+        PlayGeometry::Constraints ballOnly;
+        ballOnly.ball = c.ball;
+        QVERIFY(g.legal(p, ballOnly));
+        QVERIFY(!g.legal(p, c));
+        const Eigen::Vector2d q = g.legalise(p, c);
+        QVERIFY(g.legal(q, c));
+        QVERIFY(std::abs(q.y() - 3.0) >= 0.5 + R - 1e-3 || q.x() > 2.0 + 0.5 + R - 1e-3);
+    }
+
+    void approachKeepsTheBodyOutOfTheirDefenseArea()
+    {
+        // A ball just outside the corner of their defense area (x ≥ 3.5, |y| ≤ 1),
+        // to be pushed towards (4.3, −2.8): coming from the target's far side
+        // would put the robot's body over the area's edge.
+        View s;
+        MatchView v = s.view();
+        const Eigen::Vector2d ball(3.62, -1.20);
+        const Eigen::Vector2d wanted = (Eigen::Vector2d(4.3, -2.8) - ball).normalized();
+        const Eigen::Vector2d dir = GetBall::feasibleDirection(v, ball, wanted, false);
+        const auto toArea = [&](const Eigen::Vector2d &p) { // distance from the painted rectangle
+            const double dx = std::max(0.0, 3.5 - p.x()), dy = std::max(0.0, std::abs(p.y()) - 1.0);
+            return std::hypot(dx, dy);
+        };
+        const double contact = BallContact::contactDistance(v.robot);
+        const Eigen::Vector2d behind = ball - wanted * (contact + GetBall::kApproachGap_m);
+        QVERIFY(toArea(behind) < v.robot.radius_m + 0.05); // the wanted one is not drivable (the planner keeps 0.05 m)
+        for (const double d : {contact, contact + GetBall::kApproachGap_m})
+            QVERIFY2(toArea(ball - dir * d) >= v.robot.radius_m + 0.05, qPrintable(QString::number(toArea(ball - dir * d))));
+        QVERIFY(dir.dot(wanted) > 0.0); // still pushes roughly towards the target
     }
 
     // The smoothed velocity of a ball rolling at 2.5 m/s seen with 2 mm of

@@ -6,6 +6,7 @@
 #include "loop/MatchRunner.h"
 #include "sim/SimulationSession.h"
 
+#include <QJsonArray>
 #include <QtTest>
 
 using namespace ssl;
@@ -121,6 +122,43 @@ private Q_SLOTS:
         QCOMPARE(a.session().world().eventCount(), b.session().world().eventCount());
         QCOMPARE(a.match().referee().state().commandCounter, b.match().referee().state().commandCounter);
         QVERIFY(differs); // another seed: other noise, another game
+    }
+
+    void aFailedPlacementIsListedAsAStallAndAFoul()
+    {
+        // Nobody places the ball (operator playbooks): once it is out over the
+        // touch line, the placement runs its 30 s with the ball still — a stall
+        // (> 20 s) under BALL_PLACEMENT, then the placing team's foul, with times.
+        MatchRunner::Setup s = scripted(4);
+        s.teamsPlaceBall = true;
+        s.duration_s = 200.0; // the first half outlasts the placement
+        MatchRunner m(s);
+        m.runFor(5.2); // to NORMAL_START
+        QCOMPARE(m.match().referee().state().command, Command::NormalStart);
+        m.session().placeBall({1.0, 3.25}); // beyond the touch line (y = 3), inside the wall
+        m.runFor(2.0 + 2.0 + 31.0);       // STOP hold, placement 30 s, the failure's STOP
+        const MatchResult r = m.result();
+        const MatchIncident *stall = nullptr, *failure = nullptr;
+        for (const MatchIncident &i : r.incidents) {
+            if (i.kind == "stall")
+                stall = &i;
+            if (i.kind == "ball_placement_failure")
+                failure = &i;
+        }
+        QVERIFY(stall && failure);
+        QVERIFY(stall->command.startsWith("BALL_PLACEMENT_"));
+        QCOMPARE(failure->command, stall->command); // the foul happened under the placement
+        QVERIFY(failure->team);
+        QCOMPARE(stall->command, QStringLiteral("BALL_PLACEMENT_%1").arg(teamName(*failure->team).toUpper()));
+        // The stall began when the placement did (STOP does not count) and
+        // lasted until the failure's STOP: 30 s, a frame either way.
+        QVERIFY2(std::abs(stall->duration_s - 30.0) < 0.05, qPrintable(QString::number(stall->duration_s)));
+        QVERIFY(std::abs(stall->time_s + stall->duration_s - failure->time_s) < 0.05);
+        QCOMPARE(r.stalls, 1);
+        for (size_t k = 1; k < r.incidents.size(); ++k)
+            QVERIFY(r.incidents[k - 1].time_s <= r.incidents[k].time_s);
+        const auto json = r.toJson()["incidents"].toArray();
+        QCOMPARE(json.size(), static_cast<int>(r.incidents.size()));
     }
 
     void shortMatchToTheEnd()
