@@ -12,6 +12,7 @@ QJsonObject ClockReport::json(const SenderClock::Status &c)
             {"jumps", double(c.jumps)},
             {"suspects", double(c.suspects)},
             {"absurd", c.absurd},
+            {"simulated", c.simulated},
             {"samples", double(c.samples)}};
 }
 
@@ -27,6 +28,13 @@ QString ClockReport::text(const SenderClock::Status &c)
 {
     if (!c.locked)
         return QStringLiteral("no stamps yet");
+    if (c.simulated) // grSim: its time runs at its own pace; the line would not hold
+        return QStringLiteral("simulated time (runs %1 % %2 ours; stamps taken at receive), offset %3, %4 jump%5")
+            .arg(std::abs(c.drift_ppm) * 1e-4, 0, 'f', 1)
+            .arg(c.drift_ppm < 0.0 ? QStringLiteral("slower than") : QStringLiteral("faster than"))
+            .arg(SenderClock::formatOffset(c.offset_s))
+            .arg(c.jumps)
+            .arg(c.jumps == 1 ? QString() : QStringLiteral("s"));
     return QStringLiteral("offset %1%2, drift %3, jitter %4 ms, %5 jump%6")
         .arg(SenderClock::formatOffset(c.offset_s),
              c.absurd ? QStringLiteral(" (absurd: converted with the estimate)") : QString(),

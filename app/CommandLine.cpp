@@ -15,6 +15,8 @@
 #include "FieldEmulatorCommand.h"
 #include "WheelCommand.h"
 
+#include <algorithm>
+
 #include <QCommandLineParser>
 
 namespace ssl::app {
@@ -81,8 +83,12 @@ QString CommandLine::topLevelHelp() const
                                   "  -v, --version  Show the version\n"
                                   "  -platform P    Qt platform plugin for the window (xcb, offscreen, …)\n\n"
                                   "Commands:\n");
+    // The summaries start two spaces after the longest name ("vision-calibrate" ran into its summary).
+    int width = 0;
     for (const auto &s : m_subcommands)
-        text += QStringLiteral("  %1%2\n").arg(s->name(), -16).arg(s->summary());
+        width = std::max(width, static_cast<int>(s->name().size()));
+    for (const auto &s : m_subcommands)
+        text += QStringLiteral("  %1  %2\n").arg(s->name(), -width).arg(s->summary());
     return text;
 }
 

@@ -41,8 +41,10 @@ int ListenCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         "Addresses: ADDR:PORT[@IFACE] (multicast joins the group on IFACE)."));
     p.addHelpOption();
     p.addOptions({
-        {"vision", "SSL-Vision address (default 224.5.23.2:10006; grSim: 224.5.23.2:10020).", "ADDR:PORT",
+        {"vision", "SSL-Vision address (default 224.5.23.2:10006; grSim: 224.5.23.2:10020, or where its\n"
+                   "\"Vision multicast address\" setting points, e.g. 127.0.0.1:10020).", "ADDR:PORT",
          UdpEndpoint::sslVision().toString()},
+        {"source", "The same as --vision, in run's spelling: ssl-vision[:ADDR:PORT].", "ssl-vision[:ADDR:PORT]"},
         {"referee", "Game controller address (default 224.5.23.1:10003).", "ADDR:PORT",
          UdpEndpoint::referee().toString()},
         {"no-vision", "Do not listen for vision."},
@@ -65,7 +67,7 @@ int ListenCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         return 2;
     }
     const bool wantVision = !p.isSet(QStringLiteral("no-vision"));
-    const bool wantReferee = !p.isSet(QStringLiteral("no-referee"));
+    bool wantReferee = !p.isSet(QStringLiteral("no-referee"));
     if (!wantVision && !wantReferee) {
         err << "ssl-station listen: nothing to listen to\n";
         return 2;
@@ -73,7 +75,24 @@ int ListenCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
     QString error;
     SslVisionReceiver::Options vo;
     RefereeReceiver::Options ro;
-    if ((wantVision && !UdpEndpoint::parse(p.value(QStringLiteral("vision")), vo.endpoint, &error)) ||
+    // run's source spec works here too (users copy it from the run line).
+    QString visionSpec = p.value(QStringLiteral("vision"));
+    if (p.isSet(QStringLiteral("source"))) {
+        const QString source = p.value(QStringLiteral("source"));
+        if (p.isSet(QStringLiteral("vision"))) {
+            err << "ssl-station listen: give --vision or --source, not both\n";
+            return 2;
+        }
+        if (source == QLatin1String("ssl-vision"))
+            visionSpec = UdpEndpoint::sslVision().toString();
+        else if (source.startsWith(QLatin1String("ssl-vision:")))
+            visionSpec = source.mid(static_cast<int>(qstrlen("ssl-vision:")));
+        else {
+            err << "ssl-station listen: --source must be ssl-vision[:ADDR:PORT], not \"" << source << "\"\n";
+            return 2;
+        }
+    }
+    if ((wantVision && !UdpEndpoint::parse(visionSpec, vo.endpoint, &error)) ||
         (wantReferee && !UdpEndpoint::parse(p.value(QStringLiteral("referee")), ro.endpoint, &error))) {
         err << "ssl-station listen: " << error << "\n";
         return 2;
@@ -89,8 +108,14 @@ int ListenCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         return 1;
     }
     if (wantReferee && !referee.open(&error)) {
-        err << "ssl-station listen: referee: " << error << "\n";
-        return 1;
+        // The default group needs a multicast route (none on a laptop off
+        // the network, or next to a grSim on 127.0.0.1): say so, keep vision.
+        if (p.isSet(QStringLiteral("referee")) || !wantVision) {
+            err << "ssl-station listen: referee: " << error << "\n";
+            return 1;
+        }
+        err << "ssl-station listen: referee: " << error << " — listening to vision only (--no-referee to skip)\n";
+        wantReferee = false;
     }
     std::map<int, int> framesPerCamera;
     int robots = 0, balls = 0;

@@ -111,6 +111,37 @@ const char *modeName(loop::GameMode m)
     return "?";
 }
 
+// A goal driven on a live source, as the station's tracker saw it (there is
+// no ground truth there): the start, the closest approach, how far past the
+// goal it went along the start → goal line, the fastest tracked speed and
+// when it last entered the reach circle for good (wall seconds after start).
+struct LiveGoalRecord
+{
+    std::optional<Eigen::Vector2d> start_m;
+    double maxSpeed_mps = 0.0;
+    double overshoot_m = 0.0;
+    double lastOutside_s = 0.0;
+    bool everInside = false;
+    bool inside = false;
+
+    void add(const Goal &g, const tracking::TrackedRobot &r, double t_s)
+    {
+        if (!start_m)
+            start_m = r.position_m;
+        maxSpeed_mps = std::max(maxSpeed_mps, r.velocity_mps.norm());
+        const Eigen::Vector2d line = g.pose.position_m - *start_m;
+        if (line.norm() > kReachDistance_m)
+            overshoot_m = std::max(overshoot_m, (r.position_m - g.pose.position_m).dot(line.normalized()));
+        const double heading = g.pose.orientation_rad
+                                   ? std::abs(std::remainder(r.orientation_rad - *g.pose.orientation_rad, 2 * kPi))
+                                   : 0.0;
+        inside = (r.position_m - g.pose.position_m).norm() < kReachDistance_m && heading < kReachAngle_rad;
+        if (!inside)
+            lastOutside_s = t_s;
+        everInside = everInside || inside;
+    }
+};
+
 // A live or replayed source on the wall clock: no ground truth, so the
 // report is what came in and what went out.
 QJsonObject plannerJson(const loop::Engine &engine)
@@ -194,6 +225,15 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
 
     QElapsedTimer wall;
     wall.start();
+    std::vector<LiveGoalRecord> goalRecords(goals.size());
+    QObject::connect(&engine, &loop::Engine::snapshotReady, &engine, [&](const loop::WorldSnapshotPtr &s) {
+        if (!s)
+            return;
+        const double t = static_cast<double>(wall.nsecsElapsed()) * 1e-9;
+        for (size_t i = 0; i < goals.size(); ++i)
+            if (const loop::RobotStatus *st = s->robot(goals[i].robot); st && st->tracked)
+                goalRecords[i].add(goals[i], *st->tracked, t);
+    });
     QEventLoop loop;
     QTimer::singleShot(static_cast<int>(std::lround(duration * 1e3)), &loop, &QEventLoop::quit);
     engine.start();
@@ -217,6 +257,25 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
             }
             if (std::isfinite(r.packetLoss))
                 o.insert("packet_loss", r.packetLoss);
+            for (size_t i = 0; i < goals.size(); ++i) {
+                const Goal &g = goals[i];
+                const LiveGoalRecord &rec = goalRecords[i];
+                if (g.robot != r.robot)
+                    continue;
+                o.insert("goal", QJsonArray{g.pose.position_m.x(), g.pose.position_m.y()});
+                if (r.tracked) {
+                    o.insert("error_m", (r.tracked->position_m - g.pose.position_m).norm());
+                    if (g.pose.orientation_rad)
+                        o.insert("heading_error_deg",
+                                 std::abs(std::remainder(r.tracked->orientation_rad - *g.pose.orientation_rad, 2 * kPi)) *
+                                     kRadToDeg);
+                }
+                o.insert("overshoot_m", rec.overshoot_m);
+                o.insert("max_speed_mps", rec.maxSpeed_mps);
+                o.insert("arrived", r.arrived);
+                o.insert("goal_blocked", r.goalBlocked);
+                o.insert("time_to_reach_s", rec.everInside && rec.inside ? QJsonValue(rec.lastOutside_s) : QJsonValue(QJsonValue::Null));
+            }
             robots.append(o);
         }
     }
@@ -299,6 +358,13 @@ int runLive(const QString &sourceSpec, const QString &sinkSpec, const loop::Port
         out << QStringLiteral("  %1 %2: %3 commands").arg(o["team"].toString()).arg(o["id"].toInt()).arg(o["commands_sent"].toDouble());
         if (o.contains("x_m"))
             out << QStringLiteral(", tracked at (%1, %2) m").arg(o["x_m"].toDouble(), 0, 'f', 3).arg(o["y_m"].toDouble(), 0, 'f', 3);
+        if (o.contains("error_m"))
+            out << QStringLiteral(", %1 mm from goal, overshoot %2 mm, max %3 m/s, reached %4")
+                       .arg(o["error_m"].toDouble() * 1e3, 0, 'f', 1)
+                       .arg(o["overshoot_m"].toDouble() * 1e3, 0, 'f', 1)
+                       .arg(o["max_speed_mps"].toDouble(), 0, 'f', 2)
+                       .arg(o["time_to_reach_s"].isNull() ? QStringLiteral("never")
+                                                          : QStringLiteral("at %1 s").arg(o["time_to_reach_s"].toDouble(), 0, 'f', 2));
         out << "\n";
     }
     if (engine.referee())

@@ -6,6 +6,7 @@
 #include "ssl_vision_wrapper.pb.h"
 
 #include <chrono>
+#include <cmath>
 
 namespace ssl::net {
 
@@ -135,11 +136,23 @@ bool SslVisionReceiver::processDatagram(const QByteArray &datagram, double recei
 void SslVisionReceiver::toOurClock(DetectionFrame &f, double received_s)
 {
     SenderClock &clock = m_clocks.try_emplace(f.cameraId, m_options.senderClock).first->second;
-    const double before = clock.status().offset_s;
+    const SenderClock::Status was = clock.status();
+    const double before = was.offset_s;
     const SenderClock::Sample r = clock.observe(f.sentTime_s, received_s);
     if (m_options.convertStamps) {
         f.captureTime_s = clock.lastToLocal(f.captureTime_s);
         f.sentTime_s = clock.lastToLocal(f.sentTime_s);
+    }
+    if (const SenderClock::Status now = clock.status(); now.simulated != was.simulated) {
+        if (now.simulated)
+            qCInfo(lcSslVision).noquote()
+                << QStringLiteral("camera %1: the sender's time runs %2 % %3 ours — a simulation's (grSim steps 1/60 s per "
+                                  "17 ms tick, slower on a loaded machine): its stamps are taken at receive")
+                       .arg(f.cameraId)
+                       .arg(std::abs(now.drift_ppm) * 1e-4, 0, 'f', 1)
+                       .arg(now.drift_ppm < 0.0 ? QStringLiteral("slower than") : QStringLiteral("faster than"));
+        else
+            qCInfo(lcSslVision).noquote() << QStringLiteral("camera %1: the sender's clock keeps time again").arg(f.cameraId);
     }
     if (r != SenderClock::Sample::Locked && r != SenderClock::Sample::Jump)
         return;

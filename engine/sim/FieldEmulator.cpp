@@ -37,8 +37,18 @@ bool FieldEmulator::VisionClock::parse(const QString &text, VisionClock &out, QS
     VisionClock c;
     if (t == QLatin1String("unix")) {
         c.mode = Mode::Unix;
-    } else if (t == QLatin1String("since-start")) {
+    } else if (t == QLatin1String("since-start") || t.startsWith(QLatin1String("since-start,"))) {
+        // grSim: simulation seconds since it started; its 17 ms timer steps
+        // 1/60 s, so its clock runs about 2 % slow (since-start,drift:-19608).
         c.mode = Mode::SinceStart;
+        const QString rest = t.mid(static_cast<int>(qstrlen("since-start")));
+        if (!rest.isEmpty()) {
+            bool ok = rest.startsWith(QLatin1String(",drift:"));
+            if (ok)
+                c.drift_ppm = rest.mid(7).toDouble(&ok);
+            if (!ok || !std::isfinite(c.drift_ppm) || std::abs(c.drift_ppm) > kMaxClockDrift_ppm)
+                return fail(QStringLiteral("clock \"%1\": since-start[,drift:PPM] (|PPM| ≤ 100000)").arg(text));
+        }
     } else if (t.startsWith(QLatin1String("offset:"))) {
         c.mode = Mode::Offset;
         const QStringList parts = t.mid(7).split(QLatin1Char(','));
@@ -54,7 +64,7 @@ bool FieldEmulator::VisionClock::parse(const QString &text, VisionClock &out, QS
                 return fail(QStringLiteral("clock \"%1\": drift:PPM needs parts per million (|PPM| ≤ 100000)").arg(text));
         }
     } else {
-        return fail(QStringLiteral("clock \"%1\": unix, since-start or offset:S[,drift:PPM]").arg(text));
+        return fail(QStringLiteral("clock \"%1\": unix, since-start[,drift:PPM] or offset:S[,drift:PPM]").arg(text));
     }
     out = c;
     return true;
@@ -64,7 +74,8 @@ QString FieldEmulator::VisionClock::toString() const
 {
     switch (mode) {
     case Mode::Unix: return QStringLiteral("unix");
-    case Mode::SinceStart: return QStringLiteral("since-start");
+    case Mode::SinceStart:
+        return drift_ppm != 0.0 ? QStringLiteral("since-start,drift:%1").arg(drift_ppm) : QStringLiteral("since-start");
     case Mode::Offset:
         return drift_ppm != 0.0 ? QStringLiteral("offset:%1,drift:%2").arg(offset_s).arg(drift_ppm)
                                 : QStringLiteral("offset:%1").arg(offset_s);
@@ -77,7 +88,8 @@ double FieldEmulator::visionStamp(double worldTime_s) const
     const VisionClock &c = m_options.visionClock;
     switch (c.mode) {
     case VisionClock::Mode::Unix: return m_unixEpoch_s + worldTime_s;
-    case VisionClock::Mode::SinceStart: return worldTime_s; // grSim: simulation seconds since it started
+    case VisionClock::Mode::SinceStart: // grSim: simulation seconds since it started
+        return worldTime_s + c.drift_ppm * kPpm * worldTime_s;
     case VisionClock::Mode::Offset: return m_unixEpoch_s + worldTime_s + c.offset_s + c.drift_ppm * kPpm * worldTime_s;
     }
     return m_unixEpoch_s + worldTime_s;

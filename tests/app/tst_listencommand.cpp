@@ -109,6 +109,29 @@ private Q_SLOTS:
         QVERIFY(!help.contains(QStringLiteral("224.5.23.3")));
     }
 
+    void takesRunsSourceSpelling()
+    {
+        // `listen --source ssl-vision:ADDR:PORT` as `run --source` spells it (what a user copies).
+        const quint16 vp = freeLoopbackPort();
+        QUdpSocket sender;
+        QTimer::singleShot(100, [&] {
+            for (int k = 0; k < 3; ++k) {
+                DetectionFrame f;
+                f.cameraId = 2;
+                f.captureTime_s = 5.0 + k / 60.0;
+                sender.writeDatagram(SslVisionPublisher::encode(&f, nullptr), QHostAddress(QHostAddress::LocalHost), vp);
+            }
+        });
+        const Run r = run({"--source", QStringLiteral("ssl-vision:127.0.0.1:%1").arg(vp), "--no-referee", "--duration", "0.6",
+                           "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject v = QJsonDocument::fromJson(r.out.toUtf8()).object()["vision"].toObject();
+        QCOMPARE(v["address"].toString(), QStringLiteral("127.0.0.1:%1").arg(vp));
+        QCOMPARE(v["frames_per_camera"].toObject()["2"].toInt(), 3);
+        QCOMPARE(run({"--source", "log:x.log", "--no-referee"}).code, 2);
+        QCOMPARE(run({"--source", "ssl-vision:127.0.0.1:1", "--vision", "127.0.0.1:2", "--no-referee"}).code, 2);
+    }
+
     void badUsage()
     {
         // All of these fail before any socket is opened (no multicast join in tests).

@@ -104,6 +104,73 @@ private Q_SLOTS:
         QVERIFY2(std::abs(st.offset_s - expected) < 0.5e-3, qPrintable(QString::number(st.offset_s - expected)));
         QVERIFY2(worst < 0.5e-3, qPrintable(QString::number(worst)));
         QCOMPARE(st.jumps, std::uint64_t(0));
+        QVERIFY(!st.simulated); // 200 ppm is a quartz's drift, not a simulation
+    }
+
+    void simulatedTimeIsTakenByReceiveTime_data()
+    {
+        QTest::addColumn<double>("slowRate"); // sender seconds per our second, at its slowest
+        QTest::addColumn<double>("fastRate");
+        // grSim unloaded: 1/60 s per 17 ms tick; loaded (measured here): 0.70–0.95, wandering.
+        QTest::newRow("grSim, 17 ms ticks") << (1.0 / 60.0) / 0.017 << (1.0 / 60.0) / 0.017;
+        QTest::newRow("grSim on a loaded machine") << 0.70 << 0.95;
+    }
+    void simulatedTimeIsTakenByReceiveTime()
+    {
+        // A simulation's time since its start: each 1/60 s of it is sent at
+        // a rate that changes every 2 s between slowRate and fastRate of
+        // real time. Expected: no line fits it, so every frame is taken at
+        // its arrival (within the delay floor plus jitter, never after), no
+        // packet is a suspect or a jump, and the status says simulated with
+        // the mean rate's drift.
+        QFETCH(double, slowRate);
+        QFETCH(double, fastRate);
+        SenderClock clock;
+        Stream s;
+        double stamp = 0.0, ours = 3000.0, worst = 0.0, worstAfterLock = 0.0;
+        int k = 0;
+        for (; ours < 3020.0; ++k) {
+            const double rate = (static_cast<int>((ours - 3000.0) / 2.0) % 2 == 0) ? slowRate : fastRate;
+            stamp += 1.0 / 60.0;
+            ours += (1.0 / 60.0) / rate;
+            const double received = ours + s.delay();
+            const auto r = clock.observe(stamp, received);
+            QVERIFY2(r == (k == 0 ? SenderClock::Sample::Locked : SenderClock::Sample::Used), qPrintable(QString::number(k)));
+            const double local = clock.lastToLocal(stamp);
+            QVERIFY(local <= received + 1e-9);
+            if (ours > 3002.0) { // the rate check has 1.5 s of bins
+                QVERIFY2(clock.status().simulated, qPrintable(QString::number(ours - 3000.0)));
+                worstAfterLock = std::max(worstAfterLock, received - local);
+            }
+            worst = std::max(worst, received - local);
+        }
+        // By receive time: exactly the arrival, not the floor-shifted estimate.
+        QVERIFY2(worstAfterLock < 1e-9, qPrintable(QString::number(worstAfterLock)));
+        // Before the check the window floor lags the wander by at most 1.5 s × 30 %.
+        QVERIFY2(worst < 0.5, qPrintable(QString::number(worst)));
+        const SenderClock::Status st = clock.status();
+        QVERIFY(st.simulated);
+        QVERIFY(st.driftKnown);
+        QCOMPARE(st.jumps, std::uint64_t(0));
+        QCOMPARE(st.suspects, std::uint64_t(0));
+        // Drift is −(d delay per sender second): 20 s of ours took `stamp` of its seconds.
+        const double expected_ppm = -(20.0 / stamp - 1.0) * 1e6;
+        QVERIFY2(std::abs(st.drift_ppm - expected_ppm) < 0.03e6,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(st.drift_ppm).arg(expected_ppm)));
+
+        // The simulator restarts: its time starts from zero again → one jump, still simulated.
+        stamp = 0.0;
+        int jumps = 0;
+        for (int n = 0; n < 120; ++n) {
+            stamp += 1.0 / 60.0;
+            ours += (1.0 / 60.0) / slowRate;
+            const double received = ours + s.delay();
+            jumps += clock.observe(stamp, received) == SenderClock::Sample::Jump;
+            QVERIFY(clock.lastToLocal(stamp) <= received + 1e-9);
+            QVERIFY(received - clock.lastToLocal(stamp) < 0.5);
+        }
+        QCOMPARE(jumps, 1);
+        QVERIFY(clock.status().simulated);
     }
 
     void restartRelocksWithoutLosingTime()
