@@ -105,6 +105,8 @@ void AlertMonitor::update(const loop::WorldSnapshot &s)
         e.seen = false;
     const AlertThresholds &t = m_thresholds;
 
+    const bool simulatorSink = s.sinkName.startsWith(QLatin1String("grSim ")) ||
+                               s.sinkName.startsWith(QLatin1String("sim-protocol "));
     for (const loop::RobotStatus &r : s.robots) {
         if (r.robot.team != s.ourTeam)
             continue;
@@ -118,8 +120,10 @@ void AlertMonitor::update(const loop::WorldSnapshot &s)
                 raise(Kind::NotSeen, r.robot, Severity::Critical,
                       QStringLiteral("%1 not seen for %2 s").arg(name).arg(age, 0, 'f', 1), now);
         }
-        // Radio: loss over the link, or nothing back at all.
-        if (r.commandsSent > 0 && r.telemetryAge_s > t.noTelemetry_s)
+        // Radio: loss over the link, or nothing back at all. A simulator sink
+        // (grSim's port, the simulation protocol) has no firmware telemetry
+        // to miss: seen against grSim, every robot was a red "no telemetry".
+        if (r.commandsSent > 0 && r.telemetryAge_s > t.noTelemetry_s && !simulatorSink)
             raise(Kind::RadioLoss, r.robot, Severity::Critical,
                   std::isfinite(r.telemetryAge_s)
                       ? QStringLiteral("%1: no telemetry for %2 s").arg(name).arg(r.telemetryAge_s, 0, 'f', 1)

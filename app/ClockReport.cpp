@@ -52,13 +52,18 @@ QString ClockReport::compact(const std::map<int, SenderClock::Status> &cameras, 
     for (const auto &[camera, c] : cameras) {
         if (!c.locked)
             continue;
-        if (warn && (c.absurd || c.jumps > 0))
+        // A simulation's time since its start is absurd by design, not a fault.
+        if (warn && ((c.absurd && !c.simulated) || c.jumps > 0))
             *warn = true;
         if (!worst || std::abs(c.offset_s) > std::abs(worst->offset_s))
             worst = &c;
     }
     if (!worst)
         return {};
+    if (worst->simulated)
+        return QStringLiteral("clock: simulated time (%1 % %2)")
+            .arg(std::abs(worst->drift_ppm) * 1e-4, 0, 'f', 1)
+            .arg(worst->drift_ppm < 0.0 ? QStringLiteral("slow") : QStringLiteral("fast"));
     return QStringLiteral("clock %1").arg(SenderClock::formatOffset(worst->offset_s));
 }
 

@@ -242,6 +242,16 @@ void SimProtocolSink::readControlReplies()
 
 bool SimProtocolSink::sendControl(const sslsim::SimulatorCommand &command)
 {
+    // grSim (checked against its source and a running one) answers a speed
+    // with an empty SimulatorResponse and keeps running: say so once.
+    if (command.control().has_simulation_speed() && !m_speedNoted) {
+        m_speedNoted = true;
+        qCInfo(lcSimProto).noquote()
+            << QStringLiteral("simulation speed sent to %1:%2; grSim accepts it without an error but does not "
+                              "pause or change speed (ER-Force's simulator and `ssl-station sim --serve` do)")
+                   .arg(m_options.address.toString())
+                   .arg(m_options.controlPort);
+    }
     return send(m_controlSocket, command.SerializeAsString(), m_options.controlPort);
 }
 

@@ -106,6 +106,7 @@ private:
     SinkFeedback m_feedback;
     bool m_wheelMode = false; // the last cycle had a wheel-mode robot
     bool m_paused = false;
+    bool m_speedNoted = false; // the note that grSim ignores simulation_speed, once
     double m_speed = 1.0;
     std::uint64_t m_sent = 0, m_errors = 0, m_wrongTeam = 0;
 };

@@ -128,6 +128,28 @@ private Q_SLOTS:
         QCOMPARE(m.alerts()[0].severity, AlertMonitor::Severity::Critical);
     }
 
+    void simulatorSinksHaveNoTelemetryToMiss_data()
+    {
+        QTest::addColumn<QString>("sink");
+        QTest::addColumn<bool>("alert");
+        // The sinks' own names (GrSimSink / SimProtocolSink::sinkName); a radio does report back.
+        QTest::newRow("grSim") << QStringLiteral("grSim 127.0.0.1:20011, blue only, local velocities") << false;
+        QTest::newRow("sim-protocol") << QStringLiteral("sim-protocol 127.0.0.1:10301, blue only, local velocities") << false;
+        QTest::newRow("radio") << QStringLiteral("radio /dev/ttyUSB0 @ 115200") << true;
+    }
+    void simulatorSinksHaveNoTelemetryToMiss()
+    {
+        QFETCH(QString, sink);
+        QFETCH(bool, alert);
+        AlertMonitor m;
+        loop::WorldSnapshot s = healthy(1.0);
+        s.sinkName = sink;
+        s.robots[0].telemetry.reset();
+        s.robots[0].telemetryAge_s = std::numeric_limits<double>::infinity(); // never any
+        m.update(s);
+        QCOMPARE(m.active(Kind::RadioLoss, kRobot), alert);
+    }
+
     void kickerNotChargingAfterItsTime()
     {
         AlertMonitor m;

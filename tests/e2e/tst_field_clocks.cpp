@@ -55,6 +55,9 @@ private Q_SLOTS:
         QTest::addColumn<QString>("clock");
         QTest::newRow("unix (SSL-Vision)") << QStringLiteral("unix");
         QTest::newRow("since-start (grSim)") << QStringLiteral("since-start");
+        // grSim as it runs: 1/60 s of simulation per 17 ms timer tick, 2 % slow
+        // (measured against the real grSim; slower still on a loaded machine).
+        QTest::newRow("since-start, 2 % slow (grSim's ticks)") << QStringLiteral("since-start,drift:-19608");
         QTest::newRow("offset -3.5 s, +300 ppm") << QStringLiteral("offset:-3.5,drift:300");
         QTest::newRow("offset 2 h ahead") << QStringLiteral("offset:7200");
     }
@@ -93,6 +96,8 @@ private Q_SLOTS:
         QVERIFY2(std::abs(c.offset_s - expectedOffset) < kOffsetTolerance_s,
                  qPrintable(QStringLiteral("%1: offset %2 s, expected %3 s").arg(clock).arg(c.offset_s, 0, 'f', 4).arg(expectedOffset, 0, 'f', 4)));
         QCOMPARE(c.absurd, std::abs(expectedOffset) > 6 * 3600.0);
+        // A clock 2 % off is no quartz: a simulation's time, taken at receive.
+        QCOMPARE(c.simulated, std::abs(o.visionClock.drift_ppm) > 5000.0);
         QVERIFY2(snap->latency.p50_s > 0.0 && snap->latency.p50_s < kMaxLatency_s,
                  qPrintable(QStringLiteral("%1: latency p50 %2 s").arg(clock).arg(snap->latency.p50_s)));
         // The tracker kept the robot (a wrong clock expires every track every cycle).
