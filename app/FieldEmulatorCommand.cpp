@@ -55,7 +55,8 @@ int FieldEmulatorCommand::run(const QStringList &args, QTextStream &out, QTextSt
         {"radio-latency-ms", "Override the scenario's one-way radio latency.", "MS"},
         {"frame-rate", "Vision frames per second (default 60).", "HZ", "60"},
         {"clock", "The clock vision stamps t_capture/t_sent with: unix (as SSL-Vision; default),\n"
-                  "since-start (seconds since the emulator started, as grSim), or offset:S[,drift:PPM]\n"
+                  "since-start[,drift:PPM] (seconds since the emulator started, as grSim; grSim's 17 ms ticks\n"
+                  "run its clock 2 % slow: since-start,drift:-19608), or offset:S[,drift:PPM]\n"
                   "(Unix time S seconds off, running PPM parts per million fast: a camera machine's clock).",
          "CLOCK", "unix"},
         {"frames", "Stop after this many vision packets (and at the latest after --duration).", "N"},

@@ -47,9 +47,9 @@ public:
         enum class Mode { Unix, SinceStart, Offset };
         Mode mode = Mode::Unix;
         double offset_s = 0.0;  // Offset: Unix time + this …
-        double drift_ppm = 0.0; // … + this much faster than real time (from the start)
+        double drift_ppm = 0.0; // … + this much faster than real time (from the start); SinceStart too
 
-        // "unix", "since-start", "offset:S[,drift:PPM]". False with a message on bad text.
+        // "unix", "since-start[,drift:PPM]", "offset:S[,drift:PPM]". False with a message on bad text.
         static bool parse(const QString &text, VisionClock &out, QString *error = nullptr);
         QString toString() const;
     };
