@@ -4,6 +4,14 @@
 
 namespace ssl::app {
 
+namespace {
+// Sender seconds per second of ours: drift is −(delay growth per sender second).
+double rate(const SenderClock::Status &c)
+{
+    return 1.0 / (1.0 - c.drift_ppm * 1e-6);
+}
+} // namespace
+
 QJsonObject ClockReport::json(const SenderClock::Status &c)
 {
     return {{"offset_s", c.offset_s},
@@ -29,9 +37,8 @@ QString ClockReport::text(const SenderClock::Status &c)
     if (!c.locked)
         return QStringLiteral("no stamps yet");
     if (c.simulated) // grSim: its time runs at its own pace; the line would not hold
-        return QStringLiteral("simulated time (runs %1 % %2 ours; stamps taken at receive), offset %3, %4 jump%5")
-            .arg(std::abs(c.drift_ppm) * 1e-4, 0, 'f', 1)
-            .arg(c.drift_ppm < 0.0 ? QStringLiteral("slower than") : QStringLiteral("faster than"))
+        return QStringLiteral("simulated time (%1 s per second of ours; stamps taken at receive), offset %2, %3 jump%4")
+            .arg(rate(c), 0, 'f', 3)
             .arg(SenderClock::formatOffset(c.offset_s))
             .arg(c.jumps)
             .arg(c.jumps == 1 ? QString() : QStringLiteral("s"));
@@ -61,9 +68,7 @@ QString ClockReport::compact(const std::map<int, SenderClock::Status> &cameras, 
     if (!worst)
         return {};
     if (worst->simulated)
-        return QStringLiteral("clock: simulated time (%1 % %2)")
-            .arg(std::abs(worst->drift_ppm) * 1e-4, 0, 'f', 1)
-            .arg(worst->drift_ppm < 0.0 ? QStringLiteral("slow") : QStringLiteral("fast"));
+        return QStringLiteral("clock: simulated time (%1\u00d7)").arg(rate(*worst), 0, 'f', 2);
     return QStringLiteral("clock %1").arg(SenderClock::formatOffset(worst->offset_s));
 }
 

@@ -146,11 +146,10 @@ void SslVisionReceiver::toOurClock(DetectionFrame &f, double received_s)
     if (const SenderClock::Status now = clock.status(); now.simulated != was.simulated) {
         if (now.simulated)
             qCInfo(lcSslVision).noquote()
-                << QStringLiteral("camera %1: the sender's time runs %2 % %3 ours — a simulation's (grSim steps 1/60 s per "
-                                  "17 ms tick, slower on a loaded machine): its stamps are taken at receive")
+                << QStringLiteral("camera %1: the sender's time runs %2 s per second of ours — a simulation's (grSim "
+                                  "steps 1/60 s per 17 ms tick, slower on a loaded machine): its stamps are taken at receive")
                        .arg(f.cameraId)
-                       .arg(std::abs(now.drift_ppm) * 1e-4, 0, 'f', 1)
-                       .arg(now.drift_ppm < 0.0 ? QStringLiteral("slower than") : QStringLiteral("faster than"));
+                       .arg(1.0 / (1.0 - now.drift_ppm * 1e-6), 0, 'f', 3);
         else
             qCInfo(lcSslVision).noquote() << QStringLiteral("camera %1: the sender's clock keeps time again").arg(f.cameraId);
     }
