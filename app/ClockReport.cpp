@@ -1,5 +1,7 @@
 #include "ClockReport.h"
 
+#include "net/SimulationTime.h"
+
 #include <cmath>
 
 namespace ssl::app {
@@ -20,7 +22,7 @@ QJsonObject ClockReport::json(const SenderClock::Status &c)
             {"jumps", double(c.jumps)},
             {"suspects", double(c.suspects)},
             {"absurd", c.absurd},
-            {"simulated", c.simulated},
+            {"simulated", net::SimulationTime::isSimulated(c)},
             {"samples", double(c.samples)}};
 }
 
@@ -36,7 +38,7 @@ QString ClockReport::text(const SenderClock::Status &c)
 {
     if (!c.locked)
         return QStringLiteral("no stamps yet");
-    if (c.simulated) // grSim: its time runs at its own pace; the line would not hold
+    if (net::SimulationTime::isSimulated(c)) // grSim: its time runs at its own pace; the line would not hold
         return QStringLiteral("simulated time (%1 s per second of ours; stamps taken at receive), offset %2, %3 jump%4")
             .arg(rate(c), 0, 'f', 3)
             .arg(SenderClock::formatOffset(c.offset_s))
@@ -60,14 +62,14 @@ QString ClockReport::compact(const std::map<int, SenderClock::Status> &cameras, 
         if (!c.locked)
             continue;
         // A simulation's time since its start is absurd by design, not a fault.
-        if (warn && ((c.absurd && !c.simulated) || c.jumps > 0))
+        if (warn && ((c.absurd && !net::SimulationTime::isSimulated(c)) || c.jumps > 0))
             *warn = true;
         if (!worst || std::abs(c.offset_s) > std::abs(worst->offset_s))
             worst = &c;
     }
     if (!worst)
         return {};
-    if (worst->simulated)
+    if (net::SimulationTime::isSimulated(*worst))
         return QStringLiteral("clock: simulated time (%1\u00d7)").arg(rate(*worst), 0, 'f', 2);
     return QStringLiteral("clock %1").arg(SenderClock::formatOffset(worst->offset_s));
 }

@@ -30,24 +30,10 @@ SenderClock::Sample SenderClock::observe(double stamp_s, double received_s)
         return Sample::Suspect;
     }
     const Point p{stamp_s, received_s - stamp_s, received_s};
-    const double lastD_s = m_lastD_s;
-    m_lastD_s = p.d_s;
     if (!m_locked) {
         lock(p);
         m_lastSuspect = false;
         return Sample::Locked;
-    }
-    if (m_simulated) {
-        // Simulated time wanders against ours; only a step between two
-        // packets is a restart (the simulator stays one: m_simulated kept).
-        m_lastSuspect = false;
-        if (std::abs(p.d_s - lastD_s) > m_params.jumpThreshold_s) {
-            lock(p);
-            ++m_jumps;
-            return Sample::Jump;
-        }
-        add(p);
-        return Sample::Used;
     }
     if (std::abs(p.d_s - predicted(stamp_s)) <= m_params.jumpThreshold_s) {
         m_suspects.clear();
@@ -106,10 +92,8 @@ void SenderClock::refit()
     // stamp, which keeps the sums precise with Unix-sized stamps).
     m_slope = 0.0;
     m_slopeKnown = false;
-    const double span_s = m_bins.empty() ? 0.0 : m_bins.back().min.stamp_s - m_bins.front().min.stamp_s;
-    // The rate check counts our seconds: a slow simulation's span lags.
-    const double ourSpan_s = m_bins.empty() ? 0.0 : m_bins.back().min.received_s - m_bins.front().min.received_s;
-    if (m_bins.size() >= kMinBinsForDrift && (span_s >= m_params.minDriftSpan_s || ourSpan_s >= m_params.rateCheckSpan_s)) {
+    if (m_bins.size() >= kMinBinsForDrift &&
+        m_bins.back().min.stamp_s - m_bins.front().min.stamp_s >= m_params.minDriftSpan_s) {
         double sx = 0.0, sy = 0.0;
         for (const Bin &b : m_bins) {
             sx += b.min.stamp_s - m_stampRef_s;
@@ -124,22 +108,9 @@ void SenderClock::refit()
             sxy += dx * (b.min.d_s - my);
         }
         if (sxx > 0.0) {
-            // The rate check: no quartz runs 0.5 % off, nor 0.1 % over 10 s.
-            const double raw = sxy / sxx;
-            m_rate_ppm = -raw / kPpm;
-            // Hysteresis: a wandering simulation is not let go at its fastest
-            // moment; a real clock after an early stall is, once the fit settles.
-            const double enter_ppm = m_simulated ? m_params.simulatedRate_ppm / 2.0 : m_params.simulatedRate_ppm;
-            m_simulated = std::abs(m_rate_ppm) > enter_ppm ||
-                          (span_s >= m_params.minDriftSpan_s && std::abs(m_rate_ppm) > m_params.maxDrift_ppm);
-            if (m_simulated) {
-                m_slope = raw;
-                m_slopeKnown = true;
-            } else if (span_s >= m_params.minDriftSpan_s) {
-                const double limit = m_params.maxDrift_ppm * kPpm;
-                m_slope = std::clamp(raw, -limit, limit);
-                m_slopeKnown = true;
-            }
+            const double limit = m_params.maxDrift_ppm * kPpm;
+            m_slope = std::clamp(sxy / sxx, -limit, limit);
+            m_slopeKnown = true;
         }
     }
     // Level: the delay floor over the window, with the drift taken out.
@@ -167,8 +138,6 @@ double SenderClock::predicted(double stamp_s) const
 
 double SenderClock::toLocal(double stamp_s) const
 {
-    if (m_simulated)
-        return m_lastReceived_s - (m_lastStamp_s - stamp_s); // by the receive time
     return m_locked ? stamp_s + predicted(stamp_s) : stamp_s;
 }
 
@@ -176,7 +145,7 @@ double SenderClock::lastToLocal(double stamp_s) const
 {
     // A suspect: as if it had arrived without delay (the sender's own
     // capture → send time is kept).
-    if (m_lastSuspect || m_simulated)
+    if (m_lastSuspect)
         return m_lastReceived_s - (m_lastStamp_s - stamp_s);
     return toLocal(stamp_s);
 }
@@ -195,12 +164,6 @@ SenderClock::Status SenderClock::status() const
     s.drift_ppm = -m_slope / kPpm;
     s.driftKnown = m_slopeKnown;
     s.jitter_s = m_jitter_s;
-    if (m_simulated) {
-        s.offset_s = -m_lastD_s; // the last packet's: the line does not hold
-        s.drift_ppm = m_rate_ppm;
-        s.driftKnown = true;
-        s.simulated = true;
-    }
     s.absurd = std::abs(s.offset_s) > m_params.absurdOffset_s;
     return s;
 }

@@ -32,14 +32,6 @@ namespace ssl {
 //    network stall does not agree with itself and is not taken for a jump.
 //  - An offset above absurdOffset_s is flagged (a simulator counting from its
 //    start, a machine without a set clock), not refused.
-//  - Simulated time: a clock that runs more than simulatedRate_ppm off ours
-//    (over rateCheckSpan_s), or more than maxDrift_ppm once the drift is known,
-//    is no clock but a simulation's time — grSim steps 1/60 s per 17 ms timer
-//    tick (2 % slow) and slower still when its machine is loaded (measured:
-//    0.70–0.95 of real time, wandering). No line follows that; its stamps are
-//    converted by the receive time (as if delivered without delay: the sender
-//    is on this machine or next to it), and a step of the delay by more than
-//    jumpThreshold_s between two packets is its restart (a jump).
 // Plain value type; not thread-safe; no Qt.
 class SenderClock
 {
@@ -55,8 +47,6 @@ public:
         double jumpAgreement_s = 0.1;
         double jumpConfirm_s = 0.25;
         double absurdOffset_s = 6.0 * 3600.0;
-        double simulatedRate_ppm = 5000.0; // 0.5 %: no quartz is that far off
-        double rateCheckSpan_s = 1.5;
     };
 
     struct Status
@@ -70,7 +60,6 @@ public:
         std::uint64_t jumps = 0;   // re-locks after a jump
         std::uint64_t suspects = 0; // samples not used (off the prediction by more than the threshold)
         bool absurd = false;       // |offset| > absurdOffset_s
-        bool simulated = false;    // a simulation's time (rate far off ours): converted by receive time
     };
 
     // What observe() made of one sample.
@@ -120,9 +109,6 @@ private:
     double m_slope = 0.0;      // d per second of stamp (= −drift)
     bool m_slopeKnown = false;
     double m_floor_s = 0.0;    // minimum over the window of d − slope·(stamp − ref)
-    bool m_simulated = false;  // see "Simulated time" above
-    double m_rate_ppm = 0.0;   // the unclamped fit, once over rateCheckSpan_s
-    double m_lastD_s = 0.0;
     double m_jitter_s = 0.0;
     std::deque<Point> m_window;
     std::deque<Bin> m_bins;

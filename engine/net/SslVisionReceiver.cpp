@@ -61,8 +61,21 @@ double unixSeconds()
 std::map<int, SenderClock::Status> SslVisionReceiver::clocks() const
 {
     std::map<int, SenderClock::Status> out;
-    for (const auto &[camera, clock] : m_clocks)
-        out.emplace(camera, clock.status());
+    for (const auto &[camera, clock] : m_clocks) {
+        SenderClock::Status s = clock.status();
+        // A simulation's time: what SimulationTime measured (its rate as the
+        // drift, beyond SenderClock's clamp; the last packet's offset); the
+        // line's suspects and jumps do not apply, its restarts do.
+        if (const auto sim = m_simulationTime.find(camera); sim != m_simulationTime.end() && sim->second.simulated()) {
+            s.offset_s = sim->second.offset_s();
+            s.drift_ppm = sim->second.drift_ppm();
+            s.driftKnown = true;
+            s.jumps = sim->second.restarts();
+            s.suspects = 0;
+            s.absurd = std::abs(s.offset_s) > clock.params().absurdOffset_s;
+        }
+        out.emplace(camera, s);
+    }
     return out;
 }
 
@@ -136,23 +149,29 @@ bool SslVisionReceiver::processDatagram(const QByteArray &datagram, double recei
 void SslVisionReceiver::toOurClock(DetectionFrame &f, double received_s)
 {
     SenderClock &clock = m_clocks.try_emplace(f.cameraId, m_options.senderClock).first->second;
-    const SenderClock::Status was = clock.status();
-    const double before = was.offset_s;
+    const double before = clock.status().offset_s;
     const SenderClock::Sample r = clock.observe(f.sentTime_s, received_s);
+    SimulationTime &sim = m_simulationTime[f.cameraId];
+    const bool wasSimulated = sim.simulated();
+    sim.observe(f.sentTime_s, received_s);
     if (m_options.convertStamps) {
-        f.captureTime_s = clock.lastToLocal(f.captureTime_s);
-        f.sentTime_s = clock.lastToLocal(f.sentTime_s);
+        // A simulation's time has no line to our clock: by the receive time.
+        const bool byReceive = sim.simulated();
+        f.captureTime_s = byReceive ? sim.toLocal(f.captureTime_s) : clock.lastToLocal(f.captureTime_s);
+        f.sentTime_s = byReceive ? sim.toLocal(f.sentTime_s) : clock.lastToLocal(f.sentTime_s);
     }
-    if (const SenderClock::Status now = clock.status(); now.simulated != was.simulated) {
-        if (now.simulated)
+    if (sim.simulated() != wasSimulated) {
+        if (sim.simulated())
             qCInfo(lcSslVision).noquote()
                 << QStringLiteral("camera %1: the sender's time runs %2 s per second of ours — a simulation's (grSim "
                                   "steps 1/60 s per 17 ms tick, slower on a loaded machine): its stamps are taken at receive")
                        .arg(f.cameraId)
-                       .arg(1.0 / (1.0 - now.drift_ppm * 1e-6), 0, 'f', 3);
+                       .arg(sim.rate(), 0, 'f', 3);
         else
             qCInfo(lcSslVision).noquote() << QStringLiteral("camera %1: the sender's clock keeps time again").arg(f.cameraId);
     }
+    if (r == SenderClock::Sample::Jump && sim.simulated())
+        return; // the line's "jump" is the simulation's wander
     if (r != SenderClock::Sample::Locked && r != SenderClock::Sample::Jump)
         return;
     const SenderClock::Status s = clock.status();

@@ -4,6 +4,7 @@
 #include "core/FieldGeometry.h"
 #include "core/SenderClock.h"
 #include "net/InputStats.h"
+#include "net/SimulationTime.h"
 #include "net/UdpEndpoint.h"
 #include "net/UdpInput.h"
 
@@ -29,6 +30,8 @@ namespace ssl::net {
 // t_capture and t_sent are converted to our clock before they are handed on,
 // so latency and prediction are right whatever the sender's clock says. An
 // absurd offset or a jump is logged as a warning, and the estimate re-locks.
+// A camera whose stamps are a simulation's time (SimulationTime: grSim runs
+// 2 % slow, and wanders on a loaded machine) is taken at receive time.
 //
 // Owned by the engine thread: takeDetections() polls the socket itself, and
 // with an event loop running, readyRead also drains it.
@@ -98,6 +101,7 @@ private:
     std::deque<DetectionFrame> m_queue;
     std::map<int, double> m_lastCapture_s; // per camera, sender's clock
     std::map<int, SenderClock> m_clocks;   // per camera
+    std::map<int, SimulationTime> m_simulationTime; // per camera: is it a simulation's time (grSim)?
     std::optional<FieldGeometry> m_geometry;
     std::uint64_t m_geometryUpdates = 0;
 };

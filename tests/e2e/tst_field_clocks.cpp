@@ -12,6 +12,7 @@
 #include "EngineController.h"
 #include "../common/LoopbackPort.h"
 
+#include "net/SimulationTime.h"
 #include "sim/FieldEmulator.h"
 #include "sim/ScenarioFile.h"
 
@@ -97,7 +98,7 @@ private Q_SLOTS:
                  qPrintable(QStringLiteral("%1: offset %2 s, expected %3 s").arg(clock).arg(c.offset_s, 0, 'f', 4).arg(expectedOffset, 0, 'f', 4)));
         QCOMPARE(c.absurd, std::abs(expectedOffset) > 6 * 3600.0);
         // A clock 2 % off is no quartz: a simulation's time, taken at receive.
-        QCOMPARE(c.simulated, std::abs(o.visionClock.drift_ppm) > 5000.0);
+        QCOMPARE(net::SimulationTime::isSimulated(c), std::abs(o.visionClock.drift_ppm) > 5000.0);
         QVERIFY2(snap->latency.p50_s > 0.0 && snap->latency.p50_s < kMaxLatency_s,
                  qPrintable(QStringLiteral("%1: latency p50 %2 s").arg(clock).arg(snap->latency.p50_s)));
         // The tracker kept the robot (a wrong clock expires every track every cycle).
