@@ -114,7 +114,7 @@ int ListenCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             err << "ssl-station listen: referee: " << error << "\n";
             return 1;
         }
-        err << "ssl-station listen: referee: " << error << " — listening to vision only (--no-referee to skip)\n";
+        err << QStringLiteral("ssl-station listen: referee: %1 \u2014 listening to vision only (--no-referee to skip)\n").arg(error);
         wantReferee = false;
     }
     std::map<int, int> framesPerCamera;
