@@ -14,6 +14,8 @@
 #include <QUdpSocket>
 #include <QtTest>
 
+#include <tuple>
+
 using namespace ssl;
 using ssl::app::CommandLine;
 
@@ -83,6 +85,26 @@ private Q_SLOTS:
         QVERIFY(std::abs(blue3["y_m"].toDouble() - 0.2) < 0.005);
         QVERIFY(std::abs(blue3["orientation_deg"].toDouble() - 90.0) < 0.5);
         QCOMPARE(o["sent"].toObject()["sink"].toString(), QStringLiteral("none"));
+    }
+
+    void reportsGoalsFromTheTrackerOnLiveSources()
+    {
+        // The log's blue 3 stands at (0.5, 0.2) and nothing is sent (sink
+        // none): a goal 1 m ahead of it along x stays 1 m away, never reached,
+        // no overshoot; a goal on its spot counts as reached at once.
+        QTemporaryDir dir;
+        const QString log = writeLog(dir.path());
+        for (const auto &[goal, error, reached] : {std::tuple{QStringLiteral("blue3:1.5,0.2"), 1.0, false},
+                                                    std::tuple{QStringLiteral("blue3:0.5,0.2"), 0.0, true}}) {
+            const Run r = run({"--source", "log:" + log, "--goto", goal, "--duration", "0.5", "--json"});
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+            const QJsonObject blue3 = QJsonDocument::fromJson(r.out.toUtf8()).object()["robots"].toArray()[0].toObject();
+            QVERIFY2(std::abs(blue3["error_m"].toDouble() - error) < 0.005, qPrintable(goal + ": " + QString::number(blue3["error_m"].toDouble())));
+            QCOMPARE(blue3["overshoot_m"].toDouble(), 0.0);
+            QVERIFY2(blue3["max_speed_mps"].toDouble() < 0.05, qPrintable(QString::number(blue3["max_speed_mps"].toDouble())));
+            QCOMPARE(!blue3["time_to_reach_s"].isNull(), reached);
+            QCOMPARE(blue3["goal"].toArray()[0].toDouble(), goal == QStringLiteral("blue3:1.5,0.2") ? 1.5 : 0.5);
+        }
     }
 
     void grSimSinkStopsTheRobotsWhenRunEnds()
