@@ -85,8 +85,12 @@ private Q_SLOTS:
         station.setIntent(loop::GoToIntent{blue0, {goal, std::nullopt}});
         QTRY_VERIFY_WITH_TIMEOUT(atGoal(emu, blue0, goal), kReach_ms);
 
+        // A clock 2 % off is no quartz: a simulation's time, taken at receive
+        // once 1.5 s of it has been seen (the robot may have arrived before).
+        const bool expectSimulated = std::abs(o.visionClock.drift_ppm) > 5000.0;
         loop::WorldSnapshotPtr snap;
-        QTRY_VERIFY_WITH_TIMEOUT((snap = station.latest()) && snap->visionClocks.count(0) && snap->latency.samples > 30,
+        QTRY_VERIFY_WITH_TIMEOUT((snap = station.latest()) && snap->visionClocks.count(0) && snap->latency.samples > 30 &&
+                                     (!expectSimulated || net::SimulationTime::isSimulated(snap->visionClocks.at(0))),
                                  kReach_ms);
         const SenderClock::Status &c = snap->visionClocks.at(0);
         // What the emulator's clock is, sender − ours, at its current world
@@ -97,8 +101,7 @@ private Q_SLOTS:
         QVERIFY2(std::abs(c.offset_s - expectedOffset) < kOffsetTolerance_s,
                  qPrintable(QStringLiteral("%1: offset %2 s, expected %3 s").arg(clock).arg(c.offset_s, 0, 'f', 4).arg(expectedOffset, 0, 'f', 4)));
         QCOMPARE(c.absurd, std::abs(expectedOffset) > 6 * 3600.0);
-        // A clock 2 % off is no quartz: a simulation's time, taken at receive.
-        QCOMPARE(net::SimulationTime::isSimulated(c), std::abs(o.visionClock.drift_ppm) > 5000.0);
+        QCOMPARE(net::SimulationTime::isSimulated(c), expectSimulated);
         QVERIFY2(snap->latency.p50_s > 0.0 && snap->latency.p50_s < kMaxLatency_s,
                  qPrintable(QStringLiteral("%1: latency p50 %2 s").arg(clock).arg(snap->latency.p50_s)));
         // The tracker kept the robot (a wrong clock expires every track every cycle).
