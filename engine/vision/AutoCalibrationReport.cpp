@@ -41,6 +41,7 @@ QJsonObject AutoCalibrationReport::toJson() const
                      {"candidate_blobs", static_cast<qint64>(candidateBlobs)},
                      {"patterns", patterns},
                      {"balls", balls},
+                     {"brightness_gain", QJsonArray{brightnessLow, brightnessHigh}},
                      {"carpet", QJsonObject{{"mean_ycrcb", triple(carpetMean)}, {"spread_ycrcb", triple(carpetSpread)}}},
                      {"classes", cls},
                      {"warnings", QJsonArray::fromStringList(warnings)}};
@@ -62,6 +63,9 @@ QString AutoCalibrationReport::summaryText() const
              .arg(carpetMean[0], 0, 'f', 0)
              .arg(carpetMean[1], 0, 'f', 0)
              .arg(carpetMean[2], 0, 'f', 0);
+    s += QStringLiteral("brightness over the image %1–%2 × typical (normalised before classification)\n")
+             .arg(brightnessLow, 0, 'f', 2)
+             .arg(brightnessHigh, 0, 'f', 2);
     for (const ClassReport &c : classes)
         s += QStringLiteral("  %1: %2 px in %3 blobs, spread %4/%5/%6, separation carpet %7, nearest %8 %9\n")
                  .arg(c.name, -7)

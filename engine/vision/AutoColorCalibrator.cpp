@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 namespace ssl::vision {
 
@@ -50,6 +51,9 @@ constexpr double kRimQuantile = 0.3;        // at least this much of the ring �
 constexpr double kDarkTop = 0.7;            // … darker than this × the local carpet's Y …
 constexpr double kDarkRim = 0.6;            // … and than this × the blob's own mean Y: a dot on a robot's top
 constexpr int kMinPatterns = 3;
+constexpr int kGainCellsX = 24, kGainCellsY = 18; // the brightness fit's grid (~32 px cells at 780 × 580)
+constexpr int kGainStep_px = 2;
+constexpr int kMinGainCellPixels = 40;             // of the cell's dominant chroma
 constexpr std::int64_t kFewPixels = 200;
 constexpr double kWeakSeparation = 2.0;
 constexpr double kOverlapWarning = 0.01;
@@ -306,7 +310,19 @@ bool AutoColorCalibrator::addFrame(const cv::Mat &bgr, QString *error)
     }
     const int W = bgr.cols, H = bgr.rows;
     cv::Mat ycc;
-    cv::cvtColor(bgr, ycc, cv::COLOR_BGR2YCrCb);
+    // 0. The camera's brightness over the image, from the first frame's
+    // carpet; every frame is normalised by it, as vision will see it.
+    if (m_frames == 0 && m_options.brightnessModel) {
+        cv::cvtColor(bgr, ycc, cv::COLOR_BGR2YCrCb);
+        m_brightness = fitBrightness(ycc);
+        m_gainTiles = m_brightness.tiles(W, H);
+    }
+    if (!m_gainTiles.empty()) {
+        BrightnessModel::normaliseBgr(bgr, m_normalised, m_gainTiles);
+        cv::cvtColor(m_normalised, ycc, cv::COLOR_BGR2YCrCb);
+    } else {
+        cv::cvtColor(bgr, ycc, cv::COLOR_BGR2YCrCb);
+    }
 
     // 1. The carpet per cell: the (Cr, Cb) histogram's peak and the spread around it.
     struct Carpet
@@ -590,6 +606,41 @@ bool AutoColorCalibrator::addFrame(const cv::Mat &bgr, QString *error)
             m_blobs.push_back(std::move(b));
     ++m_frames;
     return true;
+}
+
+BrightnessModel AutoColorCalibrator::fitBrightness(const cv::Mat &ycc) const
+{
+    // Per cell of a fine grid, the brightness of its dominant chroma (the
+    // carpet, where a robot does not cover the cell); the robust fit drops
+    // the cells where something else dominates.
+    const int W = ycc.cols, H = ycc.rows;
+    std::vector<Eigen::Vector3d> samples;
+    std::vector<int> hist(kHistBins * kHistBins);
+    std::vector<int> ys;
+    for (int cy = 0; cy < kGainCellsY; ++cy)
+        for (int cx = 0; cx < kGainCellsX; ++cx) {
+            const int x0 = cx * W / kGainCellsX, x1 = (cx + 1) * W / kGainCellsX;
+            const int y0 = cy * H / kGainCellsY, y1 = (cy + 1) * H / kGainCellsY;
+            std::fill(hist.begin(), hist.end(), 0);
+            for (int y = y0; y < y1; y += kGainStep_px) {
+                const cv::Vec3b *row = ycc.ptr<cv::Vec3b>(y);
+                for (int x = x0; x < x1; x += kGainStep_px)
+                    ++hist[std::size_t((row[x][1] / kHistBin) * kHistBins + row[x][2] / kHistBin)];
+            }
+            const int peak = int(std::max_element(hist.begin(), hist.end()) - hist.begin());
+            const double pcr = (peak / kHistBins + 0.5) * kHistBin, pcb = (peak % kHistBins + 0.5) * kHistBin;
+            ys.clear();
+            for (int y = y0; y < y1; y += kGainStep_px) {
+                const cv::Vec3b *row = ycc.ptr<cv::Vec3b>(y);
+                for (int x = x0; x < x1; x += kGainStep_px)
+                    if (std::hypot(row[x][1] - pcr, row[x][2] - pcb) <= kCarpetRadius_dn)
+                        ys.push_back(row[x][0]);
+            }
+            if (int(ys.size()) < kMinGainCellPixels)
+                continue;
+            samples.emplace_back(0.5 * (x0 + x1), 0.5 * (y0 + y1), quantileOf(ys, 0.5));
+        }
+    return BrightnessModel::fit(samples, W, H);
 }
 
 void AutoColorCalibrator::assignRoles(std::vector<CandidateBlob> &blobs, const std::vector<Eigen::Vector2d> &top,
@@ -896,6 +947,8 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
                                     .arg(100.0 * f, 0, 'f', 1)
                                     .arg(j < k ? QStringLiteral(" (and %1 wins)").arg(names[j]) : QString());
         }
+    out.brightness = m_brightness;
+    std::tie(rep.brightnessLow, rep.brightnessHigh) = m_brightness.range();
     rep.thresholds = out;
     return rep;
 }

@@ -26,6 +26,10 @@ namespace ssl::vision {
 //     the 65 mm ring in the standard angular layout (front gap ~115°, rear
 //     ~65°); a thesis robot is a pair 50 mm apart, the larger the centre; a
 //     ball is a round, ball-sized, orange-hued blob away from every robot.
+// Before all that, the camera's brightness over the image (BrightnessModel,
+// fitted to the first frame's carpet) normalises every frame, and the
+// thresholds carry it: classes are per camera and, through the gain, per
+// region of the image.
 // Then calibrate(): k-means (cv::kmeans) on the blobs' chroma within each
 // role — centres into blue/yellow (blue has the larger Cb), SSL markers into
 // pink/green (pink has the larger Cr), thesis fronts are purple — and per
@@ -40,6 +44,7 @@ public:
     {
         PatternScheme scheme = PatternScheme::SslStandard;
         VisionConfig config; // heights, thesis front window
+        bool brightnessModel = true; // fit and apply a BrightnessModel (off: one box per class for the whole image)
     };
 
     AutoColorCalibrator(const CameraCalibration &calibration, const Options &options);
@@ -75,7 +80,12 @@ private:
     void assignRoles(std::vector<CandidateBlob> &blobs, const std::vector<Eigen::Vector2d> &top,
                      const std::vector<Eigen::Vector2d> &ball) const;
 
+    BrightnessModel fitBrightness(const cv::Mat &ycc) const;
+
     CameraCalibration m_calibration;
+    BrightnessModel m_brightness;            // from the first frame's carpet
+    BrightnessModel::Tiles m_gainTiles;
+    cv::Mat m_normalised;
     Options m_options;
     int m_frames = 0;
     std::vector<CandidateBlob> m_blobs;     // the ones with a role

@@ -36,104 +36,150 @@ inline void flushRow(const std::uint8_t *labels, int width, int y, std::vector<R
         runs.push_back({y, start, width - 1, prev, 0});
 }
 
-} // namespace
-
-void ColorSegmenter::encode(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out)
+// How a pixel's channels reach the table: unchanged, or divided by its
+// tile's brightness gain (BrightnessModel). tile(x) is called at x = 0 and
+// at every multiple of the tile width (kTileWidth == BrightnessModel::kTileWidth).
+struct Plain
 {
-    checkInput(image, format);
-    const std::uint8_t *table = lut.table(format);
-    const std::uint8_t *coarse = lut.coarse(format);
-    out.reset(image.cols, image.rows);
-    const int w = image.cols;
-    for (int y = 0; y < image.rows; ++y) {
-        out.rowBegin[std::size_t(y)] = static_cast<int>(out.runs.size());
-        const std::uint8_t *p = image.ptr<std::uint8_t>(y);
-        std::uint8_t prev = 0;
-        int start = 0;
-        if (format == ImageFormat::Bgr) {
-            for (int x = 0; x < w; ++x, p += 3) {
-                const std::uint32_t b = p[0], g = p[1], r = p[2];
-                std::uint8_t c = coarse[ColorLut::coarseIndex(b, g, r)];
-                if (c == ColorLut::kMixedCell)
-                    c = table[(b << 16) | (g << 8) | r];
-                if (c != prev) {
-                    if (prev)
-                        out.runs.push_back({y, start, x - 1, prev, 0});
-                    prev = c;
-                    start = x;
-                }
-            }
-        } else {
-            for (int x = 0; x < w; x += 2, p += 4) {
-                const std::uint32_t u = p[1], v = p[3];
-                const std::uint32_t uv = (u << 8) | v;
-                std::uint8_t c0 = coarse[ColorLut::coarseIndex(p[0], u, v)];
-                if (c0 == ColorLut::kMixedCell)
-                    c0 = table[(std::uint32_t(p[0]) << 16) | uv];
-                std::uint8_t c1 = coarse[ColorLut::coarseIndex(p[2], u, v)];
-                if (c1 == ColorLut::kMixedCell)
-                    c1 = table[(std::uint32_t(p[2]) << 16) | uv];
-                if (c0 != prev) {
-                    if (prev)
-                        out.runs.push_back({y, start, x - 1, prev, 0});
-                    prev = c0;
-                    start = x;
-                }
-                if (c1 != prev) {
-                    if (prev)
-                        out.runs.push_back({y, start, x, prev, 0});
-                    prev = c1;
-                    start = x + 1;
-                }
-            }
-        }
-        if (prev)
-            out.runs.push_back({y, start, w - 1, prev, 0});
-    }
-    out.rowBegin[std::size_t(image.rows)] = static_cast<int>(out.runs.size());
-}
+    void row(int) {}
+    void tile(int) {}
+    std::uint8_t s(std::uint8_t v) const { return v; } // B, G, R, Y
+    std::uint8_t c(std::uint8_t v) const { return v; } // U, V (about 128)
+};
 
-namespace {
+struct Scaled
+{
+    const BrightnessModel::Tiles &g;
+    const std::uint16_t *levels = nullptr;
+    const std::uint8_t *sc = nullptr, *ce = nullptr;
+    void row(int y) { levels = g.level.data() + std::size_t(y / BrightnessModel::kTileHeight) * std::size_t(g.cols); }
+    void tile(int x)
+    {
+        const std::uint16_t l = levels[x / BrightnessModel::kTileWidth];
+        sc = g.scale[l].data();
+        ce = g.centred[l].data();
+    }
+    std::uint8_t s(std::uint8_t v) const { return sc[v]; }
+    std::uint8_t c(std::uint8_t v) const { return ce[v]; }
+};
+
+static_assert(ColorSegmenter::kTileWidth == BrightnessModel::kTileWidth
+                  && ColorSegmenter::kTileHeight == BrightnessModel::kTileHeight,
+              "the gain is constant over a segmenter tile");
 
 // Class of one pixel: the coarse cell decides unless it is mixed.
-inline std::uint8_t bgrClass(const std::uint8_t *p, const std::uint8_t *coarse, const std::uint8_t *table)
+template <class M>
+inline std::uint8_t bgrClass(const std::uint8_t *p, const M &m, const std::uint8_t *coarse, const std::uint8_t *table)
 {
-    const std::uint32_t b = p[0], g = p[1], r = p[2];
+    const std::uint32_t b = m.s(p[0]), g = m.s(p[1]), r = m.s(p[2]);
     const std::uint8_t c = coarse[ColorLut::coarseIndex(b, g, r)];
     return c == ColorLut::kMixedCell ? table[(b << 16) | (g << 8) | r] : c;
 }
 
-inline std::uint8_t yuyvClass(std::uint32_t y, std::uint32_t u, std::uint32_t v, const std::uint8_t *coarse,
-                              const std::uint8_t *table)
+template <class M>
+inline std::uint8_t yuyvClass(std::uint8_t y8, std::uint8_t u8, std::uint8_t v8, const M &m,
+                              const std::uint8_t *coarse, const std::uint8_t *table)
 {
+    const std::uint32_t y = m.s(y8), u = m.c(u8), v = m.c(v8);
     const std::uint8_t c = coarse[ColorLut::coarseIndex(y, u, v)];
     return c == ColorLut::kMixedCell ? table[(y << 16) | (u << 8) | v] : c;
 }
 
-} // namespace
-
-int ColorSegmenter::encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out)
+void checkGain(const cv::Mat &image, const BrightnessModel::Tiles *gain)
 {
-    checkInput(image, format);
+    if (gain && !gain->empty()
+        && (gain->cols != (image.cols + BrightnessModel::kTileWidth - 1) / BrightnessModel::kTileWidth
+            || gain->rows != (image.rows + BrightnessModel::kTileHeight - 1) / BrightnessModel::kTileHeight))
+        throw std::invalid_argument("ColorSegmenter: brightness tiles are for another image size");
+}
+
+// Runs of the pixels [x0, x1) of row y.
+template <class M>
+inline void encodeSpan(const std::uint8_t *p, int y, int x0, int x1, ImageFormat format, M &m,
+                       const std::uint8_t *coarse, const std::uint8_t *table, std::vector<Run> &runs)
+{
+    std::uint8_t prev = 0;
+    int start = x0;
+    if (format == ImageFormat::Bgr) {
+        for (int x = x0; x < x1; ++x) {
+            if (x == x0 || !(x % BrightnessModel::kTileWidth))
+                m.tile(x);
+            const std::uint8_t c = bgrClass(p + 3 * x, m, coarse, table);
+            if (c != prev) {
+                if (prev)
+                    runs.push_back({y, start, x - 1, prev, 0});
+                prev = c;
+                start = x;
+            }
+        }
+    } else {
+        for (int x = x0; x < x1; x += 2) { // spans start on a pair
+            if (x == x0 || !(x % BrightnessModel::kTileWidth))
+                m.tile(x);
+            const std::uint8_t *q = p + 2 * x;
+            const std::uint8_t c0 = yuyvClass(q[0], q[1], q[3], m, coarse, table);
+            const std::uint8_t c1 = yuyvClass(q[2], q[1], q[3], m, coarse, table);
+            if (c0 != prev) {
+                if (prev)
+                    runs.push_back({y, start, x - 1, prev, 0});
+                prev = c0;
+                start = x;
+            }
+            if (c1 != prev) {
+                if (prev)
+                    runs.push_back({y, start, x, prev, 0});
+                prev = c1;
+                start = x + 1;
+            }
+        }
+    }
+    if (prev)
+        runs.push_back({y, start, x1 - 1, prev, 0});
+}
+
+template <class M>
+void encodeDense(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out, M m)
+{
+    const std::uint8_t *table = lut.table(format);
+    const std::uint8_t *coarse = lut.coarse(format);
+    out.reset(image.cols, image.rows);
+    for (int y = 0; y < image.rows; ++y) {
+        out.rowBegin[std::size_t(y)] = static_cast<int>(out.runs.size());
+        m.row(y);
+        encodeSpan(image.ptr<std::uint8_t>(y), y, 0, image.cols, format, m, coarse, table, out.runs);
+    }
+    out.rowBegin[std::size_t(image.rows)] = static_cast<int>(out.runs.size());
+}
+
+template <class M>
+int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out, M m)
+{
+    constexpr int kTw = ColorSegmenter::kTileWidth, kTh = ColorSegmenter::kTileHeight;
     const std::uint8_t *table = lut.table(format);
     const std::uint8_t *coarse = lut.coarse(format);
     const int w = image.cols, h = image.rows;
-    const int tw = (w + kTileWidth - 1) / kTileWidth, th = (h + kTileHeight - 1) / kTileHeight;
+    const int tw = (w + kTw - 1) / kTw, th = (h + kTh - 1) / kTh;
     // Pass 1: the 2-pixel lattice (in YUYV the first pixel of every second pair is on it).
     thread_local std::vector<std::uint8_t> hit, mark;
     hit.assign(std::size_t(tw) * std::size_t(th), 0);
     for (int y = 0; y < h; y += 2) {
         const std::uint8_t *p = image.ptr<std::uint8_t>(y);
-        std::uint8_t *row = hit.data() + std::size_t(y / kTileHeight) * std::size_t(tw);
+        std::uint8_t *row = hit.data() + std::size_t(y / kTh) * std::size_t(tw);
+        m.row(y);
         if (format == ImageFormat::Bgr) {
-            for (int x = 0; x < w; x += 2)
-                if (bgrClass(p + 3 * x, coarse, table))
-                    row[x / kTileWidth] = 1;
+            for (int x = 0; x < w; x += 2) {
+                if (!(x % kTw))
+                    m.tile(x);
+                if (bgrClass(p + 3 * x, m, coarse, table))
+                    row[x / kTw] = 1;
+            }
         } else {
             for (int x = 0; x < w; x += 2) {
+                if (!(x % kTw))
+                    m.tile(x);
                 const std::uint8_t *q = p + 2 * x;
-                if (yuyvClass(q[0], q[1], q[3], coarse, table))
-                    row[x / kTileWidth] = 1;
+                if (yuyvClass(q[0], q[1], q[3], m, coarse, table))
+                    row[x / kTw] = 1;
             }
         }
     }
@@ -148,57 +194,25 @@ int ColorSegmenter::encodeSparse(const cv::Mat &image, ImageFormat format, const
                 for (int i = std::max(0, tx - 1); i <= std::min(tw - 1, tx + 1); ++i)
                     mark[std::size_t(j) * std::size_t(tw) + std::size_t(i)] = 1;
         }
-    for (std::uint8_t m : mark)
-        tiles += m;
+    for (std::uint8_t v : mark)
+        tiles += v;
 
     // Pass 2: full resolution over each row's spans of marked tiles.
     out.reset(w, h);
     for (int y = 0; y < h; ++y) {
         out.rowBegin[std::size_t(y)] = static_cast<int>(out.runs.size());
-        const std::uint8_t *m = mark.data() + std::size_t(y / kTileHeight) * std::size_t(tw);
+        const std::uint8_t *mk = mark.data() + std::size_t(y / kTh) * std::size_t(tw);
         const std::uint8_t *p = image.ptr<std::uint8_t>(y);
+        m.row(y);
         for (int tx = 0; tx < tw;) {
-            if (!m[tx]) {
+            if (!mk[tx]) {
                 ++tx;
                 continue;
             }
             int tx1 = tx;
-            while (tx1 + 1 < tw && m[tx1 + 1])
+            while (tx1 + 1 < tw && mk[tx1 + 1])
                 ++tx1;
-            const int x0 = tx * kTileWidth, x1 = std::min(w, (tx1 + 1) * kTileWidth); // [x0, x1)
-            std::uint8_t prev = 0;
-            int start = x0;
-            if (format == ImageFormat::Bgr) {
-                for (int x = x0; x < x1; ++x) {
-                    const std::uint8_t c = bgrClass(p + 3 * x, coarse, table);
-                    if (c != prev) {
-                        if (prev)
-                            out.runs.push_back({y, start, x - 1, prev, 0});
-                        prev = c;
-                        start = x;
-                    }
-                }
-            } else {
-                for (int x = x0; x < x1; x += 2) { // tiles are 16 wide: spans start on a pair
-                    const std::uint8_t *q = p + 2 * x;
-                    const std::uint8_t c0 = yuyvClass(q[0], q[1], q[3], coarse, table);
-                    const std::uint8_t c1 = yuyvClass(q[2], q[1], q[3], coarse, table);
-                    if (c0 != prev) {
-                        if (prev)
-                            out.runs.push_back({y, start, x - 1, prev, 0});
-                        prev = c0;
-                        start = x;
-                    }
-                    if (c1 != prev) {
-                        if (prev)
-                            out.runs.push_back({y, start, x, prev, 0});
-                        prev = c1;
-                        start = x + 1;
-                    }
-                }
-            }
-            if (prev)
-                out.runs.push_back({y, start, x1 - 1, prev, 0});
+            encodeSpan(p, y, tx * kTw, std::min(w, (tx1 + 1) * kTw), format, m, coarse, table, out.runs);
             tx = tx1 + 1;
         }
     }
@@ -206,25 +220,66 @@ int ColorSegmenter::encodeSparse(const cv::Mat &image, ImageFormat format, const
     return tiles;
 }
 
-void ColorSegmenter::labels(const cv::Mat &image, ImageFormat format, const ColorLut &lut, cv::Mat &out)
+template <class M>
+void labelsWith(const cv::Mat &image, ImageFormat format, const ColorLut &lut, cv::Mat &out, M m)
 {
-    checkInput(image, format);
     const std::uint8_t *table = lut.table(format);
+    const std::uint8_t *coarse = lut.coarse(format);
     out.create(image.rows, image.cols, CV_8U);
     for (int y = 0; y < image.rows; ++y) {
         const std::uint8_t *p = image.ptr<std::uint8_t>(y);
         std::uint8_t *o = out.ptr<std::uint8_t>(y);
+        m.row(y);
         if (format == ImageFormat::Bgr) {
-            for (int x = 0; x < image.cols; ++x, p += 3)
-                o[x] = table[(std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2]];
+            for (int x = 0; x < image.cols; ++x) {
+                if (!(x % BrightnessModel::kTileWidth))
+                    m.tile(x);
+                o[x] = bgrClass(p + 3 * x, m, coarse, table);
+            }
         } else {
-            for (int x = 0; x < image.cols; x += 2, p += 4) {
-                const std::uint32_t uv = (std::uint32_t(p[1]) << 8) | p[3];
-                o[x] = table[(std::uint32_t(p[0]) << 16) | uv];
-                o[x + 1] = table[(std::uint32_t(p[2]) << 16) | uv];
+            for (int x = 0; x < image.cols; x += 2) {
+                if (!(x % BrightnessModel::kTileWidth))
+                    m.tile(x);
+                const std::uint8_t *q = p + 2 * x;
+                o[x] = yuyvClass(q[0], q[1], q[3], m, coarse, table);
+                o[x + 1] = yuyvClass(q[2], q[1], q[3], m, coarse, table);
             }
         }
     }
+}
+
+} // namespace
+
+void ColorSegmenter::encode(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
+                            const Gain *gain)
+{
+    checkInput(image, format);
+    checkGain(image, gain);
+    if (gain && !gain->empty())
+        encodeDense(image, format, lut, out, Scaled{*gain});
+    else
+        encodeDense(image, format, lut, out, Plain{});
+}
+
+int ColorSegmenter::encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
+                                 const Gain *gain)
+{
+    checkInput(image, format);
+    checkGain(image, gain);
+    if (gain && !gain->empty())
+        return encodeSparseWith(image, format, lut, out, Scaled{*gain});
+    return encodeSparseWith(image, format, lut, out, Plain{});
+}
+
+void ColorSegmenter::labels(const cv::Mat &image, ImageFormat format, const ColorLut &lut, cv::Mat &out,
+                            const Gain *gain)
+{
+    checkInput(image, format);
+    checkGain(image, gain);
+    if (gain && !gain->empty())
+        labelsWith(image, format, lut, out, Scaled{*gain});
+    else
+        labelsWith(image, format, lut, out, Plain{});
 }
 
 void ColorSegmenter::encodeLabels(const cv::Mat &labels, RunLengthImage &out)

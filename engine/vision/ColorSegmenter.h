@@ -1,5 +1,6 @@
 #pragma once
 
+#include "vision/BrightnessModel.h"
 #include "vision/ColorLut.h"
 #include "vision/ImageFormat.h"
 #include "vision/RunLengthImage.h"
@@ -11,12 +12,17 @@ namespace ssl::vision {
 // One pass over the frame for all classes at once: each pixel is looked up in
 // the compiled table and runs of equal class are written out (thesis 4.2.1's
 // binary images, all of them together, run-length encoded).
+// Every entry point takes an optional BrightnessModel::Tiles (issue 17):
+// with it, each pixel is divided by its tile's gain before the look-up
+// (BrightnessModel), so the same thresholds hold in the dark corners.
 class ColorSegmenter
 {
 public:
+    using Gain = BrightnessModel::Tiles;
     // BGR (CV_8UC3) or YUYV (CV_8UC2, even width) straight to runs. Throws
     // std::invalid_argument for another type or format.
-    static void encode(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out);
+    static void encode(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
+                       const Gain *gain = nullptr);
     // The same runs at a fraction of the cost on a frame that is mostly
     // carpet (issue 17): a first pass looks up every second pixel of every
     // second row and marks the kTileWidth × kTileHeight tiles with a hit;
@@ -27,14 +33,16 @@ public:
     // tiles its lattice pixels mark; otherwise the runs equal encode()'s.
     // Returns the number of tiles encoded at full resolution (of tileCount()).
     static constexpr int kTileWidth = 16, kTileHeight = 8;
-    static int encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out);
+    static int encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
+                            const Gain *gain = nullptr);
     static int tileCount(const cv::Mat &image)
     {
         return ((image.cols + kTileWidth - 1) / kTileWidth) * ((image.rows + kTileHeight - 1) / kTileHeight);
     }
     // The same classification as a label image (CV_8U, class index + 1, 0 = none):
     // for the mask view and the optional morphology.
-    static void labels(const cv::Mat &image, ImageFormat format, const ColorLut &lut, cv::Mat &out);
+    static void labels(const cv::Mat &image, ImageFormat format, const ColorLut &lut, cv::Mat &out,
+                       const Gain *gain = nullptr);
     // Runs of a label image.
     static void encodeLabels(const cv::Mat &labels, RunLengthImage &out);
     // Thesis 4.2.1's morphological clean-up: an opening (3 × 3) of every

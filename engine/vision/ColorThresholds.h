@@ -1,5 +1,6 @@
 #pragma once
 
+#include "vision/BrightnessModel.h"
 #include "vision/ColorClass.h"
 
 #include <QString>
@@ -17,13 +18,16 @@ struct ColorThresholds
     static constexpr int kMaxClasses = 32;
 
     std::vector<ColorClass> classes;
+    // The camera's brightness over its image (issue 17): pixels are divided
+    // by it before the classes are looked up. The identity for hand-made files.
+    BrightnessModel brightness;
 
     // Index of the class called `name`, or −1.
     int indexOf(const QString &name) const;
     const ColorClass *find(const QString &name) const;
     ColorClass *find(const QString &name);
 
-    bool operator==(const ColorThresholds &o) const { return classes == o.classes; }
+    bool operator==(const ColorThresholds &o) const { return classes == o.classes && brightness == o.brightness; }
     bool operator!=(const ColorThresholds &o) const { return !(*this == o); }
 };
 

@@ -8,11 +8,15 @@
 #include <QRegularExpression>
 #include <QSet>
 
+#include <cmath>
+
 namespace ssl::vision {
 
 namespace {
 
-const QStringList kTopKeys{QStringLiteral("format"), QStringLiteral("version"), QStringLiteral("classes")};
+const QStringList kTopKeys{QStringLiteral("format"), QStringLiteral("version"), QStringLiteral("classes"),
+                           QStringLiteral("brightness")};
+const QStringList kBrightnessKeys{QStringLiteral("width"), QStringLiteral("height"), QStringLiteral("coefficients")};
 const QStringList kClassKeys{QStringLiteral("name"),        QStringLiteral("y"),           QStringLiteral("cr"),
                              QStringLiteral("cb"),          QStringLiteral("min_area_px"), QStringLiteral("max_area_px"),
                              QStringLiteral("display")};
@@ -128,6 +132,31 @@ ThresholdsLoad ThresholdsFile::parse(const QByteArray &text, const QString &sour
                     static_cast<std::uint8_t>(display.mid(1 + 2 * k, 2).toInt(nullptr, 16));
         out.classes.push_back(c);
     }
+    const auto brightIt = root.find(QStringLiteral("brightness"));
+    if (json.ok() && brightIt != root.end()) {
+        const QString path = QStringLiteral("brightness");
+        if (!brightIt.value().isObject()) {
+            json.fail(path, QStringLiteral("must be an object"));
+        } else {
+            const QJsonObject o = brightIt.value().toObject();
+            json.allowOnly(o, path, kBrightnessKeys);
+            const int w = json.integer(o, path, QStringLiteral("width"), 1, 100'000);
+            const int h = json.integer(o, path, QStringLiteral("height"), 1, 100'000);
+            const QJsonValue c = o.value(QStringLiteral("coefficients"));
+            std::array<double, BrightnessModel::kTerms> coeff{};
+            if (json.ok() && (!c.isArray() || c.toArray().size() != BrightnessModel::kTerms))
+                json.fail(path + QStringLiteral(".coefficients"),
+                          QStringLiteral("must be an array of %1 numbers").arg(BrightnessModel::kTerms));
+            for (int k = 0; json.ok() && k < BrightnessModel::kTerms; ++k) {
+                const QJsonValue e = c.toArray().at(k);
+                if (!e.isDouble() || !std::isfinite(e.toDouble()))
+                    json.fail(path + QStringLiteral(".coefficients[%1]").arg(k), QStringLiteral("must be a number"));
+                coeff[std::size_t(k)] = e.toDouble();
+            }
+            if (json.ok())
+                out.brightness = BrightnessModel::fromCoefficients(coeff, w, h);
+        }
+    }
     if (!json.ok())
         return {std::nullopt, json.error()};
     return {out, QString()};
@@ -145,7 +174,15 @@ QByteArray ThresholdsFile::serialize(const ColorThresholds &thresholds)
             o.insert(QLatin1String(kChannelKeys[ch]), QJsonArray{c.low[ch], c.high[ch]});
         classes.append(o);
     }
-    const QJsonObject root{{"format", formatName()}, {"version", kVersion}, {"classes", classes}};
+    QJsonObject root{{"format", formatName()}, {"version", kVersion}, {"classes", classes}};
+    if (!thresholds.brightness.isIdentity()) {
+        QJsonArray c;
+        for (double v : thresholds.brightness.coefficients())
+            c.append(v);
+        root.insert(QStringLiteral("brightness"), QJsonObject{{"width", thresholds.brightness.width()},
+                                                             {"height", thresholds.brightness.height()},
+                                                             {"coefficients", c}});
+    }
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

@@ -20,6 +20,8 @@ struct ThresholdsLoad
 //   { "format": "ssl-station colour thresholds", "version": 1,
 //     "classes": [ { "name": "orange", "y": [lo, hi], "cr": [lo, hi], "cb": [lo, hi],
 //                    "min_area_px": 4, "max_area_px": 2000, "display": "#ff8000" }, … ] }
+// Optional (auto-calibrated files, issue 17): "brightness": { "width": W,
+// "height": H, "coefficients": [10 numbers] }, the camera's BrightnessModel.
 // Channel bounds are whole numbers 0–255 with lo ≤ hi; names are unique and
 // non-empty; at most ColorThresholds::kMaxClasses classes. Every key is
 // required and unknown keys are errors.

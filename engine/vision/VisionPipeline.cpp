@@ -72,6 +72,8 @@ void VisionPipeline::setThresholdsInBackground(const ColorThresholds &thresholds
 
 void VisionPipeline::resolveClasses()
 {
+    m_gainWidth = m_gainHeight = 0; // the brightness tiles follow the thresholds
+    m_gain = {};
     m_ball = m_thresholds.indexOf(classnames::ball());
     m_blue = m_thresholds.indexOf(classnames::blue());
     m_yellow = m_thresholds.indexOf(classnames::yellow());
@@ -111,20 +113,26 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         fmt = ImageFormat::Bgr;
     }
     result.timings.convert_ms = msSince(t0);
+    if (input->cols != m_gainWidth || input->rows != m_gainHeight) {
+        m_gain = m_thresholds.brightness.tiles(input->cols, input->rows);
+        m_gainWidth = input->cols;
+        m_gainHeight = input->rows;
+    }
+    const BrightnessModel::Tiles *gain = m_gain.empty() ? nullptr : &m_gain;
 
     const auto t1 = Clock::now();
     if (m_config.morphology || m_config.keepLabels) {
-        ColorSegmenter::labels(*input, fmt, m_lut, m_labels);
+        ColorSegmenter::labels(*input, fmt, m_lut, m_labels, gain);
         if (m_config.morphology)
             ColorSegmenter::open(m_labels, m_lut.classCount());
         ColorSegmenter::encodeLabels(m_labels, m_runs);
         if (m_config.keepLabels)
             result.labels = m_labels.clone();
     } else if (m_config.sparseSegmentation) {
-        result.work.tilesSegmented = ColorSegmenter::encodeSparse(*input, fmt, m_lut, m_runs);
+        result.work.tilesSegmented = ColorSegmenter::encodeSparse(*input, fmt, m_lut, m_runs, gain);
         result.work.tilesTotal = ColorSegmenter::tileCount(*input);
     } else {
-        ColorSegmenter::encode(*input, fmt, m_lut, m_runs);
+        ColorSegmenter::encode(*input, fmt, m_lut, m_runs, gain);
     }
     result.runs = static_cast<int>(m_runs.runs.size());
     result.timings.segment_ms = msSince(t1);
@@ -180,6 +188,22 @@ double VisionPipeline::approxFootprint_m2(const Eigen::Vector2d &pixel, bool top
     if (!(v00 > 0.0 && v10 > 0.0 && v01 > 0.0 && v11 > 0.0))
         return 0.0; // a node off the plane: the exact check decides
     return (v00 * (1 - fx) + v10 * fx) * (1 - fy) + (v01 * (1 - fx) + v11 * fx) * fy;
+}
+
+Eigen::Vector2d VisionPipeline::refinePatch(const Blob &b, int label)
+{
+    if (m_gain.empty())
+        return PatchCentroid::refine(*m_frame, m_lut.table(ImageFormat::Bgr), b, label);
+    // The patch and its surround as the segmenter saw them (brightness-normalised), in a crop.
+    constexpr int kCropMargin_px = 4; // PatchCentroid reads a rim of a few pixels around the region
+    const cv::Rect box = cv::Rect(b.left - kCropMargin_px, b.top - kCropMargin_px, b.right - b.left + 1 + 2 * kCropMargin_px,
+                                  b.bottom - b.top + 1 + 2 * kCropMargin_px)
+                         & cv::Rect(0, 0, m_frame->cols, m_frame->rows);
+    BrightnessModel::normaliseBgr((*m_frame)(box), m_crop, m_gain, box.tl());
+    Blob local = b;
+    local.left -= box.x, local.right -= box.x, local.top -= box.y, local.bottom -= box.y;
+    local.centroid -= Eigen::Vector2d(box.x, box.y);
+    return PatchCentroid::refine(m_crop, m_lut.table(ImageFormat::Bgr), local, label) + Eigen::Vector2d(box.x, box.y);
 }
 
 void VisionPipeline::identify(const std::vector<Blob> &blobs, DetectionFrame &out, WorkCounters &work)
@@ -242,8 +266,7 @@ void VisionPipeline::identify(const std::vector<Blob> &blobs, DetectionFrame &ou
         refine = refine && m_config.refineThesisPatches && m_frame && m_frameFormat == ImageFormat::Bgr;
         for (const auto &pb : plausible) {
             const Blob &b = *pb.second;
-            const Eigen::Vector2d pixel =
-                refine ? PatchCentroid::refine(*m_frame, m_lut.table(ImageFormat::Bgr), b, cls + 1) : b.centroid;
+            const Eigen::Vector2d pixel = refine ? refinePatch(b, cls + 1) : b.centroid;
             const double footprint = m_calibration.pixelFootprint_m2(pixel, height);
             const auto p = m_calibration.pixelToField(pixel, height);
             if (!p || !(footprint > 0.0)) {

@@ -64,6 +64,7 @@ public:
 private:
     void resolveClasses();
     void identify(const std::vector<Blob> &blobs, DetectionFrame &out, WorkCounters &work);
+    Eigen::Vector2d refinePatch(const Blob &b, int label); // PatchCentroid on the normalised frame
     // Footprint of a pixel (m²) on the robot-top plane (top) or the ball's,
     // bilinear between grid nodes kFootprintStep_px apart: the area check
     // runs on every blob before any is mapped to the field.
@@ -75,9 +76,12 @@ private:
     CameraCalibration m_calibration;
     VisionConfig m_config;
     ColorLut m_lut;
+    BrightnessModel::Tiles m_gain; // m_thresholds.brightness for the last image size (empty: identity)
+    int m_gainWidth = 0, m_gainHeight = 0;
     RunLengthImage m_runs;
     cv::Mat m_bgr;    // demosaic buffer
     cv::Mat m_labels; // morphology / mask view buffer
+    cv::Mat m_crop;   // a brightness-normalised patch for PatchCentroid
     const cv::Mat *m_frame = nullptr; // the BGR/YUYV image being processed (during process() only)
     ImageFormat m_frameFormat = ImageFormat::Bgr;
     std::vector<double> m_footprints; // [top grid, ball grid], empty until the first frame after a change

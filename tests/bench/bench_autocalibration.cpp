@@ -4,8 +4,12 @@
 // frames of one scene, then vision with the thresholds it made on other
 // frames, measured against the ground truth. Not timed (accuracy only); the
 // stage times are printed for reference.
-// Usage: bench_autocalibration [--smoke] [--thesis] [--plain-centroids] [--frames N] [--variants a,b,..] [--seeds a,b,..]
+// Usage: bench_autocalibration [--smoke] [--thesis] [--plain-centroids] [--no-brightness] [--misses] [--frames N] [--variants a,b,..] [--seeds a,b,..]
+// --no-brightness: one box per class for the whole image (no BrightnessModel).
+// --misses: one line per robot not identified (camera, pixel, id, the blobs around it by class and area).
 #include "sim/camera/AutoCalibrationTrial.h"
+
+#include "core/RobotPattern.h"
 
 #include <QString>
 #include <QStringList>
@@ -19,7 +23,7 @@ using namespace ssl;
 
 int main(int argc, char **argv)
 {
-    bool smoke = false, thesis = false, plainCentroids = false;
+    bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false;
     int frames = 300;
     std::vector<int> variants{0, 1, 2, 3, 4}, seeds{11, 12, 13, 14};
     auto list = [](const char *s) {
@@ -33,6 +37,10 @@ int main(int argc, char **argv)
             smoke = true;
         else if (std::strcmp(argv[i], "--thesis") == 0)
             thesis = true;
+        else if (std::strcmp(argv[i], "--no-brightness") == 0)
+            flat = true;
+        else if (std::strcmp(argv[i], "--misses") == 0)
+            misses = true;
         else if (std::strcmp(argv[i], "--plain-centroids") == 0)
             plainCentroids = true;
         else if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc)
@@ -63,6 +71,44 @@ int main(int argc, char **argv)
             o.evaluationSceneSeed = std::uint64_t(s) + 2;
             o.evaluationFrames = thesis ? 3 * frames : frames;
             o.refineThesisPatches = !plainCentroids;
+            o.brightnessModel = !flat;
+            if (misses)
+                o.onFrame = [](const sim::CameraFrame &f, const vision::VisionResult &r, const vision::ColorThresholds &t) {
+                    constexpr double kEdge_px = 30.0, kNear_px = 22.0;
+                    for (const sim::ObjectTruth &o : f.truth) {
+                        if (o.kind != sim::ObjectTruth::Kind::Robot || o.occluded || o.pixel.x() < kEdge_px
+                            || o.pixel.y() < kEdge_px || o.pixel.x() > f.image.cols - kEdge_px
+                            || o.pixel.y() > f.image.rows - kEdge_px)
+                            continue;
+                        bool ok = false;
+                        QString other;
+                        for (const auto &d : r.detections.robots) {
+                            const double dist = (d.position_m - o.position_m).norm();
+                            if (dist <= 0.08 && d.robot == o.robot)
+                                ok = true;
+                            else if (dist <= 0.08)
+                                other += QStringLiteral(" det %1%2").arg(d.robot.team == Team::Blue ? "B" : "Y").arg(d.robot.id);
+                        }
+                        if (ok)
+                            continue;
+                        QString blobs;
+                        for (const auto &b : r.blobs)
+                            if ((b.centroid - o.pixel).norm() < kNear_px)
+                                blobs += QStringLiteral(" %1:%2@%3,%4")
+                                             .arg(t.classes[std::size_t(b.classIndex)].name)
+                                             .arg(b.area_px)
+                                             .arg(b.centroid.x() - o.pixel.x(), 0, 'f', 0)
+                                             .arg(b.centroid.y() - o.pixel.y(), 0, 'f', 0);
+                        const auto cc = RobotPattern::sslCornerColors(o.robot.id);
+                        QString want;
+                        for (auto c : cc)
+                            want += c == RobotPatternColor::Pink ? QLatin1Char('p') : QLatin1Char('g');
+                        std::printf("MISS cam %d frame %llu px %.0f,%.0f %s%d want(FL,FR,RR,RL)=%s%s |%s\n", f.cameraId,
+                                    (unsigned long long)f.frameNumber, o.pixel.x(), o.pixel.y(),
+                                    o.robot.team == Team::Blue ? "B" : "Y", o.robot.id, qPrintable(want),
+                                    qPrintable(other), qPrintable(blobs));
+                    }
+                };
             const auto out = sim::AutoCalibrationTrial::run(o);
             int warnings = 0;
             for (const auto &c : out.cameras)

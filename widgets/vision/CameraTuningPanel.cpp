@@ -374,8 +374,11 @@ void CameraTuningPanel::refreshMask()
         // Just the selected class, so a box shows whether or not a class before it claims the colours.
         ColorThresholds one;
         one.classes = {m_thresholds.classes[std::size_t(k)]};
-        cv::Mat ycrcb;
-        cv::cvtColor(m_snapshot.image, ycrcb, cv::COLOR_BGR2YCrCb);
+        // As the segmenter sees the pixels: divided by the camera's brightness gain.
+        cv::Mat normalised, ycrcb;
+        BrightnessModel::normaliseBgr(m_snapshot.image, normalised,
+                                      m_thresholds.brightness.tiles(m_snapshot.image.cols, m_snapshot.image.rows));
+        cv::cvtColor(normalised, ycrcb, cv::COLOR_BGR2YCrCb);
         const ColorClass &c = one.classes.front();
         cv::inRange(ycrcb, cv::Scalar(c.low[0], c.low[1], c.low[2]), cv::Scalar(c.high[0], c.high[1], c.high[2]), m_mask);
     }
@@ -494,7 +497,8 @@ void CameraTuningPanel::refreshPreview()
     }
     const ColorThresholds &t = *m_autoReport->thresholds;
     const ColorLut lut(t);
-    ColorSegmenter::labels(m_previewImage, ImageFormat::Bgr, lut, m_previewLabels);
+    const BrightnessModel::Tiles gain = t.brightness.tiles(m_previewImage.cols, m_previewImage.rows);
+    ColorSegmenter::labels(m_previewImage, ImageFormat::Bgr, lut, m_previewLabels, &gain);
     // Every class in its display colour over a darkened frame (what the mask view shows).
     cv::Mat view = m_previewImage * 0.35;
     for (int y = 0; y < m_previewLabels.rows; ++y) {
@@ -546,8 +550,10 @@ void CameraTuningPanel::sample(const QRect &box, bool exclude)
                        bounds;
     if (r.empty())
         return;
-    cv::Mat ycrcb;
-    cv::cvtColor(m_snapshot.image(r), ycrcb, cv::COLOR_BGR2YCrCb);
+    cv::Mat normalised, ycrcb;
+    BrightnessModel::normaliseBgr(m_snapshot.image(r), normalised,
+                                  m_thresholds.brightness.tiles(m_snapshot.image.cols, m_snapshot.image.rows), r.tl());
+    cv::cvtColor(normalised, ycrcb, cv::COLOR_BGR2YCrCb);
     ColorThresholds next = m_thresholds;
     ColorClass &c = next.classes[std::size_t(k)];
     for (int y = 0; y < ycrcb.rows; ++y)

@@ -47,6 +47,7 @@ AutoCalibrationTrial::Outcome AutoCalibrationTrial::run(const Options &o)
         vision::AutoColorCalibrator::Options co;
         co.scheme = o.scheme;
         co.config = config;
+        co.brightnessModel = o.brightnessModel;
         calibrators.emplace_back(SimCameraBridge::calibrationOf(c.cameraId(), c.model()), co);
     }
     SyntheticScene calibScene(o.field, robots, o.ball, o.calibrationSceneSeed);
@@ -89,6 +90,8 @@ AutoCalibrationTrial::Outcome AutoCalibrationTrial::run(const Options &o)
             const CameraFrame frame = cams[i].render(w, first + std::uint64_t(f));
             const vision::VisionResult r = SimCameraBridge::process(pipelines[i], frame);
             eval.add(r.detections, frame.truth);
+            if (o.onFrame)
+                o.onFrame(frame, r, *out.cameras[i].report.thresholds);
             segment.push_back(r.timings.segment_ms);
             total.push_back(r.timings.total_ms);
             blobs += r.work.blobs;

@@ -4,11 +4,14 @@
 #include "core/RobotPattern.h"
 #include "core/Team.h"
 #include "sim/camera/AccuracyEvaluator.h"
+#include "sim/camera/CameraFrame.h"
 #include "sim/camera/CameraRealism.h"
 #include "vision/AutoCalibrationReport.h"
+#include "vision/VisionResult.h"
 #include "vision/VisionConfig.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace ssl::sim {
@@ -35,6 +38,9 @@ public:
         int evaluationFrames = 100;
         std::uint64_t evaluationSceneSeed = 2;
         bool refineThesisPatches = true; // VisionConfig::refineThesisPatches of the evaluation
+        bool brightnessModel = true;     // AutoColorCalibrator::Options::brightnessModel
+        // Called for every evaluation frame (diagnostics: where and why ids are missed).
+        std::function<void(const CameraFrame &, const vision::VisionResult &, const vision::ColorThresholds &)> onFrame;
     };
     struct CameraOutcome
     {
