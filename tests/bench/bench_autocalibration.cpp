@@ -75,16 +75,16 @@ int main(int argc, char **argv)
             if (misses)
                 o.onFrame = [](const sim::CameraFrame &f, const vision::VisionResult &r, const vision::ColorThresholds &t) {
                     constexpr double kEdge_px = 30.0, kNear_px = 22.0;
-                    for (const sim::ObjectTruth &o : f.truth) {
-                        if (o.kind != sim::ObjectTruth::Kind::Robot || o.occluded || o.pixel.x() < kEdge_px
-                            || o.pixel.y() < kEdge_px || o.pixel.x() > f.image.cols - kEdge_px
-                            || o.pixel.y() > f.image.rows - kEdge_px)
+                    for (const sim::ObjectTruth &tr : f.truth) {
+                        if (tr.kind != sim::ObjectTruth::Kind::Robot || tr.occluded || tr.pixel.x() < kEdge_px
+                            || tr.pixel.y() < kEdge_px || tr.pixel.x() > f.image.cols - kEdge_px
+                            || tr.pixel.y() > f.image.rows - kEdge_px)
                             continue;
                         bool ok = false;
                         QString other;
                         for (const auto &d : r.detections.robots) {
-                            const double dist = (d.position_m - o.position_m).norm();
-                            if (dist <= 0.08 && d.robot == o.robot)
+                            const double dist = (d.position_m - tr.position_m).norm();
+                            if (dist <= 0.08 && d.robot == tr.robot)
                                 ok = true;
                             else if (dist <= 0.08)
                                 other += QStringLiteral(" det %1%2").arg(d.robot.team == Team::Blue ? "B" : "Y").arg(d.robot.id);
@@ -93,19 +93,19 @@ int main(int argc, char **argv)
                             continue;
                         QString blobs;
                         for (const auto &b : r.blobs)
-                            if ((b.centroid - o.pixel).norm() < kNear_px)
+                            if ((b.centroid - tr.pixel).norm() < kNear_px)
                                 blobs += QStringLiteral(" %1:%2@%3,%4")
                                              .arg(t.classes[std::size_t(b.classIndex)].name)
                                              .arg(b.area_px)
-                                             .arg(b.centroid.x() - o.pixel.x(), 0, 'f', 0)
-                                             .arg(b.centroid.y() - o.pixel.y(), 0, 'f', 0);
-                        const auto cc = RobotPattern::sslCornerColors(o.robot.id);
+                                             .arg(b.centroid.x() - tr.pixel.x(), 0, 'f', 0)
+                                             .arg(b.centroid.y() - tr.pixel.y(), 0, 'f', 0);
+                        const auto cc = RobotPattern::sslCornerColors(tr.robot.id);
                         QString want;
                         for (auto c : cc)
                             want += c == RobotPatternColor::Pink ? QLatin1Char('p') : QLatin1Char('g');
                         std::printf("MISS cam %d frame %llu px %.0f,%.0f %s%d want(FL,FR,RR,RL)=%s%s |%s\n", f.cameraId,
-                                    (unsigned long long)f.frameNumber, o.pixel.x(), o.pixel.y(),
-                                    o.robot.team == Team::Blue ? "B" : "Y", o.robot.id, qPrintable(want),
+                                    (unsigned long long)f.frameNumber, tr.pixel.x(), tr.pixel.y(),
+                                    tr.robot.team == Team::Blue ? "B" : "Y", tr.robot.id, qPrintable(want),
                                     qPrintable(other), qPrintable(blobs));
                     }
                 };

@@ -43,7 +43,15 @@ public:
 
     std::size_t process(const cv::Mat &bgr)
     {
-        cv::cvtColor(bgr, m_ycrcb, cv::COLOR_BGR2YCrCb);
+        // Auto-calibrated thresholds are for the brightness-normalised image: the baseline normalises too.
+        if (!m_t.brightness.isIdentity()) {
+            if (m_gain.empty())
+                m_gain = m_t.brightness.tiles(bgr.cols, bgr.rows);
+            BrightnessModel::normaliseBgr(bgr, m_normalised, m_gain);
+            cv::cvtColor(m_normalised, m_ycrcb, cv::COLOR_BGR2YCrCb);
+        } else {
+            cv::cvtColor(bgr, m_ycrcb, cv::COLOR_BGR2YCrCb);
+        }
         const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
         std::vector<std::vector<FieldBlob>> perClass(m_t.classes.size());
         m_blobs.clear();
@@ -103,7 +111,8 @@ private:
 
     ColorThresholds m_t;
     CameraCalibration m_calib;
-    cv::Mat m_ycrcb, m_mask;
+    cv::Mat m_ycrcb, m_mask, m_normalised;
+    BrightnessModel::Tiles m_gain;
     std::vector<Blob> m_blobs;
 };
 

@@ -80,15 +80,18 @@ private Q_SLOTS:
         const auto t = m.tiles(kW, kH);
         QCOMPARE(t.cols, (kW + 15) / 16);
         QCOMPARE(t.rows, (kH + 7) / 8);
+        // The gain is quantised in steps of kLevelStep (1.5 %): within one step, so ±1 here.
+        auto near = [](int got, int want) { return std::abs(got - want) <= 1; };
         const std::uint8_t *s = t.scaleAt(100, 100);
-        QCOMPARE(int(s[50]), 100);
+        QVERIFY(near(s[50], 100));
         QCOMPARE(int(s[200]), 255);
         const std::uint8_t *u = t.centredAt(100, 100);
-        QCOMPARE(int(u[138]), 148); // 128 + 2 × 10
-        QCOMPARE(int(u[118]), 108);
+        QVERIFY(near(u[138], 148)); // 128 + 2 × 10
+        QVERIFY(near(u[118], 108));
         cv::Mat img(8, 16, CV_8UC3, cv::Scalar(10, 60, 40)), out;
         BrightnessModel::normaliseBgr(img, out, t);
-        QCOMPARE(out.at<cv::Vec3b>(3, 5), cv::Vec3b(20, 120, 80));
+        const cv::Vec3b o = out.at<cv::Vec3b>(3, 5);
+        QVERIFY(near(o[0], 20) && near(o[1], 120) && near(o[2], 80));
     }
 
     void segmenterFindsTheDarkCornerColour()
