@@ -732,6 +732,16 @@ void AutoColorCalibrator::assignRoles(std::vector<CandidateBlob> &blobs, const s
         if (!near)
             b.role = Role::Ball;
     }
+    // One ball on the field: of several candidates (orange-ish flecks of a
+    // textured carpet pass the tests above), only the most orange one.
+    Blob *best = nullptr;
+    auto orange = [](const Blob &b) { return (b.cr - 128.0) + (128.0 - b.cb); };
+    for (Blob &b : blobs)
+        if (b.role == Role::Ball && (!best || orange(b) > orange(*best)))
+            best = &b;
+    for (Blob &b : blobs)
+        if (b.role == Role::Ball && &b != best)
+            b.role = Role::None;
 }
 
 AutoCalibrationReport AutoColorCalibrator::calibrate() const

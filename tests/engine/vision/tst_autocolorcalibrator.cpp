@@ -57,16 +57,15 @@ class TstAutoColorCalibrator : public QObject
 private Q_SLOTS:
     void sslPatternsOnHeldOutCameras_data()
     {
-        // minIds: the 99.9 % where it is reached; where not yet, a
-        // floor just under what was measured (97.2 %, 99.84 %, 98.8 %: README
-        // "Automatic colour calibration"), so a regression still fails here
-        // while the gap to the target is reported, not hidden.
+        // minIds: the 99.9 %, reached on every held-out setting since
+        // the BrightnessModel (README "Automatic colour calibration": 100 %
+        // on all three; before it 97.2 %, 99.84 %, 98.8 %).
         QTest::addColumn<int>("variant");
         QTest::addColumn<int>("seed");
         QTest::addColumn<double>("minIds");
-        QTest::newRow("carpet 3, camera seed 101") << 3 << 101 << 0.965;
-        QTest::newRow("carpet 4, camera seed 202") << 4 << 202 << 0.995;
-        QTest::newRow("carpet 0, camera seed 303") << 0 << 303 << 0.98;
+        QTest::newRow("carpet 3, camera seed 101") << 3 << 101 << 0.999;
+        QTest::newRow("carpet 4, camera seed 202") << 4 << 202 << 0.999;
+        QTest::newRow("carpet 0, camera seed 303") << 0 << 303 << 0.999;
     }
     void sslPatternsOnHeldOutCameras()
     {
@@ -81,6 +80,11 @@ private Q_SLOTS:
         const auto out = sim::AutoCalibrationTrial::run(o);
         report(QTest::currentDataTag(), out);
         QVERIFY(out.calibrated);
+        // The hard camera's corners get under half the centre's light
+        // (CameraRealism::kHardVignetting): the fitted gain must span that.
+        for (const auto &c : out.cameras)
+            QVERIFY2(c.report.brightnessLow < 0.75 && c.report.brightnessHigh > 1.0,
+                     qPrintable(QStringLiteral("gain %1–%2").arg(c.report.brightnessLow).arg(c.report.brightnessHigh)));
         const auto &s = out.accuracy;
         QVERIFY(s.robotFrames > 500);
         if (s.idAccuracy < 0.999)
@@ -92,11 +96,11 @@ private Q_SLOTS:
 
     void thesisPatternOnHeldOutCameras_data()
     {
-        // minIds: the 99 %, or just under the 98.3 % measured where not yet reached.
+        // minIds: the 99 % (100 % measured on both; before the BrightnessModel 98.3 % and 99.35 %).
         QTest::addColumn<int>("variant");
         QTest::addColumn<int>("seed");
         QTest::addColumn<double>("minIds");
-        QTest::newRow("carpet 3, camera seed 101") << 3 << 101 << 0.975;
+        QTest::newRow("carpet 3, camera seed 101") << 3 << 101 << 0.99;
         QTest::newRow("carpet 4, camera seed 202") << 4 << 202 << 0.99;
     }
     void thesisPatternOnHeldOutCameras()
