@@ -78,6 +78,8 @@ QList<QCommandLineOption> SimServe::options()
         {"blue-loss", "Realism: probability a blue RobotControl is lost [0–1] (default 0).", "P"},
         {"yellow-loss", "Realism: probability a yellow RobotControl is lost [0–1] (default 0).", "P"},
         {"ball-deceleration", "Realism: rolling ball deceleration [m/s²] (default 0.5).", "MPS2"},
+        {"ball-sliding-deceleration", "Realism: deceleration of a kicked ball while it slides, μs g [m/s²]\n"
+                                      "(default 3; 0: it rolls from the kick on).", "MPS2"},
         {"ball-floor-bounce", "Realism: ball restitution on the floor [0–1] (default 0.5).", "E"},
         {"ball-wall-bounce", "Realism: ball restitution on the walls [0–1] (default 0.6).", "E"},
         {"kick-noise", "Realism: σ of the kicked ball's speed [m/s] (default 0).", "MPS"},
@@ -112,6 +114,7 @@ bool SimServe::applyRealism(const QCommandLineParser &p, sim::Scenario &s, QStri
         number(p, "blue-loss", 0, 1, 1, [&](double v) { s.blueLink.loss = v; }, error) &&
         number(p, "yellow-loss", 0, 1, 1, [&](double v) { s.yellowLink.loss = v; }, error) &&
         number(p, "ball-deceleration", 0, 20, 1, [&](double v) { s.ballPhysics.rollingDeceleration_mps2 = v; }, error) &&
+        number(p, "ball-sliding-deceleration", 0, 50, 1, [&](double v) { s.ballPhysics.slidingDeceleration_mps2 = v; }, error) &&
         number(p, "ball-floor-bounce", 0, 1, 1, [&](double v) { s.ballPhysics.floorRestitution = v; }, error) &&
         number(p, "ball-wall-bounce", 0, 1, 1, [&](double v) { s.ballPhysics.wallRestitution = v; }, error) &&
         number(p, "kick-noise", 0, 10, 1, [&](double v) { s.body.kickSpeedNoise_mps = v; }, error) &&

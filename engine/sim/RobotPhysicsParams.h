@@ -42,6 +42,10 @@ struct RobotPhysicsParams
     // Realism knobs (scenario "robot"; `sim --serve`). σ of Gaussian noise on
     // every kick's ball speed [m/s]; 0: exact.
     double kickSpeedNoise_mps = 0.0;
+    // The kicker's largest ball speed, straight and chipped [m/s] (the
+    // protocol's RobotSpecs); a stronger pulse gives this. Infinite: none.
+    double maxKickSpeed_mps = std::numeric_limits<double>::infinity();
+    double maxChipSpeed_mps = std::numeric_limits<double>::infinity();
     // Dribbler strength: the largest acceleration the spinning dribbler
     // gives the ball towards the velocity of its hold point [m/s²]; a robot
     // that accelerates harder leaves the ball behind. Infinite: glued.

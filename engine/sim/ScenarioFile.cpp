@@ -176,9 +176,12 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
     }
     if (in.ok() && root.contains("ball_physics")) {
         const QJsonObject b = in.object(root, {}, "ball_physics");
-        in.allowOnly(b, "ball_physics", {"rolling_deceleration_mps2", "floor_restitution", "wall_restitution"});
+        in.allowOnly(b, "ball_physics", {"rolling_deceleration_mps2", "sliding_deceleration_mps2", "floor_restitution",
+                                         "wall_restitution"});
         if (b.contains("rolling_deceleration_mps2"))
             s.ballPhysics.rollingDeceleration_mps2 = in.number(b, "ball_physics", "rolling_deceleration_mps2", 0.0, 20.0);
+        if (b.contains("sliding_deceleration_mps2"))
+            s.ballPhysics.slidingDeceleration_mps2 = in.number(b, "ball_physics", "sliding_deceleration_mps2", 0.0, 50.0);
         if (b.contains("floor_restitution"))
             s.ballPhysics.floorRestitution = in.number(b, "ball_physics", "floor_restitution", 0.0, 1.0);
         if (b.contains("wall_restitution"))

@@ -30,8 +30,8 @@ struct ScenarioLoad
 //     "vision": { …, "cameras": 1|2|4, "camera_overlap_mm": 300, "jitter_ms": 0,
 //                 "edge_miss_probability": 0, "edge_width_mm": 300,
 //                 "false_balls_per_s": 0, "camera_noise_mm": [2, 4] },
-//     "ball_physics": { "rolling_deceleration_mps2": 0.5, "floor_restitution": 0.5,
-//                       "wall_restitution": 0.6 },
+//     "ball_physics": { "rolling_deceleration_mps2": 0.5, "sliding_deceleration_mps2": 3 (0: none),
+//                       "floor_restitution": 0.5, "wall_restitution": 0.6 },
 //     "command_link": { "blue": { "delay_ms": 0, "jitter_ms": 0, "loss": 0 }, "yellow": { … } } }
 class ScenarioFile
 {

@@ -1,7 +1,11 @@
 #include "sim/SimProtocolServer.h"
 
 #include "core/Angle.h"
+#include "net/SslVisionConversion.h"
 #include "net/SslVisionPublisher.h"
+
+#include "ssl_simulation_config.pb.h"
+#include "ssl_simulation_custom_erforce_realism.pb.h"
 
 #include "ssl_simulation_control.pb.h"
 #include "ssl_simulation_robot_control.pb.h"
@@ -28,6 +32,21 @@ constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kStraightKickMaxAngle_deg = 1.0; // below: a straight kick
 constexpr double kChipAngle_deg = 45.0;           // our robots chip at 45° only
 constexpr double kChipAngleTolerance_deg = 5.0;
+// Fields the simulated world can be (config.geometry): smaller than the
+// thesis's table or larger than twice division A is a mistake, not a field.
+constexpr double kMinFieldSide_m = 1.0;
+constexpr double kMaxFieldLength_m = 30.0;
+constexpr double kMaxFieldWidth_m = 20.0;
+constexpr double kMaxBoundary_m = 2.0;
+// Robot specs we can simulate (config.robot_specs).
+constexpr double kMinRobotRadius_m = 0.05, kMaxRobotRadius_m = 0.2;
+constexpr double kMinRobotHeight_m = 0.05, kMaxRobotHeight_m = 0.5;
+constexpr double kMinRobotMass_kg = 0.1, kMaxRobotMass_kg = 100.0;
+constexpr double kMaxRobotSpeed_mps = 20.0, kMaxRobotAcceleration_mps2 = 50.0;
+constexpr double kMaxKickSpeed_mps = 20.0;
+constexpr double kNsPerS = 1e9;
+// ER-Force's realism message (no package: its Any type is the bare name).
+const std::string kErForceRealism = "RealismConfigErForce";
 
 double unixSeconds()
 {
@@ -60,7 +79,11 @@ SimProtocolServer::SimProtocolServer(const Scenario &scenario, const Options &op
     : QObject(parent)
     , m_scenario(scenario)
     , m_options(options)
-    , m_session(std::make_unique<SimulationSession>(scenario))
+    , m_session(std::make_unique<SimulationSession>(scenario, [] {
+        SimulationSession::Options o;
+        o.commandLinks = false; // the server's own links, per RobotControl
+        return o;
+    }()))
     , m_detector(scenario.field, scenario.vision, scenario.visionRealism, scenario.seed)
     , m_visionTarget(options.vision)
     , m_rng(scenario.seed ^ 0x73696d70ull)
@@ -374,15 +397,7 @@ void SimProtocolServer::handleSimulatorCommands()
                     else
                         addError(errors, QStringLiteral("INVALID_VISION_PORT"), QStringLiteral("vision_port must be 1–65535"));
                 }
-                if (cfg.has_geometry())
-                    addError(errors, QStringLiteral("UNSUPPORTED_GEOMETRY"),
-                             QStringLiteral("the field comes from the scenario (--scenario)"));
-                if (cfg.robot_specs_size() > 0)
-                    addError(errors, QStringLiteral("UNSUPPORTED_ROBOT_SPECS"),
-                             QStringLiteral("robot specs come from the scenario's \"robot\" section"));
-                if (cfg.has_realism_config())
-                    addError(errors, QStringLiteral("UNSUPPORTED_REALISM"),
-                             QStringLiteral("realism comes from the scenario or sim --serve flags"));
+                handleConfig(cfg, errors);
             }
         }
         sslsim::SimulatorResponse response;
@@ -392,6 +407,191 @@ void SimProtocolServer::handleSimulatorCommands()
         if (m_control.writeDatagram(out.data(), static_cast<qint64>(out.size()), d.senderAddress(),
                                     static_cast<quint16>(d.senderPort())) == static_cast<qint64>(out.size()))
             ++m_stats.responsesSent;
+    }
+}
+
+SimRealism SimProtocolServer::realism() const
+{
+    return SimRealism::of(m_scenario);
+}
+
+bool SimProtocolServer::setRealism(const SimRealism &realism, QString *error)
+{
+    QString why;
+    if (!SimRealism::validate(realism, &why)) {
+        if (error)
+            *error = why;
+        return false;
+    }
+    realism.applyTo(m_scenario);
+    m_detector.setNoise(m_scenario.vision, m_scenario.visionRealism);
+    m_session->setRealism(realism); // ball and robots
+    return true;
+}
+
+void SimProtocolServer::handleConfig(const sslsim::SimulatorConfig &cfg, std::vector<sslsim::SimulatorError> &errors)
+{
+    if (cfg.has_geometry())
+        applyGeometry(cfg.geometry(), errors);
+    for (const sslsim::RobotSpecs &specs : cfg.robot_specs())
+        applyRobotSpecs(specs, errors);
+    if (cfg.has_realism_config())
+        applyRealismConfig(cfg.realism_config(), errors);
+}
+
+void SimProtocolServer::applyGeometry(const SSL_GeometryData &geometry, std::vector<sslsim::SimulatorError> &errors)
+{
+    FieldGeometry g;
+    QString why;
+    if (!net::SslVisionConversion::fromProto(geometry, m_scenario.field, g, &why)) {
+        addError(errors, QStringLiteral("INVALID_GEOMETRY"), QStringLiteral("config.geometry: %1 (field unchanged)").arg(why));
+        return;
+    }
+    const auto bad = [&](const QString &what) {
+        addError(errors, QStringLiteral("INVALID_GEOMETRY"), QStringLiteral("config.geometry: %1 (field unchanged)").arg(what));
+    };
+    if (!(g.length_m >= kMinFieldSide_m && g.length_m <= kMaxFieldLength_m) ||
+        !(g.width_m >= kMinFieldSide_m && g.width_m <= kMaxFieldWidth_m))
+        return bad(QStringLiteral("field %1 × %2 m outside %3–%4 × %3–%5 m")
+                       .arg(g.length_m).arg(g.width_m).arg(kMinFieldSide_m).arg(kMaxFieldLength_m).arg(kMaxFieldWidth_m));
+    if (!(g.boundaryWidth_m <= kMaxBoundary_m))
+        return bad(QStringLiteral("boundary width %1 m over %2 m").arg(g.boundaryWidth_m).arg(kMaxBoundary_m));
+    if (!(g.goalWidth_m < g.width_m) || !(g.goalDepth_m <= g.boundaryWidth_m + 1e-9))
+        return bad(QStringLiteral("goal %1 m wide, %2 m deep does not fit a %3 m wide field with a %4 m boundary")
+                       .arg(g.goalWidth_m).arg(g.goalDepth_m).arg(g.width_m).arg(g.boundaryWidth_m));
+    if (!(g.defenseAreaWidth_m < g.width_m) || !(g.defenseAreaDepth_m < g.halfLength()))
+        return bad(QStringLiteral("defense area %1 × %2 m does not fit the field").arg(g.defenseAreaDepth_m).arg(g.defenseAreaWidth_m));
+    g.name = m_scenario.field.name;
+    m_scenario.field = g;
+    world().setField(g);
+    m_detector = CameraSplitDetector(g, m_scenario.vision, m_scenario.visionRealism, m_scenario.seed ^ m_stats.simulatorCommands);
+    m_nextGeometry_s = time(); // every listener hears of it with the next frame
+}
+
+void SimProtocolServer::applyRobotSpecs(const sslsim::RobotSpecs &specs, std::vector<sslsim::SimulatorError> &errors)
+{
+    const sslsim::RobotId &rid = specs.id();
+    if (!rid.has_team() || rid.team() == sslsim::UNKNOWN || !rid.has_id() || rid.id() > 15) {
+        addError(errors, QStringLiteral("INVALID_ROBOT_ID"), QStringLiteral("RobotSpecs needs a team and an id 0–15"));
+        return;
+    }
+    const RobotId id{rid.team() == sslsim::YELLOW ? Team::Yellow : Team::Blue, static_cast<int>(rid.id())};
+    const QString who = QStringLiteral("%1 robot %2").arg(teamName(id.team)).arg(id.id);
+    RobotPhysicsParams body = world().bodyOf(id);
+    QString invalid;
+    const auto take = [&](bool has, float value, double lo, double hi, const char *field, double &into) {
+        if (!has || !invalid.isEmpty())
+            return;
+        if (std::isfinite(value) && value >= lo && value <= hi)
+            into = value;
+        else
+            invalid = QStringLiteral("%1 %2 outside [%3, %4]").arg(QLatin1String(field)).arg(value).arg(lo).arg(hi);
+    };
+    // radius and height have defaults in the protocol (0.09, 0.15): taken as sent.
+    take(true, specs.radius(), kMinRobotRadius_m, kMaxRobotRadius_m, "radius", body.radius_m);
+    take(true, specs.height(), kMinRobotHeight_m, kMaxRobotHeight_m, "height", body.height_m);
+    take(specs.has_mass(), specs.mass(), kMinRobotMass_kg, kMaxRobotMass_kg, "mass", body.mass_kg);
+    take(specs.has_max_linear_kick_speed(), specs.max_linear_kick_speed(), 0.0, kMaxKickSpeed_mps, "max_linear_kick_speed",
+         body.maxKickSpeed_mps);
+    take(specs.has_max_chip_kick_speed(), specs.max_chip_kick_speed(), 0.0, kMaxKickSpeed_mps, "max_chip_kick_speed",
+         body.maxChipSpeed_mps);
+    take(specs.has_center_to_dribbler(), specs.center_to_dribbler(), 0.0, kMaxRobotRadius_m, "center_to_dribbler",
+         body.frontDistance_m);
+    if (invalid.isEmpty() && !(body.frontDistance_m < body.radius_m))
+        invalid = QStringLiteral("center_to_dribbler %1 m is not inside the radius %2 m").arg(body.frontDistance_m).arg(body.radius_m);
+    QStringList unsupported;
+    if (specs.has_limits()) {
+        const sslsim::RobotLimits &l = specs.limits();
+        take(l.has_vel_absolute_max(), l.vel_absolute_max(), 0.1, kMaxRobotSpeed_mps, "limits.vel_absolute_max", body.topSpeed_mps);
+        if (l.has_acc_speedup_absolute_max() && invalid.isEmpty()) {
+            // The tyres' friction limit is the acceleration: along x the four
+            // give (μ g / 4) Σ|cos ψ| (RobotPhysicsParams), so μ for the asked one.
+            const fw::RobotGeometry g;
+            double sumCos = 0.0;
+            for (float a : g.wheelAngleDeg)
+                sumCos += std::abs(std::cos(static_cast<double>(a) * kDegToRad));
+            double accel = 0.0;
+            take(true, l.acc_speedup_absolute_max(), 0.1, kMaxRobotAcceleration_mps2, "limits.acc_speedup_absolute_max", accel);
+            if (invalid.isEmpty())
+                body.frictionCoefficient = 4.0 * accel / (9.81 * sumCos);
+        }
+        if (l.has_acc_brake_absolute_max())
+            unsupported << QStringLiteral("limits.acc_brake_absolute_max (braking has the same tyre friction as speeding up)");
+        if (l.has_acc_speedup_angular_max() || l.has_acc_brake_angular_max())
+            unsupported << QStringLiteral("limits.acc_*_angular_max (the angular acceleration follows from the tyres and the inertia)");
+        if (l.has_vel_angular_max())
+            unsupported << QStringLiteral("limits.vel_angular_max (the angular top speed follows from the wheels' top speed)");
+    }
+    if (specs.has_wheel_angles())
+        unsupported << QStringLiteral("wheel_angles (the firmware's wheel geometry, thesis Table 5.1, drives every robot)");
+    if (specs.custom_size() > 0)
+        unsupported << QStringLiteral("custom (no simulator-specific robot specs here)");
+    if (!invalid.isEmpty()) {
+        addError(errors, QStringLiteral("INVALID_ROBOT_SPEC"), QStringLiteral("%1: %2 (specs unchanged)").arg(who, invalid));
+        return;
+    }
+    for (const QString &u : unsupported)
+        addError(errors, QStringLiteral("UNSUPPORTED_ROBOT_SPEC"), QStringLiteral("%1: %2 ignored").arg(who, u));
+    world().setRobotBody(id, body);
+}
+
+void SimProtocolServer::applyRealismConfig(const sslsim::RealismConfig &config, std::vector<sslsim::SimulatorError> &errors)
+{
+    for (const google::protobuf::Any &any : config.custom()) {
+        const std::string &url = any.type_url();
+        const std::string type = url.substr(url.rfind('/') + 1);
+        if (type != kErForceRealism && type != "sslsim." + kErForceRealism) {
+            addError(errors, QStringLiteral("UNSUPPORTED_REALISM"),
+                     QStringLiteral("realism_config: unknown type \"%1\" (only %2)")
+                         .arg(QString::fromStdString(url), QString::fromStdString(kErForceRealism)));
+            continue;
+        }
+        RealismConfigErForce e;
+        if (!e.ParseFromString(any.value())) {
+            addError(errors, QStringLiteral("MALFORMED_REALISM"), QStringLiteral("realism_config: RealismConfigErForce does not parse"));
+            continue;
+        }
+        SimRealism r = realism();
+        QStringList unsupported;
+        auto same = [](float a, float b) { return std::abs(a - b) < 1e-6f; };
+        if (e.has_stddev_ball_p() && e.has_stddev_robot_p() && !same(e.stddev_ball_p(), e.stddev_robot_p()))
+            unsupported << QStringLiteral("stddev_ball_p ≠ stddev_robot_p (one position σ for every object here; neither applied)");
+        else if (e.has_stddev_robot_p() || e.has_stddev_ball_p())
+            r.vision.position_m = e.has_stddev_robot_p() ? e.stddev_robot_p() : e.stddev_ball_p();
+        if (e.has_stddev_robot_phi())
+            r.vision.orientation_rad = e.stddev_robot_phi();
+        if (e.has_missing_ball_detections() && e.has_missing_robot_detections() &&
+            !same(e.missing_ball_detections(), e.missing_robot_detections()))
+            unsupported << QStringLiteral("missing_ball_detections ≠ missing_robot_detections (one miss rate here; neither applied)");
+        else if (e.has_missing_ball_detections() || e.has_missing_robot_detections())
+            r.vision.missProbability = e.has_missing_robot_detections() ? e.missing_robot_detections() : e.missing_ball_detections();
+        if (e.has_camera_overlap())
+            r.visionRealism.overlap_m = e.camera_overlap();
+        if (e.has_robot_command_loss())
+            r.blueLink.loss = r.yellowLink.loss = e.robot_command_loss();
+        if (e.has_vision_delay())
+            r.vision.latency_s = static_cast<double>(e.vision_delay()) / kNsPerS;
+        if (e.has_vision_processing_time() && std::abs(static_cast<double>(e.vision_processing_time()) / kNsPerS - r.vision.latency_s) > 1e-6)
+            unsupported << QStringLiteral("vision_processing_time ≠ vision_delay (t_sent is the send time here)");
+        if (e.has_simulate_dribbling() && !e.simulate_dribbling())
+            r.dribblerMaxAcceleration_mps2 = std::numeric_limits<double>::infinity(); // glued
+        if (e.has_stddev_ball_area() && e.stddev_ball_area() != 0.0f)
+            unsupported << QStringLiteral("stddev_ball_area (no ball area in our detections)");
+        if (e.has_enable_invisible_ball() && e.enable_invisible_ball())
+            unsupported << QStringLiteral("enable_invisible_ball (occlusion by robots is not simulated)");
+        if (e.has_dribbler_ball_detections() && e.dribbler_ball_detections() != 0.0f)
+            unsupported << QStringLiteral("dribbler_ball_detections (false balls appear anywhere in view: --false-balls)");
+        if (e.has_camera_position_error() && e.camera_position_error() != 0.0f)
+            unsupported << QStringLiteral("camera_position_error (cameras are not calibrated here)");
+        if (e.has_robot_response_loss() && e.robot_response_loss() != 0.0f)
+            unsupported << QStringLiteral("robot_response_loss (every RobotControlResponse is sent)");
+        if (e.has_object_position_offset() && e.object_position_offset() != 0.0f)
+            unsupported << QStringLiteral("object_position_offset (no systematic offset modelled)");
+        QString why;
+        if (!setRealism(r, &why))
+            addError(errors, QStringLiteral("INVALID_REALISM"), QStringLiteral("RealismConfigErForce: %1 (realism unchanged)").arg(why));
+        for (const QString &u : unsupported)
+            addError(errors, QStringLiteral("UNSUPPORTED_REALISM"), QStringLiteral("RealismConfigErForce.%1").arg(u));
     }
 }
 

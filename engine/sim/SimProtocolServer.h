@@ -4,6 +4,7 @@
 #include "net/UdpEndpoint.h"
 #include "sim/CameraSplitDetector.h"
 #include "sim/Scenario.h"
+#include "sim/SimRealism.h"
 #include "sim/SimulationSession.h"
 
 #include <QElapsedTimer>
@@ -18,8 +19,12 @@
 #include <random>
 
 namespace sslsim {
+class RealismConfig;
+class RobotSpecs;
+class SimulatorConfig;
 class SimulatorError;
 }
+class SSL_GeometryData;
 namespace ssl::net {
 class SslVisionPublisher;
 }
@@ -40,9 +45,14 @@ namespace ssl::sim {
 //    dribbler ball contact of each commanded robot, and errors.
 //  - SimulatorCommand in on the control port: teleport ball and robots
 //    (unset fields unchanged; present = false removes, true adds),
-//    simulation speed (0 pauses), config.vision_port. Answered with a
-//    SimulatorResponse. What is not supported (by_force, geometry, robot
-//    specs, realism Any) is answered with a SimulatorError.
+//    simulation speed (0 pauses), configuration: vision_port, geometry (the
+//    simulated field and the geometry sent out), robot_specs (radius,
+//    height, mass, dribbler distance, kick speed limits, top speed and
+//    acceleration onto the robot's body) and realism as ER-Force's
+//    RealismConfigErForce Any (onto our knobs). Answered with a
+//    SimulatorResponse. What we cannot model (by_force, wheel angles, other
+//    Any types, ER-Force fields without a knob here) is answered with a
+//    SimulatorError naming the field.
 // A datagram that does not parse, or carries fields we do not know, is
 // answered with a SimulatorError and counted; nothing crashes the server.
 // Every socket binds to Options::bind (127.0.0.1 by default). The world
@@ -108,6 +118,11 @@ public:
     const Scenario &scenario() const { return m_scenario; }
     const CameraSplitDetector &detector() const { return m_detector; }
     const Stats &stats() const { return m_stats; }
+    // The realism knobs in use (vision, command links, ball, robots).
+    SimRealism realism() const;
+    // False (message) for values SimRealism::validate refuses; the last good stay.
+    bool setRealism(const SimRealism &realism, QString *error = nullptr);
+    const FieldGeometry &field() const { return m_scenario.field; }
     const std::map<QString, std::uint64_t> &errorsByCode() const { return m_errorCodes; }
 
 Q_SIGNALS:
@@ -124,6 +139,10 @@ private:
     void handleRobotControl(Team team, QUdpSocket &socket);
     void handleSimulatorCommands();
     void addError(std::vector<sslsim::SimulatorError> &errors, const QString &code, const QString &text);
+    void handleConfig(const sslsim::SimulatorConfig &config, std::vector<sslsim::SimulatorError> &errors);
+    void applyGeometry(const SSL_GeometryData &geometry, std::vector<sslsim::SimulatorError> &errors);
+    void applyRobotSpecs(const sslsim::RobotSpecs &specs, std::vector<sslsim::SimulatorError> &errors);
+    void applyRealismConfig(const sslsim::RealismConfig &config, std::vector<sslsim::SimulatorError> &errors);
     void publishDue();
     bool bindSocket(QUdpSocket &socket, quint16 port, const char *what, QString *error);
     void setVisionPort(quint16 port);

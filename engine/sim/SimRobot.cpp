@@ -35,11 +35,22 @@ SimRobot::SimRobot(RobotId id, const RobotPhysicsParams &body, const fw::WheelPl
     m_wheelDistance = g.wheelDistanceM;
     // Hall Hz → motor rev/s (÷ pole pairs, eq. 3.3) → wheel rev/s (÷ gear) → m/s.
     m_surfacePerHallHz = 2.0 * M_PI * g.wheelRadiusM / (g.polePairs * g.gearRatio);
-    m_inertia = body.inertiaLambda * body.mass_kg * m_wheelDistance * m_wheelDistance; // eq. 5.18
+    deriveBody();
+}
+
+void SimRobot::deriveBody()
+{
+    m_inertia = m_body.inertiaLambda * m_body.mass_kg * m_wheelDistance * m_wheelDistance; // eq. 5.18
     double sumCos = 0.0;
     for (double c : m_cos)
         sumCos += std::abs(c);
-    m_drag_Nspm = body.frictionCoefficient * body.mass_kg * kGravity_mps2 / 4.0 * sumCos / body.topSpeed_mps;
+    m_drag_Nspm = m_body.frictionCoefficient * m_body.mass_kg * kGravity_mps2 / 4.0 * sumCos / m_body.topSpeed_mps;
+}
+
+void SimRobot::setBody(const RobotPhysicsParams &body)
+{
+    m_body = body;
+    deriveBody();
 }
 
 void SimRobot::place(const Eigen::Vector2d &position, double orientation, const Eigen::Vector2d &velocity,
@@ -134,11 +145,12 @@ bool SimRobot::interactWithBall(SimBall &ball, double dt, std::mt19937_64 &rng)
             double speed = power.lastPulseUs() * m_body.kickSpeedPerPulseUs_mps;
             if (m_body.kickSpeedNoise_mps > 0.0)
                 speed = std::max(0.0, speed + std::normal_distribution<double>(0.0, m_body.kickSpeedNoise_mps)(rng));
+            speed = std::min(speed, power.lastChip() ? m_body.maxChipSpeed_mps : m_body.maxKickSpeed_mps);
             Eigen::Vector3d v(heading.x() * speed, heading.y() * speed, 0.0);
             if (power.lastChip()) // 45° chip
                 v = Eigen::Vector3d(heading.x() * speed * M_SQRT1_2, heading.y() * speed * M_SQRT1_2, speed * M_SQRT1_2);
             v.head<2>() += m_velocity;
-            ball.setVelocity(v);
+            ball.kick(v); // leaves without spin: it slides first
             return true;
         }
     }

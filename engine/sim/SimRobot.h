@@ -58,6 +58,9 @@ public:
     void setPosition(const Eigen::Vector2d &p) { m_position = p; }
     void setVelocity(const Eigen::Vector2d &v) { m_velocity = v; }
     const RobotPhysicsParams &body() const { return m_body; }
+    // New body and ball-handling parameters from the next step (the simulator
+    // dock, the protocol's robot specs); the firmware and the pose are kept.
+    void setBody(const RobotPhysicsParams &body);
     fw::HostRobot &firmware() { return m_firmware; }
     const fw::HostRobot &firmware() const { return m_firmware; }
     // Largest |a| of the body seen so far (traction test).
@@ -67,6 +70,8 @@ public:
     double groundSpeedAtWheel(int wheel) const;
 
 private:
+    void deriveBody(); // inertia and drag from m_body
+
     RobotId m_id;
     RobotPhysicsParams m_body;
     fw::HostRobot m_firmware;

@@ -11,6 +11,7 @@ namespace ssl::sim {
 SimulationSession::SimulationSession(const Scenario &scenario, const Options &options)
     : m_scenario(scenario)
     , m_options(options)
+    , m_linkRng(scenario.seed ^ 0x6c696e6bull)
 {
     if (!(options.frameRate_hz >= 1.0 && options.frameRate_hz <= 1000.0))
         throw std::invalid_argument("simulation frame rate must be 1–1000 Hz");
@@ -29,6 +30,9 @@ void SimulationSession::build()
     m_detections.clear();
     m_frames.clear();
     m_telemetry.clear();
+    m_links[0].clear();
+    m_links[1].clear();
+    m_linkRng.seed(m_scenario.seed ^ 0x6c696e6bull);
     if (m_options.output != Output::Detections) {
         if (!m_rig) { // the cameras' ray maps and backgrounds are built once
             CameraRig::Options rigOptions = m_options.rig;
@@ -53,6 +57,7 @@ void SimulationSession::advance(double simSeconds)
     const double dt = m_world->config().physicsStep_s;
     const auto steps = static_cast<long long>(std::floor(simSeconds / dt + 1e-9));
     for (long long i = 0; i < steps; ++i) {
+        deliverCommands();
         produceFrames();
         m_world->step();
         const std::vector<std::uint8_t> bytes = m_world->stationReceive();
@@ -142,10 +147,65 @@ void SimulationSession::stepSimulator()
 
 void SimulationSession::sendCommands(const std::vector<RobotCommand> &commands)
 {
-    for (const RobotCommand &c : commands) {
-        const std::vector<std::uint8_t> frame = m_codec.encode(c);
-        m_world->stationTransmit(frame.data(), frame.size());
+    if (!m_options.commandLinks) {
+        for (const RobotCommand &c : commands) {
+            const std::vector<std::uint8_t> frame = m_codec.encode(c);
+            m_world->stationTransmit(frame.data(), frame.size());
+        }
+        return;
     }
+    // Per team: the batch is lost, or queued for delay ± jitter (never
+    // overtaking the one ahead: a link does not reorder).
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int t = 0; t < 2; ++t) {
+        const Team team = t == 0 ? Team::Blue : Team::Yellow;
+        const Scenario::CommandLink &link = t == 0 ? m_scenario.blueLink : m_scenario.yellowLink;
+        LinkBatch batch{time(), {}};
+        for (const RobotCommand &c : commands)
+            if (c.robot.team == team)
+                batch.commands.push_back(c);
+        if (batch.commands.empty())
+            continue;
+        if (link.loss > 0.0 && unit(m_linkRng) < link.loss)
+            continue;
+        const double jitter = link.jitter_s > 0.0 ? link.jitter_s * (2.0 * unit(m_linkRng) - 1.0) : 0.0;
+        batch.deliverAt_s = time() + std::max(0.0, link.delay_s + jitter);
+        if (!m_links[t].empty())
+            batch.deliverAt_s = std::max(batch.deliverAt_s, m_links[t].back().deliverAt_s);
+        m_links[t].push_back(std::move(batch));
+    }
+    deliverCommands();
+}
+
+void SimulationSession::deliverCommands()
+{
+    const double now = time() + 1e-9;
+    for (auto &queue : m_links) {
+        while (!queue.empty() && queue.front().deliverAt_s <= now) {
+            for (const RobotCommand &c : queue.front().commands) {
+                const std::vector<std::uint8_t> frame = m_codec.encode(c);
+                m_world->stationTransmit(frame.data(), frame.size());
+            }
+            queue.pop_front();
+        }
+    }
+}
+
+void SimulationSession::setRealism(const SimRealism &realism)
+{
+    QString why;
+    if (!SimRealism::validate(realism, &why))
+        throw std::invalid_argument(why.toStdString());
+    realism.applyTo(m_scenario);
+    m_detector->setNoise(m_scenario.vision);
+    if (m_scenario.visionRealism.isPlain())
+        m_cameraSplit.reset();
+    else if (m_cameraSplit)
+        m_cameraSplit->setNoise(m_scenario.vision, m_scenario.visionRealism);
+    else
+        m_cameraSplit.emplace(m_scenario.field, m_scenario.vision, m_scenario.visionRealism, m_scenario.seed);
+    m_world->setBallParams(m_scenario.ballPhysics);
+    m_world->setBody(m_scenario.body);
 }
 
 bool SimulationSession::sendServiceMessage(RobotId robot, const std::vector<std::uint8_t> &message)

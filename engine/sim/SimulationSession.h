@@ -8,12 +8,15 @@
 #include "sim/CameraSplitDetector.h"
 #include "sim/DetectionSimulator.h"
 #include "sim/Scenario.h"
+#include "sim/SimRealism.h"
 #include "sim/WorldSimulator.h"
 #include "sim/camera/CameraFrame.h"
 #include "sim/camera/CameraRig.h"
 #include "sim/camera/SyntheticCamera.h"
 
+#include <deque>
 #include <memory>
+#include <random>
 #include <optional>
 #include <vector>
 
@@ -37,6 +40,10 @@ public:
         double frameRate_hz = 60.0;            // detections and camera frames
         CameraRig::Options rig;                // camera mode: the thesis's two cameras by default
         SyntheticCamera::Options camera;       // field is taken from the scenario
+        // The scenario's command links per team (delay ± jitter, loss of each
+        // sendCommands batch) before the radio. Off for the protocol server,
+        // which applies them per RobotControl itself.
+        bool commandLinks = true;
     };
 
     explicit SimulationSession(const Scenario &scenario, const Options &options);
@@ -60,7 +67,12 @@ public:
     // Scene.
     void placeRobot(RobotId id, const Eigen::Vector2d &position, double orientation);
     void placeBall(const Eigen::Vector2d &position, const Eigen::Vector2d &velocity = Eigen::Vector2d::Zero());
-    void reset(); // back to the scenario's start (same seed, fresh firmware)
+    void reset(); // back to the scenario's start (same seed, fresh firmware), with the realism in use
+    // The realism knobs (simulator dock), from the next step; they stay over
+    // reset(). Throws std::invalid_argument (SimRealism::validate's message)
+    // and keeps the last good ones.
+    void setRealism(const SimRealism &realism);
+    SimRealism realism() const { return SimRealism::of(m_scenario); }
     WorldSimulator &world() { return *m_world; }
     WorldTruth truth() const { return m_world->truth(); }
     const Scenario &scenario() const { return m_scenario; }
@@ -105,6 +117,15 @@ public:
 private:
     void build();
     void produceFrames();
+    void deliverCommands(); // what the command links let through by now
+
+    struct LinkBatch
+    {
+        double deliverAt_s;
+        std::vector<RobotCommand> commands;
+    };
+    std::deque<LinkBatch> m_links[2]; // blue, yellow
+    std::mt19937_64 m_linkRng;
 
     Scenario m_scenario;
     Options m_options;

@@ -87,6 +87,33 @@ WorldSimulator::WorldSimulator(const WorldSimulatorConfig &config)
 
 WorldSimulator::~WorldSimulator() = default;
 
+void WorldSimulator::setBallParams(const SimBall::Params &params)
+{
+    m_config.ball = params;
+    m_ball.setParams(params);
+}
+
+void WorldSimulator::setBody(const RobotPhysicsParams &body)
+{
+    m_config.body = body;
+    for (auto &r : m_robots)
+        if (!m_bodies.count(r->id()))
+            r->setBody(body);
+}
+
+void WorldSimulator::setRobotBody(RobotId id, const RobotPhysicsParams &body)
+{
+    m_bodies[id] = body;
+    if (SimRobot *r = robot(id))
+        r->setBody(body);
+}
+
+const RobotPhysicsParams &WorldSimulator::bodyOf(RobotId id) const
+{
+    const auto it = m_bodies.find(id);
+    return it != m_bodies.end() ? it->second : m_config.body;
+}
+
 SimRobot &WorldSimulator::addRobot(RobotId id, const Eigen::Vector2d &position, double orientation)
 {
     if (id.id < 0 || id.id > 15)
@@ -99,7 +126,7 @@ SimRobot &WorldSimulator::addRobot(RobotId id, const Eigen::Vector2d &position, 
     }
     if (inTeam >= kMaxRobotsPerTeam)
         throw std::invalid_argument("a team has at most 11 robots");
-    auto robot = std::make_unique<SimRobot>(id, m_config.body, m_config.wheels);
+    auto robot = std::make_unique<SimRobot>(id, bodyOf(id), m_config.wheels);
     robot->place(position, orientation);
     m_robots.push_back(std::move(robot));
     m_robotParsers.emplace_back();

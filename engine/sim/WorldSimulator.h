@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <memory>
 #include <random>
 #include <vector>
@@ -63,6 +64,15 @@ public:
 
     const WorldSimulatorConfig &config() const { return m_config; }
     void setRadioParams(const RadioLinkParams &params) { m_radio.setParams(params); }
+    // Live changes from the next step (simulator dock, simulation protocol).
+    void setBallParams(const SimBall::Params &params);
+    // Every robot's body, and the one robots added later get (per-robot bodies stay).
+    void setBody(const RobotPhysicsParams &body);
+    // One robot's body (the protocol's RobotSpecs), now and when it is added again.
+    void setRobotBody(RobotId id, const RobotPhysicsParams &body);
+    const RobotPhysicsParams &bodyOf(RobotId id) const;
+    // The field's walls move with it (robots and ball outside are pushed in by the walls).
+    void setField(const FieldGeometry &field) { m_config.field = field; }
 
     // Throws std::invalid_argument for a duplicate id, an id outside 0–15, or
     // more than kMaxRobotsPerTeam robots in a team.
@@ -110,6 +120,7 @@ private:
     void exchangeRadio();
 
     WorldSimulatorConfig m_config;
+    std::map<RobotId, RobotPhysicsParams> m_bodies; // per robot, from setRobotBody
     std::vector<std::unique_ptr<SimRobot>> m_robots;
     SimBall m_ball;
     bool m_hasBall = false;
