@@ -225,6 +225,7 @@ void EngineController::startSimulation(const sim::Scenario &scenario, Source sou
     options.rig.width_px = 780;
     options.rig.height_px = 580;
     m_session = std::make_shared<sim::SimulationSession>(scenario, options);
+    m_realism = sim::SimRealism::of(scenario);
     if (source == Source::SimCameras) {
         const vision::ThresholdsLoad th = vision::ThresholdsFile::load(vision::ThresholdsFile::defaultPath());
         if (!th.thresholds)
@@ -252,6 +253,7 @@ void EngineController::startSimulation(const sim::Scenario &scenario, Source sou
     m_sinkSpec = QStringLiteral("simulator");
     install(thread, engine);
     setLogPlayer(nullptr);
+    Q_EMIT simRealismChanged(m_realism);
     if (m_refereeOn) {
         QString why;
         const bool on = true;
@@ -468,6 +470,32 @@ void EngineController::placeRobot(RobotId robot, double x_m, double y_m, double 
 void EngineController::placeBall(double x_m, double y_m)
 {
     post([=](loop::Engine &e) { e.simulator(loop::SimPlaceBall{{x_m, y_m}, Eigen::Vector2d::Zero()}); });
+}
+
+bool EngineController::setSimRealism(const sim::SimRealism &realism, QString *error)
+{
+    QString why;
+    if (!m_session || !m_engine)
+        why = tr("the built-in simulator is not running (source %1): its knobs do nothing").arg(m_sourceSpec);
+    else
+        sim::SimRealism::validate(realism, &why);
+    if (!why.isEmpty()) {
+        if (error)
+            *error = why;
+        Q_EMIT message(why);
+        return false;
+    }
+    auto session = m_session;
+    post([session, realism](loop::Engine &e) {
+        try {
+            session->setRealism(realism);
+        } catch (const std::invalid_argument &ex) { // validated above; kept for safety
+            Q_EMIT e.message(QString::fromUtf8(ex.what()));
+        }
+    });
+    m_realism = realism;
+    Q_EMIT simRealismChanged(m_realism);
+    return true;
 }
 
 void EngineController::resetSim()

@@ -9,6 +9,7 @@
 #include "loop/WheelTestRequest.h"
 #include "loop/WorldSnapshot.h"
 #include "sim/Scenario.h"
+#include "sim/SimRealism.h"
 #include "sim/SimulationSession.h"
 #include "vision/CameraCalibration.h"
 #include "vision/ColorThresholds.h"
@@ -120,6 +121,15 @@ public:
     void placeRobot(RobotId robot, double x_m, double y_m, double orientation_rad);
     void placeBall(double x_m, double y_m);
     void resetSim();
+    // The built-in simulator's realism knobs (the simulator dock): checked
+    // here with the engine's own SimRealism::validate, then applied on the
+    // engine thread from the simulator's next step. False with the message
+    // (also message()) when refused or when the built-in simulator is not
+    // running; the knobs in use stay.
+    bool setSimRealism(const sim::SimRealism &realism, QString *error = nullptr);
+    // The knobs in use (the scenario's at start, then the last accepted).
+    const sim::SimRealism &simRealism() const { return m_realism; }
+    bool builtInSimulator() const { return m_session != nullptr; }
 
     // The station's own referee on the built-in simulator (the referee dock):
     // a game controller operator's commands, goals and stages; its automatic
@@ -143,6 +153,8 @@ Q_SIGNALS:
     void liveCameraIds(const std::vector<int> &ids);
     void message(const QString &text);
     void logPlayerChanged();
+    // The realism knobs in use changed (a new simulation, an accepted change).
+    void simRealismChanged(const ssl::sim::SimRealism &realism);
 
 private:
     template <class F>
@@ -159,6 +171,7 @@ private:
     std::shared_ptr<loop::SimulatedVisionSource> m_vision;
     Source m_source = Source::SimDetections;
     sim::Scenario m_scenario;
+    sim::SimRealism m_realism;
     loop::WorldSnapshotPtr m_latest;
     QString m_sourceSpec = QStringLiteral("sim");
     QString m_sinkSpec = QStringLiteral("simulator");

@@ -10,6 +10,7 @@
 #include "AlertThresholdsDialog.h"
 #include "ShortcutsDialog.h"
 #include "widgets/referee/RefereePanel.h"
+#include "widgets/sim/SimulatorPanel.h"
 #include "widgets/status/AlertStrip.h"
 #include "widgets/controller/ControllerDesignPanel.h"
 #include "widgets/controller/WheelTestPanel.h"
@@ -175,7 +176,8 @@ MainWindow::MainWindow(QWidget *parent, const GuiOptions *options)
     buildFormationDock();
     buildLogDock();
     buildRefereeDock();
-    m_layouts = new WindowLayouts(this, {status, m_cameraDock, design, m_formationDock, m_logDock});
+    buildSimulatorDock();
+    m_layouts = new WindowLayouts(this, {status, m_cameraDock, design, m_formationDock, m_logDock, m_simulatorDock});
     buildToolbar();
     buildAlerts();
     buildMenus();
@@ -834,6 +836,42 @@ void MainWindow::buildRefereeDock()
             [this](double x, double y) { m_refereePanel->setDesignatedPosition({x, y}); });
 }
 
+void MainWindow::buildSimulatorDock()
+{
+    // The built-in simulator's realism knobs, live: the panel asks, the
+    // engine controller checks and applies on the engine thread, and the
+    // knobs in use come back to the panel.
+    m_simulatorPanel = new widgets::SimulatorPanel;
+    m_simulatorDock = new QDockWidget(tr("Simulator"), this);
+    m_simulatorDock->setObjectName(QStringLiteral("simulatorDock"));
+    m_simulatorDock->setWidget(scrolling(m_simulatorPanel));
+    addDockWidget(Qt::RightDockWidgetArea, m_simulatorDock);
+    m_simulatorDock->hide();
+    connect(m_simulatorPanel, &widgets::SimulatorPanel::realismRequested, this, [this](const sim::SimRealism &r) {
+        QString why;
+        if (!m_engine->setSimRealism(r, &why))
+            m_simulatorPanel->refuse(why);
+    });
+    connect(m_engine, &EngineController::simRealismChanged, m_simulatorPanel, &widgets::SimulatorPanel::accept);
+    m_simulatorPanel->accept(m_engine->simRealism());
+    connect(m_simulatorDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible)
+            showSimulatorTarget();
+    });
+}
+
+void MainWindow::showSimulatorTarget()
+{
+    using Target = widgets::SimulatorPanel::Target;
+    const QString sink = m_engine->sinkSpec();
+    if (m_engine->running() && m_engine->builtInSimulator())
+        m_simulatorPanel->setTarget(Target::BuiltIn);
+    else if (sink.startsWith(QLatin1String("grsim")) || sink.startsWith(QLatin1String("sim-protocol")))
+        m_simulatorPanel->setTarget(Target::External, sink);
+    else
+        m_simulatorPanel->setTarget(Target::None, m_engine->sourceSpec());
+}
+
 void MainWindow::showMatchState()
 {
     const bool sim = m_engine->running() && (m_engine->sourceSpec() == QLatin1String("sim") ||
@@ -1320,6 +1358,8 @@ void MainWindow::onSnapshot(const loop::WorldSnapshotPtr &s)
     m_fieldView->setSnapshot(s);
     if (m_refereeDock->isVisible())
         m_refereePanel->setState(s->referee);
+    if (m_simulatorDock->isVisible())
+        showSimulatorTarget();
     m_robotStatus->setSnapshot(s);
     m_alerts->update(*s);
     std::vector<RobotId> reporting;

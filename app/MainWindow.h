@@ -30,6 +30,7 @@ class FormationPickerPanel;
 class LogPlayerPanel;
 class RefereePanel;
 class RobotStatusPanel;
+class SimulatorPanel;
 class WheelTestPanel;
 }
 
@@ -86,6 +87,8 @@ public:
     QDockWidget *logPlayerDock() const { return m_logDock; }
     widgets::RefereePanel *refereePanel() const { return m_refereePanel; }
     QDockWidget *refereeDock() const { return m_refereeDock; }
+    widgets::SimulatorPanel *simulatorPanel() const { return m_simulatorPanel; }
+    QDockWidget *simulatorDock() const { return m_simulatorDock; }
     // A live match on the simulator (Match menu, `gui --match`): the station
     // plays its team with the Station playbook, an engine with `opponent` the other.
     void startMatch(loop::Playbook opponent, bool divisionA = false);
@@ -149,6 +152,8 @@ private:
     void buildFormationDock();
     void buildLogDock();
     void buildRefereeDock();
+    void buildSimulatorDock();
+    void showSimulatorTarget(); // built-in, external or no simulator, for the simulator dock
     void showMatchState();
     void refreshCameraView();
     void restart(const sim::Scenario &scenario);
@@ -180,6 +185,8 @@ private:
     widgets::LogPlayerPanel *m_logPlayer = nullptr;
     widgets::RefereePanel *m_refereePanel = nullptr;
     QDockWidget *m_refereeDock = nullptr;
+    widgets::SimulatorPanel *m_simulatorPanel = nullptr;
+    QDockWidget *m_simulatorDock = nullptr;
     QDockWidget *m_logDock = nullptr;
     QAction *m_drawAction = nullptr;
     bool m_demo = false;

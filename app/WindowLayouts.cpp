@@ -117,7 +117,9 @@ void WindowLayouts::reset()
 void WindowLayouts::arrange(Task task)
 {
     const Docks &d = m_docks;
-    for (QDockWidget *dock : {d.robots, d.camera, d.controller, d.formation, d.log}) {
+    for (QDockWidget *dock : {d.robots, d.camera, d.controller, d.formation, d.log, d.simulator}) {
+        if (!dock)
+            continue;
         dock->setFloating(false);
         dock->hide();
     }

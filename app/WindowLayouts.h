@@ -32,6 +32,7 @@ public:
         QDockWidget *controller = nullptr;
         QDockWidget *formation = nullptr;
         QDockWidget *log = nullptr;
+        QDockWidget *simulator = nullptr; // the simulator dock: closed in every default layout
     };
 
     WindowLayouts(QMainWindow *window, Docks docks);

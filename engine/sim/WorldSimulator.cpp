@@ -315,9 +315,10 @@ bool WorldSimulator::collideBall(SimRobot &r)
     constexpr double kBallRobotRestitution = 0.5;
     Eigen::Vector3d v = m_ball.velocity();
     const double vn = (v.head<2>() - r.velocity()).dot(n);
-    if (vn < 0.0)
+    if (vn < 0.0) {
         v.head<2>() -= (1.0 + kBallRobotRestitution) * vn * n;
-    m_ball.setVelocity(v);
+        m_ball.setVelocity(v); // bounced: it rolls off (a kicked ball leaving the kicker keeps sliding)
+    }
     return true;
 }
 

@@ -287,6 +287,9 @@ void SimulatorPanel::setEditorsEnabled(bool on, const QString &why)
 
 void SimulatorPanel::setTarget(Target target, const QString &name)
 {
+    if (m_targetShown && target == m_target && name == m_targetName)
+        return; // called with every snapshot while the dock is open
+    m_targetShown = true;
     m_target = target;
     m_targetName = name;
     switch (target) {

@@ -72,6 +72,9 @@ private:
     Target m_target = Target::BuiltIn;
     QString m_targetName;
     bool m_showing = false;
+    bool m_targetShown = false;
 };
 
 } // namespace ssl::widgets
+
+Q_DECLARE_METATYPE(ssl::sim::SimRealism)

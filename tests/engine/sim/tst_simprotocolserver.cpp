@@ -14,7 +14,11 @@
 #include "sim/SimProtocolServer.h"
 #include "sim/SimulationSession.h"
 
+#include "ssl_simulation_config.pb.h"
 #include "ssl_simulation_control.pb.h"
+#include "ssl_simulation_custom_erforce_realism.pb.h"
+#include "net/SslVisionConversion.h"
+#include "ssl_vision_geometry.pb.h"
 #include "ssl_simulation_robot_control.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
 
@@ -152,6 +156,30 @@ int framesOf(const std::vector<DetectionFrame> &frames, int camera)
     return static_cast<int>(std::count_if(frames.begin(), frames.end(), [camera](const DetectionFrame &f) { return f.cameraId == camera; }));
 }
 
+// Least squares x(t) = c0 + c1 t + c2 t² through the samples: the deceleration −2 c2.
+double decelerationOf(const std::vector<std::pair<double, double>> &tx)
+{
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    const double t0 = tx.empty() ? 0.0 : tx.front().first;
+    for (const auto &[t, x] : tx) {
+        const Eigen::Vector3d row(1.0, t - t0, (t - t0) * (t - t0));
+        a += row * row.transpose();
+        b += row * x;
+    }
+    return -2.0 * a.ldlt().solve(b).z();
+}
+
+// The ball's x in vision's frames over time (first ball of each frame).
+std::vector<std::pair<double, double>> ballTrack(const std::vector<DetectionFrame> &frames)
+{
+    std::vector<std::pair<double, double>> out;
+    for (const DetectionFrame &f : frames)
+        if (!f.balls.empty())
+            out.emplace_back(f.captureTime_s, f.balls.front().position_m.x());
+    return out;
+}
+
 } // namespace
 
 class TestSimProtocolServer : public QObject
@@ -184,7 +212,7 @@ private Q_SLOTS:
             "vision": {"latency_ms": 20, "position_noise_mm": 2, "orientation_noise_deg": 0.5, "miss_probability": 0.1,
                        "cameras": 4, "camera_overlap_mm": 250, "jitter_ms": 5, "edge_miss_probability": 0.2,
                        "edge_width_mm": 100, "false_balls_per_s": 3, "camera_noise_mm": [1, 2, 3, 4]},
-            "ball_physics": {"rolling_deceleration_mps2": 0.4, "floor_restitution": 0.7, "wall_restitution": 0.3},
+            "ball_physics": {"rolling_deceleration_mps2": 0.4, "sliding_deceleration_mps2": 2.5, "floor_restitution": 0.7, "wall_restitution": 0.3},
             "robot": {"kick_speed_noise_mps": 0.2, "dribbler_max_accel_mps2": 6},
             "command_link": {"blue": {"delay_ms": 30, "loss": 0.1}, "yellow": {"jitter_ms": 4}}})", "k.json");
         QVERIFY2(load.scenario, qPrintable(load.error));
@@ -198,6 +226,7 @@ private Q_SLOTS:
         QCOMPARE(s.visionRealism.cameraNoise_m.size(), size_t{4});
         QCOMPARE(s.visionRealism.cameraNoise_m[3], 0.004);
         QCOMPARE(s.ballPhysics.rollingDeceleration_mps2, 0.4);
+        QCOMPARE(s.ballPhysics.slidingDeceleration_mps2, 2.5);
         QCOMPARE(s.ballPhysics.floorRestitution, 0.7);
         QCOMPARE(s.ballPhysics.wallRestitution, 0.3);
         QCOMPARE(s.body.kickSpeedNoise_mps, 0.2);
@@ -217,6 +246,7 @@ private Q_SLOTS:
         QVERIFY(error(R"("vision": {"latency_ms": 0, "position_noise_mm": 2, "orientation_noise_deg": 0, "miss_probability": 0, "camera_noise_mm": [1, -2]})")
                     .contains("vision.camera_noise_mm"));
         QVERIFY(error(R"("ball_physics": {"floor_restitution": 1.5})").contains("ball_physics.floor_restitution"));
+        QVERIFY(error(R"("ball_physics": {"sliding_deceleration_mps2": 60})").contains("ball_physics.sliding_deceleration_mps2"));
         QVERIFY(error(R"("command_link": {"green": {}})").contains("command_link"));
         QVERIFY(error(R"("command_link": {"blue": {"loss": 2}})").contains("command_link.blue.loss"));
     }
@@ -333,10 +363,14 @@ private Q_SLOTS:
         sslsim::SimulatorCommand c;
         c.mutable_control()->mutable_teleport_ball()->set_by_force(true);
         c.mutable_control()->set_simulation_speed(-3.0f);
-        c.mutable_config()->add_robot_specs()->mutable_id()->set_id(0);
+        sslsim::RobotSpecs *spec = c.mutable_config()->add_robot_specs();
+        spec->mutable_id()->set_id(0);
+        spec->mutable_id()->set_team(sslsim::BLUE);
+        spec->set_radius(0.5f); // larger than any robot
         QVERIFY(sr.ParseFromString(rig.request(rig.server->controlPort(), c).toStdString()));
         QCOMPARE(errorCodes(sr.errors()), (QStringList{QStringLiteral("UNSUPPORTED_BY_FORCE"), QStringLiteral("INVALID_SPEED"),
-                                                       QStringLiteral("UNSUPPORTED_ROBOT_SPECS")}));
+                                                       QStringLiteral("INVALID_ROBOT_SPEC")}));
+        QVERIFY(QString::fromStdString(sr.errors(2).message()).contains(QStringLiteral("radius")));
         sslsim::SimulatorCommand far;
         sslsim::TeleportRobot *t = far.mutable_control()->add_teleport_robot();
         t->mutable_id()->set_id(0);
@@ -631,6 +665,226 @@ private Q_SLOTS:
         const double fall = 0.5 - 0.0215;
         QVERIFY2(std::abs(apex(0.5) - (0.25 * fall + 0.0215)) < 0.01, qPrintable(QString::number(apex(0.5))));
         QVERIFY2(std::abs(apex(0.8) - (0.64 * fall + 0.0215)) < 0.01, qPrintable(QString::number(apex(0.8))));
+    }
+
+    void kickedBallSlidesThenRolls()
+    {
+        // Kicked at 3 m/s from rest (the firmware pulses 1 µs per mm/s): it slides at
+        // a_s until it rolls at 5/7 · 3 = 2.14 m/s, after 2 · 3 / (7 a_s) = 0.29 s for
+        // a_s = 3 m/s², then rolls at a_r. Fitted from vision's positions: the
+        // deceleration in each phase is the knob's value.
+        auto decelerations = [](double sliding) {
+            sim::Scenario s = testbed();
+            s.ballPhysics.slidingDeceleration_mps2 = sliding;
+            s.ballPhysics.rollingDeceleration_mps2 = 0.5;
+            s.vision.position_m = 0.0002; // 0.2 mm: the fits see the physics, not the noise
+            s.robots.erase(s.robots.begin() + 1);
+            Rig rig(s);
+            net::SimProtocolSink sink(sinkOptions(rig, Team::Blue));
+            sink.placeSimulatedRobot(kBlue0, Eigen::Vector2d(-2.5, 0.0), 0.0);
+            sink.placeSimulatedBall(Eigen::Vector2d(-2.5 + 0.075 + 0.0215, 0.0), Eigen::Vector2d::Zero());
+            RobotCommand c = RobotCommand::stop(kBlue0);
+            for (int i = 0; i < 120; ++i) { // the kicker charges
+                sink.sendCommands({c});
+                rig.run(1.0 / 60.0);
+            }
+            rig.frames.clear();
+            c.kickSpeed_mps = 3.0;
+            for (int i = 0; i < 6; ++i) {
+                sink.sendCommands({c});
+                rig.run(1.0 / 60.0);
+            }
+            c.kickSpeed_mps = 0.0;
+            for (int i = 0; i < 90; ++i) {
+                sink.sendCommands({c});
+                rig.run(1.0 / 60.0);
+            }
+            const auto track = ballTrack(rig.frames);
+            const double x0 = -2.5 + 0.075 + 0.0215;
+            double tKick = -1.0;
+            for (const auto &[t, x] : track)
+                if (tKick < 0.0 && x > x0 + 0.01)
+                    tKick = t;
+            std::vector<std::pair<double, double>> slide, roll;
+            for (const auto &p : track) {
+                if (p.first > tKick + 0.02 && p.first < tKick + 0.24)
+                    slide.push_back(p);
+                if (p.first > tKick + 0.40 && p.first < tKick + 1.30)
+                    roll.push_back(p);
+            }
+            return std::make_pair(decelerationOf(slide), decelerationOf(roll));
+        };
+        const auto on = decelerations(3.0), off = decelerations(0.0);
+        QVERIFY2(std::abs(on.first - 3.0) < 0.15, qPrintable(QString::number(on.first)));
+        QVERIFY2(std::abs(on.second - 0.5) < 0.05, qPrintable(QString::number(on.second)));
+        QVERIFY2(std::abs(off.first - 0.5) < 0.1, qPrintable(QString::number(off.first)));
+        QVERIFY2(std::abs(off.second - 0.5) < 0.05, qPrintable(QString::number(off.second)));
+    }
+
+    void configGeometryChangesTheFieldAndItsPackets()
+    {
+        // A 5 × 3.5 m field with a 0.25 m boundary: walls at x = ±2.75 m. A ball
+        // rolling without friction at 2 m/s from x = 2 turns at 2.75 − 0.0215 m
+        // and comes back at the wall's restitution 0.5 × 2 = 1 m/s.
+        sim::Scenario s = testbed();
+        s.robots.clear();
+        s.ballPhysics.rollingDeceleration_mps2 = 0.0;
+        s.ballPhysics.wallRestitution = 0.5;
+        Rig rig(s);
+        FieldGeometry f = FieldGeometry::divisionB();
+        f.length_m = 5.0;
+        f.width_m = 3.5;
+        f.boundaryWidth_m = 0.25;
+        f.goalWidth_m = 0.8;
+        f.goalDepth_m = 0.18;
+        f.defenseAreaDepth_m = 0.8;
+        f.defenseAreaWidth_m = 1.6;
+        sslsim::SimulatorCommand c;
+        net::SslVisionConversion::toProto(f, *c.mutable_config()->mutable_geometry());
+        sslsim::SimulatorResponse r;
+        QVERIFY(r.ParseFromString(rig.request(rig.server->controlPort(), c).toStdString()));
+        QCOMPARE(errorCodes(r.errors()), QStringList{});
+        sslsim::SimulatorCommand t;
+        sslsim::TeleportBall *b = t.mutable_control()->mutable_teleport_ball();
+        b->set_x(2.0f);
+        b->set_y(0.0f);
+        b->set_vx(2.0f);
+        b->set_vy(0.0f);
+        QVERIFY(r.ParseFromString(rig.request(rig.server->controlPort(), t).toStdString()));
+        QCOMPARE(r.errors_size(), 0);
+        rig.run(1.0);
+        QVERIFY(rig.vision->geometry().has_value());
+        QCOMPARE(rig.vision->geometry()->length_m, 5.0);
+        QCOMPARE(rig.vision->geometry()->width_m, 3.5);
+        QCOMPARE(rig.vision->geometry()->boundaryWidth_m, 0.25);
+        double furthest = -10.0;
+        for (const auto &[time, x] : ballTrack(rig.frames))
+            furthest = std::max(furthest, x);
+        // Frames every 1/60 s at 2 m/s: the last one before the wall is within 34 mm of it.
+        QVERIFY2(furthest < 2.7285 + 0.01 && furthest > 2.7285 - 0.04, qPrintable(QString::number(furthest)));
+        QVERIFY2(std::abs(rig.server->truth().ball->velocity_mps.x() + 1.0) < 1e-6,
+                 qPrintable(QString::number(rig.server->truth().ball->velocity_mps.x())));
+
+        // An absurd field (200 m) is refused: the 5 m one stays and keeps being sent.
+        sslsim::SimulatorCommand absurd;
+        FieldGeometry huge = f;
+        huge.length_m = 200.0;
+        net::SslVisionConversion::toProto(huge, *absurd.mutable_config()->mutable_geometry());
+        QVERIFY(r.ParseFromString(rig.request(rig.server->controlPort(), absurd).toStdString()));
+        QCOMPARE(errorCodes(r.errors()), QStringList{QStringLiteral("INVALID_GEOMETRY")});
+        QVERIFY(QString::fromStdString(r.errors(0).message()).contains(QStringLiteral("200")));
+        rig.run(1.1);
+        QCOMPARE(rig.vision->geometry()->length_m, 5.0);
+        QCOMPARE(rig.server->field().length_m, 5.0);
+    }
+
+    void configRobotSpecsChangeTheBody()
+    {
+        // Radius: a ball 0.13 m beside blue 0's centre does not touch a 0.09 m robot
+        // (0.09 + 0.0215 < 0.13); with a 0.12 m radius it is pushed out to
+        // 0.12 + 0.0215 = 0.1415 m, which vision shows.
+        sim::Scenario s = testbed();
+        Rig rig(s);
+        net::SimProtocolSink sink(sinkOptions(rig, Team::Blue));
+        sink.placeSimulatedBall(Eigen::Vector2d(-1.0, -0.5 + 0.13), Eigen::Vector2d::Zero());
+        rig.run(0.3);
+        auto ballY = [&rig] {
+            double sum = 0.0;
+            int n = 0;
+            for (auto f = rig.frames.rbegin(); f != rig.frames.rend() && n < 10; ++f)
+                if (!f->balls.empty()) {
+                    sum += f->balls.front().position_m.y();
+                    ++n;
+                }
+            return n ? sum / n : 0.0;
+        };
+        QVERIFY2(std::abs(ballY() - (-0.5 + 0.13)) < 0.003, qPrintable(QString::number(ballY())));
+        sslsim::SimulatorCommand c;
+        sslsim::RobotSpecs *spec = c.mutable_config()->add_robot_specs();
+        spec->mutable_id()->set_id(0);
+        spec->mutable_id()->set_team(sslsim::BLUE);
+        spec->set_radius(0.12f);
+        spec->mutable_limits()->set_vel_absolute_max(1.0f);
+        sslsim::RobotWheelAngles *w = spec->mutable_wheel_angles();
+        w->set_front_right(0.4f);
+        w->set_back_right(2.3f);
+        w->set_back_left(3.9f);
+        w->set_front_left(5.9f);
+        sslsim::SimulatorResponse r;
+        QVERIFY(r.ParseFromString(rig.request(rig.server->controlPort(), c).toStdString()));
+        QCOMPARE(errorCodes(r.errors()), QStringList{QStringLiteral("UNSUPPORTED_ROBOT_SPEC")});
+        QVERIFY(QString::fromStdString(r.errors(0).message()).contains(QStringLiteral("wheel_angles")));
+        rig.run(0.3);
+        QVERIFY2(std::abs(ballY() - (-0.5 + 0.1415)) < 0.004, qPrintable(QString::number(ballY())));
+
+        // vel_absolute_max 1 m/s: driven at 3 m/s forward for 2 s, the tyres' drag holds it at 1 m/s
+        // (blue 1, a 0.09 m robot without specs, gets to 3 m/s's side of 2 m/s).
+        RobotCommand fast = RobotCommand::stop(kBlue0);
+        fast.vx_mps = 3.0;
+        RobotCommand other = RobotCommand::stop(kBlue1);
+        other.vx_mps = 3.0;
+        sink.placeSimulatedBall(Eigen::Vector2d(0.0, 2.0), Eigen::Vector2d::Zero());
+        sink.placeSimulatedRobot(kBlue0, Eigen::Vector2d(-3.0, -0.5), 0.0);
+        sink.placeSimulatedRobot(kBlue1, Eigen::Vector2d(-3.0, 0.5), 0.0);
+        rig.frames.clear();
+        for (int i = 0; i < 120; ++i) {
+            sink.sendCommands({fast, other});
+            rig.run(1.0 / 60.0);
+        }
+        auto speedOf = [&rig](RobotId id) {
+            const std::vector<Eigen::Vector2d> p = seen(rig.frames, id, 0);
+            const std::size_t n = p.size();
+            return n > 31 ? (p[n - 1] - p[n - 31]).norm() / 0.5 : 0.0; // the last 0.5 s
+        };
+        QVERIFY2(std::abs(speedOf(kBlue0) - 1.0) < 0.1, qPrintable(QString::number(speedOf(kBlue0))));
+        QVERIFY2(speedOf(kBlue1) > 1.8, qPrintable(QString::number(speedOf(kBlue1))));
+    }
+
+    void configErForceRealismMapsOntoOurKnobs()
+    {
+        // RealismConfigErForce in an Any: 0.3 of the detections missing (robots and
+        // ball alike), a 50 ms vision delay (t_sent − t_capture), 1 mm σ.
+        sim::Scenario s = testbed();
+        Rig rig(s);
+        RealismConfigErForce e;
+        e.set_missing_robot_detections(0.3f);
+        e.set_missing_ball_detections(0.3f);
+        e.set_vision_delay(50'000'000);
+        e.set_stddev_robot_p(0.001f);
+        e.set_enable_invisible_ball(true); // not modelled here: named in an error, the rest applies
+        sslsim::SimulatorCommand c;
+        google::protobuf::Any *any = c.mutable_config()->mutable_realism_config()->add_custom();
+        any->PackFrom(e);
+        QCOMPARE(QString::fromStdString(any->type_url()), QStringLiteral("type.googleapis.com/RealismConfigErForce"));
+        sslsim::SimulatorResponse r;
+        QVERIFY(r.ParseFromString(rig.request(rig.server->controlPort(), c).toStdString()));
+        QCOMPARE(errorCodes(r.errors()), QStringList{QStringLiteral("UNSUPPORTED_REALISM")});
+        QVERIFY(QString::fromStdString(r.errors(0).message()).contains(QStringLiteral("enable_invisible_ball")));
+        rig.run(0.2);
+        rig.frames.clear();
+        rig.run(10.0);
+        const double rate = static_cast<double>(seen(rig.frames, kBlue0, 0).size()) / framesOf(rig.frames, 0);
+        QVERIFY2(std::abs(rate - 0.7) < 0.06, qPrintable(QString::number(rate))); // 600 frames: σ = 0.019
+        for (const DetectionFrame &f : rig.frames)
+            QVERIFY(std::abs(f.sentTime_s - f.captureTime_s - 0.05) < 1e-6);
+        QCOMPARE(rig.server->realism().vision.position_m, double(0.001f));
+
+        // Another simulator's Any, and ER-Force's with contradicting values: refused, knobs kept.
+        sslsim::SimulatorCommand other;
+        google::protobuf::Any *foreign = other.mutable_config()->mutable_realism_config()->add_custom();
+        foreign->set_type_url("type.googleapis.com/grsim.Realism");
+        foreign->set_value("\x08\x01");
+        QVERIFY(r.ParseFromString(rig.request(rig.server->controlPort(), other).toStdString()));
+        QCOMPARE(errorCodes(r.errors()), QStringList{QStringLiteral("UNSUPPORTED_REALISM")});
+        QVERIFY(QString::fromStdString(r.errors(0).message()).contains(QStringLiteral("grsim.Realism")));
+        sslsim::SimulatorCommand bad;
+        RealismConfigErForce loss;
+        loss.set_robot_command_loss(1.5f);
+        bad.mutable_config()->mutable_realism_config()->add_custom()->PackFrom(loss);
+        QVERIFY(r.ParseFromString(rig.request(rig.server->controlPort(), bad).toStdString()));
+        QCOMPARE(errorCodes(r.errors()), QStringList{QStringLiteral("INVALID_REALISM")});
+        QCOMPARE(rig.server->realism().blueLink.loss, 0.0);
+        QCOMPARE(rig.server->realism().vision.missProbability, double(0.3f));
     }
 
     void dribblerStrengthAndKickNoise()

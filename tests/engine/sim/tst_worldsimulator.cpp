@@ -15,6 +15,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <map>
 
 using namespace ssl;
 using namespace ssl::sim;
@@ -254,6 +255,67 @@ private Q_SLOTS:
         QVERIFY(std::abs(-b.ball().velocity().x() - SimBall::kWallRestitution * (2.0 - a * 0.05)) < 0.05);
     }
 
+    void kickedBallSlidesThenRolls()
+    {
+        // A ball kicked at its equator leaves without spin (derived by hand):
+        // friction μs g slows the centre (v̇ = −a_s) and spins it up (I = 2/5 m r²:
+        // d(ωr)/dt = 5/2 a_s), so the slip closes at 7/2 a_s and it rolls after
+        // t = 2 v0 / (7 a_s), at v0 − a_s t = 5/7 v0, having slid (v0² − (5/7 v0)²) / (2 a_s).
+        // v0 = 3.5 m/s, a_s = 3 m/s²: t = 1/3 s, 2.5 m/s, 1.0 m. Then it rolls at
+        // a_r = 1 m/s²: 2.5² / 2 = 3.125 m in 2.5 s more.
+        SimBall ball;
+        SimBall::Params p;
+        p.rollingDeceleration_mps2 = 1.0;
+        p.slidingDeceleration_mps2 = 3.0;
+        ball.setParams(p);
+        ball.place({-3.0, 0.0, 0.0});
+        QVERIFY(!ball.sliding()); // placed: rolling (at rest)
+        ball.kick({3.5, 0.0, 0.0});
+        QVERIFY(ball.sliding());
+        constexpr double dt = 0.001, wall = 10.0;
+        double tRoll = -1.0, xRoll = 0.0, vRoll = 0.0;
+        std::map<int, double> speedAt; // by ms
+        for (int k = 1; k <= 4000; ++k) {
+            const bool was = ball.sliding();
+            ball.step(dt, wall, wall);
+            if (was && !ball.sliding()) {
+                tRoll = k * dt;
+                xRoll = ball.position().x();
+                vRoll = ball.velocity().x();
+            }
+            if (k == 100 || k == 300 || k == 1000 || k == 2000)
+                speedAt[k] = ball.velocity().x();
+        }
+        QVERIFY2(std::abs(tRoll - 1.0 / 3.0) <= dt, qPrintable(QString::number(tRoll)));
+        QVERIFY2(std::abs(xRoll - (-3.0 + 1.0)) < 0.004, qPrintable(QString::number(xRoll))); // one step of travel
+        QVERIFY2(std::abs(vRoll - 2.5) < 0.004, qPrintable(QString::number(vRoll)));
+        QVERIFY(std::abs((speedAt[100] - speedAt[300]) / 0.2 - 3.0) < 1e-6); // sliding
+        QVERIFY(std::abs((speedAt[1000] - speedAt[2000]) / 1.0 - 1.0) < 1e-6); // rolling
+        QVERIFY2(std::abs(ball.position().x() - (-3.0 + 1.0 + 3.125)) < 0.005, qPrintable(QString::number(ball.position().x())));
+        QCOMPARE(ball.velocity().norm(), 0.0);
+
+        // No sliding phase (0): it rolls from the kick on, 3.5² / 2 = 6.125 m.
+        p.slidingDeceleration_mps2 = 0.0;
+        ball.setParams(p);
+        ball.place({-3.0, 0.0, 0.0});
+        ball.kick({3.5, 0.0, 0.0});
+        for (int k = 0; k < 4000; ++k)
+            ball.step(dt, wall, wall);
+        QVERIFY2(std::abs(ball.position().x() - (-3.0 + 6.125)) < 0.005, qPrintable(QString::number(ball.position().x())));
+
+        // A chip lands without spin and slides too; a placed moving ball rolls.
+        ball.setParams({});
+        ball.place({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0});
+        QVERIFY(!ball.sliding());
+        ball.kick({1.0, 0.0, 1.0});
+        for (int k = 0; k < 180; ++k) // in the air 2 vz / g = 0.204 s, a hop at e vz for 0.102 s, then down
+            ball.step(dt, wall, wall);
+        QVERIFY(!ball.onFloor());
+        for (int k = 0; k < 160; ++k) // down at 0.306 s; sliding 2 · 1 / (7 · 3) = 0.095 s from there
+            ball.step(dt, wall, wall);
+        QVERIFY(ball.onFloor() && ball.sliding());
+    }
+
     void kickAndDribble()
     {
         WorldSimulator w(quietRadio());
@@ -263,6 +325,7 @@ private Q_SLOTS:
         w.placeBall({r.body().frontDistance_m + SimBall::kRadius_m + 0.002, 0.0, 0.0});
         drive(w, id, 0.0, 0.0, 0.0, 0.03, 3000);
         QVERIFY2(w.ball().velocity().x() > 2.8, qPrintable(QString::number(w.ball().velocity().x())));
+        QVERIFY(w.ball().sliding()); // a kick: it slides for 2 v0 / (7 a_s) ≈ 0.29 s
         QVERIFY(std::abs(w.ball().velocity().y()) < 0.05);
         // Dribbling: the ball stays at the front while the robot backs off.
         WorldSimulator d(quietRadio());
