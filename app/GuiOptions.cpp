@@ -34,6 +34,10 @@ struct Parser
     QCommandLineOption layout{"layout",
                               "Window layout: match, vision, controller, formations, replay (default: the last one).",
                               "NAME"};
+    QCommandLineOption dock{"dock",
+                            "Open this dock on top of the layout (repeatable): robots, camera, controller, wheel,\n"
+                            "formation, log, referee, simulator.",
+                            "NAME"};
     QCommandLineOption match{"match",
                              "A live match on the simulator: the station plays its team (Station playbook), an\n"
                              "engine with this playbook the other, the simulator referee on: baseline or station.",
@@ -48,11 +52,30 @@ struct Parser
         p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
         p.addHelpOption();
         for (const QCommandLineOption *o : {&scenario, &source, &calib, &sink, &team, &motion, &playbook, &referee, &refereeAt,
-                                            &layout, &match, &division, &highContrast, &normalContrast})
+                                            &layout, &dock, &match, &division, &highContrast, &normalContrast})
             p.addOption(*o);
     }
 };
 } // namespace
+
+const QStringList &GuiOptions::dockNames()
+{
+    static const QStringList names{"robots", "camera", "controller", "wheel", "formation", "log", "referee", "simulator"};
+    return names;
+}
+
+QString GuiOptions::dockObjectName(const QString &dock)
+{
+    if (dock == QLatin1String("robots"))
+        return QStringLiteral("robotStatusDock");
+    if (dock == QLatin1String("controller"))
+        return QStringLiteral("controllerDesignDock");
+    if (dock == QLatin1String("wheel"))
+        return QStringLiteral("wheelTestDock");
+    if (dock == QLatin1String("log"))
+        return QStringLiteral("logPlayerDock");
+    return dock + QStringLiteral("Dock"); // camera, formation, referee, simulator
+}
 
 int GuiOptions::qtOptionLength(const QStringList &args, int i)
 {
@@ -131,6 +154,10 @@ std::optional<GuiOptions> GuiOptions::parse(const QStringList &args, QString *er
     static const QStringList layouts{"match", "vision", "controller", "formations", "replay"};
     if (p.p.isSet(p.layout) && !layouts.contains(o.layout))
         return fail(QStringLiteral("--layout must be one of %1, not \"%2\"").arg(layouts.join(QStringLiteral(", ")), o.layout));
+    o.docks = p.p.values(p.dock);
+    for (const QString &d : o.docks)
+        if (!dockNames().contains(d))
+            return fail(QStringLiteral("--dock must be one of %1, not \"%2\"").arg(dockNames().join(QStringLiteral(", ")), d));
     if (p.p.isSet(p.match)) {
         o.match = loop::parsePlaybook(p.p.value(p.match));
         if (!o.match || *o.match == loop::Playbook::Operator)
@@ -182,6 +209,7 @@ QString GuiOptions::help()
                                 "  ssl-station gui --source ssl-vision --sink radio:/dev/ttyUSB0@115200 --referee\n"
                                 "  ssl-station gui --source log:match.log.gz --layout replay\n"
                                 "  ssl-station gui --match baseline --division b\n"
+                                "  ssl-station gui --dock simulator (the realism knobs of the built-in simulator)\n"
                                 "\nWhat the options do not set comes from the last session (window, layouts,\n"
                                 "source, sink, team, files in use); a remembered file that cannot be read is\n"
                                 "reported and skipped.\n");

@@ -29,6 +29,7 @@ struct GuiOptions
     bool referee = false;  // follow the game controller
     QString refereeEndpoint; // ADDR:PORT; empty: the league's 224.5.23.1:10003
     QString layout;        // match | vision | controller | formations | replay; empty: the last one
+    QStringList docks;     // --dock NAME (repeatable): docks opened on top of the layout (dockNames())
     std::optional<bool> highContrast; // --high-contrast / --normal-contrast; unset: the last one
     std::optional<loop::Playbook> match; // --match baseline|station: a live match against that playbook
     bool divisionA = false;              // --division a|b for the match (default b)
@@ -37,6 +38,9 @@ struct GuiOptions
     // window options (-platform …) already removed by QApplication or not.
     static std::optional<GuiOptions> parse(const QStringList &args, QString *error);
     static QString help();
+    // What --dock accepts, and each one's QDockWidget objectName.
+    static const QStringList &dockNames();
+    static QString dockObjectName(const QString &dock);
     static bool isGuiCommand(const QStringList &args);
     // Qt's own window options (QGuiApplication parses them): how many
     // arguments from args[i] on belong to one (0: not one of Qt's).

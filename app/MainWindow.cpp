@@ -592,6 +592,8 @@ void MainWindow::showSinkSpec(const QString &spec)
     if (m_sinkBox)
         setComboSilently(m_sinkBox, static_cast<int>(kind));
     m_shownSink = kind;
+    if (m_simulatorPanel)
+        showSimulatorTarget(); // a sink or source change: whose knobs the dock shows
 }
 
 bool MainWindow::startLiveSource(const QString &spec, const QString &calibration, QString *error)
@@ -809,6 +811,14 @@ QStringList MainWindow::apply(const GuiOptions &o)
     }
     if (!o.layout.isEmpty())
         m_layouts->apply(WindowLayouts::taskOf(o.layout));
+    for (const QString &name : o.docks) {
+        if (auto *dock = findChild<QDockWidget *>(GuiOptions::dockObjectName(name))) {
+            dock->show();
+            dock->raise();
+        } else {
+            problems << tr("dock: no dock \"%1\"").arg(name);
+        }
+    }
     if (o.match)
         startMatch(*o.match, o.divisionA);
     if (!problems.isEmpty())

@@ -119,13 +119,6 @@ private:
     void produceFrames();
     void deliverCommands(); // what the command links let through by now
 
-    struct LinkBatch
-    {
-        double deliverAt_s;
-        std::vector<RobotCommand> commands;
-    };
-    std::deque<LinkBatch> m_links[2]; // blue, yellow
-    std::mt19937_64 m_linkRng;
 
     Scenario m_scenario;
     Options m_options;
@@ -143,6 +136,13 @@ private:
     bool m_paused = false;
     double m_speed = 1.0;
     double m_wallDebt_s = 0.0; // paced time not yet simulated (less than one step)
+    struct LinkBatch
+    {
+        double deliverAt_s;
+        std::vector<RobotCommand> commands;
+    };
+    std::deque<LinkBatch> m_links[2]; // blue, yellow
+    std::mt19937_64 m_linkRng;
 };
 
 } // namespace ssl::sim

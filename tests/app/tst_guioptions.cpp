@@ -56,6 +56,11 @@ private Q_SLOTS:
         const auto plain = GuiOptions::parse({"ssl-station", "gui", "--normal-contrast"}, &why);
         QVERIFY(plain && plain->highContrast == std::optional<bool>(false) && plain->layout.isEmpty());
         QVERIFY(!GuiOptions::parse({"ssl-station", "gui"}, &why)->highContrast);
+        // Docks on top of the layout, repeatable.
+        const auto docks = GuiOptions::parse({"ssl-station", "gui", "--dock", "simulator", "--dock", "referee"}, &why);
+        QVERIFY2(docks, qPrintable(why));
+        QCOMPARE(docks->docks, (QStringList{"simulator", "referee"}));
+        QCOMPARE(GuiOptions::dockObjectName(QStringLiteral("simulator")), QStringLiteral("simulatorDock"));
     }
 
     void refusesClearly_data()
@@ -70,6 +75,7 @@ private Q_SLOTS:
                                            << "--scenario is for the simulator";
         QTest::newRow("camera without calib") << QStringList{"--source", "camera:0"} << "needs --calib";
         QTest::newRow("unknown layout") << QStringList{"--layout", "cinema"} << "--layout must be one of match, vision";
+        QTest::newRow("unknown dock") << QStringList{"--dock", "kitchen"} << "--dock must be one of robots, camera";
         QTest::newRow("both contrasts") << QStringList{"--high-contrast", "--normal-contrast"} << "exclude each other";
         QTest::newRow("calib without camera") << QStringList{"--calib", "c.json"} << "--calib is for a camera";
         QTest::newRow("simulator sink, live source") << QStringList{"--source", "ssl-vision", "--sink", "simulator"}

@@ -22,6 +22,7 @@
 #include "ssl_simulation_robot_control.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
 
+#include <Eigen/Cholesky>
 #include <QNetworkDatagram>
 #include <QtTest>
 
@@ -715,6 +716,8 @@ private Q_SLOTS:
             return std::make_pair(decelerationOf(slide), decelerationOf(roll));
         };
         const auto on = decelerations(3.0), off = decelerations(0.0);
+        qInfo("sliding 3 m/s²: fitted %.3f m/s² sliding, %.3f rolling; sliding 0: %.3f, %.3f", on.first, on.second, off.first,
+              off.second);
         QVERIFY2(std::abs(on.first - 3.0) < 0.15, qPrintable(QString::number(on.first)));
         QVERIFY2(std::abs(on.second - 0.5) < 0.05, qPrintable(QString::number(on.second)));
         QVERIFY2(std::abs(off.first - 0.5) < 0.1, qPrintable(QString::number(off.first)));
@@ -758,7 +761,7 @@ private Q_SLOTS:
         QCOMPARE(rig.vision->geometry()->width_m, 3.5);
         QCOMPARE(rig.vision->geometry()->boundaryWidth_m, 0.25);
         double furthest = -10.0;
-        for (const auto &[time, x] : ballTrack(rig.frames))
+        for (const auto &[when, x] : ballTrack(rig.frames))
             furthest = std::max(furthest, x);
         // Frames every 1/60 s at 2 m/s: the last one before the wall is within 34 mm of it.
         QVERIFY2(furthest < 2.7285 + 0.01 && furthest > 2.7285 - 0.04, qPrintable(QString::number(furthest)));
@@ -836,6 +839,7 @@ private Q_SLOTS:
             const std::size_t n = p.size();
             return n > 31 ? (p[n - 1] - p[n - 31]).norm() / 0.5 : 0.0; // the last 0.5 s
         };
+        qInfo("vel_absolute_max 1 m/s: %.3f m/s; without specs: %.3f m/s", speedOf(kBlue0), speedOf(kBlue1));
         QVERIFY2(std::abs(speedOf(kBlue0) - 1.0) < 0.1, qPrintable(QString::number(speedOf(kBlue0))));
         QVERIFY2(speedOf(kBlue1) > 1.8, qPrintable(QString::number(speedOf(kBlue1))));
     }
@@ -864,6 +868,7 @@ private Q_SLOTS:
         rig.frames.clear();
         rig.run(10.0);
         const double rate = static_cast<double>(seen(rig.frames, kBlue0, 0).size()) / framesOf(rig.frames, 0);
+        qInfo("RealismConfigErForce missing 0.3: detection rate %.3f", rate);
         QVERIFY2(std::abs(rate - 0.7) < 0.06, qPrintable(QString::number(rate))); // 600 frames: σ = 0.019
         for (const DetectionFrame &f : rig.frames)
             QVERIFY(std::abs(f.sentTime_s - f.captureTime_s - 0.05) < 1e-6);
