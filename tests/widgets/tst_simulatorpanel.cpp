@@ -102,6 +102,7 @@ private Q_SLOTS:
         for (const DetectionFrame &f : rig.session.takeDetections())
             if (!f.balls.empty())
                 last = f.balls.front().position_m.x();
+        qInfo("rolling 1 m/s² from the dock: the 1.5 m/s ball stopped after %.4f m", last + 2.0);
         QVERIFY2(std::abs(last - (-2.0 + 1.125)) < 0.01, qPrintable(QString::number(last)));
     }
 
@@ -118,6 +119,7 @@ private Q_SLOTS:
                 seen += d.robot == RobotId{Team::Blue, 0} ? 1 : 0;
         }
         QVERIFY(std::abs(frames - 600) <= 1);
+        qInfo("miss rate 0.4 from the dock: blue 0 in %d of %d frames", seen, frames);
         QVERIFY2(std::abs(seen - 360) < 45, qPrintable(QString::number(seen)));
         // Back to 0 from the dock: every frame has it again.
         rig.type(Knob::MissRate, 0.0);
@@ -150,6 +152,7 @@ private Q_SLOTS:
             }
         }
         // Radio 4 ± 1 ms, wheels start within a few ms: moving 1 mm takes ~30 ms more.
+        qInfo("blue delay 200 ms from the dock: blue 0 first moved 1 mm at %.3f s", firstMove);
         QVERIFY2(firstMove > 0.2 && firstMove < 0.3, qPrintable(QString::number(firstMove)));
     }
 

@@ -23,7 +23,10 @@ constexpr int kCameraCounts[] = {1, 2, 4};
 QLabel *defaultLabel(const QString &text)
 {
     auto *l = new QLabel(QObject::tr("default %1").arg(text));
-    l->setForegroundRole(QPalette::PlaceholderText);
+    // Greyed as secondary text, readable in either contrast.
+    QPalette p = l->palette();
+    p.setColor(QPalette::WindowText, p.color(QPalette::Disabled, QPalette::WindowText));
+    l->setPalette(p);
     return l;
 }
 
@@ -83,7 +86,7 @@ SimulatorPanel::SimulatorPanel(QWidget *parent)
     row(vision, tr("position noise σ"), addSpin(Knob::PositionNoise, sim::SimRealism::kMaxNoise_m * kMm, 1, 0.5, tr("mm")),
         tr("%1 mm").arg(d.vision.position_m * kMm), tr("σ of every detected position, all cameras"));
     m_cameraNoise = new QLineEdit;
-    m_cameraNoise->setPlaceholderText(tr("e.g. 2, 6 (empty: as above)"));
+    m_cameraNoise->setPlaceholderText(tr("e.g. 2, 6"));
     m_editors << m_cameraNoise;
     row(vision, tr("noise σ per camera [mm]"), m_cameraNoise, tr("as above"), tr("σ per camera id in mm, comma separated"));
     row(vision, tr("miss rate"), addSpin(Knob::MissRate, 1.0, 3, 0.05, {}), number(d.vision.missProbability),

@@ -8,7 +8,12 @@ namespace ssl::ai {
 
 namespace {
 constexpr double kResting_mps = 1e-3;
-}
+// A kicked ball slides before it rolls (the built-in simulator's SimBall and
+// the league's two-phase model): at μs g ≈ 3 m/s² until it rolls at 5/7 of
+// the kick speed (a solid sphere kicked without spin).
+constexpr double kSlidingDeceleration_mps2 = 3.0;
+constexpr double kRollingFraction = 5.0 / 7.0;
+} // namespace
 
 BallPath::BallPath(const Eigen::Vector2d &p, const Eigen::Vector2d &v, double decel)
     : m_p0(p), m_speed(v.norm()), m_decel(std::max(decel, 1e-6))
@@ -46,7 +51,15 @@ double BallPath::timeAt(double d) const
 
 double BallPath::kickSpeedFor(double d, double vEnd, double decel)
 {
-    return std::sqrt(vEnd * vEnd + 2.0 * decel * std::max(0.0, d));
+    // Two phases: sliding covers (1 − f²) v0² / (2 a_s), rolling from f v0 to
+    // v_end covers ((f v0)² − v_end²) / (2 a_r); their sum is d when the ball
+    // arrives rolling (v_end ≤ f v0). Otherwise it arrives still sliding.
+    d = std::max(0.0, d);
+    const double a = std::max(decel, 1e-6), f2 = kRollingFraction * kRollingFraction;
+    const double rolling = std::sqrt((d + vEnd * vEnd / (2.0 * a)) / ((1.0 - f2) / (2.0 * kSlidingDeceleration_mps2) + f2 / (2.0 * a)));
+    if (vEnd <= kRollingFraction * rolling)
+        return rolling;
+    return std::sqrt(vEnd * vEnd + 2.0 * kSlidingDeceleration_mps2 * d);
 }
 
 } // namespace ssl::ai

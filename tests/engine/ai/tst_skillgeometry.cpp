@@ -54,8 +54,11 @@ private Q_SLOTS:
         QVERIFY((p.position(2.0) - Eigen::Vector2d(1.0, 3.0)).norm() < 1e-12); // 2·2 − 0.25·4
         QVERIFY((p.velocity(1.0) - Eigen::Vector2d(0.0, 1.5)).norm() < 1e-12);
         QVERIFY((p.position(10.0) - p.stopPosition()).norm() < 1e-12);
-        // To arrive 3 m away at 1.5 m/s: v0² = 2.25 + 2·0.5·3 = 5.25.
-        QCOMPARE(BallPath::kickSpeedFor(3.0, 1.5, 0.5), std::sqrt(5.25));
+        // The kick slides first (3 m/s², until 5/7 of v0), then rolls: for 3 m at
+        // 1.5 m/s, (1 − 25/49) v0² / 6 + ((25/49) v0² − 1.5²) / 1 = 3, so v0² = 5.25 · 49 / 29.
+        QCOMPARE(BallPath::kickSpeedFor(3.0, 1.5, 0.5), std::sqrt(5.25 * 49.0 / 29.0));
+        // Short and fast: it still slides on arrival, v0² = 3² + 2 · 3 · 0.5.
+        QCOMPARE(BallPath::kickSpeedFor(0.5, 3.0, 0.5), std::sqrt(12.0));
     }
 
     // The smoothed velocity of a ball rolling at 2.5 m/s seen with 2 mm of
