@@ -76,6 +76,7 @@ Engine::Engine(const EngineConfig &config, QObject *parent)
     qRegisterMetaType<WheelRequest>("ssl::loop::WheelRequest");
     qRegisterMetaType<WheelTestReportPtr>("ssl::loop::WheelTestReportPtr");
     m_output.setWheelSpeedRobots(config.wheelSpeedRobots);
+    m_motion.setPlannedConfig(config.plannedDrive);
     updateRobotLimits();
     m_strategy.configure(config);
     m_wall.start();

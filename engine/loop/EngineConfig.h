@@ -4,6 +4,7 @@
 #include "core/RobotSpec.h"
 #include "core/Team.h"
 #include "loop/MotionMode.h"
+#include "loop/PlannedDrive.h"
 #include "loop/Playbook.h"
 #include "motion/MotionLimits.h"
 #include "motion/TrajectoryLimits.h"
@@ -40,6 +41,8 @@ struct EngineConfig
     // plan asks for a change (about the speed loop's response, robotResponse_s:
     // 0.05 s gave the least overshoot, < 10 mm, on the simulated robots).
     double planLookahead_s = 0.05;
+    // The planner's obstacles, margins and checks (planned mode).
+    PlannedDrive::Config plannedDrive;
     // SSL rules: under STOP no robot may exceed 1.5 m/s.
     double stopSpeed_mps = 1.5;
     // … and every robot at least this far from the ball (its body: the centre

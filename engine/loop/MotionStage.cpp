@@ -161,10 +161,9 @@ std::vector<MotionCommand> MotionStage::step(const Input &in)
                 return &p;
         return nullptr;
     };
-    // Under STOP the go-to-point path with the keep-out's steering round the
-    // ball's circle drives (tested against the rule's distance); the planner
-    // drives whenever the game runs.
-    if (in.mode == MotionMode::Planned && !in.keepOut) {
+    // Under STOP too: the ball's circle, swept along its predicted path, is
+    // one more obstacle (PlannedDrive).
+    if (in.mode == MotionMode::Planned) {
         PlannedDrive::Input pi;
         pi.world = in.world;
         pi.keepOut = in.keepOut;
@@ -175,6 +174,16 @@ std::vector<MotionCommand> MotionStage::step(const Input &in)
             if (!pr)
                 continue;
             RobotMotion &m = m_robots[req.robot];
+            // STOP: a goal inside the ball's circle goes out onto it on the
+            // side the robot was on when STOP came (kept, so the goal does not
+            // slide round the circle with the robot).
+            const auto outOfCircle = [&](Eigen::Vector2d goal) {
+                if (!in.keepOut)
+                    return goal;
+                if (!m.stopSide)
+                    m.stopSide = pr->position_m - in.keepOut->ball();
+                return in.keepOut->goal(goal, in.keepOut->ball() + *m.stopSide);
+            };
             if (req.skill == SkillRequest::Skill::GoTo) {
                 // No heading asked: keep the one it had when the goal was given.
                 Pose target = req.target;
@@ -183,6 +192,7 @@ std::vector<MotionCommand> MotionStage::step(const Input &in)
                         m.heldHeading = pr->orientation_rad;
                     target.orientation_rad = m.heldHeading;
                 }
+                target.position_m = outOfCircle(target.position_m);
                 motion::TrajectoryLimits l = limitsFor(req.robot, in);
                 if (req.maxSpeed_mps)
                     l = l.capped(*req.maxSpeed_mps);
@@ -190,8 +200,12 @@ std::vector<MotionCommand> MotionStage::step(const Input &in)
             } else {
                 m.heldHeading.reset();
             }
-            if (req.skill == SkillRequest::Skill::Idle && in.keepOut && in.keepOut->inside(pr->position_m))
-                pi.goals.push_back({req.robot, Pose{pr->position_m, std::nullopt}, false, limitsFor(req.robot, in)});
+            // An idle robot inside the circle, or where the rolling ball will
+            // bring it, gets out of the way and stands (PlannedDrive moves a
+            // goal inside an obstacle to the nearest free point).
+            if (req.skill == SkillRequest::Skill::Idle && in.keepOut &&
+                (in.keepOut->inside(pr->position_m) || m_planned.inStopBallPath(*in.keepOut, *in.world, pr->position_m)))
+                pi.goals.push_back({req.robot, Pose{outOfCircle(pr->position_m), std::nullopt}, false, limitsFor(req.robot, in)});
         }
         plans = m_planned.plan(pi);
     }

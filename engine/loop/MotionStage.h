@@ -57,6 +57,8 @@ public:
     // After a HALT or a robot placed by hand the velocity restarts from zero.
     void resetMotion(RobotId robot);
     void resetAll();
+    // The planner's obstacles and checks (forgets every robot's plan).
+    void setPlannedConfig(const PlannedDrive::Config &config) { m_planned = PlannedDrive(config); }
     void clear()
     {
         m_robots.clear();

@@ -3,8 +3,10 @@
 #include "core/Angle.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace ssl::loop {
 
@@ -16,6 +18,35 @@ double elapsedUs(std::chrono::steady_clock::time_point since)
     return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - since).count();
 }
 
+// The command check: how far ahead, at which spacing, and the commands it
+// may choose from instead (directions round the robot at these speeds).
+constexpr double kCheckAhead_s = 0.4;
+constexpr double kCheckStep_s = 0.025;
+constexpr int kCheckDirections = 8;
+constexpr std::array<double, 2> kCheckSpeeds_mps{0.6, 1.2};
+constexpr double kCheckNear_m = 1.5; // robots farther than this cannot matter within kCheckAhead_s
+
+// The robots' clearance along "from (p, v) the velocity goes to u at a, then
+// stays", worst over kCheckAhead_s; a robot it starts in counts from how
+// deep it is then.
+double worstClearance(const motion::ObstacleSet &o, const std::vector<std::pair<motion::ObstacleSet::Kind, int>> &near,
+                      const Eigen::Vector2d &p, const Eigen::Vector2d &v, const Eigen::Vector2d &u, double a, double radius)
+{
+    const Eigen::Vector2d dv = u - v;
+    const double tRamp = a > 0.0 ? dv.norm() / a : 0.0;
+    const Eigen::Vector2d acc = tRamp > 0.0 ? Eigen::Vector2d(dv / tRamp) : Eigen::Vector2d::Zero();
+    double worst = std::numeric_limits<double>::infinity();
+    for (const auto &[kind, index] : near) {
+        const double start = std::min(0.0, o.clearance(kind, index, p, 0.0, radius));
+        for (double t = kCheckStep_s; t <= kCheckAhead_s + 1e-9; t += kCheckStep_s) {
+            const double tr = std::min(t, tRamp);
+            const Eigen::Vector2d q = p + v * t + 0.5 * acc * tr * tr + acc * tr * (t - tr);
+            worst = std::min(worst, o.clearance(kind, index, q, t, radius) - start);
+        }
+    }
+    return worst;
+}
+
 void describe(const motion::ObstacleSet &o, double t, PlanStatus &s)
 {
     s.circles.clear();
@@ -24,8 +55,11 @@ void describe(const motion::ObstacleSet &o, double t, PlanStatus &s)
         s.circles.push_back({c.position_m + c.velocity_mps * t, c.radius_m});
     for (const auto &c : o.trajectories())
         s.circles.push_back({c.trajectory.position(t), c.radius_m});
-    for (const auto &c : o.circles())
+    for (const auto &c : o.circles()) {
         s.circles.push_back({c.center_m, c.radius_m});
+        if (c.to_m) // a swept circle: where it ends too
+            s.circles.push_back({*c.to_m, c.radius_m});
+    }
     for (const auto &r : o.rectangles())
         s.rectangles.push_back({r.min_m, r.max_m});
 }
@@ -45,6 +79,7 @@ motion::TrajectoryPlanner &PlannedDrive::plannerFor(RobotId robot)
 void PlannedDrive::reset(RobotId robot)
 {
     m_latches.erase(robot);
+    m_brakingFrames.erase(robot);
     auto it = m_planners.find(robot);
     if (it != m_planners.end()) {
         const auto seed = m_config.seed + static_cast<std::uint32_t>(robot.team == Team::Yellow ? 16 : 0) +
@@ -100,15 +135,85 @@ motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie) co
     for (const auto &r : w.predicted.robots)
         if (!w.isOurs(r.robot))
             o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m,
-                               m_config.opponentUncertainty_mps * std::min(1.0, r.velocity_mps.norm() / kFullUncertaintySpeed_mps)});
-    if (in.keepOut) {
-        // The circle keeps robot centres keepOut->radius() from the ball; the
-        // planner adds its own radius and margin to every obstacle.
-        // A goal BallKeepOut::goal() put on the circle stays free (its tolerance band).
-        const double own = m_config.planner.robotRadius_m + m_config.planner.safetyMargin_m;
-        o.addCircle({in.keepOut->ball(), std::max(0.0, in.keepOut->radius() - own - kCircleTolerance_m)});
-    }
+                               m_config.opponentUncertainty_mps * std::min(1.0, r.velocity_mps.norm() / kFullUncertaintySpeed_mps),
+                               m_config.opponentReachAcceleration_mps2, m_config.opponentReach_s});
+    if (in.keepOut)
+        o.addCircle(stopBallObstacle(*in.keepOut, w));
     return o;
+}
+
+void PlannedDrive::checkCommand(motion::TrajectoryPlanner::Plan &plan, const motion::ObstacleSet &o,
+                                const tracking::TrackedRobot &me, const motion::TrajectoryLimits &limits) const
+{
+    // A free plan is free of where every opponent can be in the near term:
+    // nothing to check. Braking (nothing was free) or evading: the command
+    // the planner chose may still run into someone within a few frames.
+    if (plan.state == motion::TrajectoryPlanner::State::Direct)
+        return;
+    const double radius = m_config.planner.robotRadius_m + m_config.planner.safetyMargin_m;
+    if (plan.state == motion::TrajectoryPlanner::State::Detour &&
+        !o.firstCollision(plan.trajectory, radius, m_config.planner.horizon_s, m_config.planner.timeStep_s))
+        return;
+    std::vector<std::pair<motion::ObstacleSet::Kind, int>> near;
+    for (int i = 0; i < static_cast<int>(o.movingCircles().size()); ++i)
+        if ((o.movingCircles()[static_cast<size_t>(i)].position_m - me.position_m).norm() < kCheckNear_m)
+            near.push_back({motion::ObstacleSet::Kind::MovingCircle, i});
+    for (int i = 0; i < static_cast<int>(o.trajectories().size()); ++i)
+        if ((o.trajectories()[static_cast<size_t>(i)].trajectory.position(0.0) - me.position_m).norm() < kCheckNear_m)
+            near.push_back({motion::ObstacleSet::Kind::Trajectory, i});
+    if (near.empty())
+        return;
+    const double a = limits.maxAcceleration_mps2;
+    const Eigen::Vector2d planned = plan.commandVelocity_mps;
+    const double plannedWorst = worstClearance(o, near, me.position_m, me.velocity_mps, planned, a, radius);
+    if (plannedWorst >= 0.0)
+        return;
+    // The command that keeps the most clearance (the nearest to the plan's
+    // among equals): standing, or a few directions at a moderate speed,
+    // never faster than the limits.
+    Eigen::Vector2d best = planned;
+    double bestWorst = plannedWorst;
+    const auto consider = [&](const Eigen::Vector2d &u) {
+        if (u.norm() > limits.maxSpeed_mps + 1e-9 || (limits.maxSpeed_mps <= 0.0 && !u.isZero()))
+            return;
+        const double w = worstClearance(o, near, me.position_m, me.velocity_mps, u, a, radius);
+        if (w > bestWorst + 1e-6 || (w > bestWorst - 1e-6 && (u - planned).norm() < (best - planned).norm())) {
+            best = u;
+            bestWorst = w;
+        }
+    };
+    consider(Eigen::Vector2d::Zero());
+    for (const double speed : kCheckSpeeds_mps)
+        for (int k = 0; k < kCheckDirections; ++k) {
+            const double angle = 2.0 * kPi * k / kCheckDirections;
+            consider(std::min(speed, limits.maxSpeed_mps) * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+        }
+    plan.commandVelocity_mps = best;
+}
+
+motion::ObstacleSet::Circle PlannedDrive::stopBallObstacle(const motion::BallKeepOut &keepOut, const World &w) const
+{
+    // The circle keeps robot centres keepOut.radius() from the ball; the
+    // planner adds its own radius and margin to every obstacle.
+    // A goal BallKeepOut::goal() put on the circle stays free (its tolerance band).
+    const double own = m_config.planner.robotRadius_m + m_config.planner.safetyMargin_m;
+    motion::ObstacleSet::Circle c{keepOut.ball(), std::max(0.0, keepOut.radius() - own - kCircleTolerance_m), std::nullopt};
+    // A rolling ball: everywhere it will be within the horizon, so a robot in
+    // front of it gets out of its way before it comes (and stays out).
+    const Eigen::Vector2d v = w.predicted.ball ? w.predicted.ball->velocity_mps : Eigen::Vector2d::Zero();
+    const double speed = v.norm(), a = m_config.ballRollingDeceleration_mps2, horizon = m_config.planner.horizon_s;
+    if (speed > 0.0 && a > 0.0) {
+        const double t = std::min(horizon, speed / a);
+        c.to_m = keepOut.ball() + v / speed * (speed * t - 0.5 * a * t * t);
+    }
+    return c;
+}
+
+bool PlannedDrive::inStopBallPath(const motion::BallKeepOut &keepOut, const World &w, const Eigen::Vector2d &p) const
+{
+    const motion::ObstacleSet::Circle c = stopBallObstacle(keepOut, w);
+    const double own = m_config.planner.robotRadius_m + m_config.planner.safetyMargin_m;
+    return c.centerDistance(p) < c.radius_m + own;
 }
 
 std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
@@ -120,10 +225,19 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
     for (size_t i = 0; i < order.size(); ++i)
         order[i] = i;
     const auto isGoalie = [&](const Goal &g) { return in.goalieId && g.robot.id == *in.goalieId; };
+    // A robot that has found nothing free for a while goes next: the others
+    // see its way out as a trajectory and keep clear of it, instead of all
+    // waiting for each other.
+    const auto isStuck = [&](const Goal &g) {
+        const auto it = m_brakingFrames.find(g.robot);
+        return m_config.stuckPriorityFrames > 0 && it != m_brakingFrames.end() && it->second >= m_config.stuckPriorityFrames;
+    };
     std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
         const Goal &ga = in.goals[a], &gb = in.goals[b];
         if (isGoalie(ga) != isGoalie(gb))
             return isGoalie(ga);
+        if (isStuck(ga) != isStuck(gb))
+            return isStuck(ga);
         return ga.robot.id < gb.robot.id;
     });
 
@@ -146,7 +260,7 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
             base = baseObstacles(in, goalie);
         motion::ObstacleSet o = *base;
         if (g.avoidBall && w.predicted.ball)
-            o.addCircle({w.predicted.ball->position_m, std::max(m_config.ballAvoidRadius_m, g.ballClearance_m - radius)});
+            o.addCircle({w.predicted.ball->position_m, std::max(m_config.ballAvoidRadius_m, g.ballClearance_m - radius), std::nullopt});
         motion::TrajectoryPlanner::Request rq;
         rq.position_m = me->position_m;
         rq.velocity_mps = me->velocity_mps;
@@ -189,12 +303,16 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
             if (earlier != planned.end())
                 o.addTrajectory({(*earlier)->plan.trajectory, m_config.opponentRadius_m});
             else
-                o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m, 0.0});
+                o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m, 0.0, 0.0, 0.0});
         }
 
         res.goal.position_m = goal;
 
         res.plan = plannerFor(g.robot).plan(rq, o);
+        if (m_config.commandCheck && !res.plan.inputError)
+            checkCommand(res.plan, o, *me, rq.limits);
+        int &braking = m_brakingFrames[g.robot];
+        braking = res.plan.state == motion::TrajectoryPlanner::State::Braking ? braking + 1 : 0;
         PlanStatus &s = res.status;
         s.state = res.plan.state;
         s.timeToTarget_s = res.plan.timeToTarget_s;

@@ -39,10 +39,26 @@ public:
         motion::TrajectoryPlanner::Config planner;
         double opponentRadius_m = RobotSpec::kSslRadius_m;
         double opponentUncertainty_mps = 0.1; // growth of an opponent's radius per second of prediction, at speed
+        // The first opponentReach_s of the prediction: where an opponent can
+        // be if it turns now at this acceleration (it may be blind to us).
+        double opponentReachAcceleration_mps2 = 1.0;
+        double opponentReach_s = 0.3;
         double ballAvoidRadius_m = 0.0215 + 0.05; // ball + margin, when a skill avoids it
+        // STOP: the ball's circle is swept along where it rolls within the
+        // planner's horizon, slowing down at this (a carpet's rolling friction).
+        double ballRollingDeceleration_mps2 = 0.5;
         double defenseAreaMargin_m = 0.05;        // around both defense areas while the game runs …
         double stopDefenseAreaMargin_m = 0.2;     // … and in STOP (SSL rules)
         std::uint32_t seed = 1;                   // each robot's planner: seed + team·16 + id
+        // The command's last check when nothing free was found (braking, or
+        // evading on the least bad candidate): if speeding to the command and
+        // holding it would run into a robot within 0.4 s (opponents where they
+        // can be, opponentReach*), the command that keeps most clearance
+        // instead — standing, or one of a few directions at a moderate speed.
+        bool commandCheck = true;
+        // A robot that has had to brake (nothing free) for this many frames
+        // in a row is planned before our others, so they go round it.
+        int stuckPriorityFrames = 30;
     };
     struct Goal
     {
@@ -74,12 +90,18 @@ public:
 
     // One frame. Robots of Input::goals only; results in the same order.
     std::vector<Result> plan(const Input &input);
+    // STOP: the ball's keep-out circle swept along its predicted rolling path
+    // (the obstacle's own size: robot centres stay keepOut.radius() away).
+    motion::ObstacleSet::Circle stopBallObstacle(const motion::BallKeepOut &keepOut, const World &world) const;
+    // A robot centre at p is within the keep-out radius of that path.
+    bool inStopBallPath(const motion::BallKeepOut &keepOut, const World &world, const Eigen::Vector2d &p_m) const;
     // Forget last frame's detour (a new goal, a robot placed by hand).
     void reset(RobotId robot);
     void clear()
     {
         m_planners.clear();
         m_latches.clear();
+        m_brakingFrames.clear();
     }
 
     // The nearest point to `goal` (within maxSearch_m) a robot of `radius`
@@ -99,6 +121,9 @@ public:
 private:
     motion::TrajectoryPlanner &plannerFor(RobotId robot);
     motion::ObstacleSet baseObstacles(const Input &in, bool goalie) const;
+    // Config::commandCheck on a plan that is not free (see there).
+    void checkCommand(motion::TrajectoryPlanner::Plan &plan, const motion::ObstacleSet &obstacles,
+                      const tracking::TrackedRobot &me, const motion::TrajectoryLimits &limits) const;
 
     Config m_config;
     std::map<RobotId, motion::TrajectoryPlanner> m_planners;
@@ -108,6 +133,7 @@ private:
         std::optional<Eigen::Vector2d> free;            // … and the free point chosen for it
     };
     std::map<RobotId, Latch> m_latches;
+    std::map<RobotId, int> m_brakingFrames; // frames in a row planned Braking
 };
 
 } // namespace ssl::loop

@@ -56,6 +56,16 @@ double boundaryDistance(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi, co
 }
 } // namespace
 
+double ObstacleSet::Circle::centerDistance(const Eigen::Vector2d &p) const
+{
+    if (!to_m)
+        return (p - center_m).norm();
+    const Eigen::Vector2d d = *to_m - center_m;
+    const double l2 = d.squaredNorm();
+    const double u = l2 > 0.0 ? std::clamp((p - center_m).dot(d) / l2, 0.0, 1.0) : 0.0;
+    return (p - (center_m + u * d)).norm();
+}
+
 void ObstacleSet::addTrajectory(const TrajectoryObstacle &t)
 {
     m_trajectories.push_back(t);
@@ -119,7 +129,7 @@ double ObstacleSet::clearance(Kind kind, int index, const Eigen::Vector2d &p, do
         return (p - o.trajectory.position(t)).norm() - o.radius_m - r;
     }
     case Kind::Circle:
-        return (p - m_circles[i].center_m).norm() - m_circles[i].radius_m - r;
+        return m_circles[i].centerDistance(p) - m_circles[i].radius_m - r;
     case Kind::Rectangle:
         return rectangleDistance(m_rectangles[i].min_m, m_rectangles[i].max_m, p) - r;
     case Kind::Boundary:
@@ -213,12 +223,13 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
     for (int i = 0; i < static_cast<int>(m_moving.size()); ++i) {
         const MovingCircle &c = m_moving[static_cast<size_t>(i)];
         const Eigen::Vector2d q = c.position_m + c.velocity_mps * end;
-        const double reach = c.radius(end);
+        const double reach = c.maxRadius(end);
         moving.add(i, overlaps(c.position_m.cwiseMin(q).array() - reach, c.position_m.cwiseMax(q).array() + reach));
     }
     for (int i = 0; i < static_cast<int>(m_circles.size()); ++i) {
         const Circle &c = m_circles[static_cast<size_t>(i)];
-        circles.add(i, overlaps(c.center_m.array() - c.radius_m, c.center_m.array() + c.radius_m));
+        const Eigen::Vector2d to = c.to_m.value_or(c.center_m);
+        circles.add(i, overlaps(c.center_m.cwiseMin(to).array() - c.radius_m, c.center_m.cwiseMax(to).array() + c.radius_m));
     }
     for (int i = 0; i < static_cast<int>(m_rectangles.size()); ++i)
         rectangles.add(i, overlaps(m_rectangles[static_cast<size_t>(i)].min_m, m_rectangles[static_cast<size_t>(i)].max_m));
@@ -259,7 +270,8 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
             const int i = circles.at(n);
             const Circle &c = m_circles[static_cast<size_t>(i)];
             const double reach = c.radius_m + r;
-            if ((p - c.center_m).squaredNorm() < reach * reach && collides(Kind::Circle, i))
+            const bool in = c.to_m ? c.centerDistance(p) < reach : (p - c.center_m).squaredNorm() < reach * reach;
+            if (in && collides(Kind::Circle, i))
                 return Hit{t, Kind::Circle, i};
         }
         for (int n = 0; n < rectangles.count(m_rectangles.size()); ++n) {

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -18,7 +19,8 @@ namespace ssl::motion {
 // - moving circles: opponents predicted by the tracker at constant velocity,
 //   the radius growing with the prediction's uncertainty (r0 + growth·t);
 // - trajectories: our robots planned earlier this frame (priority order);
-// - circles: the ball when the skill asks to avoid it, the STOP circle;
+// - circles: the ball when the skill asks to avoid it, the STOP circle
+//   (swept along the ball's predicted path);
 // - rectangles: defense areas with the rule's margin, goal walls;
 // - a boundary the robot must stay inside (field plus run-off).
 // Sizes are the obstacles' own; the robot's radius is added when checking.
@@ -36,17 +38,36 @@ public:
         Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
         double radius_m = 0.09;
         double radiusGrowth_mps = 0.0; // uncertainty: the radius grows by this per second of prediction
-        double radius(double t_s) const { return radius_m + radiusGrowth_mps * t_s; }
+        // Near term, where it can be rather than where it is predicted: for
+        // t < reachTime_s also ½·reachAcceleration·t² (a blind robot turning
+        // now, at this acceleration). Later the prediction alone (a robot
+        // replans long before then).
+        double reachAcceleration_mps2 = 0.0;
+        double reachTime_s = 0.0;
+        double radius(double t_s) const
+        {
+            return radius_m + radiusGrowth_mps * t_s +
+                   (t_s < reachTime_s ? 0.5 * reachAcceleration_mps2 * t_s * t_s : 0.0);
+        }
+        // The largest radius over [0, t_s].
+        double maxRadius(double t_s) const
+        {
+            const double near = std::min(t_s, reachTime_s);
+            return std::max(radius(t_s), radius_m + radiusGrowth_mps * near + 0.5 * reachAcceleration_mps2 * near * near);
+        }
     };
     struct TrajectoryObstacle
     {
         PlannedTrajectory trajectory;
         double radius_m = 0.09;
     };
-    struct Circle
+    struct Circle // or, with `to_m`, the circle swept from center_m to to_m (a capsule: a rolling ball's path)
     {
         Eigen::Vector2d center_m = Eigen::Vector2d::Zero();
         double radius_m = 0.0;
+        std::optional<Eigen::Vector2d> to_m;
+        // Distance from p to the circle's centre (or the nearest point of its segment).
+        double centerDistance(const Eigen::Vector2d &p_m) const;
     };
     struct Rectangle // axis-aligned, keep out
     {

@@ -1,5 +1,7 @@
 #include "motion/TrajectoryPlanner.h"
 
+#include "core/Angle.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -67,6 +69,15 @@ const char *TrajectoryPlanner::inputError(const Request &r)
     if (!std::isfinite(r.latency_s) || r.latency_s < 0.0)
         return "latency_s";
     return nullptr;
+}
+
+Eigen::Vector2d TrajectoryPlanner::clampToBoundary(const ObstacleSet &obstacles, Eigen::Vector2d p, double radius)
+{
+    if (const auto &b = obstacles.boundary()) {
+        p.x() = std::clamp(p.x(), b->min_m.x() + radius, b->max_m.x() - radius);
+        p.y() = std::clamp(p.y(), b->min_m.y() + radius, b->max_m.y() - radius);
+    }
+    return p;
 }
 
 TrajectoryPlanner::Candidate TrajectoryPlanner::makeCandidate(const Request &r, const Eigen::Vector2d &sub,
@@ -155,11 +166,15 @@ TrajectoryPlanner::Plan TrajectoryPlanner::plan(const Request &r, const Obstacle
         const double fraction = uniform(kMinSwitchFraction, 1.0);
         const double s = (i % 2 == 0) ? hitAlong + (u - 0.5) * 0.5 : u * std::max(length, 0.5);
         Eigen::Vector2d sub = r.position_m + along * s + beside * side * lateral;
-        if (const auto &b = obstacles.boundary()) {
-            sub.x() = std::clamp(sub.x(), b->min_m.x() + radius, b->max_m.x() - radius);
-            sub.y() = std::clamp(sub.y(), b->min_m.y() + radius, b->max_m.y() - radius);
-        }
-        candidates.push_back(makeCandidate(r, sub, fraction));
+        candidates.push_back(makeCandidate(r, clampToBoundary(obstacles, sub, radius), fraction));
+    }
+    for (int i = 0; i < c.aroundSamples; ++i) {
+        // Any direction from the robot, in equal sectors (one random angle in each).
+        const double angle = 2.0 * kPi * (i + uniform(0.0, 1.0)) / c.aroundSamples;
+        const double distance = uniform(c.minAround_m, c.maxAround_m);
+        const double fraction = uniform(kMinSwitchFraction, 1.0);
+        const Eigen::Vector2d sub = r.position_m + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        candidates.push_back(makeCandidate(r, clampToBoundary(obstacles, sub, radius), fraction));
     }
     // Fastest first (ties: sampling order), sorting indices, not trajectories.
     m_order.resize(candidates.size());
@@ -199,7 +214,7 @@ TrajectoryPlanner::Plan TrajectoryPlanner::plan(const Request &r, const Obstacle
     const PlannedTrajectory braking(Trajectory2D::braking(r.position_m, r.velocity_mps, r.limits));
     ++plan.candidatesChecked;
     const auto brakingHit = obstacles.firstCollision(braking, radius, c.horizon_s, c.timeStep_s, true);
-    if (brakingHit && latest && latestHit_s > brakingHit->time_s + kEvadeGain_s) {
+    if (brakingHit && latest && latestHit_s > brakingHit->time_s + c.evadeGain_s) {
         return takeDetour(candidates[*latest]);
     }
     plan.state = State::Braking;

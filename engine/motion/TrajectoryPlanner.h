@@ -43,6 +43,14 @@ public:
         int samples = 16;            // random sub-destinations per frame (plus last frame's best)
         double maxLateral_m = 1.5;   // sub-destinations up to this far beside the direct path …
         double minLateral_m = 0.15;  // … and at least this far
+        // Sub-destinations around the robot itself, behind and beside it too
+        // (backing off from something coming at it), this far from it.
+        int aroundSamples = 4;
+        double minAround_m = 0.2;
+        double maxAround_m = 0.7;
+        // An evasive candidate must put the first collision at least this much
+        // later than braking and waiting does (else braking, the predictable choice).
+        double evadeGain_s = 0.1;
     };
     struct Request
     {
@@ -94,6 +102,8 @@ private:
     };
     double uniform(double lo, double hi);
     Candidate makeCandidate(const Request &r, const Eigen::Vector2d &sub, double switchFraction) const;
+    // Inside the boundary by the robot's radius (unchanged without one).
+    static Eigen::Vector2d clampToBoundary(const ObstacleSet &obstacles, Eigen::Vector2d p_m, double radius_m);
 
     Config m_config;
     std::mt19937 m_rng;

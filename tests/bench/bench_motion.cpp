@@ -6,7 +6,9 @@
 //     contacts of ours, time until all arrived, longest stuck, closest gap.
 //  2. Plan tracking: |planned − true position| 50 ms ahead (p99), with the
 //     simulated vision and radio latency off and on.
-// Usage: bench_motion [--smoke] [--robots N] [--seeds N] [--first-seed N] [--planned-only] [--verbose]
+// Usage: bench_motion [--smoke] [--robots N] [--seeds N] [--first-seed N] [--planned-only] [--before] [--verbose]
+//   --before: also the planner without its near-term opponent reach, samples
+//   round the robot and stuck robots' priority, on the same seeds.
 #include "../common/CrowdCrossing.h"
 #include "BenchTimer.h"
 
@@ -24,6 +26,8 @@ namespace {
 struct Totals
 {
     int contacts = 0, episodes = 0, seedsWithContact = 0, notArrived = 0, stuckOver2s = 0;
+    // Episodes by who moved into whom (classify()).
+    int teammate = 0, rammedStanding = 0, hitWhilePassing = 0, ranInto = 0;
     double maxContactSpeed = 0.0;
     std::vector<double> allArrived, closest, tracking;
     void add(const testing::CrowdResult &r)
@@ -39,7 +43,29 @@ struct Totals
         stuckOver2s += r.longestStuck_s > 2.0 ? 1 : 0;
         closest.push_back(r.minClearance_m);
         tracking.push_back(r.planTrackingP99_m);
+        for (const auto &c : r.contacts) {
+            const char *k = classify(c);
+            teammate += k[0] == 't';
+            rammedStanding += k[0] == 's';
+            hitWhilePassing += k[0] == 'h';
+            ranInto += k[0] == 'r';
+        }
     }
+    // An episode's start: with a teammate; ours standing (< 0.15 m/s) and run
+    // into; ours moving but not towards the other (≤ 0.1 m/s closing), the
+    // other closing in; ours closing in.
+    static const char *classify(const testing::CrowdContact &c)
+    {
+        if (c.other.team == c.ours.team)
+            return "teammate";
+        if (c.oursVelocity_mps.norm() < kStanding_mps)
+            return "standing, rammed";
+        if (c.oursClosing_mps <= kNotClosing_mps)
+            return "hit while passing";
+        return "ran into it";
+    }
+    static constexpr double kStanding_mps = 0.15;
+    static constexpr double kNotClosing_mps = 0.1;
 };
 
 } // namespace
@@ -47,7 +73,7 @@ struct Totals
 int main(int argc, char **argv)
 {
     QCoreApplication app(argc, argv);
-    bool smoke = false, plannedOnly = false, verbose = false;
+    bool smoke = false, plannedOnly = false, verbose = false, withBefore = false;
     int robots = 11, seeds = 100, firstSeed = 1;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--smoke") == 0)
@@ -62,6 +88,8 @@ int main(int argc, char **argv)
             plannedOnly = true;
         else if (std::strcmp(argv[i], "--verbose") == 0)
             verbose = true;
+        else if (std::strcmp(argv[i], "--before") == 0)
+            withBefore = true;
     }
     if (smoke) {
         robots = 4;
@@ -70,23 +98,59 @@ int main(int argc, char **argv)
     std::printf("CPU: %s\n", cpuModel().c_str());
     std::printf("\n1 crowd crossing: %d of ours through %d wandering opponents (0.8 m/s), %d seeds, 12 s each\n", robots,
                 robots, seeds);
-    Totals planned, thesis;
+    // The planner as it was before the opponents' near-term reach, the
+    // samples round the robot and the stuck robots' priority (--before).
+    loop::PlannedDrive::Config before;
+    before.opponentReachAcceleration_mps2 = 0.0;
+    before.opponentReach_s = 0.0;
+    before.planner.aroundSamples = 0;
+    before.stuckPriorityFrames = 0;
+    before.commandCheck = false;
+    const auto printContacts = [](const testing::CrowdResult &r) {
+        for (const auto &c : r.contacts)
+            std::printf("    contact t %.2f s: ours %d (%s, |v| %.2f, closing %.2f m/s) with %s %d (|v| %.2f, closing %.2f m/s,"
+                        " turned %.2f s before): %s\n",
+                        c.time_s, c.ours.id, c.oursState, c.oursVelocity_mps.norm(), c.oursClosing_mps,
+                        c.other.team == Team::Blue ? "ours" : "opponent", c.other.id, c.otherVelocity_mps.norm(),
+                        c.otherClosing_mps, c.sinceOtherTurned_s, Totals::classify(c));
+    };
+    Totals planned, plannedBefore, thesis;
     for (int seed = firstSeed; seed < firstSeed + seeds; ++seed) {
         const auto p = testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned, 12.0);
         planned.add(p);
+        if (withBefore) {
+            const auto b = testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned,
+                                                     12.0, 0.8, 0.0, &before);
+            plannedBefore.add(b);
+            if (verbose)
+                std::printf("  seed %3d before:  contacts %d (%d episodes), all at %.2f s, stuck %.2f s, closest %.3f m\n", seed,
+                            b.ourContacts, b.contactEpisodes, b.allArrived_s, b.longestStuck_s, b.minClearance_m);
+            if (verbose)
+                printContacts(b);
+        }
         if (verbose)
-            std::printf("  seed %3d planned: contacts %d (%d with a teammate, %d episodes, at up to %.2f m/s), arrived %d, all at %.2f s, stuck %.2f s, closest %.3f m\n", seed,
-                        p.ourContacts, p.teammateContacts, p.contactEpisodes, p.maxContactSpeed_mps, p.arrived, p.allArrived_s, p.longestStuck_s, p.minClearance_m);
+            std::printf("  seed %3d planned: contacts %d (%d with a teammate, %d episodes, at up to %.2f m/s), arrived %d, all at %.2f s, stuck %.2f s, closest %.3f m, opponents' peak acceleration %.1f m/s^2\n", seed,
+                        p.ourContacts, p.teammateContacts, p.contactEpisodes, p.maxContactSpeed_mps, p.arrived, p.allArrived_s, p.longestStuck_s, p.minClearance_m, p.opponentPeakAcceleration_mps2);
+        if (verbose)
+            printContacts(p);
         if (!plannedOnly)
             thesis.add(testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Thesis, 12.0));
     }
     for (const auto &[name, t] : {std::pair<const char *, const Totals &>{"planned", planned},
+                                  std::pair<const char *, const Totals &>{"planned, before", plannedBefore},
                                   std::pair<const char *, const Totals &>{"go-to-point + guard", thesis}})
-        if (!(plannedOnly && &t == &thesis))
+        if (!(plannedOnly && &t == &thesis) && !(!withBefore && &t == &plannedBefore))
             std::printf("  %-20s contacts %d (%d episodes, in %d seeds, at up to %.2f m/s relative); all arrived: median %.2f s,"
                     " p90 %.2f s, not all in 12 s: %d; stuck > 2 s: %d seeds; closest gap median %.3f m, min %.3f m\n",
                     name, t.contacts, t.episodes, t.seedsWithContact, t.maxContactSpeed, percentile(t.allArrived, 0.5), percentile(t.allArrived, 0.9),
                     t.notArrived, t.stuckOver2s, percentile(t.closest, 0.5), percentile(t.closest, 0.0));
+    for (const auto &[name, t] : {std::pair<const char *, const Totals &>{"planned", planned},
+                                  std::pair<const char *, const Totals &>{"planned, before", plannedBefore},
+                                  std::pair<const char *, const Totals &>{"go-to-point + guard", thesis}})
+        if (!(plannedOnly && &t == &thesis) && !(!withBefore && &t == &plannedBefore))
+            std::printf("  %-20s episodes: %d with a teammate, %d ours standing and rammed, %d hit while passing (ours not"
+                        " closing in), %d ours closing in\n",
+                        name, t.teammate, t.rammedStanding, t.hitWhilePassing, t.ranInto);
     if (!planned.allArrived.empty() && !thesis.allArrived.empty())
         std::printf("  planned / go-to-point, median time until all arrived: %.2f\n",
                     percentile(planned.allArrived, 0.5) / percentile(thesis.allArrived, 0.5));

@@ -22,6 +22,18 @@
 
 namespace ssl::testing {
 
+// One contact episode's start, for classifying who ran into whom.
+struct CrowdContact
+{
+    double time_s = 0.0;
+    RobotId ours, other;              // `other` may be one of ours too
+    Eigen::Vector2d oursVelocity_mps = Eigen::Vector2d::Zero(), otherVelocity_mps = Eigen::Vector2d::Zero();
+    double oursClosing_mps = 0.0;     // ours' velocity towards the other
+    double otherClosing_mps = 0.0;    // the other's velocity towards ours
+    double sinceOtherTurned_s = -1.0; // an opponent: since it last turned or bounced (−1: never)
+    const char *oursState = "?";      // ours' planner state in the last snapshot ("goto": go-to-point, "arrived")
+};
+
 struct CrowdResult
 {
     int ourContacts = 0;           // contacts of one of ours with any robot
@@ -33,10 +45,13 @@ struct CrowdResult
     int arrived = 0;
     double longestStuck_s = 0.0;   // longest time one of ours, not arrived, moved < 5 cm
     double planTrackingP99_m = 0.0; // |planned position − true position| one lookahead later, p99 (planned mode)
+    std::vector<CrowdContact> contacts; // every contact episode's start
+    double opponentPeakAcceleration_mps2 = 0.0; // |Δv| over one 60 Hz frame / the frame, the fastest opponent
 };
 
 inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode mode, double duration_s,
-                                    double opponentSpeed_mps = 0.8, double visionLatency_s = 0.0)
+                                    double opponentSpeed_mps = 0.8, double visionLatency_s = 0.0,
+                                    const loop::PlannedDrive::Config *planner = nullptr)
 {
     sim::Scenario s;
     s.name = QStringLiteral("crowd-crossing");
@@ -64,6 +79,8 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
     auto session = std::make_shared<sim::SimulationSession>(s);
     loop::EngineConfig config;
     config.motionMode = mode;
+    if (planner)
+        config.plannedDrive = *planner;
     loop::Engine engine(config);
     engine.useSimulation(session);
     engine.runFor(0.1);
@@ -81,6 +98,9 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
     std::vector<double> trackingErrors;
     std::vector<std::pair<double, std::vector<Eigen::Vector2d>>> pendingPlans; // (due time, planned position per robot)
     std::uint64_t lastCycle = 0;
+    std::map<int, Eigen::Vector2d> opponentVelocity; // at the last frame
+    std::map<int, double> lastTurn;           // opponent id → when it last turned or bounced
+    std::map<int, const char *> oursState;    // ours → planner state in the last snapshot
     const double start = session->time();
     while (session->time() - start < duration_s) {
         // The opponents: constant speed, bouncing off |x| < 1, |y| < 1.8, turning now and then.
@@ -90,6 +110,7 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
             if (r.robot.team != Team::Yellow)
                 continue;
             Eigen::Vector2d &h = heading[static_cast<size_t>(r.robot.id)];
+            const Eigen::Vector2d before = h;
             if ((r.position_m.x() > 1.0 && h.x() > 0) || (r.position_m.x() < -1.0 && h.x() < 0))
                 h.x() = -h.x();
             if ((r.position_m.y() > 1.8 && h.y() > 0) || (r.position_m.y() < -1.8 && h.y() < 0))
@@ -98,6 +119,8 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
                 const double a = ua(rng);
                 h = {std::cos(a), std::sin(a)};
             }
+            if (h != before)
+                lastTurn[r.robot.id] = truth.time_s;
             const Eigen::Vector2d v = toRobotFrame(h * opponentSpeed_mps, r.orientation_rad);
             RobotCommand c;
             c.robot = r.robot;
@@ -106,6 +129,17 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
             theirs.push_back(c);
         }
         session->sendCommands(theirs);
+        for (const auto &r : truth.robots)
+            if (r.robot.team == Team::Yellow) {
+                const auto before = opponentVelocity.find(r.robot.id);
+                bool free = true; // not pushed by anyone (contacts accelerate far harder)
+                for (const auto &q : truth.robots)
+                    free = free && (q.robot == r.robot || (q.position_m - r.position_m).norm() > 2.0 * R + 0.02);
+                if (before != opponentVelocity.end() && free)
+                    out.opponentPeakAcceleration_mps2 =
+                        std::max(out.opponentPeakAcceleration_mps2, (r.velocity_mps - before->second).norm() / kFrame_s);
+                opponentVelocity[r.robot.id] = r.velocity_mps;
+            }
         const double frameEnd = session->time() + kFrame_s;
         while (session->time() < frameEnd - 1e-9) {
             engine.runFor(step);
@@ -123,8 +157,25 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
                             ++out.ourContacts;
                             out.teammateContacts += a.robot.team == b.robot.team ? 1 : 0;
                             const auto last = lastContact.find(key);
-                            if (last == lastContact.end() || t.time_s - last->second > 0.5)
+                            if (last == lastContact.end() || t.time_s - last->second > 0.5) {
                                 ++out.contactEpisodes;
+                                const bool aOurs = a.robot.team == Team::Blue;
+                                const auto &o = aOurs ? a : b, &x = aOurs ? b : a;
+                                const Eigen::Vector2d towards = (x.position_m - o.position_m).normalized();
+                                CrowdContact c;
+                                c.time_s = t.time_s - start;
+                                c.ours = o.robot;
+                                c.other = x.robot;
+                                c.oursVelocity_mps = o.velocity_mps;
+                                c.otherVelocity_mps = x.velocity_mps;
+                                c.oursClosing_mps = o.velocity_mps.dot(towards);
+                                c.otherClosing_mps = -x.velocity_mps.dot(towards);
+                                if (x.robot.team == Team::Yellow && lastTurn.count(x.robot.id))
+                                    c.sinceOtherTurned_s = t.time_s - lastTurn[x.robot.id];
+                                if (oursState.count(o.robot.id))
+                                    c.oursState = oursState[o.robot.id];
+                                out.contacts.push_back(c);
+                            }
                             out.maxContactSpeed_mps =
                                 std::max(out.maxContactSpeed_mps, (a.velocity_mps - b.velocity_mps).norm());
                         }
@@ -158,6 +209,7 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
                 continue;
             if (r->arrived)
                 firstArrived.try_emplace(i, t.time_s - start);
+            oursState[i] = r->arrived ? "arrived" : r->plan ? loop::planStateName(r->plan->state) : "goto";
             // The plan starts at the predicted state (capture + horizon); its
             // sample one 50 ms step later is compared with the truth then.
             if (r->plan && r->plan->trajectory_m.size() > 1 && !r->arrived)

@@ -42,10 +42,10 @@ private Q_SLOTS:
     void clearancesByHand()
     {
         ObstacleSet o;
-        o.addCircle({{1.0, 0.0}, 0.5});
+        o.addCircle({{1.0, 0.0}, 0.5, std::nullopt});
         QVERIFY(std::abs(o.clearance({3.0, 0.0}, 0.0, 0.1) - 1.4) < 1e-12);
         o.clear();
-        o.addMovingCircle({{0.0, 0.0}, {1.0, 0.0}, 0.2, 0.1});
+        o.addMovingCircle({{0.0, 0.0}, {1.0, 0.0}, 0.2, 0.1, 0.0, 0.0});
         // At t = 2: centre (2, 0), radius 0.4; from (2, 1) with r = 0.1: 1 − 0.4 − 0.1.
         QVERIFY(std::abs(o.clearance({2.0, 1.0}, 2.0, 0.1) - 0.5) < 1e-12);
         o.clear();
@@ -105,7 +105,7 @@ private Q_SLOTS:
         r.position_m = {-2.0, 0.0};
         r.goal_m = {2.0, 0.0};
         // An opponent crossing the line: at t ≈ 1.3 s (when we would pass x = 0) it is there.
-        const ObstacleSet::MovingCircle opp{{0.0, -0.65}, {0.0, 0.5}, 0.09, 0.05};
+        const ObstacleSet::MovingCircle opp{{0.0, -0.65}, {0.0, 0.5}, 0.09, 0.05, 0.0, 0.0};
         ObstacleSet o;
         o.addMovingCircle(opp);
         const double need = 0.09 + p.config().robotRadius_m; // touching distance
@@ -185,7 +185,7 @@ private Q_SLOTS:
         ObstacleSet o;
         for (int i = 0; i < 16; ++i) {
             const double a = 2.0 * M_PI * i / 16.0;
-            o.addCircle({{0.5 * std::cos(a), 0.5 * std::sin(a)}, 0.09});
+            o.addCircle({{0.5 * std::cos(a), 0.5 * std::sin(a)}, 0.09, std::nullopt});
         }
         Planner p(4);
         Planner::Request r;
@@ -215,12 +215,12 @@ private Q_SLOTS:
         const auto ring = [](ObstacleSet &o) {
             for (int i = 0; i < 40; ++i) {
                 const double a = 2.0 * M_PI * i / 40.0;
-                o.addCircle({{1.5 * std::cos(a), 1.5 * std::sin(a)}, 0.09});
+                o.addCircle({{1.5 * std::cos(a), 1.5 * std::sin(a)}, 0.09, std::nullopt});
             }
         };
         ObstacleSet o;
         ring(o);
-        o.addMovingCircle({{0.0, 0.7}, {0.0, -1.0}, 0.09, 0.0});
+        o.addMovingCircle({{0.0, 0.7}, {0.0, -1.0}, 0.09, 0.0, 0.0, 0.0});
         Planner p(5);
         Planner::Request r;
         r.goal_m = {3.0, 0.0};
@@ -246,7 +246,7 @@ private Q_SLOTS:
     void startingInsideAnObstacleMayLeaveIt()
     {
         ObstacleSet o;
-        o.addCircle({{0.0, 0.0}, 0.5}); // the STOP circle around the ball; we are in it
+        o.addCircle({{0.0, 0.0}, 0.5, std::nullopt}); // the STOP circle around the ball; we are in it
         const PlannedTrajectory out(Trajectory2D({0.2, 0.0}, {0, 0}, {1.5, 0.0}, TrajectoryLimits{}));
         QVERIFY(!o.firstCollision(out, 0.1, 2.0, 0.01));
         const PlannedTrajectory in(Trajectory2D({0.2, 0.0}, {0, 0}, {-0.1, 0.0}, TrajectoryLimits{}));
@@ -266,7 +266,7 @@ private Q_SLOTS:
         // 2 cm of slack are used up at t = 0.0268 s: caught. Standing still
         // (braking and waiting) is hit once 0.8t > 0.02, at 0.025 s.
         ObstacleSet o;
-        o.addMovingCircle({{-0.2, 0.0}, {0.8, 0.0}, 0.1, 0.0});
+        o.addMovingCircle({{-0.2, 0.0}, {0.8, 0.0}, 0.1, 0.0, 0.0, 0.0});
         const TrajectoryLimits lim;
         const PlannedTrajectory away(Trajectory2D({0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}, lim));
         QVERIFY(!o.firstCollision(away, 0.11, 2.0, 0.005));
@@ -282,7 +282,7 @@ private Q_SLOTS:
         // A slower pusher (0.3 m/s) lets a standing start get away: the gap
         // shrinks by at most 0.3t − 2t² at t = 0.075 s, 0.011 m < 2 cm.
         ObstacleSet slow;
-        slow.addMovingCircle({{-0.2, 0.0}, {0.3, 0.0}, 0.1, 0.0});
+        slow.addMovingCircle({{-0.2, 0.0}, {0.3, 0.0}, 0.1, 0.0, 0.0, 0.0});
         QVERIFY(!slow.firstCollision(standingStart, 0.11, 2.0, 0.005));
     }
 
@@ -336,7 +336,7 @@ private Q_SLOTS:
                     if (j < i)
                         o.addTrajectory({plans[j].trajectory, 0.09});
                     else if (j > i)
-                        o.addMovingCircle({robots[j].position_m, robots[j].velocity_mps, 0.09, 0.0});
+                        o.addMovingCircle({robots[j].position_m, robots[j].velocity_mps, 0.09, 0.0, 0.0, 0.0});
                 }
                 plans[i] = planners[i].plan(robots[i], o);
             }
@@ -367,7 +367,7 @@ private Q_SLOTS:
             for (int frame = 0; frame < 60; ++frame) {
                 ObstacleSet o;
                 for (int k = 0; k < 5; ++k)
-                    o.addMovingCircle({{-1.0 + k, 0.8 * std::sin(0.1 * frame + k)}, {0.0, 0.3}, 0.09, 0.1});
+                    o.addMovingCircle({{-1.0 + k, 0.8 * std::sin(0.1 * frame + k)}, {0.0, 0.3}, 0.09, 0.1, 0.0, 0.0});
                 const auto plan = p.plan(r, o);
                 subs.push_back(plan.subDestination_m.value_or(Eigen::Vector2d(1e9, 1e9)));
                 r.position_m = plan.trajectory.position(1.0 / 60.0);
