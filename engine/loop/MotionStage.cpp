@@ -203,9 +203,11 @@ std::vector<MotionCommand> MotionStage::step(const Input &in)
             // An idle robot inside the circle, or where the rolling ball will
             // bring it, gets out of the way and stands (PlannedDrive moves a
             // goal inside an obstacle to the nearest free point).
-            if (req.skill == SkillRequest::Skill::Idle && in.keepOut &&
-                (in.keepOut->inside(pr->position_m) || m_planned.inStopBallPath(*in.keepOut, *in.world, pr->position_m)))
-                pi.goals.push_back({req.robot, Pose{outOfCircle(pr->position_m), std::nullopt}, false, limitsFor(req.robot, in)});
+            if (req.skill == SkillRequest::Skill::Idle && in.keepOut && in.keepOut->inside(pr->position_m))
+                // Straight out, on the side it was on when STOP came.
+                pi.goals.push_back({req.robot, Pose{outOfCircle(in.keepOut->ball()), std::nullopt}, false, limitsFor(req.robot, in)});
+            else if (req.skill == SkillRequest::Skill::Idle && in.keepOut && m_planned.inStopBallPath(*in.keepOut, pr->position_m))
+                pi.goals.push_back({req.robot, Pose{pr->position_m, std::nullopt}, false, limitsFor(req.robot, in)});
         }
         plans = m_planned.plan(pi);
     }

@@ -137,8 +137,11 @@ motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie) co
             o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m,
                                m_config.opponentUncertainty_mps * std::min(1.0, r.velocity_mps.norm() / kFullUncertaintySpeed_mps),
                                m_config.opponentReachAcceleration_mps2, m_config.opponentReach_s});
-    if (in.keepOut)
-        o.addCircle(stopBallObstacle(*in.keepOut, w));
+    if (in.keepOut) {
+        o.addCircle(stopBallObstacle(*in.keepOut));
+        if (const auto path = stopBallPath(*in.keepOut))
+            o.addCircle(*path);
+    }
     return o;
 }
 
@@ -191,35 +194,44 @@ void PlannedDrive::checkCommand(motion::TrajectoryPlanner::Plan &plan, const mot
     plan.commandVelocity_mps = best;
 }
 
-motion::ObstacleSet::Circle PlannedDrive::stopBallObstacle(const motion::BallKeepOut &keepOut, const World &w) const
+motion::ObstacleSet::Circle PlannedDrive::stopBallObstacle(const motion::BallKeepOut &keepOut) const
 {
     // The circle keeps robot centres keepOut.radius() from the ball; the
     // planner adds its own radius and margin to every obstacle.
     // A goal BallKeepOut::goal() put on the circle stays free (its tolerance band).
     const double own = m_config.planner.robotRadius_m + m_config.planner.safetyMargin_m;
-    motion::ObstacleSet::Circle c{keepOut.ball(), std::max(0.0, keepOut.radius() - own - kCircleTolerance_m), std::nullopt};
-    // A rolling ball: everywhere it will be within the horizon, so a robot in
-    // front of it gets out of its way before it comes (and stays out).
-    const Eigen::Vector2d v = w.predicted.ball ? w.predicted.ball->velocity_mps : Eigen::Vector2d::Zero();
-    const double speed = v.norm(), a = m_config.ballRollingDeceleration_mps2, horizon = m_config.planner.horizon_s;
-    if (speed > 0.0 && a > 0.0) {
-        const double t = std::min(horizon, speed / a);
-        c.to_m = keepOut.ball() + v / speed * (speed * t - 0.5 * a * t * t);
-    }
-    return c;
+    return {keepOut.ball(), std::max(0.0, keepOut.radius() - own - kCircleTolerance_m), std::nullopt};
 }
 
-bool PlannedDrive::inStopBallPath(const motion::BallKeepOut &keepOut, const World &w, const Eigen::Vector2d &p) const
+std::optional<motion::ObstacleSet::Circle> PlannedDrive::stopBallPath(const motion::BallKeepOut &keepOut) const
 {
-    const motion::ObstacleSet::Circle c = stopBallObstacle(keepOut, w);
+    // A rolling ball (the smoothed velocity: a still ball's tracked one
+    // jitters by a few dm/s): everywhere it will be within the horizon, so a
+    // robot in front of it gets out of its way before it comes. Robot
+    // centres keep the rule's distance plus stopBallPathMargin_m from it.
+    const double speed = m_ballVelocity_mps.norm(), a = m_config.ballRollingDeceleration_mps2;
+    if (speed < m_config.stopBallPathMinSpeed_mps || a <= 0.0)
+        return std::nullopt;
+    const double t = std::min(m_config.planner.horizon_s, speed / a);
     const double own = m_config.planner.robotRadius_m + m_config.planner.safetyMargin_m;
-    return c.centerDistance(p) < c.radius_m + own;
+    return motion::ObstacleSet::Circle{keepOut.ball(), std::max(0.0, keepOut.ruleRadius() + m_config.stopBallPathMargin_m - own),
+                                       keepOut.ball() + m_ballVelocity_mps / speed * (speed * t - 0.5 * a * t * t)};
+}
+
+bool PlannedDrive::inStopBallPath(const motion::BallKeepOut &keepOut, const Eigen::Vector2d &p) const
+{
+    const double own = m_config.planner.robotRadius_m + m_config.planner.safetyMargin_m;
+    const auto path = stopBallPath(keepOut);
+    return path && path->centerDistance(p) < path->radius_m + own;
 }
 
 std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
 {
     const World &w = *in.world;
     std::vector<Result> results(in.goals.size());
+    // The ball's velocity smoothed over frames (for its path under STOP).
+    const Eigen::Vector2d ballVelocity = w.predicted.ball ? w.predicted.ball->velocity_mps : Eigen::Vector2d::Zero();
+    m_ballVelocity_mps += m_config.ballVelocitySmoothing * (ballVelocity - m_ballVelocity_mps);
     // Priority: the goalie first, then by id (deterministic).
     std::vector<size_t> order(in.goals.size());
     for (size_t i = 0; i < order.size(); ++i)

@@ -41,12 +41,21 @@ public:
         double opponentUncertainty_mps = 0.1; // growth of an opponent's radius per second of prediction, at speed
         // The first opponentReach_s of the prediction: where an opponent can
         // be if it turns now at this acceleration (it may be blind to us).
-        double opponentReachAcceleration_mps2 = 1.0;
+        // Off: on the crowd crossing it gave more contacts, not fewer (more
+        // robots find nothing free; bench_motion --reach-acceleration).
+        double opponentReachAcceleration_mps2 = 0.0;
         double opponentReach_s = 0.3;
         double ballAvoidRadius_m = 0.0215 + 0.05; // ball + margin, when a skill avoids it
-        // STOP: the ball's circle is swept along where it rolls within the
-        // planner's horizon, slowing down at this (a carpet's rolling friction).
+        // STOP: besides the ball's circle, where it rolls within the
+        // planner's horizon, slowing down at this (a carpet's rolling
+        // friction), robot centres kept the rule's distance plus
+        // stopBallPathMargin_m from it; the velocity is the tracked one
+        // smoothed (this share of the new one per frame), the path counted
+        // from this speed on.
         double ballRollingDeceleration_mps2 = 0.5;
+        double stopBallPathMargin_m = 0.02;
+        double ballVelocitySmoothing = 0.15;
+        double stopBallPathMinSpeed_mps = 0.1;
         double defenseAreaMargin_m = 0.05;        // around both defense areas while the game runs …
         double stopDefenseAreaMargin_m = 0.2;     // … and in STOP (SSL rules)
         std::uint32_t seed = 1;                   // each robot's planner: seed + team·16 + id
@@ -55,10 +64,12 @@ public:
         // holding it would run into a robot within 0.4 s (opponents where they
         // can be, opponentReach*), the command that keeps most clearance
         // instead — standing, or one of a few directions at a moderate speed.
-        bool commandCheck = true;
+        // Off by default: measured no better (bench_motion --command-check 1).
+        bool commandCheck = false;
         // A robot that has had to brake (nothing free) for this many frames
-        // in a row is planned before our others, so they go round it.
-        int stuckPriorityFrames = 30;
+        // in a row is planned before our others, so they go round it
+        // (0: off, the default — measured no better: --stuck-frames 30).
+        int stuckPriorityFrames = 0;
     };
     struct Goal
     {
@@ -90,11 +101,13 @@ public:
 
     // One frame. Robots of Input::goals only; results in the same order.
     std::vector<Result> plan(const Input &input);
-    // STOP: the ball's keep-out circle swept along its predicted rolling path
-    // (the obstacle's own size: robot centres stay keepOut.radius() away).
-    motion::ObstacleSet::Circle stopBallObstacle(const motion::BallKeepOut &keepOut, const World &world) const;
-    // A robot centre at p is within the keep-out radius of that path.
-    bool inStopBallPath(const motion::BallKeepOut &keepOut, const World &world, const Eigen::Vector2d &p_m) const;
+    // STOP: the ball's keep-out circle (the obstacle's own size: robot
+    // centres stay keepOut.radius() away) …
+    motion::ObstacleSet::Circle stopBallObstacle(const motion::BallKeepOut &keepOut) const;
+    // … and, while it rolls, the circle swept along its predicted path (last frame's velocity).
+    std::optional<motion::ObstacleSet::Circle> stopBallPath(const motion::BallKeepOut &keepOut) const;
+    // A robot centre at p is too close to that path.
+    bool inStopBallPath(const motion::BallKeepOut &keepOut, const Eigen::Vector2d &p_m) const;
     // Forget last frame's detour (a new goal, a robot placed by hand).
     void reset(RobotId robot);
     void clear()
@@ -134,6 +147,7 @@ private:
     };
     std::map<RobotId, Latch> m_latches;
     std::map<RobotId, int> m_brakingFrames; // frames in a row planned Braking
+    Eigen::Vector2d m_ballVelocity_mps = Eigen::Vector2d::Zero(); // smoothed
 };
 
 } // namespace ssl::loop

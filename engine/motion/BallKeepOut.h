@@ -47,6 +47,8 @@ public:
 
     const Eigen::Vector2d &ball() const { return m_ball; }
     double radius() const { return m_radius; }
+    // What the rules ask, without the margin: distance + robot radius.
+    double ruleRadius() const { return m_params.distance_m + m_params.robotRadius_m; }
     // Closer to the ball than radius() − tolerance.
     bool inside(const Eigen::Vector2d &point_m) const;
 

@@ -74,6 +74,7 @@ int main(int argc, char **argv)
 {
     QCoreApplication app(argc, argv);
     bool smoke = false, plannedOnly = false, verbose = false, withBefore = false;
+    loop::PlannedDrive::Config tuned;
     int robots = 11, seeds = 100, firstSeed = 1;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--smoke") == 0)
@@ -90,6 +91,19 @@ int main(int argc, char **argv)
             verbose = true;
         else if (std::strcmp(argv[i], "--before") == 0)
             withBefore = true;
+        // The planner's settings under test (defaults: loop::PlannedDrive::Config).
+        else if (std::strcmp(argv[i], "--reach-acceleration") == 0 && i + 1 < argc)
+            tuned.opponentReachAcceleration_mps2 = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--reach-time") == 0 && i + 1 < argc)
+            tuned.opponentReach_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--around-samples") == 0 && i + 1 < argc)
+            tuned.planner.aroundSamples = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--stuck-frames") == 0 && i + 1 < argc)
+            tuned.stuckPriorityFrames = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--command-check") == 0 && i + 1 < argc)
+            tuned.commandCheck = std::atoi(argv[++i]) != 0;
+        else if (std::strcmp(argv[i], "--margin") == 0 && i + 1 < argc)
+            tuned.planner.safetyMargin_m = std::atof(argv[++i]);
     }
     if (smoke) {
         robots = 4;
@@ -116,7 +130,8 @@ int main(int argc, char **argv)
     };
     Totals planned, plannedBefore, thesis;
     for (int seed = firstSeed; seed < firstSeed + seeds; ++seed) {
-        const auto p = testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned, 12.0);
+        const auto p = testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned, 12.0,
+                                                 0.8, 0.0, &tuned);
         planned.add(p);
         if (withBefore) {
             const auto b = testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned,

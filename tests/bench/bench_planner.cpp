@@ -27,9 +27,6 @@ using namespace ssl::motion;
 
 namespace {
 
-// Opponents' near-term reach, as loop::PlannedDrive gives them by default.
-constexpr double kReachAcceleration_mps2 = 1.0;
-constexpr double kReach_s = 0.3;
 constexpr double kFrame_s = 1.0 / 60.0;
 constexpr double kArrived_m = 0.005;
 
@@ -140,7 +137,7 @@ int main(int argc, char **argv)
             ObstacleSet o;
             o.addField(field, fieldOptions);
             for (const Mover &m : movers)
-                o.addMovingCircle({m.p, m.v, 0.09, 0.1, kReachAcceleration_mps2, kReach_s});
+                o.addMovingCircle({m.p, m.v, 0.09, 0.1, 0.0, 0.0});
             Stopwatch watch;
             const auto plan = planner.plan(r, o);
             watch.lap(planUs, planCpuUs);
@@ -211,7 +208,7 @@ int main(int argc, char **argv)
                 fieldOptions.ownDefenseArea = i != 0; // robot 0 is the goalie
                 o.addField(field, fieldOptions);
                 for (const Mover &m : opponents)
-                    o.addMovingCircle({m.p, m.v, 0.09, 0.1, kReachAcceleration_mps2, kReach_s});
+                    o.addMovingCircle({m.p, m.v, 0.09, 0.1, 0.0, 0.0});
                 for (size_t j = 0; j < 11; ++j) {
                     if (j < i)
                         o.addTrajectory({plans[j].trajectory, 0.09}); // planned earlier this frame

@@ -99,6 +99,7 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
     std::vector<std::pair<double, std::vector<Eigen::Vector2d>>> pendingPlans; // (due time, planned position per robot)
     std::uint64_t lastCycle = 0;
     std::map<int, Eigen::Vector2d> opponentVelocity; // at the last frame
+    std::map<RobotId, Eigen::Vector2d> previousVelocity, velocityOneFrameBack;
     std::map<int, double> lastTurn;           // opponent id → when it last turned or bounced
     std::map<int, const char *> oursState;    // ours → planner state in the last snapshot
     const double start = session->time();
@@ -129,6 +130,13 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
             theirs.push_back(c);
         }
         session->sendCommands(theirs);
+        // Every robot's velocity two frames back, for a contact's approach.
+        previousVelocity.clear();
+        for (const auto &[id, v] : velocityOneFrameBack)
+            previousVelocity[id] = v;
+        velocityOneFrameBack.clear();
+        for (const auto &r : truth.robots)
+            velocityOneFrameBack[r.robot] = r.velocity_mps;
         for (const auto &r : truth.robots)
             if (r.robot.team == Team::Yellow) {
                 const auto before = opponentVelocity.find(r.robot.id);
@@ -166,10 +174,15 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
                                 c.time_s = t.time_s - start;
                                 c.ours = o.robot;
                                 c.other = x.robot;
-                                c.oursVelocity_mps = o.velocity_mps;
-                                c.otherVelocity_mps = x.velocity_mps;
-                                c.oursClosing_mps = o.velocity_mps.dot(towards);
-                                c.otherClosing_mps = -x.velocity_mps.dot(towards);
+                                // Before the contact (the step that touches has the bodies' push in it).
+                                const auto earlier = [&](RobotId id, const Eigen::Vector2d &fallback) {
+                                    const auto it = previousVelocity.find(id);
+                                    return it == previousVelocity.end() ? fallback : it->second;
+                                };
+                                c.oursVelocity_mps = earlier(o.robot, o.velocity_mps);
+                                c.otherVelocity_mps = earlier(x.robot, x.velocity_mps);
+                                c.oursClosing_mps = c.oursVelocity_mps.dot(towards);
+                                c.otherClosing_mps = -c.otherVelocity_mps.dot(towards);
                                 if (x.robot.team == Team::Yellow && lastTurn.count(x.robot.id))
                                     c.sinceOtherTurned_s = t.time_s - lastTurn[x.robot.id];
                                 if (oursState.count(o.robot.id))

@@ -3,7 +3,8 @@
 // the engine aims for 0.64 m (5 cm margin) — at no more than 1.5 m/s; goals
 // inside the circle end on it, paths go around it, the circle follows the
 // ball, and after the restart the original goals are reached. Every case
-// runs twice: with the planner (the ball's circle one of its obstacles) and
+// runs twice: with the planner (the ball's circle one of its obstacles, and
+// while the ball rolls its predicted path inflated to the rule's distance) and
 // with the thesis's go-to-point (the keep-out's steering round the circle).
 #include "loop/Engine.h"
 #include "net/RefereeState.h"

@@ -58,6 +58,47 @@ private Q_SLOTS:
         QVERIFY(o.clearance({2.5, 0.0}, 0.0, 0.0) < 0.0);
     }
 
+    void sweptCircleAndNearTermReachByHand()
+    {
+        // A circle of 0.5 m swept from (0, 0) to (1, 0) (a rolling ball's path): from (0.5, 1)
+        // the segment is 1 m away, from (2, 0) its end is, from (−0.3, 0.4) its start (0.5 m).
+        ObstacleSet o;
+        o.addCircle({{0.0, 0.0}, 0.5, Eigen::Vector2d(1.0, 0.0)});
+        QVERIFY(std::abs(o.clearance({0.5, 1.0}, 0.0, 0.1) - 0.4) < 1e-12);
+        QVERIFY(std::abs(o.clearance({2.0, 0.0}, 0.0, 0.1) - 0.4) < 1e-12);
+        QVERIFY(std::abs(o.clearance({-0.3, 0.4}, 0.0, 0.1) + 0.1) < 1e-12);
+        // A trajectory from (0.7, 2) straight down crosses the path, but
+        // passes the circle at its start 0.7 m from its centre (> 0.5 + 0.1).
+        const PlannedTrajectory down(Trajectory2D({0.7, 2.0}, {0.0, 0.0}, {0.7, -2.0}, TrajectoryLimits{}));
+        QVERIFY(o.firstCollision(down, 0.1, 5.0, 0.01));
+        ObstacleSet start;
+        start.addCircle({{0.0, 0.0}, 0.5, std::nullopt});
+        QVERIFY(!start.firstCollision(down, 0.1, 5.0, 0.01));
+    }
+
+    void nearTermReachGrowsThenStops()
+    {
+        // r0 0.09, growth 0.1 m/s, reach ½·2·t² for t < 0.3 s.
+        const ObstacleSet::MovingCircle c{{0.0, 0.0}, {1.0, 0.0}, 0.09, 0.1, 2.0, 0.3};
+        QVERIFY(std::abs(c.radius(0.0) - 0.09) < 1e-12);
+        QVERIFY(std::abs(c.radius(0.2) - (0.09 + 0.02 + 0.04)) < 1e-12);
+        QVERIFY(std::abs(c.radius(0.5) - (0.09 + 0.05)) < 1e-12); // past 0.3 s the prediction alone
+        QVERIFY(std::abs(c.maxRadius(0.5) - (0.09 + 0.03 + 0.09)) < 1e-12); // its largest, just before 0.3 s
+        QVERIFY(std::abs(c.maxRadius(3.0) - (0.09 + 0.3)) < 1e-12);
+        // A robot standing 0.25 m beside its path (centres) is clear of the
+        // prediction alone (0.09 + 0.1·t + 0.11 < 0.25 while t < 0.5 s) but
+        // not of the near-term reach: at 0.2 s 0.09 + 0.02 + 0.04 + 0.11 = 0.26.
+        ObstacleSet o;
+        o.addMovingCircle({{-0.2, -0.25}, {1.0, 0.0}, 0.09, 0.1, 2.0, 0.3});
+        const PlannedTrajectory stand(Trajectory2D({0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, TrajectoryLimits{}));
+        const auto hit = o.firstCollision(stand, 0.11, 0.45, 0.005, true);
+        QVERIFY(hit);
+        QVERIFY(hit->time_s > 0.1 && hit->time_s < 0.3);
+        ObstacleSet noReach;
+        noReach.addMovingCircle({{-0.2, -0.25}, {1.0, 0.0}, 0.09, 0.1, 0.0, 0.0});
+        QVERIFY(!noReach.firstCollision(stand, 0.11, 0.45, 0.005, true));
+    }
+
     void fieldObstaclesFollowTheGeometry()
     {
         const ssl::FieldGeometry f = ssl::FieldGeometry::divisionB(); // 9 × 6, defense 1 × 2, run-off 0.3
@@ -194,8 +235,9 @@ private Q_SLOTS:
         r.latency_s = 0.05;
         const auto plan = p.plan(r, o);
         QCOMPARE(plan.state, Planner::State::Braking);
-        // The direct trajectory, every sample, then braking and waiting.
-        QCOMPARE(plan.candidatesChecked, 2 + p.config().samples);
+        // The direct trajectory, every sample (along the path and round the
+        // robot), then braking and waiting.
+        QCOMPARE(plan.candidatesChecked, 2 + p.config().samples + p.config().aroundSamples);
         // Full braking at 5 m/s²: stops after 0.2 s on (0.1, 0); the ring is 0.3 m away.
         QVERIFY(std::abs(plan.trajectory.totalTime() - 0.2) < 1e-9);
         QVERIFY((plan.trajectory.finalPosition() - Eigen::Vector2d(0.1, 0.0)).norm() < 1e-9);
