@@ -9,6 +9,8 @@
 // Usage: bench_motion [--smoke] [--robots N] [--seeds N] [--first-seed N] [--planned-only] [--before] [--verbose]
 //   --before: also the planner without its near-term opponent reach, samples
 //   round the robot and stuck robots' priority, on the same seeds.
+//   Settings under test: --reach-acceleration A --reach-time T --around-samples N
+//   --stuck-frames N --command-check 0|1 --evade-gain S --margin M.
 #include "../common/CrowdCrossing.h"
 #include "BenchTimer.h"
 
@@ -102,6 +104,8 @@ int main(int argc, char **argv)
             tuned.stuckPriorityFrames = std::atoi(argv[++i]);
         else if (std::strcmp(argv[i], "--command-check") == 0 && i + 1 < argc)
             tuned.commandCheck = std::atoi(argv[++i]) != 0;
+        else if (std::strcmp(argv[i], "--evade-gain") == 0 && i + 1 < argc)
+            tuned.planner.evadeGain_s = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--margin") == 0 && i + 1 < argc)
             tuned.planner.safetyMargin_m = std::atof(argv[++i]);
     }
