@@ -148,8 +148,8 @@ motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie) co
 void PlannedDrive::checkCommand(motion::TrajectoryPlanner::Plan &plan, const motion::ObstacleSet &o,
                                 const tracking::TrackedRobot &me, const motion::TrajectoryLimits &limits) const
 {
-    // A free plan is free of where every opponent can be in the near term:
-    // nothing to check. Braking (nothing was free) or evading: the command
+    // A free plan was checked against the same obstacles over the horizon:
+    // nothing to add. Braking (nothing was free) or evading: the command
     // the planner chose may still run into someone within a few frames.
     if (plan.state == motion::TrajectoryPlanner::State::Direct)
         return;
