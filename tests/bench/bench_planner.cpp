@@ -137,7 +137,7 @@ int main(int argc, char **argv)
             ObstacleSet o;
             o.addField(field, fieldOptions);
             for (const Mover &m : movers)
-                o.addMovingCircle({m.p, m.v, 0.09, 0.1});
+                o.addMovingCircle({m.p, m.v, 0.09, 0.1, 0.0, 0.0});
             Stopwatch watch;
             const auto plan = planner.plan(r, o);
             watch.lap(planUs, planCpuUs);
@@ -208,12 +208,12 @@ int main(int argc, char **argv)
                 fieldOptions.ownDefenseArea = i != 0; // robot 0 is the goalie
                 o.addField(field, fieldOptions);
                 for (const Mover &m : opponents)
-                    o.addMovingCircle({m.p, m.v, 0.09, 0.1});
+                    o.addMovingCircle({m.p, m.v, 0.09, 0.1, 0.0, 0.0});
                 for (size_t j = 0; j < 11; ++j) {
                     if (j < i)
                         o.addTrajectory({plans[j].trajectory, 0.09}); // planned earlier this frame
                     else if (j > i)
-                        o.addMovingCircle({robots[j].position_m, robots[j].velocity_mps, 0.09, 0.0});
+                        o.addMovingCircle({robots[j].position_m, robots[j].velocity_mps, 0.09, 0.0, 0.0, 0.0});
                 }
                 plans[i] = planners[i].plan(robots[i], o);
                 robotWatch.lap(robotUs, robotCpuUs);

@@ -42,10 +42,10 @@ private Q_SLOTS:
     void clearancesByHand()
     {
         ObstacleSet o;
-        o.addCircle({{1.0, 0.0}, 0.5});
+        o.addCircle({{1.0, 0.0}, 0.5, std::nullopt});
         QVERIFY(std::abs(o.clearance({3.0, 0.0}, 0.0, 0.1) - 1.4) < 1e-12);
         o.clear();
-        o.addMovingCircle({{0.0, 0.0}, {1.0, 0.0}, 0.2, 0.1});
+        o.addMovingCircle({{0.0, 0.0}, {1.0, 0.0}, 0.2, 0.1, 0.0, 0.0});
         // At t = 2: centre (2, 0), radius 0.4; from (2, 1) with r = 0.1: 1 − 0.4 − 0.1.
         QVERIFY(std::abs(o.clearance({2.0, 1.0}, 2.0, 0.1) - 0.5) < 1e-12);
         o.clear();
@@ -56,6 +56,47 @@ private Q_SLOTS:
         o.setBoundary({{-2.0, -1.0}, {2.0, 1.0}});
         QVERIFY(std::abs(o.clearance({1.5, 0.0}, 0.0, 0.1) - 0.4) < 1e-12);
         QVERIFY(o.clearance({2.5, 0.0}, 0.0, 0.0) < 0.0);
+    }
+
+    void sweptCircleAndNearTermReachByHand()
+    {
+        // A circle of 0.5 m swept from (0, 0) to (1, 0) (a rolling ball's path): from (0.5, 1)
+        // the segment is 1 m away, from (2, 0) its end is, from (−0.3, 0.4) its start (0.5 m).
+        ObstacleSet o;
+        o.addCircle({{0.0, 0.0}, 0.5, Eigen::Vector2d(1.0, 0.0)});
+        QVERIFY(std::abs(o.clearance({0.5, 1.0}, 0.0, 0.1) - 0.4) < 1e-12);
+        QVERIFY(std::abs(o.clearance({2.0, 0.0}, 0.0, 0.1) - 0.4) < 1e-12);
+        QVERIFY(std::abs(o.clearance({-0.3, 0.4}, 0.0, 0.1) + 0.1) < 1e-12);
+        // A trajectory from (0.7, 2) straight down crosses the path, but
+        // passes the circle at its start 0.7 m from its centre (> 0.5 + 0.1).
+        const PlannedTrajectory down(Trajectory2D({0.7, 2.0}, {0.0, 0.0}, {0.7, -2.0}, TrajectoryLimits{}));
+        QVERIFY(o.firstCollision(down, 0.1, 5.0, 0.01));
+        ObstacleSet start;
+        start.addCircle({{0.0, 0.0}, 0.5, std::nullopt});
+        QVERIFY(!start.firstCollision(down, 0.1, 5.0, 0.01));
+    }
+
+    void nearTermReachGrowsThenStops()
+    {
+        // r0 0.09, growth 0.1 m/s, reach ½·2·t² for t < 0.3 s.
+        const ObstacleSet::MovingCircle c{{0.0, 0.0}, {1.0, 0.0}, 0.09, 0.1, 2.0, 0.3};
+        QVERIFY(std::abs(c.radius(0.0) - 0.09) < 1e-12);
+        QVERIFY(std::abs(c.radius(0.2) - (0.09 + 0.02 + 0.04)) < 1e-12);
+        QVERIFY(std::abs(c.radius(0.5) - (0.09 + 0.05)) < 1e-12); // past 0.3 s the prediction alone
+        QVERIFY(std::abs(c.maxRadius(0.5) - (0.09 + 0.03 + 0.09)) < 1e-12); // its largest, just before 0.3 s
+        QVERIFY(std::abs(c.maxRadius(3.0) - (0.09 + 0.3)) < 1e-12);
+        // A robot standing 0.25 m beside its path (centres) is clear of the
+        // prediction alone (0.09 + 0.1·t + 0.11 < 0.25 while t < 0.5 s) but
+        // not of the near-term reach: at 0.2 s 0.09 + 0.02 + 0.04 + 0.11 = 0.26.
+        ObstacleSet o;
+        o.addMovingCircle({{-0.2, -0.25}, {1.0, 0.0}, 0.09, 0.1, 2.0, 0.3});
+        const PlannedTrajectory stand(Trajectory2D({0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, TrajectoryLimits{}));
+        const auto hit = o.firstCollision(stand, 0.11, 0.45, 0.005, true);
+        QVERIFY(hit);
+        QVERIFY(hit->time_s > 0.1 && hit->time_s < 0.3);
+        ObstacleSet noReach;
+        noReach.addMovingCircle({{-0.2, -0.25}, {1.0, 0.0}, 0.09, 0.1, 0.0, 0.0});
+        QVERIFY(!noReach.firstCollision(stand, 0.11, 0.45, 0.005, true));
     }
 
     void fieldObstaclesFollowTheGeometry()
@@ -105,7 +146,7 @@ private Q_SLOTS:
         r.position_m = {-2.0, 0.0};
         r.goal_m = {2.0, 0.0};
         // An opponent crossing the line: at t ≈ 1.3 s (when we would pass x = 0) it is there.
-        const ObstacleSet::MovingCircle opp{{0.0, -0.65}, {0.0, 0.5}, 0.09, 0.05};
+        const ObstacleSet::MovingCircle opp{{0.0, -0.65}, {0.0, 0.5}, 0.09, 0.05, 0.0, 0.0};
         ObstacleSet o;
         o.addMovingCircle(opp);
         const double need = 0.09 + p.config().robotRadius_m; // touching distance
@@ -185,7 +226,7 @@ private Q_SLOTS:
         ObstacleSet o;
         for (int i = 0; i < 16; ++i) {
             const double a = 2.0 * M_PI * i / 16.0;
-            o.addCircle({{0.5 * std::cos(a), 0.5 * std::sin(a)}, 0.09});
+            o.addCircle({{0.5 * std::cos(a), 0.5 * std::sin(a)}, 0.09, std::nullopt});
         }
         Planner p(4);
         Planner::Request r;
@@ -194,8 +235,9 @@ private Q_SLOTS:
         r.latency_s = 0.05;
         const auto plan = p.plan(r, o);
         QCOMPARE(plan.state, Planner::State::Braking);
-        // The direct trajectory, every sample, then braking and waiting.
-        QCOMPARE(plan.candidatesChecked, 2 + p.config().samples);
+        // The direct trajectory, every sample (along the path and round the
+        // robot), then braking and waiting.
+        QCOMPARE(plan.candidatesChecked, 2 + p.config().samples + p.config().aroundSamples);
         // Full braking at 5 m/s²: stops after 0.2 s on (0.1, 0); the ring is 0.3 m away.
         QVERIFY(std::abs(plan.trajectory.totalTime() - 0.2) < 1e-9);
         QVERIFY((plan.trajectory.finalPosition() - Eigen::Vector2d(0.1, 0.0)).norm() < 1e-9);
@@ -215,12 +257,12 @@ private Q_SLOTS:
         const auto ring = [](ObstacleSet &o) {
             for (int i = 0; i < 40; ++i) {
                 const double a = 2.0 * M_PI * i / 40.0;
-                o.addCircle({{1.5 * std::cos(a), 1.5 * std::sin(a)}, 0.09});
+                o.addCircle({{1.5 * std::cos(a), 1.5 * std::sin(a)}, 0.09, std::nullopt});
             }
         };
         ObstacleSet o;
         ring(o);
-        o.addMovingCircle({{0.0, 0.7}, {0.0, -1.0}, 0.09, 0.0});
+        o.addMovingCircle({{0.0, 0.7}, {0.0, -1.0}, 0.09, 0.0, 0.0, 0.0});
         Planner p(5);
         Planner::Request r;
         r.goal_m = {3.0, 0.0};
@@ -246,7 +288,7 @@ private Q_SLOTS:
     void startingInsideAnObstacleMayLeaveIt()
     {
         ObstacleSet o;
-        o.addCircle({{0.0, 0.0}, 0.5}); // the STOP circle around the ball; we are in it
+        o.addCircle({{0.0, 0.0}, 0.5, std::nullopt}); // the STOP circle around the ball; we are in it
         const PlannedTrajectory out(Trajectory2D({0.2, 0.0}, {0, 0}, {1.5, 0.0}, TrajectoryLimits{}));
         QVERIFY(!o.firstCollision(out, 0.1, 2.0, 0.01));
         const PlannedTrajectory in(Trajectory2D({0.2, 0.0}, {0, 0}, {-0.1, 0.0}, TrajectoryLimits{}));
@@ -266,7 +308,7 @@ private Q_SLOTS:
         // 2 cm of slack are used up at t = 0.0268 s: caught. Standing still
         // (braking and waiting) is hit once 0.8t > 0.02, at 0.025 s.
         ObstacleSet o;
-        o.addMovingCircle({{-0.2, 0.0}, {0.8, 0.0}, 0.1, 0.0});
+        o.addMovingCircle({{-0.2, 0.0}, {0.8, 0.0}, 0.1, 0.0, 0.0, 0.0});
         const TrajectoryLimits lim;
         const PlannedTrajectory away(Trajectory2D({0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}, lim));
         QVERIFY(!o.firstCollision(away, 0.11, 2.0, 0.005));
@@ -282,7 +324,7 @@ private Q_SLOTS:
         // A slower pusher (0.3 m/s) lets a standing start get away: the gap
         // shrinks by at most 0.3t − 2t² at t = 0.075 s, 0.011 m < 2 cm.
         ObstacleSet slow;
-        slow.addMovingCircle({{-0.2, 0.0}, {0.3, 0.0}, 0.1, 0.0});
+        slow.addMovingCircle({{-0.2, 0.0}, {0.3, 0.0}, 0.1, 0.0, 0.0, 0.0});
         QVERIFY(!slow.firstCollision(standingStart, 0.11, 2.0, 0.005));
     }
 
@@ -336,7 +378,7 @@ private Q_SLOTS:
                     if (j < i)
                         o.addTrajectory({plans[j].trajectory, 0.09});
                     else if (j > i)
-                        o.addMovingCircle({robots[j].position_m, robots[j].velocity_mps, 0.09, 0.0});
+                        o.addMovingCircle({robots[j].position_m, robots[j].velocity_mps, 0.09, 0.0, 0.0, 0.0});
                 }
                 plans[i] = planners[i].plan(robots[i], o);
             }
@@ -367,7 +409,7 @@ private Q_SLOTS:
             for (int frame = 0; frame < 60; ++frame) {
                 ObstacleSet o;
                 for (int k = 0; k < 5; ++k)
-                    o.addMovingCircle({{-1.0 + k, 0.8 * std::sin(0.1 * frame + k)}, {0.0, 0.3}, 0.09, 0.1});
+                    o.addMovingCircle({{-1.0 + k, 0.8 * std::sin(0.1 * frame + k)}, {0.0, 0.3}, 0.09, 0.1, 0.0, 0.0});
                 const auto plan = p.plan(r, o);
                 subs.push_back(plan.subDestination_m.value_or(Eigen::Vector2d(1e9, 1e9)));
                 r.position_m = plan.trajectory.position(1.0 / 60.0);
