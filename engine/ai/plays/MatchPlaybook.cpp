@@ -355,9 +355,13 @@ void MatchPlaybook::setPieceKicker(const MatchView &v, bool kick, bool penalty)
         // Kicked: stand (no second touch) until the play moves on.
         *o = GoToPose::order(id, me->position_m, me->orientation_rad, GoToPose::kDefaultClearance_m);
     } else if (m_style == Style::Baseline || penalty) {
-        const Eigen::Vector2d goal = m_style == Style::Baseline ? v.theirGoal()
-                                                                : GoalWindow::largest(v, b->position_m, true, id).target_m;
-        *o = s.kick.step(v, *me, goal, KickSkill::kMaxKick_mps, false, SkillKind::Shoot);
+        if (m_style == Style::Baseline) {
+            *o = s.kick.step(v, *me, v.theirGoal(), KickSkill::kMaxKick_mps, false, SkillKind::Shoot);
+        } else {
+            const GoalWindow w = GoalWindow::largest(v, b->position_m, true, id);
+            *o = s.kick.step(v, *me, w.target_m, KickSkill::kMaxKick_mps, false, SkillKind::Shoot,
+                             KickSkill::windowTolerance(w.width_m, (w.target_m - b->position_m).norm()));
+        }
     } else {
         *o = attackerOrder(v, *me, m_field);
     }

@@ -18,8 +18,16 @@ double KickSkill::chipSpeedFor(double distance)
     return std::sqrt(std::max(0.0, distance) * kGravity_mps2);
 }
 
+double KickSkill::windowTolerance(double width, double distance)
+{
+    const double half = 0.5 * width - BallContact::kBallRadius_m - kWindowMargin_m;
+    if (distance <= 1e-6)
+        return kAimTolerance_rad;
+    return std::clamp(std::atan2(half, distance), kMinAimTolerance_rad, kAimTolerance_rad);
+}
+
 RobotOrder KickSkill::step(const MatchView &view, const tracking::TrackedRobot &me, const Eigen::Vector2d &target,
-                           double speed, bool chip, SkillKind label)
+                           double speed, bool chip, SkillKind label, double aimTolerance)
 {
     m_firing = false;
     const tracking::TrackedBall *ball = view.ball();
@@ -41,7 +49,7 @@ RobotOrder KickSkill::step(const MatchView &view, const tracking::TrackedRobot &
     const bool firm = BallContact::atKicker(view.robot, me.position_m, me.orientation_rad, ball->position_m, kFireAlong_m,
                                             kFireAcrossMargin_m) &&
                       (view.ballVelocity() - me.velocity_mps).norm() < kFireRelativeSpeed_mps;
-    if (error < kAimTolerance_rad && firm) {
+    if (error < aimTolerance && firm) {
         o.kickSpeed_mps = std::clamp(speed, kMinKick_mps, kMaxKick_mps);
         o.chip = chip;
         m_firing = true;

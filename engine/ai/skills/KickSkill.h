@@ -24,9 +24,18 @@ public:
     static constexpr double kFireAcrossMargin_m = 0.01;
     static constexpr double kFireRelativeSpeed_mps = 0.3;
 
+    // A shot at a narrow window fires only when aimed inside it: the
+    // tolerance leaves the ball (and a margin) within half the window at the
+    // goal line, between these bounds (below the lower one the robot's own
+    // heading noise would keep it from ever firing).
+    static constexpr double kMinAimTolerance_rad = 0.025;
+    static constexpr double kWindowMargin_m = 0.02;
+
     // speed_mps: ball speed off the kicker (straight) or launch speed (chip).
     RobotOrder step(const MatchView &view, const tracking::TrackedRobot &me, const Eigen::Vector2d &target_m,
-                    double speed_mps, bool chip, SkillKind label);
+                    double speed_mps, bool chip, SkillKind label, double aimTolerance_rad = kAimTolerance_rad);
+    // The aim tolerance for a window width_m wide, distance_m away.
+    static double windowTolerance(double width_m, double distance_m);
     // The last step asked the firmware to fire.
     bool firing() const { return m_firing; }
     GetBall::Phase phase() const { return m_get.phase(); }

@@ -32,7 +32,8 @@ RobotOrder ShootSkill::step(const MatchView &view, const tracking::TrackedRobot 
     if (!ball)
         return RobotOrder::stand(me.robot, SkillKind::Shoot);
     const GoalWindow w = GoalWindow::largest(view, ball->position_m, true, me.robot);
-    return m_kick.step(view, me, w.target_m, KickSkill::kMaxKick_mps, false, SkillKind::Shoot);
+    return m_kick.step(view, me, w.target_m, KickSkill::kMaxKick_mps, false, SkillKind::Shoot,
+                       KickSkill::windowTolerance(w.width_m, (w.target_m - ball->position_m).norm()));
 }
 
 } // namespace ssl::ai

@@ -172,6 +172,15 @@ private Q_SLOTS:
         QVERIFY2((f.velocity() - b.velocity(5 * dt)).norm() < 0.1, qPrintable(QString::number(f.velocity().y())));
     }
 
+    void shotsAtANarrowWindowAimInsideIt()
+    {
+        // A keeper in the middle of a 1 m goal leaves ~0.37 m on one side; from 3.95 m
+        // the ball (radius 0.0215) and a 2 cm margin must stay in its half: atan(0.1435 / 3.95).
+        QVERIFY(std::abs(KickSkill::windowTolerance(0.37, 3.95) - std::atan(0.1435 / 3.95)) < 1e-12);
+        QCOMPARE(KickSkill::windowTolerance(1.0, 1.0), KickSkill::kAimTolerance_rad);      // wide open: the usual
+        QCOMPARE(KickSkill::windowTolerance(0.05, 4.0), KickSkill::kMinAimTolerance_rad); // a slit: the floor
+    }
+
     void chipRangeIsVSquaredOverG()
     {
         // A 45° launch lands v²/g away: 3 m needs √(3·9.81).
