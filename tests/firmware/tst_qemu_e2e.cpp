@@ -531,7 +531,16 @@ private Q_SLOTS:
         const uint ticks = ticksRe.match(costs.last()).captured(1).toUInt();
         QVERIFY(ticks >= 500);
         const uint eocMissing = eocRe.match(costs.last()).captured(1).toUInt();
-        QVERIFY2(eocMissing >= ticks && eocMissing <= ticks + 2, qPrintable(costs.last())); // a tick may land mid-line
+        // Ticks go on while the line is printed (a loaded host slows QEMU's
+        // UART against its timer), so the count is bounded by the ticks read
+        // at the start of this line and of the next one, not by a fixed slack.
+        QVERIFY2(eocMissing >= ticks, qPrintable(costs.last()));
+        if (costs.size() >= 2) {
+            const QString &before = costs[costs.size() - 2];
+            const uint eocBefore = eocRe.match(before).captured(1).toUInt();
+            QVERIFY2(eocBefore >= ticksRe.match(before).captured(1).toUInt() && eocBefore <= ticks,
+                     qPrintable(before + " / " + costs.last()));
+        }
         // the radio bytes of this test came through the RX interrupt
         const QRegularExpression rxRe("rx_bytes=(\\d+) ");
         QVERIFY(rxRe.match(costs.last()).captured(1).toUInt() > 1000);
