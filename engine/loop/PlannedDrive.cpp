@@ -1,3 +1,5 @@
+#include <cstdio>
+#include <cstdlib>
 #include "loop/PlannedDrive.h"
 
 #include "core/Angle.h"
@@ -119,16 +121,36 @@ std::optional<Eigen::Vector2d> PlannedDrive::nearestFree(const motion::ObstacleS
     return std::nullopt;
 }
 
-motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie) const
+double PlannedDrive::defenseAreaMargin(const World &w) const
+{
+    // The rules' 0.2 m from the defense areas holds in STOP (and free
+    // kicks); while running, touching them is the foul: a small margin.
+    return w.mode == GameMode::Stopped ? m_config.stopDefenseAreaMargin_m : m_config.defenseAreaMargin_m;
+}
+
+bool PlannedDrive::inDefenseArea(const World &w, const Eigen::Vector2d &p, double goalSign) const
+{
+    const FieldGeometry &f = w.field;
+    const double m = defenseAreaMargin(w) + m_config.planner.robotRadius_m;
+    const double x = goalSign * p.x();
+    return x > f.halfLength() - f.defenseAreaDepth_m - m && x < f.halfLength() + m &&
+           std::abs(p.y()) < 0.5 * f.defenseAreaWidth_m + m;
+}
+
+motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie, bool inOwnArea, bool inTheirArea) const
 {
     const World &w = *in.world;
     motion::ObstacleSet o;
     motion::ObstacleSet::FieldOptions fo;
-    fo.ownDefenseArea = !goalie;
+    // A robot inside a defense area it must keep out of (our goalie in the
+    // other goal after half time, a robot pushed in) drives out across it:
+    // leaving it by the nearest edge is what the rule wants, but from the
+    // goal mouth that edge is the goal line, so the area is not an obstacle
+    // until the robot is out.
+    fo.ownDefenseArea = !goalie && !inOwnArea;
+    fo.opponentDefenseArea = !inTheirArea;
     fo.ownGoalSign = w.ourGoalSign();
-    // The rules' 0.2 m from the defense areas holds in STOP (and free
-    // kicks); while running, touching them is the foul: a small margin.
-    fo.defenseAreaMargin_m = w.mode == GameMode::Stopped ? m_config.stopDefenseAreaMargin_m : m_config.defenseAreaMargin_m;
+    fo.defenseAreaMargin_m = defenseAreaMargin(w);
     o.addField(w.field, fo);
     // The prediction's uncertainty grows with the opponent's speed: one
     // standing still stays where it is, one running may turn.
@@ -267,9 +289,12 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
             continue; // MotionStage does not ask for untracked robots
 
         const bool goalie = isGoalie(g);
-        std::optional<motion::ObstacleSet> &base = goalie ? goalieSet : fieldPlayers;
+        const bool inOwnArea = !goalie && inDefenseArea(w, me->position_m, w.ourGoalSign());
+        const bool inTheirArea = inDefenseArea(w, me->position_m, -w.ourGoalSign());
+        std::optional<motion::ObstacleSet> inArea;
+        std::optional<motion::ObstacleSet> &base = inOwnArea || inTheirArea ? inArea : goalie ? goalieSet : fieldPlayers;
         if (!base)
-            base = baseObstacles(in, goalie);
+            base = baseObstacles(in, goalie, inOwnArea, inTheirArea);
         motion::ObstacleSet o = *base;
         if (g.avoidBall && w.predicted.ball)
             o.addCircle({w.predicted.ball->position_m, std::max(m_config.ballAvoidRadius_m, g.ballClearance_m - radius), std::nullopt});

@@ -133,7 +133,10 @@ public:
 
 private:
     motion::TrajectoryPlanner &plannerFor(RobotId robot);
-    motion::ObstacleSet baseObstacles(const Input &in, bool goalie) const;
+    motion::ObstacleSet baseObstacles(const Input &in, bool goalie, bool inOwnArea = false, bool inTheirArea = false) const;
+    double defenseAreaMargin(const World &w) const;
+    // p inside the defense area at goalSign's end, grown by the obstacle's margin and our radius.
+    bool inDefenseArea(const World &w, const Eigen::Vector2d &p, double goalSign) const;
     // Config::commandCheck on a plan that is not free (see there).
     void checkCommand(motion::TrajectoryPlanner::Plan &plan, const motion::ObstacleSet &obstacles,
                       const tracking::TrackedRobot &me, const motion::TrajectoryLimits &limits) const;

@@ -1,3 +1,5 @@
+#include <cstdio>
+#include <cstdlib>
 #include "ai/plays/MatchPlaybook.h"
 
 #include "ai/skills/BallContact.h"
@@ -10,6 +12,7 @@
 #include "ai/skills/ReachTime.h"
 #include "ai/skills/Receive.h"
 #include "ai/skills/TurnWithBall.h"
+#include "core/Angle.h"
 
 #include <algorithm>
 #include <cmath>
@@ -170,6 +173,7 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
         c.path = rollout(v);
         formation(v, c, 0.0);
         goalieOrder(v, false, false, &c);
+        keepOffBall(v, c);
         // The rule's 1.5 m/s with a margin: the firmware's speed loop overshoots a little.
         for (RobotOrder &o : m_orders)
             o.maxSpeed_mps = std::min(o.maxSpeed_mps.value_or(kStopSpeed_mps), kStopSpeed_mps);
@@ -230,6 +234,7 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
         c.path = rollout(v);
         formation(v, c, kRuleClearance_m);
         goalieOrder(v, false, false, &c);
+        keepOffBall(v, c);
         break;
     }
     case PlayKind::PlacementOurs:
@@ -241,6 +246,7 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
             c.path = {*v.referee->designatedPosition_m};
         formation(v, c, kRuleClearance_m);
         goalieOrder(v, false, false, &c);
+        keepOffBall(v, c);
         break;
     }
     }
@@ -256,6 +262,78 @@ std::vector<Eigen::Vector2d> MatchPlaybook::rollout(const MatchView &v) const
     if (!b || vel.norm() < kRollingBall_mps)
         return {};
     return BallRollout::path(b->position_m, vel, *v.field, BallPath::kRollingDeceleration_mps2);
+}
+
+void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constraints &c)
+{
+    if (!c.ball)
+        return;
+    const PlayGeometry g(v);
+    const double wanted = c.ballDistance_m + PlayGeometry::kBallMargin_m;
+    auto escape = [&](RobotId id, bool goalie) {
+        const auto *me = v.robotState(id);
+        RobotOrder *o = orderOf(id);
+        if (!me || !o)
+            return;
+        const Eigen::Vector2d p = me->position_m;
+        const double gap0 = g.ballGap(p, c);
+        if (gap0 >= kEscapeGap_m)
+            return;
+        PlayGeometry::Constraints out;
+        out.ball = c.ball;
+        out.ballDistance_m = c.ballDistance_m;
+        out.path = c.path;
+        out.ownDefenseAreaAllowed = goalie;
+        // Straight lines out in every direction: the shortest one that never
+        // comes closer to the ball's way than the robot is now (the planner
+        // lets it leave its keep-out circle only so), inside the field lines
+        // if it can, else in the run-off (a robot between the ball and the
+        // wall gets out along the wall). Boxed in a corner behind the ball:
+        // the way that comes least close.
+        const Eigen::Vector2d radial = g.awayFromBall(p, c);
+        std::optional<Eigen::Vector2d> to;
+        double bestLength = 1e9, bestMinGap = -1e9;
+        bool monotone = false;
+        for (const bool insideField : {true, false}) {
+            out.insideField = insideField;
+            PlayGeometry::Constraints walls = out;
+            walls.ball.reset();
+            for (int k = 0; k < kEscapeDirections; ++k) {
+                const double a = 2.0 * kPi * k / kEscapeDirections;
+                const Eigen::Vector2d d(std::cos(a), std::sin(a));
+                double minGap = d.dot(radial) >= 0.0 ? gap0 : -1e9; // moving off the nearest point of its way
+                for (double t = kEscapeStep_m; t <= kEscapeReach_m && !(monotone && t >= bestLength); t += kEscapeStep_m) {
+                    const Eigen::Vector2d q = p + d * t;
+                    if (!g.legal(q, walls))
+                        break; // not through a defense area or over the line (the wall)
+                    const double gap = g.ballGap(q, c);
+                    minGap = std::min(minGap, gap);
+                    if (gap < wanted)
+                        continue;
+                    if (!g.legal(q, out))
+                        break;
+                    const bool m = minGap >= gap0 - 1e-9;
+                    const bool better = m ? (!monotone || t < bestLength)
+                                          : (!monotone && (minGap > bestMinGap + 1e-9 ||
+                                                           (minGap > bestMinGap - 1e-9 && t < bestLength)));
+                    if (better)
+                        to = q, bestLength = t, bestMinGap = minGap, monotone = m;
+                    break;
+                }
+            }
+            if (monotone)
+                break;
+        }
+        if (!to)
+            to = g.legalise(p, out);
+        const Role role = o->role;
+        *o = GoToPose::order(id, *to, me->orientation_rad, kRuleClearance_m);
+        o->role = role;
+    };
+    for (RobotId id : m_field)
+        escape(id, false);
+    if (m_goalie)
+        escape(*m_goalie, true);
 }
 
 void MatchPlaybook::goalieOrder(const MatchView &v, bool onLine, bool mayClear, const PlayGeometry::Constraints *c)

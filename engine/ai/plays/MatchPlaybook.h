@@ -45,6 +45,12 @@ public:
     static constexpr double kRollingBall_mps = 0.2; // STOP and their free kicks keep clear of its rollout
     static constexpr double kStopSpeed_mps = 1.3; // STOP: the rule's 1.5 m/s less the planner's 0.2 m/s margin
     static constexpr double kSpotGap_m = 2.0 * RobotSpec::kSslRadius_m + 0.1; // between two robots' spots
+    // Closer than this to the ball (or its way) where the rule keeps 0.5 m, a
+    // robot first gets straight out to the nearest legal point: the planner's
+    // keep-out circle (0.55 m) would otherwise leave it braking where it is.
+    static constexpr double kEscapeGap_m = 0.57;
+    static constexpr int kEscapeDirections = 24;
+    static constexpr double kEscapeStep_m = 0.03, kEscapeReach_m = 1.5;
 
     explicit MatchPlaybook(Style style = Style::Station) : m_style(style) {}
     void setStyle(Style style)
@@ -87,6 +93,9 @@ private:
     void setPieceKicker(const MatchView &v, bool kick, bool penalty);
     void placement(const MatchView &v);
     void goalieOrder(const MatchView &v, bool onLine, bool mayClear, const PlayGeometry::Constraints *c = nullptr);
+    // Robots within kEscapeGap_m of the ball and c.path go to the nearest
+    // point the ball rule allows (inside the walls) before their spot.
+    void keepOffBall(const MatchView &v, const PlayGeometry::Constraints &c);
     // The rolling ball's way until it rests (BallRollout), empty when it is (nearly) still.
     std::vector<Eigen::Vector2d> rollout(const MatchView &v) const;
     RobotOrder attackerOrder(const MatchView &v, const tracking::TrackedRobot &me, const std::vector<RobotId> &supporters);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace ssl::ai {
 
@@ -118,6 +119,9 @@ Eigen::Vector2d PlayGeometry::project(Eigen::Vector2d p, const Constraints &c) c
         if (c.insideField) {
             p.x() = std::clamp(p.x(), -f.halfLength() + R + kFieldMargin_m, f.halfLength() - R - kFieldMargin_m);
             p.y() = std::clamp(p.y(), -f.halfWidth() + R + kFieldMargin_m, f.halfWidth() - R - kFieldMargin_m);
+        } else {
+            p.x() = std::clamp(p.x(), -f.wallX() + R + kWallMargin_m, f.wallX() - R - kWallMargin_m);
+            p.y() = std::clamp(p.y(), -f.wallY() + R + kWallMargin_m, f.wallY() - R - kWallMargin_m);
         }
         if (c.ownHalf && p.x() * s < R + kHalfMargin_m)
             p.x() = s * (R + kHalfMargin_m);
@@ -169,6 +173,8 @@ bool PlayGeometry::legal(const Eigen::Vector2d &p, const Constraints &c, double 
     const double s = m_view.ourGoalSign();
     if (c.insideField && (std::abs(p.x()) > f.halfLength() - R + slack || std::abs(p.y()) > f.halfWidth() - R + slack))
         return false;
+    if (!c.insideField && (std::abs(p.x()) > f.wallX() - R + slack || std::abs(p.y()) > f.wallY() - R + slack))
+        return false;
     if (c.ownHalf && p.x() * s < R - slack)
         return false;
     if (c.outsideCentreCircle && p.norm() < f.centerCircleRadius_m + R - slack)
@@ -179,13 +185,28 @@ bool PlayGeometry::legal(const Eigen::Vector2d &p, const Constraints &c, double 
         return false;
     if (m_view.inDefenseArea(p, false, R + 0.2 - slack))
         return false;
-    if (c.ball) {
-        Eigen::Vector2d normal;
-        const Eigen::Vector2d q = closestOnPath(p, *c.ball, c.path, &normal, Eigen::Vector2d::UnitX());
-        if ((p - q).norm() < c.ballDistance_m + R - slack)
-            return false;
-    }
+    if (c.ball && ballGap(p, c) < c.ballDistance_m - slack)
+        return false;
     return true;
+}
+
+Eigen::Vector2d PlayGeometry::awayFromBall(const Eigen::Vector2d &p, const Constraints &c) const
+{
+    const Eigen::Vector2d fallback(m_view.ourGoalSign(), 0.0);
+    if (!c.ball)
+        return fallback;
+    Eigen::Vector2d normal;
+    const Eigen::Vector2d d = p - closestOnPath(p, *c.ball, c.path, &normal, fallback);
+    return d.norm() > 1e-6 ? Eigen::Vector2d(d.normalized()) : normal;
+}
+
+double PlayGeometry::ballGap(const Eigen::Vector2d &p, const Constraints &c) const
+{
+    if (!c.ball)
+        return std::numeric_limits<double>::infinity();
+    Eigen::Vector2d normal;
+    const Eigen::Vector2d q = closestOnPath(p, *c.ball, c.path, &normal, Eigen::Vector2d::UnitX());
+    return (p - q).norm() - m_view.robot.radius_m;
 }
 
 std::vector<Eigen::Vector2d> PlayGeometry::defenders(int n, const Eigen::Vector2d &ball) const

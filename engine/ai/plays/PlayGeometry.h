@@ -34,8 +34,9 @@ public:
         std::optional<double> behindBall_m;              // at least this far behind the ball (x, away from `behindGoalSign`'s goal)…
         double behindGoalSign = 1.0;                     // … the goal the ball will be kicked at (+1: +x)
         bool ownDefenseAreaAllowed = false;              // the goalie
-        bool insideField = true;
+        bool insideField = true;                         // else inside the walls (the run-off), kWallMargin_m clear
     };
+    static constexpr double kWallMargin_m = 0.05;
 
     PlayGeometry(const MatchView &view) : m_view(view) {}
 
@@ -44,6 +45,12 @@ public:
     static constexpr double kSearchStep_m = 0.1, kMaxSearch_m = 2.0, kSearchSlack_m = 0.05;
     static constexpr int kSearchAngles = 16;
     bool legal(const Eigen::Vector2d &p, const Constraints &c, double slack_m = 1e-3) const;
+    // The body's distance from the ball and its way ahead (c.path): what the
+    // rule's 0.5 m is measured against. Infinite without a ball.
+    double ballGap(const Eigen::Vector2d &p, const Constraints &c) const;
+    // The unit direction from the nearest point of the ball's way to p
+    // (straight away from it; our goal's direction when p is on it).
+    Eigen::Vector2d awayFromBall(const Eigen::Vector2d &p, const Constraints &c) const;
     // legalise(), and at least gap_m from the first `count` points of `taken`.
     Eigen::Vector2d legaliseApart(const Eigen::Vector2d &p, const Constraints &c, const Eigen::Vector2d *taken,
                                   std::size_t count, double gap_m) const;

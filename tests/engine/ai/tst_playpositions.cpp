@@ -191,8 +191,13 @@ private Q_SLOTS:
                                     .arg(p.x(), 0, 'f', 3)
                                     .arg(p.y(), 0, 'f', 3)
                                     .arg(playName(play));
-            // Always inside the field lines (the goalie's centre: it may touch its goal line).
-            QVERIFY2(std::abs(p.x()) <= f.halfLength() - (goalie ? 0.0 : R) + 1e-9 && std::abs(p.y()) <= f.halfWidth() - R + 1e-9,
+            // Always inside the field lines (the goalie's centre: it may touch its goal line) —
+            // but a robot too close to the ball gets out first, into the run-off if that is the
+            // way out (robotsNearTheBallGetStraightOut): inside the walls.
+            const bool escaping = (scene.world.robot(o.robot)->position_m - ball).norm() - R < MatchPlaybook::kEscapeGap_m;
+            const double lineX = escaping ? f.halfLength() + f.boundaryWidth_m : f.halfLength();
+            const double lineY = escaping ? f.halfWidth() + f.boundaryWidth_m : f.halfWidth();
+            QVERIFY2(std::abs(p.x()) <= lineX - (goalie ? 0.0 : R) + 1e-9 && std::abs(p.y()) <= lineY - R + 1e-9,
                      qPrintable(who));
             // Only the goalie in our defense area; nobody in theirs.
             if (!goalie && !(play == PlayKind::PlacementOurs && kicker))
@@ -343,6 +348,81 @@ private Q_SLOTS:
         scene.ref.commandCounter = 4; // the same command again
         book.step(scene.view(0.2), scene.ours());
         QCOMPARE(book.play(), PlayKind::FreeKickTheirs);
+    }
+
+    // A robot already too close to the ball (it dribbled the ball out, the
+    // ball rolls at it) gets out first: to a point the rule allows, inside
+    // the walls, never coming closer to the ball's way than it is — not
+    // braking where it is because its spot lies past the ball.
+    void robotsNearTheBallGetStraightOut_data()
+    {
+        QTest::addColumn<Eigen::Vector2d>("ball");
+        QTest::addColumn<Eigen::Vector2d>("ballVelocity");
+        QTest::addColumn<Eigen::Vector2d>("robot");
+        QTest::addColumn<Command>("command");
+        QTest::addColumn<bool>("boxed"); // deeper in a corner than the ball: no way out keeps its distance
+        const Eigen::Vector2d still(0.0, 0.0);
+        QTest::newRow("between the ball and the touch-line wall") << Eigen::Vector2d(3.227, -3.034) << still
+                                                                  << Eigen::Vector2d(3.296, -3.135) << Command::Stop << false;
+        QTest::newRow("between the ball and our goal line, beside our area")
+            << Eigen::Vector2d(-4.112, 1.393) << still << Eigen::Vector2d(-4.355, 1.386) << Command::Stop << false;
+        QTest::newRow("in a rolling ball's way") << Eigen::Vector2d(-1.0, 1.0) << Eigen::Vector2d(0.0, -1.5)
+                                                 << Eigen::Vector2d(-0.95, -0.5) << Command::Stop << false;
+        QTest::newRow("at the ball of their free kick") << Eigen::Vector2d(1.0, 0.5) << still << Eigen::Vector2d(1.12, 0.5)
+                                                        << Command::DirectFreeYellow << false;
+        QTest::newRow("in the corner behind the ball") << Eigen::Vector2d(4.45, -2.95) << still
+                                                       << Eigen::Vector2d(4.6, -3.1) << Command::Stop << true;
+    }
+    void robotsNearTheBallGetStraightOut()
+    {
+        QFETCH(Eigen::Vector2d, ball);
+        QFETCH(Eigen::Vector2d, ballVelocity);
+        QFETCH(Eigen::Vector2d, robot);
+        QFETCH(Command, command);
+        QFETCH(bool, boxed);
+        const FieldGeometry f = FieldGeometry::divisionB();
+        Scene scene(f, 6, ball, FieldSide::Negative);
+        scene.world.ball->velocity_mps = ballVelocity;
+        for (auto &r : scene.world.robots)
+            if (r.robot == RobotId{Team::Blue, 1})
+                r.position_m = robot;
+        // The ball's way: it rolls straight on at 0.5 m/s² until it rests
+        // (the rows keep it off the walls).
+        const double speed = ballVelocity.norm();
+        const Eigen::Vector2d rest =
+            speed > 0.0 ? Eigen::Vector2d(ball + ballVelocity.normalized() * speed * speed / (2.0 * 0.5)) : ball;
+        const auto way = [&](const Eigen::Vector2d &p) { return segmentDistance(p, ball, rest) - R; };
+        MatchPlaybook book;
+        scene.ref.command = command;
+        scene.ref.commandCounter = 1;
+        const auto orders = book.step(scene.view(0.0), scene.ours());
+        int escaping = 0;
+        for (const RobotOrder &o : orders) {
+            const Eigen::Vector2d from = scene.world.robot(o.robot)->position_m;
+            const double gap0 = way(from);
+            if (gap0 >= 0.5)
+                continue;
+            ++escaping;
+            const Eigen::Vector2d to = o.target_m;
+            const QString who = QStringLiteral("blue%1 from (%2, %3) to (%4, %5)")
+                                    .arg(o.robot.id)
+                                    .arg(from.x(), 0, 'f', 3)
+                                    .arg(from.y(), 0, 'f', 3)
+                                    .arg(to.x(), 0, 'f', 3)
+                                    .arg(to.y(), 0, 'f', 3);
+            QVERIFY2(way(to) >= 0.5, qPrintable(who));
+            QVERIFY2(std::abs(to.x()) <= f.halfLength() + f.boundaryWidth_m - R &&
+                         std::abs(to.y()) <= f.halfWidth() + f.boundaryWidth_m - R,
+                     qPrintable(who));
+            if (o.role != Role::Goalie)
+                QVERIFY2(!nearDefenseArea(f, to, -1.0, R + 0.2), qPrintable(who));
+            QVERIFY2(!nearDefenseArea(f, to, 1.0, R + 0.2), qPrintable(who));
+            for (int k = 1; k <= 200 && !(boxed && o.robot.id == 1); ++k) {
+                const Eigen::Vector2d q = from + (to - from) * (k / 200.0);
+                QVERIFY2(way(q) >= gap0 - 1e-6, qPrintable(who + QStringLiteral(": closer to the ball on the way")));
+            }
+        }
+        QVERIFY(escaping >= 1); // blue1 at least
     }
 
     // Yellow cards: more robots than max_allowed_bots — the extra ones leave
