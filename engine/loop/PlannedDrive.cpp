@@ -151,6 +151,10 @@ motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie, bo
     fo.opponentDefenseArea = !inTheirArea;
     fo.ownGoalSign = w.ourGoalSign();
     fo.defenseAreaMargin_m = defenseAreaMargin(w);
+    // The walls without the safety margin (the boundary sits that much
+    // beyond them): a ball resting at the wall is fetched with the robot's
+    // body a few mm off it, which the margin would forbid.
+    fo.runOff_m = w.field.boundaryWidth_m + m_config.planner.safetyMargin_m;
     o.addField(w.field, fo);
     // The prediction's uncertainty grows with the opponent's speed: one
     // standing still stays where it is, one running may turn.

@@ -5,6 +5,7 @@
 #include "ai/skills/TurnWithBall.h"
 #include "core/Angle.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ssl::ai {
@@ -14,28 +15,40 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
 {
     const double contact = BallContact::contactDistance(view.robot);
     const double body = view.robot.radius_m + kAreaBodyClearance_m;
-    const auto clear = [&](const Eigen::Vector2d &p) {
-        if (!view.field->insideWalls(p, view.robot.radius_m + 0.03))
-            return false;
-        if (view.inDefenseArea(p, false, body))
-            return false;
-        return goalie || !view.inDefenseArea(p, true, body);
+    const FieldGeometry &f = *view.field;
+    // How far inside the walls (less the clearance) the body is; < 0: beyond.
+    const auto wallRoom = [&](const Eigen::Vector2d &p) {
+        return std::min(f.wallX() - std::abs(p.x()), f.wallY() - std::abs(p.y())) - view.robot.radius_m - kWallClearance_m;
     };
-    const auto ok = [&](const Eigen::Vector2d &dir) {
-        return clear(ball - dir * (contact + kApproachGap_m)) && clear(ball - dir * contact);
+    const auto areaFree = [&](const Eigen::Vector2d &p) {
+        return !view.inDefenseArea(p, false, body) && (goalie || !view.inDefenseArea(p, true, body));
     };
-    if (ok(wanted))
+    // The worse of the behind point and the holding point.
+    const auto room = [&](const Eigen::Vector2d &dir) {
+        const Eigen::Vector2d behind = ball - dir * (contact + kApproachGap_m), hold = ball - dir * contact;
+        if (!areaFree(behind) || !areaFree(hold))
+            return -1e9;
+        return std::min(wallRoom(behind), wallRoom(hold));
+    };
+    if (room(wanted) >= 0.0)
         return wanted;
-    // Try directions turned away from `wanted` step by step, both ways.
+    // Try directions turned away from `wanted` step by step, both ways; a
+    // ball pressed into the wall (its tracked position a few mm deeper than
+    // the holding point allows) gets the direction with the most room.
     const double a0 = std::atan2(wanted.y(), wanted.x());
+    Eigen::Vector2d best = wanted;
+    double bestRoom = room(wanted);
     for (int k = 1; k <= 8; ++k)
         for (const double s : {1.0, -1.0}) {
             const double a = a0 + s * k * kPi / 8.0;
             const Eigen::Vector2d d(std::cos(a), std::sin(a));
-            if (ok(d))
+            const double r = room(d);
+            if (r >= 0.0)
                 return d;
+            if (r > bestRoom)
+                best = d, bestRoom = r;
         }
-    return wanted;
+    return best;
 }
 
 RobotOrder GetBall::step(const MatchView &view, const tracking::TrackedRobot &me, const Eigen::Vector2d &ball,
@@ -52,7 +65,7 @@ RobotOrder GetBall::step(const MatchView &view, const tracking::TrackedRobot &me
     const double lateral = std::abs(rel.x() * dir.y() - rel.y() * dir.x());
     const double headingError = std::abs(wrapAngle(me.orientation_rad - facing));
     const bool atKicker = BallContact::atKicker(view.robot, me.position_m, me.orientation_rad, ball,
-                                                m_phase == Phase::Holding ? 0.05 : 0.03);
+                                                m_phase == Phase::Holding ? kHoldTolerance_m : kCaptureTolerance_m);
 
     if (atKicker)
         m_phase = Phase::Holding;
@@ -75,6 +88,11 @@ RobotOrder GetBall::step(const MatchView &view, const tracking::TrackedRobot &me
         o.motion = RobotOrder::Motion::GoTo;
         // A little into the ball: the robot drives on until it touches.
         o.target_m = ball - dir * (contact - 0.03);
+        // Not past where the planner lets the robot go (a ball at the wall: it
+        // touches the ball there instead of stopping short of a refused goal).
+        const double wx = view.field->wallX() - view.robot.radius_m - kWallClearance_m;
+        const double wy = view.field->wallY() - view.robot.radius_m - kWallClearance_m;
+        o.target_m = {std::clamp(o.target_m.x(), -wx, wx), std::clamp(o.target_m.y(), -wy, wy)};
         o.heading_rad = facing;
         o.maxSpeed_mps = kCaptureSpeed_mps;
         o.dribbler_rpm = TurnWithBall::kDribbler_rpm;

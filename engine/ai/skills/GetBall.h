@@ -17,10 +17,18 @@ public:
     static constexpr double kCaptureSpeed_mps = 0.8;
     static constexpr double kAlignEnter_m = 0.05, kAlignLeave_m = 0.09;       // lateral / position error
     static constexpr double kHeadingEnter_rad = 0.2, kHeadingLeave_rad = 0.5;
+    // Held once the ball is this close to touching the front (the dribbler
+    // grips within ~1 cm: a ball pressed into the wall does not roll on to
+    // it, so "nearly" is not enough), and kept up to this far off.
+    static constexpr double kCaptureTolerance_m = 0.008, kHoldTolerance_m = 0.05;
     // The robot's body keeps this from a defense area it may not enter: the
     // planner's margin round the areas (0.05 m) plus its safety margin and a
     // little — a behind point the planner refuses is a robot waiting forever.
     static constexpr double kAreaBodyClearance_m = 0.08;
+    // … and from the wall (the planner lets the body come up to it): a ball
+    // resting at the wall is held with the robot's centre 0.116 m out
+    // straight on, so it is reachable from within ~25° of straight on.
+    static constexpr double kWallClearance_m = 0.005;
 
     // direction: unit, where the robot should face with the ball (ball → aim).
     RobotOrder step(const MatchView &view, const tracking::TrackedRobot &me, const Eigen::Vector2d &ball_m,

@@ -197,6 +197,11 @@ private Q_SLOTS:
         QTest::newRow("across midfield") << Eigen::Vector2d(-1.0, 1.5) << Eigen::Vector2d(1.0, -0.5);
         QTest::newRow("out of a corner") << Eigen::Vector2d(4.3, 2.8) << Eigen::Vector2d(3.6, 2.1);
         QTest::newRow("short") << Eigen::Vector2d(0.5, 0.0) << Eigen::Vector2d(0.3, 0.3);
+        // Out over a line and resting against the wall (3.3 m, 4.8 m): nobody gets behind it,
+        // the free kick's spot is 0.2 m inside the lines.
+        QTest::newRow("off the touch-line wall") << Eigen::Vector2d(1.0, 3.3 - 0.0215) << Eigen::Vector2d(0.8, 2.8);
+        QTest::newRow("off the goal-line wall, in the corner")
+            << Eigen::Vector2d(4.8 - 0.0215, -2.7) << Eigen::Vector2d(4.3, -2.8);
     }
     void ourBallPlacement()
     {
