@@ -41,6 +41,7 @@ inline void flushRow(const std::uint8_t *labels, int width, int y, std::vector<R
 // at every multiple of the tile width (kTileWidth == BrightnessModel::kTileWidth).
 struct Plain
 {
+    static constexpr bool kFolded = false;
     void row(int) {}
     void tile(int) {}
     std::uint8_t s(std::uint8_t v) const { return v; } // B, G, R, Y
@@ -49,6 +50,7 @@ struct Plain
 
 struct Scaled
 {
+    static constexpr bool kFolded = false;
     const BrightnessModel::Tiles &g;
     const std::uint16_t *levels = nullptr;
     const std::uint8_t *sc = nullptr, *ce = nullptr;
@@ -63,6 +65,28 @@ struct Scaled
     std::uint8_t c(std::uint8_t v) const { return ce[v]; }
 };
 
+// Scaled with the gain folded into the coarse table (GainFoldedLut): one
+// look-up of the raw pixel decides unless its folded cell is mixed, and only
+// then is the pixel normalised as in Scaled.
+struct Folded
+{
+    static constexpr bool kFolded = true;
+    const BrightnessModel::Tiles &g;
+    const GainFoldedLut &f;
+    const std::uint16_t *levels = nullptr;
+    const std::uint8_t *sc = nullptr, *ce = nullptr, *fc = nullptr;
+    void row(int y) { levels = g.level.data() + std::size_t(y / BrightnessModel::kTileHeight) * std::size_t(g.cols); }
+    void tile(int x)
+    {
+        const std::uint16_t l = levels[x / BrightnessModel::kTileWidth];
+        sc = g.scale[l].data();
+        ce = g.centred[l].data();
+        fc = f.coarse(l);
+    }
+    std::uint8_t s(std::uint8_t v) const { return sc[v]; }
+    std::uint8_t c(std::uint8_t v) const { return ce[v]; }
+};
+
 static_assert(ColorSegmenter::kTileWidth == BrightnessModel::kTileWidth
                   && ColorSegmenter::kTileHeight == BrightnessModel::kTileHeight,
               "the gain is constant over a segmenter tile");
@@ -71,6 +95,11 @@ static_assert(ColorSegmenter::kTileWidth == BrightnessModel::kTileWidth
 template <class M>
 inline std::uint8_t bgrClass(const std::uint8_t *p, const M &m, const std::uint8_t *coarse, const std::uint8_t *table)
 {
+    if constexpr (M::kFolded) {
+        const std::uint8_t f = m.fc[ColorLut::coarseIndex(p[0], p[1], p[2])];
+        if (f != ColorLut::kMixedCell)
+            return f;
+    }
     const std::uint32_t b = m.s(p[0]), g = m.s(p[1]), r = m.s(p[2]);
     const std::uint8_t c = coarse[ColorLut::coarseIndex(b, g, r)];
     return c == ColorLut::kMixedCell ? table[(b << 16) | (g << 8) | r] : c;
@@ -80,6 +109,11 @@ template <class M>
 inline std::uint8_t yuyvClass(std::uint8_t y8, std::uint8_t u8, std::uint8_t v8, const M &m,
                               const std::uint8_t *coarse, const std::uint8_t *table)
 {
+    if constexpr (M::kFolded) {
+        const std::uint8_t f = m.fc[ColorLut::coarseIndex(y8, u8, v8)];
+        if (f != ColorLut::kMixedCell)
+            return f;
+    }
     const std::uint32_t y = m.s(y8), u = m.c(u8), v = m.c(v8);
     const std::uint8_t c = coarse[ColorLut::coarseIndex(y, u, v)];
     return c == ColorLut::kMixedCell ? table[(y << 16) | (u << 8) | v] : c;
@@ -91,6 +125,16 @@ void checkGain(const cv::Mat &image, const BrightnessModel::Tiles *gain)
         && (gain->cols != (image.cols + BrightnessModel::kTileWidth - 1) / BrightnessModel::kTileWidth
             || gain->rows != (image.rows + BrightnessModel::kTileHeight - 1) / BrightnessModel::kTileHeight))
         throw std::invalid_argument("ColorSegmenter: brightness tiles are for another image size");
+}
+
+// The folded tables are usable only with the tiles they were built from and for this format.
+bool usable(const GainFoldedLut *folded, ImageFormat format, const BrightnessModel::Tiles &gain)
+{
+    if (!folded || folded->empty())
+        return false;
+    if (folded->format() != format || folded->levels() != int(gain.scale.size()))
+        throw std::invalid_argument("ColorSegmenter: folded gain tables are for another format or other tiles");
+    return true;
 }
 
 // Runs of the pixels [x0, x1) of row y.
@@ -251,21 +295,25 @@ void labelsWith(const cv::Mat &image, ImageFormat format, const ColorLut &lut, c
 } // namespace
 
 void ColorSegmenter::encode(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
-                            const Gain *gain)
+                            const Gain *gain, const GainFoldedLut *folded)
 {
     checkInput(image, format);
     checkGain(image, gain);
-    if (gain && !gain->empty())
+    if (gain && !gain->empty() && usable(folded, format, *gain))
+        encodeDense(image, format, lut, out, Folded{*gain, *folded});
+    else if (gain && !gain->empty())
         encodeDense(image, format, lut, out, Scaled{*gain});
     else
         encodeDense(image, format, lut, out, Plain{});
 }
 
 int ColorSegmenter::encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
-                                 const Gain *gain)
+                                 const Gain *gain, const GainFoldedLut *folded)
 {
     checkInput(image, format);
     checkGain(image, gain);
+    if (gain && !gain->empty() && usable(folded, format, *gain))
+        return encodeSparseWith(image, format, lut, out, Folded{*gain, *folded});
     if (gain && !gain->empty())
         return encodeSparseWith(image, format, lut, out, Scaled{*gain});
     return encodeSparseWith(image, format, lut, out, Plain{});

@@ -2,6 +2,7 @@
 
 #include "vision/BrightnessModel.h"
 #include "vision/ColorLut.h"
+#include "vision/GainFoldedLut.h"
 #include "vision/ImageFormat.h"
 #include "vision/RunLengthImage.h"
 
@@ -15,6 +16,10 @@ namespace ssl::vision {
 // Every entry point takes an optional BrightnessModel::Tiles (issue 17):
 // with it, each pixel is divided by its tile's gain before the look-up
 // (BrightnessModel), so the same thresholds hold in the dark corners.
+// encode() and encodeSparse() also take the GainFoldedLut of those tiles:
+// the same classes, most pixels decided by one look-up of the raw pixel.
+// Tables for another format or another number of gain levels throw
+// std::invalid_argument (the caller keeps them with the tiles they are for).
 class ColorSegmenter
 {
 public:
@@ -22,7 +27,7 @@ public:
     // BGR (CV_8UC3) or YUYV (CV_8UC2, even width) straight to runs. Throws
     // std::invalid_argument for another type or format.
     static void encode(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
-                       const Gain *gain = nullptr);
+                       const Gain *gain = nullptr, const GainFoldedLut *folded = nullptr);
     // The same runs at a fraction of the cost on a frame that is mostly
     // carpet (issue 17): a first pass looks up every second pixel of every
     // second row and marks the kTileWidth × kTileHeight tiles with a hit;
@@ -34,7 +39,7 @@ public:
     // Returns the number of tiles encoded at full resolution (of tileCount()).
     static constexpr int kTileWidth = 16, kTileHeight = 8;
     static int encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
-                            const Gain *gain = nullptr);
+                            const Gain *gain = nullptr, const GainFoldedLut *folded = nullptr);
     static int tileCount(const cv::Mat &image)
     {
         return ((image.cols + kTileWidth - 1) / kTileWidth) * ((image.rows + kTileHeight - 1) / kTileHeight);

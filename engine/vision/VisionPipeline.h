@@ -3,6 +3,7 @@
 #include "vision/CameraCalibration.h"
 #include "vision/ColorLut.h"
 #include "vision/ColorThresholds.h"
+#include "vision/GainFoldedLut.h"
 #include "vision/ImageFormat.h"
 #include "vision/RunLengthImage.h"
 #include "vision/VisionConfig.h"
@@ -78,6 +79,7 @@ private:
     ColorLut m_lut;
     BrightnessModel::Tiles m_gain; // m_thresholds.brightness for the last image size (empty: identity)
     int m_gainWidth = 0, m_gainHeight = 0;
+    GainFoldedLut m_folded[2]; // m_lut with m_gain folded in, BGR and YUYV (each empty until needed)
     RunLengthImage m_runs;
     cv::Mat m_bgr;    // demosaic buffer
     cv::Mat m_labels; // morphology / mask view buffer

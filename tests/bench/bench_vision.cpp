@@ -9,7 +9,10 @@
 // gradient, vignetting, lens distortion) at 780 × 580 and 1280 × 1024 with
 // 12 robots + ball (about half of them in this camera's view). Also our
 // pipeline on YUYV and Bayer input.
-// Usage: bench_vision [--smoke]
+// Usage: bench_vision [--smoke] [--dump DIR]
+//   --dump DIR: also write each case's frames (DIR/<case>/frame_NNN.ppm, RGB)
+//   and its thresholds (DIR/<case>/thresholds.json), to time another
+//   implementation on exactly these frames (README, issue 17).
 #include "BenchTimer.h"
 
 #include "sim/camera/CameraRig.h"
@@ -25,8 +28,11 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <QDir>
+
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 
 using namespace ssl;
 using namespace ssl::vision;
@@ -137,11 +143,53 @@ double median(std::vector<double> v)
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// A binary PPM (P6, RGB order) of a BGR frame.
+bool writePpm(const cv::Mat &bgr, const QString &path)
+{
+    std::ofstream out(path.toStdString(), std::ios::binary);
+    out << "P6\n" << bgr.cols << " " << bgr.rows << "\n255\n";
+    std::vector<char> row(std::size_t(bgr.cols) * 3);
+    for (int y = 0; y < bgr.rows; ++y) {
+        const std::uint8_t *p = bgr.ptr<std::uint8_t>(y);
+        for (int x = 0; x < bgr.cols; ++x)
+            row[std::size_t(3 * x)] = char(p[3 * x + 2]), row[std::size_t(3 * x + 1)] = char(p[3 * x + 1]),
+                              row[std::size_t(3 * x + 2)] = char(p[3 * x]);
+        out.write(row.data(), std::streamsize(row.size()));
+    }
+    return bool(out);
+}
+
+QString slug(const char *name)
+{
+    QString s = QString::fromLatin1(name);
+    s.replace(QLatin1Char(','), QString()).replace(QLatin1Char(' '), QLatin1Char('_'));
+    return s;
+}
+
+double loadAverage()
+{
+    std::ifstream in("/proc/loadavg");
+    double l = 0.0;
+    in >> l;
+    return l;
+}
+
 } // namespace
 
 int main(int argc, char **argv)
 {
-    const bool smoke = argc > 1 && std::strcmp(argv[1], "--smoke") == 0;
+    bool smoke = false;
+    QString dumpDir;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--smoke") == 0) {
+            smoke = true;
+        } else if (std::strcmp(argv[i], "--dump") == 0 && i + 1 < argc) {
+            dumpDir = QString::fromLocal8Bit(argv[++i]);
+        } else {
+            std::fprintf(stderr, "usage: bench_vision [--smoke] [--dump DIR]\n");
+            return 2;
+        }
+    }
     cv::setNumThreads(1); // one core
     const int frames = smoke ? 3 : 30;
     const int reps = smoke ? 1 : 5;
@@ -158,9 +206,10 @@ int main(int argc, char **argv)
                 "thresholds\n(their green class fires on the carpet's texture); hard, auto: the same frames, thresholds from\n"
                 "AutoColorCalibrator on 30 frames of another scene\n",
                 frames, reps);
-    std::printf("%-16s %9s %8s %8s %7s %8s %8s %8s %8s %8s %7s %8s %8s   robots (ours/baseline)\n", "frames", "baseline",
+    std::printf("CPU: %s; load average at start %.2f\n", cpuModel().c_str(), loadAverage());
+    std::printf("%-16s %9s %8s %8s %7s %8s %8s %8s %8s %8s %7s %8s %8s %6s   robots (ours/baseline)\n", "frames", "baseline",
                 "dense", "sparse", "ratio", "segment", "regions", "identify", "yuyv", "bayer", "blobs", "rejected",
-                "dropped");
+                "dropped", "tiles");
     const std::vector<Case> cases = {{"clean 780x580", 780, 580, cleanRealism()},
                                      {"clean 1280x1024", 1280, 1024, cleanRealism()},
                                      {"hard 780x580", 780, 580, sim::CameraRealism::hard(12, 1)},
@@ -197,6 +246,20 @@ int main(int argc, char **argv)
             }
             thresholds = *rep.thresholds;
         }
+        if (!dumpDir.isEmpty()) {
+            const QString dir = QDir(dumpDir).filePath(slug(cs.name));
+            QDir().mkpath(dir);
+            for (int f = 0; f < frames; ++f)
+                if (!writePpm(bgr[std::size_t(f)], QDir(dir).filePath(QString::asprintf("frame_%03d.ppm", f)))) {
+                    std::fprintf(stderr, "cannot write %s\n", qPrintable(dir));
+                    return 1;
+                }
+            const QString err = ThresholdsFile::save(thresholds, QDir(dir).filePath(QStringLiteral("thresholds.json")));
+            if (!err.isEmpty()) {
+                std::fprintf(stderr, "%s\n", qPrintable(err));
+                return 1;
+            }
+        }
         VisionConfig denseConfig;
         denseConfig.sparseSegmentation = false;
         VisionPipeline ours(0, thresholds, calib);
@@ -208,7 +271,7 @@ int main(int argc, char **argv)
 
         std::size_t robotsOurs = 0, robotsBase = 0;
         std::vector<double> tOurs, tDense, tBase, tYuyv, tBayer, tSeg, tReg, tId;
-        double blobs = 0, rejected = 0, dropped = 0;
+        double blobs = 0, rejected = 0, dropped = 0, tiles = 0;
         for (int f = 0; f < frames; ++f) {
             tBase.push_back(medianMs(reps, [&] { robotsBase += baseline.process(bgr[std::size_t(f)]); }));
             tDense.push_back(medianMs(reps, [&] {
@@ -223,6 +286,7 @@ int main(int argc, char **argv)
                 blobs += r.work.blobs;
                 rejected += r.work.rejectedByArea;
                 dropped += r.work.droppedByCap;
+                tiles += r.work.tilesSegmented;
             }));
             tYuyv.push_back(medianMs(reps, [&] {
                 g_sink = g_sink + ours.process(yuyv[std::size_t(f)], ImageFormat::Yuyv, 0, 0.0).detections.robots.size();
@@ -233,10 +297,11 @@ int main(int argc, char **argv)
         }
         const double n = double(frames * reps);
         const double b = median(tBase), o = median(tOurs);
-        std::printf("%-16s %9.3f %8.3f %8.3f %6.1fx %8.3f %8.3f %8.3f %8.3f %8.3f %7.0f %8.0f %8.0f   %.1f / %.1f\n",
+        std::printf("%-16s %9.3f %8.3f %8.3f %6.1fx %8.3f %8.3f %8.3f %8.3f %8.3f %7.0f %8.0f %8.0f %6.0f   %.1f / %.1f\n",
                     cs.name, b, median(tDense), o, b / o, median(tSeg), median(tReg), median(tId), median(tYuyv),
-                    median(tBayer), blobs / n, rejected / n, dropped / n, double(robotsOurs) / n,
+                    median(tBayer), blobs / n, rejected / n, dropped / n, tiles / n, double(robotsOurs) / n,
                     double(robotsBase) / n);
     }
+    std::printf("load average at end %.2f\n", loadAverage());
     return 0;
 }

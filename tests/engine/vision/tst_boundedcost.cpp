@@ -6,7 +6,9 @@
 #include "sim/camera/SimCameraBridge.h"
 #include "sim/camera/SyntheticCamera.h"
 #include "sim/SyntheticScene.h"
+#include "vision/BrightnessModel.h"
 #include "vision/ColorSegmenter.h"
+#include "vision/GainFoldedLut.h"
 #include "vision/RegionFinder.h"
 #include "vision/ThresholdsFile.h"
 #include "vision/VisionPipeline.h"
@@ -19,6 +21,37 @@
 
 using namespace ssl;
 using namespace ssl::vision;
+
+namespace {
+
+// The label image of a run-length image (class index + 1, 0 = none).
+cv::Mat labelsOf(const RunLengthImage &r)
+{
+    cv::Mat out = cv::Mat::zeros(r.height, r.width, CV_8U);
+    for (const Run &run : r.runs)
+        for (int x = run.x0; x <= run.x1; ++x)
+            out.at<std::uint8_t>(run.y, x) = std::uint8_t(run.label);
+    return out;
+}
+
+bool sameRuns(const RunLengthImage &a, const RunLengthImage &b)
+{
+    if (a.runs.size() != b.runs.size() || a.rowBegin != b.rowBegin)
+        return false;
+    for (std::size_t i = 0; i < a.runs.size(); ++i)
+        if (a.runs[i].y != b.runs[i].y || a.runs[i].x0 != b.runs[i].x0 || a.runs[i].x1 != b.runs[i].x1
+            || a.runs[i].label != b.runs[i].label)
+            return false;
+    return true;
+}
+
+// A strong brightness model: gains from about 0.3 (a dark corner) to 1.1 over 780 × 580.
+BrightnessModel strongVignetting()
+{
+    return BrightnessModel::fromCoefficients({{1.0, 0.2, 0.1, -0.25, 0.0, -0.15, 0.0, 0.0, 0.0, 0.0}}, 780, 580);
+}
+
+} // namespace
 
 class TstBoundedCost : public QObject
 {
@@ -89,6 +122,110 @@ private Q_SLOTS:
             }
         }
         QVERIFY(compared > 100);
+    }
+
+    // GainFoldedLut (the gain folded into the coarse table) gives exactly the
+    // classes of normalise-then-classify: checked against OpenCV's own
+    // conversion of the normalised frame and the class boxes, pixel by pixel,
+    // and as identical runs to the unfolded dense and sparse passes (BGR, YUYV).
+    void foldedGainGivesTheNormalisedClasses()
+    {
+        const FieldGeometry field = FieldGeometry::divisionB();
+        sim::CameraRig::Options ro;
+        ro.width_px = 780;
+        ro.height_px = 580;
+        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        sim::SyntheticCamera::Options so;
+        so.realism = sim::CameraRealism::hard(73, 3);
+        sim::SyntheticCamera cam(0, rig.camera(0), so);
+        sim::SyntheticScene scene(field, sim::SyntheticScene::twelveRobots(), true, 74);
+        const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
+        const ColorLut lut(t);
+        const BrightnessModel model = strongVignetting();
+        const auto [gLo, gHi] = model.range();
+        QVERIFY(gLo < 0.4 && gHi > 1.05); // the model spans dark corners and a brighter centre
+        const BrightnessModel::Tiles tiles = model.tiles(780, 580);
+        QVERIFY(tiles.scale.size() > 40); // many gain levels
+        GainFoldedLut folded, foldedYuyv;
+        folded.build(lut, ImageFormat::Bgr, tiles);
+        foldedYuyv.build(lut, ImageFormat::Yuyv, tiles);
+        QCOMPARE(folded.levels(), int(tiles.scale.size()));
+
+        long decided = 0, pixels = 0, coloured = 0;
+        for (int f = 0; f < 3; ++f) {
+            const cv::Mat img = cam.render(scene.next(), std::uint64_t(f)).image;
+            // Reference: normalise every pixel, OpenCV's BGR→YCrCb, the class boxes (first class wins).
+            cv::Mat normalised, ycrcb;
+            BrightnessModel::normaliseBgr(img, normalised, tiles);
+            cv::cvtColor(normalised, ycrcb, cv::COLOR_BGR2YCrCb);
+            RunLengthImage runs;
+            ColorSegmenter::encode(img, ImageFormat::Bgr, lut, runs, &tiles, &folded);
+            const cv::Mat got = labelsOf(runs);
+            for (int y = 0; y < img.rows; ++y)
+                for (int x = 0; x < img.cols; ++x) {
+                    const cv::Vec3b c = ycrcb.at<cv::Vec3b>(y, x);
+                    std::uint8_t want = 0;
+                    for (std::size_t k = 0; k < t.classes.size() && !want; ++k) {
+                        const ColorClass &cl = t.classes[k];
+                        bool in = true;
+                        for (int ch = 0; ch < 3; ++ch)
+                            in = in && c[ch] >= cl.low[std::size_t(ch)] && c[ch] <= cl.high[std::size_t(ch)];
+                        if (in)
+                            want = std::uint8_t(k + 1);
+                    }
+                    if (got.at<std::uint8_t>(y, x) != want)
+                        QFAIL(qPrintable(QStringLiteral("pixel %1,%2: class %3, expected %4")
+                                             .arg(x)
+                                             .arg(y)
+                                             .arg(got.at<std::uint8_t>(y, x))
+                                             .arg(want)));
+                    coloured += want != 0;
+                    // How many pixels the folded table decides alone (the point of it).
+                    const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+                    const std::uint16_t level = tiles.level[std::size_t(y / BrightnessModel::kTileHeight) * std::size_t(tiles.cols)
+                                                            + std::size_t(x / BrightnessModel::kTileWidth)];
+                    decided += folded.coarse(level)[ColorLut::coarseIndex(p[0], p[1], p[2])] != ColorLut::kMixedCell;
+                    ++pixels;
+                }
+            // The same runs as the unfolded passes, dense and sparse.
+            RunLengthImage plain, sparseFolded, sparsePlain;
+            ColorSegmenter::encode(img, ImageFormat::Bgr, lut, plain, &tiles);
+            QVERIFY(sameRuns(runs, plain));
+            ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, sparseFolded, &tiles, &folded);
+            ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, sparsePlain, &tiles);
+            QVERIFY(sameRuns(sparseFolded, sparsePlain));
+            // YUYV: OpenCV's packing of the frame.
+            cv::Mat yuyv;
+            {
+                cv::Mat yuv;
+                cv::cvtColor(img, yuv, cv::COLOR_BGR2YUV);
+                yuyv.create(img.rows, img.cols, CV_8UC2);
+                for (int y = 0; y < img.rows; ++y)
+                    for (int x = 0; x < img.cols; x += 2) {
+                        const cv::Vec3b p0 = yuv.at<cv::Vec3b>(y, x), p1 = yuv.at<cv::Vec3b>(y, x + 1);
+                        std::uint8_t *q = yuyv.ptr<std::uint8_t>(y) + 2 * x;
+                        q[0] = p0[0], q[1] = std::uint8_t((p0[1] + p1[1]) / 2), q[2] = p1[0],
+                        q[3] = std::uint8_t((p0[2] + p1[2]) / 2);
+                    }
+            }
+            ColorSegmenter::encode(yuyv, ImageFormat::Yuyv, lut, runs, &tiles, &foldedYuyv);
+            ColorSegmenter::encode(yuyv, ImageFormat::Yuyv, lut, plain, &tiles);
+            QVERIFY(sameRuns(runs, plain));
+            ColorSegmenter::encodeSparse(yuyv, ImageFormat::Yuyv, lut, sparseFolded, &tiles, &foldedYuyv);
+            ColorSegmenter::encodeSparse(yuyv, ImageFormat::Yuyv, lut, sparsePlain, &tiles);
+            QVERIFY(sameRuns(sparseFolded, sparsePlain));
+        }
+        QVERIFY(coloured > 1000); // the frames have markers (and carpet texture in the green class)
+        QVERIFY2(decided > 0.9 * double(pixels), qPrintable(QStringLiteral("%1 of %2").arg(decided).arg(pixels)));
+        // Tables for the other format or other tiles are refused, not misread.
+        RunLengthImage r;
+        const cv::Mat img = cam.render(scene.next(), 9).image;
+        QVERIFY_EXCEPTION_THROWN(ColorSegmenter::encode(img, ImageFormat::Bgr, lut, r, &tiles, &foldedYuyv),
+                                 std::invalid_argument);
+        const BrightnessModel::Tiles other = BrightnessModel::fromCoefficients({{1.0, 0.05}}, 780, 580).tiles(780, 580);
+        QVERIFY(other.scale.size() != tiles.scale.size());
+        QVERIFY_EXCEPTION_THROWN(ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, r, &other, &folded),
+                                 std::invalid_argument);
     }
 
     void noiseIsCappedAndCounted()
