@@ -227,17 +227,63 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
             }
         }
     }
-    // Every hit tile with its eight neighbours.
-    mark.assign(hit.size(), 0);
-    int tiles = 0;
-    for (int ty = 0; ty < th; ++ty)
-        for (int tx = 0; tx < tw; ++tx) {
-            if (!hit[std::size_t(ty) * std::size_t(tw) + std::size_t(tx)])
-                continue;
-            for (int j = std::max(0, ty - 1); j <= std::min(th - 1, ty + 1); ++j)
-                for (int i = std::max(0, tx - 1); i <= std::min(tw - 1, tx + 1); ++i)
-                    mark[std::size_t(j) * std::size_t(tw) + std::size_t(i)] = 1;
+    // The hit tiles, grown across tile borders that a coloured pixel touches:
+    // a region (4-connected, RegionFinder) with a pixel in a marked tile
+    // then has every pixel in a marked tile, since it can only leave one
+    // through a coloured border pixel. Only the borders are looked at here.
+    mark = hit;
+    thread_local std::vector<int> queue;
+    queue.clear();
+    for (std::size_t i = 0; i < mark.size(); ++i)
+        if (mark[i])
+            queue.push_back(int(i));
+    auto colouredAt = [&](const std::uint8_t *p, int x) {
+        if (format == ImageFormat::Bgr)
+            return bgrClass(p + 3 * x, m, coarse, table) != 0;
+        const std::uint8_t *q = p + 2 * (x & ~1); // the pair's Y0 U Y1 V
+        return yuyvClass(q[(x & 1) ? 2 : 0], q[1], q[3], m, coarse, table) != 0;
+    };
+    auto grow = [&](int tx, int ty) {
+        const std::size_t k = std::size_t(ty) * std::size_t(tw) + std::size_t(tx);
+        if (!mark[k]) {
+            mark[k] = 1;
+            queue.push_back(int(k));
         }
+    };
+    while (!queue.empty()) {
+        const int k = queue.back();
+        queue.pop_back();
+        const int tx = k % tw, ty = k / tw;
+        const int x0 = tx * kTw, x1 = std::min(w, x0 + kTw), y0 = ty * kTh, y1 = std::min(h, y0 + kTh);
+        auto open = [&](int i, int j) { return !mark[std::size_t(j) * std::size_t(tw) + std::size_t(i)]; };
+        const bool up = ty > 0 && open(tx, ty - 1), down = ty + 1 < th && open(tx, ty + 1);
+        const bool left = tx > 0 && open(tx - 1, ty), right = tx + 1 < tw && open(tx + 1, ty);
+        bool toLeft = false, toRight = false;
+        for (int y = y0; y < y1; ++y) {
+            const bool edgeRow = (up && y == y0) || (down && y == y1 - 1);
+            if (!edgeRow && !left && !right)
+                continue;
+            const std::uint8_t *p = image.ptr<std::uint8_t>(y);
+            m.row(y);
+            m.tile(x0);
+            if (edgeRow) {
+                bool any = false;
+                for (int x = x0; x < x1 && !any; ++x)
+                    any = colouredAt(p, x);
+                if (any)
+                    grow(tx, y == y0 && up ? ty - 1 : ty + 1);
+                if (up && down && y0 == y1 - 1 && any) // a one-row tile: both neighbours
+                    grow(tx, ty + 1);
+            }
+            toLeft = toLeft || (left && colouredAt(p, x0));
+            toRight = toRight || (right && colouredAt(p, x1 - 1));
+        }
+        if (toLeft)
+            grow(tx - 1, ty);
+        if (toRight)
+            grow(tx + 1, ty);
+    }
+    int tiles = 0;
     for (std::uint8_t v : mark)
         tiles += v;
 

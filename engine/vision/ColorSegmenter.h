@@ -31,11 +31,12 @@ public:
     // The same runs at a fraction of the cost on a frame that is mostly
     // carpet (issue 17): a first pass looks up every second pixel of every
     // second row and marks the kTileWidth × kTileHeight tiles with a hit;
-    // a second pass encodes at full resolution only those tiles and their
-    // eight neighbours. A region with no pixel on that 2-pixel lattice
-    // (smaller than ~2.9 px across, below any marker's size) can be missed,
-    // and a region is cut where it reaches more than a tile beyond the
-    // tiles its lattice pixels mark; otherwise the runs equal encode()'s.
+    // marked tiles with a coloured pixel on a border mark the neighbour
+    // across it (only border pixels are looked at), until none does; a
+    // second pass encodes at full resolution only the marked tiles. Every
+    // region (4-connected) with a pixel on that 2-pixel lattice is then
+    // encoded whole, its runs equal to encode()'s; a region with none
+    // (smaller than ~2.9 px across, below any marker's size) can be missed.
     // Returns the number of tiles encoded at full resolution (of tileCount()).
     static constexpr int kTileWidth = 16, kTileHeight = 8;
     static int encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,

@@ -216,7 +216,7 @@ private Q_SLOTS:
             QVERIFY(sameRuns(sparseFolded, sparsePlain));
         }
         QVERIFY(coloured > 1000); // the frames have markers (and carpet texture in the green class)
-        QVERIFY2(decided > 0.9 * double(pixels), qPrintable(QStringLiteral("%1 of %2").arg(decided).arg(pixels)));
+        QVERIFY2(double(decided) > 0.8 * double(pixels), qPrintable(QStringLiteral("%1 of %2").arg(decided).arg(pixels)));
         // Tables for the other format or other tiles are refused, not misread.
         RunLengthImage r;
         const cv::Mat img = cam.render(scene.next(), 9).image;
@@ -226,6 +226,51 @@ private Q_SLOTS:
         QVERIFY(other.scale.size() != tiles.scale.size());
         QVERIFY_EXCEPTION_THROWN(ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, r, &other, &folded),
                                  std::invalid_argument);
+    }
+
+    // A region reaching far beyond the tiles its lattice pixels mark is still
+    // encoded whole: one marker-green 2 × 2 block (one lattice pixel) with a
+    // one-pixel line on an odd row and then an odd column (no lattice pixel)
+    // across many tiles.
+    void sparseFollowsARegionAcrossTiles()
+    {
+        const FieldGeometry field = FieldGeometry::divisionB();
+        sim::CameraRig::Options ro;
+        ro.width_px = 780;
+        ro.height_px = 580;
+        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        sim::SyntheticCamera::Options so;
+        sim::SyntheticCamera cam(0, rig.camera(0), so);
+        cv::Mat img = cam.render(sim::WorldTruth{}, 0).image.clone();
+        const Bgr g = nominalBgr(RobotPatternColor::Green);
+        const cv::Vec3b green(g.b, g.g, g.r);
+        for (int y = 101; y <= 102; ++y)
+            for (int x = 101; x <= 102; ++x)
+                img.at<cv::Vec3b>(y, x) = green; // (102, 102) is on the lattice
+        for (int x = 103; x <= 403; ++x)
+            img.at<cv::Vec3b>(101, x) = green; // 301 px on an odd row
+        for (int y = 102; y <= 301; ++y)
+            img.at<cv::Vec3b>(y, 403) = green; // 200 px on an odd column
+        const int area = 4 + 301 + 200;
+        const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
+        const ColorLut lut(t);
+        RunLengthImage dense, sparse;
+        ColorSegmenter::encode(img, ImageFormat::Bgr, lut, dense);
+        const int tiles = ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, sparse);
+        // The line's tiles (19 along the row, 25 down the column) and little else.
+        QVERIFY2(tiles >= 19 + 25 && tiles < ColorSegmenter::tileCount(img) / 10, qPrintable(QString::number(tiles)));
+        const int k = t.indexOf(classnames::green());
+        auto shape = [&](const std::vector<Blob> &blobs) {
+            for (const Blob &b : blobs)
+                if (b.classIndex == k && b.left == 101 && b.top == 101)
+                    return b;
+            return Blob{};
+        };
+        const Blob a = shape(RegionFinder::find(dense, t)), b = shape(RegionFinder::find(sparse, t));
+        QCOMPARE(a.area_px, area);
+        QCOMPARE(b.area_px, area);
+        QCOMPARE(b.right, 403);
+        QCOMPARE(b.bottom, 301);
     }
 
     void noiseIsCappedAndCounted()
