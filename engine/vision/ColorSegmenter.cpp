@@ -210,21 +210,21 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
         const std::uint8_t *p = image.ptr<std::uint8_t>(y);
         std::uint8_t *row = hit.data() + std::size_t(y / kTh) * std::size_t(tw);
         m.row(y);
-        if (format == ImageFormat::Bgr) {
-            for (int x = 0; x < w; x += 2) {
-                if (!(x % kTw))
-                    m.tile(x);
-                if (bgrClass(p + 3 * x, m, coarse, table))
-                    row[x / kTw] = 1;
+        // Per tile: its gain once, then its lattice pixels OR-ed (no branch per pixel).
+        for (int tx = 0; tx < tw; ++tx) {
+            const int x0 = tx * kTw, x1 = std::min(w, x0 + kTw);
+            m.tile(x0);
+            std::uint8_t any = 0;
+            if (format == ImageFormat::Bgr) {
+                for (int x = x0; x < x1; x += 2)
+                    any |= bgrClass(p + 3 * x, m, coarse, table);
+            } else {
+                for (int x = x0; x < x1; x += 2) {
+                    const std::uint8_t *q = p + 2 * x;
+                    any |= yuyvClass(q[0], q[1], q[3], m, coarse, table);
+                }
             }
-        } else {
-            for (int x = 0; x < w; x += 2) {
-                if (!(x % kTw))
-                    m.tile(x);
-                const std::uint8_t *q = p + 2 * x;
-                if (yuyvClass(q[0], q[1], q[3], m, coarse, table))
-                    row[x / kTw] = 1;
-            }
+            row[tx] |= std::uint8_t(any != 0);
         }
     }
     // The hit tiles, grown across tile borders that a coloured pixel touches:

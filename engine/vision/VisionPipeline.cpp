@@ -39,7 +39,10 @@ constexpr double kMinBallAreaRatio = 0.4;
 // Grid of the footprint look-up: the footprint changes by well under a per
 // cent over 16 px, far less than the area check's [0.2, 2.5] window.
 constexpr int kFootprintStep_px = 16;
-constexpr double kFootprintSlack = 1.1; // the grid's check is this much wider; the exact one follows
+// The grid's check is this much wider; the exact one follows only for blobs
+// within this factor of the window's edges (the grid is within ~1 % of the
+// exact footprint, tst_boundedcost), which saves three mappings per blob.
+constexpr double kFootprintSlack = 1.1;
 
 } // namespace
 
@@ -240,7 +243,14 @@ void VisionPipeline::identify(const std::vector<Blob> &blobs, DetectionFrame &ou
             return outBlobs;
         const bool top = height == hTop;
         const double disc = M_PI * radius * radius;
-        std::vector<std::pair<double, const Blob *>> plausible;
+        // (|log area ratio|, blob, the grid's ratio is inside the window by the slack: no exact check needed)
+        struct Plausible
+        {
+            double score;
+            const Blob *blob;
+            bool sure;
+        };
+        std::vector<Plausible> plausible;
         const auto [lo, hi] = range(cls);
         for (auto it = lo; it != hi; ++it) {
             const Blob &b = *it;
@@ -252,38 +262,43 @@ void VisionPipeline::identify(const std::vector<Blob> &blobs, DetectionFrame &ou
             }
             const double approx = top || height == m_config.ballRadius_m ? approxFootprint_m2(b.centroid, top) : 0.0;
             double ratio = 1.0;
+            bool sure = false;
             if (approx > 0.0) {
                 ratio = double(b.area_px) * approx / disc;
                 if (ratio < m_config.minAreaRatio / kFootprintSlack || ratio > m_config.maxAreaRatio * kFootprintSlack) {
                     ++work.rejectedByArea;
                     continue;
                 }
+                // The grid is far closer than the slack (tst_boundedcost): the exact check would pass too.
+                sure = ratio >= m_config.minAreaRatio * kFootprintSlack && ratio <= m_config.maxAreaRatio / kFootprintSlack;
             }
-            plausible.emplace_back(std::abs(std::log(ratio)), &b);
+            plausible.push_back({std::abs(std::log(ratio)), &b, sure});
         }
         if (plausible.size() > cap) {
             std::nth_element(plausible.begin(), plausible.begin() + std::ptrdiff_t(cap), plausible.end(),
-                             [](const auto &a, const auto &b) { return a.first < b.first; });
+                             [](const Plausible &a, const Plausible &b) { return a.score < b.score; });
             work.droppedByCap += int(plausible.size() - cap);
             plausible.resize(cap);
             // Back to the regions' order (by area), so results do not depend on the partition.
             std::sort(plausible.begin(), plausible.end(),
-                      [](const auto &a, const auto &b) { return a.second < b.second; });
+                      [](const Plausible &a, const Plausible &b) { return a.blob < b.blob; });
         }
         refine = refine && m_config.refineThesisPatches && m_frame && m_frameFormat == ImageFormat::Bgr;
-        for (const auto &pb : plausible) {
-            const Blob &b = *pb.second;
+        for (const Plausible &pb : plausible) {
+            const Blob &b = *pb.blob;
             const Eigen::Vector2d pixel = refine ? refinePatch(b, cls + 1) : b.centroid;
-            const double footprint = m_calibration.pixelFootprint_m2(pixel, height);
             const auto p = m_calibration.pixelToField(pixel, height);
-            if (!p || !(footprint > 0.0)) {
+            if (!p) {
                 ++work.rejectedByArea;
                 continue;
             }
-            const double ratio = double(b.area_px) * footprint / disc;
-            if (ratio < m_config.minAreaRatio || ratio > m_config.maxAreaRatio) {
-                ++work.rejectedByArea;
-                continue;
+            if (!pb.sure) { // near the window's edge (or off the grid): the exact footprint decides (3 more mappings)
+                const double footprint = m_calibration.pixelFootprint_m2(pixel, height);
+                const double ratio = double(b.area_px) * footprint / disc;
+                if (!(footprint > 0.0) || ratio < m_config.minAreaRatio || ratio > m_config.maxAreaRatio) {
+                    ++work.rejectedByArea;
+                    continue;
+                }
             }
             outBlobs.push_back({&b, *p, color, double(b.area_px)});
         }

@@ -273,6 +273,46 @@ private Q_SLOTS:
         QCOMPARE(b.bottom, 301);
     }
 
+    // The pipeline trusts the 16-pixel footprint grid (bilinear) without the
+    // exact footprint for blobs 10 % inside the area window: the grid must be
+    // far closer than that to the exact footprint everywhere on the image.
+    void footprintGridIsCloseToExact()
+    {
+        const FieldGeometry field = FieldGeometry::divisionB();
+        for (const cv::Size size : {cv::Size(780, 580), cv::Size(1280, 1024)}) {
+            sim::CameraRig::Options ro;
+            ro.width_px = size.width;
+            ro.height_px = size.height;
+            const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+            for (int cam = 0; cam < 2; ++cam) {
+                const CameraCalibration calib = sim::SimCameraBridge::calibrationOf(cam, rig.camera(cam));
+                constexpr int kStep = 16;
+                double worst = 0.0;
+                for (const double h : {0.15, 0.0215}) // robot top, ball centre
+                    for (int y = 3; y < size.height - kStep; y += 7)
+                        for (int x = 5; x < size.width - kStep; x += 7) {
+                            const int i = x / kStep, j = y / kStep;
+                            const double fx = double(x - i * kStep) / kStep, fy = double(y - j * kStep) / kStep;
+                            auto node = [&](int a, int b) {
+                                return calib.pixelFootprint_m2(Eigen::Vector2d(a * kStep, b * kStep), h);
+                            };
+                            const double v00 = node(i, j), v10 = node(i + 1, j), v01 = node(i, j + 1),
+                                         v11 = node(i + 1, j + 1);
+                            if (!(v00 > 0 && v10 > 0 && v01 > 0 && v11 > 0))
+                                continue;
+                            const double grid = (v00 * (1 - fx) + v10 * fx) * (1 - fy) + (v01 * (1 - fx) + v11 * fx) * fy;
+                            const double exact = calib.pixelFootprint_m2(Eigen::Vector2d(x, y), h);
+                            worst = std::max(worst, std::abs(grid / exact - 1.0));
+                        }
+                QVERIFY2(worst < 0.02, qPrintable(QStringLiteral("%1x%2 camera %3: %4")
+                                                      .arg(size.width)
+                                                      .arg(size.height)
+                                                      .arg(cam)
+                                                      .arg(worst)));
+            }
+        }
+    }
+
     void noiseIsCappedAndCounted()
     {
         const FieldGeometry field = FieldGeometry::divisionB();
