@@ -3,7 +3,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
+#include <type_traits>
 
 namespace ssl::vision {
 
@@ -103,6 +105,27 @@ inline std::uint8_t bgrClass(const std::uint8_t *p, const M &m, const std::uint8
     const std::uint32_t b = m.s(p[0]), g = m.s(p[1]), r = m.s(p[2]);
     const std::uint8_t c = coarse[ColorLut::coarseIndex(b, g, r)];
     return c == ColorLut::kMixedCell ? table[(b << 16) | (g << 8) | r] : c;
+}
+
+// The same from one 32-bit load of the pixel's bytes (B, G, R and the next
+// pixel's B, which is ignored): the probe's cheaper form. Plain and Folded
+// read their first table at the raw pixel; Scaled normalises first.
+template <class M>
+inline std::uint8_t bgrClassWord(const std::uint8_t *p, const M &m, const std::uint8_t *coarse, const std::uint8_t *table)
+{
+    if constexpr (std::is_same_v<M, Scaled>) {
+        return bgrClass(p, m, coarse, table);
+    } else {
+        std::uint32_t v;
+        std::memcpy(&v, p, sizeof v);
+        const std::uint32_t i = ((v << 7) & 0x7c00u) | ((v >> 6) & 0x3e0u) | ((v >> 19) & 0x1fu); // coarseIndex(b, g, r)
+        std::uint8_t c;
+        if constexpr (M::kFolded)
+            c = m.fc[i];
+        else
+            c = coarse[i];
+        return c == ColorLut::kMixedCell ? bgrClass(p, m, coarse, table) : c;
+    }
 }
 
 template <class M>
@@ -216,7 +239,11 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
             m.tile(x0);
             std::uint8_t any = 0;
             if (format == ImageFormat::Bgr) {
-                for (int x = x0; x < x1; x += 2)
+                const int xw = std::min(x1, w - 1); // the 32-bit load stays inside the row
+                int x = x0;
+                for (; x < xw; x += 2)
+                    any |= bgrClassWord(p + 3 * x, m, coarse, table);
+                for (; x < x1; x += 2)
                     any |= bgrClass(p + 3 * x, m, coarse, table);
             } else {
                 for (int x = x0; x < x1; x += 2) {
