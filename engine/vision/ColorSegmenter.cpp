@@ -218,8 +218,9 @@ void encodeDense(const cv::Mat &image, ImageFormat format, const ColorLut &lut, 
     out.rowBegin[std::size_t(image.rows)] = static_cast<int>(out.runs.size());
 }
 
-template <class M>
-int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out, M m)
+// m classifies the lattice and the borders, full the marked tiles at full resolution.
+template <class M, class F>
+int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out, M m, F full)
 {
     constexpr int kTw = ColorSegmenter::kTileWidth, kTh = ColorSegmenter::kTileHeight;
     const std::uint8_t *table = lut.table(format);
@@ -320,7 +321,7 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
         out.rowBegin[std::size_t(y)] = static_cast<int>(out.runs.size());
         const std::uint8_t *mk = mark.data() + std::size_t(y / kTh) * std::size_t(tw);
         const std::uint8_t *p = image.ptr<std::uint8_t>(y);
-        m.row(y);
+        full.row(y);
         for (int tx = 0; tx < tw;) {
             if (!mk[tx]) {
                 ++tx;
@@ -329,7 +330,7 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
             int tx1 = tx;
             while (tx1 + 1 < tw && mk[tx1 + 1])
                 ++tx1;
-            encodeSpan(p, y, tx * kTw, std::min(w, (tx1 + 1) * kTw), format, m, coarse, table, out.runs);
+            encodeSpan(p, y, tx * kTw, std::min(w, (tx1 + 1) * kTw), format, full, coarse, table, out.runs);
             tx = tx1 + 1;
         }
     }
@@ -386,10 +387,10 @@ int ColorSegmenter::encodeSparse(const cv::Mat &image, ImageFormat format, const
     checkInput(image, format);
     checkGain(image, gain);
     if (gain && !gain->empty() && usable(folded, format, *gain))
-        return encodeSparseWith(image, format, lut, out, Folded{*gain, *folded});
+        return encodeSparseWith(image, format, lut, out, Folded{*gain, *folded}, Scaled{*gain});
     if (gain && !gain->empty())
-        return encodeSparseWith(image, format, lut, out, Scaled{*gain});
-    return encodeSparseWith(image, format, lut, out, Plain{});
+        return encodeSparseWith(image, format, lut, out, Scaled{*gain}, Scaled{*gain});
+    return encodeSparseWith(image, format, lut, out, Plain{}, Plain{});
 }
 
 void ColorSegmenter::labels(const cv::Mat &image, ImageFormat format, const ColorLut &lut, cv::Mat &out,

@@ -17,7 +17,8 @@ namespace ssl::vision {
 // with it, each pixel is divided by its tile's gain before the look-up
 // (BrightnessModel), so the same thresholds hold in the dark corners.
 // encode() and encodeSparse() also take the GainFoldedLut of those tiles:
-// the same classes, most pixels decided by one look-up of the raw pixel.
+// the same classes, most pixels decided by one look-up of the raw pixel
+// (encodeSparse uses it for its lattice and border look-ups only).
 // Tables for another format or another number of gain levels throw
 // std::invalid_argument (the caller keeps them with the tiles they are for).
 class ColorSegmenter

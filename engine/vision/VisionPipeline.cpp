@@ -77,8 +77,7 @@ void VisionPipeline::resolveClasses()
 {
     m_gainWidth = m_gainHeight = 0; // the brightness tiles follow the thresholds
     m_gain = {};
-    for (GainFoldedLut &f : m_folded)
-        f.clear();
+    m_foldedYuyv.clear();
     m_ball = m_thresholds.indexOf(classnames::ball());
     m_blue = m_thresholds.indexOf(classnames::blue());
     m_yellow = m_thresholds.indexOf(classnames::yellow());
@@ -122,13 +121,15 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         m_gain = m_thresholds.brightness.tiles(input->cols, input->rows);
         m_gainWidth = input->cols;
         m_gainHeight = input->rows;
-        for (GainFoldedLut &f : m_folded)
-            f.clear();
+        m_foldedYuyv.clear();
     }
     const BrightnessModel::Tiles *gain = m_gain.empty() ? nullptr : &m_gain;
-    GainFoldedLut &folded = m_folded[fmt == ImageFormat::Yuyv ? 1 : 0];
-    if (gain && folded.empty())
-        folded.build(m_lut, fmt, m_gain); // once per thresholds, image size and format
+    const GainFoldedLut *folded = nullptr;
+    if (gain && fmt == ImageFormat::Yuyv) {
+        if (m_foldedYuyv.empty())
+            m_foldedYuyv.build(m_lut, fmt, m_gain); // once per thresholds and image size
+        folded = &m_foldedYuyv;
+    }
 
     const auto t1 = Clock::now();
     if (m_config.morphology || m_config.keepLabels) {
@@ -139,10 +140,10 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         if (m_config.keepLabels)
             result.labels = m_labels.clone();
     } else if (m_config.sparseSegmentation) {
-        result.work.tilesSegmented = ColorSegmenter::encodeSparse(*input, fmt, m_lut, m_runs, gain, &folded);
+        result.work.tilesSegmented = ColorSegmenter::encodeSparse(*input, fmt, m_lut, m_runs, gain, folded);
         result.work.tilesTotal = ColorSegmenter::tileCount(*input);
     } else {
-        ColorSegmenter::encode(*input, fmt, m_lut, m_runs, gain, &folded);
+        ColorSegmenter::encode(*input, fmt, m_lut, m_runs, gain, folded);
     }
     result.runs = static_cast<int>(m_runs.runs.size());
     result.timings.segment_ms = msSince(t1);
