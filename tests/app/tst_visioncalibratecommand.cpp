@@ -5,10 +5,8 @@
 // robots (no file, a reason).
 #include "CliRun.h"
 
-#include "sim/SyntheticScene.h"
-#include "sim/camera/CameraRig.h"
-#include "sim/camera/SimCameraBridge.h"
-#include "sim/camera/SyntheticCamera.h"
+#include "../common/HardThesisCamera.h"
+
 #include "vision/CalibrationFile.h"
 #include "vision/ThresholdsFile.h"
 
@@ -92,25 +90,17 @@ private Q_SLOTS:
     void imageFolderWithCalibration()
     {
         QTemporaryDir dir;
-        const FieldGeometry field = FieldGeometry::divisionB();
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
-        sim::SyntheticCamera::Options so;
-        so.realism = sim::CameraRealism::hard(608, 4);
-        sim::SyntheticCamera cam(1, rig.camera(1), so);
-        sim::SyntheticScene scene(field, sim::SyntheticScene::twelveRobots(), true, 609);
+        testing::HardThesisCamera hard(608, 4, 609, 1);
         QVERIFY(QDir(dir.path()).mkdir("frames") && QDir(dir.path()).mkdir("empty"));
         for (int f = 0; f < 12; ++f) {
             const std::string name = dir.filePath(QStringLiteral("frames/f%1.png").arg(f, 3, 10, QLatin1Char('0'))).toStdString();
-            QVERIFY(cv::imwrite(name, cam.render(scene.next(), std::uint64_t(f)).image));
+            QVERIFY(cv::imwrite(name, hard.next(std::uint64_t(f)).image));
             if (f < 3)
                 QVERIFY(cv::imwrite(dir.filePath(QStringLiteral("empty/f%1.png").arg(f)).toStdString(),
-                                    cam.render(sim::WorldTruth{}, std::uint64_t(f)).image));
+                                    hard.empty(std::uint64_t(f)).image));
         }
         const QString calib = dir.filePath("cam1.json");
-        QVERIFY(vision::CalibrationFile::save(sim::SimCameraBridge::calibrationOf(1, rig.camera(1)), calib).isEmpty());
+        QVERIFY(vision::CalibrationFile::save(hard.calibration(), calib).isEmpty());
         const QString out = dir.filePath("t.json");
         const CliRun r = run({"--source", dir.filePath("frames"), "--calib", calib, "--output", out});
         QVERIFY2(r.code == 0, qPrintable(r.err));

@@ -4,10 +4,8 @@
 // it was not developed on), shows a preview in which the robots' centre dots
 // are their team's class — checked against the renderer's ground truth
 // pixels — and changes nothing until Apply, which is one undo step.
-#include "sim/SyntheticScene.h"
-#include "sim/camera/CameraRig.h"
-#include "sim/camera/SimCameraBridge.h"
-#include "sim/camera/SyntheticCamera.h"
+#include "../common/HardThesisCamera.h"
+
 #include "vision/ThresholdsFile.h"
 #include "widgets/vision/CameraTuningPanel.h"
 
@@ -35,22 +33,14 @@ private Q_SLOTS:
 
     void previewThenApply()
     {
-        const FieldGeometry field = FieldGeometry::divisionB();
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
-        sim::SyntheticCamera::Options so;
-        so.realism = sim::CameraRealism::hard(515, 4);
-        sim::SyntheticCamera cam(0, rig.camera(0), so);
-        sim::SyntheticScene scene(field, sim::SyntheticScene::twelveRobots(), true, 516);
+        testing::HardThesisCamera hard(515, 4, 516);
 
         CameraTuningPanel panel;
         panel.resize(1100, 640);
         panel.show();
         const ColorThresholds shipped = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
         panel.setThresholds(shipped);
-        panel.setCalibration(sim::SimCameraBridge::calibrationOf(0, rig.camera(0)));
+        panel.setCalibration(hard.calibration());
         QSignalSpy spy(&panel, &CameraTuningPanel::thresholdsChanged);
         auto *button = panel.findChild<QPushButton *>(QStringLiteral("autoCalibrate"));
         QVERIFY(button);
@@ -58,7 +48,7 @@ private Q_SLOTS:
         QVERIFY(panel.autoCalibrating());
         sim::CameraFrame last;
         for (int f = 0; f < CameraTuningPanel::kAutoCalibrationFrames; ++f) {
-            last = cam.render(scene.next(), std::uint64_t(f));
+            last = hard.next(std::uint64_t(f));
             VisionSnapshot s;
             s.cameraId = 0;
             s.image = last.image;

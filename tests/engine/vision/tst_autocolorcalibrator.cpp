@@ -7,11 +7,9 @@
 // placements, other noise) and is measured against the ground truth.
 // Targets (issue 17): SSL ids ≥ 99.9 %, thesis ids ≥ 99 %, position median
 // ≤ 1 mm, SSL orientation p99 ≤ 3°. `--long` evaluates 2,000 frames per setting.
+#include "../../common/HardThesisCamera.h"
+
 #include "sim/camera/AutoCalibrationTrial.h"
-#include "sim/camera/CameraRig.h"
-#include "sim/camera/SimCameraBridge.h"
-#include "sim/camera/SyntheticCamera.h"
-#include "sim/SyntheticScene.h"
 #include "vision/AutoColorCalibrator.h"
 
 #include <opencv2/imgproc.hpp>
@@ -168,17 +166,10 @@ private Q_SLOTS:
     void noRobotsNoThresholds()
     {
         // The bare field: nothing to confirm, so no thresholds and a message saying why.
-        const FieldGeometry field = FieldGeometry::divisionB();
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
-        sim::SyntheticCamera::Options so;
-        so.realism = sim::CameraRealism::hard(5, 2);
-        sim::SyntheticCamera cam(0, rig.camera(0), so);
-        AutoColorCalibrator cal(sim::SimCameraBridge::calibrationOf(0, rig.camera(0)), {});
+        testing::HardThesisCamera hard(5, 2, 0);
+        AutoColorCalibrator cal(hard.calibration(), {});
         for (int f = 0; f < 3; ++f)
-            QVERIFY(cal.addFrame(cam.render(sim::WorldTruth{}, std::uint64_t(f)).image));
+            QVERIFY(cal.addFrame(hard.empty(std::uint64_t(f)).image));
         const AutoCalibrationReport r = cal.calibrate();
         QVERIFY(!r.thresholds);
         QVERIFY(r.error.contains(QLatin1String("pattern")));

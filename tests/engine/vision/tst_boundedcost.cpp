@@ -2,10 +2,8 @@
 // dense segmentation gives (on rendered frames, hard realism, shipped
 // thresholds whose green class fires on the carpet's texture), and a frame
 // sprinkled with hundreds of marker-sized dots is capped, with the drop counted.
-#include "sim/camera/CameraRig.h"
-#include "sim/camera/SimCameraBridge.h"
-#include "sim/camera/SyntheticCamera.h"
-#include "sim/SyntheticScene.h"
+#include "../../common/HardThesisCamera.h"
+
 #include "vision/ColorSegmenter.h"
 #include "vision/RegionFinder.h"
 #include "vision/ThresholdsFile.h"
@@ -26,20 +24,12 @@ class TstBoundedCost : public QObject
 private Q_SLOTS:
     void sparseGivesTheDenseRegions()
     {
-        const FieldGeometry field = FieldGeometry::divisionB();
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
-        sim::SyntheticCamera::Options so;
-        so.realism = sim::CameraRealism::hard(71, 2);
-        sim::SyntheticCamera cam(0, rig.camera(0), so);
-        sim::SyntheticScene scene(field, sim::SyntheticScene::twelveRobots(), true, 72);
+        testing::HardThesisCamera hard(71, 2, 72);
         const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
         const ColorLut lut(t);
         int compared = 0;
         for (int f = 0; f < 4; ++f) {
-            const cv::Mat img = cam.render(scene.next(), std::uint64_t(f)).image;
+            const cv::Mat img = hard.next(std::uint64_t(f)).image;
             RunLengthImage dense, sparse;
             ColorSegmenter::encode(img, ImageFormat::Bgr, lut, dense);
             const int tiles = ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, sparse);
@@ -93,15 +83,9 @@ private Q_SLOTS:
 
     void noiseIsCappedAndCounted()
     {
-        const FieldGeometry field = FieldGeometry::divisionB();
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
-        sim::SyntheticCamera::Options so;
-        sim::SyntheticCamera cam(0, rig.camera(0), so);
-        const CameraCalibration calib = sim::SimCameraBridge::calibrationOf(0, rig.camera(0));
-        cv::Mat img = cam.render(sim::WorldTruth{}, 0).image.clone();
+        testing::HardThesisCamera plain(sim::CameraRealism{}, 0);
+        const CameraCalibration calib = plain.calibration();
+        cv::Mat img = plain.empty(0).image.clone();
         // 600 marker-green dots of about a marker's size (r 2 px ≈ 20 mm here), 8 px apart or more.
         const Bgr g = nominalBgr(RobotPatternColor::Green);
         std::mt19937 rng(5);

@@ -1,0 +1,67 @@
+#pragma once
+// The hard camera of issue 17 as the tests build it: one camera of the
+// thesis pair at 780 × 580 over a division B field, CameraRealism::hard
+// (carpet variant, camera seed: white balance, colour cast, carpet texture,
+// marker paint, strong vignetting) or any other realism, and a scene of the
+// twelve SSL robots and a ball. Shared by vision_tst_boundedcost,
+// vision_tst_autocolorcalibrator, widgets_tst_visionpanelautocalibration and
+// app_tst_visioncalibratecommand.
+#include "core/FieldGeometry.h"
+#include "sim/SyntheticScene.h"
+#include "sim/camera/CameraRealism.h"
+#include "sim/camera/CameraRig.h"
+#include "sim/camera/SimCameraBridge.h"
+#include "sim/camera/SyntheticCamera.h"
+#include "vision/CameraCalibration.h"
+
+#include <cstdint>
+
+namespace ssl::testing {
+
+struct HardThesisCamera
+{
+    static constexpr int kWidth_px = 780, kHeight_px = 580;
+
+    static sim::CameraRig rig780(const FieldGeometry &field)
+    {
+        sim::CameraRig::Options ro;
+        ro.width_px = kWidth_px;
+        ro.height_px = kHeight_px;
+        return sim::CameraRig::thesisPair(field, ro);
+    }
+    static sim::SyntheticCamera::Options cameraOptions(const sim::CameraRealism &realism)
+    {
+        sim::SyntheticCamera::Options so;
+        so.realism = realism;
+        return so;
+    }
+
+    // CameraRealism::hard(cameraSeed, carpet) on camera `cameraId` (0 or 1); the scene seeded with sceneSeed.
+    HardThesisCamera(std::uint64_t cameraSeed, int carpet, std::uint64_t sceneSeed, int id = 0)
+        : HardThesisCamera(sim::CameraRealism::hard(cameraSeed, carpet), sceneSeed, id)
+    {
+    }
+    // Any realism (e.g. CameraRealism{} for the plain camera).
+    HardThesisCamera(const sim::CameraRealism &realism, std::uint64_t sceneSeed, int id = 0)
+        : rig(rig780(field)),
+          camera(id, rig.camera(id), cameraOptions(realism)),
+          scene(field, sim::SyntheticScene::twelveRobots(), true, sceneSeed),
+          cameraId(id)
+    {
+    }
+
+    // The camera's exact calibration (what a user would have from `calibrate` + clicked field points).
+    vision::CameraCalibration calibration() const { return sim::SimCameraBridge::calibrationOf(cameraId, rig.camera(cameraId)); }
+    // The scene's next placement, rendered.
+    sim::CameraFrame next(std::uint64_t frameNumber) { return camera.render(scene.next(), frameNumber); }
+    // The bare field (no robots, no ball), rendered.
+    sim::CameraFrame empty(std::uint64_t frameNumber) { return camera.render(sim::WorldTruth{}, frameNumber); }
+
+    const FieldGeometry field = FieldGeometry::divisionB();
+    const sim::CameraRig rig;
+    sim::SyntheticCamera camera;
+    sim::SyntheticScene scene;
+    const int cameraId;
+};
+
+} // namespace ssl::testing
