@@ -35,7 +35,9 @@ constexpr double kThesisIsolation_m = 0.09;  // nothing else this close to a the
 constexpr double kPairChromaDistance_dn = 20.0;
 constexpr double kBallClearance_m = 0.15;    // a ball candidate this far from every robot centre
 constexpr double kMinBallRatio = 0.4, kMaxBallRatio = 2.0;
-constexpr double kBallHue_dn = 10.0;         // orange: Cr above and Cb below grey by this much
+constexpr double kBallHue_dn = 10.0;
+constexpr int kMinBallBlobs = 3;             // the ball's colour cluster: at least this many frames' candidates …
+constexpr double kMinBallShare = 0.2;        // … and this share of them         // orange: Cr above and Cb below grey by this much
 constexpr int kBackgroundStep = 11;          // every 11th non-candidate pixel is a negative sample
 constexpr std::size_t kMaxBackground = 600000, kMaxCarpet = 200000;
 constexpr double kSameColor_dn = 25.0;       // two k-means centres closer than this are one colour
@@ -43,6 +45,8 @@ constexpr double kLowQuantile = 0.005, kHighQuantile = 0.995;
 constexpr int kMarginY_dn = 16, kMarginChroma_dn = 8;
 constexpr double kMaxLoss = 0.05;            // a box gives up at most 5 % of its samples to shut others out
 constexpr double kLossWeight = 4.0;
+constexpr double kMaxBlobLoss = 0.01;        // … and cuts out at most 1 % of its dots (more than half of a dot's samples) …
+constexpr double kBlobLossWeight = 20.0;     // … each of which costs as much as 20× its share of the foreign samples
 constexpr double kAllowedForeign = 0.001;    // foreign samples inside a box, per own sample …
 constexpr double kAllowedBackground = 2e-5;  // … plus this fraction of the background's (~5 stray pixels a frame)
 constexpr int kFootprintStep_px = 16;
@@ -118,8 +122,13 @@ int quantileOf(std::vector<int> &v, double q)
 
 // A box from a class's samples, shrunk (greedily, one face at a time, using
 // per-channel histograms) until it holds hardly any foreign samples.
-Box makeBox(const std::vector<Sample> &own, const std::vector<const std::vector<Sample> *> &foreign,
-            double allowedBackground)
+// `blobOf` gives each own sample's blob: a face move that would cut whole
+// dots out (more than half a blob's samples) costs far more than one that
+// trims pixels off many — marker paint varies per robot, and the few robots
+// whose paint lies at the edge of the class would otherwise be lost on every
+// frame while the box still holds 95 % of the pixels.
+Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf,
+            const std::vector<const std::vector<Sample> *> &foreign, double allowedBackground)
 {
     Box box;
     for (int c = 0; c < 3; ++c) {
@@ -131,20 +140,37 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<const std::vector<
         box.hi[std::size_t(c)] = std::min(255, quantileOf(v, kHighQuantile) + margin);
     }
     std::vector<Sample> pos, neg;
-    for (const Sample &s : own)
-        if (box.contains(s))
-            pos.push_back(s);
+    std::vector<int> posBlob;
+    int blobs = 0;
+    for (int b : blobOf)
+        blobs = std::max(blobs, b + 1);
+    std::vector<int> blobTotal(std::size_t(blobs), 0), blobKept(std::size_t(blobs), 0);
+    for (std::size_t i = 0; i < own.size(); ++i) {
+        ++blobTotal[std::size_t(blobOf[i])];
+        if (box.contains(own[i])) {
+            pos.push_back(own[i]);
+            posBlob.push_back(blobOf[i]);
+            ++blobKept[std::size_t(blobOf[i])];
+        }
+    }
+    auto isLost = [&](int b, int kept) { return 2 * kept < blobTotal[std::size_t(b)]; };
+    int lostBlobs = 0;
+    for (int b = 0; b < blobs; ++b)
+        lostBlobs += blobTotal[std::size_t(b)] > 0 && isLost(b, blobKept[std::size_t(b)]);
     for (const auto *f : foreign)
         for (const Sample &s : *f)
             if (box.contains(s))
                 neg.push_back(s);
     const double total = double(own.size());
     double lost = 0.0;
+    const double blobCount = std::max(1, blobs);
+    std::vector<int> kept;
     while (!neg.empty() && double(neg.size()) > kAllowedForeign * double(pos.size()) + allowedBackground) {
-        std::array<std::array<int, 256>, 3> hp{}, hn{};
-        for (const Sample &s : pos)
+        std::array<std::array<int, 256>, 3> hn{};
+        std::array<std::array<std::vector<int>, 256>, 3> at; // own samples (indices into pos) per channel value
+        for (std::size_t i = 0; i < pos.size(); ++i)
             for (int c = 0; c < 3; ++c)
-                ++hp[std::size_t(c)][std::size_t(channel(s, c))];
+                at[std::size_t(c)][std::size_t(channel(pos[i], c))].push_back(int(i));
         for (const Sample &s : neg)
             for (int c = 0; c < 3; ++c)
                 ++hn[std::size_t(c)][std::size_t(channel(s, c))];
@@ -152,32 +178,44 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<const std::vector<
         int bestC = -1, bestTo = 0;
         bool bestLow = true;
         for (int c = 0; c < 3; ++c) {
-            const auto &p = hp[std::size_t(c)], &n = hn[std::size_t(c)];
+            const auto &n = hn[std::size_t(c)];
             const int lo = box.lo[std::size_t(c)], hi = box.hi[std::size_t(c)];
-            int rp = 0, rn = 0;
-            for (int v = lo; v < hi; ++v) { // low face moves to v + 1
-                rp += p[std::size_t(v)], rn += n[std::size_t(v)];
-                if ((lost + rp) / total > kMaxLoss)
-                    break;
-                const double score = double(rn) / double(neg.size()) - kLossWeight * double(rp) / total;
-                if (score > best)
-                    best = score, bestC = c, bestTo = v + 1, bestLow = true;
-            }
-            rp = rn = 0;
-            for (int v = hi; v > lo; --v) { // high face moves to v − 1
-                rp += p[std::size_t(v)], rn += n[std::size_t(v)];
-                if ((lost + rp) / total > kMaxLoss)
-                    break;
-                const double score = double(rn) / double(neg.size()) - kLossWeight * double(rp) / total;
-                if (score > best)
-                    best = score, bestC = c, bestTo = v - 1, bestLow = false;
+            for (const bool low : {true, false}) {
+                kept = blobKept;
+                int rp = 0, rn = 0, newlyLost = 0;
+                for (int v = low ? lo : hi; low ? v < hi : v > lo; v += low ? 1 : -1) { // the face moves past v
+                    for (int i : at[std::size_t(c)][std::size_t(v)]) {
+                        const int b = posBlob[std::size_t(i)];
+                        const bool was = isLost(b, kept[std::size_t(b)]);
+                        --kept[std::size_t(b)];
+                        newlyLost += !was && isLost(b, kept[std::size_t(b)]);
+                    }
+                    rp += int(at[std::size_t(c)][std::size_t(v)].size()), rn += n[std::size_t(v)];
+                    if ((lost + rp) / total > kMaxLoss || double(lostBlobs + newlyLost) / blobCount > kMaxBlobLoss)
+                        break;
+                    const double score = double(rn) / double(neg.size()) - kLossWeight * double(rp) / total
+                                         - kBlobLossWeight * double(newlyLost) / blobCount;
+                    if (score > best)
+                        best = score, bestC = c, bestTo = low ? v + 1 : v - 1, bestLow = low;
+                }
             }
         }
         if (bestC < 0)
             break; // nothing more is worth its loss
         (bestLow ? box.lo : box.hi)[std::size_t(bestC)] = bestTo;
         const std::size_t before = pos.size();
-        pos.erase(std::remove_if(pos.begin(), pos.end(), [&](const Sample &s) { return !box.contains(s); }), pos.end());
+        std::size_t w = 0;
+        for (std::size_t i = 0; i < pos.size(); ++i) {
+            if (box.contains(pos[i])) {
+                pos[w] = pos[i], posBlob[w] = posBlob[i], ++w;
+                continue;
+            }
+            const int b = posBlob[i];
+            const bool was = isLost(b, blobKept[std::size_t(b)]);
+            --blobKept[std::size_t(b)];
+            lostBlobs += !was && isLost(b, blobKept[std::size_t(b)]);
+        }
+        pos.resize(w), posBlob.resize(w);
         neg.erase(std::remove_if(neg.begin(), neg.end(), [&](const Sample &s) { return !box.contains(s); }), neg.end());
         lost += double(before - pos.size());
     }
@@ -827,6 +865,32 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
             named[name].push_back(pairMembers[i]);
         }
     }
+    // The ball: a frame the ball is not in still has a "most orange" blob
+    // (a line's or a goal's tinted edge, at the same spot every time); over
+    // all frames those are a second, paler colour cluster. Keep the more
+    // orange cluster, and its rival's samples shut the ball's box out. A
+    // cluster of a speck or two (a very orange fleck of a textured carpet)
+    // is no ball: the more orange one must hold a fair share of the frames.
+    std::vector<const Blob *> notBall;
+    if (balls.size() >= 2) {
+        std::vector<int> l = kmeans(balls, 2, c);
+        if (c.size() == 2 && (c[0] - c[1]).norm() >= kSameColor_dn) {
+            std::array<int, 2> count{{0, 0}};
+            for (int j : l)
+                ++count[std::size_t(j)];
+            auto enough = [&](int j) {
+                return count[std::size_t(j)] >= kMinBallBlobs
+                       && double(count[std::size_t(j)]) >= kMinBallShare * double(balls.size());
+            };
+            int orange = (c[0].x() - c[0].y()) >= (c[1].x() - c[1].y()) ? 0 : 1;
+            if (!enough(orange))
+                orange = 1 - orange;
+            std::vector<const Blob *> kept;
+            for (std::size_t i = 0; i < balls.size(); ++i)
+                (l[i] == orange ? kept : notBall).push_back(balls[i]);
+            balls = std::move(kept);
+        }
+    }
     if (!balls.empty())
         named[classnames::ball()] = balls;
     for (auto &kv : named)
@@ -841,6 +905,7 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
                             classnames::green(), classnames::purple(), classnames::ball()};
     std::vector<QString> names;
     std::vector<std::vector<Sample>> samples;
+    std::vector<std::vector<int>> sampleBlob; // each sample's blob (per class)
     std::vector<std::array<std::int64_t, 9>> regions;
     std::vector<int> blobCount;
     for (const QString &name : order) {
@@ -857,25 +922,32 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         }
         names.push_back(name);
         std::vector<Sample> s;
+        std::vector<int> sb;
         std::array<std::int64_t, 9> r{};
-        for (const Blob *b : it->second) {
+        for (std::size_t bi = 0; bi < it->second.size(); ++bi) {
+            const Blob *b = it->second[bi];
             s.insert(s.end(), b->samples.begin(), b->samples.end());
+            sb.insert(sb.end(), b->samples.size(), int(bi));
             for (std::uint8_t g : b->region)
                 ++r[g];
         }
         samples.push_back(std::move(s));
+        sampleBlob.push_back(std::move(sb));
         regions.push_back(r);
         blobCount.push_back(int(it->second.size()));
     }
 
+    std::vector<Sample> notBallSamples;
+    for (const Blob *b : notBall)
+        notBallSamples.insert(notBallSamples.end(), b->samples.begin(), b->samples.end());
     ColorThresholds out;
     std::vector<Box> boxes;
     for (std::size_t k = 0; k < names.size(); ++k) {
-        std::vector<const std::vector<Sample> *> foreign{&m_background};
+        std::vector<const std::vector<Sample> *> foreign{&m_background, &notBallSamples};
         for (std::size_t j = 0; j < names.size(); ++j)
             if (j != k)
                 foreign.push_back(&samples[j]);
-        boxes.push_back(makeBox(samples[k], foreign, kAllowedBackground * double(m_background.size())));
+        boxes.push_back(makeBox(samples[k], sampleBlob[k], foreign, kAllowedBackground * double(m_background.size())));
         ColorClass cc;
         cc.name = names[k];
         for (std::size_t ch = 0; ch < 3; ++ch) {

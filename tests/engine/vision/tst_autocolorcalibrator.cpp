@@ -16,6 +16,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cstring>
 
 using namespace ssl;
@@ -122,6 +123,31 @@ private Q_SLOTS:
             qInfo("below the issue's 99 %% ids: %.3f %%", 100.0 * s.idAccuracy);
         QVERIFY2(s.idAccuracy >= minIds, qPrintable(QString::number(100.0 * s.idAccuracy, 'f', 3)));
         QVERIFY(s.robotPositionMedian_mm <= 1.0);
+    }
+
+    void ballClassFromTheBallNotTheLines()
+    {
+        // A development setting (not held out) where the ball was lost on half
+        // the frames: camera 0 sees the ball in 11 of its 30 calibration frames,
+        // and in the other 19 the most orange blob off the robots was a tinted
+        // line mark (Cr − Cb ≈ 30 against the ball's ≈ 100), the median of the
+        // ball's candidates. Every ball in view and not occluded is found now.
+        sim::AutoCalibrationTrial::Options o;
+        o.realism = sim::CameraRealism::hard(13, 0);
+        o.calibrationSceneSeed = 14;
+        o.evaluationSceneSeed = 15;
+        o.evaluationFrames = 30;
+        const auto out = sim::AutoCalibrationTrial::run(o);
+        report("carpet 0, camera seed 13", out);
+        QVERIFY(out.calibrated);
+        QVERIFY(out.accuracy.ballFrames >= 25);
+        QCOMPARE(out.accuracy.ballsFound, out.accuracy.ballFrames);
+        for (const auto &c : out.cameras) {
+            const auto it = std::find_if(c.report.classes.begin(), c.report.classes.end(),
+                                         [](const auto &k) { return k.name == classnames::ball(); });
+            QVERIFY(it != c.report.classes.end());
+            QVERIFY2(it->mean[1] - it->mean[2] > 60.0, qPrintable(QString::number(it->mean[1] - it->mean[2])));
+        }
     }
 
     void boxesHoldTheMarkerColoursAndNotTheCarpet()
