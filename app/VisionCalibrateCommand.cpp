@@ -14,6 +14,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
+#include <utility>
+
 namespace ssl::app {
 
 using namespace ssl::vision;
@@ -70,6 +73,9 @@ int VisionCalibrateCommand::run(const QStringList &args, QTextStream &out, QText
         {"carpet", "sim: carpet variant 0-4 (default 1).", "N"},
         {"realism", "sim: hard (default), typical, accuracy or none.", "KIND", "hard"},
         {"evaluate", "sim: frames to measure vision on afterwards (default 100; 0: none).", "N"},
+        {"seed-ball", "When the automatic pass is unsure: the ball is at pixel X,Y of the first frame used (repeatable).",
+         "X,Y"},
+        {"seed-robot", "Likewise a robot (its centre dot) at pixel X,Y of the first frame used (repeatable).", "X,Y"},
     });
     const QString me = QStringLiteral("ssl-station vision-calibrate: ");
     if (!p.parse(args)) {
@@ -132,6 +138,30 @@ int VisionCalibrateCommand::run(const QStringList &args, QTextStream &out, QText
         return usage(QStringLiteral("--calib does not apply to --source sim (its exact camera model is used)"));
     }
     const bool json = p.isSet("json");
+    // One-click seeds (AutoColorCalibrator::addSeed), in image pixels of the first frame used.
+    struct SeedClick
+    {
+        AutoColorCalibrator::SeedRole role;
+        Eigen::Vector2d pixel;
+        QString text;
+    };
+    std::vector<SeedClick> seeds;
+    for (const auto &[option, role] : {std::make_pair("seed-ball", AutoColorCalibrator::SeedRole::Ball),
+                                       std::make_pair("seed-robot", AutoColorCalibrator::SeedRole::Robot)}) {
+        for (const QString &v : p.values(QLatin1String(option))) {
+            const QStringList xy = v.split(QLatin1Char(','));
+            bool okX = false, okY = false;
+            const double x = xy.size() == 2 ? xy[0].trimmed().toDouble(&okX) : 0.0;
+            const double y = xy.size() == 2 ? xy[1].trimmed().toDouble(&okY) : 0.0;
+            if (!okX || !okY || !std::isfinite(x) || !std::isfinite(y) || x < 0.0 || y < 0.0)
+                return usage(QStringLiteral("--%1 must be X,Y in image pixels (e.g. 412,230), not \"%2\"")
+                                 .arg(QLatin1String(option), v));
+            seeds.push_back({role, Eigen::Vector2d(x, y), QStringLiteral("--%1 %2").arg(QLatin1String(option), v)});
+        }
+    }
+    if (sim && !seeds.empty())
+        return usage(QStringLiteral("--seed-ball/--seed-robot apply to a camera or recording (pixels of its first frame), "
+                                    "not to --source sim"));
 
     struct Result
     {
@@ -182,6 +212,14 @@ int VisionCalibrateCommand::run(const QStringList &args, QTextStream &out, QText
         AutoColorCalibrator::Options co;
         co.scheme = scheme;
         co.config.blueScheme = co.config.yellowScheme = scheme;
+        const auto &intr = c.calibration->intrinsics();
+        for (const SeedClick &sc : seeds)
+            if (sc.pixel.x() >= intr.width_px || sc.pixel.y() >= intr.height_px)
+                return usage(QStringLiteral("%1 is outside the %2x%3 image of %4")
+                                 .arg(sc.text)
+                                 .arg(intr.width_px)
+                                 .arg(intr.height_px)
+                                 .arg(p.value("calib")));
         AutoColorCalibrator cal(*c.calibration, co);
         std::unique_ptr<FrameSource> src = FrameSourceFactory::create(source, c.calibration->cameraId());
         QString error;
@@ -203,6 +241,10 @@ int VisionCalibrateCommand::run(const QStringList &args, QTextStream &out, QText
             cv::Mat bgr;
             if (!toBgr(f, bgr) || !cal.addFrame(bgr, &error))
                 return failure(QStringLiteral("%1, frame %2: %3").arg(source).arg(seen).arg(error));
+            if (cal.frames() == 1)
+                for (const SeedClick &sc : seeds)
+                    if (!cal.addSeed(sc.role, sc.pixel, &error))
+                        return failure(QStringLiteral("%1: %2 (first frame of %3)").arg(sc.text, error, source));
         }
         src->close();
         results.push_back({c.calibration->cameraId(), output, cal.calibrate()});

@@ -41,6 +41,7 @@ QJsonObject AutoCalibrationReport::toJson() const
                      {"candidate_blobs", static_cast<qint64>(candidateBlobs)},
                      {"patterns", patterns},
                      {"balls", balls},
+                     {"seeds", seeds},
                      {"brightness_gain", QJsonArray{brightnessLow, brightnessHigh}},
                      {"carpet", QJsonObject{{"mean_ycrcb", triple(carpetMean)}, {"spread_ycrcb", triple(carpetSpread)}}},
                      {"classes", cls},
@@ -63,6 +64,8 @@ QString AutoCalibrationReport::summaryText() const
              .arg(carpetMean[0], 0, 'f', 0)
              .arg(carpetMean[1], 0, 'f', 0)
              .arg(carpetMean[2], 0, 'f', 0);
+    if (seeds > 0)
+        s += QStringLiteral("%1 seed(s) clicked by the operator\n").arg(seeds);
     s += QStringLiteral("brightness over the image %1–%2 × typical (normalised before classification)\n")
              .arg(brightnessLow, 0, 'f', 2)
              .arg(brightnessHigh, 0, 'f', 2);

@@ -47,6 +47,7 @@ struct AutoCalibrationReport
     std::int64_t candidateBlobs = 0; // compact blobs that differ from the carpet
     int patterns = 0;                // robot patterns confirmed by their geometry (all frames)
     int balls = 0;                   // ball candidates used
+    int seeds = 0;                   // the operator's clicks used (AutoColorCalibrator::addSeed)
     // The camera's brightness gain over its image (BrightnessModel): lowest and highest, 1 = typical.
     double brightnessLow = 1.0, brightnessHigh = 1.0;
 

@@ -1,5 +1,7 @@
 #include "vision/AutoColorCalibrator.h"
 
+#include "core/RobotSpec.h"
+
 #include <Eigen/LU>
 #include <opencv2/imgproc.hpp>
 
@@ -36,6 +38,8 @@ constexpr double kPairChromaDistance_dn = 20.0;
 constexpr double kBallClearance_m = 0.15;    // a ball candidate this far from every robot centre
 constexpr double kMinBallRatio = 0.4, kMaxBallRatio = 2.0;
 constexpr double kBallHue_dn = 10.0;
+constexpr std::size_t kMaxLoose = 20000;    // blobs with no role kept for seeds to recruit
+constexpr double kSeedChroma_dn = 15.0;      // a seed recruits blobs this close to its chroma
 constexpr int kMinBallBlobs = 3;             // the ball's colour cluster: at least this many frames' candidates …
 constexpr double kMinBallShare = 0.2;        // … and this share of them         // orange: Cr above and Cb below grey by this much
 constexpr int kBackgroundStep = 11;          // every 11th non-candidate pixel is a negative sample
@@ -636,13 +640,87 @@ bool AutoColorCalibrator::addFrame(const cv::Mat &bgr, QString *error)
         bool nearRobot = false;
         for (const Eigen::Vector2d &r : robots)
             nearRobot = nearRobot || (r - top[i]).norm() < kBallClearance_m;
-        if (!nearRobot && m_background.size() < kMaxBackground)
+        Loose loose;
+        loose.bgBegin = loose.bgEnd = m_background.size();
+        if (!nearRobot && m_background.size() < kMaxBackground) {
             m_background.insert(m_background.end(), blobs[i].samples.begin(), blobs[i].samples.end());
+            loose.bgEnd = m_background.size();
+        }
+        // Kept (a bounded number) for a seed to recruit: a ball that always
+        // lies at a robot, a robot whose pattern is never confirmed.
+        if (m_loose.size() < kMaxLoose) {
+            const double foot = bilinear(m_footBall, blobs[i].pixel);
+            const double ratio = foot > 0.0 ? blobs[i].area_px * foot / (M_PI * std::pow(m_options.config.ballRadius_m, 2)) : 0.0;
+            loose.ballSized = ratio >= kMinBallRatio && ratio <= kMaxBallRatio;
+            loose.blob = blobs[i];
+            loose.blob.frame = m_frames;
+            m_loose.push_back(std::move(loose));
+        }
     }
+    for (Blob &b : blobs)
+        b.frame = m_frames;
+    m_lastBlobs = blobs;
     for (Blob &b : blobs)
         if (b.role != Role::None)
             m_blobs.push_back(std::move(b));
     ++m_frames;
+    return true;
+}
+
+bool AutoColorCalibrator::addSeed(SeedRole role, const Eigen::Vector2d &pixel_px, QString *error)
+{
+    auto fail = [&](const QString &m) {
+        if (error)
+            *error = m;
+        return false;
+    };
+    const auto &k = m_calibration.intrinsics();
+    if (m_frames == 0)
+        return fail(QStringLiteral("no frame yet: a seed is a click on the last frame added"));
+    if (!(pixel_px.x() >= 0.0 && pixel_px.y() >= 0.0 && pixel_px.x() < k.width_px && pixel_px.y() < k.height_px))
+        return fail(QStringLiteral("%1,%2 is outside the %3x%4 image").arg(pixel_px.x()).arg(pixel_px.y()).arg(k.width_px).arg(k.height_px));
+    const bool ball = role == SeedRole::Ball;
+    const double height = ball ? m_options.config.ballRadius_m : m_options.config.robotHeight_m;
+    const double foot = bilinear(ball ? m_footBall : m_footTop, pixel_px);
+    if (!(foot > 0.0))
+        return fail(QStringLiteral("%1,%2 does not see the field").arg(pixel_px.x()).arg(pixel_px.y()));
+    // The blob under the click: the ball's, or the robot's centre dot (the
+    // click may land anywhere on the robot's top).
+    const double reach_px = (ball ? 2.0 * m_options.config.ballRadius_m : RobotSpec::kSslRadius_m) / std::sqrt(foot);
+    const Blob *best = nullptr;
+    double bestD = 1e9;
+    for (const Blob &b : m_lastBlobs) {
+        const double d = (b.pixel - pixel_px).norm();
+        if (d > reach_px || d >= bestD)
+            continue;
+        if (ball) {
+            const double ratio = bilinear(m_footBall, b.pixel) * b.area_px / (M_PI * std::pow(height, 2));
+            if (ratio < kMinBallRatio || ratio > kMaxBallRatio)
+                continue;
+        }
+        best = &b, bestD = d;
+    }
+    if (!best)
+        return fail(QStringLiteral("no %1-sized coloured blob within %2 px of %3,%4 in the last frame")
+                        .arg(ball ? QStringLiteral("ball") : QStringLiteral("marker"))
+                        .arg(reach_px, 0, 'f', 0)
+                        .arg(pixel_px.x())
+                        .arg(pixel_px.y()));
+    Seed seed;
+    seed.role = role;
+    seed.blob = *best;
+    seed.blob.role = ball ? Role::Ball : Role::Centre;
+    if (!ball && m_options.scheme == PatternScheme::SslStandard) {
+        const auto centre = m_calibration.pixelToField(best->pixel, height);
+        for (const Blob &b : m_lastBlobs) {
+            const auto at = m_calibration.pixelToField(b.pixel, height);
+            if (&b != best && centre && at && std::abs((*at - *centre).norm() - kMarkerRing_m) <= kRingTolerance_m) {
+                seed.markers.push_back(b);
+                seed.markers.back().role = Role::Marker;
+            }
+        }
+    }
+    m_seeds.push_back(std::move(seed));
     return true;
 }
 
@@ -798,6 +876,66 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         case Role::None: break;
         }
     }
+    // The operator's seeds (addSeed): robots first — their centre dots, ring
+    // dots, and every unconfirmed dot of their colour on a robot's top.
+    std::vector<const Loose *> recruited; // loose blobs taken into a class (no negatives then)
+    std::vector<bool> taken(m_loose.size(), false);
+    auto chromaDistance = [](const Blob &a, const Blob &b) { return std::hypot(a.cr - b.cr, a.cb - b.cb); };
+    for (const Seed &seed : m_seeds) {
+        if (seed.role != SeedRole::Robot)
+            continue;
+        centres.push_back(&seed.blob);
+        for (const Blob &m : seed.markers)
+            markers.push_back(&m);
+        for (std::size_t i = 0; i < m_loose.size(); ++i)
+            if (!taken[i] && m_loose[i].blob.onTop && chromaDistance(m_loose[i].blob, seed.blob) <= kSeedChroma_dn
+                && !(m_loose[i].blob.frame == seed.blob.frame && (m_loose[i].blob.pixel - seed.blob.pixel).norm() < 1.0)) {
+                taken[i] = true;
+                centres.push_back(&m_loose[i].blob);
+                recruited.push_back(&m_loose[i]);
+            }
+    }
+    // A ball seed: per frame, the ball-sized blob nearest the seed's colour
+    // (near a robot or not) instead of the automatic choice, whose rejects
+    // become negatives.
+    std::vector<const Blob *> notBall;
+    const Seed *ballSeed = nullptr;
+    for (const Seed &seed : m_seeds)
+        if (seed.role == SeedRole::Ball)
+            ballSeed = &seed;
+    if (ballSeed) {
+        std::map<int, std::pair<double, const Blob *>> perFrame;
+        std::map<int, const Loose *> perFrameLoose;
+        auto consider = [&](const Blob *b, const Loose *loose) {
+            const double d = chromaDistance(*b, ballSeed->blob);
+            if (d > kSeedChroma_dn)
+                return;
+            auto it = perFrame.find(b->frame);
+            if (it == perFrame.end() || d < it->second.first) {
+                perFrame[b->frame] = {d, b};
+                perFrameLoose[b->frame] = loose;
+            }
+        };
+        for (const Blob *b : balls)
+            consider(b, nullptr);
+        for (std::size_t i = 0; i < m_loose.size(); ++i)
+            if (!taken[i] && m_loose[i].ballSized)
+                consider(&m_loose[i].blob, &m_loose[i]);
+        if (perFrame.find(ballSeed->blob.frame) == perFrame.end())
+            perFrame[ballSeed->blob.frame] = {0.0, &ballSeed->blob};
+        std::vector<const Blob *> seeded;
+        for (const auto &kv : perFrame) {
+            seeded.push_back(kv.second.second);
+            const auto l = perFrameLoose.find(kv.first);
+            if (l != perFrameLoose.end() && l->second)
+                recruited.push_back(l->second);
+        }
+        for (const Blob *b : balls)
+            if (std::find(seeded.begin(), seeded.end(), b) == seeded.end())
+                notBall.push_back(b);
+        balls = std::move(seeded);
+    }
+    rep.seeds = int(m_seeds.size());
     rep.patterns = int(centres.size());
     if (m_frames == 0) {
         rep.error = QStringLiteral("no frames");
@@ -871,8 +1009,7 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
     // orange cluster, and its rival's samples shut the ball's box out. A
     // cluster of a speck or two (a very orange fleck of a textured carpet)
     // is no ball: the more orange one must hold a fair share of the frames.
-    std::vector<const Blob *> notBall;
-    if (balls.size() >= 2) {
+    if (!ballSeed && balls.size() >= 2) {
         std::vector<int> l = kmeans(balls, 2, c);
         if (c.size() == 2 && (c[0] - c[1]).norm() >= kSameColor_dn) {
             std::array<int, 2> count{{0, 0}};
@@ -940,10 +1077,24 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
     std::vector<Sample> notBallSamples;
     for (const Blob *b : notBall)
         notBallSamples.insert(notBallSamples.end(), b->samples.begin(), b->samples.end());
+    // Negatives: the background less what the seeds recruited.
+    std::vector<Sample> backgroundCopy;
+    bool filtered = false;
+    for (const Loose *l : recruited)
+        filtered = filtered || l->bgEnd > l->bgBegin;
+    if (filtered) {
+        std::vector<bool> drop(m_background.size(), false);
+        for (const Loose *l : recruited)
+            std::fill(drop.begin() + std::ptrdiff_t(l->bgBegin), drop.begin() + std::ptrdiff_t(l->bgEnd), true);
+        for (std::size_t i = 0; i < m_background.size(); ++i)
+            if (!drop[i])
+                backgroundCopy.push_back(m_background[i]);
+    }
+    const std::vector<Sample> &background = filtered ? backgroundCopy : m_background;
     ColorThresholds out;
     std::vector<Box> boxes;
     for (std::size_t k = 0; k < names.size(); ++k) {
-        std::vector<const std::vector<Sample> *> foreign{&m_background, &notBallSamples};
+        std::vector<const std::vector<Sample> *> foreign{&background, &notBallSamples};
         for (std::size_t j = 0; j < names.size(); ++j)
             if (j != k)
                 foreign.push_back(&samples[j]);

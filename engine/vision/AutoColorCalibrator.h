@@ -56,6 +56,20 @@ public:
 
     AutoCalibrationReport calibrate() const;
 
+    // One click of the operator when the automatic pass is unsure (a class
+    // missing or warned): `pixel_px` (image pixels) of the last frame added
+    // is on the ball or on a robot (its centre dot). The blob under it seeds
+    // its class: for the ball, the ball's class is then made of the blob
+    // nearest the seed's colour in every frame (near a robot or not), not of
+    // the automatic choice; for a robot, the dot becomes a team-colour centre
+    // (SSL: the dots on its ring its markers) and the unconfirmed dots of
+    // that colour in every frame join it. false (and *error) when there is
+    // no frame yet, the pixel is outside the image, or no blob of the size
+    // that object has there is under it.
+    enum class SeedRole : std::uint8_t { Ball, Robot };
+    bool addSeed(SeedRole role, const Eigen::Vector2d &pixel_px, QString *error = nullptr);
+    int seeds() const { return int(m_seeds.size()); }
+
     // The candidate mask of the last frame added (CV_8U 0/255), for a view.
     const cv::Mat &lastCandidates() const { return m_lastCandidates; }
 
@@ -72,6 +86,7 @@ public:
         bool onTop = false;  // its surround is dark: a dot on a robot's top
         double cr = 0, cb = 0, y = 0;    // mean
         Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+        int frame = 0;                   // the frame it was seen in (0-based)
         std::vector<Sample> samples;     // its pixels (at most kMaxSamplesPerBlob)
         std::vector<std::uint8_t> region; // image region of each sample
     };
@@ -81,6 +96,21 @@ private:
                      const std::vector<Eigen::Vector2d> &ball) const;
 
     BrightnessModel fitBrightness(const cv::Mat &ycc) const;
+
+    // A blob no role was found for: kept for seeds to recruit. Its samples
+    // are in m_background [bgBegin, bgEnd) when they were made negatives.
+    struct Loose
+    {
+        CandidateBlob blob;
+        std::size_t bgBegin = 0, bgEnd = 0;
+        bool ballSized = false;
+    };
+    struct Seed
+    {
+        SeedRole role = SeedRole::Ball;
+        CandidateBlob blob;                 // the blob under the click
+        std::vector<CandidateBlob> markers; // SSL robot: the dots on its ring
+    };
 
     CameraCalibration m_calibration;
     BrightnessModel m_brightness;            // from the first frame's carpet
@@ -94,6 +124,9 @@ private:
     std::vector<Sample> m_background;        // pixels that are no blob (subsampled)
     std::vector<Sample> m_carpet;            // pixels near their cell's carpet peak (subsampled)
     cv::Mat m_lastCandidates;
+    std::vector<CandidateBlob> m_lastBlobs;  // every candidate blob of the last frame (for seeds)
+    std::vector<Loose> m_loose;
+    std::vector<Seed> m_seeds;
     cv::Mat m_footTop, m_footBall;           // expected pixel footprints, m², on a coarse grid
 };
 

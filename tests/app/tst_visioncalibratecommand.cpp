@@ -113,6 +113,48 @@ private Q_SLOTS:
         QVERIFY(e.err.contains("pattern"));
         QVERIFY(!QFile::exists(none));
     }
+
+    void seedClicks()
+    {
+        // Frames in which a robot dribbles the ball (never taken as the ball by
+        // the automatic pass): --seed-ball at the ball's pixel in the first frame.
+        QTemporaryDir dir;
+        testing::HardThesisCamera hard(41, 2, 42, 1);
+        QVERIFY(QDir(dir.path()).mkdir("frames"));
+        Eigen::Vector2d ball(-1, -1);
+        for (int f = 0; f < 12; ++f) {
+            const sim::CameraFrame frame = hard.nextDribbling(std::uint64_t(f));
+            if (f == 0)
+                for (const sim::ObjectTruth &t : frame.truth)
+                    if (t.kind == sim::ObjectTruth::Kind::Ball && !t.occluded)
+                        ball = t.pixel;
+            const std::string name = dir.filePath(QStringLiteral("frames/f%1.png").arg(f, 3, 10, QLatin1Char('0'))).toStdString();
+            QVERIFY(cv::imwrite(name, frame.image));
+        }
+        QVERIFY(ball.x() >= 0.0);
+        const QString calib = dir.filePath("cam1.json");
+        QVERIFY(vision::CalibrationFile::save(hard.calibration(), calib).isEmpty());
+        const QString out = dir.filePath("t.json"), frames = dir.filePath("frames");
+        const QString at = QStringLiteral("%1,%2").arg(ball.x(), 0, 'f', 0).arg(ball.y(), 0, 'f', 0);
+        const CliRun r = run({"--source", frames, "--calib", calib, "--output", out, "--seed-ball", at, "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject cam = QJsonDocument::fromJson(r.out.toUtf8()).object()["cameras"].toArray()[0].toObject();
+        QCOMPARE(cam["seeds"].toInt(), 1);
+        const vision::ThresholdsLoad load = vision::ThresholdsFile::load(out);
+        QVERIFY(load.thresholds && load.thresholds->find(QStringLiteral("orange")));
+        // Bad input: clear messages, no file.
+        const QString none = dir.filePath("none.json");
+        for (const QString &bad : {QStringLiteral("12"), QStringLiteral("a,b"), QStringLiteral("-3,4")}) {
+            const CliRun e = run({"--source", frames, "--calib", calib, "--output", none, "--seed-ball", bad});
+            QCOMPARE(e.code, 2);
+            QVERIFY2(e.err.contains("--seed-ball") && e.err.contains("X,Y"), qPrintable(e.err));
+        }
+        const CliRun o = run({"--source", frames, "--calib", calib, "--output", none, "--seed-robot", "900,20"});
+        QCOMPARE(o.code, 2);
+        QVERIFY2(o.err.contains("outside the 780x580"), qPrintable(o.err));
+        QCOMPARE(run({"--source", "sim", "--output", none, "--seed-ball", "10,10"}).code, 2);
+        QVERIFY(!QFile::exists(none));
+    }
 };
 
 QTEST_MAIN(TestVisionCalibrateCommand)

@@ -14,6 +14,7 @@
 #include "sim/camera/SyntheticCamera.h"
 #include "vision/CameraCalibration.h"
 
+#include <cmath>
 #include <cstdint>
 
 namespace ssl::testing {
@@ -54,6 +55,32 @@ struct HardThesisCamera
     vision::CameraCalibration calibration() const { return sim::SimCameraBridge::calibrationOf(cameraId, rig.camera(cameraId)); }
     // The scene's next placement, rendered.
     sim::CameraFrame next(std::uint64_t frameNumber) { return camera.render(scene.next(), frameNumber); }
+    // The scene's next placement with the ball moved to the front of the
+    // robot nearest the image centre, touching it (a robot dribbling it:
+    // kDribble_m from the robot's centre, closer than any ball the automatic
+    // calibration takes), rendered.
+    static constexpr double kDribble_m = 0.115;
+    sim::CameraFrame nextDribbling(std::uint64_t frameNumber)
+    {
+        sim::WorldTruth w = scene.next();
+        const Eigen::Vector2d centre(0.5 * kWidth_px, 0.5 * kHeight_px);
+        const sim::RobotTruth *best = nullptr;
+        double bestD = 1e18;
+        for (const sim::ObjectTruth &t : camera.groundTruth(w)) {
+            if (t.kind != sim::ObjectTruth::Kind::Robot || t.occluded || (t.pixel - centre).norm() >= bestD)
+                continue;
+            for (const sim::RobotTruth &r : w.robots)
+                if (r.robot == t.robot)
+                    best = &r, bestD = (t.pixel - centre).norm();
+        }
+        if (best && w.ball) {
+            const Eigen::Vector2d at = best->position_m
+                                       + kDribble_m * Eigen::Vector2d(std::cos(best->orientation_rad), std::sin(best->orientation_rad));
+            w.ball->position_m.x() = at.x();
+            w.ball->position_m.y() = at.y();
+        }
+        return camera.render(w, frameNumber);
+    }
     // The bare field (no robots, no ball), rendered.
     sim::CameraFrame empty(std::uint64_t frameNumber) { return camera.render(sim::WorldTruth{}, frameNumber); }
 

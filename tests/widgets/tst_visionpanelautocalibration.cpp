@@ -7,6 +7,7 @@
 #include "../common/HardThesisCamera.h"
 
 #include "vision/ThresholdsFile.h"
+#include "widgets/vision/CameraImageView.h"
 #include "widgets/vision/CameraTuningPanel.h"
 
 #include <QPushButton>
@@ -61,7 +62,7 @@ private Q_SLOTS:
         QCOMPARE(panel.thresholds(), shipped);
 
         // In the preview, each visible robot's centre (the truth's pixel) is its team's class.
-        const ColorThresholds &proposed = *panel.autoCalibrationReport()->thresholds;
+        const ColorThresholds proposed = *panel.autoCalibrationReport()->thresholds; // a copy: Apply drops the report
         const cv::Mat &labels = panel.previewLabels();
         QCOMPARE(labels.size(), last.image.size());
         int checked = 0, right = 0;
@@ -84,6 +85,56 @@ private Q_SLOTS:
         QVERIFY(panel.previewLabels().empty());
         QVERIFY(panel.undo());
         QCOMPARE(panel.thresholds(), shipped);
+    }
+
+    void seedClickedInThePreview()
+    {
+        // A robot dribbles the ball in every frame: the automatic pass takes no
+        // blob at a robot for the ball. In the preview, "click seeds: ball" and
+        // a click on the ball redo the calibration with it; nothing is applied
+        // until Apply.
+        testing::HardThesisCamera hard(41, 2, 42);
+        CameraTuningPanel panel;
+        panel.resize(1100, 640);
+        panel.show();
+        const ColorThresholds shipped = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
+        panel.setThresholds(shipped);
+        panel.setCalibration(hard.calibration());
+        QSignalSpy spy(&panel, &CameraTuningPanel::thresholdsChanged);
+        QVERIFY(!panel.seedAutoCalibration(CameraTuningPanel::Seed::Ball, QPointF(100, 100))); // no preview yet
+        QVERIFY(panel.startAutoCalibration());
+        sim::CameraFrame last;
+        for (int f = 0; f < CameraTuningPanel::kAutoCalibrationFrames; ++f) {
+            last = hard.nextDribbling(std::uint64_t(f));
+            VisionSnapshot s;
+            s.cameraId = 0;
+            s.image = last.image;
+            panel.showSnapshot(s);
+        }
+        QVERIFY(panel.autoCalibrationReport().has_value());
+        QCOMPARE(panel.autoCalibrationReport()->seeds, 0);
+        Eigen::Vector2d ball(-1, -1);
+        for (const sim::ObjectTruth &t : last.truth)
+            if (t.kind == sim::ObjectTruth::Kind::Ball && !t.occluded)
+                ball = t.pixel;
+        QVERIFY(ball.x() >= 0.0);
+        // A click outside the image is refused with the reason.
+        QVERIFY(!panel.seedAutoCalibration(CameraTuningPanel::Seed::Ball, QPointF(-20, 5)));
+        QVERIFY2(panel.autoCalibrationText().contains(QLatin1String("outside")), qPrintable(panel.autoCalibrationText()));
+        // The view's click, in the seed mode.
+        panel.setSeedMode(CameraTuningPanel::Seed::Ball);
+        const QPoint at(int(std::lround(ball.x())), int(std::lround(ball.y())));
+        Q_EMIT panel.view()->sampled(QRect(at, QSize(1, 1)), Qt::NoModifier);
+        QCOMPARE(panel.autoCalibrationReport()->seeds, 1);
+        const auto &proposed = panel.autoCalibrationReport()->thresholds;
+        QVERIFY(proposed && proposed->find(classnames::ball()));
+        // In the preview the ball's pixel is the ball's class now.
+        const cv::Mat &labels = panel.previewLabels();
+        QCOMPARE(int(labels.at<std::uint8_t>(at.y(), at.x())), proposed->indexOf(classnames::ball()) + 1);
+        QCOMPARE(spy.count(), 0);
+        QVERIFY(panel.applyAutoCalibration());
+        QCOMPARE(spy.count(), 1);
+        QVERIFY(panel.thresholds().find(classnames::ball()));
     }
 };
 

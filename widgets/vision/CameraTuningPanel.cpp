@@ -186,6 +186,14 @@ void CameraTuningPanel::buildUi()
     connect(m_discardAuto, &QPushButton::clicked, this, &CameraTuningPanel::discardAutoCalibration);
     m_applyAuto->setEnabled(false);
     m_discardAuto->setEnabled(false);
+    m_seedMode = new QComboBox(this);
+    m_seedMode->setObjectName(QStringLiteral("autoCalibrationSeed"));
+    m_seedMode->addItem(tr("click: samples"));
+    m_seedMode->addItem(tr("click seeds: ball"));
+    m_seedMode->addItem(tr("click seeds: robot"));
+    m_seedMode->setToolTip(tr("During the preview, when a class is missing or warned: click the ball or a robot "
+                              "in the view to seed its class"));
+    m_seedMode->setEnabled(false);
     m_autoLabel = new QLabel(this);
     m_autoLabel->setWordWrap(true);
     auto *autoRow = new QHBoxLayout;
@@ -194,6 +202,7 @@ void CameraTuningPanel::buildUi()
     auto *autoApplyRow = new QHBoxLayout;
     autoApplyRow->addWidget(m_applyAuto);
     autoApplyRow->addWidget(m_discardAuto);
+    autoApplyRow->addWidget(m_seedMode);
 
     m_cameraLabel = new QLabel(tr("no camera"), this);
     m_cameraLabel->setWordWrap(true);
@@ -452,6 +461,8 @@ bool CameraTuningPanel::startAutoCalibration(PatternScheme scheme, int frames)
     m_previewLabels.release();
     m_applyAuto->setEnabled(false);
     m_discardAuto->setEnabled(false);
+    m_seedMode->setCurrentIndex(0);
+    m_seedMode->setEnabled(false);
     m_autoLabel->setText(tr("collecting %1 frames…").arg(m_autoFramesLeft));
     return true;
 }
@@ -474,18 +485,49 @@ void CameraTuningPanel::feedAutoCalibration()
         m_autoLabel->setText(tr("collecting: %1 frames to go").arg(m_autoFramesLeft));
         return;
     }
+    // The calibrator stays until Apply or Discard: a seed clicked on the
+    // previewed (last) frame redoes the calibration with it.
+    m_previewImage = full;
     m_autoReport = m_autoCalibrator->calibrate();
-    m_autoCalibrator.reset();
+    showAutoReport();
+}
+
+void CameraTuningPanel::showAutoReport()
+{
+    m_seedMode->setEnabled(true);
+    m_discardAuto->setEnabled(true);
     if (!m_autoReport->thresholds) {
-        m_autoLabel->setText(tr("auto-calibration failed: %1").arg(m_autoReport->error));
+        m_applyAuto->setEnabled(false);
+        refreshPreview();
+        m_autoLabel->setText(tr("auto-calibration failed: %1\n(a robot clicked as a seed may help)").arg(m_autoReport->error));
         return;
     }
-    m_previewImage = full;
     refreshPreview();
     m_applyAuto->setEnabled(true);
-    m_discardAuto->setEnabled(true);
     m_autoLabel->setText(tr("preview (not applied yet):\n%1").arg(m_autoReport->summaryText()));
 }
+
+bool CameraTuningPanel::seedAutoCalibration(Seed role, const QPointF &imagePixel)
+{
+    if (!m_autoCalibrator || m_autoFramesLeft > 0 || !m_autoReport || role == Seed::None) {
+        m_autoLabel->setText(tr("a seed needs an auto-calibration preview (Auto-calibrate colours first)"));
+        return false;
+    }
+    QString error;
+    if (!m_autoCalibrator->addSeed(role == Seed::Ball ? AutoColorCalibrator::SeedRole::Ball
+                                                      : AutoColorCalibrator::SeedRole::Robot,
+                                   Eigen::Vector2d(imagePixel.x(), imagePixel.y()), &error)) {
+        m_autoLabel->setText(tr("seed not used: %1\n%2").arg(error, m_autoReport->thresholds ? m_autoReport->summaryText() : m_autoReport->error));
+        return false;
+    }
+    m_autoReport = m_autoCalibrator->calibrate();
+    showAutoReport();
+    return true;
+}
+
+void CameraTuningPanel::setSeedMode(Seed role) { m_seedMode->setCurrentIndex(int(role)); }
+
+QString CameraTuningPanel::autoCalibrationText() const { return m_autoLabel->text(); }
 
 void CameraTuningPanel::refreshPreview()
 {
@@ -534,6 +576,8 @@ void CameraTuningPanel::discardAutoCalibration()
     m_previewImage.release();
     m_applyAuto->setEnabled(false);
     m_discardAuto->setEnabled(false);
+    m_seedMode->setCurrentIndex(0);
+    m_seedMode->setEnabled(false);
     m_autoLabel->clear();
     refreshPreview();
 }
@@ -573,6 +617,11 @@ void CameraTuningPanel::sample(const QRect &box, bool exclude)
 
 void CameraTuningPanel::onSampled(const QRect &box, Qt::KeyboardModifiers modifiers)
 {
+    if (m_autoCalibrator && m_autoReport && m_seedMode->currentIndex() > 0) {
+        const double s = m_snapshot.scale > 0.0 ? m_snapshot.scale : 1.0;
+        seedAutoCalibration(Seed(m_seedMode->currentIndex()), QPointF(box.center()) * s);
+        return;
+    }
     if (m_calibrating) {
         const int i = m_fieldPoint->currentIndex();
         const auto points = fieldPoints();

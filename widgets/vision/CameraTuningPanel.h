@@ -112,6 +112,16 @@ public:
     const cv::Mat &previewLabels() const { return m_previewLabels; }
     bool applyAutoCalibration();
     void discardAutoCalibration();
+    // One-click seed during the preview (when a class is missing or warned):
+    // the ball or a robot is at `imagePixel` (full-size camera pixels) of the
+    // previewed frame; the calibration is redone with it and the preview
+    // refreshed. false (reason in the auto-calibration label) without a
+    // preview or without a blob of that object's size there. In the view:
+    // pick "click seeds: ball/robot" and click the object.
+    enum class Seed { None, Ball, Robot };
+    bool seedAutoCalibration(Seed role, const QPointF &imagePixel);
+    void setSeedMode(Seed role);
+    QString autoCalibrationText() const;
 
     CameraImageView *view() const { return m_view; }
     QSlider *slider(int channel, bool high) const { return m_sliders[std::size_t(2 * channel + (high ? 1 : 0))]; }
@@ -135,6 +145,7 @@ private:
     std::vector<std::pair<QString, Eigen::Vector3d>> fieldPoints() const;
     void feedAutoCalibration();
     void refreshPreview();
+    void showAutoReport();
     void showMask();
 
     vision::ColorThresholds m_thresholds, m_saved;
@@ -166,7 +177,7 @@ private:
     int m_autoFramesLeft = 0;
     std::optional<vision::AutoCalibrationReport> m_autoReport;
     cv::Mat m_previewLabels, m_previewImage, m_previewView;
-    QComboBox *m_autoPattern = nullptr;
+    QComboBox *m_autoPattern = nullptr, *m_seedMode = nullptr;
     QPushButton *m_autoButton = nullptr, *m_applyAuto = nullptr, *m_discardAuto = nullptr;
     QLabel *m_autoLabel = nullptr;
 };

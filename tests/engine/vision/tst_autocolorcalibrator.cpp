@@ -10,6 +10,7 @@
 #include "../../common/HardThesisCamera.h"
 
 #include "sim/camera/AutoCalibrationTrial.h"
+#include "vision/VisionPipeline.h"
 #include "vision/AutoColorCalibrator.h"
 
 #include <opencv2/imgproc.hpp>
@@ -148,6 +149,65 @@ private Q_SLOTS:
             QVERIFY(it != c.report.classes.end());
             QVERIFY2(it->mean[1] - it->mean[2] > 60.0, qPrintable(QString::number(it->mean[1] - it->mean[2])));
         }
+    }
+
+    void ballSeedFindsABallThatAlwaysLiesAtARobot()
+    {
+        // Calibration frames in which a robot dribbles the ball (it touches the
+        // robot's front in every frame): the automatic pass takes no blob within
+        // 0.15 m of a robot for the ball, so without help the ball class is
+        // missing or made of something else. One click on the ball of the last
+        // frame seeds it.
+        testing::HardThesisCamera cam(41, 2, 42);
+        AutoColorCalibrator plain(cam.calibration(), {}), seeded(cam.calibration(), {});
+        sim::CameraFrame last;
+        for (int f = 0; f < 20; ++f) {
+            last = cam.nextDribbling(std::uint64_t(f));
+            QVERIFY(plain.addFrame(last.image));
+            QVERIFY(seeded.addFrame(last.image));
+        }
+        Eigen::Vector2d ballPx(-1, -1);
+        for (const sim::ObjectTruth &t : last.truth)
+            if (t.kind == sim::ObjectTruth::Kind::Ball && !t.occluded)
+                ballPx = t.pixel;
+        QVERIFY(ballPx.x() >= 0.0);
+        QString error;
+        QVERIFY(!seeded.addSeed(AutoColorCalibrator::SeedRole::Ball, Eigen::Vector2d(-3, 10), &error));
+        QVERIFY2(error.contains(QLatin1String("outside")), qPrintable(error));
+        QVERIFY2(seeded.addSeed(AutoColorCalibrator::SeedRole::Ball, ballPx + Eigen::Vector2d(1.0, -1.0), &error),
+                 qPrintable(error));
+        const AutoCalibrationReport a = plain.calibrate(), b = seeded.calibrate();
+        QVERIFY(a.thresholds && b.thresholds);
+        QCOMPARE(b.seeds, 1);
+        QVERIFY(b.thresholds->find(classnames::ball()));
+        // Vision with each on ordinary frames (the ball anywhere): a ball in
+        // view, not occluded, is found when a detection is within 30 mm of it.
+        const VisionConfig config = sim::AutoCalibrationTrial::visionConfig(PatternScheme::SslStandard);
+        VisionPipeline pa(0, *a.thresholds, cam.calibration(), config), pb(0, *b.thresholds, cam.calibration(), config);
+        int ballFrames = 0, foundA = 0, foundB = 0;
+        for (int f = 0; f < 40; ++f) {
+            const sim::CameraFrame frame = cam.next(std::uint64_t(1000 + f));
+            const sim::ObjectTruth *ball = nullptr;
+            for (const sim::ObjectTruth &t : frame.truth)
+                if (t.kind == sim::ObjectTruth::Kind::Ball && !t.occluded && t.pixel.x() > 10 && t.pixel.y() > 10
+                    && t.pixel.x() < frame.image.cols - 10 && t.pixel.y() < frame.image.rows - 10)
+                    ball = &t;
+            if (!ball)
+                continue;
+            ++ballFrames;
+            auto found = [&](VisionPipeline &p) {
+                for (const auto &d : sim::SimCameraBridge::process(p, frame).detections.balls)
+                    if ((d.position_m - ball->position_m).norm() < 0.03)
+                        return 1;
+                return 0;
+            };
+            foundA += found(pa);
+            foundB += found(pb);
+        }
+        qInfo("balls found: %d/%d without the seed, %d/%d with it", foundA, ballFrames, foundB, ballFrames);
+        QVERIFY(ballFrames >= 10);
+        QVERIFY2(2 * foundA < ballFrames, qPrintable(QString::number(foundA)));
+        QVERIFY2(foundB >= 0.95 * ballFrames, qPrintable(QString::number(foundB)));
     }
 
     void boxesHoldTheMarkerColoursAndNotTheCarpet()
