@@ -7,17 +7,17 @@
 // placements, other noise) and is measured against the ground truth.
 // Targets (issue 17): SSL ids ≥ 99.9 %, thesis ids ≥ 99 %, position median
 // ≤ 1 mm, SSL orientation p99 ≤ 3°. `--long` evaluates 2,000 frames per setting.
+#include "../../common/HardThesisCamera.h"
+
 #include "sim/camera/AutoCalibrationTrial.h"
-#include "sim/camera/CameraRig.h"
-#include "sim/camera/SimCameraBridge.h"
-#include "sim/camera/SyntheticCamera.h"
-#include "sim/SyntheticScene.h"
+#include "vision/VisionPipeline.h"
 #include "vision/AutoColorCalibrator.h"
 
 #include <opencv2/imgproc.hpp>
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cstring>
 
 using namespace ssl;
@@ -126,6 +126,90 @@ private Q_SLOTS:
         QVERIFY(s.robotPositionMedian_mm <= 1.0);
     }
 
+    void ballClassFromTheBallNotTheLines()
+    {
+        // A development setting (not held out) where the ball was lost on half
+        // the frames: camera 0 sees the ball in 11 of its 30 calibration frames,
+        // and in the other 19 the most orange blob off the robots was a tinted
+        // line mark (Cr − Cb ≈ 30 against the ball's ≈ 100), the median of the
+        // ball's candidates. Every ball in view and not occluded is found now.
+        sim::AutoCalibrationTrial::Options o;
+        o.realism = sim::CameraRealism::hard(13, 0);
+        o.calibrationSceneSeed = 14;
+        o.evaluationSceneSeed = 15;
+        o.evaluationFrames = 30;
+        const auto out = sim::AutoCalibrationTrial::run(o);
+        report("carpet 0, camera seed 13", out);
+        QVERIFY(out.calibrated);
+        QVERIFY(out.accuracy.ballFrames >= 25);
+        QCOMPARE(out.accuracy.ballsFound, out.accuracy.ballFrames);
+        for (const auto &c : out.cameras) {
+            const auto it = std::find_if(c.report.classes.begin(), c.report.classes.end(),
+                                         [](const auto &k) { return k.name == classnames::ball(); });
+            QVERIFY(it != c.report.classes.end());
+            QVERIFY2(it->mean[1] - it->mean[2] > 60.0, qPrintable(QString::number(it->mean[1] - it->mean[2])));
+        }
+    }
+
+    void ballSeedFindsABallThatAlwaysLiesAtARobot()
+    {
+        // Calibration frames in which a robot dribbles the ball (it touches the
+        // robot's front in every frame): the automatic pass takes no blob within
+        // 0.15 m of a robot for the ball, so without help the ball class is
+        // missing or made of something else. One click on the ball of the last
+        // frame seeds it.
+        testing::HardThesisCamera cam(41, 2, 42);
+        AutoColorCalibrator plain(cam.calibration(), {}), seeded(cam.calibration(), {});
+        sim::CameraFrame last;
+        for (int f = 0; f < 20; ++f) {
+            last = cam.nextDribbling(std::uint64_t(f));
+            QVERIFY(plain.addFrame(last.image));
+            QVERIFY(seeded.addFrame(last.image));
+        }
+        Eigen::Vector2d ballPx(-1, -1);
+        for (const sim::ObjectTruth &t : last.truth)
+            if (t.kind == sim::ObjectTruth::Kind::Ball && !t.occluded)
+                ballPx = t.pixel;
+        QVERIFY(ballPx.x() >= 0.0);
+        QString error;
+        QVERIFY(!seeded.addSeed(AutoColorCalibrator::SeedRole::Ball, Eigen::Vector2d(-3, 10), &error));
+        QVERIFY2(error.contains(QLatin1String("outside")), qPrintable(error));
+        QVERIFY2(seeded.addSeed(AutoColorCalibrator::SeedRole::Ball, ballPx + Eigen::Vector2d(1.0, -1.0), &error),
+                 qPrintable(error));
+        const AutoCalibrationReport a = plain.calibrate(), b = seeded.calibrate();
+        QVERIFY(a.thresholds && b.thresholds);
+        QCOMPARE(b.seeds, 1);
+        QVERIFY(b.thresholds->find(classnames::ball()));
+        // Vision with each on ordinary frames (the ball anywhere): a ball in
+        // view, not occluded, is found when a detection is within 30 mm of it.
+        const VisionConfig config = sim::AutoCalibrationTrial::visionConfig(PatternScheme::SslStandard);
+        VisionPipeline pa(0, *a.thresholds, cam.calibration(), config), pb(0, *b.thresholds, cam.calibration(), config);
+        int ballFrames = 0, foundA = 0, foundB = 0;
+        for (int f = 0; f < 40; ++f) {
+            const sim::CameraFrame frame = cam.next(std::uint64_t(1000 + f));
+            const sim::ObjectTruth *ball = nullptr;
+            for (const sim::ObjectTruth &t : frame.truth)
+                if (t.kind == sim::ObjectTruth::Kind::Ball && !t.occluded && t.pixel.x() > 10 && t.pixel.y() > 10
+                    && t.pixel.x() < frame.image.cols - 10 && t.pixel.y() < frame.image.rows - 10)
+                    ball = &t;
+            if (!ball)
+                continue;
+            ++ballFrames;
+            auto found = [&](VisionPipeline &p) {
+                for (const auto &d : sim::SimCameraBridge::process(p, frame).detections.balls)
+                    if ((d.position_m - ball->position_m).norm() < 0.03)
+                        return 1;
+                return 0;
+            };
+            foundA += found(pa);
+            foundB += found(pb);
+        }
+        qInfo("balls found: %d/%d without the seed, %d/%d with it", foundA, ballFrames, foundB, ballFrames);
+        QVERIFY(ballFrames >= 10);
+        QVERIFY2(2 * foundA < ballFrames, qPrintable(QString::number(foundA)));
+        QVERIFY2(foundB >= 0.95 * ballFrames, qPrintable(QString::number(foundB)));
+    }
+
     void boxesHoldTheMarkerColoursAndNotTheCarpet()
     {
         // Neutral light, no noise: each class's box must hold the colour it is
@@ -168,17 +252,10 @@ private Q_SLOTS:
     void noRobotsNoThresholds()
     {
         // The bare field: nothing to confirm, so no thresholds and a message saying why.
-        const FieldGeometry field = FieldGeometry::divisionB();
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
-        sim::SyntheticCamera::Options so;
-        so.realism = sim::CameraRealism::hard(5, 2);
-        sim::SyntheticCamera cam(0, rig.camera(0), so);
-        AutoColorCalibrator cal(sim::SimCameraBridge::calibrationOf(0, rig.camera(0)), {});
+        testing::HardThesisCamera hard(5, 2, 0);
+        AutoColorCalibrator cal(hard.calibration(), {});
         for (int f = 0; f < 3; ++f)
-            QVERIFY(cal.addFrame(cam.render(sim::WorldTruth{}, std::uint64_t(f)).image));
+            QVERIFY(cal.addFrame(hard.empty(std::uint64_t(f)).image));
         const AutoCalibrationReport r = cal.calibrate();
         QVERIFY(!r.thresholds);
         QVERIFY(r.error.contains(QLatin1String("pattern")));
