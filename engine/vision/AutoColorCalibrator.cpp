@@ -1,5 +1,7 @@
 #include "vision/AutoColorCalibrator.h"
 
+#include "core/RobotSpec.h"
+
 #include <Eigen/LU>
 #include <opencv2/imgproc.hpp>
 
@@ -35,7 +37,11 @@ constexpr double kThesisIsolation_m = 0.09;  // nothing else this close to a the
 constexpr double kPairChromaDistance_dn = 20.0;
 constexpr double kBallClearance_m = 0.15;    // a ball candidate this far from every robot centre
 constexpr double kMinBallRatio = 0.4, kMaxBallRatio = 2.0;
-constexpr double kBallHue_dn = 10.0;         // orange: Cr above and Cb below grey by this much
+constexpr double kBallHue_dn = 10.0;
+constexpr std::size_t kMaxLoose = 20000;    // blobs with no role kept for seeds to recruit
+constexpr double kSeedChroma_dn = 15.0;      // a seed recruits blobs this close to its chroma
+constexpr int kMinBallBlobs = 3;             // the ball's colour cluster: at least this many frames' candidates …
+constexpr double kMinBallShare = 0.2;        // … and this share of them         // orange: Cr above and Cb below grey by this much
 constexpr int kBackgroundStep = 11;          // every 11th non-candidate pixel is a negative sample
 constexpr std::size_t kMaxBackground = 600000, kMaxCarpet = 200000;
 constexpr double kSameColor_dn = 25.0;       // two k-means centres closer than this are one colour
@@ -43,6 +49,8 @@ constexpr double kLowQuantile = 0.005, kHighQuantile = 0.995;
 constexpr int kMarginY_dn = 16, kMarginChroma_dn = 8;
 constexpr double kMaxLoss = 0.05;            // a box gives up at most 5 % of its samples to shut others out
 constexpr double kLossWeight = 4.0;
+constexpr double kMaxBlobLoss = 0.01;        // … and cuts out at most 1 % of its dots (more than half of a dot's samples) …
+constexpr double kBlobLossWeight = 20.0;     // … each of which costs as much as 20× its share of the foreign samples
 constexpr double kAllowedForeign = 0.001;    // foreign samples inside a box, per own sample …
 constexpr double kAllowedBackground = 2e-5;  // … plus this fraction of the background's (~5 stray pixels a frame)
 constexpr int kFootprintStep_px = 16;
@@ -118,8 +126,13 @@ int quantileOf(std::vector<int> &v, double q)
 
 // A box from a class's samples, shrunk (greedily, one face at a time, using
 // per-channel histograms) until it holds hardly any foreign samples.
-Box makeBox(const std::vector<Sample> &own, const std::vector<const std::vector<Sample> *> &foreign,
-            double allowedBackground)
+// `blobOf` gives each own sample's blob: a face move that would cut whole
+// dots out (more than half a blob's samples) costs far more than one that
+// trims pixels off many — marker paint varies per robot, and the few robots
+// whose paint lies at the edge of the class would otherwise be lost on every
+// frame while the box still holds 95 % of the pixels.
+Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf,
+            const std::vector<const std::vector<Sample> *> &foreign, double allowedBackground)
 {
     Box box;
     for (int c = 0; c < 3; ++c) {
@@ -131,20 +144,37 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<const std::vector<
         box.hi[std::size_t(c)] = std::min(255, quantileOf(v, kHighQuantile) + margin);
     }
     std::vector<Sample> pos, neg;
-    for (const Sample &s : own)
-        if (box.contains(s))
-            pos.push_back(s);
+    std::vector<int> posBlob;
+    int blobs = 0;
+    for (int b : blobOf)
+        blobs = std::max(blobs, b + 1);
+    std::vector<int> blobTotal(std::size_t(blobs), 0), blobKept(std::size_t(blobs), 0);
+    for (std::size_t i = 0; i < own.size(); ++i) {
+        ++blobTotal[std::size_t(blobOf[i])];
+        if (box.contains(own[i])) {
+            pos.push_back(own[i]);
+            posBlob.push_back(blobOf[i]);
+            ++blobKept[std::size_t(blobOf[i])];
+        }
+    }
+    auto isLost = [&](int b, int kept) { return 2 * kept < blobTotal[std::size_t(b)]; };
+    int lostBlobs = 0;
+    for (int b = 0; b < blobs; ++b)
+        lostBlobs += blobTotal[std::size_t(b)] > 0 && isLost(b, blobKept[std::size_t(b)]);
     for (const auto *f : foreign)
         for (const Sample &s : *f)
             if (box.contains(s))
                 neg.push_back(s);
     const double total = double(own.size());
     double lost = 0.0;
+    const double blobCount = std::max(1, blobs);
+    std::vector<int> kept;
     while (!neg.empty() && double(neg.size()) > kAllowedForeign * double(pos.size()) + allowedBackground) {
-        std::array<std::array<int, 256>, 3> hp{}, hn{};
-        for (const Sample &s : pos)
+        std::array<std::array<int, 256>, 3> hn{};
+        std::array<std::array<std::vector<int>, 256>, 3> at; // own samples (indices into pos) per channel value
+        for (std::size_t i = 0; i < pos.size(); ++i)
             for (int c = 0; c < 3; ++c)
-                ++hp[std::size_t(c)][std::size_t(channel(s, c))];
+                at[std::size_t(c)][std::size_t(channel(pos[i], c))].push_back(int(i));
         for (const Sample &s : neg)
             for (int c = 0; c < 3; ++c)
                 ++hn[std::size_t(c)][std::size_t(channel(s, c))];
@@ -152,32 +182,44 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<const std::vector<
         int bestC = -1, bestTo = 0;
         bool bestLow = true;
         for (int c = 0; c < 3; ++c) {
-            const auto &p = hp[std::size_t(c)], &n = hn[std::size_t(c)];
+            const auto &n = hn[std::size_t(c)];
             const int lo = box.lo[std::size_t(c)], hi = box.hi[std::size_t(c)];
-            int rp = 0, rn = 0;
-            for (int v = lo; v < hi; ++v) { // low face moves to v + 1
-                rp += p[std::size_t(v)], rn += n[std::size_t(v)];
-                if ((lost + rp) / total > kMaxLoss)
-                    break;
-                const double score = double(rn) / double(neg.size()) - kLossWeight * double(rp) / total;
-                if (score > best)
-                    best = score, bestC = c, bestTo = v + 1, bestLow = true;
-            }
-            rp = rn = 0;
-            for (int v = hi; v > lo; --v) { // high face moves to v − 1
-                rp += p[std::size_t(v)], rn += n[std::size_t(v)];
-                if ((lost + rp) / total > kMaxLoss)
-                    break;
-                const double score = double(rn) / double(neg.size()) - kLossWeight * double(rp) / total;
-                if (score > best)
-                    best = score, bestC = c, bestTo = v - 1, bestLow = false;
+            for (const bool low : {true, false}) {
+                kept = blobKept;
+                int rp = 0, rn = 0, newlyLost = 0;
+                for (int v = low ? lo : hi; low ? v < hi : v > lo; v += low ? 1 : -1) { // the face moves past v
+                    for (int i : at[std::size_t(c)][std::size_t(v)]) {
+                        const int b = posBlob[std::size_t(i)];
+                        const bool was = isLost(b, kept[std::size_t(b)]);
+                        --kept[std::size_t(b)];
+                        newlyLost += !was && isLost(b, kept[std::size_t(b)]);
+                    }
+                    rp += int(at[std::size_t(c)][std::size_t(v)].size()), rn += n[std::size_t(v)];
+                    if ((lost + rp) / total > kMaxLoss || double(lostBlobs + newlyLost) / blobCount > kMaxBlobLoss)
+                        break;
+                    const double score = double(rn) / double(neg.size()) - kLossWeight * double(rp) / total
+                                         - kBlobLossWeight * double(newlyLost) / blobCount;
+                    if (score > best)
+                        best = score, bestC = c, bestTo = low ? v + 1 : v - 1, bestLow = low;
+                }
             }
         }
         if (bestC < 0)
             break; // nothing more is worth its loss
         (bestLow ? box.lo : box.hi)[std::size_t(bestC)] = bestTo;
         const std::size_t before = pos.size();
-        pos.erase(std::remove_if(pos.begin(), pos.end(), [&](const Sample &s) { return !box.contains(s); }), pos.end());
+        std::size_t w = 0;
+        for (std::size_t i = 0; i < pos.size(); ++i) {
+            if (box.contains(pos[i])) {
+                pos[w] = pos[i], posBlob[w] = posBlob[i], ++w;
+                continue;
+            }
+            const int b = posBlob[i];
+            const bool was = isLost(b, blobKept[std::size_t(b)]);
+            --blobKept[std::size_t(b)];
+            lostBlobs += !was && isLost(b, blobKept[std::size_t(b)]);
+        }
+        pos.resize(w), posBlob.resize(w);
         neg.erase(std::remove_if(neg.begin(), neg.end(), [&](const Sample &s) { return !box.contains(s); }), neg.end());
         lost += double(before - pos.size());
     }
@@ -598,13 +640,87 @@ bool AutoColorCalibrator::addFrame(const cv::Mat &bgr, QString *error)
         bool nearRobot = false;
         for (const Eigen::Vector2d &r : robots)
             nearRobot = nearRobot || (r - top[i]).norm() < kBallClearance_m;
-        if (!nearRobot && m_background.size() < kMaxBackground)
+        Loose loose;
+        loose.bgBegin = loose.bgEnd = m_background.size();
+        if (!nearRobot && m_background.size() < kMaxBackground) {
             m_background.insert(m_background.end(), blobs[i].samples.begin(), blobs[i].samples.end());
+            loose.bgEnd = m_background.size();
+        }
+        // Kept (a bounded number) for a seed to recruit: a ball that always
+        // lies at a robot, a robot whose pattern is never confirmed.
+        if (m_loose.size() < kMaxLoose) {
+            const double foot = bilinear(m_footBall, blobs[i].pixel);
+            const double ratio = foot > 0.0 ? blobs[i].area_px * foot / (M_PI * std::pow(m_options.config.ballRadius_m, 2)) : 0.0;
+            loose.ballSized = ratio >= kMinBallRatio && ratio <= kMaxBallRatio;
+            loose.blob = blobs[i];
+            loose.blob.frame = m_frames;
+            m_loose.push_back(std::move(loose));
+        }
     }
+    for (Blob &b : blobs)
+        b.frame = m_frames;
+    m_lastBlobs = blobs;
     for (Blob &b : blobs)
         if (b.role != Role::None)
             m_blobs.push_back(std::move(b));
     ++m_frames;
+    return true;
+}
+
+bool AutoColorCalibrator::addSeed(SeedRole role, const Eigen::Vector2d &pixel_px, QString *error)
+{
+    auto fail = [&](const QString &m) {
+        if (error)
+            *error = m;
+        return false;
+    };
+    const auto &k = m_calibration.intrinsics();
+    if (m_frames == 0)
+        return fail(QStringLiteral("no frame yet: a seed is a click on the last frame added"));
+    if (!(pixel_px.x() >= 0.0 && pixel_px.y() >= 0.0 && pixel_px.x() < k.width_px && pixel_px.y() < k.height_px))
+        return fail(QStringLiteral("%1,%2 is outside the %3x%4 image").arg(pixel_px.x()).arg(pixel_px.y()).arg(k.width_px).arg(k.height_px));
+    const bool ball = role == SeedRole::Ball;
+    const double height = ball ? m_options.config.ballRadius_m : m_options.config.robotHeight_m;
+    const double foot = bilinear(ball ? m_footBall : m_footTop, pixel_px);
+    if (!(foot > 0.0))
+        return fail(QStringLiteral("%1,%2 does not see the field").arg(pixel_px.x()).arg(pixel_px.y()));
+    // The blob under the click: the ball's, or the robot's centre dot (the
+    // click may land anywhere on the robot's top).
+    const double reach_px = (ball ? 2.0 * m_options.config.ballRadius_m : RobotSpec::kSslRadius_m) / std::sqrt(foot);
+    const Blob *best = nullptr;
+    double bestD = 1e9;
+    for (const Blob &b : m_lastBlobs) {
+        const double d = (b.pixel - pixel_px).norm();
+        if (d > reach_px || d >= bestD)
+            continue;
+        if (ball) {
+            const double ratio = bilinear(m_footBall, b.pixel) * b.area_px / (M_PI * std::pow(height, 2));
+            if (ratio < kMinBallRatio || ratio > kMaxBallRatio)
+                continue;
+        }
+        best = &b, bestD = d;
+    }
+    if (!best)
+        return fail(QStringLiteral("no %1-sized coloured blob within %2 px of %3,%4 in the last frame")
+                        .arg(ball ? QStringLiteral("ball") : QStringLiteral("marker"))
+                        .arg(reach_px, 0, 'f', 0)
+                        .arg(pixel_px.x())
+                        .arg(pixel_px.y()));
+    Seed seed;
+    seed.role = role;
+    seed.blob = *best;
+    seed.blob.role = ball ? Role::Ball : Role::Centre;
+    if (!ball && m_options.scheme == PatternScheme::SslStandard) {
+        const auto centre = m_calibration.pixelToField(best->pixel, height);
+        for (const Blob &b : m_lastBlobs) {
+            const auto at = m_calibration.pixelToField(b.pixel, height);
+            if (&b != best && centre && at && std::abs((*at - *centre).norm() - kMarkerRing_m) <= kRingTolerance_m) {
+                seed.markers.push_back(b);
+                seed.markers.back().role = Role::Marker;
+            }
+        }
+    }
+    m_seeds.push_back(std::move(seed));
     return true;
 }
 
@@ -760,6 +876,66 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         case Role::None: break;
         }
     }
+    // The operator's seeds (addSeed): robots first — their centre dots, ring
+    // dots, and every unconfirmed dot of their colour on a robot's top.
+    std::vector<const Loose *> recruited; // loose blobs taken into a class (no negatives then)
+    std::vector<bool> taken(m_loose.size(), false);
+    auto chromaDistance = [](const Blob &a, const Blob &b) { return std::hypot(a.cr - b.cr, a.cb - b.cb); };
+    for (const Seed &seed : m_seeds) {
+        if (seed.role != SeedRole::Robot)
+            continue;
+        centres.push_back(&seed.blob);
+        for (const Blob &m : seed.markers)
+            markers.push_back(&m);
+        for (std::size_t i = 0; i < m_loose.size(); ++i)
+            if (!taken[i] && m_loose[i].blob.onTop && chromaDistance(m_loose[i].blob, seed.blob) <= kSeedChroma_dn
+                && !(m_loose[i].blob.frame == seed.blob.frame && (m_loose[i].blob.pixel - seed.blob.pixel).norm() < 1.0)) {
+                taken[i] = true;
+                centres.push_back(&m_loose[i].blob);
+                recruited.push_back(&m_loose[i]);
+            }
+    }
+    // A ball seed: per frame, the ball-sized blob nearest the seed's colour
+    // (near a robot or not) instead of the automatic choice, whose rejects
+    // become negatives.
+    std::vector<const Blob *> notBall;
+    const Seed *ballSeed = nullptr;
+    for (const Seed &seed : m_seeds)
+        if (seed.role == SeedRole::Ball)
+            ballSeed = &seed;
+    if (ballSeed) {
+        std::map<int, std::pair<double, const Blob *>> perFrame;
+        std::map<int, const Loose *> perFrameLoose;
+        auto consider = [&](const Blob *b, const Loose *loose) {
+            const double d = chromaDistance(*b, ballSeed->blob);
+            if (d > kSeedChroma_dn)
+                return;
+            auto it = perFrame.find(b->frame);
+            if (it == perFrame.end() || d < it->second.first) {
+                perFrame[b->frame] = {d, b};
+                perFrameLoose[b->frame] = loose;
+            }
+        };
+        for (const Blob *b : balls)
+            consider(b, nullptr);
+        for (std::size_t i = 0; i < m_loose.size(); ++i)
+            if (!taken[i] && m_loose[i].ballSized)
+                consider(&m_loose[i].blob, &m_loose[i]);
+        if (perFrame.find(ballSeed->blob.frame) == perFrame.end())
+            perFrame[ballSeed->blob.frame] = {0.0, &ballSeed->blob};
+        std::vector<const Blob *> seeded;
+        for (const auto &kv : perFrame) {
+            seeded.push_back(kv.second.second);
+            const auto l = perFrameLoose.find(kv.first);
+            if (l != perFrameLoose.end() && l->second)
+                recruited.push_back(l->second);
+        }
+        for (const Blob *b : balls)
+            if (std::find(seeded.begin(), seeded.end(), b) == seeded.end())
+                notBall.push_back(b);
+        balls = std::move(seeded);
+    }
+    rep.seeds = int(m_seeds.size());
     rep.patterns = int(centres.size());
     if (m_frames == 0) {
         rep.error = QStringLiteral("no frames");
@@ -827,6 +1003,31 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
             named[name].push_back(pairMembers[i]);
         }
     }
+    // The ball: a frame the ball is not in still has a "most orange" blob
+    // (a line's or a goal's tinted edge, at the same spot every time); over
+    // all frames those are a second, paler colour cluster. Keep the more
+    // orange cluster, and its rival's samples shut the ball's box out. A
+    // cluster of a speck or two (a very orange fleck of a textured carpet)
+    // is no ball: the more orange one must hold a fair share of the frames.
+    if (!ballSeed && balls.size() >= 2) {
+        std::vector<int> l = kmeans(balls, 2, c);
+        if (c.size() == 2 && (c[0] - c[1]).norm() >= kSameColor_dn) {
+            std::array<int, 2> count{{0, 0}};
+            for (int j : l)
+                ++count[std::size_t(j)];
+            auto enough = [&](int j) {
+                return count[std::size_t(j)] >= kMinBallBlobs
+                       && double(count[std::size_t(j)]) >= kMinBallShare * double(balls.size());
+            };
+            int orange = (c[0].x() - c[0].y()) >= (c[1].x() - c[1].y()) ? 0 : 1;
+            if (!enough(orange))
+                orange = 1 - orange;
+            std::vector<const Blob *> kept;
+            for (std::size_t i = 0; i < balls.size(); ++i)
+                (l[i] == orange ? kept : notBall).push_back(balls[i]);
+            balls = std::move(kept);
+        }
+    }
     if (!balls.empty())
         named[classnames::ball()] = balls;
     for (auto &kv : named)
@@ -841,6 +1042,7 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
                             classnames::green(), classnames::purple(), classnames::ball()};
     std::vector<QString> names;
     std::vector<std::vector<Sample>> samples;
+    std::vector<std::vector<int>> sampleBlob; // each sample's blob (per class)
     std::vector<std::array<std::int64_t, 9>> regions;
     std::vector<int> blobCount;
     for (const QString &name : order) {
@@ -857,25 +1059,46 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         }
         names.push_back(name);
         std::vector<Sample> s;
+        std::vector<int> sb;
         std::array<std::int64_t, 9> r{};
-        for (const Blob *b : it->second) {
+        for (std::size_t bi = 0; bi < it->second.size(); ++bi) {
+            const Blob *b = it->second[bi];
             s.insert(s.end(), b->samples.begin(), b->samples.end());
+            sb.insert(sb.end(), b->samples.size(), int(bi));
             for (std::uint8_t g : b->region)
                 ++r[g];
         }
         samples.push_back(std::move(s));
+        sampleBlob.push_back(std::move(sb));
         regions.push_back(r);
         blobCount.push_back(int(it->second.size()));
     }
 
+    std::vector<Sample> notBallSamples;
+    for (const Blob *b : notBall)
+        notBallSamples.insert(notBallSamples.end(), b->samples.begin(), b->samples.end());
+    // Negatives: the background less what the seeds recruited.
+    std::vector<Sample> backgroundCopy;
+    bool filtered = false;
+    for (const Loose *l : recruited)
+        filtered = filtered || l->bgEnd > l->bgBegin;
+    if (filtered) {
+        std::vector<bool> drop(m_background.size(), false);
+        for (const Loose *l : recruited)
+            std::fill(drop.begin() + std::ptrdiff_t(l->bgBegin), drop.begin() + std::ptrdiff_t(l->bgEnd), true);
+        for (std::size_t i = 0; i < m_background.size(); ++i)
+            if (!drop[i])
+                backgroundCopy.push_back(m_background[i]);
+    }
+    const std::vector<Sample> &background = filtered ? backgroundCopy : m_background;
     ColorThresholds out;
     std::vector<Box> boxes;
     for (std::size_t k = 0; k < names.size(); ++k) {
-        std::vector<const std::vector<Sample> *> foreign{&m_background};
+        std::vector<const std::vector<Sample> *> foreign{&background, &notBallSamples};
         for (std::size_t j = 0; j < names.size(); ++j)
             if (j != k)
                 foreign.push_back(&samples[j]);
-        boxes.push_back(makeBox(samples[k], foreign, kAllowedBackground * double(m_background.size())));
+        boxes.push_back(makeBox(samples[k], sampleBlob[k], foreign, kAllowedBackground * double(m_background.size())));
         ColorClass cc;
         cc.name = names[k];
         for (std::size_t ch = 0; ch < 3; ++ch) {

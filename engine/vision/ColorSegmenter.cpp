@@ -3,7 +3,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
+#include <type_traits>
 
 namespace ssl::vision {
 
@@ -41,6 +43,7 @@ inline void flushRow(const std::uint8_t *labels, int width, int y, std::vector<R
 // at every multiple of the tile width (kTileWidth == BrightnessModel::kTileWidth).
 struct Plain
 {
+    static constexpr bool kFolded = false;
     void row(int) {}
     void tile(int) {}
     std::uint8_t s(std::uint8_t v) const { return v; } // B, G, R, Y
@@ -49,6 +52,7 @@ struct Plain
 
 struct Scaled
 {
+    static constexpr bool kFolded = false;
     const BrightnessModel::Tiles &g;
     const std::uint16_t *levels = nullptr;
     const std::uint8_t *sc = nullptr, *ce = nullptr;
@@ -63,6 +67,28 @@ struct Scaled
     std::uint8_t c(std::uint8_t v) const { return ce[v]; }
 };
 
+// Scaled with the gain folded into the coarse table (GainFoldedLut): one
+// look-up of the raw pixel decides unless its folded cell is mixed, and only
+// then is the pixel normalised as in Scaled.
+struct Folded
+{
+    static constexpr bool kFolded = true;
+    const BrightnessModel::Tiles &g;
+    const GainFoldedLut &f;
+    const std::uint16_t *levels = nullptr;
+    const std::uint8_t *sc = nullptr, *ce = nullptr, *fc = nullptr;
+    void row(int y) { levels = g.level.data() + std::size_t(y / BrightnessModel::kTileHeight) * std::size_t(g.cols); }
+    void tile(int x)
+    {
+        const std::uint16_t l = levels[x / BrightnessModel::kTileWidth];
+        sc = g.scale[l].data();
+        ce = g.centred[l].data();
+        fc = f.coarse(l);
+    }
+    std::uint8_t s(std::uint8_t v) const { return sc[v]; }
+    std::uint8_t c(std::uint8_t v) const { return ce[v]; }
+};
+
 static_assert(ColorSegmenter::kTileWidth == BrightnessModel::kTileWidth
                   && ColorSegmenter::kTileHeight == BrightnessModel::kTileHeight,
               "the gain is constant over a segmenter tile");
@@ -71,15 +97,46 @@ static_assert(ColorSegmenter::kTileWidth == BrightnessModel::kTileWidth
 template <class M>
 inline std::uint8_t bgrClass(const std::uint8_t *p, const M &m, const std::uint8_t *coarse, const std::uint8_t *table)
 {
+    if constexpr (M::kFolded) {
+        const std::uint8_t f = m.fc[ColorLut::coarseIndex(p[0], p[1], p[2])];
+        if (f != ColorLut::kMixedCell)
+            return f;
+    }
     const std::uint32_t b = m.s(p[0]), g = m.s(p[1]), r = m.s(p[2]);
     const std::uint8_t c = coarse[ColorLut::coarseIndex(b, g, r)];
     return c == ColorLut::kMixedCell ? table[(b << 16) | (g << 8) | r] : c;
+}
+
+// The same from one 32-bit load of the pixel's bytes (B, G, R and the next
+// pixel's B, which is ignored): the probe's cheaper form. Plain and Folded
+// read their first table at the raw pixel; Scaled normalises first.
+template <class M>
+inline std::uint8_t bgrClassWord(const std::uint8_t *p, const M &m, const std::uint8_t *coarse, const std::uint8_t *table)
+{
+    if constexpr (std::is_same_v<M, Scaled>) {
+        return bgrClass(p, m, coarse, table);
+    } else {
+        std::uint32_t v;
+        std::memcpy(&v, p, sizeof v);
+        const std::uint32_t i = ((v << 7) & 0x7c00u) | ((v >> 6) & 0x3e0u) | ((v >> 19) & 0x1fu); // coarseIndex(b, g, r)
+        std::uint8_t c;
+        if constexpr (M::kFolded)
+            c = m.fc[i];
+        else
+            c = coarse[i];
+        return c == ColorLut::kMixedCell ? bgrClass(p, m, coarse, table) : c;
+    }
 }
 
 template <class M>
 inline std::uint8_t yuyvClass(std::uint8_t y8, std::uint8_t u8, std::uint8_t v8, const M &m,
                               const std::uint8_t *coarse, const std::uint8_t *table)
 {
+    if constexpr (M::kFolded) {
+        const std::uint8_t f = m.fc[ColorLut::coarseIndex(y8, u8, v8)];
+        if (f != ColorLut::kMixedCell)
+            return f;
+    }
     const std::uint32_t y = m.s(y8), u = m.c(u8), v = m.c(v8);
     const std::uint8_t c = coarse[ColorLut::coarseIndex(y, u, v)];
     return c == ColorLut::kMixedCell ? table[(y << 16) | (u << 8) | v] : c;
@@ -91,6 +148,16 @@ void checkGain(const cv::Mat &image, const BrightnessModel::Tiles *gain)
         && (gain->cols != (image.cols + BrightnessModel::kTileWidth - 1) / BrightnessModel::kTileWidth
             || gain->rows != (image.rows + BrightnessModel::kTileHeight - 1) / BrightnessModel::kTileHeight))
         throw std::invalid_argument("ColorSegmenter: brightness tiles are for another image size");
+}
+
+// The folded tables are usable only with the tiles they were built from and for this format.
+bool usable(const GainFoldedLut *folded, ImageFormat format, const BrightnessModel::Tiles &gain)
+{
+    if (!folded || folded->empty())
+        return false;
+    if (folded->format() != format || folded->levels() != int(gain.scale.size()))
+        throw std::invalid_argument("ColorSegmenter: folded gain tables are for another format or other tiles");
+    return true;
 }
 
 // Runs of the pixels [x0, x1) of row y.
@@ -151,8 +218,9 @@ void encodeDense(const cv::Mat &image, ImageFormat format, const ColorLut &lut, 
     out.rowBegin[std::size_t(image.rows)] = static_cast<int>(out.runs.size());
 }
 
-template <class M>
-int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out, M m)
+// m classifies the lattice and the borders, full the marked tiles at full resolution.
+template <class M, class F>
+int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out, M m, F full)
 {
     constexpr int kTw = ColorSegmenter::kTileWidth, kTh = ColorSegmenter::kTileHeight;
     const std::uint8_t *table = lut.table(format);
@@ -166,34 +234,84 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
         const std::uint8_t *p = image.ptr<std::uint8_t>(y);
         std::uint8_t *row = hit.data() + std::size_t(y / kTh) * std::size_t(tw);
         m.row(y);
-        if (format == ImageFormat::Bgr) {
-            for (int x = 0; x < w; x += 2) {
-                if (!(x % kTw))
-                    m.tile(x);
-                if (bgrClass(p + 3 * x, m, coarse, table))
-                    row[x / kTw] = 1;
+        // Per tile: its gain once, then its lattice pixels OR-ed (no branch per pixel).
+        for (int tx = 0; tx < tw; ++tx) {
+            const int x0 = tx * kTw, x1 = std::min(w, x0 + kTw);
+            m.tile(x0);
+            std::uint8_t any = 0;
+            if (format == ImageFormat::Bgr) {
+                const int xw = std::min(x1, w - 1); // the 32-bit load stays inside the row
+                int x = x0;
+                for (; x < xw; x += 2)
+                    any |= bgrClassWord(p + 3 * x, m, coarse, table);
+                for (; x < x1; x += 2)
+                    any |= bgrClass(p + 3 * x, m, coarse, table);
+            } else {
+                for (int x = x0; x < x1; x += 2) {
+                    const std::uint8_t *q = p + 2 * x;
+                    any |= yuyvClass(q[0], q[1], q[3], m, coarse, table);
+                }
             }
-        } else {
-            for (int x = 0; x < w; x += 2) {
-                if (!(x % kTw))
-                    m.tile(x);
-                const std::uint8_t *q = p + 2 * x;
-                if (yuyvClass(q[0], q[1], q[3], m, coarse, table))
-                    row[x / kTw] = 1;
-            }
+            row[tx] |= std::uint8_t(any != 0);
         }
     }
-    // Every hit tile with its eight neighbours.
-    mark.assign(hit.size(), 0);
-    int tiles = 0;
-    for (int ty = 0; ty < th; ++ty)
-        for (int tx = 0; tx < tw; ++tx) {
-            if (!hit[std::size_t(ty) * std::size_t(tw) + std::size_t(tx)])
-                continue;
-            for (int j = std::max(0, ty - 1); j <= std::min(th - 1, ty + 1); ++j)
-                for (int i = std::max(0, tx - 1); i <= std::min(tw - 1, tx + 1); ++i)
-                    mark[std::size_t(j) * std::size_t(tw) + std::size_t(i)] = 1;
+    // The hit tiles, grown across tile borders that a coloured pixel touches:
+    // a region (4-connected, RegionFinder) with a pixel in a marked tile
+    // then has every pixel in a marked tile, since it can only leave one
+    // through a coloured border pixel. Only the borders are looked at here.
+    mark = hit;
+    thread_local std::vector<int> queue;
+    queue.clear();
+    for (std::size_t i = 0; i < mark.size(); ++i)
+        if (mark[i])
+            queue.push_back(int(i));
+    auto colouredAt = [&](const std::uint8_t *p, int x) {
+        if (format == ImageFormat::Bgr)
+            return bgrClass(p + 3 * x, m, coarse, table) != 0;
+        const std::uint8_t *q = p + 2 * (x & ~1); // the pair's Y0 U Y1 V
+        return yuyvClass(q[(x & 1) ? 2 : 0], q[1], q[3], m, coarse, table) != 0;
+    };
+    auto grow = [&](int tx, int ty) {
+        const std::size_t k = std::size_t(ty) * std::size_t(tw) + std::size_t(tx);
+        if (!mark[k]) {
+            mark[k] = 1;
+            queue.push_back(int(k));
         }
+    };
+    while (!queue.empty()) {
+        const int k = queue.back();
+        queue.pop_back();
+        const int tx = k % tw, ty = k / tw;
+        const int x0 = tx * kTw, x1 = std::min(w, x0 + kTw), y0 = ty * kTh, y1 = std::min(h, y0 + kTh);
+        auto open = [&](int i, int j) { return !mark[std::size_t(j) * std::size_t(tw) + std::size_t(i)]; };
+        const bool up = ty > 0 && open(tx, ty - 1), down = ty + 1 < th && open(tx, ty + 1);
+        const bool left = tx > 0 && open(tx - 1, ty), right = tx + 1 < tw && open(tx + 1, ty);
+        bool toLeft = false, toRight = false;
+        for (int y = y0; y < y1; ++y) {
+            const bool edgeRow = (up && y == y0) || (down && y == y1 - 1);
+            if (!edgeRow && !left && !right)
+                continue;
+            const std::uint8_t *p = image.ptr<std::uint8_t>(y);
+            m.row(y);
+            m.tile(x0);
+            if (edgeRow) {
+                bool any = false;
+                for (int x = x0; x < x1 && !any; ++x)
+                    any = colouredAt(p, x);
+                if (any)
+                    grow(tx, y == y0 && up ? ty - 1 : ty + 1);
+                if (up && down && y0 == y1 - 1 && any) // a one-row tile: both neighbours
+                    grow(tx, ty + 1);
+            }
+            toLeft = toLeft || (left && colouredAt(p, x0));
+            toRight = toRight || (right && colouredAt(p, x1 - 1));
+        }
+        if (toLeft)
+            grow(tx - 1, ty);
+        if (toRight)
+            grow(tx + 1, ty);
+    }
+    int tiles = 0;
     for (std::uint8_t v : mark)
         tiles += v;
 
@@ -203,7 +321,7 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
         out.rowBegin[std::size_t(y)] = static_cast<int>(out.runs.size());
         const std::uint8_t *mk = mark.data() + std::size_t(y / kTh) * std::size_t(tw);
         const std::uint8_t *p = image.ptr<std::uint8_t>(y);
-        m.row(y);
+        full.row(y);
         for (int tx = 0; tx < tw;) {
             if (!mk[tx]) {
                 ++tx;
@@ -212,7 +330,7 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
             int tx1 = tx;
             while (tx1 + 1 < tw && mk[tx1 + 1])
                 ++tx1;
-            encodeSpan(p, y, tx * kTw, std::min(w, (tx1 + 1) * kTw), format, m, coarse, table, out.runs);
+            encodeSpan(p, y, tx * kTw, std::min(w, (tx1 + 1) * kTw), format, full, coarse, table, out.runs);
             tx = tx1 + 1;
         }
     }
@@ -251,24 +369,28 @@ void labelsWith(const cv::Mat &image, ImageFormat format, const ColorLut &lut, c
 } // namespace
 
 void ColorSegmenter::encode(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
-                            const Gain *gain)
+                            const Gain *gain, const GainFoldedLut *folded)
 {
     checkInput(image, format);
     checkGain(image, gain);
-    if (gain && !gain->empty())
+    if (gain && !gain->empty() && usable(folded, format, *gain))
+        encodeDense(image, format, lut, out, Folded{*gain, *folded});
+    else if (gain && !gain->empty())
         encodeDense(image, format, lut, out, Scaled{*gain});
     else
         encodeDense(image, format, lut, out, Plain{});
 }
 
 int ColorSegmenter::encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
-                                 const Gain *gain)
+                                 const Gain *gain, const GainFoldedLut *folded)
 {
     checkInput(image, format);
     checkGain(image, gain);
+    if (gain && !gain->empty() && usable(folded, format, *gain))
+        return encodeSparseWith(image, format, lut, out, Folded{*gain, *folded}, Scaled{*gain});
     if (gain && !gain->empty())
-        return encodeSparseWith(image, format, lut, out, Scaled{*gain});
-    return encodeSparseWith(image, format, lut, out, Plain{});
+        return encodeSparseWith(image, format, lut, out, Scaled{*gain}, Scaled{*gain});
+    return encodeSparseWith(image, format, lut, out, Plain{}, Plain{});
 }
 
 void ColorSegmenter::labels(const cv::Mat &image, ImageFormat format, const ColorLut &lut, cv::Mat &out,

@@ -2,6 +2,7 @@
 
 #include "vision/BrightnessModel.h"
 #include "vision/ColorLut.h"
+#include "vision/GainFoldedLut.h"
 #include "vision/ImageFormat.h"
 #include "vision/RunLengthImage.h"
 
@@ -15,6 +16,11 @@ namespace ssl::vision {
 // Every entry point takes an optional BrightnessModel::Tiles (issue 17):
 // with it, each pixel is divided by its tile's gain before the look-up
 // (BrightnessModel), so the same thresholds hold in the dark corners.
+// encode() and encodeSparse() also take the GainFoldedLut of those tiles:
+// the same classes, most pixels decided by one look-up of the raw pixel
+// (encodeSparse uses it for its lattice and border look-ups only).
+// Tables for another format or another number of gain levels throw
+// std::invalid_argument (the caller keeps them with the tiles they are for).
 class ColorSegmenter
 {
 public:
@@ -22,19 +28,20 @@ public:
     // BGR (CV_8UC3) or YUYV (CV_8UC2, even width) straight to runs. Throws
     // std::invalid_argument for another type or format.
     static void encode(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
-                       const Gain *gain = nullptr);
+                       const Gain *gain = nullptr, const GainFoldedLut *folded = nullptr);
     // The same runs at a fraction of the cost on a frame that is mostly
     // carpet (issue 17): a first pass looks up every second pixel of every
     // second row and marks the kTileWidth × kTileHeight tiles with a hit;
-    // a second pass encodes at full resolution only those tiles and their
-    // eight neighbours. A region with no pixel on that 2-pixel lattice
-    // (smaller than ~2.9 px across, below any marker's size) can be missed,
-    // and a region is cut where it reaches more than a tile beyond the
-    // tiles its lattice pixels mark; otherwise the runs equal encode()'s.
+    // marked tiles with a coloured pixel on a border mark the neighbour
+    // across it (only border pixels are looked at), until none does; a
+    // second pass encodes at full resolution only the marked tiles. Every
+    // region (4-connected) with a pixel on that 2-pixel lattice is then
+    // encoded whole, its runs equal to encode()'s; a region with none
+    // (smaller than ~2.9 px across, below any marker's size) can be missed.
     // Returns the number of tiles encoded at full resolution (of tileCount()).
     static constexpr int kTileWidth = 16, kTileHeight = 8;
     static int encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
-                            const Gain *gain = nullptr);
+                            const Gain *gain = nullptr, const GainFoldedLut *folded = nullptr);
     static int tileCount(const cv::Mat &image)
     {
         return ((image.cols + kTileWidth - 1) / kTileWidth) * ((image.rows + kTileHeight - 1) / kTileHeight);
