@@ -1,5 +1,3 @@
-#include <cstdio>
-#include <cstdlib>
 #include "loop/PlannedDrive.h"
 
 #include "core/Angle.h"

@@ -1,5 +1,3 @@
-#include <cstdio>
-#include <cstdlib>
 #include "ai/plays/MatchPlaybook.h"
 
 #include "ai/skills/BallContact.h"
