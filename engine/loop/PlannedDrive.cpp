@@ -315,7 +315,8 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
             if (earlier != planned.end())
                 o.addTrajectory({(*earlier)->plan.trajectory, m_config.opponentRadius_m});
             else
-                o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m, 0.0, 0.0, 0.0});
+                o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m,
+                                   m_config.teammateUncertainty_mps, 0.0, 0.0});
         }
 
         res.goal.position_m = goal;

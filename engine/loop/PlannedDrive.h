@@ -45,6 +45,9 @@ public:
         // robots find nothing free; bench_motion --reach-acceleration).
         double opponentReachAcceleration_mps2 = 0.0;
         double opponentReach_s = 0.3;
+        // Our robots planned after this one are seen at their velocity, the
+        // radius growing by this per second (they replan and may brake or turn).
+        double teammateUncertainty_mps = 0.0;
         double ballAvoidRadius_m = 0.0215 + 0.05; // ball + margin, when a skill avoids it
         // STOP: besides the ball's circle, where it rolls within the
         // planner's horizon, slowing down at this (a carpet's rolling

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace ssl::motion {
@@ -12,9 +13,9 @@ namespace {
 constexpr double kTwoPow32 = 4294967296.0;
 constexpr double kMinSwitchFraction = 0.3;
 constexpr double kNearGoal_m = 1e-3;
-// An evasive candidate must put the first collision at least this much later
-// than braking and waiting does (else braking, the predictable choice).
-constexpr double kEvadeGain_s = 0.1;
+// An escape with this much clearance over its first moments has enough: then
+// the one nearest the goal (not the one farthest from everyone).
+constexpr double kEscapeClearance_m = 0.05;
 } // namespace
 
 TrajectoryPlanner::TrajectoryPlanner(std::uint32_t seed) : m_rng(seed) {}
@@ -214,8 +215,63 @@ TrajectoryPlanner::Plan TrajectoryPlanner::plan(const Request &r, const Obstacle
     const PlannedTrajectory braking(Trajectory2D::braking(r.position_m, r.velocity_mps, r.limits));
     ++plan.candidatesChecked;
     const auto brakingHit = obstacles.firstCollision(braking, radius, c.horizon_s, c.timeStep_s, true);
-    if (brakingHit && latest && latestHit_s > brakingHit->time_s + c.evadeGain_s) {
-        return takeDetour(candidates[*latest]);
+    if (brakingHit) {
+        // Braking is hit: the way out hit latest — a stop somewhere round
+        // the robot (away from the goal too; when hit within escapeSafe_s and
+        // escapes are on), or the candidate hit latest.
+        // Ranked: free (standing there to the horizon) first, then by when
+        // they are hit (all later than escapeSafe_s alike: it replans long
+        // before), ties by the least clearance over the first
+        // escapeClearance_s (room for tracking errors and turns) up to
+        // kEscapeClearance_m, then by the distance to the goal.
+        std::optional<Candidate> escape;
+        double escapeHit_s = brakingHit->time_s, escapeClearance = -std::numeric_limits<double>::infinity();
+        double escapeToGoal_m = std::numeric_limits<double>::infinity();
+        const double speed = r.velocity_mps.norm();
+        const Eigen::Vector2d heading = speed > kNearGoal_m ? Eigen::Vector2d(r.velocity_mps / speed) : along;
+        for (int i = 0; brakingHit->time_s < c.escapeSafe_s && i < c.escapeDirections; ++i) {
+            const double angle = 2.0 * kPi * i / c.escapeDirections;
+            const Eigen::Vector2d dir(heading.x() * std::cos(angle) - heading.y() * std::sin(angle),
+                                      heading.x() * std::sin(angle) + heading.y() * std::cos(angle));
+            for (const double distance : c.escapeDistances_m) {
+                const Eigen::Vector2d stop = clampToBoundary(obstacles, r.position_m + distance * dir, radius);
+                PlannedTrajectory t(Trajectory2D(r.position_m, r.velocity_mps, stop, r.limits));
+                ++plan.candidatesChecked;
+                const auto hit = obstacles.firstCollision(t, radius, c.horizon_s, c.timeStep_s, true);
+                const double at = hit ? std::min(hit->time_s, c.escapeSafe_s) : std::numeric_limits<double>::infinity();
+                if (at < escapeHit_s)
+                    continue;
+                double least = std::numeric_limits<double>::infinity();
+                for (double s = 0.0; s <= c.escapeClearance_s + 1e-9; s += c.timeStep_s) {
+                    const Eigen::Vector2d q = t.position(s);
+                    least = std::min(least, obstacles.clearance(q, s, radius));
+                    const double reach = 0.5 * c.escapeReach_mps2 * s * s;
+                    for (int m = 0; reach > 0.0 && m < static_cast<int>(obstacles.movingCircles().size()); ++m)
+                        least = std::min(least, obstacles.clearance(ObstacleSet::Kind::MovingCircle, m, q, s, radius) - reach);
+                }
+                // Enough clearance is enough: then the stop nearest the goal.
+                least = std::min(least, kEscapeClearance_m);
+                const double toGoal_m = (stop - r.goal_m).norm();
+                if (at > escapeHit_s || least > escapeClearance ||
+                    (least == escapeClearance && toGoal_m < escapeToGoal_m)) {
+                    escapeHit_s = at;
+                    escapeClearance = least;
+                    escapeToGoal_m = toGoal_m;
+                    escape = Candidate{stop, 1.0, t.totalTime(), t};
+                }
+            }
+        }
+        const bool escapeBest = escape && (!latest || escapeHit_s >= std::min(latestHit_s, c.escapeSafe_s));
+        const double bestHit_s = escapeBest ? escapeHit_s : latestHit_s;
+        if ((escapeBest || latest) && bestHit_s > brakingHit->time_s + c.evadeGain_s) {
+            if (!escapeBest)
+                return takeDetour(candidates[*latest]);
+            plan.state = State::Detour;
+            plan.trajectory = escape->trajectory;
+            plan.subDestination_m = escape->subDestination;
+            m_lastSub.reset();
+            return finish(plan);
+        }
     }
     plan.state = State::Braking;
     plan.trajectory = braking;

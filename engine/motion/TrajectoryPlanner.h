@@ -51,6 +51,18 @@ public:
         // An evasive candidate must put the first collision at least this much
         // later than braking and waiting does (else braking, the predictable choice).
         double evadeGain_s = 0.1;
+        // When nothing is free and braking would be hit within escapeSafe_s:
+        // stops at points round the robot (escapeDirections evenly spaced
+        // from its velocity's direction, at each of escapeDistances_m),
+        // checked like braking (standing there to the horizon); the best
+        // competes with the candidate hit latest. 0: off, the default — on
+        // the crowd crossing it gave more contacts and slower crossings
+        // (bench_motion --escape-directions 8).
+        int escapeDirections = 0;
+        std::vector<double> escapeDistances_m{0.3, 0.7};
+        double escapeSafe_s = 1.0;      // hit no sooner than this: all alike (but worse than free)
+        double escapeClearance_s = 0.5; // ties: the most clearance over this …
+        double escapeReach_mps2 = 0.0;  // … from moving obstacles grown by ½·this·t² (where they can be, turning now)
     };
     struct Request
     {

@@ -7,10 +7,12 @@
 //  2. Plan tracking: |planned − true position| 50 ms ahead (p99), with the
 //     simulated vision and radio latency off and on.
 // Usage: bench_motion [--smoke] [--robots N] [--seeds N] [--first-seed N] [--planned-only] [--before] [--verbose]
-//   --before: also the planner without its near-term opponent reach, samples
-//   round the robot and stuck robots' priority, on the same seeds.
+//   --before: also the planner without its escapes (stops round the robot
+//   when braking would be hit), on the same seeds.
 //   Settings under test: --reach-acceleration A --reach-time T --around-samples N
-//   --stuck-frames N --command-check 0|1 --evade-gain S --margin M.
+//   --stuck-frames N --command-check 0|1 --evade-gain S --margin M --escape-directions N
+//   --escape-distances D1 D2 --escape-safe S --escape-clearance S --escape-reach A --teammate-uncertainty U
+//   --horizon S --uncertainty U.
 #include "../common/CrowdCrossing.h"
 #include "BenchTimer.h"
 
@@ -30,6 +32,9 @@ struct Totals
     int contacts = 0, episodes = 0, seedsWithContact = 0, notArrived = 0, stuckOver2s = 0;
     // Episodes by who moved into whom (classify()).
     int teammate = 0, rammedStanding = 0, hitWhilePassing = 0, ranInto = 0;
+    // Opponent contacts certain since the opponent's last turn (less one
+    // frame to see it): no planner that does not foresee turns avoids them.
+    int unavoidable = 0;
     double maxContactSpeed = 0.0;
     std::vector<double> allArrived, closest, tracking;
     void add(const testing::CrowdResult &r)
@@ -51,6 +56,7 @@ struct Totals
             rammedStanding += k[0] == 's';
             hitWhilePassing += k[0] == 'h';
             ranInto += k[0] == 'r';
+            unavoidable += unavoidableAfterTurn(c) ? 1 : 0;
         }
     }
     // An episode's start: with a teammate; ours standing (< 0.15 m/s) and run
@@ -66,6 +72,12 @@ struct Totals
             return "hit while passing";
         return "ran into it";
     }
+    static bool unavoidableAfterTurn(const testing::CrowdContact &c)
+    {
+        return c.other.team != c.ours.team && c.sinceOtherTurned_s >= 0.0 &&
+               c.certainFor_s >= c.sinceOtherTurned_s - kSeeTurn_s;
+    }
+    static constexpr double kSeeTurn_s = 1.0 / 60.0;
     static constexpr double kStanding_mps = 0.15;
     static constexpr double kNotClosing_mps = 0.1;
 };
@@ -106,6 +118,23 @@ int main(int argc, char **argv)
             tuned.commandCheck = std::atoi(argv[++i]) != 0;
         else if (std::strcmp(argv[i], "--evade-gain") == 0 && i + 1 < argc)
             tuned.planner.evadeGain_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--escape-directions") == 0 && i + 1 < argc)
+            tuned.planner.escapeDirections = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--escape-safe") == 0 && i + 1 < argc)
+            tuned.planner.escapeSafe_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--escape-clearance") == 0 && i + 1 < argc)
+            tuned.planner.escapeClearance_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--escape-reach") == 0 && i + 1 < argc)
+            tuned.planner.escapeReach_mps2 = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--escape-distances") == 0 && i + 2 < argc) {
+            tuned.planner.escapeDistances_m = {std::atof(argv[i + 1]), std::atof(argv[i + 2])};
+            i += 2;
+        } else if (std::strcmp(argv[i], "--teammate-uncertainty") == 0 && i + 1 < argc)
+            tuned.teammateUncertainty_mps = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--horizon") == 0 && i + 1 < argc)
+            tuned.planner.horizon_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--uncertainty") == 0 && i + 1 < argc)
+            tuned.opponentUncertainty_mps = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--margin") == 0 && i + 1 < argc)
             tuned.planner.safetyMargin_m = std::atof(argv[++i]);
     }
@@ -116,21 +145,18 @@ int main(int argc, char **argv)
     std::printf("CPU: %s\n", cpuModel().c_str());
     std::printf("\n1 crowd crossing: %d of ours through %d wandering opponents (0.8 m/s), %d seeds, 12 s each\n", robots,
                 robots, seeds);
-    // The planner as it was before the opponents' near-term reach, the
-    // samples round the robot and the stuck robots' priority (--before).
-    loop::PlannedDrive::Config before;
-    before.opponentReachAcceleration_mps2 = 0.0;
-    before.opponentReach_s = 0.0;
-    before.planner.aroundSamples = 0;
-    before.stuckPriorityFrames = 0;
-    before.commandCheck = false;
+    // The planner as it was before the stops round the robot when braking
+    // would be hit (--before): the same settings otherwise.
+    loop::PlannedDrive::Config before = tuned;
+    before.planner.escapeDirections = 0;
     const auto printContacts = [](const testing::CrowdResult &r) {
         for (const auto &c : r.contacts)
             std::printf("    contact t %.2f s: ours %d (%s, |v| %.2f, closing %.2f m/s) with %s %d (|v| %.2f, closing %.2f m/s,"
-                        " turned %.2f s before): %s\n",
+                        " turned %.2f s before): %s; certain %.3f s before%s\n",
                         c.time_s, c.ours.id, c.oursState, c.oursVelocity_mps.norm(), c.oursClosing_mps,
                         c.other.team == Team::Blue ? "ours" : "opponent", c.other.id, c.otherVelocity_mps.norm(),
-                        c.otherClosing_mps, c.sinceOtherTurned_s, Totals::classify(c));
+                        c.otherClosing_mps, c.sinceOtherTurned_s, Totals::classify(c), c.certainFor_s,
+                        Totals::unavoidableAfterTurn(c) ? " (unavoidable since its turn)" : "");
     };
     Totals planned, plannedBefore, thesis;
     for (int seed = firstSeed; seed < firstSeed + seeds; ++seed) {
@@ -168,8 +194,8 @@ int main(int argc, char **argv)
                                   std::pair<const char *, const Totals &>{"go-to-point + guard", thesis}})
         if (!(plannedOnly && &t == &thesis) && !(!withBefore && &t == &plannedBefore))
             std::printf("  %-20s episodes: %d with a teammate, %d ours standing and rammed, %d hit while passing (ours not"
-                        " closing in), %d ours closing in\n",
-                        name, t.teammate, t.rammedStanding, t.hitWhilePassing, t.ranInto);
+                        " closing in), %d ours closing in; %d certain since the opponent turned (at 5 m/s^2, one frame to see it)\n",
+                        name, t.teammate, t.rammedStanding, t.hitWhilePassing, t.ranInto, t.unavoidable);
     if (!planned.allArrived.empty() && !thesis.allArrived.empty())
         std::printf("  planned / go-to-point, median time until all arrived: %.2f\n",
                     percentile(planned.allArrived, 0.5) / percentile(thesis.allArrived, 0.5));

@@ -32,7 +32,90 @@ struct CrowdContact
     double otherClosing_mps = 0.0;    // the other's velocity towards ours
     double sinceOtherTurned_s = -1.0; // an opponent: since it last turned or bounced (−1: never)
     const char *oursState = "?";      // ours' planner state in the last snapshot ("goto": go-to-point, "arrived")
+    // With an opponent: how long before the contact it was already certain
+    // whatever ours did (certainContactFor(); 0: not even one step before).
+    double certainFor_s = 0.0;
 };
+
+// The robots' true states at every physics step (for certainContactFor()).
+struct CrowdTruthStep
+{
+    double time_s = 0.0;
+    std::vector<Eigen::Vector2d> position_m, velocity_mps; // in the simulator's robot order
+};
+
+// How long before a contact of robot `ours` (starting at history[contact])
+// it was already certain, whatever ours did under |a| ≤ a (the speed limit
+// ignored: it only shrinks where ours can be, so a contact certain without
+// it is certain with it): the largest Δ (in kProofStep_s steps, each one
+// certain up to it) such that from ours' true state Δ before, at some moment
+// τ later every point ours could be at — the disk round p + v·τ of radius
+// ½·a·τ² — lay within 2R of an opponent. The opponents are where they truly
+// were up to the contact and from there on at their velocity just before it
+// (they drive blind at constant velocity; the contact itself pushes them).
+// Covering the disk by the opponents' disks is checked on a square grid of
+// spacing s through its centre (every point of the disk is within s/√2 of a
+// grid point within ρ + s/√2 of the centre), each grid point covered with
+// s/√2 to spare: a proof for the opponents' motion, not an estimate.
+inline double certainContactFor(const std::vector<CrowdTruthStep> &history, size_t contact, size_t ours,
+                                const std::vector<size_t> &opponents, double R, double a)
+{
+    constexpr double kProofStep_s = 0.005, kGrid_m = 0.005, kMaxLookBack_s = 1.0;
+    const double spare = kGrid_m / std::sqrt(2.0), reach = 2.0 * R;
+    if (history.size() < 2 || contact < 1 || contact >= history.size())
+        return 0.0;
+    const double dt = history[1].time_s - history[0].time_s;
+    const CrowdTruthStep &last = history[contact - 1]; // before the bodies touch
+    const auto opponentAt = [&](size_t j, double t) -> Eigen::Vector2d {
+        if (t <= last.time_s) {
+            const auto k = static_cast<size_t>(std::lround((t - history[0].time_s) / dt));
+            return history[std::min(k, contact - 1)].position_m[j];
+        }
+        return last.position_m[j] + last.velocity_mps[j] * (t - last.time_s);
+    };
+    std::vector<Eigen::Vector2d> at(opponents.size());
+    const auto covered = [&](const Eigen::Vector2d &p, double margin) {
+        for (const Eigen::Vector2d &q : at)
+            if ((p - q).norm() < reach - margin)
+                return true;
+        return false;
+    };
+    // Every point of disk (c, rho) covered: first a few of its own points
+    // (any uncovered one refutes it), then the grid.
+    const auto diskCovered = [&](const Eigen::Vector2d &c, double rho) {
+        if (!covered(c, 0.0))
+            return false;
+        for (int k = 0; k < 32; ++k)
+            if (!covered(c + rho * Eigen::Vector2d(std::cos(2.0 * kPi * k / 32), std::sin(2.0 * kPi * k / 32)), 0.0))
+                return false;
+        const int n = static_cast<int>(std::ceil((rho + spare) / kGrid_m));
+        for (int ix = -n; ix <= n; ++ix)
+            for (int iy = -n; iy <= n; ++iy) {
+                const Eigen::Vector2d d(ix * kGrid_m, iy * kGrid_m);
+                if (d.norm() <= rho + spare && !covered(c + d, spare))
+                    return false;
+            }
+        return true;
+    };
+    // Wider than two opponents side by side it is not looked at (conservative).
+    const double maxTau = std::sqrt(2.0 * 2.0 * reach / a);
+    const auto backSteps = std::max<size_t>(1, static_cast<size_t>(std::lround(kProofStep_s / dt)));
+    double certain = 0.0;
+    for (size_t back = backSteps; back < contact && static_cast<double>(back) * dt <= kMaxLookBack_s + 1e-9;
+         back += backSteps) {
+        const CrowdTruthStep &from = history[contact - back];
+        bool sure = false;
+        for (double tau = dt; tau <= maxTau && !sure; tau += dt) {
+            for (size_t n = 0; n < opponents.size(); ++n)
+                at[n] = opponentAt(opponents[n], from.time_s + tau);
+            sure = diskCovered(from.position_m[ours] + from.velocity_mps[ours] * tau, 0.5 * a * tau * tau);
+        }
+        if (!sure)
+            break;
+        certain = static_cast<double>(back) * dt;
+    }
+    return certain;
+}
 
 struct CrowdResult
 {
@@ -51,7 +134,8 @@ struct CrowdResult
 
 inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode mode, double duration_s,
                                     double opponentSpeed_mps = 0.8, double visionLatency_s = 0.0,
-                                    const loop::PlannedDrive::Config *planner = nullptr)
+                                    const loop::PlannedDrive::Config *planner = nullptr,
+                                    double proofAcceleration_mps2 = 5.0)
 {
     sim::Scenario s;
     s.name = QStringLiteral("crowd-crossing");
@@ -102,6 +186,7 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
     std::map<RobotId, Eigen::Vector2d> previousVelocity, velocityOneFrameBack;
     std::map<int, double> lastTurn;           // opponent id → when it last turned or bounced
     std::map<int, const char *> oursState;    // ours → planner state in the last snapshot
+    std::vector<CrowdTruthStep> history;      // every physics step, for the contacts' proofs
     const double start = session->time();
     while (session->time() - start < duration_s) {
         // The opponents: constant speed, bouncing off |x| < 1, |y| < 1.8, turning now and then.
@@ -152,6 +237,11 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
         while (session->time() < frameEnd - 1e-9) {
             engine.runFor(step);
             const sim::WorldTruth t = session->truth();
+            history.push_back({t.time_s, {}, {}});
+            for (const auto &r : t.robots) {
+                history.back().position_m.push_back(r.position_m);
+                history.back().velocity_mps.push_back(r.velocity_mps);
+            }
             for (size_t i = 0; i < t.robots.size(); ++i)
                 for (size_t j = i + 1; j < t.robots.size(); ++j) {
                     const auto &a = t.robots[i], &b = t.robots[j];
@@ -187,6 +277,14 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
                                     c.sinceOtherTurned_s = t.time_s - lastTurn[x.robot.id];
                                 if (oursState.count(o.robot.id))
                                     c.oursState = oursState[o.robot.id];
+                                if (x.robot.team == Team::Yellow) {
+                                    std::vector<size_t> opponents;
+                                    for (size_t q = 0; q < t.robots.size(); ++q)
+                                        if (t.robots[q].robot.team == Team::Yellow)
+                                            opponents.push_back(q);
+                                    c.certainFor_s = certainContactFor(history, history.size() - 1, aOurs ? i : j, opponents, R,
+                                                                       proofAcceleration_mps2);
+                                }
                                 out.contacts.push_back(c);
                             }
                             out.maxContactSpeed_mps =

@@ -272,6 +272,49 @@ private Q_SLOTS:
         QCOMPARE(rig.session->world().robotCollisions(), std::uint64_t(0));
     }
 
+    // The bench's proof that a contact was certain (testing::certainContactFor)
+    // on a head-on approach, by hand: ours at speed v towards an opponent
+    // coming at u (closing w = u + v). Δ before the contact, wherever ours
+    // can be τ later is the disk round its ballistic centre, radius ½·a·τ²,
+    // and the centres are 2R + w·Δ − w·τ apart: the contact is certain when
+    // for some τ, |2R + w·Δ − w·τ| + ½·a·τ² ≤ 2R. While the centres have not
+    // met, the left side is least at τ = w/a (backing straight off), giving
+    // Δ ≤ w/(2a); if they meet before that (τ = Δ + 2R/w < w/a), at their
+    // meeting: ½·a·(Δ + 2R/w)² ≤ 2R, Δ ≤ √(4R/a) − 2R/w. The check's grid
+    // keeps 2 × 3.5 mm spare (up to 0.007/w less) and steps 5 ms.
+    void contactProofMatchesTheRetreatByHand_data()
+    {
+        QTest::addColumn<double>("ours_mps");
+        QTest::addColumn<double>("opponent_mps");
+        QTest::newRow("standing, rammed at 0.8 m/s") << 0.0 << 0.8;
+        QTest::newRow("0.7 m/s into one at 0.8 m/s") << 0.7 << 0.8;
+    }
+    void contactProofMatchesTheRetreatByHand()
+    {
+        QFETCH(double, ours_mps);
+        QFETCH(double, opponent_mps);
+        constexpr double R = 0.09, a = 5.0, dt = 1e-3;
+        const double w = ours_mps + opponent_mps;
+        std::vector<testing::CrowdTruthStep> history;
+        size_t contact = 0;
+        for (int k = 0; k < 2000 && !contact; ++k) {
+            const double t = k * dt;
+            testing::CrowdTruthStep h;
+            h.time_s = t;
+            h.position_m = {{ours_mps * t, 0.0}, {1.0 - opponent_mps * t, 0.0}};
+            h.velocity_mps = {{ours_mps, 0.0}, {-opponent_mps, 0.0}};
+            history.push_back(h);
+            if ((h.position_m[0] - h.position_m[1]).norm() < 2.0 * R)
+                contact = history.size() - 1;
+        }
+        QVERIFY(contact > 0);
+        const double certain = testing::certainContactFor(history, contact, 0, {1}, R, a);
+        const double retreat = w / (2.0 * a), meet = std::sqrt(4.0 * R / a) - 2.0 * R / w;
+        const double byHand = w / a <= retreat + 2.0 * R / w ? retreat : meet;
+        QVERIFY2(certain <= byHand + dt && certain >= byHand - 0.007 / w - 0.005 - dt,
+                 qPrintable(QString("certain %1 s before, by hand %2 s").arg(certain).arg(byHand)));
+    }
+
     // Six of ours swap sides through six wandering opponents: no contact,
     // everyone arrives, nobody stuck; the planner's states and cost reach
     // the snapshot and the engine's summary.

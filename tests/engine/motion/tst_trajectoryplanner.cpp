@@ -274,8 +274,8 @@ private Q_SLOTS:
         QVERIFY(std::abs(waiting->time_s - 0.5) < 2e-3);
         QCOMPARE(plan.state, Planner::State::Detour);
         const auto hit = o.firstCollision(plan.trajectory, 0.11, 2.0, 1e-3);
-        QVERIFY(hit); // nothing is free …
-        QVERIFY2(hit->time_s > waiting->time_s + 0.1, qPrintable(QString("hit at %1 s").arg(hit->time_s))); // … but later
+        // Free (a stop off the opponent's line), or at least hit later.
+        QVERIFY2(!hit || hit->time_s > waiting->time_s + 0.1, qPrintable(QString("hit at %1 s").arg(hit->time_s)));
         QVERIFY(plan.commandVelocity_mps.norm() > 0.0); // it moves now
 
         // Without the opponent the same robot waits: braking is free.
@@ -283,6 +283,65 @@ private Q_SLOTS:
         ring(still);
         Planner q(5);
         QCOMPARE(q.plan(r, still).state, Planner::State::Braking);
+    }
+
+    void boxedInWithAnOpponentComingEscapesOutOfItsWay()
+    {
+        // The closed ring of standing robots again (radius 1.5 m, 40 circles,
+        // 0.056 m gaps), our robot at rest at its centre, the goal outside
+        // straight ahead at (0, 3): every trajectory to the goal crosses the
+        // ring, so nothing to the goal is free. An opponent comes down the
+        // robot's line from the goal's side, (0, 0.8) at 1 m/s along −y:
+        // braking and waiting is hit when the gap closes, (0.8 − 0.09 − 0.11)
+        // / 1 = 0.6 s. Out of its line is free for good: standing 0.3 m to
+        // the side keeps 0.3 − 0.2 = 0.1 m from the opponent's path and
+        // 1.2 − 0.2 m from the ring. So the plan must be a stop inside the
+        // ring, clear of both over the whole horizon and after, checked every
+        // millisecond against the opponent's own motion.
+        ObstacleSet o;
+        std::vector<Eigen::Vector2d> ring;
+        for (int i = 0; i < 40; ++i) {
+            const double a = 2.0 * M_PI * i / 40.0;
+            ring.push_back({1.5 * std::cos(a), 1.5 * std::sin(a)});
+            o.addCircle({ring.back(), 0.09, std::nullopt});
+        }
+        const ObstacleSet::MovingCircle opponent{{0.0, 0.8}, {0.0, -1.0}, 0.09, 0.0, 0.0, 0.0};
+        o.addMovingCircle(opponent);
+        Planner::Request r;
+        r.goal_m = {0.0, 3.0};
+        r.latency_s = 0.05;
+        const double radius = 0.09 + 0.02; // the planner's robot radius plus margin
+        const auto waiting = o.firstCollision(
+            PlannedTrajectory(Trajectory2D::braking(r.position_m, r.velocity_mps, r.limits)), radius, 2.0, 1e-3, true);
+        QVERIFY(waiting);
+        // (over a 2 s horizon the checks are 5 ms apart: kMaxSteps)
+        QVERIFY2(std::abs(waiting->time_s - 0.6) < 6e-3, qPrintable(QString("hit at %1 s").arg(waiting->time_s)));
+
+        Planner::Config escapes;
+        escapes.escapeDirections = 8;
+        Planner p(5, escapes);
+        const auto plan = p.plan(r, o);
+        QCOMPARE(plan.state, Planner::State::Detour);
+        QVERIFY(plan.subDestination_m);
+        const Eigen::Vector2d end = plan.trajectory.finalPosition();
+        QVERIFY2(end.norm() < 1.5 - 0.09 - radius, qPrintable(QString("ends at %1 m").arg(end.norm()))); // it stops inside
+        double closestOpponent = 1e9, closestRing = 1e9;
+        for (double t = 0.0; t <= 3.0; t += 1e-3) {
+            const Eigen::Vector2d q = plan.trajectory.position(t);
+            closestOpponent = std::min(closestOpponent, (q - (opponent.position_m + opponent.velocity_mps * t)).norm());
+            for (const auto &c : ring)
+                closestRing = std::min(closestRing, (q - c).norm());
+        }
+        QVERIFY2(closestOpponent >= 0.09 + radius, qPrintable(QString("opponent %1 m").arg(closestOpponent)));
+        QVERIFY2(closestRing >= 0.09 + radius, qPrintable(QString("ring %1 m").arg(closestRing)));
+        QVERIFY(std::abs(plan.commandVelocity_mps.x()) > 0.0); // it moves off the line now
+
+        // Without the stops round the robot (the default) the planner can
+        // only choose among ways to the goal: all of them run into the ring
+        // or the opponent within the horizon.
+        Planner q(5);
+        const auto old = q.plan(r, o);
+        QVERIFY(o.firstCollision(old.trajectory, radius, 2.0, 1e-3, true));
     }
 
     void startingInsideAnObstacleMayLeaveIt()
