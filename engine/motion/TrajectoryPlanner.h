@@ -36,7 +36,7 @@ public:
     enum class State { Direct, Detour, Braking };
     struct Config
     {
-        double horizon_s = 2.0;     // obstacles are checked this far ahead …
+        double horizon_s = 1.5;     // obstacles are checked this far ahead (2 s crossed slower, more stuck) …
         double timeStep_s = 0.025;  // … at this spacing
         double robotRadius_m = 0.09;
         double safetyMargin_m = 0.02; // added to the robot's radius

@@ -152,10 +152,11 @@ int main(int argc, char **argv)
     const auto printContacts = [](const testing::CrowdResult &r) {
         for (const auto &c : r.contacts)
             std::printf("    contact t %.2f s: ours %d (%s, |v| %.2f, closing %.2f m/s) with %s %d (|v| %.2f, closing %.2f m/s,"
-                        " turned %.2f s before): %s; certain %.3f s before%s\n",
+                        " turned %.2f s before): %s; certain %s s before%s\n",
                         c.time_s, c.ours.id, c.oursState, c.oursVelocity_mps.norm(), c.oursClosing_mps,
                         c.other.team == Team::Blue ? "ours" : "opponent", c.other.id, c.otherVelocity_mps.norm(),
-                        c.otherClosing_mps, c.sinceOtherTurned_s, Totals::classify(c), c.certainFor_s,
+                        c.otherClosing_mps, c.sinceOtherTurned_s, Totals::classify(c),
+                        c.other.team == c.ours.team ? "(not checked)" : std::to_string(c.certainFor_s).substr(0, 5).c_str(),
                         Totals::unavoidableAfterTurn(c) ? " (unavoidable since its turn)" : "");
     };
     Totals planned, plannedBefore, thesis;
