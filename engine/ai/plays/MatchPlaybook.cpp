@@ -268,6 +268,20 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         return;
     const PlayGeometry g(v);
     const double wanted = c.ballDistance_m + PlayGeometry::kBallMargin_m;
+    // Where our robots are and where those already sent out go: two robots
+    // getting out the same way would block each other (the later one brakes
+    // behind the first, still too close).
+    std::vector<std::pair<RobotId, Eigen::Vector2d>> taken;
+    if (v.world)
+        for (const auto &r : v.world->robots)
+            if (v.isOurs(r.robot))
+                taken.push_back({r.robot, r.position_m});
+    const auto free = [&](RobotId id, const Eigen::Vector2d &q) {
+        for (const auto &[other, at] : taken)
+            if (other != id && (q - at).norm() < kSpotGap_m)
+                return false;
+        return true;
+    };
     auto escape = [&](RobotId id, bool goalie) {
         const auto *me = v.robotState(id);
         RobotOrder *o = orderOf(id);
@@ -308,7 +322,7 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
                     minGap = std::min(minGap, gap);
                     if (gap < wanted)
                         continue;
-                    if (!g.legal(q, out))
+                    if (!g.legal(q, out) || !free(id, q))
                         break;
                     const bool m = minGap >= gap0 - 1e-9;
                     const bool better = m ? (!monotone || t < bestLength)
@@ -324,6 +338,7 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         }
         if (!to)
             to = g.legalise(p, out);
+        taken.push_back({id, *to});
         const Role role = o->role;
         *o = GoToPose::order(id, *to, me->orientation_rad, kRuleClearance_m);
         o->role = role;

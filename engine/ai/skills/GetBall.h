@@ -19,8 +19,9 @@ public:
     static constexpr double kHeadingEnter_rad = 0.2, kHeadingLeave_rad = 0.5;
     // Held once the ball is this close to touching the front (the dribbler
     // grips within ~1 cm: a ball pressed into the wall does not roll on to
-    // it, so "nearly" is not enough), and kept up to this far off.
-    static constexpr double kCaptureTolerance_m = 0.008, kHoldTolerance_m = 0.05;
+    // it, so 3 cm was not enough; 8 mm was too strict for a ball pushed
+    // ahead, a penalty kicker never held it), and kept up to this far off.
+    static constexpr double kCaptureTolerance_m = 0.015, kHoldTolerance_m = 0.05;
     // The robot's body keeps this from a defense area it may not enter: the
     // planner's margin round the areas (0.05 m) plus its safety margin and a
     // little — a behind point the planner refuses is a robot waiting forever.
