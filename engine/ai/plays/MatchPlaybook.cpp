@@ -276,7 +276,7 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         for (const auto &r : v.world->robots)
             if (v.isOurs(r.robot))
                 taken.push_back({r.robot, r.position_m});
-    const auto free = [&](RobotId id, const Eigen::Vector2d &q) {
+    const auto unclaimed = [&](RobotId id, const Eigen::Vector2d &q) {
         for (const auto &[other, at] : taken)
             if (other != id && (q - at).norm() < kSpotGap_m)
                 return false;
@@ -300,8 +300,8 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         // comes closer to the ball's way than the robot is now (the planner
         // lets it leave its keep-out circle only so), inside the field lines
         // if it can, else in the run-off (a robot between the ball and the
-        // wall gets out along the wall). Boxed in a corner behind the ball:
-        // the way that comes least close.
+        // wall gets out along the wall). Boxed in a corner behind the ball
+        // (every such line meets a wall first): the shortest line out, past it.
         const Eigen::Vector2d radial = g.awayFromBall(p, c);
         std::optional<Eigen::Vector2d> to;
         double bestLength = 1e9, bestMinGap = -1e9;
@@ -322,7 +322,7 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
                     minGap = std::min(minGap, gap);
                     if (gap < wanted)
                         continue;
-                    if (!g.legal(q, out) || !free(id, q))
+                    if (!g.legal(q, out) || !unclaimed(id, q))
                         break;
                     const bool m = minGap >= gap0 - 1e-9;
                     const bool better = m ? (!monotone || t < bestLength)

@@ -93,8 +93,9 @@ private:
     void setPieceKicker(const MatchView &v, bool kick, bool penalty);
     void placement(const MatchView &v);
     void goalieOrder(const MatchView &v, bool onLine, bool mayClear, const PlayGeometry::Constraints *c = nullptr);
-    // Robots within kEscapeGap_m of the ball and c.path go to the nearest
-    // point the ball rule allows (inside the walls) before their spot.
+    // Robots within kEscapeGap_m of the ball and c.path first get straight
+    // out, to a point the ball rule allows, on a line that never comes
+    // closer to the ball's way (inside the walls, apart from teammates).
     void keepOffBall(const MatchView &v, const PlayGeometry::Constraints &c);
     // The rolling ball's way until it rests (BallRollout), empty when it is (nearly) still.
     std::vector<Eigen::Vector2d> rollout(const MatchView &v) const;
