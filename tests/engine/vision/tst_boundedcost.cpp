@@ -20,6 +20,24 @@
 
 #include <random>
 
+namespace {
+// The frame packed as a YUYV camera sends it (OpenCV's BGR → YUV, chroma
+// averaged over each pixel pair).
+cv::Mat toYuyv(const cv::Mat &img)
+{
+    cv::Mat yuv, yuyv;
+    cv::cvtColor(img, yuv, cv::COLOR_BGR2YUV);
+    yuyv.create(img.rows, img.cols, CV_8UC2);
+    for (int y = 0; y < img.rows; ++y)
+        for (int x = 0; x < img.cols; x += 2) {
+            const cv::Vec3b p0 = yuv.at<cv::Vec3b>(y, x), p1 = yuv.at<cv::Vec3b>(y, x + 1);
+            std::uint8_t *q = yuyv.ptr<std::uint8_t>(y) + 2 * x;
+            q[0] = p0[0], q[1] = std::uint8_t((p0[1] + p1[1]) / 2), q[2] = p1[0], q[3] = std::uint8_t((p0[2] + p1[2]) / 2);
+        }
+    return yuyv;
+}
+} // namespace
+
 using namespace ssl;
 using namespace ssl::vision;
 
@@ -89,19 +107,7 @@ private Q_SLOTS:
                 ++compared;
             }
             // YUYV too.
-            cv::Mat yuyv;
-            {
-                cv::Mat yuv;
-                cv::cvtColor(img, yuv, cv::COLOR_BGR2YUV);
-                yuyv.create(img.rows, img.cols, CV_8UC2);
-                for (int y = 0; y < img.rows; ++y)
-                    for (int x = 0; x < img.cols; x += 2) {
-                        const cv::Vec3b p0 = yuv.at<cv::Vec3b>(y, x), p1 = yuv.at<cv::Vec3b>(y, x + 1);
-                        std::uint8_t *q = yuyv.ptr<std::uint8_t>(y) + 2 * x;
-                        q[0] = p0[0], q[1] = std::uint8_t((p0[1] + p1[1]) / 2), q[2] = p1[0],
-                        q[3] = std::uint8_t((p0[2] + p1[2]) / 2);
-                    }
-            }
+            const cv::Mat yuyv = toYuyv(img);
             ColorSegmenter::encode(yuyv, ImageFormat::Yuyv, lut, dense);
             ColorSegmenter::encodeSparse(yuyv, ImageFormat::Yuyv, lut, sparse);
             const auto ya = RegionFinder::find(dense, t), yb = RegionFinder::find(sparse, t);
@@ -188,19 +194,7 @@ private Q_SLOTS:
             ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, sparsePlain, &tiles);
             QVERIFY(sameRuns(sparseFolded, sparsePlain));
             // YUYV: OpenCV's packing of the frame.
-            cv::Mat yuyv;
-            {
-                cv::Mat yuv;
-                cv::cvtColor(img, yuv, cv::COLOR_BGR2YUV);
-                yuyv.create(img.rows, img.cols, CV_8UC2);
-                for (int y = 0; y < img.rows; ++y)
-                    for (int x = 0; x < img.cols; x += 2) {
-                        const cv::Vec3b p0 = yuv.at<cv::Vec3b>(y, x), p1 = yuv.at<cv::Vec3b>(y, x + 1);
-                        std::uint8_t *q = yuyv.ptr<std::uint8_t>(y) + 2 * x;
-                        q[0] = p0[0], q[1] = std::uint8_t((p0[1] + p1[1]) / 2), q[2] = p1[0],
-                        q[3] = std::uint8_t((p0[2] + p1[2]) / 2);
-                    }
-            }
+            const cv::Mat yuyv = toYuyv(img);
             ColorSegmenter::encode(yuyv, ImageFormat::Yuyv, lut, runs, &tiles, &foldedYuyv);
             ColorSegmenter::encode(yuyv, ImageFormat::Yuyv, lut, plain, &tiles);
             QVERIFY(sameRuns(runs, plain));
