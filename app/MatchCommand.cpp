@@ -49,6 +49,8 @@ void printText(const loop::MatchResult &r, QTextStream &out)
         return QStringLiteral("%1/%2").arg(t.placementSuccesses).arg(t.placementAttempts);
     });
     out << "ball placement: " << r.placementSuccesses << " of " << r.placementAttempts << " within 30 s";
+    if (r.placementUnfinished > 0)
+        out << " (" << r.placementUnfinished << " still going at the end)";
     if (!r.placementTimes_s.empty())
         out << ", median " << QString::number(r.placementMedian_s, 'f', 2) << " s";
     out << "\n";

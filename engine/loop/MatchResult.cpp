@@ -62,10 +62,13 @@ QJsonObject MatchResult::toJson() const
         {"ball_placement",
          QJsonObject{{"attempts", placementAttempts},
                      {"successes", placementSuccesses},
+                     {"unfinished", placementUnfinished},
                      {"median_s", placementMedian_s},
                      {"times_s", times},
                      {"by_team", perTeam([](const TeamMatchResult &t) {
-                          return QJsonObject{{"attempts", t.placementAttempts}, {"successes", t.placementSuccesses}};
+                          return QJsonObject{{"attempts", t.placementAttempts},
+                                             {"successes", t.placementSuccesses},
+                                             {"unfinished", t.placementUnfinished}};
                       })}}},
         {"referee_commands", commands},
         {"strategy_ms", QJsonObject{{"p50", strategyP50_ms}, {"p99", strategyP99_ms},

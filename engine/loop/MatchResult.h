@@ -32,7 +32,9 @@ struct TeamMatchResult
     int passesAttempted = 0; // other kicks, once the next robot touched the ball (or play stopped)
     int passesCompleted = 0; // … and that robot was a teammate
     std::map<QString, int> fouls; // by kind (every kind listed, 0 included)
-    int placementAttempts = 0, placementSuccesses = 0;
+    // Decided placements (done or failed); one still going when the match
+    // ended is counted apart, as neither.
+    int placementAttempts = 0, placementSuccesses = 0, placementUnfinished = 0;
     std::map<QString, SetPieceCount> setPieces; // "kickoff", "free_kick", "penalty"
 };
 
@@ -47,7 +49,7 @@ struct MatchResult
     double wall_s = 0.0;
     bool finished = false;    // the referee reached POST_GAME
     TeamMatchResult blue, yellow;
-    int placementAttempts = 0, placementSuccesses = 0;
+    int placementAttempts = 0, placementSuccesses = 0, placementUnfinished = 0; // as per team
     double placementMedian_s = 0.0;        // successful placements, issued → done
     std::vector<double> placementTimes_s;  // every successful one
     int commands = 0;                      // referee commands issued

@@ -160,6 +160,11 @@ MatchResult MatchStats::result(const sim::SimReferee &referee) const
         c.goals += p.goal ? 1 : 0;
     }
     for (const sim::SimReferee::Placement &p : referee.placements()) {
+        if (!p.succeeded_s && !p.failed) { // still going at the end
+            ++r.placementUnfinished;
+            ++r.team(p.team).placementUnfinished;
+            continue;
+        }
         ++r.placementAttempts;
         ++r.team(p.team).placementAttempts;
         if (p.succeeded_s) {

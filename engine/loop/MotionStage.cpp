@@ -196,7 +196,7 @@ std::vector<MotionCommand> MotionStage::step(const Input &in)
                 motion::TrajectoryLimits l = limitsFor(req.robot, in);
                 if (req.maxSpeed_mps)
                     l = l.capped(*req.maxSpeed_mps);
-                pi.goals.push_back({req.robot, target, req.avoidBall, l, req.ballClearance_m});
+                pi.goals.push_back({req.robot, target, req.avoidBall, l, req.ballClearance_m, req.mayEnterDefenseAreas});
             } else {
                 m.heldHeading.reset();
             }

@@ -129,7 +129,8 @@ double PlannedDrive::defenseAreaMargin(const World &w) const
 bool PlannedDrive::inDefenseArea(const World &w, const Eigen::Vector2d &p, double goalSign) const
 {
     const FieldGeometry &f = w.field;
-    const double m = defenseAreaMargin(w) + m_config.planner.robotRadius_m;
+    const double m = (goalSign == w.ourGoalSign() ? m_config.defenseAreaMargin_m : defenseAreaMargin(w)) +
+                     m_config.planner.robotRadius_m;
     const double x = goalSign * p.x();
     return x > f.halfLength() - f.defenseAreaDepth_m - m && x < f.halfLength() + m &&
            std::abs(p.y()) < 0.5 * f.defenseAreaWidth_m + m;
@@ -149,6 +150,9 @@ motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie, bo
     fo.opponentDefenseArea = !inTheirArea;
     fo.ownGoalSign = w.ourGoalSign();
     fo.defenseAreaMargin_m = defenseAreaMargin(w);
+    // The rules' 0.2 m in STOP is from the opponents' area; ours only must
+    // not be entered (a robot escaping the ball beside it may pass close).
+    fo.ownDefenseAreaMargin_m = m_config.defenseAreaMargin_m;
     // The walls without the safety margin (the boundary sits that much
     // beyond them): a ball resting at the wall is fetched with the robot's
     // body a few mm off it, which the margin would forbid.
@@ -291,8 +295,9 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
             continue; // MotionStage does not ask for untracked robots
 
         const bool goalie = isGoalie(g);
-        const bool inOwnArea = !goalie && inDefenseArea(w, me->position_m, w.ourGoalSign());
-        const bool inTheirArea = inDefenseArea(w, me->position_m, -w.ourGoalSign());
+        // (A robot allowed in both is planned as one already inside both.)
+        const bool inOwnArea = g.mayEnterDefenseAreas || (!goalie && inDefenseArea(w, me->position_m, w.ourGoalSign()));
+        const bool inTheirArea = g.mayEnterDefenseAreas || inDefenseArea(w, me->position_m, -w.ourGoalSign());
         std::optional<motion::ObstacleSet> inArea;
         std::optional<motion::ObstacleSet> &base = inOwnArea || inTheirArea ? inArea : goalie ? goalieSet : fieldPlayers;
         if (!base)

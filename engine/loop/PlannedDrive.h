@@ -60,7 +60,7 @@ public:
         double ballVelocitySmoothing = 0.15;
         double stopBallPathMinSpeed_mps = 0.1;
         double defenseAreaMargin_m = 0.05;        // around both defense areas while the game runs …
-        double stopDefenseAreaMargin_m = 0.2;     // … and in STOP (SSL rules)
+        double stopDefenseAreaMargin_m = 0.2;     // … and in STOP around theirs (SSL rules; ours keeps the first)
         std::uint32_t seed = 1;                   // each robot's planner: seed + team·16 + id
         // The command's last check when nothing free was found (braking, or
         // evading on the least bad candidate): if speeding to the command and
@@ -81,6 +81,7 @@ public:
         bool avoidBall = false;
         motion::TrajectoryLimits limits;
         double ballClearance_m = 0.0; // avoidBall: robot centre to ball centre, at least (0: ballAvoidRadius_m)
+        bool mayEnterDefenseAreas = false; // neither defense area is an obstacle (the ball placer)
     };
     struct Input
     {

@@ -33,6 +33,7 @@ struct SkillRequest
     // never ends; a trajectory only at its last sample).
     bool arrivalCounts = true;
     bool avoidBall = false; // GoTo, planned: keep clear of the ball (a skill that must not touch it)
+    bool mayEnterDefenseAreas = false; // GoTo, planned: both defense areas are open (the ball placer)
     // avoidBall: the robot's centre keeps at least this far from the ball's
     // (0: the planner's own small circle; a set piece asks for the rule's 0.5 m + radius).
     double ballClearance_m = 0.0;

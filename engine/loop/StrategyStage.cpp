@@ -71,6 +71,7 @@ SkillRequest StrategyStage::fromOrder(const ai::RobotOrder &o) const
         r.target = Pose{o.target_m, o.heading_rad};
         r.arrivalCounts = o.arrivalCounts;
         r.avoidBall = o.ballClearance_m > 0.0;
+        r.mayEnterDefenseAreas = o.mayEnterDefenseAreas;
         r.ballClearance_m = o.ballClearance_m;
         r.maxSpeed_mps = o.maxSpeed_mps;
         break;

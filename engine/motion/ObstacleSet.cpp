@@ -91,10 +91,11 @@ bool ObstacleSet::empty() const
 
 void ObstacleSet::addField(const FieldGeometry &f, const FieldOptions &o)
 {
-    const double hl = f.halfLength(), m = o.defenseAreaMargin_m;
+    const double hl = f.halfLength();
     const double halfDefense = 0.5 * f.defenseAreaWidth_m;
     for (const double side : {o.ownGoalSign, -o.ownGoalSign}) {
         const bool own = side == o.ownGoalSign;
+        const double m = own && o.ownDefenseAreaMargin_m >= 0.0 ? o.ownDefenseAreaMargin_m : o.defenseAreaMargin_m;
         if ((own && o.ownDefenseArea) || (!own && o.opponentDefenseArea)) {
             // From the goal line inwards, grown by the margin (also past the goal line).
             const double inner = side * (hl - f.defenseAreaDepth_m - m), outer = side * (hl + m);

@@ -84,6 +84,7 @@ public:
         bool ownDefenseArea = true;      // false for our goalie
         bool opponentDefenseArea = true;
         double defenseAreaMargin_m = 0.2; // around the painted area (SSL rules: keep 0.2 m in STOP and free kicks)
+        double ownDefenseAreaMargin_m = -1.0; // around our own (< 0: the same; the 0.2 m rule is the opponents')
         bool goalWalls = true;
         bool boundary = true;
         double runOff_m = -1.0;          // beyond the lines; < 0: up to the wall (the field's boundary width)

@@ -21,14 +21,15 @@ enum class FoulKind {
     TooManyRobots,         // more robots on the field than max_allowed_bots
     BallPlacementFailure,  // the ball is not within 0.15 m of the designated position in time
     FreeKickDistance,      // a defender closer than 0.5 m to the ball before a free kick / kickoff is taken
-    BallSpeed              // a kick faster than 6.5 m/s
+    BallSpeed,             // a kick faster than 6.5 m/s
+    PlacementInterference  // an opponent of the placing team stays within 0.5 m of the ball's way for > 2 s
 };
 
 constexpr FoulKind kAllFoulKinds[] = {FoulKind::StopSpeed,          FoulKind::StopDistance,
                                       FoulKind::Collision,          FoulKind::DefenderInDefenseArea,
                                       FoulKind::AttackerInDefenseArea, FoulKind::TooManyRobots,
                                       FoulKind::BallPlacementFailure, FoulKind::FreeKickDistance,
-                                      FoulKind::BallSpeed};
+                                      FoulKind::BallSpeed,          FoulKind::PlacementInterference};
 
 // The name in JSON and on screen, e.g. "stop_speed".
 inline QString foulName(FoulKind k)
@@ -43,6 +44,7 @@ inline QString foulName(FoulKind k)
     case FoulKind::BallPlacementFailure: return QStringLiteral("ball_placement_failure");
     case FoulKind::FreeKickDistance: return QStringLiteral("free_kick_distance");
     case FoulKind::BallSpeed: return QStringLiteral("ball_speed");
+    case FoulKind::PlacementInterference: return QStringLiteral("placement_interference");
     }
     return QStringLiteral("unknown");
 }

@@ -235,6 +235,25 @@ bool SimReferee::ballAt(const WorldTruth &truth, const Eigen::Vector2d &p) const
            truth.ball->velocity_mps.head<2>().norm() <= m_config.placementBallSpeed_mps;
 }
 
+bool SimReferee::placementNeeded(const WorldTruth &truth, const Eigen::Vector2d &p) const
+{
+    if (!truth.ball)
+        return true;
+    if (ballAt(truth, p))
+        return false;
+    // SSL rules (ball placement): none is needed for a ball at rest inside
+    // the field, closer than 1 m to the position and 0.7 m from both defense
+    // areas (here the areas grown by 0.7 m as boxes: a little stricter at
+    // their corners) — the game goes on from where it lies.
+    const Eigen::Vector2d b = truth.ball->position_m.head<2>();
+    const FieldGeometry &f = m_config.field;
+    const bool inside = std::abs(b.x()) <= f.halfLength() && std::abs(b.y()) <= f.halfWidth();
+    const bool clearOfAreas = !insideDefenseArea(b, 1.0, SimRefereeConfig::kNoPlacementAreaClearance_m) &&
+                              !insideDefenseArea(b, -1.0, SimRefereeConfig::kNoPlacementAreaClearance_m);
+    return !(inside && clearOfAreas && (b - p).norm() < SimRefereeConfig::kNoPlacementDistance_m &&
+             truth.ball->velocity_mps.head<2>().norm() <= m_config.placementBallSpeed_mps);
+}
+
 QString SimReferee::command(Command c, std::optional<Eigen::Vector2d> designated, double now_s)
 {
     const auto teamOf = [](Command blue, Command cmd) { return cmd == blue ? Team::Blue : Team::Yellow; };
@@ -515,6 +534,7 @@ void SimReferee::checkPlacement(const WorldTruth &truth)
     if (!m_pending || !m_pending->position_m || m_placements.empty())
         return;
     Placement &p = m_placements.back();
+    checkPlacementInterference(truth, p);
     bool clear = true;
     if (truth.ball)
         for (const RobotTruth &r : truth.robots)
@@ -525,12 +545,44 @@ void SimReferee::checkPlacement(const WorldTruth &truth)
         callRestart(m_now_s);
         return;
     }
-    if (m_now_s - p.issued_s >= m_config.placementTimeout_s) {
+    if (m_now_s - p.issued_s >= m_config.placementTimeout_s + p.extra_s) {
         p.failed = true;
         foul(FoulKind::BallPlacementFailure, p.team, m_now_s, std::nullopt, p.target_m);
         m_relocation = p.target_m;
         const Restart next = *m_pending;
         stopFor(next, m_now_s);
+    }
+}
+
+void SimReferee::checkPlacementInterference(const WorldTruth &truth, Placement &p)
+{
+    if (!truth.ball)
+        return;
+    if (m_interferenceOf_s != p.issued_s) { // a new placement: nobody has been in its way yet
+        m_interferenceOf_s = p.issued_s;
+        m_inPlacementWay.clear();
+        m_placementInterfered.clear();
+    }
+    const Eigen::Vector2d a = truth.ball->position_m.head<2>(), b = p.target_m;
+    const Eigen::Vector2d ab = b - a;
+    for (const RobotTruth &r : truth.robots) {
+        if (r.robot.team == p.team)
+            continue;
+        const double along = ab.squaredNorm() > 1e-12 ? std::clamp((r.position_m - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        const double gap = (r.position_m - (a + along * ab)).norm() - r.radius_m;
+        const auto k = key(r.robot);
+        if (gap >= SimRefereeConfig::kPlacementKeepOut_m) {
+            m_inPlacementWay.erase(k);
+            m_placementInterfered.erase(k);
+            continue;
+        }
+        const double since = m_inPlacementWay.emplace(k, m_now_s).first->second;
+        if (m_now_s - since > SimRefereeConfig::kPlacementInterferenceGrace_s && m_placementInterfered.insert(k).second) {
+            // SSL rules: the placing team gets 10 s more each time; only the first counts as a foul.
+            p.extra_s += SimRefereeConfig::kPlacementInterferenceExtra_s;
+            if (p.interferences++ == 0)
+                foul(FoulKind::PlacementInterference, r.robot.team, m_now_s, r.robot, r.position_m);
+        }
     }
 }
 
@@ -559,7 +611,7 @@ void SimReferee::update(const WorldTruth &truth, const std::vector<SimEvent> &ev
         checkStop(truth);
         if (m_pending && elapsed >= m_config.stopHold_s) {
             const auto &pos = m_pending->position_m;
-            if (pos && !ballAt(truth, *pos)) {
+            if (pos && placementNeeded(truth, *pos)) {
                 if (m_config.teamsPlaceBall) {
                     issue(placementCommand(m_pending->team), now);
                     m_phase = Phase::Placing;
@@ -617,7 +669,8 @@ void SimReferee::update(const WorldTruth &truth, const std::vector<SimEvent> &ev
     }
     // The time left of what is being waited for.
     if (m_phase == Phase::Placing && !m_placements.empty())
-        m_state.currentActionTimeLeft_s = m_config.placementTimeout_s - (now - m_placements.back().issued_s);
+        m_state.currentActionTimeLeft_s =
+            m_config.placementTimeout_s + m_placements.back().extra_s - (now - m_placements.back().issued_s);
     else if (m_phase == Phase::AwaitingKick && !m_setPieces.empty())
         m_state.currentActionTimeLeft_s =
             (m_setPieces.back().kind == RestartKind::FreeKick ? m_config.freeKickTimeout_s : m_config.kickoffTimeout_s) -

@@ -27,6 +27,16 @@ struct SimRefereeConfig
     static constexpr double kFieldLineMargin_m = 0.2; // free-kick positions keep this from the field lines …
     static constexpr double kDefenseAreaMargin_m = 1.0; // … and this from both defense areas
     static constexpr double kPlacementRobotClearance_m = 0.05; // robots this far from the placed ball
+    // BOT_INTERFERED_PLACEMENT: the placing team's opponents keep 0.5 m
+    // (body) from the segment ball → designated position; one inside it for
+    // longer than the grace interferes (the league's auto-referees allow 2 s).
+    static constexpr double kPlacementKeepOut_m = 0.5;
+    static constexpr double kPlacementInterferenceGrace_s = 2.0;
+    static constexpr double kPlacementInterferenceExtra_s = 10.0; // added to the placement's time per interference
+    // No placement is needed for a ball at rest in the field this close to
+    // the designated position and this clear of both defense areas.
+    static constexpr double kNoPlacementDistance_m = 1.0;
+    static constexpr double kNoPlacementAreaClearance_m = 0.7;
 
     FieldGeometry field = FieldGeometry::divisionB();
     double halfDuration_s = 300.0;   // stage time of each half
@@ -67,6 +77,9 @@ struct SimRefereeConfig
 //    toucher where it left (0.2 m in); over a goal line: goal kick (attacker
 //    touched last) or corner kick (defender) — STOP, BALL_PLACEMENT for the
 //    kicking team, DIRECT_FREE;
+//  - an opponent of the placing team within 0.5 m (body) of the segment
+//    ball → designated position for more than 2 s: BOT_INTERFERED_PLACEMENT,
+//    10 s more for the placement (each stay), one foul per placement;
 //  - placement not done (ball within 0.15 m, at rest, robots 0.05 m away)
 //    within 30 s: a foul; the referee places the ball itself and goes on;
 //  - free kick / kickoff not taken in time, or running play without the
@@ -88,6 +101,8 @@ public:
         double issued_s = 0.0;
         std::optional<double> succeeded_s; // by the team, within the time
         bool failed = false;
+        int interferences = 0; // opponents' stays in its way longer than the grace (the first one is the foul)
+        double extra_s = 0.0;  // time added for them
     };
     struct SetPiece
     {
@@ -160,6 +175,7 @@ private:
     void checkFreeKickDistance(const WorldTruth &truth);
     void checkRobotCount(const WorldTruth &truth);
     void checkPlacement(const WorldTruth &truth);
+    void checkPlacementInterference(const WorldTruth &truth, Placement &p);
     void advanceClock(double now_s);
     void endHalf(double now_s);
     void foul(FoulKind kind, Team team, double now_s, std::optional<RobotId> robot, const Eigen::Vector2d &where);
@@ -167,6 +183,9 @@ private:
     void ballInPlayNow(double now_s);
     Command restartCommand(const Restart &r) const;
     bool ballAt(const WorldTruth &truth, const Eigen::Vector2d &p) const;
+    // The ball must be placed at p before the restart (SSL rules: not when it
+    // rests in the field within 1 m of p and 0.7 m clear of the defense areas).
+    bool placementNeeded(const WorldTruth &truth, const Eigen::Vector2d &p) const;
     static Command placementCommand(Team t);
     static Team other(Team t) { return t == Team::Blue ? Team::Yellow : Team::Blue; }
     net::RefereeTeamInfo &info(Team t) { return t == Team::Blue ? m_state.blue : m_state.yellow; }
@@ -186,6 +205,9 @@ private:
     double m_progressSince_s = 0.0;
     std::optional<Eigen::Vector2d> m_lastBall;
     std::set<std::pair<int, int>> m_stopSpeeding, m_stopTooClose, m_freeKickTooClose; // (team, id) in violation
+    std::map<std::pair<int, int>, double> m_inPlacementWay; // (team, id) → since when inside the placement's keep-out
+    std::set<std::pair<int, int>> m_placementInterfered;  // fouled already this stay
+    double m_interferenceOf_s = -1.0;                       // the placement (issue time) the two above are for
     std::set<int> m_tooMany;                      // teams over the limit
     std::vector<RefereeFoul> m_fouls;
     std::vector<Placement> m_placements;

@@ -300,8 +300,9 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         // comes closer to the ball's way than the robot is now (the planner
         // lets it leave its keep-out circle only so), inside the field lines
         // if it can, else in the run-off (a robot between the ball and the
-        // wall gets out along the wall). Boxed in a corner behind the ball
-        // (every such line meets a wall first): the shortest line out, past it.
+        // wall gets out along the wall). Boxed in (every such line meets a
+        // wall or a defense area first): the line that comes least closer on
+        // its way, then the shortest — the planner finds the curve round.
         const Eigen::Vector2d radial = g.awayFromBall(p, c);
         std::optional<Eigen::Vector2d> to;
         double bestLength = 1e9, bestMinGap = -1e9;
@@ -310,10 +311,14 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
             out.insideField = insideField;
             PlayGeometry::Constraints walls = out;
             walls.ball.reset();
+            walls.ownDefenseAreaMargin_m = PlayGeometry::kOwnDefenseAreaPassMargin_m; // may pass close by ours
             for (int k = 0; k < kEscapeDirections; ++k) {
                 const double a = 2.0 * kPi * k / kEscapeDirections;
                 const Eigen::Vector2d d(std::cos(a), std::sin(a));
-                double minGap = d.dot(radial) >= 0.0 ? gap0 : -1e9; // moving off the nearest point of its way
+                // Moving off the nearest point of its way keeps the gap; towards
+                // it, the line comes closer (how much is the line's min gap).
+                const bool towards = d.dot(radial) < 0.0;
+                double minGap = gap0;
                 for (double t = kEscapeStep_m; t <= kEscapeReach_m && !(monotone && t >= bestLength); t += kEscapeStep_m) {
                     const Eigen::Vector2d q = p + d * t;
                     if (!g.legal(q, walls))
@@ -323,8 +328,8 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
                     if (gap < wanted)
                         continue;
                     if (!g.legal(q, out) || !unclaimed(id, q))
-                        break;
-                    const bool m = minGap >= gap0 - 1e-9;
+                        continue; // farther along the same line (past a teammate's spot, out of a band)
+                    const bool m = !towards && minGap >= gap0 - 1e-9;
                     const bool better = m ? (!monotone || t < bestLength)
                                           : (!monotone && (minGap > bestMinGap + 1e-9 ||
                                                            (minGap > bestMinGap - 1e-9 && t < bestLength)));
@@ -511,7 +516,7 @@ void MatchPlaybook::placement(const MatchView &v)
         Eigen::Vector2d dir = target - b->position_m;
         if (dir.norm() < 0.05)
             dir = b->position_m - me->position_m;
-        dir = GetBall::feasibleDirection(v, b->position_m, dir.normalized(), m_goalie && placer == *m_goalie);
+        dir = GetBall::feasibleDirection(v, b->position_m, dir.normalized(), m_goalie && placer == *m_goalie, true);
         *o = s.get.step(v, *me, b->position_m, dir);
         break;
     }
@@ -536,6 +541,7 @@ void MatchPlaybook::placement(const MatchView &v)
     }
     o->skill = SkillKind::Place;
     o->role = Role::Placer;
+    o->mayEnterDefenseAreas = true; // allowed during placement: a ball inside one is fetched out of it
     // The others: out of the way of the ball and its path.
     PlayGeometry::Constraints c;
     c.ball = b->position_m;

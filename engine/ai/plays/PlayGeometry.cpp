@@ -181,7 +181,7 @@ bool PlayGeometry::legal(const Eigen::Vector2d &p, const Constraints &c, double 
         return false;
     if (c.ball && c.behindBall_m && p.x() * c.behindGoalSign > c.ball->x() * c.behindGoalSign - *c.behindBall_m - R + slack)
         return false;
-    if (!c.ownDefenseAreaAllowed && m_view.inDefenseArea(p, true, R + 0.2 - slack))
+    if (!c.ownDefenseAreaAllowed && m_view.inDefenseArea(p, true, R + c.ownDefenseAreaMargin_m - slack))
         return false;
     if (m_view.inDefenseArea(p, false, R + 0.2 - slack))
         return false;

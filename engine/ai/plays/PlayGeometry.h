@@ -34,9 +34,14 @@ public:
         std::optional<double> behindBall_m;              // at least this far behind the ball (x, away from `behindGoalSign`'s goal)…
         double behindGoalSign = 1.0;                     // … the goal the ball will be kicked at (+1: +x)
         bool ownDefenseAreaAllowed = false;              // the goalie
+        // Body this far from our defense area (the rules ask 0.2 m only from
+        // the opponents'; ours gets it too, as a place to stand) …
+        double ownDefenseAreaMargin_m = 0.2;
         bool insideField = true;                         // else inside the walls (the run-off), kWallMargin_m clear
     };
     static constexpr double kWallMargin_m = 0.05;
+    // … and on the way there at least this (the planner's margin round our area).
+    static constexpr double kOwnDefenseAreaPassMargin_m = 0.05;
 
     PlayGeometry(const MatchView &view) : m_view(view) {}
 

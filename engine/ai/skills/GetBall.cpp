@@ -11,7 +11,7 @@
 namespace ssl::ai {
 
 Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::Vector2d &ball, const Eigen::Vector2d &wanted,
-                                           bool goalie)
+                                           bool goalie, bool placer)
 {
     const double contact = BallContact::contactDistance(view.robot);
     const double body = view.robot.radius_m + kAreaBodyClearance_m;
@@ -20,8 +20,15 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
     const auto wallRoom = [&](const Eigen::Vector2d &p) {
         return std::min(f.wallX() - std::abs(p.x()), f.wallY() - std::abs(p.y())) - view.robot.radius_m - kWallClearance_m;
     };
+    // Never with the body in a goal (between its walls, past the goal line):
+    // a placer allowed in the defense areas would drive in and stick there.
+    const auto outOfGoals = [&](const Eigen::Vector2d &p) {
+        return std::abs(p.x()) < f.halfLength() - view.robot.radius_m ||
+               std::abs(p.y()) > 0.5 * f.goalWidth_m + f.goalWallThickness_m + view.robot.radius_m;
+    };
     const auto areaFree = [&](const Eigen::Vector2d &p) {
-        return !view.inDefenseArea(p, false, body) && (goalie || !view.inDefenseArea(p, true, body));
+        return outOfGoals(p) &&
+               (placer || (!view.inDefenseArea(p, false, body) && (goalie || !view.inDefenseArea(p, true, body))));
     };
     // The worse of the behind point and the holding point.
     const auto room = [&](const Eigen::Vector2d &dir) {

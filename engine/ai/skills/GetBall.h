@@ -39,9 +39,11 @@ public:
 
     // A direction the robot can come from: `wanted` unless the robot's body,
     // behind the ball or holding it, would be beyond the wall or touch a
-    // defense area it may not enter; then the nearest direction that works.
+    // defense area it may not enter (our goalie: ours; the ball placer:
+    // neither, the rules allow both during placement); then the nearest
+    // direction that works.
     static Eigen::Vector2d feasibleDirection(const MatchView &view, const Eigen::Vector2d &ball_m,
-                                             const Eigen::Vector2d &wanted, bool goalie);
+                                             const Eigen::Vector2d &wanted, bool goalie, bool placer = false);
 
 private:
     Phase m_phase = Phase::Approach;

@@ -18,6 +18,19 @@ double KickSkill::chipSpeedFor(double distance)
     return std::sqrt(std::max(0.0, distance) * kGravity_mps2);
 }
 
+double KickSkill::speedLimit(const Eigen::Vector2d &v, double heading, bool chip)
+{
+    const Eigen::Vector2d h(std::cos(heading), std::sin(heading));
+    const double along = v.dot(h), v2 = v.squaredNorm(), k2 = kMaxKick_mps * kMaxKick_mps;
+    if (v2 >= k2)
+        return 0.0;
+    // Straight: |h·s + v| ≤ K, s = √(K² − v⊥²) − v∥. Chip (45°):
+    // |(h·s/√2 + v, s/√2)|² = s² + √2·s·v∥ + |v|² ≤ K².
+    const double s = chip ? 0.5 * (-M_SQRT2 * along + std::sqrt(2.0 * along * along + 4.0 * (k2 - v2)))
+                          : std::sqrt(k2 - (v2 - along * along)) - along;
+    return std::max(0.0, s);
+}
+
 double KickSkill::windowTolerance(double width, double distance)
 {
     const double half = 0.5 * width - BallContact::kBallRadius_m - kWindowMargin_m;
@@ -50,7 +63,8 @@ RobotOrder KickSkill::step(const MatchView &view, const tracking::TrackedRobot &
                                             kFireAcrossMargin_m) &&
                       (view.ballVelocity() - me.velocity_mps).norm() < kFireRelativeSpeed_mps;
     if (error < aimTolerance && firm) {
-        o.kickSpeed_mps = std::clamp(speed, kMinKick_mps, kMaxKick_mps);
+        // (Never below kMinKick_mps: a robot running at the ball this fast would push it on anyway.)
+        o.kickSpeed_mps = std::clamp(speed, kMinKick_mps, std::max(kMinKick_mps, speedLimit(me.velocity_mps, me.orientation_rad, chip)));
         o.chip = chip;
         m_firing = true;
     }

@@ -34,6 +34,10 @@ public:
     // speed_mps: ball speed off the kicker (straight) or launch speed (chip).
     RobotOrder step(const MatchView &view, const tracking::TrackedRobot &me, const Eigen::Vector2d &target_m,
                     double speed_mps, bool chip, SkillKind label, double aimTolerance_rad = kAimTolerance_rad);
+    // The fastest kick (straight, or the chip's launch speed) that leaves
+    // the ball no faster than kMaxKick_mps in 3-D: the ball leaves with the
+    // robot's velocity added to the kick (SSL rules measure the ball).
+    static double speedLimit(const Eigen::Vector2d &robotVelocity_mps, double heading_rad, bool chip);
     // The aim tolerance for a window width_m wide, distance_m away.
     static double windowTolerance(double width_m, double distance_m);
     // The last step asked the firmware to fire.

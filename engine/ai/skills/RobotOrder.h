@@ -30,6 +30,9 @@ struct RobotOrder
     double dribbler_rpm = 0.0;
     // The goal is held, not reached (a goalie tracking the ball never "arrives").
     bool arrivalCounts = true;
+    // Both defense areas are open to it (the ball placer: the rules allow
+    // entering them during ball placement).
+    bool mayEnterDefenseAreas = false;
     Role role = Role::None;
     SkillKind skill = SkillKind::None;
 

@@ -361,17 +361,23 @@ private Q_SLOTS:
         QTest::addColumn<Eigen::Vector2d>("robot");
         QTest::addColumn<Command>("command");
         QTest::addColumn<bool>("boxed"); // deeper in a corner than the ball: no way out keeps its distance
+        QTest::addColumn<bool>("divisionA");
         const Eigen::Vector2d still(0.0, 0.0);
         QTest::newRow("between the ball and the touch-line wall") << Eigen::Vector2d(3.227, -3.034) << still
-                                                                  << Eigen::Vector2d(3.296, -3.135) << Command::Stop << false;
+                                                                  << Eigen::Vector2d(3.296, -3.135) << Command::Stop << false << false;
         QTest::newRow("between the ball and our goal line, beside our area")
-            << Eigen::Vector2d(-4.112, 1.393) << still << Eigen::Vector2d(-4.355, 1.386) << Command::Stop << false;
+            << Eigen::Vector2d(-4.112, 1.393) << still << Eigen::Vector2d(-4.355, 1.386) << Command::Stop << false << false;
         QTest::newRow("in a rolling ball's way") << Eigen::Vector2d(-1.0, 1.0) << Eigen::Vector2d(0.0, -1.5)
-                                                 << Eigen::Vector2d(-0.95, -0.5) << Command::Stop << false;
+                                                 << Eigen::Vector2d(-0.95, -0.5) << Command::Stop << false << false;
         QTest::newRow("at the ball of their free kick") << Eigen::Vector2d(1.0, 0.5) << still << Eigen::Vector2d(1.12, 0.5)
-                                                        << Command::DirectFreeYellow << false;
+                                                        << Command::DirectFreeYellow << false << false;
         QTest::newRow("in the corner behind the ball") << Eigen::Vector2d(4.45, -2.95) << still
-                                                       << Eigen::Vector2d(4.6, -3.1) << Command::Stop << true;
+                                                       << Eigen::Vector2d(4.6, -3.1) << Command::Stop << true << false;
+        // Division A, a ball gone out over our goal line beside the goal: the robot at it in the run-off,
+        // the wall 0.14 m behind, our defense area below (a1 of the matches). Every line
+        // keeping its distance meets the wall or the area: the one coming least closer (1 cm).
+        QTest::newRow("behind our goal line, beside the goal") << Eigen::Vector2d(-6.096, 2.296) << still
+                                                               << Eigen::Vector2d(-6.163, 2.127) << Command::Stop << true << true;
     }
     void robotsNearTheBallGetStraightOut()
     {
@@ -380,7 +386,8 @@ private Q_SLOTS:
         QFETCH(Eigen::Vector2d, robot);
         QFETCH(Command, command);
         QFETCH(bool, boxed);
-        const FieldGeometry f = FieldGeometry::divisionB();
+        QFETCH(bool, divisionA);
+        const FieldGeometry f = divisionA ? FieldGeometry::divisionA() : FieldGeometry::divisionB();
         Scene scene(f, 6, ball, FieldSide::Negative);
         scene.world.ball->velocity_mps = ballVelocity;
         for (auto &r : scene.world.robots)

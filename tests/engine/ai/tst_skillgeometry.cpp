@@ -142,6 +142,24 @@ private Q_SLOTS:
         QVERIFY(dir.dot(wanted) > 0.0); // still pushes roughly towards the target
     }
 
+    // The ball placer may enter the defense areas, never a goal: a ball just
+    // off our post (goal |y| ≤ 0.5 m, walls 0.02 m), to be carried up the
+    // field, is not come at from inside the goal.
+    void placerApproachStaysOutOfTheGoal()
+    {
+        View s;
+        MatchView v = s.view();
+        const Eigen::Vector2d ball(-4.44, 0.56);
+        const Eigen::Vector2d wanted = (Eigen::Vector2d(1.0, 2.0) - ball).normalized();
+        const double contact = BallContact::contactDistance(v.robot), R = v.robot.radius_m;
+        const auto inGoal = [&](const Eigen::Vector2d &p) { return std::abs(p.x()) > 4.5 - R && std::abs(p.y()) < 0.52 + R; };
+        QVERIFY(inGoal(ball - wanted * (contact + GetBall::kApproachGap_m))); // the wanted one is in it
+        const Eigen::Vector2d dir = GetBall::feasibleDirection(v, ball, wanted, false, true);
+        for (const double d : {contact, contact + GetBall::kApproachGap_m})
+            QVERIFY2(!inGoal(ball - dir * d), qPrintable(QStringLiteral("(%1, %2)").arg((ball - dir * d).x()).arg((ball - dir * d).y())));
+        QVERIFY(dir.dot(wanted) > 0.0);
+    }
+
     // The smoothed velocity of a ball rolling at 2.5 m/s seen with 2 mm of
     // noise at 60 Hz: within 0.1 m/s and 2° once the window has filled
     // (a line through 12 points; the deceleration biases it by a·window/2 =
@@ -179,6 +197,30 @@ private Q_SLOTS:
         QVERIFY(std::abs(KickSkill::windowTolerance(0.37, 3.95) - std::atan(0.1435 / 3.95)) < 1e-12);
         QCOMPARE(KickSkill::windowTolerance(1.0, 1.0), KickSkill::kAimTolerance_rad);      // wide open: the usual
         QCOMPARE(KickSkill::windowTolerance(0.05, 4.0), KickSkill::kMinAimTolerance_rad); // a slit: the floor
+    }
+
+    // The ball leaves with the kick plus the robot's velocity (the
+    // simulator's kick): the limited kick keeps that at 6 m/s in 3-D.
+    void kickSpeedLimitKeepsTheBallUnderTheRule()
+    {
+        QCOMPARE(KickSkill::speedLimit({0.0, 0.0}, 0.3, false), KickSkill::kMaxKick_mps);
+        QVERIFY(std::abs(KickSkill::speedLimit({1.0, 0.0}, 0.0, false) - 5.0) < 1e-12); // running forward at 1 m/s
+        QVERIFY(std::abs(KickSkill::speedLimit({-1.0, 0.0}, 0.0, false) - 7.0) < 1e-12); // backing off
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> speed(0.0, 3.0), angle(-M_PI, M_PI);
+        for (int i = 0; i < 1000; ++i) {
+            const double a = angle(rng), heading = angle(rng);
+            const Eigen::Vector2d v = speed(rng) * Eigen::Vector2d(std::cos(a), std::sin(a));
+            const Eigen::Vector2d h(std::cos(heading), std::sin(heading));
+            for (const bool chip : {false, true}) {
+                const double s = KickSkill::speedLimit(v, heading, chip);
+                const Eigen::Vector3d ball = chip ? Eigen::Vector3d((h * s * M_SQRT1_2 + v).x(), (h * s * M_SQRT1_2 + v).y(), s * M_SQRT1_2)
+                                                  : Eigen::Vector3d((h * s + v).x(), (h * s + v).y(), 0.0);
+                QVERIFY2(std::abs(ball.norm() - KickSkill::kMaxKick_mps) < 1e-9,
+                         qPrintable(QStringLiteral("v (%1, %2) heading %3 chip %4: ball %5 m/s")
+                                        .arg(v.x()).arg(v.y()).arg(heading).arg(chip).arg(ball.norm())));
+            }
+        }
     }
 
     void chipRangeIsVSquaredOverG()

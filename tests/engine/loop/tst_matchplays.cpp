@@ -202,6 +202,10 @@ private Q_SLOTS:
         QTest::newRow("off the touch-line wall") << Eigen::Vector2d(1.0, 3.3 - 0.0215) << Eigen::Vector2d(0.8, 2.8);
         QTest::newRow("off the goal-line wall, in the corner")
             << Eigen::Vector2d(4.8 - 0.0215, -2.7) << Eigen::Vector2d(4.3, -2.8);
+        // Inside a defense area (x beyond 3.5 m, |y| < 1 m): the rules let the placer in, to
+        // the free kick's spot 1 m outside it. Theirs has their keeper in it; ours is our goalie's.
+        QTest::newRow("out of their defense area") << Eigen::Vector2d(3.8, -0.7) << Eigen::Vector2d(2.4, -0.8);
+        QTest::newRow("out of our defense area") << Eigen::Vector2d(-3.9, 0.6) << Eigen::Vector2d(-2.4, 0.8);
     }
     void ourBallPlacement()
     {

@@ -5,6 +5,8 @@
 
 #include <QtTest>
 
+#include <cmath>
+
 using namespace ssl;
 using namespace ssl::sim;
 using Command = net::RefereeState::Command;
@@ -258,6 +260,77 @@ private Q_SLOTS:
         QCOMPARE(ref.state().command, Command::DirectFreeYellow);
         QVERIFY(ref.placements().back().failed);
         QCOMPARE(*ref.state().yellow.fouls, 1);
+    }
+
+    // SSL rules: no placement for a ball at rest in the field within 1 m of
+    // the position and 0.7 m clear of the defense areas (a ball back off the wall).
+    void noPlacementForABallRestingNearItsSpot()
+    {
+        Scene s;
+        SimReferee ref = running(s, Team::Blue);
+        s.ball(1.2, 3.03); // out: yellow's free kick from (1.2, 2.8)
+        ref.update(s.at(6.0).truth, {});
+        s.ball(1.5, 2.1); // rebounded: 0.76 m from the spot, at rest
+        hold(ref, s, 6.01, 8.05);
+        QCOMPARE(ref.state().command, Command::DirectFreeYellow);
+        QVERIFY(ref.placements().empty());
+
+        Scene far;
+        SimReferee ref2 = running(far, Team::Blue);
+        far.ball(1.2, 3.03);
+        ref2.update(far.at(6.0).truth, {});
+        far.ball(1.2, 1.75); // 1.05 m away
+        hold(ref2, far, 6.01, 8.05);
+        QCOMPARE(ref2.state().command, Command::BallPlacementYellow);
+
+        Scene rolling;
+        SimReferee ref3 = running(rolling, Team::Blue);
+        rolling.ball(1.2, 3.03);
+        ref3.update(rolling.at(6.0).truth, {});
+        rolling.ball(1.5, 2.1, 0.0, -0.3); // near, but rolling
+        hold(ref3, rolling, 6.01, 8.05);
+        QCOMPARE(ref3.state().command, Command::BallPlacementYellow);
+    }
+
+    void opponentInThePlacementsWayForMoreThanTwoSeconds()
+    {
+        Scene s;
+        SimReferee ref = running(s, Team::Blue);
+        s.ball(1.2, 3.03); // yellow places it to (1.2, 2.8)
+        ref.update(s.at(6.0).truth, {});
+        hold(ref, s, 6.01, 8.05);
+        QCOMPARE(ref.state().command, Command::BallPlacementYellow);
+        // Blue 0.6 m (body) beside the segment: allowed however long.
+        s.robot(Team::Blue, 1, 1.2 + 0.6 + 0.09 + 0.001, 2.9);
+        hold(ref, s, 8.1, 11.0);
+        QCOMPARE(ref.foulCount(Team::Blue, FoulKind::PlacementInterference), 0);
+        // Yellow, the placing team, on the segment: its own placement.
+        s.robot(Team::Yellow, 1, 1.2, 2.9);
+        hold(ref, s, 11.01, 14.0);
+        QCOMPARE(ref.foulCount(Team::Yellow, FoulKind::PlacementInterference), 0);
+        // Blue 0.3 m from the segment (0.21 m body): 2 s of grace, then a foul and 10 s more.
+        const double issued = ref.placements().back().issued_s;
+        s.robot(Team::Yellow, 1, 1.0, 0.0).robot(Team::Blue, 1, 1.5, 2.9);
+        hold(ref, s, 14.01, 15.95);
+        QCOMPARE(ref.foulCount(Team::Blue, FoulKind::PlacementInterference), 0);
+        QVERIFY(std::abs(*ref.state().currentActionTimeLeft_s - (30.0 - (15.95 - issued))) < 0.02);
+        hold(ref, s, 15.96, 18.0);
+        QCOMPARE(ref.foulCount(Team::Blue, FoulKind::PlacementInterference), 1);
+        QVERIFY(std::abs(*ref.state().currentActionTimeLeft_s - (40.0 - (18.0 - issued))) < 0.02);
+        // Out and in again: 10 s more after its own 2 s, but one foul per placement.
+        s.robot(Team::Blue, 1, -1.0, 0.0);
+        hold(ref, s, 18.01, 18.5);
+        s.robot(Team::Blue, 1, 1.5, 2.9);
+        hold(ref, s, 18.51, 21.0);
+        QCOMPARE(ref.foulCount(Team::Blue, FoulKind::PlacementInterference), 1);
+        QCOMPARE(ref.placements().back().interferences, 2);
+        QVERIFY(std::abs(*ref.state().currentActionTimeLeft_s - (50.0 - (21.0 - issued))) < 0.02);
+        QCOMPARE(ref.state().command, Command::BallPlacementYellow); // the placement goes on
+        // Not placed within 30 + 20 s: failed.
+        hold(ref, s, 21.01, issued + 49.9);
+        QCOMPARE(ref.foulCount(Team::Yellow, FoulKind::BallPlacementFailure), 0);
+        hold(ref, s, issued + 49.95, issued + 50.1);
+        QCOMPARE(ref.foulCount(Team::Yellow, FoulKind::BallPlacementFailure), 1);
     }
 
     void goalLineCornerOrGoalKick()
