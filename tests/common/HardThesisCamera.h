@@ -4,8 +4,8 @@
 // (carpet variant, camera seed: white balance, colour cast, carpet texture,
 // marker paint, strong vignetting) or any other realism, and a scene of the
 // twelve SSL robots and a ball. Shared by vision_tst_boundedcost,
-// vision_tst_autocolorcalibrator, widgets_tst_visionpanelautocalibration and
-// app_tst_visioncalibratecommand.
+// vision_tst_autocolorcalibrator, widgets_tst_visionpanelautocalibration,
+// app_tst_visioncalibratecommand and (the rig alone) vision_tst_framesources.
 #include "core/FieldGeometry.h"
 #include "sim/SyntheticScene.h"
 #include "sim/camera/CameraRealism.h"
@@ -23,11 +23,12 @@ struct HardThesisCamera
 {
     static constexpr int kWidth_px = 780, kHeight_px = 580;
 
-    static sim::CameraRig rig780(const FieldGeometry &field)
+    // The thesis pair at any image size (other tests' rigs: 780 × 580 unless told).
+    static sim::CameraRig thesisRig(const FieldGeometry &field, int width_px = kWidth_px, int height_px = kHeight_px)
     {
         sim::CameraRig::Options ro;
-        ro.width_px = kWidth_px;
-        ro.height_px = kHeight_px;
+        ro.width_px = width_px;
+        ro.height_px = height_px;
         return sim::CameraRig::thesisPair(field, ro);
     }
     static sim::SyntheticCamera::Options cameraOptions(const sim::CameraRealism &realism)
@@ -44,7 +45,7 @@ struct HardThesisCamera
     }
     // Any realism (e.g. CameraRealism{} for the plain camera).
     HardThesisCamera(const sim::CameraRealism &realism, std::uint64_t sceneSeed, int id = 0)
-        : rig(rig780(field)),
+        : rig(thesisRig(field)),
           camera(id, rig.camera(id), cameraOptions(realism)),
           scene(field, sim::SyntheticScene::twelveRobots(), true, sceneSeed),
           cameraId(id)

@@ -20,6 +20,40 @@ using namespace ssl;
 using namespace ssl::vision;
 using namespace ssl::widgets;
 
+namespace {
+// What each preview test starts from: the panel shown with the shipped
+// thresholds and the hard camera's exact calibration; feed() shows it the
+// camera's next kAutoCalibrationFrames frames.
+struct PanelOnHardCamera
+{
+    PanelOnHardCamera(std::uint64_t cameraSeed, int carpet, std::uint64_t sceneSeed)
+        : hard(cameraSeed, carpet, sceneSeed), shipped(*ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds)
+    {
+        panel.resize(1100, 640);
+        panel.show();
+        panel.setThresholds(shipped);
+        panel.setCalibration(hard.calibration());
+    }
+    // The frames (with a robot dribbling the ball in each: HardThesisCamera::nextDribbling); the last one back.
+    sim::CameraFrame feed(bool dribbling = false)
+    {
+        sim::CameraFrame last;
+        for (int f = 0; f < CameraTuningPanel::kAutoCalibrationFrames; ++f) {
+            last = dribbling ? hard.nextDribbling(std::uint64_t(f)) : hard.next(std::uint64_t(f));
+            VisionSnapshot s;
+            s.cameraId = 0;
+            s.image = last.image;
+            panel.showSnapshot(s);
+        }
+        return last;
+    }
+
+    testing::HardThesisCamera hard;
+    const ColorThresholds shipped;
+    CameraTuningPanel panel;
+};
+} // namespace
+
 class TstVisionPanelAutoCalibration : public QObject
 {
     Q_OBJECT
@@ -34,27 +68,15 @@ private Q_SLOTS:
 
     void previewThenApply()
     {
-        testing::HardThesisCamera hard(515, 4, 516);
-
-        CameraTuningPanel panel;
-        panel.resize(1100, 640);
-        panel.show();
-        const ColorThresholds shipped = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
-        panel.setThresholds(shipped);
-        panel.setCalibration(hard.calibration());
+        PanelOnHardCamera rig(515, 4, 516);
+        CameraTuningPanel &panel = rig.panel;
+        const ColorThresholds &shipped = rig.shipped;
         QSignalSpy spy(&panel, &CameraTuningPanel::thresholdsChanged);
         auto *button = panel.findChild<QPushButton *>(QStringLiteral("autoCalibrate"));
         QVERIFY(button);
         button->click(); // SSL patterns, kAutoCalibrationFrames frames
         QVERIFY(panel.autoCalibrating());
-        sim::CameraFrame last;
-        for (int f = 0; f < CameraTuningPanel::kAutoCalibrationFrames; ++f) {
-            last = hard.next(std::uint64_t(f));
-            VisionSnapshot s;
-            s.cameraId = 0;
-            s.image = last.image;
-            panel.showSnapshot(s);
-        }
+        const sim::CameraFrame last = rig.feed();
         QVERIFY(!panel.autoCalibrating());
         QVERIFY(panel.autoCalibrationReport().has_value());
         QVERIFY2(panel.autoCalibrationReport()->thresholds, qPrintable(panel.autoCalibrationReport()->error));
@@ -93,24 +115,12 @@ private Q_SLOTS:
         // blob at a robot for the ball. In the preview, "click seeds: ball" and
         // a click on the ball redo the calibration with it; nothing is applied
         // until Apply.
-        testing::HardThesisCamera hard(41, 2, 42);
-        CameraTuningPanel panel;
-        panel.resize(1100, 640);
-        panel.show();
-        const ColorThresholds shipped = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
-        panel.setThresholds(shipped);
-        panel.setCalibration(hard.calibration());
+        PanelOnHardCamera rig(41, 2, 42);
+        CameraTuningPanel &panel = rig.panel;
         QSignalSpy spy(&panel, &CameraTuningPanel::thresholdsChanged);
         QVERIFY(!panel.seedAutoCalibration(CameraTuningPanel::Seed::Ball, QPointF(100, 100))); // no preview yet
         QVERIFY(panel.startAutoCalibration());
-        sim::CameraFrame last;
-        for (int f = 0; f < CameraTuningPanel::kAutoCalibrationFrames; ++f) {
-            last = hard.nextDribbling(std::uint64_t(f));
-            VisionSnapshot s;
-            s.cameraId = 0;
-            s.image = last.image;
-            panel.showSnapshot(s);
-        }
+        const sim::CameraFrame last = rig.feed(true);
         QVERIFY(panel.autoCalibrationReport().has_value());
         QCOMPARE(panel.autoCalibrationReport()->seeds, 0);
         Eigen::Vector2d ball(-1, -1);

@@ -3,10 +3,6 @@
 // thresholds whose green class fires on the carpet's texture), and a frame
 // sprinkled with hundreds of marker-sized dots is capped, with the drop counted.
 #include "../../common/HardThesisCamera.h"
-#include "sim/camera/CameraRig.h"
-#include "sim/camera/SimCameraBridge.h"
-#include "sim/camera/SyntheticCamera.h"
-#include "sim/SyntheticScene.h"
 #include "vision/BrightnessModel.h"
 #include "vision/ColorSegmenter.h"
 #include "vision/GainFoldedLut.h"
@@ -129,15 +125,7 @@ private Q_SLOTS:
     // and as identical runs to the unfolded dense and sparse passes (BGR, YUYV).
     void foldedGainGivesTheNormalisedClasses()
     {
-        const FieldGeometry field = FieldGeometry::divisionB();
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
-        sim::SyntheticCamera::Options so;
-        so.realism = sim::CameraRealism::hard(73, 3);
-        sim::SyntheticCamera cam(0, rig.camera(0), so);
-        sim::SyntheticScene scene(field, sim::SyntheticScene::twelveRobots(), true, 74);
+        testing::HardThesisCamera hard(73, 3, 74);
         const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
         const ColorLut lut(t);
         const BrightnessModel model = strongVignetting();
@@ -152,7 +140,7 @@ private Q_SLOTS:
 
         long decided = 0, pixels = 0, coloured = 0;
         for (int f = 0; f < 3; ++f) {
-            const cv::Mat img = cam.render(scene.next(), std::uint64_t(f)).image;
+            const cv::Mat img = hard.next(std::uint64_t(f)).image;
             // Reference: normalise every pixel, OpenCV's BGR→YCrCb, the class boxes (first class wins).
             cv::Mat normalised, ycrcb;
             BrightnessModel::normaliseBgr(img, normalised, tiles);
@@ -206,7 +194,7 @@ private Q_SLOTS:
         QVERIFY2(double(decided) > 0.8 * double(pixels), qPrintable(QStringLiteral("%1 of %2").arg(decided).arg(pixels)));
         // Tables for the other format or other tiles are refused, not misread.
         RunLengthImage r;
-        const cv::Mat img = cam.render(scene.next(), 9).image;
+        const cv::Mat img = hard.next(9).image;
         QVERIFY_EXCEPTION_THROWN(ColorSegmenter::encode(img, ImageFormat::Bgr, lut, r, &tiles, &foldedYuyv),
                                  std::invalid_argument);
         const BrightnessModel::Tiles other = BrightnessModel::fromCoefficients({{1.0, 0.05}}, 780, 580).tiles(780, 580);
@@ -221,14 +209,8 @@ private Q_SLOTS:
     // across many tiles.
     void sparseFollowsARegionAcrossTiles()
     {
-        const FieldGeometry field = FieldGeometry::divisionB();
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
-        sim::SyntheticCamera::Options so;
-        sim::SyntheticCamera cam(0, rig.camera(0), so);
-        cv::Mat img = cam.render(sim::WorldTruth{}, 0).image.clone();
+        testing::HardThesisCamera plain(sim::CameraRealism{}, 0);
+        cv::Mat img = plain.empty(0).image.clone();
         const Bgr g = nominalBgr(RobotPatternColor::Green);
         const cv::Vec3b green(g.b, g.g, g.r);
         for (int y = 101; y <= 102; ++y)
@@ -267,10 +249,7 @@ private Q_SLOTS:
     {
         const FieldGeometry field = FieldGeometry::divisionB();
         for (const cv::Size size : {cv::Size(780, 580), cv::Size(1280, 1024)}) {
-            sim::CameraRig::Options ro;
-            ro.width_px = size.width;
-            ro.height_px = size.height;
-            const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+            const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field, size.width, size.height);
             for (int cam = 0; cam < 2; ++cam) {
                 const CameraCalibration calib = sim::SimCameraBridge::calibrationOf(cam, rig.camera(cam));
                 constexpr int kStep = 16;

@@ -2,6 +2,7 @@
 // a missing source (reported, retried with back-off, never blocking), the
 // synthetic camera through the capture thread into VisionDetectionSource, and
 // merging two cameras' detections.
+#include "../../common/HardThesisCamera.h"
 #include "sim/camera/CameraRig.h"
 #include "vision/CameraMerger.h"
 #include "vision/CaptureWorker.h"
@@ -130,10 +131,7 @@ private Q_SLOTS:
     void syntheticCameraThroughTheDetectionSource()
     {
         const FieldGeometry field = FieldGeometry::divisionB();
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field);
         sim::SyntheticCamera::Options so;
         so.field = field;
         const ThresholdsLoad th = ThresholdsFile::load(ThresholdsFile::defaultPath());
