@@ -30,7 +30,10 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
@@ -216,6 +219,88 @@ private Q_SLOTS:
         if (qEnvironmentVariableIsSet("SSL_SCREENSHOT_DIR"))
             w.grab().save(QStringLiteral("%1/cockpit-%2-%3x%4.png")
                               .arg(qEnvironmentVariable("SSL_SCREENSHOT_DIR"), WindowLayouts::key(t))
+                              .arg(screen.width())
+                              .arg(screen.height()));
+    }
+
+    // The camera panel fits its dock: opened as `gui --dock camera` does (on
+    // the Match layout) and by the Vision tuning layout, at 1366 × 768 and
+    // 1920 × 1080, every control of the panel lies inside the part of the
+    // dock that shows — nothing to scroll sideways, no button cut at the
+    // right edge, none under the side column's edge.
+    void cameraPanelFitsItsDock_data()
+    {
+        QTest::addColumn<QSize>("screen");
+        QTest::addColumn<bool>("visionLayout");
+        for (QSize screen : {QSize(1366, 768), QSize(1920, 1080)})
+            for (bool vision : {false, true})
+                QTest::addRow("%dx%d %s", screen.width(), screen.height(), vision ? "vision layout" : "--dock camera")
+                    << screen << vision;
+    }
+    void cameraPanelFitsItsDock()
+    {
+        QFETCH(QSize, screen);
+        QFETCH(bool, visionLayout);
+        MainWindow w;
+        w.setFixedSize(clientSize(screen));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        if (visionLayout) {
+            w.layouts()->apply(Task::VisionTuning);
+        } else {
+            w.layouts()->apply(Task::Match);
+            app::GuiOptions o;
+            o.docks = QStringList{QStringLiteral("camera")};
+            QVERIFY(w.apply(o).isEmpty());
+        }
+        auto *dock = w.findChild<QDockWidget *>(QStringLiteral("cameraDock"));
+        QTRY_VERIFY(dock->isVisible());
+        QTest::qWait(200); // the layout's second sizing pass
+        auto *area = qobject_cast<QScrollArea *>(dock->widget());
+        QVERIFY(area);
+        auto *panel = w.cameraTuning();
+        auto *column = panel->findChild<QScrollArea *>(QStringLiteral("cameraControls"));
+        QVERIFY(column);
+        const QString sizes = QStringLiteral("dock %1 px wide, panel %2 (minimum %3), controls column %4")
+                                  .arg(dock->width())
+                                  .arg(panel->width())
+                                  .arg(panel->minimumSizeHint().width())
+                                  .arg(column->width());
+        if (qEnvironmentVariableIsSet("SSL_COCKPIT_DEBUG"))
+            qInfo() << sizes;
+        QVERIFY2(area->horizontalScrollBar()->maximum() == 0, qPrintable(sizes));
+        auto rightOf = [&](const QWidget *x) { return x->mapTo(&w, QPoint(x->width() - 1, 0)).x(); };
+        auto leftOf = [&](const QWidget *x) { return x->mapTo(&w, QPoint(0, 0)).x(); };
+        const int shownLeft = leftOf(area->viewport()), shownRight = rightOf(area->viewport());
+        const int columnRight = rightOf(column->viewport());
+        int checked = 0;
+        for (QWidget *c : panel->findChildren<QWidget *>()) {
+            const bool control = qobject_cast<QAbstractButton *>(c) || qobject_cast<QComboBox *>(c)
+                                 || qobject_cast<QSlider *>(c) || qobject_cast<QAbstractSpinBox *>(c)
+                                 || qobject_cast<QLineEdit *>(c);
+            if (!control || !c->isVisibleTo(panel) || qobject_cast<QAbstractSpinBox *>(c->parentWidget()))
+                continue;
+            const QString what = QStringLiteral("%1 \"%2\" x %3..%4, shown %5..%6, column to %7; %8")
+                                     .arg(QString::fromLatin1(c->metaObject()->className()),
+                                          qobject_cast<QAbstractButton *>(c) ? qobject_cast<QAbstractButton *>(c)->text()
+                                                                              : c->objectName())
+                                     .arg(leftOf(c))
+                                     .arg(rightOf(c))
+                                     .arg(shownLeft)
+                                     .arg(shownRight)
+                                     .arg(columnRight)
+                                     .arg(sizes);
+            QVERIFY2(leftOf(c) >= shownLeft && rightOf(c) <= shownRight, qPrintable(what));
+            if (column->isAncestorOf(c))
+                QVERIFY2(rightOf(c) <= columnRight, qPrintable(what));
+            QVERIFY2(c->width() >= c->minimumSizeHint().width(), qPrintable(what)); // not squeezed
+            ++checked;
+        }
+        QVERIFY(checked >= 20); // the panel's buttons, combo boxes, sliders and spin boxes
+        if (qEnvironmentVariableIsSet("SSL_SCREENSHOT_DIR"))
+            w.grab().save(QStringLiteral("%1/cockpit-camera-%2-%3x%4.png")
+                              .arg(qEnvironmentVariable("SSL_SCREENSHOT_DIR"), visionLayout ? QStringLiteral("vision")
+                                                                                            : QStringLiteral("dock"))
                               .arg(screen.width())
                               .arg(screen.height()));
     }

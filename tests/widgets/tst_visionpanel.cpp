@@ -1,9 +1,9 @@
 // The camera tuning panel offscreen: moving a slider changes the mask,
 // clicking a pixel widens the class (shift-click shrinks it), undo, file
 // load errors keep the last good thresholds, calibration from clicked field
-// points, the lens from chessboard images (the button), and the driver on
-// the synthetic camera. With SSL_SCREENSHOT_DIR
-// set it saves vision-panel.png there.
+// points, the lens from chessboard images (the button), every control shown
+// whole at the panel's minimum width, and the driver on the synthetic camera.
+// With SSL_SCREENSHOT_DIR set it saves vision-panel.png there.
 #include "sim/camera/CameraRig.h"
 #include "widgets/vision/CameraImageView.h"
 #include "widgets/vision/CameraTuningPanel.h"
@@ -18,7 +18,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <QComboBox>
+#include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -76,6 +80,45 @@ private Q_SLOTS:
         QCOMPARE(int(sent.find(classnames::ball())->low[ColorClass::Y]), 150);
         QVERIFY(panel.undo());
         QCOMPARE(cv::countNonZero(panel.mask()), cv::countNonZero(disc));
+    }
+
+    // At its own minimum width (what a narrow dock gives it) every control
+    // of the panel lies inside the panel and inside the controls column's
+    // visible part, none squeezed under its own minimum, and no two of them
+    // overlap. (app_tst_mainwindowcockpit cameraPanelFitsItsDock checks the
+    // station's dock at 1366 × 768 and 1920 × 1080.)
+    void controlsFitAtTheMinimumWidth()
+    {
+        CameraTuningPanel panel;
+        panel.resize(panel.minimumSizeHint().width(), 640);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        auto *column = panel.findChild<QScrollArea *>(QStringLiteral("cameraControls"));
+        QVERIFY(column);
+        const int columnRight = column->viewport()->mapTo(&panel, QPoint(column->viewport()->width(), 0)).x();
+        QVERIFY(columnRight <= panel.width());
+        std::vector<std::pair<QWidget *, QRect>> controls;
+        for (QWidget *c : panel.findChildren<QWidget *>()) {
+            const bool control = qobject_cast<QAbstractButton *>(c) || qobject_cast<QComboBox *>(c)
+                                 || qobject_cast<QSlider *>(c) || qobject_cast<QAbstractSpinBox *>(c)
+                                 || qobject_cast<QLineEdit *>(c);
+            if (!control || !c->isVisibleTo(&panel) || qobject_cast<QAbstractSpinBox *>(c->parentWidget()))
+                continue;
+            const QRect r(c->mapTo(&panel, QPoint(0, 0)), c->size());
+            const QString what = QStringLiteral("%1 \"%2\" at x %3..%4 (column to %5)")
+                                     .arg(QString::fromLatin1(c->metaObject()->className()),
+                                          qobject_cast<QAbstractButton *>(c) ? qobject_cast<QAbstractButton *>(c)->text()
+                                                                              : c->objectName())
+                                     .arg(r.left())
+                                     .arg(r.right() + 1)
+                                     .arg(columnRight);
+            QVERIFY2(r.left() >= 0 && r.right() < columnRight, qPrintable(what));
+            QVERIFY2(c->width() >= c->minimumSizeHint().width(), qPrintable(what));
+            for (const auto &[other, o] : controls)
+                QVERIFY2(!o.intersects(r), qPrintable(what + QStringLiteral(" overlaps ") + other->metaObject()->className()));
+            controls.emplace_back(c, r);
+        }
+        QVERIFY(controls.size() >= 20);
     }
 
     void clickingWidensAndShiftClickExcludes()

@@ -37,7 +37,35 @@ namespace {
 const char *const kChannelNames[3] = {"Y", "Cr", "Cb"};
 constexpr int kFieldModelSamples = 24; // per line segment (distortion bends them)
 constexpr std::size_t kMaxUndo = 100;
-constexpr int kSideWidth_px = 340; // the controls column, unless its widest row needs more
+// The controls column, unless its widest row needs more: narrow enough that
+// the panel fits the camera dock on a 1366 × 768 screen without scrolling
+// sideways (buttons in pairs, short labels with tooltips, combo boxes that
+// elide their items).
+constexpr int kSideWidth_px = 280;
+constexpr int kComboMinChars = 8; // a combo box shrinks to this many characters (its items elided)
+constexpr int kBoardEditWidth_px = 60;
+
+// A grid for buttons in pairs, both columns the same width.
+QGridLayout *twoColumns()
+{
+    auto *g = new QGridLayout;
+    g->setColumnStretch(0, 1);
+    g->setColumnStretch(1, 1);
+    return g;
+}
+
+void addPair(QGridLayout *grid, int row, QWidget *left, QWidget *right)
+{
+    grid->addWidget(left, row, 0);
+    grid->addWidget(right, row, 1);
+}
+
+// The combo box no longer asks for its longest item's width.
+void shrinkable(QComboBox *box)
+{
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box->setMinimumContentsLength(kComboMinChars);
+}
 } // namespace
 
 CameraTuningPanel::~CameraTuningPanel() = default;
@@ -95,7 +123,8 @@ void CameraTuningPanel::buildUi()
         }
     }
 
-    m_maskBox = new QCheckBox(tr("Mask of the selected class"), this);
+    m_maskBox = new QCheckBox(tr("Mask"), this);
+    m_maskBox->setToolTip(tr("Show the mask of the selected class: its pixels white, the rest black"));
     connect(m_maskBox, &QCheckBox::toggled, this, &CameraTuningPanel::setMaskView);
     m_overlayBox = new QCheckBox(tr("Overlays"), this);
     m_overlayBox->setChecked(true);
@@ -117,15 +146,18 @@ void CameraTuningPanel::buildUi()
     });
     auto *revertButton = new QPushButton(tr("Revert"), this);
     connect(revertButton, &QPushButton::clicked, this, &CameraTuningPanel::revert);
-    auto *buttons = new QHBoxLayout;
-    for (QPushButton *b : {m_undoButton, load, save, revertButton})
-        buttons->addWidget(b);
+    revertButton->setToolTip(tr("Back to the thresholds last loaded or saved"));
+    auto *buttons = twoColumns();
+    addPair(buttons, 0, m_undoButton, revertButton);
+    addPair(buttons, 1, load, save);
 
     m_calibBox = new QCheckBox(tr("Calibration mode"), this);
     connect(m_calibBox, &QCheckBox::toggled, this, &CameraTuningPanel::setCalibrationMode);
     m_fieldPoint = new QComboBox(this);
     for (const auto &fp : fieldPoints())
         m_fieldPoint->addItem(fp.first);
+    m_fieldPoint->setToolTip(tr("The field point the next click on the image is"));
+    shrinkable(m_fieldPoint);
     auto *fit = new QPushButton(tr("Fit"), this);
     connect(fit, &QPushButton::clicked, this, [this] { fitCalibration(); });
     auto *clear = new QPushButton(tr("Clear points"), this);
@@ -136,17 +168,17 @@ void CameraTuningPanel::buildUi()
     });
     m_calibLabel = new QLabel(tr("click field points on the image, then Fit"), this);
     m_calibLabel->setWordWrap(true);
-    auto *calibRow = new QHBoxLayout;
-    calibRow->addWidget(fit);
-    calibRow->addWidget(clear);
+    fit->setToolTip(tr("Fit the camera's pose to the clicked field points (at least 4)"));
+    auto *calibRow = twoColumns();
+    addPair(calibRow, 0, fit, clear);
 
-    auto *lens = new QPushButton(tr("Lens from chessboard images…"), this);
+    auto *lens = new QPushButton(tr("Lens from chessboards…"), this);
     lens->setObjectName(QStringLiteral("lensFromChessboard"));
     lens->setToolTip(tr("Intrinsics and distortion from photos of a printed chessboard in a folder "
                         "(what `ssl-station calibrate` does); then click field points and Fit for the pose"));
     m_boardEdit = new QLineEdit(QStringLiteral("9x6"), this);
     m_boardEdit->setToolTip(tr("Inner corners of the board, columns x rows"));
-    m_boardEdit->setMaximumWidth(60);
+    m_boardEdit->setMaximumWidth(kBoardEditWidth_px);
     m_squareSpin = new QDoubleSpinBox(this);
     m_squareSpin->setRange(1.0, 1000.0);
     m_squareSpin->setDecimals(1);
@@ -168,20 +200,24 @@ void CameraTuningPanel::buildUi()
     lensRow->addWidget(new QLabel(tr("Square"), this));
     lensRow->addWidget(m_squareSpin, 1);
 
-    m_autoButton = new QPushButton(tr("Auto-calibrate colours"), this);
+    m_autoButton = new QPushButton(tr("Auto-calibrate"), this);
     m_autoButton->setObjectName(QStringLiteral("autoCalibrate"));
-    m_autoButton->setToolTip(tr("Find the carpet and the marker colours in the next %1 frames by themselves "
-                                "(robot patterns confirmed by their geometry); preview the masks, then Apply")
+    m_autoButton->setToolTip(tr("Auto-calibrate colours: find the carpet and the marker colours in the next %1 "
+                                "frames by themselves (robot patterns confirmed by their geometry); preview the "
+                                "masks, then Apply")
                                  .arg(kAutoCalibrationFrames));
     m_autoPattern = new QComboBox(this);
     m_autoPattern->addItem(tr("SSL patterns"));
     m_autoPattern->addItem(tr("thesis pattern"));
+    m_autoPattern->setToolTip(tr("The robots' pattern the calibration looks for"));
+    shrinkable(m_autoPattern);
     connect(m_autoButton, &QPushButton::clicked, this, [this] {
         startAutoCalibration(m_autoPattern->currentIndex() == 1 ? PatternScheme::Thesis : PatternScheme::SslStandard);
     });
     m_applyAuto = new QPushButton(tr("Apply"), this);
     m_applyAuto->setObjectName(QStringLiteral("applyAutoCalibration"));
     m_discardAuto = new QPushButton(tr("Discard"), this);
+    m_discardAuto->setToolTip(tr("Drop the proposed thresholds (nothing was applied)"));
     connect(m_applyAuto, &QPushButton::clicked, this, [this] { applyAutoCalibration(); });
     connect(m_discardAuto, &QPushButton::clicked, this, &CameraTuningPanel::discardAutoCalibration);
     m_applyAuto->setEnabled(false);
@@ -191,18 +227,16 @@ void CameraTuningPanel::buildUi()
     m_seedMode->addItem(tr("click: samples"));
     m_seedMode->addItem(tr("click seeds: ball"));
     m_seedMode->addItem(tr("click seeds: robot"));
+    shrinkable(m_seedMode);
     m_seedMode->setToolTip(tr("During the preview, when a class is missing or warned: click the ball or a robot "
                               "in the view to seed its class"));
     m_seedMode->setEnabled(false);
     m_autoLabel = new QLabel(this);
     m_autoLabel->setWordWrap(true);
-    auto *autoRow = new QHBoxLayout;
-    autoRow->addWidget(m_autoButton);
-    autoRow->addWidget(m_autoPattern);
-    auto *autoApplyRow = new QHBoxLayout;
-    autoApplyRow->addWidget(m_applyAuto);
-    autoApplyRow->addWidget(m_discardAuto);
-    autoApplyRow->addWidget(m_seedMode);
+    auto *autoGrid = twoColumns();
+    addPair(autoGrid, 0, m_autoButton, m_autoPattern);
+    addPair(autoGrid, 1, m_applyAuto, m_discardAuto);
+    autoGrid->addWidget(m_seedMode, 2, 0, 1, 2);
 
     m_cameraLabel = new QLabel(tr("no camera"), this);
     m_cameraLabel->setWordWrap(true);
@@ -215,11 +249,14 @@ void CameraTuningPanel::buildUi()
     side->addWidget(title);
     side->addWidget(m_classes);
     side->addLayout(grid);
-    side->addWidget(m_maskBox);
-    side->addWidget(m_overlayBox);
+    auto *views = new QHBoxLayout;
+    views->addWidget(m_maskBox);
+    views->addWidget(m_overlayBox);
+    views->addStretch(1);
+    side->addLayout(views);
     side->addLayout(buttons);
-    side->addLayout(autoRow);
-    side->addLayout(autoApplyRow);
+    side->addSpacing(8);
+    side->addLayout(autoGrid);
     side->addWidget(m_autoLabel);
     side->addSpacing(8);
     side->addWidget(m_calibBox);
