@@ -733,12 +733,30 @@ void MainWindow::buildCameraDock()
         for (int id : ids)
             m_cameraBox->addItem(tr("Camera %1").arg(id), id);
     });
+    // A dock opened on top of a layout (View menu, `--dock camera`) gets its
+    // scroll area's size hint, which Qt caps at 36 font heights: with a small
+    // font narrower than the panel, which would then scroll sideways.
+    connect(m_cameraDock, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+        if (shown)
+            QTimer::singleShot(0, this, &MainWindow::widenCameraDock);
+    });
     // Frames are fetched only while the dock is open, 15 times a second,
     // down-scaled by half: the panel never slows the engine.
     auto *timer = new QTimer(this);
     timer->setInterval(66);
     connect(timer, &QTimer::timeout, this, &MainWindow::refreshCameraView);
     timer->start();
+}
+
+void MainWindow::widenCameraDock()
+{
+    auto *area = qobject_cast<QScrollArea *>(m_cameraDock->widget());
+    if (!area || !area->widget() || !m_cameraDock->isVisible() || m_cameraDock->isFloating())
+        return;
+    const int missing = area->widget()->minimumSizeHint().width() - area->viewport()->width();
+    // Only as far as the field keeps its minimum width.
+    if (missing > 0 && m_fieldView->width() - missing >= m_fieldView->minimumWidth())
+        resizeDocks({m_cameraDock}, {m_cameraDock->width() + missing}, Qt::Horizontal);
 }
 
 void MainWindow::refreshCameraView()

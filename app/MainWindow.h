@@ -158,6 +158,7 @@ private:
     void showSimulatorTarget(); // built-in, external or no simulator, for the simulator dock
     void showMatchState();
     void refreshCameraView();
+    void widenCameraDock();
     void restart(const sim::Scenario &scenario);
 
     EngineController *m_engine;

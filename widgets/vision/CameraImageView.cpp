@@ -20,11 +20,15 @@ QColor classColor(const vision::ColorClass &c)
 {
     return QColor(c.displayRgb[0], c.displayRgb[1], c.displayRgb[2]);
 }
+// Small enough that the panel (this view beside its controls column) fits
+// the camera dock on a 1366 × 768 screen; the image keeps its aspect ratio
+// inside whatever it gets.
+constexpr int kMinWidth_px = 240, kMinHeight_px = 180;
 } // namespace
 
 CameraImageView::CameraImageView(QWidget *parent) : QWidget(parent)
 {
-    setMinimumSize(320, 240);
+    setMinimumSize(kMinWidth_px, kMinHeight_px);
     setMouseTracking(false);
     setCursor(Qt::CrossCursor);
 }
