@@ -27,6 +27,7 @@
 
 #include <QAbstractButton>
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
@@ -40,6 +41,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableWidget>
+#include <QScopeGuard>
 #include <QTemporaryDir>
 #include <QToolBar>
 #include <QWidgetAction>
@@ -59,6 +61,8 @@ QSize clientSize(QSize screen)
 {
     return screen - QSize(0, 40);
 }
+
+constexpr int kDesktopFont_pt = 9, kSmallFont_pt = 7;
 
 // A widget is not clipped: shown, inside its window, and at least as large
 // as its minimum size hint.
@@ -232,15 +236,27 @@ private Q_SLOTS:
     {
         QTest::addColumn<QSize>("screen");
         QTest::addColumn<bool>("visionLayout");
+        QTest::addColumn<int>("font_pt");
         for (QSize screen : {QSize(1366, 768), QSize(1920, 1080)})
             for (bool vision : {false, true})
                 QTest::addRow("%dx%d %s", screen.width(), screen.height(), vision ? "vision layout" : "--dock camera")
-                    << screen << vision;
+                    << screen << vision << kDesktopFont_pt;
+        // A small font: 36 font heights (468 px) are narrower than the
+        // panel's minimum, so the dock widens to it.
+        QTest::addRow("1366x768 --dock camera, 7 pt") << QSize(1366, 768) << false << kSmallFont_pt;
     }
     void cameraPanelFitsItsDock()
     {
         QFETCH(QSize, screen);
         QFETCH(bool, visionLayout);
+        QFETCH(int, font_pt);
+        // The font an X desktop without a theme gives the station (xcb's
+        // default), not the offscreen platform's 12 pt: a dock opened on top
+        // of a layout is as wide as its scroll area's size hint, which Qt caps
+        // at 36 font heights (612 px with this font).
+        const QFont offscreenFont = QApplication::font();
+        QApplication::setFont(QFont(QStringLiteral("Sans Serif"), font_pt));
+        const auto restoreFont = qScopeGuard([&] { QApplication::setFont(offscreenFont); });
         MainWindow w;
         w.setFixedSize(clientSize(screen));
         w.show();
@@ -267,7 +283,7 @@ private Q_SLOTS:
                                   .arg(panel->minimumSizeHint().width())
                                   .arg(column->width());
         if (qEnvironmentVariableIsSet("SSL_COCKPIT_DEBUG"))
-            qInfo() << sizes;
+            qInfo() << sizes << panel->font().toString() << panel->fontMetrics().height();
         QVERIFY2(area->horizontalScrollBar()->maximum() == 0, qPrintable(sizes));
         auto rightOf = [&](const QWidget *x) { return x->mapTo(&w, QPoint(x->width() - 1, 0)).x(); };
         auto leftOf = [&](const QWidget *x) { return x->mapTo(&w, QPoint(0, 0)).x(); };
