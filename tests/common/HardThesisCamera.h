@@ -5,7 +5,8 @@
 // marker paint, strong vignetting) or any other realism, and a scene of the
 // twelve SSL robots and a ball. Shared by vision_tst_boundedcost,
 // vision_tst_autocolorcalibrator, widgets_tst_visionpanelautocalibration,
-// app_tst_visioncalibratecommand and (the rig alone) vision_tst_framesources.
+// app_tst_visioncalibratecommand and (the rig alone) vision_tst_framesources,
+// vision_tst_patternidentifier and widgets_tst_visionpanel.
 #include "core/FieldGeometry.h"
 #include "sim/SyntheticScene.h"
 #include "sim/camera/CameraRealism.h"

@@ -4,6 +4,7 @@
 // points, the lens from chessboard images (the button), every control shown
 // whole at the panel's minimum width, and the driver on the synthetic camera.
 // With SSL_SCREENSHOT_DIR set it saves vision-panel.png there.
+#include "../common/HardThesisCamera.h"
 #include "sim/camera/CameraRig.h"
 #include "widgets/vision/CameraImageView.h"
 #include "widgets/vision/CameraTuningPanel.h"
@@ -177,11 +178,8 @@ private Q_SLOTS:
 
     void calibrationFromClickedPoints()
     {
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
         const FieldGeometry field = FieldGeometry::divisionB();
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field);
         const CameraCalibration truth = sim::SimCameraBridge::calibrationOf(0, rig.camera(0));
         CameraTuningPanel panel;
         panel.setCalibration(CameraCalibration(0, truth.intrinsics()));
@@ -252,11 +250,8 @@ private Q_SLOTS:
 
     void driverOnTheSyntheticCamera()
     {
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
         const FieldGeometry field = FieldGeometry::divisionB();
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field);
         sim::SyntheticCamera::Options so;
         so.field = field;
         so.realism.lightingGradient = so.realism.sensorNoise = sim::RealismKnob::on();

@@ -1,6 +1,7 @@
 // Identification: every SSL id 0–15 at several orientations, decoded from
 // dots placed by the model (RobotPattern) and from frames of the synthetic
 // camera; the thesis scheme; missing dots; duplicates.
+#include "../../common/HardThesisCamera.h"
 #include "sim/camera/CameraRig.h"
 #include "sim/camera/SyntheticCamera.h"
 #include "vision/PatternIdentifier.h"
@@ -137,10 +138,7 @@ private Q_SLOTS:
         // inside, one cut by the top edge; only the whole one is a ball.
         const ThresholdsLoad th = ThresholdsFile::load(ThresholdsFile::defaultPath());
         QVERIFY(th.thresholds);
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(FieldGeometry::divisionB(), ro);
+        const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(FieldGeometry::divisionB());
         VisionPipeline pipeline(0, *th.thresholds, sim::SimCameraBridge::calibrationOf(0, rig.camera(0)));
         cv::Mat img(580, 780, CV_8UC3, cv::Scalar(45, 115, 35));
         cv::circle(img, {390, 290}, 2, cv::Scalar(15, 110, 250), cv::FILLED);
@@ -157,11 +155,8 @@ private Q_SLOTS:
         // yellow robot, as in the thesis), with noise and a lighting gradient.
         const ThresholdsLoad th = ThresholdsFile::load(ThresholdsFile::defaultPath());
         QVERIFY(th.thresholds);
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
         const FieldGeometry field = FieldGeometry::divisionB();
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field);
         sim::SyntheticCamera::Options so;
         so.field = field;
         so.blueScheme = so.yellowScheme = PatternScheme::Thesis;
@@ -198,11 +193,8 @@ private Q_SLOTS:
         // All 16 ids of both teams in rendered frames (lens distortion on), at several orientations.
         const ThresholdsLoad th = ThresholdsFile::load(ThresholdsFile::defaultPath());
         QVERIFY2(th.thresholds, qPrintable(th.error));
-        sim::CameraRig::Options ro;
-        ro.width_px = 780;
-        ro.height_px = 580;
         const FieldGeometry field = FieldGeometry::divisionB();
-        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field);
         sim::SyntheticCamera::Options so;
         so.field = field;
         sim::SyntheticCamera cam(0, rig.camera(0), so);
