@@ -10,9 +10,15 @@
 #include "sim/camera/AutoCalibrationTrial.h"
 
 #include "core/RobotPattern.h"
+#include "vision/BrightnessModel.h"
+
+#include <opencv2/imgproc.hpp>
 
 #include <QString>
 #include <QStringList>
+
+#include <array>
+#include <algorithm>
 
 #include <cstdio>
 #include <cstdlib>
@@ -99,6 +105,20 @@ int main(int argc, char **argv)
                                              .arg(b.area_px)
                                              .arg(b.centroid.x() - tr.pixel.x(), 0, 'f', 0)
                                              .arg(b.centroid.y() - tr.pixel.y(), 0, 'f', 0);
+                        // The colour at the robot's centre, normalised as vision sees it (YCrCb, median of 3 × 3).
+                        const cv::Rect at(int(tr.pixel.x()) - 1, int(tr.pixel.y()) - 1, 3, 3);
+                        cv::Mat norm, ycc;
+                        vision::BrightnessModel::normaliseBgr(f.image(at), norm, t.brightness.tiles(f.image.cols, f.image.rows),
+                                                              at.tl());
+                        cv::cvtColor(norm, ycc, cv::COLOR_BGR2YCrCb);
+                        std::array<std::vector<int>, 3> ch;
+                        for (int y = 0; y < 3; ++y)
+                            for (int x = 0; x < 3; ++x)
+                                for (int c = 0; c < 3; ++c)
+                                    ch[std::size_t(c)].push_back(ycc.at<cv::Vec3b>(y, x)[c]);
+                        for (auto &values : ch)
+                            std::nth_element(values.begin(), values.begin() + 4, values.end());
+                        blobs += QStringLiteral(" | centre YCrCb %1/%2/%3").arg(ch[0][4]).arg(ch[1][4]).arg(ch[2][4]);
                         const auto cc = RobotPattern::sslCornerColors(tr.robot.id);
                         QString want;
                         for (auto c : cc)
