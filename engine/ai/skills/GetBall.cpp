@@ -20,11 +20,13 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
     const auto wallRoom = [&](const Eigen::Vector2d &p) {
         return std::min(f.wallX() - std::abs(p.x()), f.wallY() - std::abs(p.y())) - view.robot.radius_m - kWallClearance_m;
     };
-    // Never with the body in a goal (between its walls, past the goal line):
-    // a placer allowed in the defense areas would drive in and stick there.
+    // Never with the body in a goal or at its posts (between its walls, past
+    // the goal line, with the planner's clearance): a placer allowed in the
+    // defense areas would drive in and stick there.
+    const double goalBody = view.robot.radius_m + kGoalBodyClearance_m;
     const auto outOfGoals = [&](const Eigen::Vector2d &p) {
-        return std::abs(p.x()) < f.halfLength() - view.robot.radius_m ||
-               std::abs(p.y()) > 0.5 * f.goalWidth_m + f.goalWallThickness_m + view.robot.radius_m;
+        return std::abs(p.x()) < f.halfLength() - goalBody ||
+               std::abs(p.y()) > 0.5 * f.goalWidth_m + f.goalWallThickness_m + goalBody;
     };
     const auto areaFree = [&](const Eigen::Vector2d &p) {
         return outOfGoals(p) &&

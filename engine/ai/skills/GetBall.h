@@ -26,6 +26,7 @@ public:
     // planner's margin round the areas (0.05 m) plus its safety margin and a
     // little — a behind point the planner refuses is a robot waiting forever.
     static constexpr double kAreaBodyClearance_m = 0.08;
+    static constexpr double kGoalBodyClearance_m = 0.04; // from the goal's walls (the planner keeps 0.02 m)
     // … and from the wall (the planner lets the body come up to it): a ball
     // resting at the wall is held with the robot's centre 0.116 m out
     // straight on, so it is reachable from within ~25° of straight on.
