@@ -80,6 +80,8 @@ void PlannedDrive::reset(RobotId robot)
 {
     m_latches.erase(robot);
     m_brakingFrames.erase(robot);
+    m_lastPlans.erase(robot);
+    m_trackingError_m.erase(robot);
     auto it = m_planners.find(robot);
     if (it != m_planners.end()) {
         const auto seed = m_config.seed + static_cast<std::uint32_t>(robot.team == Team::Yellow ? 16 : 0) +
@@ -154,6 +156,7 @@ motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie, bo
     // body a few mm off it, which the margin would forbid.
     fo.runOff_m = w.field.boundaryWidth_m + m_config.planner.safetyMargin_m;
     o.addField(w.field, fo);
+    o.setRelativeSpeedMargin(m_config.relativeSpeedMargin_s);
     // The prediction's uncertainty grows with the opponent's speed: one
     // standing still stays where it is, one running may turn.
     for (const auto &r : w.predicted.robots)
@@ -274,6 +277,14 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
             return isGoalie(ga);
         if (isStuck(ga) != isStuck(gb))
             return isStuck(ga);
+        if (m_config.priorityOrder == 1) {
+            // The robot nearest its target first (it will be out of the way soonest).
+            const auto *ra = w.predicted.robot(ga.robot), *rb = w.predicted.robot(gb.robot);
+            const double da = ra ? (ga.target.position_m - ra->position_m).norm() : 0.0;
+            const double db = rb ? (gb.target.position_m - rb->position_m).norm() : 0.0;
+            if (da != db)
+                return da < db;
+        }
         return ga.robot.id < gb.robot.id;
     });
 
@@ -308,6 +319,16 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
         rq.goalOrientation_rad = g.target.orientation_rad;
         rq.limits = g.limits;
         rq.latency_s = in.lookahead_s;
+        // How far the robot is from where its last plan put it now (smoothed):
+        // a robot that follows its plans badly keeps more room.
+        if (m_config.trackingMarginGain > 0.0) {
+            double &err = m_trackingError_m[g.robot];
+            const auto last = m_lastPlans.find(g.robot);
+            const double age = last != m_lastPlans.end() ? w.predicted.time_s - last->second.time_s : -1.0;
+            if (age >= 0.0 && age < kLastPlanFresh_s)
+                err += kTrackingSmoothing * ((me->position_m - last->second.trajectory.position(age)).norm() - err);
+            rq.extraMargin_m = std::min(m_config.maxTrackingMargin_m, m_config.trackingMarginGain * err);
+        }
         Eigen::Vector2d goal = g.target.position_m;
         if (in.keepOut)
             goal = in.keepOut->goal(goal, me->position_m);
@@ -339,8 +360,13 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
                 continue;
             const auto earlier = std::find_if(planned.begin(), planned.end(),
                                               [&](const Result *p) { return p->robot == r.robot; });
+            const auto last = m_lastPlans.find(r.robot);
+            const double age = last != m_lastPlans.end() ? w.predicted.time_s - last->second.time_s : -1.0;
             if (earlier != planned.end())
-                o.addTrajectory({(*earlier)->plan.trajectory, m_config.opponentRadius_m});
+                o.addTrajectory({(*earlier)->plan.trajectory, m_config.opponentRadius_m,
+                                 m_config.plannedTeammateUncertainty_mps, 0.0});
+            else if (m_config.teammatesByLastPlan && age >= 0.0 && age < kLastPlanFresh_s)
+                o.addTrajectory({last->second.trajectory, m_config.opponentRadius_m, m_config.teammateUncertainty_mps, age});
             else
                 o.addMovingCircle({r.position_m, r.velocity_mps, m_config.opponentRadius_m,
                                    m_config.teammateUncertainty_mps, 0.0, 0.0});
@@ -365,6 +391,7 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
         s.trajectory_m.push_back(res.plan.trajectory.position(end));
         describe(o, 0.0, s);
         planned.push_back(&res);
+        m_lastPlans[g.robot] = {w.predicted.time_s, res.plan.trajectory};
         s.planTime_us = elapsedUs(start);
     }
     return results;

@@ -48,6 +48,22 @@ public:
         // Our robots planned after this one are seen at their velocity, the
         // radius growing by this per second (they replan and may brake or turn).
         double teammateUncertainty_mps = 0.0;
+        // … or, when set, by the plan they made last frame (still being
+        // followed), the radius growing by teammateUncertainty_mps.
+        bool teammatesByLastPlan = false;
+        // Our robots planned earlier this frame: their trajectory's radius
+        // grows by this per second (they follow their plans only so well).
+        double plannedTeammateUncertainty_mps = 0.0;
+        // Robots are kept this much farther per m/s of relative speed
+        // (ObstacleSet::setRelativeSpeedMargin; 0: off).
+        double relativeSpeedMargin_s = 0.0;
+        // Each robot's margin grows by this share of how far it was from
+        // its last plan (smoothed), up to maxTrackingMargin_m (0: off).
+        double trackingMarginGain = 0.0;
+        double maxTrackingMargin_m = 0.05;
+        // Priority: 0 the goalie then by id; 1 the goalie, then the robot
+        // with the least time to its target first.
+        int priorityOrder = 0;
         double ballAvoidRadius_m = 0.0215 + 0.05; // ball + margin, when a skill avoids it
         // STOP: besides the ball's circle, where it rolls within the
         // planner's horizon, slowing down at this (a carpet's rolling
@@ -118,6 +134,8 @@ public:
         m_planners.clear();
         m_latches.clear();
         m_brakingFrames.clear();
+        m_lastPlans.clear();
+        m_trackingError_m.clear();
     }
 
     // The nearest point to `goal` (within maxSearch_m) a robot of `radius`
@@ -133,6 +151,8 @@ public:
     // it stays chosen down to −this.
     static constexpr double kFreeMargin_m = 0.04;
     static constexpr double kCircleTolerance_m = 0.01; // BallKeepOut's band on its circle
+    static constexpr double kLastPlanFresh_s = 0.2;     // a plan older than this is not followed any more
+    static constexpr double kTrackingSmoothing = 0.2;   // share of the new tracking error per frame
 
 private:
     motion::TrajectoryPlanner &plannerFor(RobotId robot);
@@ -153,6 +173,13 @@ private:
     };
     std::map<RobotId, Latch> m_latches;
     std::map<RobotId, int> m_brakingFrames; // frames in a row planned Braking
+    struct LastPlan
+    {
+        double time_s = 0.0; // the world's time it was planned at
+        motion::PlannedTrajectory trajectory;
+    };
+    std::map<RobotId, LastPlan> m_lastPlans;         // every robot's plan of the last frame
+    std::map<RobotId, double> m_trackingError_m;     // smoothed |position − last plan's|
     Eigen::Vector2d m_ballVelocity_mps = Eigen::Vector2d::Zero(); // smoothed
 };
 

@@ -17,6 +17,10 @@ constexpr double kDeeperTolerance_m = 1e-6;
 constexpr double kEscapeSlack_m = 0.02;
 constexpr int kMaxSteps = 400; // check times per trajectory (the step grows for longer horizons)
 constexpr int kMaxRelevant = 64;
+constexpr double kMaxRelativeSpeed_mps = 8.0; // two robots at full speed head-on, with room
+// The relative-speed margin grows to its full size over this much of the
+// prediction (a robot it is already within now is not trapped by it).
+constexpr double kSpeedMarginRamp_s = 0.1;
 
 // The obstacles of one kind worth checking; past kMaxRelevant, all of them.
 class Relevant
@@ -126,7 +130,7 @@ double ObstacleSet::clearance(Kind kind, int index, const Eigen::Vector2d &p, do
     }
     case Kind::Trajectory: {
         const TrajectoryObstacle &o = m_trajectories[i];
-        return (p - o.trajectory.position(t)).norm() - o.radius_m - r;
+        return (p - o.position(t)).norm() - o.radius(t) - r;
     }
     case Kind::Circle:
         return m_circles[i].centerDistance(p) - m_circles[i].radius_m - r;
@@ -205,9 +209,12 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
         return a.x() <= hi.x() && b.x() >= lo.x() && a.y() <= hi.y() && b.y() >= lo.y();
     };
     Relevant moving, circles, rectangles, trajectories;
+    // Robots kept farther by the relative speed: for which are looked at, as
+    // far as the fastest pair (kMaxRelativeSpeed_mps) can need.
+    const double k = m_relativeSpeedMargin_s;
     for (int i = 0; i < static_cast<int>(m_trajectories.size()); ++i) {
         TrajectoryCache &cache = m_trajectoryCache[static_cast<size_t>(i)];
-        const double reach = m_trajectories[static_cast<size_t>(i)].radius_m;
+        const double reach = m_trajectories[static_cast<size_t>(i)].radius(end) + k * kMaxRelativeSpeed_mps;
         const bool relevant = overlaps(cache.lo.array() - reach, cache.hi.array() + reach);
         trajectories.add(i, relevant);
         if (!relevant)
@@ -216,14 +223,14 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
             cache.positions.clear();
             cache.step_s = step;
         }
-        const PlannedTrajectory &other = m_trajectories[static_cast<size_t>(i)].trajectory;
-        for (int k = static_cast<int>(cache.positions.size()); k <= steps; ++k)
-            cache.positions.push_back(other.position(k * step));
+        const TrajectoryObstacle &other = m_trajectories[static_cast<size_t>(i)];
+        for (int n = static_cast<int>(cache.positions.size()); n <= steps; ++n)
+            cache.positions.push_back(other.position(n * step));
     }
     for (int i = 0; i < static_cast<int>(m_moving.size()); ++i) {
         const MovingCircle &c = m_moving[static_cast<size_t>(i)];
         const Eigen::Vector2d q = c.position_m + c.velocity_mps * end;
-        const double reach = c.maxRadius(end);
+        const double reach = c.maxRadius(end) + k * kMaxRelativeSpeed_mps;
         moving.add(i, overlaps(c.position_m.cwiseMin(q).array() - reach, c.position_m.cwiseMax(q).array() + reach));
     }
     for (int i = 0; i < static_cast<int>(m_circles.size()); ++i) {
@@ -237,45 +244,47 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
         m_boundary && !(lo.x() > m_boundary->min_m.x() && hi.x() < m_boundary->max_m.x() &&
                         lo.y() > m_boundary->min_m.y() && hi.y() < m_boundary->max_m.y());
 
-    for (int k = 0; k <= steps; ++k) {
-        const double t = std::min(end, k * step);
-        const Eigen::Vector2d p = k == 0 ? p0 : traj.position(t);
+    for (int n = 0; n <= steps; ++n) {
+        const double t = std::min(end, n * step);
+        const Eigen::Vector2d p = n == 0 ? p0 : traj.position(t);
+        const Eigen::Vector2d v = k > 0.0 ? traj.velocity(t) : Eigen::Vector2d::Zero();
+        const double kt = k * std::min(1.0, t / kSpeedMarginRamp_s);
         for (Escape &e : escapes) {
             const double c = clearance(e.kind, e.index, p, t, r);
             if (c < e.allowed - kDeeperTolerance_m)
                 return Hit{t, e.kind, e.index};
             e.allowed = c >= 0.0 ? 0.0 : std::max(e.allowed, movesTowards(e.kind) ? c - kEscapeSlack_m : c);
         }
-        for (int n = 0; n < moving.count(m_moving.size()); ++n) {
-            const int i = moving.at(n);
+        for (int m = 0; m < moving.count(m_moving.size()); ++m) {
+            const int i = moving.at(m);
             const MovingCircle &c = m_moving[static_cast<size_t>(i)];
-            const double reach = c.radius(t) + r;
+            const double reach = c.radius(t) + r + (k > 0.0 ? kt * (v - c.velocity_mps).norm() : 0.0);
             if ((p - (c.position_m + c.velocity_mps * t)).squaredNorm() < reach * reach &&
                 collides(Kind::MovingCircle, i))
                 return Hit{t, Kind::MovingCircle, i};
         }
-        for (int n = 0; n < trajectories.count(m_trajectories.size()); ++n) {
-            const int i = trajectories.at(n);
+        for (int m = 0; m < trajectories.count(m_trajectories.size()); ++m) {
+            const int i = trajectories.at(m);
             const TrajectoryObstacle &o = m_trajectories[static_cast<size_t>(i)];
             const TrajectoryCache &cache = m_trajectoryCache[static_cast<size_t>(i)];
-            const double reach = o.radius_m + r;
+            const double reach = o.radius(t) + r + (k > 0.0 ? kt * (v - o.trajectory.velocity(t + o.timeOffset_s)).norm() : 0.0);
             // On the grid from the cache; the last check time (the end) directly.
-            const Eigen::Vector2d q = k * step <= end && static_cast<size_t>(k) < cache.positions.size()
-                                          ? cache.positions[static_cast<size_t>(k)]
-                                          : o.trajectory.position(t);
+            const Eigen::Vector2d q = n * step <= end && static_cast<size_t>(n) < cache.positions.size()
+                                          ? cache.positions[static_cast<size_t>(n)]
+                                          : o.position(t);
             if ((p - q).squaredNorm() < reach * reach && collides(Kind::Trajectory, i))
                 return Hit{t, Kind::Trajectory, i};
         }
-        for (int n = 0; n < circles.count(m_circles.size()); ++n) {
-            const int i = circles.at(n);
+        for (int m = 0; m < circles.count(m_circles.size()); ++m) {
+            const int i = circles.at(m);
             const Circle &c = m_circles[static_cast<size_t>(i)];
             const double reach = c.radius_m + r;
             const bool in = c.to_m ? c.centerDistance(p) < reach : (p - c.center_m).squaredNorm() < reach * reach;
             if (in && collides(Kind::Circle, i))
                 return Hit{t, Kind::Circle, i};
         }
-        for (int n = 0; n < rectangles.count(m_rectangles.size()); ++n) {
-            const int i = rectangles.at(n);
+        for (int m = 0; m < rectangles.count(m_rectangles.size()); ++m) {
+            const int i = rectangles.at(m);
             const Rectangle &b = m_rectangles[static_cast<size_t>(i)];
             if (p.x() > b.min_m.x() - r && p.x() < b.max_m.x() + r && p.y() > b.min_m.y() - r &&
                 p.y() < b.max_m.y() + r && rectangleDistance(b.min_m, b.max_m, p) < r && collides(Kind::Rectangle, i))

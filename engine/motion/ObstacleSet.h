@@ -60,6 +60,14 @@ public:
     {
         PlannedTrajectory trajectory;
         double radius_m = 0.09;
+        // Uncertainty: the radius grows by this per second of prediction
+        // (the robot replans, and follows its plan only so well).
+        double radiusGrowth_mps = 0.0;
+        // The trajectory's own time at the planning instant (a plan made
+        // this long ago, still being followed).
+        double timeOffset_s = 0.0;
+        double radius(double t_s) const { return radius_m + radiusGrowth_mps * t_s; }
+        Eigen::Vector2d position(double t_s) const { return trajectory.position(t_s + timeOffset_s); }
     };
     struct Circle // or, with `to_m`, the circle swept from center_m to to_m (a capsule: a rolling ball's path)
     {
@@ -124,6 +132,11 @@ public:
     // calls on one set: it caches the trajectory obstacles' positions at the check times.
     std::optional<Hit> firstCollision(const PlannedTrajectory &trajectory, double robotRadius_m, double horizon_s,
                                       double step_s, bool holdAtEnd = false) const;
+    // Robots (moving circles, trajectories) are kept this much farther per
+    // m/s of speed relative to them (0: off): a fast pass leaves more room
+    // for the errors that grow with speed (tracking lag, prediction).
+    void setRelativeSpeedMargin(double s) { m_relativeSpeedMargin_s = s; }
+    double relativeSpeedMargin() const { return m_relativeSpeedMargin_s; }
 
 private:
     std::vector<MovingCircle> m_moving;
@@ -131,6 +144,7 @@ private:
     std::vector<Circle> m_circles;
     std::vector<Rectangle> m_rectangles;
     std::optional<Boundary> m_boundary;
+    double m_relativeSpeedMargin_s = 0.0;
     struct TrajectoryCache
     {
         Eigen::Vector2d lo, hi;                 // bounding box of the whole trajectory

@@ -16,6 +16,8 @@ constexpr double kNearGoal_m = 1e-3;
 // An escape with this much clearance over its first moments has enough: then
 // the one nearest the goal (not the one farthest from everyone).
 constexpr double kEscapeClearance_m = 0.05;
+// The fallback's ranking looks at robots that can come this fast at each other.
+constexpr double kFallbackNearSpeed_mps = 6.0;
 } // namespace
 
 TrajectoryPlanner::TrajectoryPlanner(std::uint32_t seed) : m_rng(seed) {}
@@ -90,10 +92,26 @@ TrajectoryPlanner::Candidate TrajectoryPlanner::makeCandidate(const Request &r, 
     return {sub, switchFraction, tSwitch + second.totalTime(), PlannedTrajectory(first, tSwitch, second)};
 }
 
+double TrajectoryPlanner::worstClearance(const ObstacleSet &o, const PlannedTrajectory &t, double radius, double window,
+                                         double stopBelow) const
+{
+    double worst = std::numeric_limits<double>::infinity();
+    const Eigen::Vector2d p0 = t.position(0.0);
+    for (const auto &[kind, index] : m_near) {
+        const double start = std::min(0.0, o.clearance(kind, index, p0, 0.0, radius));
+        for (double s = m_config.timeStep_s; s <= window + 1e-9; s += m_config.timeStep_s) {
+            worst = std::min(worst, o.clearance(kind, index, t.position(s), s, radius) - start);
+            if (worst < stopBelow)
+                return worst;
+        }
+    }
+    return worst;
+}
+
 TrajectoryPlanner::Plan TrajectoryPlanner::plan(const Request &r, const ObstacleSet &obstacles)
 {
     const Config &c = m_config;
-    const double radius = c.robotRadius_m + c.safetyMargin_m;
+    const double radius = c.robotRadius_m + c.safetyMargin_m + std::max(0.0, std::isfinite(r.extraMargin_m) ? r.extraMargin_m : 0.0);
     Plan plan;
     if (const char *error = inputError(r)) {
         // Keep whatever is usable: brake from a finite state, else stand still.
@@ -214,6 +232,45 @@ TrajectoryPlanner::Plan TrajectoryPlanner::plan(const Request &r, const Obstacle
     // candidate, replanned next frame like any detour.
     const PlannedTrajectory braking(Trajectory2D::braking(r.position_m, r.velocity_mps, r.limits));
     ++plan.candidatesChecked;
+    if (c.fallbackWindow_s > 0.0) {
+        // Every obstacle that can come within reach over the window (a robot
+        // at most kNearSpeed_mps relative): robots by distance, the rest always.
+        m_near.clear();
+        const double reach = kFallbackNearSpeed_mps * c.fallbackWindow_s + 2.0 * radius;
+        for (int i = 0; i < static_cast<int>(obstacles.movingCircles().size()); ++i)
+            if ((obstacles.movingCircles()[static_cast<size_t>(i)].position_m - r.position_m).norm() <
+                reach + obstacles.movingCircles()[static_cast<size_t>(i)].maxRadius(c.fallbackWindow_s))
+                m_near.push_back({ObstacleSet::Kind::MovingCircle, i});
+        for (int i = 0; i < static_cast<int>(obstacles.trajectories().size()); ++i) {
+            const auto &t = obstacles.trajectories()[static_cast<size_t>(i)];
+            if ((t.position(0.0) - r.position_m).norm() < reach + t.radius(c.fallbackWindow_s))
+                m_near.push_back({ObstacleSet::Kind::Trajectory, i});
+        }
+        for (int i = 0; i < static_cast<int>(obstacles.circles().size()); ++i)
+            m_near.push_back({ObstacleSet::Kind::Circle, i});
+        for (int i = 0; i < static_cast<int>(obstacles.rectangles().size()); ++i)
+            m_near.push_back({ObstacleSet::Kind::Rectangle, i});
+        if (obstacles.boundary())
+            m_near.push_back({ObstacleSet::Kind::Boundary, 0});
+        const double brakingWorst = worstClearance(obstacles, braking, radius, c.fallbackWindow_s,
+                                                   -std::numeric_limits<double>::infinity());
+        std::optional<size_t> best;
+        double bestWorst = brakingWorst + c.fallbackGain_m;
+        for (const size_t index : m_order) {
+            ++plan.candidatesChecked;
+            const double w = worstClearance(obstacles, candidates[index].trajectory, radius, c.fallbackWindow_s, bestWorst);
+            if (w > bestWorst) {
+                bestWorst = w;
+                best = index;
+            }
+        }
+        if (best)
+            return takeDetour(candidates[*best]);
+        plan.state = State::Braking;
+        plan.trajectory = braking;
+        m_lastSub.reset();
+        return finish(plan);
+    }
     const auto brakingHit = obstacles.firstCollision(braking, radius, c.horizon_s, c.timeStep_s, true);
     if (brakingHit) {
         // Braking is hit: the way out hit latest — a stop somewhere round

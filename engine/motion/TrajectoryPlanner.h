@@ -63,6 +63,14 @@ public:
         double escapeSafe_s = 1.0;      // hit no sooner than this: all alike (but worse than free)
         double escapeClearance_s = 0.5; // ties: the most clearance over this …
         double escapeReach_mps2 = 0.0;  // … from moving obstacles grown by ½·this·t² (where they can be, turning now)
+        // When nothing is free: rank braking and every candidate by the
+        // worst clearance over the first fallbackWindow_s (an obstacle it
+        // starts in counted from how deep it is then) and take the best —
+        // braking unless a candidate keeps fallbackGain_m more (0: off, the
+        // first collision's time decides as above). A graze inside the
+        // margin is then told from driving into someone.
+        double fallbackWindow_s = 0.0;
+        double fallbackGain_m = 0.01;
     };
     struct Request
     {
@@ -74,6 +82,7 @@ public:
         std::optional<double> goalOrientation_rad; // unset: keep the current heading
         TrajectoryLimits limits;
         double latency_s = 0.0; // when the command takes effect, from the state's time
+        double extraMargin_m = 0.0; // added to Config::safetyMargin_m for this plan (its tracking error)
     };
     struct Plan
     {
@@ -114,6 +123,11 @@ private:
     };
     double uniform(double lo, double hi);
     Candidate makeCandidate(const Request &r, const Eigen::Vector2d &sub, double switchFraction) const;
+    // The worst clearance of t over [0, window] from the obstacles in near
+    // (each counted from its clearance at t = 0 if that is < 0); stops early
+    // below `stopBelow`.
+    double worstClearance(const ObstacleSet &obstacles, const PlannedTrajectory &t, double radius_m, double window_s,
+                          double stopBelow) const;
     // Inside the boundary by the robot's radius (unchanged without one).
     static Eigen::Vector2d clampToBoundary(const ObstacleSet &obstacles, Eigen::Vector2d p_m, double radius_m);
 
@@ -121,6 +135,7 @@ private:
     std::mt19937 m_rng;
     std::vector<Candidate> m_candidates; // scratch, reused every frame
     std::vector<size_t> m_order;
+    std::vector<std::pair<ObstacleSet::Kind, int>> m_near; // scratch: the obstacles the fallback ranks by
     std::optional<Eigen::Vector2d> m_lastSub;
     double m_lastSwitchFraction = 1.0;
 };

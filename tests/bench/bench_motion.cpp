@@ -6,19 +6,21 @@
 //     contacts of ours, time until all arrived, longest stuck, closest gap.
 //  2. Plan tracking: |planned − true position| 50 ms ahead (p99), with the
 //     simulated vision and radio latency off and on.
-// Usage: bench_motion [--smoke] [--robots N] [--seeds N] [--first-seed N] [--planned-only] [--before] [--verbose]
+// Usage: bench_motion [--smoke] [--robots N] [--seeds N] [--first-seed N] [--planned-only] [--before] [--verbose] [--tracking-only]
 //   --before: also the planner without its escapes (stops round the robot
 //   when braking would be hit), on the same seeds.
 //   Settings under test: --reach-acceleration A --reach-time T --around-samples N
 //   --stuck-frames N --command-check 0|1 --evade-gain S --margin M --escape-directions N
 //   --escape-distances D1 D2 --escape-safe S --escape-clearance S --escape-reach A --teammate-uncertainty U
-//   --horizon S --uncertainty U.
+//   --horizon S --uncertainty U --teammates-by-plan 0|1 --planned-teammate-uncertainty U --speed-margin S
+//   --tracking-margin G --max-tracking-margin M --priority 0|1 --fallback-window S --fallback-gain M.
 #include "../common/CrowdCrossing.h"
 #include "BenchTimer.h"
 
 #include <QCoreApplication>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -87,7 +89,7 @@ struct Totals
 int main(int argc, char **argv)
 {
     QCoreApplication app(argc, argv);
-    bool smoke = false, plannedOnly = false, verbose = false, withBefore = false;
+    bool smoke = false, plannedOnly = false, verbose = false, withBefore = false, trackingOnly = false;
     loop::PlannedDrive::Config tuned;
     int robots = 11, seeds = 100, firstSeed = 1;
     for (int i = 1; i < argc; ++i) {
@@ -105,6 +107,8 @@ int main(int argc, char **argv)
             verbose = true;
         else if (std::strcmp(argv[i], "--before") == 0)
             withBefore = true;
+        else if (std::strcmp(argv[i], "--tracking-only") == 0)
+            trackingOnly = true;
         // The planner's settings under test (defaults: loop::PlannedDrive::Config).
         else if (std::strcmp(argv[i], "--reach-acceleration") == 0 && i + 1 < argc)
             tuned.opponentReachAcceleration_mps2 = std::atof(argv[++i]);
@@ -137,6 +141,22 @@ int main(int argc, char **argv)
             tuned.opponentUncertainty_mps = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--margin") == 0 && i + 1 < argc)
             tuned.planner.safetyMargin_m = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--teammates-by-plan") == 0 && i + 1 < argc)
+            tuned.teammatesByLastPlan = std::atoi(argv[++i]) != 0;
+        else if (std::strcmp(argv[i], "--planned-teammate-uncertainty") == 0 && i + 1 < argc)
+            tuned.plannedTeammateUncertainty_mps = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--speed-margin") == 0 && i + 1 < argc)
+            tuned.relativeSpeedMargin_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--tracking-margin") == 0 && i + 1 < argc)
+            tuned.trackingMarginGain = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--max-tracking-margin") == 0 && i + 1 < argc)
+            tuned.maxTrackingMargin_m = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--priority") == 0 && i + 1 < argc)
+            tuned.priorityOrder = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--fallback-window") == 0 && i + 1 < argc)
+            tuned.planner.fallbackWindow_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--fallback-gain") == 0 && i + 1 < argc)
+            tuned.planner.fallbackGain_m = std::atof(argv[++i]);
     }
     if (smoke) {
         robots = 4;
@@ -158,9 +178,13 @@ int main(int argc, char **argv)
                         c.otherClosing_mps, c.sinceOtherTurned_s, Totals::classify(c),
                         c.other.team == c.ours.team ? "(not checked)" : std::to_string(c.certainFor_s).substr(0, 5).c_str(),
                         Totals::unavoidableAfterTurn(c) ? " (unavoidable since its turn)" : "");
+        if (std::getenv("CROWD_TRACE"))
+            for (const auto &c : r.contacts)
+                std::printf("    trace t %.2f s ours %d other %s %d:\n%s", c.time_s, c.ours.id,
+                            c.other.team == Team::Blue ? "ours" : "opponent", c.other.id, c.trace.c_str());
     };
     Totals planned, plannedBefore, thesis;
-    for (int seed = firstSeed; seed < firstSeed + seeds; ++seed) {
+    for (int seed = firstSeed; seed < firstSeed + seeds && !trackingOnly; ++seed) {
         const auto p = testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned, 12.0,
                                                  0.8, 0.0, &tuned);
         planned.add(p);
@@ -182,6 +206,7 @@ int main(int argc, char **argv)
         if (!plannedOnly)
             thesis.add(testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Thesis, 12.0));
     }
+    if (!trackingOnly) {
     for (const auto &[name, t] : {std::pair<const char *, const Totals &>{"planned", planned},
                                   std::pair<const char *, const Totals &>{"planned, before", plannedBefore},
                                   std::pair<const char *, const Totals &>{"go-to-point + guard", thesis}})
@@ -201,6 +226,7 @@ int main(int argc, char **argv)
         std::printf("  planned / go-to-point, median time until all arrived: %.2f\n",
                     percentile(planned.allArrived, 0.5) / percentile(thesis.allArrived, 0.5));
 
+    }
     if (plannedOnly)
         return 0;
     std::printf("\n2 plan tracking (planned mode): |planned - true position| 50 ms ahead, p99 over the crossing\n");
@@ -208,7 +234,7 @@ int main(int argc, char **argv)
         std::vector<double> p99;
         for (int seed = 1; seed <= std::max(1, seeds / 10); ++seed)
             p99.push_back(testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned,
-                                                    12.0, 0.8, latency)
+                                                    12.0, 0.8, latency, &tuned)
                               .planTrackingP99_m);
         std::printf("  vision latency %2.0f ms (radio 4 ms when on): p99 median over seeds %.1f mm, worst %.1f mm\n",
                     latency * 1e3, percentile(p99, 0.5) * 1e3, percentile(p99, 1.0) * 1e3);

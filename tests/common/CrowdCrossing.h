@@ -14,6 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <deque>
+#include <string>
 #include <limits>
 #include <map>
 #include <random>
@@ -35,7 +38,65 @@ struct CrowdContact
     // With an opponent: how long before the contact it was already certain
     // whatever ours did (certainContactFor(); 0: not even one step before).
     double certainFor_s = 0.0;
+    std::string trace; // the frames before (see CrowdFrame): what each planned, predicted and did
 };
+
+// One frame as the engine saw it, kept for a contact's trace: per robot of
+// ours the plan's state and samples (from the plan's start), and everyone's
+// predicted state at the plan's start.
+struct CrowdFrame
+{
+    double planStart_s = 0.0;
+    std::map<RobotId, std::pair<const char *, std::vector<Eigen::Vector2d>>> plans;
+    std::map<RobotId, std::pair<Eigen::Vector2d, Eigen::Vector2d>> predicted; // position, velocity
+    std::map<RobotId, double> toGoal_m; // ours: predicted position to the planned goal
+};
+
+// For a contact at tc between ours and other: from frames lagging before it,
+// where ours' plan put it at tc against where it was (tracking), where the
+// prediction put the other at tc against where it was, and the gap the two
+// predictions left at tc (centre distance − 2·(radius) − margin).
+inline std::string traceContact(const std::deque<CrowdFrame> &frames, double tc, RobotId ours, RobotId other,
+                                const Eigen::Vector2d &oursAt, const Eigen::Vector2d &otherAt)
+{
+    const auto planAt = [](const std::vector<Eigen::Vector2d> &samples, double dt) -> Eigen::Vector2d {
+        if (samples.empty())
+            return Eigen::Vector2d::Constant(std::nan(""));
+        const double k = std::max(0.0, dt / loop::PlanStatus::kSample_s);
+        const auto i = static_cast<size_t>(k);
+        if (i + 1 >= samples.size())
+            return samples.back();
+        const double f = k - double(i);
+        return (1.0 - f) * samples[i] + f * samples[i + 1];
+    };
+    std::string out;
+    char line[400];
+    for (auto it = frames.rbegin(); it != frames.rend(); ++it) {
+        const double lag = tc - it->planStart_s;
+        const auto oursPlan = it->plans.find(ours);
+        const auto otherPlan = it->plans.find(other);
+        const auto otherPred = it->predicted.find(other);
+        const auto oursPred = it->predicted.find(ours);
+        if (oursPred == it->predicted.end() || otherPred == it->predicted.end())
+            continue;
+        const Eigen::Vector2d ourPlanned =
+            oursPlan != it->plans.end() ? planAt(oursPlan->second.second, lag) : oursPred->second.first;
+        const Eigen::Vector2d otherPlanned = otherPlan != it->plans.end()
+                                                 ? planAt(otherPlan->second.second, lag)
+                                                 : Eigen::Vector2d(otherPred->second.first + otherPred->second.second * lag);
+        std::snprintf(line, sizeof line,
+                      "      %+.3f s: ours %-7s |v| %.2f track err %.3f to goal %.2f | other %-7s |v| %.2f pred err %.3f"
+                      " to goal %.2f | planned gap %.3f | start gap %.3f\n",
+                      -lag, oursPlan != it->plans.end() ? oursPlan->second.first : "-", oursPred->second.second.norm(),
+                      (ourPlanned - oursAt).norm(), it->toGoal_m.count(ours) ? it->toGoal_m.at(ours) : -1.0,
+                      otherPlan != it->plans.end() ? otherPlan->second.first : "-", otherPred->second.second.norm(),
+                      (otherPlanned - otherAt).norm(), it->toGoal_m.count(other) ? it->toGoal_m.at(other) : -1.0,
+                      (ourPlanned - otherPlanned).norm() - 0.2,
+                      (oursPred->second.first - otherPred->second.first).norm() - 0.2);
+        out += line;
+    }
+    return out;
+}
 
 // The robots' true states at every physics step (for certainContactFor()).
 struct CrowdTruthStep
@@ -187,6 +248,8 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
     std::map<int, double> lastTurn;           // opponent id → when it last turned or bounced
     std::map<int, const char *> oursState;    // ours → planner state in the last snapshot
     std::vector<CrowdTruthStep> history;      // every physics step, for the contacts' proofs
+    std::deque<CrowdFrame> frames;            // the last kTraceFrames, for the contacts' traces
+    constexpr size_t kTraceFrames = 40;
     const double start = session->time();
     while (session->time() - start < duration_s) {
         // The opponents: constant speed, bouncing off |x| < 1, |y| < 1.8, turning now and then.
@@ -285,6 +348,14 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
                                     c.certainFor_s = certainContactFor(history, history.size() - 1, aOurs ? i : j, opponents, R,
                                                                        proofAcceleration_mps2);
                                 }
+                                {
+                                    std::deque<CrowdFrame> pick;
+                                    const size_t nf = frames.size();
+                                    for (const size_t lag : {1, 2, 3, 5, 8, 12, 18, 24, 36})
+                                        if (lag <= nf)
+                                            pick.push_front(frames[nf - lag]);
+                                    c.trace = traceContact(pick, t.time_s, o.robot, x.robot, o.position_m, x.position_m);
+                                }
                                 out.contacts.push_back(c);
                             }
                             out.maxContactSpeed_mps =
@@ -312,6 +383,21 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
                     if (r.robot == RobotId{Team::Blue, i} && it->second[static_cast<size_t>(i)].allFinite())
                         trackingErrors.push_back((r.position_m - it->second[static_cast<size_t>(i)]).norm());
             it = pendingPlans.erase(it);
+        }
+        {
+            CrowdFrame f;
+            f.planStart_s = snap->tracked.time_s + snap->predictionHorizon_s;
+            for (const auto &r : snap->predicted.robots)
+                f.predicted[r.robot] = {r.position_m, r.velocity_mps};
+            for (const auto &r : snap->robots)
+                if (r.plan && !r.arrived)
+                    f.plans[r.robot] = {loop::planStateName(r.plan->state), r.plan->trajectory_m};
+            for (const auto &r : snap->robots)
+                if (r.plan && !r.plan->trajectory_m.empty())
+                    f.toGoal_m[r.robot] = (r.plan->goal_m - r.plan->trajectory_m.front()).norm();
+            frames.push_back(std::move(f));
+            if (frames.size() > kTraceFrames)
+                frames.pop_front();
         }
         std::vector<Eigen::Vector2d> planned(static_cast<size_t>(n), Eigen::Vector2d::Constant(std::nan("")));
         for (int i = 0; i < n; ++i) {

@@ -58,6 +58,54 @@ private Q_SLOTS:
         QVERIFY(o.clearance({2.5, 0.0}, 0.0, 0.0) < 0.0);
     }
 
+    void trajectoryObstacleOffsetAndGrowthByHand()
+    {
+        // A teammate's plan made 0.5 s ago: from rest at (0, 0) to (4, 0),
+        // 1 m/s², 1 m/s max: at its own time 0.5 s it is at ½·1·0.5² = 0.125.
+        TrajectoryLimits l;
+        l.maxSpeed_mps = 1.0;
+        l.maxAcceleration_mps2 = 1.0;
+        l.maxDeceleration_mps2 = 1.0;
+        const PlannedTrajectory t(Trajectory2D({0.0, 0.0}, {0.0, 0.0}, {4.0, 0.0}, l));
+        ObstacleSet o;
+        o.addTrajectory({t, 0.1, 0.2, 0.5});
+        // Planning time 0 = its 0.5 s: centre (0.125, 0), radius 0.1.
+        QVERIFY(std::abs(o.clearance({0.125, 1.0}, 0.0, 0.05) - (1.0 - 0.1 - 0.05)) < 1e-9);
+        // Planning time 0.5 = its 1.0 s: centre (0.5, 0) (at v_max just then), radius 0.1 + 0.2·0.5.
+        QVERIFY(std::abs(o.clearance({0.5, 1.0}, 0.5, 0.05) - (1.0 - 0.2 - 0.05)) < 1e-9);
+        // A robot standing at (0.5, 0.3): the centre passes under it at
+        // planning time 0.5 with radius 0.2 (and moves away faster than the
+        // radius grows): clearance 0.3 − 0.2 − 0.05 = 0.05 > 0 for a robot of
+        // radius 0.05; one of radius 0.12 is hit (0.3 < 0.2 + 0.12).
+        const PlannedTrajectory stand(Trajectory2D({0.5, 0.3}, {0.0, 0.0}, {0.5, 0.3}, l));
+        QVERIFY(!o.firstCollision(stand, 0.05, 2.0, 0.01, true));
+        const auto hit = o.firstCollision(stand, 0.12, 2.0, 0.01, true);
+        QVERIFY(hit);
+        QCOMPARE(hit->kind, ObstacleSet::Kind::Trajectory);
+    }
+
+    void relativeSpeedMarginByHand()
+    {
+        // Two robots passing side by side, 0.25 m between centres, at 2 m/s
+        // against each other (relative 4 m/s): radii 0.09 + 0.09 + 0.02 = 0.2
+        // leave 0.05 m; a margin of 0.01 s per m/s asks 0.04 more (free), of
+        // 0.02 s per m/s 0.08 more (hit once the ramp is full, 0.1 s in).
+        TrajectoryLimits l;
+        l.maxSpeed_mps = 2.0; // cruising from the start, braking only from x = 1.6
+        const PlannedTrajectory mine(Trajectory2D({-2.0, 0.0}, {2.0, 0.0}, {2.0, 0.0}, l));
+        ObstacleSet o;
+        o.addMovingCircle({{2.0, 0.25}, {-2.0, 0.0}, 0.09, 0.0, 0.0, 0.0});
+        QVERIFY(!o.firstCollision(mine, 0.11, 1.5, 0.005));
+        o.setRelativeSpeedMargin(0.01);
+        QVERIFY(!o.firstCollision(mine, 0.11, 1.5, 0.005));
+        o.setRelativeSpeedMargin(0.02);
+        const auto hit = o.firstCollision(mine, 0.11, 1.5, 0.005);
+        QVERIFY(hit);
+        // They pass at t = 1 s (4 m apart closing at 4 m/s); the margin is
+        // hit where √(x² + 0.25²) < 0.2 + 0.08 → |x| < 0.126 m: ~31 ms before.
+        QVERIFY2(hit->time_s > 0.95 && hit->time_s < 1.0, qPrintable(QString::number(hit->time_s)));
+    }
+
     void sweptCircleAndNearTermReachByHand()
     {
         // A circle of 0.5 m swept from (0, 0) to (1, 0) (a rolling ball's path): from (0.5, 1)
