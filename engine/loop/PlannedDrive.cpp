@@ -157,6 +157,8 @@ motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie, bo
     fo.runOff_m = w.field.boundaryWidth_m + m_config.planner.safetyMargin_m;
     o.addField(w.field, fo);
     o.setRelativeSpeedMargin(m_config.relativeSpeedMargin_s);
+    if (m_config.contactMarginGuard)
+        o.setContactMargin(m_config.planner.safetyMargin_m);
     // The prediction's uncertainty grows with the opponent's speed: one
     // standing still stays where it is, one running may turn.
     for (const auto &r : w.predicted.robots)

@@ -64,6 +64,9 @@ public:
         // Priority: 0 the goalie then by id; 1 the goalie, then the robot
         // with the least time to its target first.
         int priorityOrder = 0;
+        // A robot within the safety margin of another (not touching) may not
+        // get into touching it while it gets away (ObstacleSet::setContactMargin).
+        bool contactMarginGuard = false;
         double ballAvoidRadius_m = 0.0215 + 0.05; // ball + margin, when a skill avoids it
         // STOP: besides the ball's circle, where it rolls within the
         // planner's horizon, slowing down at this (a carpet's rolling

@@ -173,11 +173,19 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
     // keeps coming while the robot speeds up: getting a little deeper first
     // is how every escape from it starts.
     const auto movesTowards = [](Kind kind) { return kind == Kind::MovingCircle || kind == Kind::Trajectory; };
+    // How deep it may get from clearance c: a little deeper into something
+    // moving, but not from within the margin into touching it.
+    const double contact = -m_contactMargin_m;
+    const auto allowedFrom = [&](Kind kind, double c) {
+        if (!movesTowards(kind))
+            return c;
+        return c >= contact ? std::min(c, std::max(c - kEscapeSlack_m, contact)) : c - kEscapeSlack_m;
+    };
     auto noteStart = [&](Kind kind, int count) {
         for (int i = 0; i < count; ++i) {
             const double c = clearance(kind, i, p0, 0.0, r);
             if (c < 0.0)
-                escapes.push_back({kind, i, movesTowards(kind) ? c - kEscapeSlack_m : c});
+                escapes.push_back({kind, i, allowedFrom(kind, c)});
         }
     };
     noteStart(Kind::MovingCircle, static_cast<int>(m_moving.size()));
@@ -253,7 +261,7 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
             const double c = clearance(e.kind, e.index, p, t, r);
             if (c < e.allowed - kDeeperTolerance_m)
                 return Hit{t, e.kind, e.index};
-            e.allowed = c >= 0.0 ? 0.0 : std::max(e.allowed, movesTowards(e.kind) ? c - kEscapeSlack_m : c);
+            e.allowed = c >= 0.0 ? 0.0 : std::max(e.allowed, allowedFrom(e.kind, c));
         }
         for (int m = 0; m < moving.count(m_moving.size()); ++m) {
             const int i = moving.at(m);

@@ -136,6 +136,11 @@ public:
     // m/s of speed relative to them (0: off): a fast pass leaves more room
     // for the errors that grow with speed (tracking lag, prediction).
     void setRelativeSpeedMargin(double s) { m_relativeSpeedMargin_s = s; }
+    // The part of the robot radius passed to firstCollision that is safety
+    // margin, not body (0: unknown). The slack a robot gets to leave
+    // something moving that it starts in never lets it from within the margin
+    // into touching it: only a robot already touching may get deeper.
+    void setContactMargin(double m) { m_contactMargin_m = m; }
     double relativeSpeedMargin() const { return m_relativeSpeedMargin_s; }
 
 private:
@@ -145,6 +150,7 @@ private:
     std::vector<Rectangle> m_rectangles;
     std::optional<Boundary> m_boundary;
     double m_relativeSpeedMargin_s = 0.0;
+    double m_contactMargin_m = 0.0;
     struct TrajectoryCache
     {
         Eigen::Vector2d lo, hi;                 // bounding box of the whole trajectory

@@ -6,14 +6,17 @@
 //     contacts of ours, time until all arrived, longest stuck, closest gap.
 //  2. Plan tracking: |planned − true position| 50 ms ahead (p99), with the
 //     simulated vision and radio latency off and on.
-// Usage: bench_motion [--smoke] [--robots N] [--seeds N] [--first-seed N] [--planned-only] [--before] [--verbose] [--tracking-only]
+// Usage: bench_motion [--smoke] [--robots N] [--seeds N] [--first-seed N] [--planned-only] [--before] [--verbose] [--trace] [--tracking-only]
+//   --trace: --verbose plus each contact's frames before it (testing::traceContact).
+//   --tracking-only: only part 2 (seeds/10 seeds per latency).
 //   --before: also the planner without its escapes (stops round the robot
 //   when braking would be hit), on the same seeds.
 //   Settings under test: --reach-acceleration A --reach-time T --around-samples N
 //   --stuck-frames N --command-check 0|1 --evade-gain S --margin M --escape-directions N
 //   --escape-distances D1 D2 --escape-safe S --escape-clearance S --escape-reach A --teammate-uncertainty U
 //   --horizon S --uncertainty U --teammates-by-plan 0|1 --planned-teammate-uncertainty U --speed-margin S
-//   --tracking-margin G --max-tracking-margin M --priority 0|1 --fallback-window S --fallback-gain M.
+//   --tracking-margin G --max-tracking-margin M --priority 0|1 --fallback-window S --fallback-gain M
+//   --contact-guard 0|1.
 #include "../common/CrowdCrossing.h"
 #include "BenchTimer.h"
 
@@ -89,7 +92,7 @@ struct Totals
 int main(int argc, char **argv)
 {
     QCoreApplication app(argc, argv);
-    bool smoke = false, plannedOnly = false, verbose = false, withBefore = false, trackingOnly = false;
+    bool smoke = false, plannedOnly = false, verbose = false, withBefore = false, trackingOnly = false, trace = false;
     loop::PlannedDrive::Config tuned;
     int robots = 11, seeds = 100, firstSeed = 1;
     for (int i = 1; i < argc; ++i) {
@@ -109,6 +112,8 @@ int main(int argc, char **argv)
             withBefore = true;
         else if (std::strcmp(argv[i], "--tracking-only") == 0)
             trackingOnly = true;
+        else if (std::strcmp(argv[i], "--trace") == 0)
+            trace = verbose = true;
         // The planner's settings under test (defaults: loop::PlannedDrive::Config).
         else if (std::strcmp(argv[i], "--reach-acceleration") == 0 && i + 1 < argc)
             tuned.opponentReachAcceleration_mps2 = std::atof(argv[++i]);
@@ -153,6 +158,8 @@ int main(int argc, char **argv)
             tuned.maxTrackingMargin_m = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--priority") == 0 && i + 1 < argc)
             tuned.priorityOrder = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--contact-guard") == 0 && i + 1 < argc)
+            tuned.contactMarginGuard = std::atoi(argv[++i]) != 0;
         else if (std::strcmp(argv[i], "--fallback-window") == 0 && i + 1 < argc)
             tuned.planner.fallbackWindow_s = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--fallback-gain") == 0 && i + 1 < argc)
@@ -169,7 +176,7 @@ int main(int argc, char **argv)
     // would be hit (--before): the same settings otherwise.
     loop::PlannedDrive::Config before = tuned;
     before.planner.escapeDirections = 0;
-    const auto printContacts = [](const testing::CrowdResult &r) {
+    const auto printContacts = [trace](const testing::CrowdResult &r) {
         for (const auto &c : r.contacts)
             std::printf("    contact t %.2f s: ours %d (%s, |v| %.2f, closing %.2f m/s) with %s %d (|v| %.2f, closing %.2f m/s,"
                         " turned %.2f s before): %s; certain %s s before%s\n",
@@ -178,7 +185,7 @@ int main(int argc, char **argv)
                         c.otherClosing_mps, c.sinceOtherTurned_s, Totals::classify(c),
                         c.other.team == c.ours.team ? "(not checked)" : std::to_string(c.certainFor_s).substr(0, 5).c_str(),
                         Totals::unavoidableAfterTurn(c) ? " (unavoidable since its turn)" : "");
-        if (std::getenv("CROWD_TRACE"))
+        if (trace)
             for (const auto &c : r.contacts)
                 std::printf("    trace t %.2f s ours %d other %s %d:\n%s", c.time_s, c.ours.id,
                             c.other.team == Team::Blue ? "ours" : "opponent", c.other.id, c.trace.c_str());

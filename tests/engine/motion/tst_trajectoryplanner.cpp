@@ -5,6 +5,7 @@
 // in, back to direct once free, determinism for a seed.
 #include "motion/TrajectoryPlanner.h"
 
+#include "core/Angle.h"
 #include "core/FieldGeometry.h"
 
 #include <QtTest>
@@ -390,6 +391,47 @@ private Q_SLOTS:
         Planner q(5);
         const auto old = q.plan(r, o);
         QVERIFY(o.firstCollision(old.trajectory, radius, 2.0, 1e-3, true));
+    }
+
+    void withinTheMarginNeverIntoTouching()
+    {
+        // The cause of most teammate contacts on the crowd crossing: a robot
+        // within the safety margin of another (not touching) was allowed
+        // 2 cm deeper while getting away — as deep as touching. Here an
+        // opponent 0.195 m away (touching: < 0.18) comes at 0.3 m/s; our
+        // robot, at rest, is sent to goals all round. Replanned every frame,
+        // following its plan exactly, checked every millisecond: with the
+        // contact margin set, never touching; without it, some goal touches.
+        const auto closest = [](double contactMargin, double goalAngle) {
+            Planner planner(3);
+            Planner::Request r;
+            r.goal_m = 1.5 * Eigen::Vector2d(std::cos(goalAngle), std::sin(goalAngle));
+            ObstacleSet::MovingCircle opponent{{0.195, 0.0}, {-0.3, 0.0}, 0.09, 0.0, 0.0, 0.0};
+            double best = 1e9;
+            constexpr double dt = 1.0 / 60.0;
+            for (int frame = 0; frame < 60; ++frame) {
+                ObstacleSet o;
+                o.setContactMargin(contactMargin);
+                o.addMovingCircle(opponent);
+                const auto plan = planner.plan(r, o);
+                for (double s = 0.0; s < dt; s += 1e-3)
+                    best = std::min(best, (plan.trajectory.position(s) - (opponent.position_m + opponent.velocity_mps * s)).norm());
+                r.position_m = plan.trajectory.position(dt);
+                r.velocity_mps = plan.trajectory.velocity(dt);
+                opponent.position_m += opponent.velocity_mps * dt;
+            }
+            return best;
+        };
+        const double margin = Planner::Config{}.safetyMargin_m;
+        double guarded = 1e9, unguarded = 1e9;
+        for (int k = 0; k < 16; ++k) {
+            const double angle = 2.0 * ssl::kPi * k / 16;
+            guarded = std::min(guarded, closest(margin, angle));
+            unguarded = std::min(unguarded, closest(0.0, angle));
+        }
+        QVERIFY2(guarded >= 0.18, qPrintable(QString("closest centres %1 m").arg(guarded)));
+        QVERIFY2(unguarded < 0.18, qPrintable(QString("without the guard: closest %1 m").arg(unguarded)));
+        qInfo("within the margin: closest centres %.4f m guarded, %.4f m without", guarded, unguarded);
     }
 
     void startingInsideAnObstacleMayLeaveIt()
