@@ -5,6 +5,7 @@
 // in, back to direct once free, determinism for a seed.
 #include "motion/TrajectoryPlanner.h"
 
+#include "core/Angle.h"
 #include "core/FieldGeometry.h"
 
 #include <QtTest>
@@ -56,6 +57,54 @@ private Q_SLOTS:
         o.setBoundary({{-2.0, -1.0}, {2.0, 1.0}});
         QVERIFY(std::abs(o.clearance({1.5, 0.0}, 0.0, 0.1) - 0.4) < 1e-12);
         QVERIFY(o.clearance({2.5, 0.0}, 0.0, 0.0) < 0.0);
+    }
+
+    void trajectoryObstacleOffsetAndGrowthByHand()
+    {
+        // A teammate's plan made 0.5 s ago: from rest at (0, 0) to (4, 0),
+        // 1 m/s², 1 m/s max: at its own time 0.5 s it is at ½·1·0.5² = 0.125.
+        TrajectoryLimits l;
+        l.maxSpeed_mps = 1.0;
+        l.maxAcceleration_mps2 = 1.0;
+        l.maxDeceleration_mps2 = 1.0;
+        const PlannedTrajectory t(Trajectory2D({0.0, 0.0}, {0.0, 0.0}, {4.0, 0.0}, l));
+        ObstacleSet o;
+        o.addTrajectory({t, 0.1, 0.2, 0.5});
+        // Planning time 0 = its 0.5 s: centre (0.125, 0), radius 0.1.
+        QVERIFY(std::abs(o.clearance({0.125, 1.0}, 0.0, 0.05) - (1.0 - 0.1 - 0.05)) < 1e-9);
+        // Planning time 0.5 = its 1.0 s: centre (0.5, 0) (at v_max just then), radius 0.1 + 0.2·0.5.
+        QVERIFY(std::abs(o.clearance({0.5, 1.0}, 0.5, 0.05) - (1.0 - 0.2 - 0.05)) < 1e-9);
+        // A robot standing at (0.5, 0.3): the centre passes under it at
+        // planning time 0.5 with radius 0.2 (and moves away faster than the
+        // radius grows): clearance 0.3 − 0.2 − 0.05 = 0.05 > 0 for a robot of
+        // radius 0.05; one of radius 0.12 is hit (0.3 < 0.2 + 0.12).
+        const PlannedTrajectory stand(Trajectory2D({0.5, 0.3}, {0.0, 0.0}, {0.5, 0.3}, l));
+        QVERIFY(!o.firstCollision(stand, 0.05, 2.0, 0.01, true));
+        const auto hit = o.firstCollision(stand, 0.12, 2.0, 0.01, true);
+        QVERIFY(hit);
+        QCOMPARE(hit->kind, ObstacleSet::Kind::Trajectory);
+    }
+
+    void relativeSpeedMarginByHand()
+    {
+        // Two robots passing side by side, 0.25 m between centres, at 2 m/s
+        // against each other (relative 4 m/s): radii 0.09 + 0.09 + 0.02 = 0.2
+        // leave 0.05 m; a margin of 0.01 s per m/s asks 0.04 more (free), of
+        // 0.02 s per m/s 0.08 more (hit once the ramp is full, 0.1 s in).
+        TrajectoryLimits l;
+        l.maxSpeed_mps = 2.0; // cruising from the start, braking only from x = 1.6
+        const PlannedTrajectory mine(Trajectory2D({-2.0, 0.0}, {2.0, 0.0}, {2.0, 0.0}, l));
+        ObstacleSet o;
+        o.addMovingCircle({{2.0, 0.25}, {-2.0, 0.0}, 0.09, 0.0, 0.0, 0.0});
+        QVERIFY(!o.firstCollision(mine, 0.11, 1.5, 0.005));
+        o.setRelativeSpeedMargin(0.01);
+        QVERIFY(!o.firstCollision(mine, 0.11, 1.5, 0.005));
+        o.setRelativeSpeedMargin(0.02);
+        const auto hit = o.firstCollision(mine, 0.11, 1.5, 0.005);
+        QVERIFY(hit);
+        // They pass at t = 1 s (4 m apart closing at 4 m/s); the margin is
+        // hit where √(x² + 0.25²) < 0.2 + 0.08 → |x| < 0.126 m: ~31 ms before.
+        QVERIFY2(hit->time_s > 0.95 && hit->time_s < 1.0, qPrintable(QString::number(hit->time_s)));
     }
 
     void sweptCircleAndNearTermReachByHand()
@@ -342,6 +391,47 @@ private Q_SLOTS:
         Planner q(5);
         const auto old = q.plan(r, o);
         QVERIFY(o.firstCollision(old.trajectory, radius, 2.0, 1e-3, true));
+    }
+
+    void withinTheMarginNeverIntoTouching()
+    {
+        // The cause of most teammate contacts on the crowd crossing: a robot
+        // within the safety margin of another (not touching) was allowed
+        // 2 cm deeper while getting away — as deep as touching. Here an
+        // opponent 0.195 m away (touching: < 0.18) comes at 0.3 m/s; our
+        // robot, at rest, is sent to goals all round. Replanned every frame,
+        // following its plan exactly, checked every millisecond: with the
+        // contact margin set, never touching; without it, some goal touches.
+        const auto closest = [](double contactMargin, double goalAngle) {
+            Planner planner(3);
+            Planner::Request r;
+            r.goal_m = 1.5 * Eigen::Vector2d(std::cos(goalAngle), std::sin(goalAngle));
+            ObstacleSet::MovingCircle opponent{{0.195, 0.0}, {-0.3, 0.0}, 0.09, 0.0, 0.0, 0.0};
+            double best = 1e9;
+            constexpr double dt = 1.0 / 60.0;
+            for (int frame = 0; frame < 60; ++frame) {
+                ObstacleSet o;
+                o.setContactMargin(contactMargin);
+                o.addMovingCircle(opponent);
+                const auto plan = planner.plan(r, o);
+                for (double s = 0.0; s < dt; s += 1e-3)
+                    best = std::min(best, (plan.trajectory.position(s) - (opponent.position_m + opponent.velocity_mps * s)).norm());
+                r.position_m = plan.trajectory.position(dt);
+                r.velocity_mps = plan.trajectory.velocity(dt);
+                opponent.position_m += opponent.velocity_mps * dt;
+            }
+            return best;
+        };
+        const double margin = Planner::Config{}.safetyMargin_m;
+        double guarded = 1e9, unguarded = 1e9;
+        for (int k = 0; k < 16; ++k) {
+            const double angle = 2.0 * ssl::kPi * k / 16;
+            guarded = std::min(guarded, closest(margin, angle));
+            unguarded = std::min(unguarded, closest(0.0, angle));
+        }
+        QVERIFY2(guarded >= 0.18, qPrintable(QString("closest centres %1 m").arg(guarded)));
+        QVERIFY2(unguarded < 0.18, qPrintable(QString("without the guard: closest %1 m").arg(unguarded)));
+        qInfo("within the margin: closest centres %.4f m guarded, %.4f m without", guarded, unguarded);
     }
 
     void startingInsideAnObstacleMayLeaveIt()
