@@ -50,6 +50,18 @@ struct VisionConfig
     // (coverage-weighted, sub-pixel) instead of the binary regions' centroids.
     // BGR and Bayer input only (YUYV keeps the regions' centroids).
     bool refineThesisPatches = true;
+    // Slow online colour update (issue 17, OnlineColorUpdate): every
+    // onlineUpdateEvery_frames frames, the classes' boxes and the brightness
+    // model's overall gain move a bounded step toward the colours of what
+    // the pipeline confirmed (dots of identified robots, a ball seen in
+    // consecutive frames, the carpet), never so far that a box holds more
+    // than a small share of the carpet. Follows daylight; off by default.
+    bool onlineColorUpdate = false;
+    int onlineUpdateEvery_frames = 30;
+    // Rebuild the look-up table on the vision thread when a box moved
+    // (deterministic: tests, benchmarks) instead of on a worker thread
+    // (a live camera: no stall, the new table from the first frame after it is ready).
+    bool onlineUpdateBlocking = false;
 };
 
 } // namespace ssl::vision

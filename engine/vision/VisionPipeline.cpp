@@ -50,7 +50,25 @@ VisionPipeline::VisionPipeline(int cameraId, const ColorThresholds &thresholds, 
                                const VisionConfig &config)
     : m_cameraId(cameraId), m_calibration(calibration), m_config(config)
 {
+    m_online.status().enabled = config.onlineColorUpdate;
     setThresholds(thresholds);
+}
+
+void VisionPipeline::setConfig(const VisionConfig &config)
+{
+    if (config.onlineColorUpdate != m_config.onlineColorUpdate) {
+        // Switched on: from the thresholds in use; switched off: back to those it started from.
+        if (!config.onlineColorUpdate && m_config.onlineColorUpdate && !m_pending.valid()
+            && m_online.base() != m_thresholds) {
+            m_thresholds = m_online.base();
+            m_lut.compile(m_thresholds);
+            resolveClasses();
+        }
+        m_online.status().enabled = config.onlineColorUpdate;
+        m_online.reset(m_thresholds);
+    }
+    m_config = config;
+    m_footprints.clear();
 }
 
 void VisionPipeline::setThresholds(const ColorThresholds &thresholds)
@@ -58,6 +76,36 @@ void VisionPipeline::setThresholds(const ColorThresholds &thresholds)
     m_thresholds = thresholds;
     m_lut.compile(thresholds);
     resolveClasses();
+    m_online.reset(thresholds);
+}
+
+void VisionPipeline::applyOnline(const OnlineColorUpdate::Step &step)
+{
+    ColorThresholds next = m_online.current();
+    if (step.boxesChanged) {
+        if (m_config.onlineUpdateBlocking) {
+            const auto t0 = Clock::now();
+            m_thresholds = std::move(next);
+            m_lut.compile(m_thresholds);
+            m_lut.table(m_lastFormat == ImageFormat::BayerBg ? ImageFormat::Bgr : m_lastFormat);
+            resolveClasses();
+            m_online.status().rebuild_ms += msSince(t0);
+        } else {
+            const ImageFormat format = m_lastFormat == ImageFormat::BayerBg ? ImageFormat::Bgr : m_lastFormat;
+            m_pending = std::async(std::launch::async, [next = std::move(next), format] {
+                const auto t0 = Clock::now();
+                Compiled c{next, std::make_unique<ColorLut>(next), true, 0.0};
+                c.lut->table(format);
+                c.build_ms = msSince(t0);
+                return c;
+            });
+        }
+    } else if (step.gainChanged) {
+        // The gain alone: the same table, new per-tile scale tables (and YUYV's folded table).
+        m_thresholds.brightness = next.brightness;
+        m_gainWidth = m_gainHeight = 0;
+        m_foldedYuyv.clear();
+    }
 }
 
 void VisionPipeline::setThresholdsInBackground(const ColorThresholds &thresholds)
@@ -103,6 +151,10 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         m_thresholds = std::move(c.thresholds);
         m_lut = std::move(*c.lut);
         resolveClasses();
+        if (c.online)
+            m_online.status().rebuild_ms += c.build_ms;
+        else
+            m_online.reset(m_thresholds);
     }
     m_lastFormat = format;
     const auto t0 = Clock::now();
@@ -163,6 +215,16 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
     identify(result.blobs, d, result.work);
     m_frame = nullptr;
     result.timings.identify_ms = msSince(t3);
+    if (m_config.onlineColorUpdate) {
+        // While a rebuilt table is on its way, no new step (it would start from the old boxes).
+        const auto t4 = Clock::now();
+        OnlineUpdateStatus &st = m_online.status();
+        if (!m_pending.valid())
+            applyOnline(m_online.frame(*input, fmt, gain, d, m_calibration, m_config));
+        st.frame_ms = msSince(t4);
+        st.meanPerFrame_ms += (st.frame_ms - st.meanPerFrame_ms) / double(++st.frames);
+        result.online = st;
+    }
     result.timings.total_ms = msSince(t0);
     d.sentTime_s = captureTime_s + 1e-3 * result.timings.total_ms;
     return result;

@@ -5,6 +5,7 @@
 #include "vision/ColorThresholds.h"
 #include "vision/GainFoldedLut.h"
 #include "vision/ImageFormat.h"
+#include "vision/OnlineColorUpdate.h"
 #include "vision/RunLengthImage.h"
 #include "vision/VisionConfig.h"
 #include "vision/VisionResult.h"
@@ -33,25 +34,24 @@ public:
 
     int cameraId() const { return m_cameraId; }
     // Takes effect on the next frame, which then rebuilds the look-up table
-    // (40–170 ms once).
+    // (40–170 ms once). Restarts the online colour update from these thresholds.
     void setThresholds(const ColorThresholds &thresholds);
     // The same without the stall, for a running engine: the table is built on
     // a worker thread and swapped in at the first frame after it is ready;
     // until then frames use the old thresholds. Throws like setThresholds.
     void setThresholdsInBackground(const ColorThresholds &thresholds);
     bool thresholdsPending() const { return m_pending.valid(); }
+    // In use now (with the online update's moves, when it is on).
     const ColorThresholds &thresholds() const { return m_thresholds; }
+    // The online colour update (VisionConfig::onlineColorUpdate) and what it has done.
+    const OnlineUpdateStatus &onlineStatus() const { return m_online.status(); }
     void setCalibration(const CameraCalibration &calibration)
     {
         m_calibration = calibration;
         m_footprints.clear();
     }
     const CameraCalibration &calibration() const { return m_calibration; }
-    void setConfig(const VisionConfig &config)
-    {
-        m_config = config;
-        m_footprints.clear();
-    }
+    void setConfig(const VisionConfig &config);
     const VisionConfig &config() const { return m_config; }
     const ColorLut &lut() const { return m_lut; }
 
@@ -64,6 +64,8 @@ public:
 
 private:
     void resolveClasses();
+    // The online update's step: new gain (tiles only) and/or boxes (a table rebuild).
+    void applyOnline(const OnlineColorUpdate::Step &step);
     void identify(const std::vector<Blob> &blobs, DetectionFrame &out, WorkCounters &work);
     Eigen::Vector2d refinePatch(const Blob &b, int label); // PatchCentroid on the normalised frame
     // Footprint of a pixel (m²) on the robot-top plane (top) or the ball's,
@@ -96,9 +98,12 @@ private:
     {
         ColorThresholds thresholds;
         std::unique_ptr<ColorLut> lut;
+        bool online = false; // from the online update (keeps its state) or from outside (restarts it)
+        double build_ms = 0.0;
     };
     std::future<Compiled> m_pending;
     ImageFormat m_lastFormat = ImageFormat::Bgr;
+    OnlineColorUpdate m_online;
     int m_ball = -1, m_blue = -1, m_yellow = -1, m_pink = -1, m_green = -1, m_purple = -1;
 };
 

@@ -50,6 +50,14 @@ struct CameraRealism
     // Marker colours that vary between robots (paint, paper, wear): at 1,
     // each robot's dots of one colour get per-channel gains within ±kMarkerColorSpread.
     RealismKnob markerVariation;
+    // Daylight through the hall's windows changing over time (issue 17's
+    // online colour update): at 1, the light on the whole field drifts
+    // smoothly within 1 ± kDaylightLevelSpread (two sines of periods in
+    // [kDaylightMinPeriod_s, kDaylightMaxPeriod_s]) and its colour within
+    // per-channel gains of ±kDaylightCastSpread (another such period), all
+    // drawn from the seed. It is 1 at time 0 and a function of the frame's time
+    // stamp only (SyntheticCamera::daylightGain), the same for every camera.
+    RealismKnob daylight;
     std::uint64_t seed = 1;
 
     static constexpr double kLightingAmplitude = 0.25;
@@ -66,6 +74,10 @@ struct CameraRealism
     static constexpr int kCarpetVariants = 5;
     static constexpr double kColorCastSpread = 0.15;
     static constexpr double kMarkerColorSpread = 0.12;
+    static constexpr double kDaylightLevelSpread = 0.4;
+    static constexpr double kDaylightCastSpread = 0.08;
+    static constexpr double kDaylightMinPeriod_s = 120.0;
+    static constexpr double kDaylightMaxPeriod_s = 300.0;
     // Strengths of the hard preset: vignetting 1.5 leaves the corners
     // 1 − 1.5 · kVignettingAtCorner ≈ 48 % of the centre's light.
     static constexpr double kHardVignetting = 1.5;

@@ -678,11 +678,62 @@ CameraFrame SyntheticCamera::renderImpl(const WorldTruth &world, std::uint64_t f
                 t.occluded = true;
         }
     }
+    // The hall's daylight at this moment: on the light, so before the sensor's noise.
+    if (m_options.realism.daylight.effective() > 0.0) {
+        const cv::Vec3f g = daylightGain(m_options.realism, world.time_s);
+        cv::multiply(bgr, cv::Scalar(g[0], g[1], g[2]), bgr);
+    }
     addNoise(bgr, frameNumber);
 
     frame.format = useCache ? m_options.format : PixelFormat::Bgr;
     frame.image = frame.format == PixelFormat::Bgr ? bgr : PixelFormatConverter::fromBgr(bgr, frame.format);
     return frame;
+}
+
+namespace {
+// The daylight's random parameters, from the seed alone (not the camera: one hall).
+struct Daylight
+{
+    double sign = 1.0, period1_s = 0.0, period2_s = 0.0, castPeriod_s = 0.0;
+    double cast[3] = {0.0, 0.0, 0.0};
+};
+Daylight daylightOf(const CameraRealism &re)
+{
+    cv::RNG rng(seedFor(re.seed, -2, 0, 0xDA7117));
+    Daylight d;
+    d.sign = rng.uniform(0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+    d.period1_s = rng.uniform(CameraRealism::kDaylightMinPeriod_s, CameraRealism::kDaylightMaxPeriod_s);
+    d.period2_s = rng.uniform(CameraRealism::kDaylightMinPeriod_s, CameraRealism::kDaylightMaxPeriod_s);
+    d.castPeriod_s = rng.uniform(CameraRealism::kDaylightMinPeriod_s, CameraRealism::kDaylightMaxPeriod_s);
+    for (double &c : d.cast)
+        c = rng.uniform(-1.0, 1.0);
+    return d;
+}
+} // namespace
+
+double SyntheticCamera::daylightLevel(const CameraRealism &re, double t_s)
+{
+    const double s = re.daylight.effective();
+    if (s <= 0.0)
+        return 1.0;
+    const Daylight d = daylightOf(re);
+    // Weights 0.6 + 0.4: the sum stays within ±1, and both sines start at 0 (level 1 at t = 0).
+    const double wave = 0.6 * std::sin(2.0 * M_PI * t_s / d.period1_s) + 0.4 * std::sin(2.0 * M_PI * t_s / d.period2_s);
+    return std::max(0.0, 1.0 + s * CameraRealism::kDaylightLevelSpread * d.sign * wave);
+}
+
+cv::Vec3f SyntheticCamera::daylightGain(const CameraRealism &re, double t_s)
+{
+    const double s = re.daylight.effective();
+    if (s <= 0.0)
+        return {1.f, 1.f, 1.f};
+    const Daylight d = daylightOf(re);
+    const double level = daylightLevel(re, t_s);
+    const double wave = std::sin(2.0 * M_PI * t_s / d.castPeriod_s);
+    cv::Vec3f g;
+    for (int c = 0; c < 3; ++c)
+        g[c] = float(level * (1.0 + s * CameraRealism::kDaylightCastSpread * d.cast[c] * wave));
+    return g;
 }
 
 CameraFrame SyntheticCamera::render(const WorldTruth &world, std::uint64_t frameNumber)

@@ -57,6 +57,12 @@ public:
     // Ground truth alone (no rendering) — what render() lists.
     std::vector<ObjectTruth> groundTruth(const WorldTruth &world) const;
 
+    // CameraRealism::daylight's gain (B, G, R) on every pixel at time t_s: the
+    // light level times the colour cast; (1, 1, 1) when the knob is off.
+    static cv::Vec3f daylightGain(const CameraRealism &realism, double t_s);
+    // Its light level alone (the cast's mean over the channels excluded).
+    static double daylightLevel(const CameraRealism &realism, double t_s);
+
     int cameraId() const { return m_id; }
     const CameraModel &model() const { return m_model; }
     const Options &options() const { return m_options; }

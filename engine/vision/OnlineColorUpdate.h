@@ -1,0 +1,115 @@
+#pragma once
+
+#include "core/DetectionFrame.h"
+#include "vision/BrightnessModel.h"
+#include "vision/CameraCalibration.h"
+#include "vision/ColorThresholds.h"
+#include "vision/ImageFormat.h"
+#include "vision/OnlineUpdateStatus.h"
+#include "vision/VisionConfig.h"
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <vector>
+
+namespace ssl::vision {
+
+// The slow online colour update of issue 17: follows daylight without
+// letting a class drift onto the carpet. Every VisionConfig::
+// onlineUpdateEvery_frames frames it samples the frame (as the segmenter
+// sees it: brightness-normalised, in YCrCb) only where the pipeline has
+// confirmed what is there — the interior of every dot of every identified
+// robot (from its pose and id, so a dot that is already half out of its box
+// is still sampled whole), the ball when it was seen in two consecutive
+// frames close together, and a lattice over the rest of the image (the
+// carpet). From the last kWindow sampled frames it then makes one step:
+//  1. the overall gain: the brightness model times a factor (in the model's
+//     own 1.5 % levels, at most kMaxGainLevels a step) that brings the
+//     carpet's median brightness back to what it was when the thresholds
+//     were set — the hall's light level, for every class at once, without
+//     rebuilding the look-up table;
+//  2. per class with ≥ kMinSamples confirmed pixels: the box is the one it
+//     was given, translated by the shift of its pixels' median since then
+//     (at most kMaxStep levels per channel a step, kMaxOffset in total, no
+//     step below kDeadband levels); a step after which the box would hold
+//     more than kMaxCarpetShare of the carpet samples is halved, then
+//     refused (counted), so a class never moves onto the carpet. With no
+//     confirmed pixels (no robots in view) a class does not move at all:
+//     its own blobs, which on a drifting carpet would be carpet, are never used.
+// One instance per camera, owned by its VisionPipeline.
+class OnlineColorUpdate
+{
+public:
+    static constexpr int kWindow = 4;
+    static constexpr int kMinSamples = 40;
+    static constexpr int kMinCarpetSamples = 400;
+    static constexpr int kMaxStep = 2;
+    static constexpr int kMaxOffset = 40;
+    static constexpr int kDeadband = 1;
+    static constexpr double kMaxCarpetShare = 0.002;
+    static constexpr int kMaxGainLevels = 3;
+    static constexpr int kCarpetStep_px = 16; // lattice of the carpet samples
+
+    using Ycc = std::array<std::uint8_t, 3>;
+    // YCrCb pixels of one sampled frame, normalised by the gain in use then.
+    struct Samples
+    {
+        std::vector<std::vector<Ycc>> perClass; // by class index of the thresholds
+        std::vector<Ycc> carpet;
+        double gain = 1.0; // the overall factor they were normalised with
+        int width = 0, height = 0;
+    };
+    struct Step
+    {
+        bool gainChanged = false;
+        bool boxesChanged = false;
+    };
+
+    // The thresholds the update starts from (after a calibration or an
+    // operator's change): offsets and gain back to nothing, window emptied.
+    void reset(const ColorThresholds &base);
+    const ColorThresholds &base() const { return m_base; }
+    // The base with the update's offsets and gain applied.
+    ColorThresholds current() const;
+
+    // Per frame, after identification: counts the frame, keeps the ball for
+    // the next frame, and on every `every`-th frame samples and steps. `image`
+    // is BGR or YUYV (Bayer: its demosaiced BGR), `gain` the tiles it was
+    // normalised with (nullptr: none). Returns what changed; the new
+    // thresholds are current().
+    Step frame(const cv::Mat &image, ImageFormat format, const BrightnessModel::Tiles *gain,
+               const DetectionFrame &detections, const CameraCalibration &calibration, const VisionConfig &config);
+
+    // The two halves, public for tests: what one frame gives, and one step from a sampled frame.
+    Samples sample(const cv::Mat &image, ImageFormat format, const BrightnessModel::Tiles *gain,
+                   const DetectionFrame &detections, const CameraCalibration &calibration,
+                   const VisionConfig &config) const;
+    Step step(Samples samples);
+
+    const OnlineUpdateStatus &status() const { return m_status; }
+    OnlineUpdateStatus &status() { return m_status; }
+
+    // Share (0–1) of `carpet` inside a box.
+    static double shareInside(const std::vector<Ycc> &carpet, const std::array<std::uint8_t, 3> &low,
+                              const std::array<std::uint8_t, 3> &high);
+
+private:
+    ColorClass movedClass(std::size_t k, const std::array<int, 3> &offset) const;
+    void rescaleWindow(double factor);
+
+    ColorThresholds m_base;
+    std::vector<std::array<int, 3>> m_offset;        // per class
+    std::vector<std::optional<std::array<double, 3>>> m_reference; // per class: its pixels' median at the start
+    std::optional<double> m_referenceCarpetY;
+    int m_gainLevel = 0; // overall gain = (1 + kLevelStep)^level
+    std::deque<Samples> m_window;
+    std::uint64_t m_frames = 0;
+    std::optional<BallDetection> m_lastBall; // the previous frame's (for a ball seen twice)
+    OnlineUpdateStatus m_status;
+};
+
+} // namespace ssl::vision
