@@ -366,6 +366,24 @@ void EngineController::setVisionConfig(const vision::VisionConfig &config)
     });
 }
 
+void EngineController::setOnlineColorUpdate(bool on)
+{
+    auto apply = [on](vision::VisionRunner &runner) {
+        vision::VisionConfig c = runner.config();
+        c.onlineColorUpdate = on;
+        runner.setConfig(c);
+    };
+    auto vision = m_vision;
+    if (vision) {
+        post([vision, apply](loop::Engine &) { apply(vision->runner()); });
+        return;
+    }
+    post([apply](loop::Engine &e) {
+        if (auto *v = dynamic_cast<vision::VisionDetectionSource *>(e.source()))
+            apply(v->runner());
+    });
+}
+
 void EngineController::setOurTeam(Team team)
 {
     m_ourTeam = team;

@@ -84,6 +84,8 @@ public:
     // The vision pipeline's configuration (patterns, geometry checks) for
     // the camera paths (simulated cameras or camera:), from the next frame.
     void setVisionConfig(const vision::VisionConfig &config);
+    // VisionConfig::onlineColorUpdate alone, on the running vision's config (the camera panel's box).
+    void setOnlineColorUpdate(bool on);
     // A camera's new calibration (the camera panel's fit) for its pipeline,
     // queued onto the engine thread and used from the camera's next frame;
     // an unknown camera or a source without vision is reported by message().

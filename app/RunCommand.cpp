@@ -409,6 +409,8 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         {"duration", "Simulated time, s (default 5).", "S", "5"},
         {"seed", "Override the scenario's seed.", "N"},
         {"vision-latency-ms", "Capture → detection delay of the simulated vision (e.g. 150 as in the thesis).", "MS"},
+        {"online-update", "sim-frames and camera sources: slow online colour update every N frames (1-100000):\n"
+                          "the classes and the overall brightness follow daylight, never onto the carpet.", "N"},
         {"json", "Print one JSON object instead of text."},
         {"vision-stamps", "ssl-vision sources: convert (default) the sender's t_capture to our clock with the\n"
                           "estimated per-camera offset, or trust them as our clock (a synchronised machine).",
@@ -465,8 +467,17 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
     const QString stamps = p.value("vision-stamps");
     if (stamps != QLatin1String("convert") && stamps != QLatin1String("trust"))
         return usage(QStringLiteral("--vision-stamps must be convert or trust, not \"%1\"").arg(stamps));
+    int onlineEvery = 0;
+    if (p.isSet("online-update")) {
+        onlineEvery = p.value("online-update").toInt(&ok);
+        if (!ok || onlineEvery < 1 || onlineEvery > 100000)
+            return usage(QStringLiteral("--online-update must be a number of frames 1-100000, not \"%1\"").arg(p.value("online-update")));
+        if (source == QLatin1String("sim") || source.startsWith(QLatin1String("ssl-vision")) || source.startsWith(QLatin1String("log:")))
+            return usage(QStringLiteral("--online-update needs a source that runs our vision (sim-frames or camera:SPEC)"));
+    }
     if (!simulated) {
         loop::PortFactory::SourceOptions options;
+        options.onlineUpdateEvery_frames = onlineEvery;
         options.calibrationPath = p.value("calib");
         options.thresholdsPath = p.value("thresholds");
         options.trustVisionStamps = stamps == QLatin1String("trust");
@@ -527,7 +538,11 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
             err << "ssl-station run: " << th.error << "\n";
             return 1;
         }
-        engine.setSource(std::make_shared<loop::SimulatedVisionSource>(session, *th.thresholds));
+        vision::VisionConfig visionConfig;
+        visionConfig.onlineColorUpdate = onlineEvery > 0;
+        if (onlineEvery > 0)
+            visionConfig.onlineUpdateEvery_frames = onlineEvery;
+        engine.setSource(std::make_shared<loop::SimulatedVisionSource>(session, *th.thresholds, visionConfig));
     }
     for (const Goal &g : goals)
         engine.setIntent(loop::GoToIntent{g.robot, g.pose});

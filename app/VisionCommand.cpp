@@ -40,6 +40,7 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr int kDefaultSimFrames = 100;
 constexpr int kDefaultGeometryEvery = 60; // frames: once a second at the cameras' 60 Hz
 constexpr int kMaxCameraId = 15;          // what SslVisionReceiver accepts
+constexpr int kMaxOnlineEvery_frames = 100000; // as the vision config file allows
 constexpr std::int64_t kMaxStatsCameraFrames = 1'000'000; // ~2.3 h of two cameras at 60 Hz
 
 // Unix time [s]: what SSL-Vision puts into t_capture / t_sent.
@@ -186,6 +187,8 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         {"rate", "Frames per second to pace the source at (default: sim with --publish 60, else as fast as\n"
                  "possible; 0: as fast as possible).", "HZ"},
         {"quiet", "No per-frame JSON lines (with --json only the summary): for running as a service."},
+        {"online-update", "Slow online colour update every N frames (1-100000; overrides the config): the\n"
+                          "classes and the overall brightness follow daylight, never onto the carpet.", "N"},
     });
     const QString me = QStringLiteral("ssl-station vision: ");
     if (!p.parse(args)) {
@@ -229,6 +232,15 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
     if ((p.isSet("blue-pattern") && !parseScheme(p.value("blue-pattern"), config.blueScheme)) ||
         (p.isSet("yellow-pattern") && !parseScheme(p.value("yellow-pattern"), config.yellowScheme)))
         return usage(QStringLiteral("--blue-pattern / --yellow-pattern must be ssl or thesis"));
+    if (p.isSet("online-update")) {
+        const int every = p.value("online-update").toInt(&ok);
+        if (!ok || every < 1 || every > kMaxOnlineEvery_frames)
+            return usage(QStringLiteral("--online-update must be a number of frames 1-%1, not \"%2\"")
+                             .arg(kMaxOnlineEvery_frames)
+                             .arg(p.value("online-update")));
+        config.onlineColorUpdate = true;
+        config.onlineUpdateEvery_frames = every;
+    }
     const auto res = QRegularExpression(QStringLiteral(R"(^(\d{1,5})x(\d{1,5})$)")).match(p.value("resolution"));
     if (!res.hasMatch())
         return usage(QStringLiteral("--resolution must look like 780x580"));
@@ -460,6 +472,7 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
     const InterruptGuard interrupts(publish && frameLimit < 0);
     const auto paceStart = std::chrono::steady_clock::now();
     std::vector<double> total, segment, regions, identify;
+    std::map<int, OnlineUpdateStatus> online; // per camera, the last frame's (--online-update)
     std::int64_t cameraFrames = 0, robots = 0, balls = 0, mergedRobots = 0, mergedBalls = 0, badFrames = 0;
     long long frame = 0;
     QString lastError;
@@ -486,6 +499,8 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                 std::size_t(std::find(cameraIds.begin(), cameraIds.end(), cr.cameraId) - cameraIds.begin());
             VisionResult &r = cr.result;
             ++cameraFrames;
+            if (r.online.enabled)
+                online[cr.cameraId] = r.online;
             // A service runs for hours: timings and accuracy are kept for the
             // first kMaxStatsCameraFrames only, so memory stays bounded.
             if (cameraFrames <= kMaxStatsCameraFrames) {
@@ -526,6 +541,24 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         mergedBalls += std::int64_t(merged.balls.size());
     }
     auto q = [](const std::vector<double> &v, double quant) { return sim::AccuracyEvaluator::quantile(v, quant); };
+    QJsonArray onlineJson;
+    for (const auto &[id, st] : online) {
+        QJsonObject classes;
+        for (const auto &c : st.classes)
+            classes.insert(c.name, QJsonObject{{"offset", QJsonArray{c.offset[0], c.offset[1], c.offset[2]}},
+                                               {"samples", c.samples},
+                                               {"carpet_share", c.carpetShare}});
+        onlineJson.append(QJsonObject{{"camera", id},
+                                      {"updates", st.updates},
+                                      {"gain", st.gain},
+                                      {"box_moves", st.boxMoves},
+                                      {"refused", st.refused},
+                                      {"shrunk", st.shrunk},
+                                      {"max_offset", st.maxOffset()},
+                                      {"mean_ms_per_frame", st.meanPerFrame_ms},
+                                      {"rebuild_ms", st.rebuild_ms},
+                                      {"classes", classes}});
+    }
     const double n = cameraFrames ? double(cameraFrames) : 1.0;
     const double nf = frame ? double(frame) : 1.0;
     QJsonObject summary{{"source", source},
@@ -554,6 +587,8 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                                    {"ball_frames", static_cast<qint64>(s.ballFrames)},
                                    {"balls_found", static_cast<qint64>(s.ballsFound)}});
     }
+    if (config.onlineColorUpdate)
+        summary.insert(QStringLiteral("online_update"), onlineJson);
     if (!lastError.isEmpty())
         summary.insert(QStringLiteral("last_error"), lastError);
     if (publisher) {
@@ -585,6 +620,15 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                        .arg(100.0 * a["id_accuracy"].toDouble(), 0, 'f', 3)
                        .arg(a["phantoms"].toInt());
         }
+        for (const auto &[id, st] : online)
+            out << QStringLiteral("  camera %1 online colour update: %2 updates, gain %3, classes moved up to %4 levels, "
+                                  "%5 steps refused (carpet), %6 ms per frame\n")
+                       .arg(id)
+                       .arg(st.updates)
+                       .arg(st.gain, 0, 'f', 3)
+                       .arg(st.maxOffset())
+                       .arg(st.refused)
+                       .arg(st.meanPerFrame_ms, 0, 'f', 4);
         if (publisher)
             out << QStringLiteral("  published to %1: %2 packets sent (%3 detection, %4 geometry), %5 failed\n")
                        .arg(po.target.toString())

@@ -135,7 +135,11 @@ std::optional<PortFactory::BuiltSource> PortFactory::createSource(const QString 
         }
         frames->close(); // the capture thread opens it again
         auto vision = std::make_shared<vision::VisionDetectionSource>();
-        vision->addCamera(std::move(frames), vision::VisionPipeline(id, *th.thresholds, *calib.calibration));
+        vision::VisionConfig config;
+        config.onlineColorUpdate = options.onlineUpdateEvery_frames > 0;
+        if (config.onlineColorUpdate)
+            config.onlineUpdateEvery_frames = options.onlineUpdateEvery_frames;
+        vision->addCamera(std::move(frames), vision::VisionPipeline(id, *th.thresholds, *calib.calibration, config));
         b.vision = vision;
         b.source = vision;
         b.description = QStringLiteral("camera %1 (camera id %2) through vision").arg(camera).arg(id);

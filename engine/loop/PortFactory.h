@@ -48,6 +48,8 @@ public:
         // ssl-vision: take the sender's stamps as our clock (a synchronised
         // machine) instead of converting them with the estimated offset.
         bool trustVisionStamps = false;
+        // camera: VisionConfig::onlineColorUpdate every this many frames (0: off).
+        int onlineUpdateEvery_frames = 0;
     };
     struct BuiltSource
     {

@@ -51,7 +51,7 @@ void OnlineColorUpdate::reset(const ColorThresholds &base)
 {
     m_base = base;
     m_offset.assign(base.classes.size(), {{0, 0, 0}});
-    m_reference.assign(base.classes.size(), std::nullopt);
+    m_reference.clear();
     m_referenceCarpetY.reset();
     m_gainLevel = 0;
     m_window.clear();
@@ -120,7 +120,6 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
                                                      const VisionConfig &config) const
 {
     Samples s;
-    s.perClass.resize(m_base.classes.size());
     s.gain = std::pow(1.0 + BrightnessModel::kLevelStep, m_gainLevel);
     s.width = image.cols;
     s.height = image.rows;
@@ -129,14 +128,22 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
     const int W = image.cols, H = image.rows;
     // Where to look: (pixel, class index) pairs, then one conversion for all.
     std::vector<cv::Point> where;
-    std::vector<int> whose; // class index, or −1 for the carpet
-    auto disc = [&](const Eigen::Vector2d &c, double r, int cls) {
+    std::vector<int> whose; // index into s.dots, or −1 for the carpet
+    auto disc = [&](const Eigen::Vector2d &c, double r, int cls, std::uint32_t key) {
+        if (cls < 0)
+            return;
         const int x0 = std::max(0, int(std::floor(c.x() - r))), x1 = std::min(W - 1, int(std::ceil(c.x() + r)));
         const int y0 = std::max(0, int(std::floor(c.y() - r))), y1 = std::min(H - 1, int(std::ceil(c.y() + r)));
+        const int index = int(s.dots.size());
+        Dot d;
+        d.classIndex = cls;
+        d.key = key;
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x)
                 if ((x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y()) <= r * r)
-                    where.emplace_back(x, y), whose.push_back(cls);
+                    where.emplace_back(x, y), whose.push_back(index), ++d.pixels;
+        if (d.pixels > 0)
+            s.dots.push_back(d);
     };
     auto classOf = [&](RobotPatternColor c) -> int {
         switch (c) {
@@ -161,7 +168,7 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
             continue;
         const PatternScheme scheme = r.robot.team == Team::Blue ? config.blueScheme : config.yellowScheme;
         const double cs = std::cos(r.orientation_rad), sn = std::sin(r.orientation_rad);
-        auto dot = [&](const Eigen::Vector2d &offset, double radius_m, RobotPatternColor color) {
+        auto dot = [&](const Eigen::Vector2d &offset, double radius_m, RobotPatternColor color, int which) {
             const int cls = classOf(color);
             if (cls < 0)
                 return;
@@ -170,17 +177,18 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
             const auto px = cal.fieldToPixel({p.x(), p.y(), h});
             if (!px)
                 return;
-            disc(*px, std::max(kMinInterior_px, kDotInterior * radius_px(cal, *px, h, radius_m)), cls);
+            disc(*px, std::max(kMinInterior_px, kDotInterior * radius_px(cal, *px, h, radius_m)), cls,
+                 dotKey(r.robot, which));
         };
-        dot(Eigen::Vector2d::Zero(), RobotPattern::kSslCenterDotRadius_m, RobotPattern::teamColor(r.robot.team));
+        dot(Eigen::Vector2d::Zero(), RobotPattern::kSslCenterDotRadius_m, RobotPattern::teamColor(r.robot.team), 0);
         if (scheme == PatternScheme::Thesis) {
             dot({RobotPattern::kThesisFrontPatchX_m, 0.0}, RobotPattern::kThesisFrontPatchRadius_m,
-                RobotPatternColor::Purple);
+                RobotPatternColor::Purple, 1);
         } else if (r.robot.id >= 0 && r.robot.id < RobotPattern::kSslPatternCount) {
             const auto colors = RobotPattern::sslCornerColors(r.robot.id);
             for (int k = 0; k < 4; ++k)
                 dot(RobotPattern::sslCornerOffset(RobotPattern::Corner(k)), RobotPattern::kSslMarkerDotRadius_m,
-                    colors[std::size_t(k)]);
+                    colors[std::size_t(k)], 1 + k);
         }
     }
     for (const BallDetection &b : d.balls) {
@@ -190,7 +198,7 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
         // Confirmed: the only ball now, and seen in the frame before close by.
         if (d.balls.size() == 1 && b.confidence >= kMinBallConfidence && m_lastBall
             && (m_lastBall->position_m - b.position_m).norm() < kBallTrack_m && rb > 0.0)
-            disc(b.pixel, std::max(kMinInterior_px, kDotInterior * rb), classOf(RobotPatternColor::BallOrange));
+            disc(b.pixel, std::max(kMinInterior_px, kDotInterior * rb), classOf(RobotPatternColor::BallOrange), kBallKey);
     }
     for (int y = kCarpetStep_px / 2; y < H; y += kCarpetStep_px)
         for (int x = kCarpetStep_px / 2; x < W; x += kCarpetStep_px) {
@@ -240,52 +248,50 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
         }
         cv::cvtColor(px, ycc, cv::COLOR_BGR2YCrCb);
     }
+    std::vector<std::vector<double>> channels(3 * s.dots.size());
     for (int i = 0; i < n; ++i) {
         const cv::Vec3b v = ycc.at<cv::Vec3b>(0, i);
-        const Ycc c{{v[0], v[1], v[2]}};
-        const int cls = whose[std::size_t(i)];
-        if (cls < 0)
-            s.carpet.push_back(c);
-        else if (std::size_t(cls) < s.perClass.size())
-            s.perClass[std::size_t(cls)].push_back(c);
+        const int dot = whose[std::size_t(i)];
+        if (dot < 0) {
+            s.carpet.push_back({{v[0], v[1], v[2]}});
+            continue;
+        }
+        for (std::size_t ch = 0; ch < 3; ++ch)
+            channels[3 * std::size_t(dot) + ch].push_back(v[int(ch)]);
     }
+    for (std::size_t d = 0; d < s.dots.size(); ++d)
+        for (std::size_t ch = 0; ch < 3; ++ch)
+            s.dots[d].median[ch] = median(channels[3 * d + ch]);
     return s;
 }
 
 OnlineColorUpdate::Step OnlineColorUpdate::step(Samples samples)
 {
     Step out;
-    if (samples.perClass.size() != m_base.classes.size() || m_status.classes.size() != m_base.classes.size())
+    if (m_status.classes.size() != m_base.classes.size())
         return out;
     m_window.push_back(std::move(samples));
     while (int(m_window.size()) > kWindow)
         m_window.pop_front();
     ++m_status.updates;
     const double step = std::log1p(BrightnessModel::kLevelStep);
+    double gainNow = std::pow(1.0 + BrightnessModel::kLevelStep, m_gainLevel);
 
-    // The window pooled at the gain in use now.
-    auto pool = [&](double gainNow) {
-        Samples p;
-        p.perClass.resize(m_base.classes.size());
+    // 1. The overall gain, from the carpet's median brightness over the window (at the gain in use now).
+    std::vector<Ycc> carpet;
+    auto poolCarpet = [&] {
+        carpet.clear();
         for (const Samples &s : m_window) {
             const double ratio = s.gain / gainNow;
-            const bool same = std::abs(ratio - 1.0) < 1e-9;
             for (const Ycc &c : s.carpet)
-                p.carpet.push_back(same ? c : rescale(c, ratio));
-            for (std::size_t k = 0; k < s.perClass.size() && k < p.perClass.size(); ++k)
-                for (const Ycc &c : s.perClass[k])
-                    p.perClass[k].push_back(same ? c : rescale(c, ratio));
+                carpet.push_back(std::abs(ratio - 1.0) < 1e-9 ? c : rescale(c, ratio));
         }
-        return p;
     };
-    double gainNow = std::pow(1.0 + BrightnessModel::kLevelStep, m_gainLevel);
-    Samples pooled = pool(gainNow);
-
-    // 1. The overall gain, from the carpet's median brightness.
-    if (int(pooled.carpet.size()) >= kMinCarpetSamples) {
+    poolCarpet();
+    if (int(carpet.size()) >= kMinCarpetSamples) {
         std::vector<double> y;
-        y.reserve(pooled.carpet.size());
-        for (const Ycc &c : pooled.carpet)
+        y.reserve(carpet.size());
+        for (const Ycc &c : carpet)
             y.push_back(c[0]);
         const double m = median(y);
         if (!m_referenceCarpetY) {
@@ -303,72 +309,77 @@ OnlineColorUpdate::Step OnlineColorUpdate::step(Samples samples)
                     ++m_status.gainMoves;
                     out.gainChanged = true;
                     gainNow = std::pow(1.0 + BrightnessModel::kLevelStep, m_gainLevel);
-                    pooled = pool(gainNow);
+                    poolCarpet();
                 }
             }
         }
     }
     m_status.gain = gainNow;
 
-    // 2. Each class's box, toward its confirmed pixels, off the carpet.
-    const bool carpetKnown = int(pooled.carpet.size()) >= kMinCarpetSamples;
+    // 2. Each class's box, toward its dots' shift, off the carpet. The dots'
+    // readings at the gain in use now; a dot seen for the first time gets its
+    // reference (what it would read had nothing drifted: now minus the class's offset).
+    std::vector<std::vector<std::array<double, 3>>> shifts(m_base.classes.size());
+    for (const Samples &s : m_window) {
+        const double ratio = s.gain / gainNow;
+        for (const Dot &d : s.dots) {
+            if (d.classIndex < 0 || std::size_t(d.classIndex) >= m_base.classes.size())
+                continue;
+            const std::array<double, 3> v{{d.median[0] * ratio, 128.0 + (d.median[1] - 128.0) * ratio,
+                                           128.0 + (d.median[2] - 128.0) * ratio}};
+            const std::array<int, 3> &o = m_offset[std::size_t(d.classIndex)];
+            auto it = m_reference.find(d.key);
+            if (it == m_reference.end())
+                it = m_reference.emplace(d.key, std::array<double, 3>{{v[0] - o[0], v[1] - o[1], v[2] - o[2]}}).first;
+            shifts[std::size_t(d.classIndex)].push_back(
+                {{v[0] - it->second[0], v[1] - it->second[1], v[2] - it->second[2]}});
+        }
+    }
+    const bool carpetKnown = int(carpet.size()) >= kMinCarpetSamples;
     m_status.maxCarpetShare = 0.0;
     for (std::size_t k = 0; k < m_base.classes.size(); ++k) {
         OnlineUpdateStatus::ClassMove &st = m_status.classes[k];
-        const std::vector<Ycc> &px = pooled.perClass[k];
-        st.samples = int(px.size());
+        st.samples = int(shifts[k].size());
         auto shareOf = [&](const std::array<int, 3> &off) {
             const ColorClass c = movedClass(k, off);
-            return shareInside(pooled.carpet, c.low, c.high);
+            return shareInside(carpet, c.low, c.high);
         };
-        if (int(px.size()) < kMinSamples || !carpetKnown) {
-            if (!px.empty() || m_reference[k])
-                ++m_status.starved;
-            st.carpetShare = shareOf(m_offset[k]);
-            m_status.maxCarpetShare = std::max(m_status.maxCarpetShare, st.carpetShare);
-            continue;
-        }
-        std::array<double, 3> med{};
-        std::vector<double> v(px.size());
-        for (std::size_t ch = 0; ch < 3; ++ch) {
-            for (std::size_t i = 0; i < px.size(); ++i)
-                v[i] = px[i][ch];
-            med[ch] = median(v);
-        }
-        if (!m_reference[k]) {
-            m_reference[k] = med;
-            st.carpetShare = shareOf(m_offset[k]);
-            m_status.maxCarpetShare = std::max(m_status.maxCarpetShare, st.carpetShare);
-            continue;
-        }
-        std::array<int, 3> full = m_offset[k];
-        bool wants = false;
-        for (std::size_t ch = 0; ch < 3; ++ch) {
-            const int target = std::clamp(int(std::lround(med[ch] - (*m_reference[k])[ch])), -kMaxOffset, kMaxOffset);
-            const int d = target - m_offset[k][ch];
-            if (std::abs(d) > kDeadband) {
-                full[ch] += std::clamp(d, -kMaxStep, kMaxStep);
-                wants = true;
-            }
-        }
         std::array<int, 3> chosen = m_offset[k];
-        if (wants) {
-            std::array<int, 3> half = m_offset[k];
-            for (std::size_t ch = 0; ch < 3; ++ch)
-                half[ch] += (full[ch] - m_offset[k][ch]) / 2; // toward zero: a one-level step halves to none
-            const double shareFull = shareOf(full), shareHalf = shareOf(half), shareNone = shareOf(m_offset[k]);
-            if (shareFull <= kMaxCarpetShare) {
-                chosen = full;
-            } else if (half != m_offset[k] && shareHalf <= kMaxCarpetShare) {
-                chosen = half;
-                ++m_status.shrunk;
-            } else {
-                // Refused; and if the carpet has come into the box where it stands, the
-                // candidate holding the least of it.
-                ++m_status.refused;
-                if (shareNone > kMaxCarpetShare)
-                    chosen = shareFull < shareHalf ? (shareFull < shareNone ? full : m_offset[k])
-                                                   : (shareHalf < shareNone ? half : m_offset[k]);
+        if (int(shifts[k].size()) < kMinDots || !carpetKnown) {
+            if (!shifts[k].empty())
+                ++m_status.starved;
+        } else {
+            std::array<int, 3> full = m_offset[k];
+            bool wants = false;
+            std::vector<double> v(shifts[k].size());
+            for (std::size_t ch = 0; ch < 3; ++ch) {
+                for (std::size_t i = 0; i < v.size(); ++i)
+                    v[i] = shifts[k][i][ch];
+                const int target = std::clamp(int(std::lround(median(v))), -kMaxOffset, kMaxOffset);
+                const int d = target - m_offset[k][ch];
+                if (std::abs(d) > kDeadband) {
+                    full[ch] += std::clamp(d, -kMaxStep, kMaxStep);
+                    wants = true;
+                }
+            }
+            if (wants) {
+                std::array<int, 3> half = m_offset[k];
+                for (std::size_t ch = 0; ch < 3; ++ch)
+                    half[ch] += (full[ch] - m_offset[k][ch]) / 2; // toward zero: a one-level step halves to none
+                const double shareFull = shareOf(full), shareHalf = shareOf(half), shareNone = shareOf(m_offset[k]);
+                if (shareFull <= kMaxCarpetShare) {
+                    chosen = full;
+                } else if (half != m_offset[k] && shareHalf <= kMaxCarpetShare) {
+                    chosen = half;
+                    ++m_status.shrunk;
+                } else {
+                    // Refused; and if the carpet has come into the box where it stands, the
+                    // candidate holding the least of it.
+                    ++m_status.refused;
+                    if (shareNone > kMaxCarpetShare)
+                        chosen = shareFull < shareHalf ? (shareFull < shareNone ? full : m_offset[k])
+                                                       : (shareHalf < shareNone ? half : m_offset[k]);
+                }
             }
         }
         if (chosen != m_offset[k]) {

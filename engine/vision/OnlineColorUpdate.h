@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -32,10 +33,11 @@ namespace ssl::vision {
 //     carpet's median brightness back to what it was when the thresholds
 //     were set — the hall's light level, for every class at once, without
 //     rebuilding the look-up table;
-//  2. per class with ≥ kMinSamples confirmed pixels: the box is the one it
-//     was given, translated by the shift of its pixels' median since then
-//     (at most kMaxStep levels per channel a step, kMaxOffset in total, no
-//     step below kDeadband levels); a step after which the box would hold
+//  2. per class with ≥ kMinDots confirmed dot readings: the box is the one it
+//     was given, translated by the median shift of its dots since each was
+//     first seen (per robot and dot, so paint that differs between robots
+//     cancels; at most kMaxStep levels per channel a step, kMaxOffset in
+//     total, no step of kDeadband levels or less); a step after which the box would hold
 //     more than kMaxCarpetShare of the carpet samples is halved, then
 //     refused (counted), so a class never moves onto the carpet. With no
 //     confirmed pixels (no robots in view) a class does not move at all:
@@ -45,7 +47,7 @@ class OnlineColorUpdate
 {
 public:
     static constexpr int kWindow = 4;
-    static constexpr int kMinSamples = 40;
+    static constexpr int kMinDots = 8; // confirmed dot readings of a class in the window to move it
     static constexpr int kMinCarpetSamples = 400;
     static constexpr int kMaxStep = 2;
     static constexpr int kMaxOffset = 40;
@@ -55,10 +57,23 @@ public:
     static constexpr int kCarpetStep_px = 16; // lattice of the carpet samples
 
     using Ycc = std::array<std::uint8_t, 3>;
-    // YCrCb pixels of one sampled frame, normalised by the gain in use then.
+    // One confirmed dot (or the ball) in one frame: the median YCrCb of its interior pixels.
+    struct Dot
+    {
+        int classIndex = 0;
+        std::uint32_t key = 0; // which dot of which robot (team, id, dot), or the ball
+        std::array<double, 3> median{{0.0, 0.0, 0.0}};
+        int pixels = 0;
+    };
+    static std::uint32_t dotKey(const RobotId &robot, int dot)
+    {
+        return (robot.team == Team::Blue ? 0u : 1u) << 16 | std::uint32_t(robot.id & 0xff) << 8 | std::uint32_t(dot);
+    }
+    static constexpr std::uint32_t kBallKey = 0xffffffu;
+    // What one sampled frame gave, normalised by the gain in use then.
     struct Samples
     {
-        std::vector<std::vector<Ycc>> perClass; // by class index of the thresholds
+        std::vector<Dot> dots;
         std::vector<Ycc> carpet;
         double gain = 1.0; // the overall factor they were normalised with
         int width = 0, height = 0;
@@ -103,7 +118,9 @@ private:
 
     ColorThresholds m_base;
     std::vector<std::array<int, 3>> m_offset;        // per class
-    std::vector<std::optional<std::array<double, 3>>> m_reference; // per class: its pixels' median at the start
+    // Per dot: its colour as it would have been when the thresholds were set
+    // (first reading minus the class's offset then).
+    std::map<std::uint32_t, std::array<double, 3>> m_reference;
     std::optional<double> m_referenceCarpetY;
     int m_gainLevel = 0; // overall gain = (1 + kLevelStep)^level
     std::deque<Samples> m_window;

@@ -14,7 +14,9 @@ const QStringList kKeys{QStringLiteral("format"),           QStringLiteral("vers
                         QStringLiteral("ball_radius_m"),    QStringLiteral("thesis_front_min_m"),
                         QStringLiteral("thesis_front_max_m"), QStringLiteral("marker_tolerance_m"),
                         QStringLiteral("min_area_ratio"),   QStringLiteral("max_area_ratio"),
-                        QStringLiteral("duplicate_distance_m"), QStringLiteral("morphology")};
+                        QStringLiteral("duplicate_distance_m"), QStringLiteral("morphology"),
+                        QStringLiteral("online_color_update"), QStringLiteral("online_update_every_frames")};
+constexpr int kMaxOnlineEvery_frames = 100000;
 
 void readTeam(StrictJson &json, const QJsonObject &teams, const QString &name, PatternScheme &scheme, int &thesisId)
 {
@@ -62,6 +64,12 @@ VisionConfigLoad VisionConfigFile::parse(const QByteArray &text, const QString &
     c.maxAreaRatio = json.number(root, QString(), QStringLiteral("max_area_ratio"), 1.0, 100.0);
     c.duplicateDistance_m = json.number(root, QString(), QStringLiteral("duplicate_distance_m"), 0.0, 1.0);
     c.morphology = json.boolean(root, QString(), QStringLiteral("morphology"));
+    // Optional (issue 17's online colour update; files from before it leave it off).
+    if (root.contains(QStringLiteral("online_color_update")))
+        c.onlineColorUpdate = json.boolean(root, QString(), QStringLiteral("online_color_update"));
+    if (root.contains(QStringLiteral("online_update_every_frames")))
+        c.onlineUpdateEvery_frames =
+            json.integer(root, QString(), QStringLiteral("online_update_every_frames"), 1, kMaxOnlineEvery_frames);
     if (!json.ok())
         return {std::nullopt, json.error()};
     return {c, QString()};
@@ -84,7 +92,9 @@ QByteArray VisionConfigFile::serialize(const VisionConfig &c)
                            {"min_area_ratio", c.minAreaRatio},
                            {"max_area_ratio", c.maxAreaRatio},
                            {"duplicate_distance_m", c.duplicateDistance_m},
-                           {"morphology", c.morphology}};
+                           {"morphology", c.morphology},
+                           {"online_color_update", c.onlineColorUpdate},
+                           {"online_update_every_frames", c.onlineUpdateEvery_frames}};
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

@@ -22,7 +22,8 @@ struct VisionConfigLoad
 //     "robot_height_m": 0.15, "ball_radius_m": 0.0215,
 //     "thesis_front_min_m": 0.025, "thesis_front_max_m": 0.08, "marker_tolerance_m": 0.022,
 //     "min_area_ratio": 0.2, "max_area_ratio": 2.5, "duplicate_distance_m": 0.12,
-//     "morphology": false }
+//     "morphology": false,
+//     "online_color_update": false, "online_update_every_frames": 30 }   (these two optional)
 class VisionConfigFile
 {
 public:

@@ -88,7 +88,7 @@ void VisionPipeline::applyOnline(const OnlineColorUpdate::Step &step)
             m_thresholds = std::move(next);
             m_lut.compile(m_thresholds);
             m_lut.table(m_lastFormat == ImageFormat::BayerBg ? ImageFormat::Bgr : m_lastFormat);
-            resolveClasses();
+            resolveClasses(false); // the same classes, moved
             m_online.status().rebuild_ms += msSince(t0);
         } else {
             const ImageFormat format = m_lastFormat == ImageFormat::BayerBg ? ImageFormat::Bgr : m_lastFormat;
@@ -121,7 +121,7 @@ void VisionPipeline::setThresholdsInBackground(const ColorThresholds &thresholds
     });
 }
 
-void VisionPipeline::resolveClasses()
+void VisionPipeline::resolveClasses(bool warn)
 {
     m_gainWidth = m_gainHeight = 0; // the brightness tiles follow the thresholds
     m_gain = {};
@@ -134,7 +134,7 @@ void VisionPipeline::resolveClasses()
     m_purple = m_thresholds.indexOf(classnames::purple());
     for (const QString &n : {classnames::ball(), classnames::blue(), classnames::yellow(), classnames::pink(),
                              classnames::green(), classnames::purple()})
-        if (m_thresholds.indexOf(n) < 0)
+        if (warn && m_thresholds.indexOf(n) < 0)
             qCWarning(lcVision) << "camera" << m_cameraId << ": no colour class" << n << "- objects needing it are not found";
 }
 
@@ -150,7 +150,7 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         Compiled c = m_pending.get();
         m_thresholds = std::move(c.thresholds);
         m_lut = std::move(*c.lut);
-        resolveClasses();
+        resolveClasses(!c.online);
         if (c.online)
             m_online.status().rebuild_ms += c.build_ms;
         else

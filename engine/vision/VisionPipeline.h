@@ -63,7 +63,7 @@ public:
     VisionResult process(const cv::Mat &image, ImageFormat format, std::uint32_t frameNumber, double captureTime_s);
 
 private:
-    void resolveClasses();
+    void resolveClasses(bool warn = true); // warn: about classes identification needs and lacks
     // The online update's step: new gain (tiles only) and/or boxes (a table rebuild).
     void applyOnline(const OnlineColorUpdate::Step &step);
     void identify(const std::vector<Blob> &blobs, DetectionFrame &out, WorkCounters &work);

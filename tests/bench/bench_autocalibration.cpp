@@ -7,6 +7,9 @@
 // Usage: bench_autocalibration [--smoke] [--thesis] [--plain-centroids] [--no-brightness] [--misses] [--frames N] [--variants a,b,..] [--seeds a,b,..]
 // --no-brightness: one box per class for the whole image (no BrightnessModel).
 // --misses: one line per robot not identified (camera, pixel, id, the blobs around it by class and area).
+// --daylight: CameraRealism::daylight on too, the evaluation frames --interval S seconds apart (default 0.8)
+//   so that they span minutes of the drift; --online N: the online colour update every N frames
+//   (VisionConfig::onlineColorUpdate; the extra columns give its cost per frame and what it did).
 #include "sim/camera/AutoCalibrationTrial.h"
 
 #include "core/RobotPattern.h"
@@ -14,6 +17,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -23,8 +27,9 @@ using namespace ssl;
 
 int main(int argc, char **argv)
 {
-    bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false;
-    int frames = 300;
+    bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false, daylight = false;
+    int frames = 300, online = 0;
+    double interval_s = 0.8;
     std::vector<int> variants{0, 1, 2, 3, 4}, seeds{11, 12, 13, 14};
     auto list = [](const char *s) {
         std::vector<int> v;
@@ -49,15 +54,24 @@ int main(int argc, char **argv)
             variants = list(argv[++i]);
         else if (std::strcmp(argv[i], "--seeds") == 0 && i + 1 < argc)
             seeds = list(argv[++i]);
+        else if (std::strcmp(argv[i], "--daylight") == 0)
+            daylight = true;
+        else if (std::strcmp(argv[i], "--online") == 0 && i + 1 < argc)
+            online = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--interval") == 0 && i + 1 < argc)
+            interval_s = std::atof(argv[++i]);
     }
     if (smoke) {
         frames = 5;
         variants = {1};
         seeds = {1};
     }
-    std::printf("auto-calibration, %s patterns, CameraRealism::hard, 780x580 thesis pair, 30 calibration frames, %d "
-                "evaluation frames per setting\n",
-                thesis ? "thesis" : "SSL", thesis ? 3 * frames : frames);
+    std::printf("auto-calibration, %s patterns, CameraRealism::hard%s, 780x580 thesis pair, 30 calibration frames, %d "
+                "evaluation frames per setting%s\n",
+                thesis ? "thesis" : "SSL", daylight ? " + daylight" : "", thesis ? 3 * frames : frames,
+                online > 0 ? ", online colour update on" : "");
+    if (daylight)
+        std::printf("evaluation frames %.2f s apart (%.0f s of daylight)\n", interval_s, interval_s * (thesis ? 3 * frames : frames));
     std::printf("%-8s %-6s %10s %9s %9s %9s %9s %9s %8s %8s %8s  warnings\n", "carpet", "seed", "robot-frm", "id %",
                 "pos med", "pos p99", "ori med", "ori p99", "phantom", "balls %", "total ms");
     std::int64_t allFrames = 0, allCorrect = 0;
@@ -72,6 +86,12 @@ int main(int argc, char **argv)
             o.evaluationFrames = thesis ? 3 * frames : frames;
             o.refineThesisPatches = !plainCentroids;
             o.brightnessModel = !flat;
+            if (daylight) {
+                o.realism.daylight = sim::RealismKnob::on();
+                o.evaluationInterval_s = interval_s;
+            }
+            o.onlineColorUpdate = online > 0;
+            o.onlineUpdateEvery_frames = std::max(1, online);
             if (misses)
                 o.onFrame = [](const sim::CameraFrame &f, const vision::VisionResult &r, const vision::ColorThresholds &t) {
                     constexpr double kEdge_px = 30.0, kNear_px = 22.0;
@@ -126,6 +146,16 @@ int main(int argc, char **argv)
                         a.robotPositionP99_mm, a.orientationMedian_deg, a.orientationP99_deg, (long long)a.phantoms,
                         a.ballFrames ? 100.0 * double(a.ballsFound) / double(a.ballFrames) : 0.0, out.totalMedian_ms,
                         warnings);
+            if (online > 0)
+                for (const auto &c : out.cameras) {
+                    const auto &st = c.online;
+                    std::printf("    camera %d online: %d updates, %d box moves (rebuilds %.0f ms in all), %d gain moves, "
+                                "gain %.3f, max offset %d, refused %d, shrunk %d, starved %d, max carpet share %.4f %%; "
+                                "update cost median %.4f ms, max %.2f ms per frame (mean %.4f)\n",
+                                c.cameraId, st.updates, st.boxMoves, st.rebuild_ms, st.gainMoves, st.gain, st.maxOffset(),
+                                st.refused, st.shrunk, st.starved, 100.0 * st.maxCarpetShare, out.onlineMedian_ms,
+                                out.onlineMax_ms, st.meanPerFrame_ms);
+                }
             if (std::getenv("SSL_BENCH_VERBOSE"))
                 for (const auto &c : out.cameras)
                 {

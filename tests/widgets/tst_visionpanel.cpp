@@ -18,6 +18,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <QCheckBox>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -205,6 +206,41 @@ private Q_SLOTS:
         panel.setFolderPicker([] { return QString(); });
         button->click();
         QCOMPARE(spy.count(), 1);
+    }
+
+    void onlineUpdateBoxReachesThePipeline()
+    {
+        // The "follow daylight" box switches VisionConfig::onlineColorUpdate of the
+        // running pipeline, and the camera's status then says so.
+        sim::CameraRig::Options ro;
+        ro.width_px = 780;
+        ro.height_px = 580;
+        const FieldGeometry field = FieldGeometry::divisionB();
+        const sim::CameraRig rig = sim::CameraRig::thesisPair(field, ro);
+        sim::SyntheticCamera::Options so;
+        so.field = field;
+        auto scene = std::make_shared<sim::SyntheticScene>(field, sim::SyntheticScene::twelveRobots(), true, 6);
+        const sim::WorldTruth world = scene->next();
+        const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
+        CameraTuningPanel panel;
+        VisionPipeline pipeline(0, t, sim::SimCameraBridge::calibrationOf(0, rig.camera(0)));
+        VisionPanelDriver driver(&panel,
+                                 std::make_unique<sim::SyntheticFrameSource>(sim::SyntheticCamera(0, rig.camera(0), so),
+                                                                        [world](std::uint64_t) { return world; }, 0, 30.0),
+                                 std::move(pipeline));
+        bool shown = false;
+        QTRY_VERIFY_WITH_TIMEOUT(shown = shown || driver.tick(), 5000);
+        QVERIFY(!driver.pipeline().config().onlineColorUpdate);
+        QVERIFY(!panel.cameraText().contains(QLatin1String("following daylight")));
+        QSignalSpy spy(&panel, &CameraTuningPanel::onlineColorUpdateChanged);
+        panel.onlineUpdateBox()->click();
+        QCOMPARE(spy.count(), 1);
+        QVERIFY(driver.pipeline().config().onlineColorUpdate);
+        shown = false;
+        QTRY_VERIFY_WITH_TIMEOUT(shown = shown || driver.tick(), 5000);
+        QVERIFY2(panel.cameraText().contains(QLatin1String("following daylight: gain ×1.000")), qPrintable(panel.cameraText()));
+        panel.onlineUpdateBox()->click();
+        QVERIFY(!driver.pipeline().config().onlineColorUpdate);
     }
 
     void driverOnTheSyntheticCamera()

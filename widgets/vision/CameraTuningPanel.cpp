@@ -196,6 +196,14 @@ void CameraTuningPanel::buildUi()
     m_seedMode->setEnabled(false);
     m_autoLabel = new QLabel(this);
     m_autoLabel->setWordWrap(true);
+    m_onlineBox = new QCheckBox(tr("Follow daylight (slow online update)"), this);
+    m_onlineBox->setObjectName(QStringLiteral("onlineColorUpdate"));
+    m_onlineBox->setToolTip(tr("The classes and the overall brightness follow the light slowly, from the dots of "
+                               "identified robots, the ball and the carpet; no class moves onto the carpet"));
+    connect(m_onlineBox, &QCheckBox::toggled, this, [this](bool on) {
+        m_onlineTouched = true;
+        emit onlineColorUpdateChanged(on);
+    });
     auto *autoRow = new QHBoxLayout;
     autoRow->addWidget(m_autoButton);
     autoRow->addWidget(m_autoPattern);
@@ -221,6 +229,7 @@ void CameraTuningPanel::buildUi()
     side->addLayout(autoRow);
     side->addLayout(autoApplyRow);
     side->addWidget(m_autoLabel);
+    side->addWidget(m_onlineBox);
     side->addSpacing(8);
     side->addWidget(m_calibBox);
     side->addWidget(m_fieldPoint);
@@ -407,6 +416,11 @@ void CameraTuningPanel::setMaskView(bool on)
     showMask();
 }
 
+QString CameraTuningPanel::cameraText() const
+{
+    return m_cameraLabel->text();
+}
+
 void CameraTuningPanel::showSnapshot(const VisionSnapshot &snapshot)
 {
     m_snapshot = snapshot;
@@ -437,6 +451,18 @@ void CameraTuningPanel::showSnapshot(const VisionSnapshot &snapshot)
                        .arg(snapshot.result.blobs.size())
                        .arg(snapshot.result.detections.robots.size())
                        .arg(snapshot.result.detections.balls.size());
+    const OnlineUpdateStatus &o = snapshot.result.online;
+    if (o.enabled)
+        text += tr("\nfollowing daylight: gain ×%1, classes moved up to %2 levels, %3 steps refused (carpet), %4 ms/frame")
+                    .arg(o.gain, 0, 'f', 3)
+                    .arg(o.maxOffset())
+                    .arg(o.refused)
+                    .arg(o.meanPerFrame_ms, 0, 'f', 3);
+    if (!m_onlineTouched && m_onlineBox->isChecked() != o.enabled) {
+        // The engine's state (a vision config file may switch it on) until the operator clicks.
+        const QSignalBlocker block(m_onlineBox);
+        m_onlineBox->setChecked(o.enabled);
+    }
     if (!s.lastError.isEmpty())
         text += tr("\nlast error: %1").arg(s.lastError);
     m_cameraLabel->setText(text);

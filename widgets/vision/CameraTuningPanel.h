@@ -71,6 +71,8 @@ public:
     // The file the thresholds were last loaded from or saved to (empty: the default resource).
     QString thresholdsPath() const { return m_path; }
     QString statusText() const;
+    // The camera's status line (fps, stage times, the online colour update when it is on).
+    QString cameraText() const;
 
     // Calibration mode: clicks assign the selected field point's pixel.
     void setCalibrationMode(bool on);
@@ -124,6 +126,7 @@ public:
     QString autoCalibrationText() const;
 
     CameraImageView *view() const { return m_view; }
+    QCheckBox *onlineUpdateBox() const { return m_onlineBox; }
     QSlider *slider(int channel, bool high) const { return m_sliders[std::size_t(2 * channel + (high ? 1 : 0))]; }
 
 public Q_SLOTS:
@@ -134,6 +137,8 @@ public Q_SLOTS:
 Q_SIGNALS:
     void thresholdsChanged(const ssl::vision::ColorThresholds &thresholds);
     void calibrationChanged(int cameraId, const ssl::vision::CameraCalibration &calibration);
+    // The "follow daylight" box: VisionConfig::onlineColorUpdate of the running pipelines.
+    void onlineColorUpdateChanged(bool on);
 
 private:
     void buildUi();
@@ -180,6 +185,8 @@ private:
     QComboBox *m_autoPattern = nullptr, *m_seedMode = nullptr;
     QPushButton *m_autoButton = nullptr, *m_applyAuto = nullptr, *m_discardAuto = nullptr;
     QLabel *m_autoLabel = nullptr;
+    QCheckBox *m_onlineBox = nullptr;
+    bool m_onlineTouched = false;
 };
 
 } // namespace ssl::widgets

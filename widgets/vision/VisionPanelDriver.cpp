@@ -19,6 +19,11 @@ VisionPanelDriver::VisionPanelDriver(CameraTuningPanel *panel, std::unique_ptr<F
             [this](const ColorThresholds &t) { m_runner->setThresholds(t, false); });
     connect(m_panel, &CameraTuningPanel::calibrationChanged, this,
             [this](int, const CameraCalibration &c) { m_runner->setCalibration(m_cameraId, c); });
+    connect(m_panel, &CameraTuningPanel::onlineColorUpdateChanged, this, [this](bool on) {
+        VisionConfig c = m_runner->config();
+        c.onlineColorUpdate = on;
+        m_runner->setConfig(c);
+    });
     connect(&m_timer, &QTimer::timeout, this, [this] { tick(); });
 }
 

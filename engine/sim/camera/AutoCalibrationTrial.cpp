@@ -7,6 +7,7 @@
 #include "vision/AutoColorCalibrator.h"
 #include "vision/VisionPipeline.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ssl::sim {
@@ -41,6 +42,10 @@ AutoCalibrationTrial::Outcome AutoCalibrationTrial::run(const Options &o)
                                                         : std::vector<RobotId>{{Team::Blue, 0}, {Team::Yellow, 0}};
     vision::VisionConfig config = visionConfig(o.scheme);
     config.refineThesisPatches = o.refineThesisPatches;
+    vision::VisionConfig evalConfig = config;
+    evalConfig.onlineColorUpdate = o.onlineColorUpdate;
+    evalConfig.onlineUpdateEvery_frames = o.onlineUpdateEvery_frames;
+    evalConfig.onlineUpdateBlocking = true;
 
     std::vector<vision::AutoColorCalibrator> calibrators;
     for (const SyntheticCamera &c : cams) {
@@ -64,7 +69,7 @@ AutoCalibrationTrial::Outcome AutoCalibrationTrial::run(const Options &o)
         co.report = calibrators[i].calibrate();
         if (co.report.thresholds)
             pipelines.emplace_back(co.cameraId, *co.report.thresholds,
-                                   SimCameraBridge::calibrationOf(co.cameraId, cams[i].model()), config);
+                                   SimCameraBridge::calibrationOf(co.cameraId, cams[i].model()), evalConfig);
         else
             out.calibrated = false;
         out.cameras.push_back(std::move(co));
@@ -80,18 +85,21 @@ AutoCalibrationTrial::Outcome AutoCalibrationTrial::run(const Options &o)
     eo.margin_px = foot > 0.0 ? kVisibleMargin_m / std::sqrt(foot) : 0.0;
     AccuracyEvaluator eval(eo);
     SyntheticScene evalScene(o.field, robots, o.ball, o.evaluationSceneSeed);
-    std::vector<double> segment, total;
+    std::vector<double> segment, total, online;
+    const double interval = o.evaluationInterval_s > 0.0 ? o.evaluationInterval_s : 1.0 / CameraRig::kDefaultFrameRate_hz;
     double blobs = 0, dropped = 0;
     // Frame numbers continue after the calibration's: other sensor noise too.
     const auto first = std::uint64_t(o.calibrationFrames) + 1000;
     for (int f = 0; f < o.evaluationFrames; ++f) {
-        const WorldTruth w = evalScene.next(f / CameraRig::kDefaultFrameRate_hz);
+        const WorldTruth w = evalScene.next(o.evaluationStart_s + f * interval);
         for (std::size_t i = 0; i < cams.size(); ++i) {
             const CameraFrame frame = cams[i].render(w, first + std::uint64_t(f));
             const vision::VisionResult r = SimCameraBridge::process(pipelines[i], frame);
             eval.add(r.detections, frame.truth);
             if (o.onFrame)
-                o.onFrame(frame, r, *out.cameras[i].report.thresholds);
+                o.onFrame(frame, r, pipelines[i].thresholds());
+            if (o.onlineColorUpdate)
+                online.push_back(r.online.frame_ms);
             segment.push_back(r.timings.segment_ms);
             total.push_back(r.timings.total_ms);
             blobs += r.work.blobs;
@@ -99,6 +107,10 @@ AutoCalibrationTrial::Outcome AutoCalibrationTrial::run(const Options &o)
         }
     }
     out.accuracy = eval.summary();
+    for (std::size_t i = 0; i < cams.size(); ++i)
+        out.cameras[i].online = pipelines[i].onlineStatus();
+    out.onlineMedian_ms = AccuracyEvaluator::quantile(online, 0.5);
+    out.onlineMax_ms = online.empty() ? 0.0 : *std::max_element(online.begin(), online.end());
     out.segmentMedian_ms = AccuracyEvaluator::quantile(segment, 0.5);
     out.totalMedian_ms = AccuracyEvaluator::quantile(total, 0.5);
     const double n = std::max<double>(1.0, double(total.size()));

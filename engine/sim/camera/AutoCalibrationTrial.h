@@ -37,15 +37,25 @@ public:
         std::uint64_t calibrationSceneSeed = 1;
         int evaluationFrames = 100;
         std::uint64_t evaluationSceneSeed = 2;
+        // Time stamps of the evaluation frames: start + f × interval (seconds;
+        // what CameraRealism::daylight follows). Default: the cameras' 60 Hz from 0.
+        double evaluationStart_s = 0.0;
+        double evaluationInterval_s = 0.0; // ≤ 0: 1 / CameraRig::kDefaultFrameRate_hz
+        // VisionConfig::onlineColorUpdate of the evaluation (blocking rebuilds: deterministic).
+        bool onlineColorUpdate = false;
+        int onlineUpdateEvery_frames = 30;
         bool refineThesisPatches = true; // VisionConfig::refineThesisPatches of the evaluation
         bool brightnessModel = true;     // AutoColorCalibrator::Options::brightnessModel
-        // Called for every evaluation frame (diagnostics: where and why ids are missed).
+        // Called for every evaluation frame (diagnostics: where and why ids are
+        // missed) with the thresholds that frame was processed with (the
+        // calibrated ones, moved by the online update when it is on).
         std::function<void(const CameraFrame &, const vision::VisionResult &, const vision::ColorThresholds &)> onFrame;
     };
     struct CameraOutcome
     {
         int cameraId = 0;
         vision::AutoCalibrationReport report;
+        vision::OnlineUpdateStatus online; // after the last evaluation frame
     };
     struct Outcome
     {
@@ -54,6 +64,7 @@ public:
         AccuracyEvaluator::Summary accuracy; // evaluation frames, all cameras
         double segmentMedian_ms = 0.0, totalMedian_ms = 0.0;
         double blobsPerFrame = 0.0, droppedPerFrame = 0.0;
+        double onlineMedian_ms = 0.0, onlineMax_ms = 0.0; // the online update's cost per frame (all frames)
     };
 
     static vision::VisionConfig visionConfig(PatternScheme scheme);

@@ -22,6 +22,9 @@ private Q_SLOTS:
         QCOMPARE(l.config->minAreaRatio, d.minAreaRatio);
         QCOMPARE(l.config->markerTolerance_m, d.markerTolerance_m);
         QCOMPARE(l.config->morphology, d.morphology);
+        // The built-in file has no online-update keys: off, as the struct.
+        QVERIFY(!l.config->onlineColorUpdate);
+        QCOMPARE(l.config->onlineUpdateEvery_frames, d.onlineUpdateEvery_frames);
     }
 
     void roundTrip()
@@ -31,6 +34,8 @@ private Q_SLOTS:
         c.thesisBlueId = 7;
         c.robotHeight_m = 0.14;
         c.morphology = true;
+        c.onlineColorUpdate = true;
+        c.onlineUpdateEvery_frames = 12;
         const VisionConfigLoad l = VisionConfigFile::parse(VisionConfigFile::serialize(c), QStringLiteral("v.json"));
         QVERIFY2(l.config, qPrintable(l.error));
         QVERIFY(l.config->blueScheme == PatternScheme::Thesis);
@@ -38,6 +43,8 @@ private Q_SLOTS:
         QCOMPARE(l.config->thesisBlueId, 7);
         QCOMPARE(l.config->robotHeight_m, 0.14);
         QVERIFY(l.config->morphology);
+        QVERIFY(l.config->onlineColorUpdate);
+        QCOMPARE(l.config->onlineUpdateEvery_frames, 12);
     }
 
     void errors_data()
@@ -50,6 +57,10 @@ private Q_SLOTS:
         QTest::newRow("height") << QByteArray("\"robot_height_m\": 0.15") << QByteArray("\"robot_height_m\": 0") << "robot_height_m: 0 is out of range";
         QTest::newRow("window") << QByteArray("\"thesis_front_max_m\": 0.08") << QByteArray("\"thesis_front_max_m\": 0.02") << "thesis_front_max_m: must be above";
         QTest::newRow("bool") << QByteArray("\"morphology\": false") << QByteArray("\"morphology\": 0") << "morphology: must be true or false";
+        QTest::newRow("online bool") << QByteArray("\"morphology\": false") << QByteArray("\"morphology\": false, \"online_color_update\": 1")
+                                     << "online_color_update: must be true or false";
+        QTest::newRow("online every") << QByteArray("\"morphology\": false") << QByteArray("\"morphology\": false, \"online_update_every_frames\": 0")
+                                      << "online_update_every_frames: 0 is out of range";
         QTest::newRow("unknown") << QByteArray("\"morphology\": false") << QByteArray("\"morphology\": false, \"x\": 1") << "x: unknown key";
     }
     void errors()
