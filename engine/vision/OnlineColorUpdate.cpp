@@ -135,15 +135,15 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
         const int x0 = std::max(0, int(std::floor(c.x() - r))), x1 = std::min(W - 1, int(std::ceil(c.x() + r)));
         const int y0 = std::max(0, int(std::floor(c.y() - r))), y1 = std::min(H - 1, int(std::ceil(c.y() + r)));
         const int index = int(s.dots.size());
-        Dot d;
-        d.classIndex = cls;
-        d.key = key;
+        Dot dot;
+        dot.classIndex = cls;
+        dot.key = key;
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x)
                 if ((x - c.x()) * (x - c.x()) + (y - c.y()) * (y - c.y()) <= r * r)
-                    where.emplace_back(x, y), whose.push_back(index), ++d.pixels;
-        if (d.pixels > 0)
-            s.dots.push_back(d);
+                    where.emplace_back(x, y), whose.push_back(index), ++dot.pixels;
+        if (dot.pixels > 0)
+            s.dots.push_back(dot);
     };
     auto classOf = [&](RobotPatternColor c) -> int {
         switch (c) {
@@ -259,9 +259,9 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
         for (std::size_t ch = 0; ch < 3; ++ch)
             channels[3 * std::size_t(dot) + ch].push_back(v[int(ch)]);
     }
-    for (std::size_t d = 0; d < s.dots.size(); ++d)
+    for (std::size_t k = 0; k < s.dots.size(); ++k)
         for (std::size_t ch = 0; ch < 3; ++ch)
-            s.dots[d].median[ch] = median(channels[3 * d + ch]);
+            s.dots[k].median[ch] = median(channels[3 * k + ch]);
     return s;
 }
 

@@ -49,9 +49,9 @@ public:
     static constexpr int kWindow = 4;
     static constexpr int kMinDots = 8; // confirmed dot readings of a class in the window to move it
     static constexpr int kMinCarpetSamples = 400;
-    static constexpr int kMaxStep = 2;
+    static constexpr int kMaxStep = 4;
     static constexpr int kMaxOffset = 40;
-    static constexpr int kDeadband = 1;
+    static constexpr int kDeadband = 2;
     static constexpr double kMaxCarpetShare = 0.002;
     static constexpr int kMaxGainLevels = 3;
     static constexpr int kCarpetStep_px = 16; // lattice of the carpet samples
