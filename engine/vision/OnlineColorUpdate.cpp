@@ -51,6 +51,7 @@ void OnlineColorUpdate::reset(const ColorThresholds &base)
 {
     m_base = base;
     m_offset.assign(base.classes.size(), {{0, 0, 0}});
+    m_widen.assign(base.classes.size(), Widening{});
     m_reference.clear();
     m_referenceCarpetY.reset();
     m_gainLevel = 0;
@@ -72,10 +73,15 @@ void OnlineColorUpdate::reset(const ColorThresholds &base)
 
 ColorClass OnlineColorUpdate::movedClass(std::size_t k, const std::array<int, 3> &offset) const
 {
+    return movedClass(k, offset, k < m_widen.size() ? m_widen[k] : Widening{});
+}
+
+ColorClass OnlineColorUpdate::movedClass(std::size_t k, const std::array<int, 3> &offset, const Widening &w) const
+{
     ColorClass c = m_base.classes[k];
     for (std::size_t ch = 0; ch < 3; ++ch) {
-        c.low[ch] = std::uint8_t(std::clamp(int(c.low[ch]) + offset[ch], 0, 255));
-        c.high[ch] = std::uint8_t(std::clamp(int(c.high[ch]) + offset[ch], 0, 255));
+        c.low[ch] = std::uint8_t(std::clamp(int(c.low[ch]) + offset[ch] - w.low[ch], 0, 255));
+        c.high[ch] = std::uint8_t(std::clamp(int(c.high[ch]) + offset[ch] + w.high[ch], 0, 255));
     }
     return c;
 }
@@ -319,7 +325,7 @@ OnlineColorUpdate::Step OnlineColorUpdate::step(Samples samples)
     // 2. Each class's box, toward its dots' shift, off the carpet. The dots'
     // readings at the gain in use now; a dot seen for the first time gets its
     // reference (what it would read had nothing drifted: now minus the class's offset).
-    std::vector<std::vector<std::array<double, 3>>> shifts(m_base.classes.size());
+    std::vector<std::vector<std::array<double, 3>>> shifts(m_base.classes.size()), readings(m_base.classes.size());
     for (const Samples &s : m_window) {
         const double ratio = s.gain / gainNow;
         for (const Dot &d : s.dots) {
@@ -333,6 +339,7 @@ OnlineColorUpdate::Step OnlineColorUpdate::step(Samples samples)
                 it = m_reference.emplace(d.key, std::array<double, 3>{{v[0] - o[0], v[1] - o[1], v[2] - o[2]}}).first;
             shifts[std::size_t(d.classIndex)].push_back(
                 {{v[0] - it->second[0], v[1] - it->second[1], v[2] - it->second[2]}});
+            readings[std::size_t(d.classIndex)].push_back(v);
         }
     }
     const bool carpetKnown = int(carpet.size()) >= kMinCarpetSamples;
@@ -386,7 +393,39 @@ OnlineColorUpdate::Step OnlineColorUpdate::step(Samples samples)
             m_offset[k] = chosen;
             out.boxesChanged = true;
         }
+        // The faces, out to the dots' 5 % / 95 % readings (and back in when they gather again).
+        if (int(readings[k].size()) >= kMinDots && carpetKnown) {
+            const ColorClass moved = movedClass(k, m_offset[k], Widening{});
+            Widening next = m_widen[k];
+            std::vector<double> v(readings[k].size());
+            for (std::size_t ch = 0; ch < 3; ++ch) {
+                for (std::size_t i = 0; i < v.size(); ++i)
+                    v[i] = readings[k][i][ch];
+                std::sort(v.begin(), v.end());
+                const double q05 = v[v.size() / 20], q95 = v[v.size() - 1 - v.size() / 20];
+                const int wantLow = std::clamp(int(std::ceil(moved.low[ch] - q05)) + kWidenMargin, 0, kMaxWiden);
+                const int wantHigh = std::clamp(int(std::ceil(q95 - moved.high[ch])) + kWidenMargin, 0, kMaxWiden);
+                auto toward = [](int now, int want) {
+                    const int d = want - now;
+                    return std::abs(d) > kDeadband ? now + std::clamp(d, -kMaxStep, kMaxStep) : now;
+                };
+                next.low[ch] = toward(next.low[ch], wantLow);
+                next.high[ch] = toward(next.high[ch], wantHigh);
+            }
+            if (next != m_widen[k]) {
+                const ColorClass c = movedClass(k, m_offset[k], next);
+                if (shareInside(carpet, c.low, c.high) <= kMaxCarpetShare) {
+                    m_widen[k] = next;
+                    out.boxesChanged = true;
+                } else {
+                    ++m_status.refused;
+                }
+            }
+        }
         st.offset = m_offset[k];
+        st.widened = 0;
+        for (std::size_t ch = 0; ch < 3; ++ch)
+            st.widened = std::max({st.widened, m_widen[k].low[ch], m_widen[k].high[ch]});
         st.carpetShare = shareOf(m_offset[k]);
         m_status.maxCarpetShare = std::max(m_status.maxCarpetShare, st.carpetShare);
     }

@@ -37,7 +37,9 @@ namespace ssl::vision {
 //     was given, translated by the median shift of its dots since each was
 //     first seen (per robot and dot, so paint that differs between robots
 //     cancels; at most kMaxStep levels per channel a step, kMaxOffset in
-//     total, no step of kDeadband levels or less); a step after which the box would hold
+//     total, no step of kDeadband levels or less), and each face moved out
+//     (at most kMaxWiden) to reach the 5 % / 95 % of its dots' readings when
+//     they spread (a channel clipping in bright light compresses some robots' dots more); a step after which the box would hold
 //     more than kMaxCarpetShare of the carpet samples is halved, then
 //     refused (counted), so a class never moves onto the carpet. With no
 //     confirmed pixels (no robots in view) a class does not move at all:
@@ -50,6 +52,8 @@ public:
     static constexpr int kMinDots = 8; // confirmed dot readings of a class in the window to move it
     static constexpr int kMinCarpetSamples = 400;
     static constexpr int kMaxStep = 4;
+    static constexpr int kMaxWiden = 24;   // levels a face may move out beyond the translated box
+    static constexpr int kWidenMargin = 2; // levels beyond the dots' 5 % / 95 % readings
     static constexpr int kMaxOffset = 40;
     static constexpr int kDeadband = 2;
     static constexpr double kMaxCarpetShare = 0.002;
@@ -113,11 +117,19 @@ public:
                               const std::array<std::uint8_t, 3> &high);
 
 private:
+    // Faces moved out beyond the translation: low faces down, high faces up (≥ 0 levels).
+    struct Widening
+    {
+        std::array<int, 3> low{{0, 0, 0}}, high{{0, 0, 0}};
+        bool operator!=(const Widening &o) const { return low != o.low || high != o.high; }
+    };
     ColorClass movedClass(std::size_t k, const std::array<int, 3> &offset) const;
+    ColorClass movedClass(std::size_t k, const std::array<int, 3> &offset, const Widening &w) const;
     void rescaleWindow(double factor);
 
     ColorThresholds m_base;
     std::vector<std::array<int, 3>> m_offset;        // per class
+    std::vector<Widening> m_widen;                   // per class
     // Per dot: its colour as it would have been when the thresholds were set
     // (first reading minus the class's offset then).
     std::map<std::uint32_t, std::array<double, 3>> m_reference;

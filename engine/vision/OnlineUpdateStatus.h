@@ -18,6 +18,7 @@ struct OnlineUpdateStatus
     {
         QString name;
         std::array<int, 3> offset{{0, 0, 0}}; // Y, Cr, Cb levels from the box it was given
+        int widened = 0;                      // the most any face was moved out beyond that (levels)
         int samples = 0;                      // confirmed pixels in the last window
         double carpetShare = 0.0;             // of the carpet samples inside its box now (0–1)
     };
