@@ -240,6 +240,8 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                              .arg(p.value("online-update")));
         config.onlineColorUpdate = true;
         config.onlineUpdateEvery_frames = every;
+        // Offline (not publishing): rebuild tables on this thread, so a run is repeatable.
+        config.onlineUpdateBlocking = !p.isSet("publish");
     }
     const auto res = QRegularExpression(QStringLiteral(R"(^(\d{1,5})x(\d{1,5})$)")).match(p.value("resolution"));
     if (!res.hasMatch())

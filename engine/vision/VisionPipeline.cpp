@@ -91,6 +91,12 @@ void VisionPipeline::applyOnline(const OnlineColorUpdate::Step &step)
             resolveClasses(false); // the same classes, moved
             m_online.status().rebuild_ms += msSince(t0);
         } else {
+            // The gain now (the samples of the next frames are normalised with it), the boxes when built.
+            if (next.brightness != m_thresholds.brightness) {
+                m_thresholds.brightness = next.brightness;
+                m_gainWidth = m_gainHeight = 0;
+                m_foldedYuyv.clear();
+            }
             const ImageFormat format = m_lastFormat == ImageFormat::BayerBg ? ImageFormat::Bgr : m_lastFormat;
             m_pending = std::async(std::launch::async, [next = std::move(next), format] {
                 const auto t0 = Clock::now();

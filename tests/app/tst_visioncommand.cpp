@@ -99,6 +99,24 @@ private Q_SLOTS:
         QCOMPARE(int(lines(r.out).size()), 2 + 1);
     }
 
+    void onlineUpdateInTheSummary()
+    {
+        // 20 frames per camera, an update every 5th: 4 updates per camera (by hand).
+        const Run r = run({"--source", "sim", "--frames", "20", "--seed", "3", "--online-update", "5", "--json", "--quiet"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject summary = lines(r.out).back()["summary"].toObject();
+        const QJsonArray online = summary["online_update"].toArray();
+        QCOMPARE(online.size(), 2);
+        for (const QJsonValue &v : online) {
+            const QJsonObject c = v.toObject();
+            QCOMPARE(c["updates"].toInt(), 4);
+            QVERIFY(c["gain"].toDouble() > 0.9 && c["gain"].toDouble() < 1.1); // no daylight: the light stays
+            QVERIFY(c["classes"].toObject().contains("blue"));
+        }
+        QVERIFY(summary["accuracy"].toObject()["id_accuracy"].toDouble() >= 0.99);
+        QVERIFY(!run({"--source", "sim", "--frames", "2", "--json", "--quiet"}).out.contains("online_update"));
+    }
+
     void errors()
     {
         QTemporaryDir dir;
@@ -109,6 +127,10 @@ private Q_SLOTS:
         QCOMPARE(run({"--source", "sim", "--format", "rgb"}).code, 2);
         QCOMPARE(run({"--source", "sim", "--blue-pattern", "x"}).code, 2);
         QCOMPARE(run({"--bogus"}).code, 2);
+        r = run({"--source", "sim", "--online-update", "0"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("--online-update must be a number of frames 1-100000, not \"0\""), qPrintable(r.err));
+        QCOMPARE(run({"--source", "sim", "--online-update", "often"}).code, 2);
         r = run({"--source", dir.filePath("missing.avi")});
         QCOMPARE(r.code, 1);
         QVERIFY(r.err.contains("missing.avi: no such file"));

@@ -202,7 +202,7 @@ void CameraTuningPanel::buildUi()
                                "identified robots, the ball and the carpet; no class moves onto the carpet"));
     connect(m_onlineBox, &QCheckBox::toggled, this, [this](bool on) {
         m_onlineTouched = true;
-        emit onlineColorUpdateChanged(on);
+        Q_EMIT onlineColorUpdateChanged(on);
     });
     auto *autoRow = new QHBoxLayout;
     autoRow->addWidget(m_autoButton);
