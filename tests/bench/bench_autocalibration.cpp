@@ -27,7 +27,7 @@ using namespace ssl;
 
 int main(int argc, char **argv)
 {
-    bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false, daylight = false;
+    bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false, withDaylight = false;
     int frames = 300, online = 0;
     double interval_s = 0.8;
     std::vector<int> variants{0, 1, 2, 3, 4}, seeds{11, 12, 13, 14};
@@ -55,7 +55,7 @@ int main(int argc, char **argv)
         else if (std::strcmp(argv[i], "--seeds") == 0 && i + 1 < argc)
             seeds = list(argv[++i]);
         else if (std::strcmp(argv[i], "--daylight") == 0)
-            daylight = true;
+            withDaylight = true;
         else if (std::strcmp(argv[i], "--online") == 0 && i + 1 < argc)
             online = std::atoi(argv[++i]);
         else if (std::strcmp(argv[i], "--interval") == 0 && i + 1 < argc)
@@ -68,9 +68,9 @@ int main(int argc, char **argv)
     }
     std::printf("auto-calibration, %s patterns, CameraRealism::hard%s, 780x580 thesis pair, 30 calibration frames, %d "
                 "evaluation frames per setting%s\n",
-                thesis ? "thesis" : "SSL", daylight ? " + daylight" : "", thesis ? 3 * frames : frames,
+                thesis ? "thesis" : "SSL", withDaylight ? " + daylight" : "", thesis ? 3 * frames : frames,
                 online > 0 ? ", online colour update on" : "");
-    if (daylight)
+    if (withDaylight)
         std::printf("evaluation frames %.2f s apart (%.0f s of daylight)\n", interval_s, interval_s * (thesis ? 3 * frames : frames));
     std::printf("%-8s %-6s %10s %9s %9s %9s %9s %9s %8s %8s %8s  warnings\n", "carpet", "seed", "robot-frm", "id %",
                 "pos med", "pos p99", "ori med", "ori p99", "phantom", "balls %", "total ms");
@@ -86,7 +86,7 @@ int main(int argc, char **argv)
             o.evaluationFrames = thesis ? 3 * frames : frames;
             o.refineThesisPatches = !plainCentroids;
             o.brightnessModel = !flat;
-            if (daylight) {
+            if (withDaylight) {
                 o.realism.daylight = sim::RealismKnob::on();
                 o.evaluationInterval_s = interval_s;
             }

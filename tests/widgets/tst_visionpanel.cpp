@@ -236,9 +236,9 @@ private Q_SLOTS:
         panel.onlineUpdateBox()->click();
         QCOMPARE(spy.count(), 1);
         QVERIFY(driver.pipeline().config().onlineColorUpdate);
-        shown = false;
-        QTRY_VERIFY_WITH_TIMEOUT(shown = shown || driver.tick(), 5000);
-        QVERIFY2(panel.cameraText().contains(QLatin1String("following daylight: gain ×1.000")), qPrintable(panel.cameraText()));
+        // Frames already on their way were processed before the switch: the next ones say so.
+        QTRY_VERIFY_WITH_TIMEOUT((driver.tick(), panel.cameraText().contains(QLatin1String("following daylight: gain ×1.000"))),
+                                 5000);
         panel.onlineUpdateBox()->click();
         QVERIFY(!driver.pipeline().config().onlineColorUpdate);
     }
