@@ -237,7 +237,7 @@ private Q_SLOTS:
         QCOMPARE(spy.count(), 1);
         QVERIFY(driver.pipeline().config().onlineColorUpdate);
         // Frames already on their way were processed before the switch: the next ones say so.
-        QTRY_VERIFY_WITH_TIMEOUT((driver.tick(), panel.cameraText().contains(QLatin1String("following daylight: gain ×1.000"))),
+        QTRY_VERIFY_WITH_TIMEOUT((driver.tick(), panel.cameraText().contains(QStringLiteral("following daylight: gain ×1.000"))),
                                  5000);
         panel.onlineUpdateBox()->click();
         QVERIFY(!driver.pipeline().config().onlineColorUpdate);
