@@ -58,7 +58,7 @@ struct DriftRun
 DriftRun driftRun(const sim::CameraRealism &realism, std::uint64_t seed, bool online, int frames, double interval_s)
 {
     const FieldGeometry field = FieldGeometry::divisionB();
-    const sim::CameraRig rig = testing::HardThesisCamera::rig780(field);
+    const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field);
     std::vector<sim::SyntheticCamera> bare = sim::SyntheticCamera::fromRig(rig, testing::HardThesisCamera::cameraOptions(realism));
     DriftRun run;
     constexpr int kCheckEvery = 40;
