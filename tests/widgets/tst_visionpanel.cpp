@@ -19,6 +19,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLineEdit>
 #include <QPushButton>
@@ -246,6 +247,38 @@ private Q_SLOTS:
         panel.setFolderPicker([] { return QString(); });
         button->click();
         QCOMPARE(spy.count(), 1);
+    }
+
+    void onlineUpdateBoxReachesThePipeline()
+    {
+        // The "follow daylight" box switches VisionConfig::onlineColorUpdate of the
+        // running pipeline, and the camera's status then says so.
+        const FieldGeometry field = FieldGeometry::divisionB();
+        const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field);
+        sim::SyntheticCamera::Options so;
+        so.field = field;
+        auto scene = std::make_shared<sim::SyntheticScene>(field, sim::SyntheticScene::twelveRobots(), true, 6);
+        const sim::WorldTruth world = scene->next();
+        const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
+        CameraTuningPanel panel;
+        VisionPipeline pipeline(0, t, sim::SimCameraBridge::calibrationOf(0, rig.camera(0)));
+        VisionPanelDriver driver(&panel,
+                                 std::make_unique<sim::SyntheticFrameSource>(sim::SyntheticCamera(0, rig.camera(0), so),
+                                                                        [world](std::uint64_t) { return world; }, 0, 30.0),
+                                 std::move(pipeline));
+        bool shown = false;
+        QTRY_VERIFY_WITH_TIMEOUT(shown = shown || driver.tick(), 5000);
+        QVERIFY(!driver.pipeline().config().onlineColorUpdate);
+        QVERIFY(!panel.cameraText().contains(QLatin1String("following daylight")));
+        QSignalSpy spy(&panel, &CameraTuningPanel::onlineColorUpdateChanged);
+        panel.onlineUpdateBox()->click();
+        QCOMPARE(spy.count(), 1);
+        QVERIFY(driver.pipeline().config().onlineColorUpdate);
+        // Frames already on their way were processed before the switch: the next ones say so.
+        QTRY_VERIFY_WITH_TIMEOUT((driver.tick(), panel.cameraText().contains(QStringLiteral("following daylight: gain ×1.000"))),
+                                 5000);
+        panel.onlineUpdateBox()->click();
+        QVERIFY(!driver.pipeline().config().onlineColorUpdate);
     }
 
     void driverOnTheSyntheticCamera()
