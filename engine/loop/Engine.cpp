@@ -73,6 +73,7 @@ Engine::Engine(const EngineConfig &config, QObject *parent)
     // Robots keep their last step test across a station restart: start elsewhere.
     , m_wheelTests(static_cast<std::uint16_t>(QRandomGenerator::global()->bounded(1, 0xFFFF)))
 {
+    m_safety = SafetyStage(config.safety);
     qRegisterMetaType<WorldSnapshotPtr>("ssl::loop::WorldSnapshotPtr");
     qRegisterMetaType<WheelRequest>("ssl::loop::WheelRequest");
     qRegisterMetaType<WheelTestReportPtr>("ssl::loop::WheelTestReportPtr");
@@ -162,6 +163,7 @@ void Engine::applyReferee(const net::RefereeState &state)
 void Engine::setConfig(const EngineConfig &config)
 {
     m_config = config;
+    m_safety = SafetyStage(config.safety);
     updateRobotLimits();
     m_world.setConfig(config);
     m_strategy.configure(config);

@@ -6,6 +6,7 @@
 #include "loop/MotionMode.h"
 #include "loop/PlannedDrive.h"
 #include "loop/Playbook.h"
+#include "loop/SafetyStage.h"
 #include "motion/MotionLimits.h"
 #include "motion/TrajectoryLimits.h"
 #include "tracking/TrackerConfig.h"
@@ -43,6 +44,8 @@ struct EngineConfig
     double planLookahead_s = 0.05;
     // The planner's obstacles, margins and checks (planned mode).
     PlannedDrive::Config plannedDrive;
+    // The safety stage's guard and avoidance settings.
+    SafetyStage::Config safety;
     // SSL rules: under STOP no robot may exceed 1.5 m/s.
     double stopSpeed_mps = 1.5;
     // … and every robot at least this far from the ball (its body: the centre

@@ -51,12 +51,46 @@ int SafetyStage::apply(std::vector<MotionCommand> &commands, const Input &in) co
     }
     motion::CollisionGuard::Params guardParams;
     guardParams.robotRadius_m = w.robotSpec.radius_m;
+    guardParams.margin_m = m_config.guardMargin_m;
+    const auto braking = [](const MotionCommand &c) {
+        return c.plan && c.plan->state == motion::TrajectoryPlanner::State::Braking;
+    };
     if (motion::CollisionGuard(guardParams).apply(bodies) > 0)
         for (std::size_t i = 0; i < bodies.size(); ++i)
-            if (driven[i] && bodies[i].velocity_mps != *driven[i]->fieldVelocity_mps) {
+            if (driven[i] && bodies[i].velocity_mps != *driven[i]->fieldVelocity_mps &&
+                !(m_config.guardSparesBraking && braking(*driven[i]))) {
                 driven[i]->fieldVelocity_mps = bodies[i].velocity_mps;
                 ++changed;
             }
+
+    // Avoidance over a short window, every command of ours at once.
+    if (m_config.avoidTeammates || m_config.avoidOthers) {
+        motion::ReciprocalAvoidance::Params p = m_config.avoidance;
+        p.robotRadius_m = w.robotSpec.radius_m;
+        p.maxSpeed_mps = in.limits.maxSpeed_mps;
+        p.acceleration_mps2 = brake;
+        p.teammates = m_config.avoidTeammates;
+        p.others = m_config.avoidOthers;
+        std::vector<motion::ReciprocalAvoidance::Body> mine;
+        mine.reserve(w.predicted.robots.size());
+        for (std::size_t i = 0; i < w.predicted.robots.size(); ++i) {
+            const auto &r = w.predicted.robots[i];
+            motion::ReciprocalAvoidance::Body b;
+            b.position_m = r.position_m;
+            b.velocity_mps = r.velocity_mps;
+            if (driven[i]) {
+                b.command_mps = *driven[i]->fieldVelocity_mps;
+                b.driven = true;
+            }
+            mine.push_back(b);
+        }
+        if (motion::ReciprocalAvoidance(p).apply(mine) > 0)
+            for (std::size_t i = 0; i < mine.size(); ++i)
+                if (driven[i] && mine[i].command_mps != *driven[i]->fieldVelocity_mps) {
+                    driven[i]->fieldVelocity_mps = mine[i].command_mps;
+                    ++changed;
+                }
+    }
 
     // Last word on the skills' velocities: the ball's circle under STOP, the
     // wall, the speed limit.

@@ -5,6 +5,7 @@
 #include "motion/BallKeepOut.h"
 #include "motion/CollisionGuard.h"
 #include "motion/MotionLimits.h"
+#include "motion/ReciprocalAvoidance.h"
 
 #include <vector>
 
@@ -16,10 +17,35 @@ namespace ssl::loop {
 //    ball's circle; nothing closes in on the ball faster than it could stop
 //    at the circle; no robot above the STOP speed;
 //  - the collision guard: our driven robots give way to every tracked robot;
+//  - optionally, the avoidance over a short window (motion::ReciprocalAvoidance):
+//    pairs of ours resolved reciprocally, ours against the others with
+//    full responsibility;
 //  - the field boundary: no robot drives through the wall.
 class SafetyStage
 {
 public:
+    struct Config
+    {
+        // The collision guard's clearance between two bodies (its robot
+        // radius is the world's).
+        double guardMargin_m = motion::CollisionGuard::Params{}.margin_m;
+        // A planned robot that is braking (nothing free) keeps its braking
+        // command: the guard does not bend it.
+        bool guardSparesBraking = false;
+        // After the guard: pairs of ours whose predicted gap over the window
+        // would drop below the margin share the smallest change that keeps
+        // it (bench_motion --reciprocal 1) …
+        bool avoidTeammates = false;
+        // … and ours take the nearest command that keeps clear of everyone
+        // else, who may be blind (bench_motion --avoid-others 1).
+        bool avoidOthers = false;
+        motion::ReciprocalAvoidance::Params avoidance; // radius, speed and acceleration set per frame
+    };
+
+    SafetyStage() = default;
+    explicit SafetyStage(const Config &config) : m_config(config) {}
+    const Config &config() const { return m_config; }
+
     struct Input
     {
         const World *world = nullptr;
@@ -31,6 +57,7 @@ public:
     int apply(std::vector<MotionCommand> &commands, const Input &input) const;
 
 private:
+    Config m_config;
 };
 
 } // namespace ssl::loop

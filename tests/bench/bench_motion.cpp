@@ -17,6 +17,8 @@
 //   --horizon S --uncertainty U --teammates-by-plan 0|1 --planned-teammate-uncertainty U --speed-margin S
 //   --tracking-margin G --max-tracking-margin M --priority 0|1 --fallback-window S --fallback-gain M
 //   --contact-guard 0|1.
+//   The safety stage's (loop::SafetyStage::Config): --reciprocal 0|1 --avoid-others 0|1 --avoid-window S
+//   --avoid-margin M --braking-tail 0|1 --fallback-brake 0|1 --guard-margin M --guard-spares-braking 0|1.
 #include "../common/CrowdCrossing.h"
 #include "BenchTimer.h"
 
@@ -94,6 +96,7 @@ int main(int argc, char **argv)
     QCoreApplication app(argc, argv);
     bool smoke = false, plannedOnly = false, verbose = false, withBefore = false, trackingOnly = false, trace = false;
     loop::PlannedDrive::Config tuned;
+    loop::SafetyStage::Config safety;
     int robots = 11, seeds = 100, firstSeed = 1;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--smoke") == 0)
@@ -164,6 +167,22 @@ int main(int argc, char **argv)
             tuned.planner.fallbackWindow_s = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--fallback-gain") == 0 && i + 1 < argc)
             tuned.planner.fallbackGain_m = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--reciprocal") == 0 && i + 1 < argc)
+            safety.avoidTeammates = std::atoi(argv[++i]) != 0;
+        else if (std::strcmp(argv[i], "--avoid-others") == 0 && i + 1 < argc)
+            safety.avoidOthers = std::atoi(argv[++i]) != 0;
+        else if (std::strcmp(argv[i], "--avoid-window") == 0 && i + 1 < argc)
+            safety.avoidance.window_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--avoid-margin") == 0 && i + 1 < argc)
+            safety.avoidance.margin_m = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--braking-tail") == 0 && i + 1 < argc)
+            safety.avoidance.brakingTail = std::atoi(argv[++i]) != 0;
+        else if (std::strcmp(argv[i], "--fallback-brake") == 0 && i + 1 < argc)
+            safety.avoidance.fallbackBrake = std::atoi(argv[++i]) != 0;
+        else if (std::strcmp(argv[i], "--guard-margin") == 0 && i + 1 < argc)
+            safety.guardMargin_m = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--guard-spares-braking") == 0 && i + 1 < argc)
+            safety.guardSparesBraking = std::atoi(argv[++i]) != 0;
     }
     if (smoke) {
         robots = 4;
@@ -193,11 +212,11 @@ int main(int argc, char **argv)
     Totals planned, plannedBefore, thesis;
     for (int seed = firstSeed; seed < firstSeed + seeds && !trackingOnly; ++seed) {
         const auto p = testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned, 12.0,
-                                                 0.8, 0.0, &tuned);
+                                                 0.8, 0.0, &tuned, 5.0, &safety);
         planned.add(p);
         if (withBefore) {
             const auto b = testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned,
-                                                     12.0, 0.8, 0.0, &before);
+                                                     12.0, 0.8, 0.0, &before, 5.0, &safety);
             plannedBefore.add(b);
             if (verbose)
                 std::printf("  seed %3d before:  contacts %d (%d episodes), all at %.2f s, stuck %.2f s, closest %.3f m\n", seed,
@@ -241,7 +260,7 @@ int main(int argc, char **argv)
         std::vector<double> p99;
         for (int seed = 1; seed <= std::max(1, seeds / 10); ++seed)
             p99.push_back(testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned,
-                                                    12.0, 0.8, latency, &tuned)
+                                                    12.0, 0.8, latency, &tuned, 5.0, &safety)
                               .planTrackingP99_m);
         std::printf("  vision latency %2.0f ms (radio 4 ms when on): p99 median over seeds %.1f mm, worst %.1f mm\n",
                     latency * 1e3, percentile(p99, 0.5) * 1e3, percentile(p99, 1.0) * 1e3);

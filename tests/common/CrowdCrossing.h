@@ -196,7 +196,8 @@ struct CrowdResult
 inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode mode, double duration_s,
                                     double opponentSpeed_mps = 0.8, double visionLatency_s = 0.0,
                                     const loop::PlannedDrive::Config *planner = nullptr,
-                                    double proofAcceleration_mps2 = 5.0)
+                                    double proofAcceleration_mps2 = 5.0,
+                                    const loop::SafetyStage::Config *safety = nullptr)
 {
     sim::Scenario s;
     s.name = QStringLiteral("crowd-crossing");
@@ -226,6 +227,8 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
     config.motionMode = mode;
     if (planner)
         config.plannedDrive = *planner;
+    if (safety)
+        config.safety = *safety;
     loop::Engine engine(config);
     engine.useSimulation(session);
     engine.runFor(0.1);

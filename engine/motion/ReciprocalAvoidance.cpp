@@ -1,0 +1,216 @@
+#include "motion/ReciprocalAvoidance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ssl::motion {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// A pair already closer than the margin may not get closer than it is (less
+// this, so a pair holding its gap is admissible).
+constexpr double kHoldTolerance_m = 1e-4;
+
+// Distance from the origin to the segment a → b.
+double segmentDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+{
+    const Eigen::Vector2d e = b - a;
+    const double ee = e.squaredNorm();
+    const double s = ee > 0.0 ? std::clamp(-a.dot(e) / ee, 0.0, 1.0) : 0.0;
+    return (a + s * e).norm();
+}
+
+} // namespace
+
+Eigen::Vector2d ReciprocalAvoidance::clampSpeed(const Eigen::Vector2d &v) const
+{
+    const double s = v.norm();
+    return s > m_params.maxSpeed_mps ? Eigen::Vector2d(v * (m_params.maxSpeed_mps / s)) : v;
+}
+
+std::vector<Eigen::Vector2d> ReciprocalAvoidance::predict(const Body &body, const Eigen::Vector2d &command_mps,
+                                                          bool tail) const
+{
+    const double dt = m_params.step_s;
+    const int window = std::max(1, static_cast<int>(std::lround(m_params.window_s / dt)));
+    const int steps = window + (tail ? static_cast<int>(std::lround(m_params.tail_s / dt)) : 0);
+    std::vector<Eigen::Vector2d> out;
+    out.reserve(static_cast<size_t>(steps) + 1);
+    Eigen::Vector2d p = body.position_m, v = body.velocity_mps;
+    out.push_back(p);
+    if (!body.driven) {
+        for (int k = 1; k <= steps; ++k)
+            out.push_back(p + v * (k * dt));
+        return out;
+    }
+    // First-order speed loop, its change per step limited by the acceleration.
+    const double alpha = 1.0 - std::exp(-dt / m_params.response_s);
+    const double maxChange = m_params.acceleration_mps2 * dt;
+    for (int k = 1; k <= steps; ++k) {
+        const Eigen::Vector2d target = k <= window ? command_mps : Eigen::Vector2d::Zero();
+        Eigen::Vector2d dv = (target - v) * alpha;
+        if (dv.norm() > maxChange)
+            dv *= maxChange / dv.norm();
+        const Eigen::Vector2d next = v + dv;
+        p += 0.5 * (v + next) * dt;
+        v = next;
+        out.push_back(p);
+    }
+    return out;
+}
+
+double ReciprocalAvoidance::minimumGap(const std::vector<Eigen::Vector2d> &a, const std::vector<Eigen::Vector2d> &b,
+                                       double robotRadius_m)
+{
+    const size_t n = std::max(a.size(), b.size());
+    if (a.empty() || b.empty())
+        return std::numeric_limits<double>::infinity();
+    const auto at = [](const std::vector<Eigen::Vector2d> &x, size_t k) { return x[std::min(k, x.size() - 1)]; };
+    double best = (at(b, 0) - at(a, 0)).norm();
+    for (size_t k = 1; k < n; ++k)
+        best = std::min(best, segmentDistance(at(b, k - 1) - at(a, k - 1), at(b, k) - at(a, k)));
+    return best - 2.0 * robotRadius_m;
+}
+
+double ReciprocalAvoidance::gapToAll(const std::vector<Body> &bodies, size_t i, const Eigen::Vector2d &c) const
+{
+    const double R = m_params.robotRadius_m;
+    const std::vector<Eigen::Vector2d> withTail = predict(bodies[i], c, m_params.brakingTail);
+    const size_t window = static_cast<size_t>(std::max(1L, std::lround(m_params.window_s / m_params.step_s)));
+    const std::vector<Eigen::Vector2d> windowOnly(withTail.begin(),
+                                                  withTail.begin() + static_cast<long>(std::min(withTail.size(), window + 1)));
+    // What body i could reach at most over the longest check, to skip far ones.
+    const double span_s = m_params.window_s + (m_params.brakingTail ? m_params.tail_s : 0.0);
+    double slack = std::numeric_limits<double>::infinity();
+    for (size_t j = 0; j < bodies.size(); ++j) {
+        if (j == i)
+            continue;
+        const Body &o = bodies[j];
+        const double now = (o.position_m - bodies[i].position_m).norm() - 2.0 * R;
+        const double required = std::min(m_params.margin_m, now - kHoldTolerance_m);
+        const double reach =
+            (m_params.maxSpeed_mps + std::max(bodies[i].velocity_mps.norm(), c.norm()) + o.velocity_mps.norm() +
+             std::max(m_params.maxSpeed_mps, o.command_mps.norm())) *
+            span_s;
+        if (now - required > reach)
+            continue;
+        const double gap = o.driven ? minimumGap(withTail, predict(o, o.command_mps, m_params.brakingTail), R)
+                                    : minimumGap(windowOnly, predict(o, o.velocity_mps, false), R);
+        slack = std::min(slack, gap - required);
+    }
+    return slack;
+}
+
+bool ReciprocalAvoidance::resolvePair(std::vector<Body> &bodies, size_t i, size_t j) const
+{
+    const double R = m_params.robotRadius_m;
+    Body &a = bodies[i], &b = bodies[j];
+    const double now = (b.position_m - a.position_m).norm() - 2.0 * R;
+    const double required = std::min(m_params.margin_m, now - kHoldTolerance_m);
+    const bool tail = m_params.brakingTail;
+    const auto slackOf = [&](const Eigen::Vector2d &ca, const Eigen::Vector2d &cb) {
+        return minimumGap(predict(a, ca, tail), predict(b, cb, tail), R) - required;
+    };
+    if (slackOf(a.command_mps, b.command_mps) >= 0.0)
+        return false;
+    // Candidate changes of the relative command b − a, ring by ring, the
+    // directions counted from the current relative command (frame-invariant).
+    const Eigen::Vector2d relative = b.command_mps - a.command_mps;
+    const Eigen::Vector2d offset = b.position_m - a.position_m;
+    const Eigen::Vector2d axis = relative.norm() > 1e-9 ? relative : offset;
+    const double base = std::atan2(axis.y(), axis.x());
+    Eigen::Vector2d bestA = Eigen::Vector2d::Zero(), bestB = Eigen::Vector2d::Zero(); // both braking
+    double bestSlack = slackOf(bestA, bestB);
+    for (int r = 1; r <= m_params.rings; ++r) {
+        double ringSlack = -std::numeric_limits<double>::infinity();
+        Eigen::Vector2d ringA = Eigen::Vector2d::Zero(), ringB = Eigen::Vector2d::Zero();
+        for (int d = 0; d < m_params.directions; ++d) {
+            const double th = base + 2.0 * kPi * d / m_params.directions;
+            const Eigen::Vector2d delta = r * m_params.ringStep_mps * Eigen::Vector2d(std::cos(th), std::sin(th));
+            const Eigen::Vector2d ca = clampSpeed(a.command_mps - 0.5 * delta);
+            const Eigen::Vector2d cb = clampSpeed(b.command_mps + 0.5 * delta);
+            const double s = slackOf(ca, cb);
+            if (s > ringSlack) {
+                ringSlack = s;
+                ringA = ca;
+                ringB = cb;
+            }
+        }
+        if (ringSlack >= 0.0) { // the smallest admissible change, the most clearance on its ring
+            a.command_mps = ringA;
+            b.command_mps = ringB;
+            return true;
+        }
+        if (ringSlack > bestSlack) {
+            bestSlack = ringSlack;
+            bestA = ringA;
+            bestB = ringB;
+        }
+    }
+    a.command_mps = bestA;
+    b.command_mps = bestB;
+    return true;
+}
+
+bool ReciprocalAvoidance::resolveAgainstAll(std::vector<Body> &bodies, size_t i) const
+{
+    const Eigen::Vector2d wanted = bodies[i].command_mps;
+    if (gapToAll(bodies, i, wanted) >= 0.0)
+        return false;
+    const double base = std::atan2(wanted.y(), wanted.x());
+    Eigen::Vector2d best = Eigen::Vector2d::Zero();
+    double bestSlack = gapToAll(bodies, i, best);
+    for (int r = 1; r <= m_params.rings; ++r) {
+        double ringSlack = -std::numeric_limits<double>::infinity();
+        Eigen::Vector2d ringBest = Eigen::Vector2d::Zero();
+        for (int d = 0; d < m_params.directions; ++d) {
+            const double th = base + 2.0 * kPi * d / m_params.directions;
+            const Eigen::Vector2d c =
+                clampSpeed(wanted + r * m_params.ringStep_mps * Eigen::Vector2d(std::cos(th), std::sin(th)));
+            const double s = gapToAll(bodies, i, c);
+            if (s > ringSlack) {
+                ringSlack = s;
+                ringBest = c;
+            }
+        }
+        if (ringSlack >= 0.0) {
+            bodies[i].command_mps = ringBest;
+            return true;
+        }
+        if (ringSlack > bestSlack) {
+            bestSlack = ringSlack;
+            best = ringBest;
+        }
+    }
+    bodies[i].command_mps = m_params.fallbackBrake ? Eigen::Vector2d::Zero() : best;
+    return true;
+}
+
+int ReciprocalAvoidance::apply(std::vector<Body> &bodies) const
+{
+    std::vector<Eigen::Vector2d> requested;
+    for (const Body &b : bodies)
+        requested.push_back(b.command_mps);
+    if (m_params.teammates)
+        for (int pass = 0; pass < m_params.passes; ++pass) {
+            bool any = false;
+            for (size_t i = 0; i < bodies.size(); ++i)
+                for (size_t j = i + 1; j < bodies.size(); ++j)
+                    if (bodies[i].driven && bodies[j].driven)
+                        any = resolvePair(bodies, i, j) || any;
+            if (!any)
+                break;
+        }
+    if (m_params.others)
+        for (size_t i = 0; i < bodies.size(); ++i)
+            if (bodies[i].driven)
+                resolveAgainstAll(bodies, i);
+    int changed = 0;
+    for (size_t i = 0; i < bodies.size(); ++i)
+        changed += bodies[i].command_mps != requested[i] ? 1 : 0;
+    return changed;
+}
+
+} // namespace ssl::motion

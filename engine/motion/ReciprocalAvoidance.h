@@ -1,0 +1,85 @@
+#pragma once
+
+#include "core/RobotSpec.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace ssl::motion {
+
+// The last check of our commanded velocities against contacts, all of ours
+// at once (the safety stage sees every command of the frame): each robot is
+// predicted over a short window from its current state towards its command
+// through the speed loop (first-order response, acceleration-limited), the
+// others likewise or, when not ours, at constant velocity (they may be
+// blind). A pair whose predicted gap drops below the margin is resolved by
+// the smallest change that keeps it:
+//  - two of ours reciprocally (ORCA-like): the change of their relative
+//    command is searched and each takes half, in opposite directions, so a
+//    head-on pair sidesteps in opposite directions; optionally both must
+//    then also be able to brake to rest without touching (brakingTail);
+//  - ours against anyone else with full responsibility: the admissible
+//    command nearest the requested one (kept clear of everyone over the
+//    window and of ours as above); when none is admissible, the one keeping
+//    most clearance, or braking to rest (fallbackBrake).
+// Deterministic: bodies in input order, candidates in a fixed order.
+class ReciprocalAvoidance
+{
+public:
+    struct Params
+    {
+        double robotRadius_m = RobotSpec::kSslRadius_m;
+        double margin_m = 0.02;        // gap kept between two bodies over the window
+        double window_s = 0.3;         // commands held this long …
+        bool brakingTail = false;      // … then, two of ours, both braking to rest (checked too)
+        double tail_s = 0.8;           // the braking tail's length (3 m/s at 5 m/s² stops in 0.6 s)
+        double response_s = 0.05;      // the speed loop's time constant
+        double acceleration_mps2 = 5.0; // the speed loop's largest change of velocity
+        double maxSpeed_mps = 3.0;     // no command above this
+        double step_s = 0.01;          // prediction step (the gap is exact between steps for the linearised motion)
+        bool teammates = true;         // pairs of ours, reciprocally
+        bool others = false;           // ours against everyone else, full responsibility
+        bool fallbackBrake = false;    // nothing admissible against the others: brake (else most clearance)
+        int passes = 3;                // rounds over our pairs (one resolution may break another)
+        int directions = 16;           // candidate changes per ring, evenly round
+        double ringStep_mps = 0.1;     // rings of candidate changes …
+        int rings = 40;                // … this many
+    };
+    struct Body
+    {
+        Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+        Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero(); // now (estimated)
+        Eigen::Vector2d command_mps = Eigen::Vector2d::Zero();  // driven: the requested velocity, changed in place
+        bool driven = false; // ours with a command; the others keep velocity_mps
+    };
+
+    explicit ReciprocalAvoidance(const Params &params) : m_params(params) {}
+    ReciprocalAvoidance() : ReciprocalAvoidance(Params{}) {}
+    const Params &params() const { return m_params; }
+
+    // Changes the driven bodies' commands in place; returns how many changed.
+    int apply(std::vector<Body> &bodies) const;
+
+    // Positions every step_s from now over the window (driven: towards
+    // `command`, then to rest over the tail when `tail`); the others at
+    // constant velocity.
+    std::vector<Eigen::Vector2d> predict(const Body &body, const Eigen::Vector2d &command_mps, bool tail) const;
+    // The smallest centre distance − 2R of two sampled motions (same steps;
+    // the shorter held at its last point), exact between steps for straight segments.
+    static double minimumGap(const std::vector<Eigen::Vector2d> &a, const std::vector<Eigen::Vector2d> &b,
+                             double robotRadius_m);
+
+private:
+    Eigen::Vector2d clampSpeed(const Eigen::Vector2d &v) const;
+    // Pair i, j of ours: search half changes; true if changed.
+    bool resolvePair(std::vector<Body> &bodies, size_t i, size_t j) const;
+    // Ours i against everyone: the nearest admissible command; true if changed.
+    bool resolveAgainstAll(std::vector<Body> &bodies, size_t i) const;
+    // The gap of body i under command c to every other (ours: both with the tail when set).
+    double gapToAll(const std::vector<Body> &bodies, size_t i, const Eigen::Vector2d &c) const;
+
+    Params m_params;
+};
+
+} // namespace ssl::motion
