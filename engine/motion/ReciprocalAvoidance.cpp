@@ -74,32 +74,42 @@ double ReciprocalAvoidance::minimumGap(const std::vector<Eigen::Vector2d> &a, co
     return best - 2.0 * robotRadius_m;
 }
 
-double ReciprocalAvoidance::gapToAll(const std::vector<Body> &bodies, size_t i, const Eigen::Vector2d &c) const
+std::vector<ReciprocalAvoidance::Neighbour> ReciprocalAvoidance::neighbours(const std::vector<Body> &bodies,
+                                                                           size_t i) const
 {
     const double R = m_params.robotRadius_m;
-    const std::vector<Eigen::Vector2d> withTail = predict(bodies[i], c, m_params.brakingTail);
-    const size_t window = static_cast<size_t>(std::max(1L, std::lround(m_params.window_s / m_params.step_s)));
-    const std::vector<Eigen::Vector2d> windowOnly(withTail.begin(),
-                                                  withTail.begin() + static_cast<long>(std::min(withTail.size(), window + 1)));
-    // What body i could reach at most over the longest check, to skip far ones.
+    // What the pair could close at most over the longest check, to skip far ones.
     const double span_s = m_params.window_s + (m_params.brakingTail ? m_params.tail_s : 0.0);
-    double slack = std::numeric_limits<double>::infinity();
+    std::vector<Neighbour> out;
     for (size_t j = 0; j < bodies.size(); ++j) {
         if (j == i)
             continue;
         const Body &o = bodies[j];
+        Neighbour n;
+        n.driven = o.driven;
         const double now = (o.position_m - bodies[i].position_m).norm() - 2.0 * R;
-        const double required = std::min(m_params.margin_m, now - kHoldTolerance_m);
-        const double reach =
-            (m_params.maxSpeed_mps + std::max(bodies[i].velocity_mps.norm(), c.norm()) + o.velocity_mps.norm() +
-             std::max(m_params.maxSpeed_mps, o.command_mps.norm())) *
-            span_s;
-        if (now - required > reach)
+        n.required_m = std::min(m_params.margin_m, now - kHoldTolerance_m);
+        const double reach = (std::max(m_params.maxSpeed_mps, bodies[i].velocity_mps.norm()) +
+                              std::max({o.velocity_mps.norm(), o.command_mps.norm(), o.driven ? m_params.maxSpeed_mps : 0.0})) *
+                             span_s;
+        if (now - n.required_m > reach)
             continue;
-        const double gap = o.driven ? minimumGap(withTail, predict(o, o.command_mps, m_params.brakingTail), R)
-                                    : minimumGap(windowOnly, predict(o, o.velocity_mps, false), R);
-        slack = std::min(slack, gap - required);
+        n.path = o.driven ? predict(o, o.command_mps, m_params.brakingTail) : predict(o, o.velocity_mps, false);
+        out.push_back(std::move(n));
     }
+    return out;
+}
+
+double ReciprocalAvoidance::slackTo(const std::vector<Neighbour> &neighbours, const Body &body,
+                                    const Eigen::Vector2d &c) const
+{
+    const std::vector<Eigen::Vector2d> withTail = predict(body, c, m_params.brakingTail);
+    const size_t window = static_cast<size_t>(std::max(1L, std::lround(m_params.window_s / m_params.step_s)));
+    const std::vector<Eigen::Vector2d> windowOnly(withTail.begin(),
+                                                  withTail.begin() + static_cast<long>(std::min(withTail.size(), window + 1)));
+    double slack = std::numeric_limits<double>::infinity();
+    for (const Neighbour &n : neighbours)
+        slack = std::min(slack, minimumGap(n.driven ? withTail : windowOnly, n.path, m_params.robotRadius_m) - n.required_m);
     return slack;
 }
 
@@ -157,11 +167,13 @@ bool ReciprocalAvoidance::resolvePair(std::vector<Body> &bodies, size_t i, size_
 bool ReciprocalAvoidance::resolveAgainstAll(std::vector<Body> &bodies, size_t i) const
 {
     const Eigen::Vector2d wanted = bodies[i].command_mps;
-    if (gapToAll(bodies, i, wanted) >= 0.0)
+    const std::vector<Neighbour> around = neighbours(bodies, i);
+    const auto slack = [&](const Eigen::Vector2d &c) { return slackTo(around, bodies[i], c); };
+    if (slack(wanted) >= 0.0)
         return false;
     const double base = std::atan2(wanted.y(), wanted.x());
     Eigen::Vector2d best = Eigen::Vector2d::Zero();
-    double bestSlack = gapToAll(bodies, i, best);
+    double bestSlack = slack(best);
     for (int r = 1; r <= m_params.rings; ++r) {
         double ringSlack = -std::numeric_limits<double>::infinity();
         Eigen::Vector2d ringBest = Eigen::Vector2d::Zero();
@@ -169,7 +181,7 @@ bool ReciprocalAvoidance::resolveAgainstAll(std::vector<Body> &bodies, size_t i)
             const double th = base + 2.0 * kPi * d / m_params.directions;
             const Eigen::Vector2d c =
                 clampSpeed(wanted + r * m_params.ringStep_mps * Eigen::Vector2d(std::cos(th), std::sin(th)));
-            const double s = gapToAll(bodies, i, c);
+            const double s = slack(c);
             if (s > ringSlack) {
                 ringSlack = s;
                 ringBest = c;

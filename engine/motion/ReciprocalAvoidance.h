@@ -76,8 +76,16 @@ private:
     bool resolvePair(std::vector<Body> &bodies, size_t i, size_t j) const;
     // Ours i against everyone: the nearest admissible command; true if changed.
     bool resolveAgainstAll(std::vector<Body> &bodies, size_t i) const;
-    // The gap of body i under command c to every other (ours: both with the tail when set).
-    double gapToAll(const std::vector<Body> &bodies, size_t i, const Eigen::Vector2d &c) const;
+    // Everyone body i could come near over the check, predicted once.
+    struct Neighbour
+    {
+        std::vector<Eigen::Vector2d> path;
+        double required_m = 0.0; // the gap to keep (less when already closer)
+        bool driven = false;     // ours: checked with the braking tail when set
+    };
+    std::vector<Neighbour> neighbours(const std::vector<Body> &bodies, size_t i) const;
+    // The smallest gap − required to all of them when `body` is commanded c (≥ 0: admissible).
+    double slackTo(const std::vector<Neighbour> &neighbours, const Body &body, const Eigen::Vector2d &c) const;
 
     Params m_params;
 };

@@ -157,7 +157,7 @@ private Q_SLOTS:
         params.teammates = false;
         for (const bool others : {false, true}) {
             params.others = others;
-            std::vector<Robot> r{{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}}, {{-1.0, 0.0}, {0.8, 0.0}, {}, false}};
+            std::vector<Robot> r{{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}}, {{-1.0, 0.0}, {0.8, 0.0}, {0.0, 0.0}, false}};
             const double closest = run(r, 2.0, 2.0, true, params);
             if (others)
                 QVERIFY2(closest >= 2.0 * kR + kMargin - 1e-3, qPrintable(QString::number(closest, 'f', 4)));
