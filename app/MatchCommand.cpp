@@ -58,7 +58,7 @@ void printText(const loop::MatchResult &r, QTextStream &out)
         << " ms, p99 " << QString::number(r.strategyP99_ms, 'f', 3) << " ms (wall clock p99 "
         << QString::number(r.strategyWallP99_ms, 'f', 3) << " ms)\n";
     if (!r.incidents.empty())
-        out << "incidents (fouls and stalls):\n";
+        out << "incidents (fouls, stalls and goals):\n";
     for (const loop::MatchIncident &i : r.incidents)
         out << "  " << QString::number(i.time_s, 'f', 1) << " s  " << i.kind
             << (i.team ? QStringLiteral(" %1%2").arg(teamName(*i.team), i.robot ? QString::number(i.robot->id) : QString())

@@ -48,7 +48,11 @@ void MatchStats::update(const sim::WorldTruth &truth, const std::vector<sim::Sim
     const FieldGeometry &field = referee.config().field;
 
     for (const sim::SimEvent &e : events) {
-        if (e.kind == sim::SimEvent::Kind::RobotContact || !live(command))
+        if (e.kind == sim::SimEvent::Kind::RobotContact)
+            continue;
+        m_lastToucher = e.robot;
+        m_lastTouch_m = e.position_m;
+        if (!live(command))
             continue;
         if (m_openPass)
             closePass(e.robot);
@@ -81,6 +85,19 @@ void MatchStats::update(const sim::WorldTruth &truth, const std::vector<sim::Sim
     m_previousCommand = command;
     for (; m_foulsSeen < referee.fouls().size(); ++m_foulsSeen)
         m_foulCommands.push_back(net::RefereeState::commandName(before));
+    for (const Team t : {Team::Blue, Team::Yellow}) {
+        const int score = (t == Team::Blue ? referee.state().blue : referee.state().yellow).score;
+        for (; m_scoreSeen[index(t)] < score; ++m_scoreSeen[index(t)]) {
+            MatchIncident g;
+            g.time_s = now;
+            g.kind = QStringLiteral("goal");
+            g.team = t; // the scorer; the robot is the last to touch the ball (theirs: an own goal)
+            g.robot = m_lastToucher;
+            g.position_m = m_lastTouch_m;
+            g.command = net::RefereeState::commandName(before);
+            m_goalLog.push_back(g);
+        }
+    }
 
     if (truth.ball && !stoppedOrHalted(command)) {
         const Eigen::Vector2d b = truth.ball->position_m.head<2>();
@@ -201,6 +218,7 @@ MatchResult MatchStats::result(const sim::SimReferee &referee) const
         r.incidents.push_back(i);
     }
     r.incidents.insert(r.incidents.end(), m_stallLog.begin(), m_stallLog.end());
+    r.incidents.insert(r.incidents.end(), m_goalLog.begin(), m_goalLog.end());
     if (m_openStall) {
         MatchIncident open = *m_openStall;
         open.duration_s = m_time_s - open.time_s;

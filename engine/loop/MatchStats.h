@@ -16,6 +16,7 @@ namespace ssl::loop {
 //  - shots: kicks whose straight line crosses the opponents' goal line between the posts;
 //  - passes: other kicks; completed when the next robot to touch the ball is a teammate;
 //  - stalls: > 20 s without the ball moving 5 cm, outside HALT and STOP;
+//  - goals: as incidents, with the last robot to touch the ball and where it touched it;
 //  - strategy cost: the engines' stage timings before the output, per frame.
 // Score, fouls, placements and set pieces come from the referee.
 class MatchStats
@@ -41,6 +42,11 @@ private:
     int m_passesCompleted[2] = {0, 0};
     std::optional<RobotId> m_openPass; // the kicker of a pass nobody touched yet
     std::optional<Team> m_lastTouch;
+    // For the goal incidents: who touched the ball last, and where (a shot: where it was kicked).
+    std::optional<RobotId> m_lastToucher;
+    Eigen::Vector2d m_lastTouch_m = Eigen::Vector2d::Zero();
+    int m_scoreSeen[2] = {0, 0};
+    std::vector<MatchIncident> m_goalLog;
     std::optional<double> m_lastTime;
     std::optional<Eigen::Vector2d> m_stillAnchor;
     double m_stillSince_s = 0.0;

@@ -14,7 +14,11 @@ namespace ssl::motion {
 class FieldBoundaryGuard
 {
 public:
-    FieldBoundaryGuard(const FieldGeometry &field, double robotRadius_m, double margin_m = 0.05);
+    // Body to wall: small enough that a ball resting at the wall can be
+    // taken straight on (the robot's centre then 0.116 m from the wall).
+    static constexpr double kDefaultMargin_m = 0.015;
+
+    FieldBoundaryGuard(const FieldGeometry &field, double robotRadius_m, double margin_m = kDefaultMargin_m);
 
     Eigen::Vector2d limitVelocity(const Eigen::Vector2d &position_m, const Eigen::Vector2d &velocity_mps,
                                   double deceleration_mps2) const;

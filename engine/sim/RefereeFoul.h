@@ -22,14 +22,16 @@ enum class FoulKind {
     BallPlacementFailure,  // the ball is not within 0.15 m of the designated position in time
     FreeKickDistance,      // a defender closer than 0.5 m to the ball before a free kick / kickoff is taken
     BallSpeed,             // a kick faster than 6.5 m/s
-    PlacementInterference  // an opponent of the placing team stays within 0.5 m of the ball's way for > 2 s
+    PlacementInterference, // an opponent of the placing team stays within 0.5 m of the ball's way for > 2 s
+    AttackerNearDefenseArea // in STOP or a free kick, a body within 0.2 m of the opponents' defense area
 };
 
 constexpr FoulKind kAllFoulKinds[] = {FoulKind::StopSpeed,          FoulKind::StopDistance,
                                       FoulKind::Collision,          FoulKind::DefenderInDefenseArea,
                                       FoulKind::AttackerInDefenseArea, FoulKind::TooManyRobots,
                                       FoulKind::BallPlacementFailure, FoulKind::FreeKickDistance,
-                                      FoulKind::BallSpeed,          FoulKind::PlacementInterference};
+                                      FoulKind::BallSpeed,          FoulKind::PlacementInterference,
+                                      FoulKind::AttackerNearDefenseArea};
 
 // The name in JSON and on screen, e.g. "stop_speed".
 inline QString foulName(FoulKind k)
@@ -45,6 +47,7 @@ inline QString foulName(FoulKind k)
     case FoulKind::FreeKickDistance: return QStringLiteral("free_kick_distance");
     case FoulKind::BallSpeed: return QStringLiteral("ball_speed");
     case FoulKind::PlacementInterference: return QStringLiteral("placement_interference");
+    case FoulKind::AttackerNearDefenseArea: return QStringLiteral("attacker_too_close_to_defense_area");
     }
     return QStringLiteral("unknown");
 }

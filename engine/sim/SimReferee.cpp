@@ -75,6 +75,15 @@ bool SimReferee::insideDefenseArea(const Eigen::Vector2d &p, double sign, double
            std::abs(p.y()) <= 0.5 * f.defenseAreaWidth_m + margin_m;
 }
 
+double SimReferee::defenseAreaDistance(const Eigen::Vector2d &p, double sign) const
+{
+    const FieldGeometry &f = m_config.field;
+    const double x = sign * p.x(), near = f.halfLength() - f.defenseAreaDepth_m;
+    const double dx = x < near ? near - x : x > f.halfLength() ? x - f.halfLength() : 0.0;
+    const double dy = std::max(0.0, std::abs(p.y()) - 0.5 * f.defenseAreaWidth_m);
+    return std::hypot(dx, dy);
+}
+
 bool SimReferee::inOwnDefenseArea(const RobotTruth &robot) const
 {
     return insideDefenseArea(robot.position_m, goalSign(robot.robot.team), robot.radius_m);
@@ -145,6 +154,7 @@ void SimReferee::issue(Command c, double now_s)
         m_stopTooClose.clear();
     }
     m_freeKickTooClose.clear();
+    m_nearDefenseArea.clear();
 }
 
 void SimReferee::start(double now_s)
@@ -513,6 +523,19 @@ void SimReferee::checkFreeKickDistance(const WorldTruth &truth)
     }
 }
 
+void SimReferee::checkDefenseAreaDistance(const WorldTruth &truth)
+{
+    for (const RobotTruth &r : truth.robots) {
+        const auto k = key(r.robot);
+        if (defenseAreaDistance(r.position_m, -goalSign(r.robot.team)) - r.radius_m < SimRefereeConfig::kDefenseAreaDistance_m) {
+            if (m_nearDefenseArea.insert(k).second)
+                foul(FoulKind::AttackerNearDefenseArea, r.robot.team, m_now_s, r.robot, r.position_m);
+        } else {
+            m_nearDefenseArea.erase(k);
+        }
+    }
+}
+
 void SimReferee::checkRobotCount(const WorldTruth &truth)
 {
     for (Team t : {Team::Blue, Team::Yellow}) {
@@ -609,6 +632,8 @@ void SimReferee::update(const WorldTruth &truth, const std::vector<SimEvent> &ev
     switch (m_phase) {
     case Phase::Stopped:
         checkStop(truth);
+        if (now >= m_stopGraceUntil_s)
+            checkDefenseAreaDistance(truth);
         if (m_pending && elapsed >= m_config.stopHold_s) {
             const auto &pos = m_pending->position_m;
             if (pos && placementNeeded(truth, *pos)) {
@@ -645,6 +670,8 @@ void SimReferee::update(const WorldTruth &truth, const std::vector<SimEvent> &ev
         if (!m_kickSpot && truth.ball)
             m_kickSpot = truth.ball->position_m.head<2>();
         checkFreeKickDistance(truth);
+        if (!kickoff && elapsed >= m_config.stopGrace_s)
+            checkDefenseAreaDistance(truth);
         if (elapsed >= (kickoff ? m_config.kickoffTimeout_s : m_config.freeKickTimeout_s)) {
             if (!m_setPieces.empty())
                 m_setPieces.back().timedOut = true;

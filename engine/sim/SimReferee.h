@@ -27,6 +27,9 @@ struct SimRefereeConfig
     static constexpr double kFieldLineMargin_m = 0.2; // free-kick positions keep this from the field lines …
     static constexpr double kDefenseAreaMargin_m = 1.0; // … and this from both defense areas
     static constexpr double kPlacementRobotClearance_m = 0.05; // robots this far from the placed ball
+    // ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA: in STOP and free kicks every robot's
+    // body keeps this from the opponents' defense area (after the grace time).
+    static constexpr double kDefenseAreaDistance_m = 0.2;
     // BOT_INTERFERED_PLACEMENT: the placing team's opponents keep 0.5 m
     // (body) from the segment ball → designated position; one inside it for
     // longer than the grace interferes (the league's auto-referees allow 2 s).
@@ -156,6 +159,8 @@ public:
     // The robot's body reaches into the team's own defense area.
     bool inOwnDefenseArea(const RobotTruth &robot) const;
     bool insideDefenseArea(const Eigen::Vector2d &p, double sign, double margin_m) const;
+    // From p to the defense area on the side `sign` (0 inside; the area ends at the goal line).
+    double defenseAreaDistance(const Eigen::Vector2d &p, double sign) const;
 
 private:
     enum class Phase { PreGame, Halted, Stopped, Placing, Preparing, AwaitingKick, Running, Timeout, HalfTime, PostGame };
@@ -173,6 +178,7 @@ private:
     void checkBall(const WorldTruth &truth);
     void checkStop(const WorldTruth &truth);
     void checkFreeKickDistance(const WorldTruth &truth);
+    void checkDefenseAreaDistance(const WorldTruth &truth);
     void checkRobotCount(const WorldTruth &truth);
     void checkPlacement(const WorldTruth &truth);
     void checkPlacementInterference(const WorldTruth &truth, Placement &p);
@@ -204,7 +210,8 @@ private:
     Eigen::Vector2d m_progressAnchor = Eigen::Vector2d::Zero();
     double m_progressSince_s = 0.0;
     std::optional<Eigen::Vector2d> m_lastBall;
-    std::set<std::pair<int, int>> m_stopSpeeding, m_stopTooClose, m_freeKickTooClose; // (team, id) in violation
+    std::set<std::pair<int, int>> m_stopSpeeding, m_stopTooClose, m_freeKickTooClose,
+        m_nearDefenseArea; // (team, id) in violation
     std::map<std::pair<int, int>, double> m_inPlacementWay; // (team, id) → since when inside the placement's keep-out
     std::set<std::pair<int, int>> m_placementInterfered;  // fouled already this stay
     double m_interferenceOf_s = -1.0;                       // the placement (issue time) the two above are for

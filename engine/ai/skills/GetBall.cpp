@@ -41,6 +41,16 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
     };
     if (room(wanted) >= 0.0)
         return wanted;
+    // A ball at a wall is taken straight on, facing the wall: at an angle the
+    // robot's push slides it along the wall to the dribbler's edge, where it
+    // is not gripped (the placer then loses it on every pull back).
+    const double atWall = kBallAtWall_m + BallContact::kBallRadius_m;
+    for (const Eigen::Vector2d &normal : {Eigen::Vector2d(std::copysign(1.0, ball.x()), 0.0),
+                                         Eigen::Vector2d(0.0, std::copysign(1.0, ball.y()))}) {
+        const double gap = normal.x() != 0.0 ? f.wallX() - std::abs(ball.x()) : f.wallY() - std::abs(ball.y());
+        if (gap < atWall && normal.dot(wanted) < 0.0 && room(normal) >= 0.0)
+            return normal;
+    }
     // Try directions turned away from `wanted` step by step, both ways; a
     // ball pressed into the wall (its tracked position a few mm deeper than
     // the holding point allows) gets the direction with the most room.

@@ -2,6 +2,7 @@
 
 #include "ai/skills/MatchView.h"
 #include "ai/skills/RobotOrder.h"
+#include "motion/FieldBoundaryGuard.h"
 
 namespace ssl::ai {
 
@@ -27,10 +28,11 @@ public:
     // little — a behind point the planner refuses is a robot waiting forever.
     static constexpr double kAreaBodyClearance_m = 0.08;
     static constexpr double kGoalBodyClearance_m = 0.04; // from the goal's walls (the planner keeps 0.02 m)
-    // … and from the wall (the planner lets the body come up to it): a ball
-    // resting at the wall is held with the robot's centre 0.116 m out
-    // straight on, so it is reachable from within ~25° of straight on.
-    static constexpr double kWallClearance_m = 0.005;
+    // … and from the wall (the safety stage's boundary guard lets the body
+    // come up to 0.015 m of it): a ball resting at the wall is held with the
+    // robot's centre 0.116 m out straight on, so within ~30° of straight on.
+    static constexpr double kWallClearance_m = motion::FieldBoundaryGuard::kDefaultMargin_m + 0.003;
+    static constexpr double kBallAtWall_m = 0.03; // ball surface to wall: taken straight on below this
 
     // direction: unit, where the robot should face with the ball (ball → aim).
     RobotOrder step(const MatchView &view, const tracking::TrackedRobot &me, const Eigen::Vector2d &ball_m,

@@ -9,6 +9,8 @@
 #include <QJsonArray>
 #include <QtTest>
 
+#include <algorithm>
+
 using namespace ssl;
 using namespace ssl::loop;
 using Command = net::RefereeState::Command;
@@ -101,6 +103,16 @@ private Q_SLOTS:
         QCOMPARE(r.blue.setPieces.at("kickoff").taken, 1);
         QCOMPARE(r.yellow.setPieces.at("kickoff").awarded, 1);
         QVERIFY(r.strategyP99_ms > 0.0);
+        // The goal is listed: blue's, blue 1 touched the ball last, at the centre mark, under NORMAL_START.
+        const auto goal = std::find_if(r.incidents.begin(), r.incidents.end(),
+                                       [](const MatchIncident &i) { return i.kind == "goal"; });
+        QVERIFY(goal != r.incidents.end());
+        QCOMPARE(*goal->team, Team::Blue);
+        QVERIFY(goal->robot && *goal->robot == (RobotId{Team::Blue, 1}));
+        QVERIFY2(goal->position_m.norm() < 0.15, qPrintable(QString::number(goal->position_m.x())));
+        QCOMPARE(goal->command, QStringLiteral("NORMAL_START"));
+        QCOMPARE(std::count_if(r.incidents.begin(), r.incidents.end(), [](const MatchIncident &i) { return i.kind == "goal"; }),
+                 std::ptrdiff_t(1));
     }
 
     void deterministicForASeed()

@@ -204,10 +204,12 @@ private Q_SLOTS:
             << Eigen::Vector2d(4.8 - 0.0215, -2.7) << Eigen::Vector2d(4.3, -2.8);
         // Inside a defense area (x beyond 3.5 m, |y| < 1 m): the rules let the placer in, to
         // the free kick's spot 1 m outside it. Theirs has their keeper in it; ours is our goalie's.
-        // b5 of the matches: the placer never gets it onto its dribbler (known, not yet understood:
-        // the same ball at y = −2.7 with the target at −2.8 is placed in 6.6 s). Expected to fail.
+        // b5 of the matches: the placer never got it onto its dribbler while the safety stage kept
+        // the body 0.05 m off the wall (the ball is gripped only with the centre ≤ 0.105 m from it).
         QTest::newRow("at the goal-line wall, near the touch line")
             << Eigen::Vector2d(4.8 - 0.0215, 2.757) << Eigen::Vector2d(4.3, 2.8);
+        QTest::newRow("at the goal-line wall, the other touch line") << Eigen::Vector2d(4.8 - 0.0215, -2.757)
+                                                                      << Eigen::Vector2d(4.3, -2.8);
         QTest::newRow("out of their defense area") << Eigen::Vector2d(3.8, -0.7) << Eigen::Vector2d(2.4, -0.8);
         QTest::newRow("out of our defense area") << Eigen::Vector2d(-3.9, 0.6) << Eigen::Vector2d(-2.4, 0.8);
     }
@@ -231,7 +233,6 @@ private Q_SLOTS:
                 placedAt = rig.time() - start;
             return ok && nearest >= 0.5;
         });
-        QEXPECT_FAIL("at the goal-line wall, near the touch line", "the placer never holds this ball (issue 15, open)", Abort);
         QVERIFY2(done, qPrintable(QStringLiteral("ball at (%1, %2)").arg(rig.ball().x()).arg(rig.ball().y())));
         qInfo("placed %.2f m in %.2f s, robots clear after %.2f s, %.3f m off", (to - from).norm(), placedAt,
               rig.time() - start, (rig.ball().head<2>() - to).norm());

@@ -412,6 +412,55 @@ private Q_SLOTS:
         QCOMPARE(ref.foulCount(Team::Yellow, FoulKind::StopDistance), 1);
     }
 
+    // ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA: division B's defense area is 1 m deep
+    // and 2 m wide (its front at 3.5 m, corners at |y| = 1 m); bodies of 0.09 m.
+    void attackersKeepTwentyCentimetresFromTheDefenseArea()
+    {
+        Scene s;
+        SimReferee ref = running(s);
+        const double theirs = ref.state().blueTeamOnPositiveHalf.value_or(false) ? -1.0 : 1.0; // blue attacks this way
+        ref.command(Command::Stop, std::nullopt, 6.0);
+        s.ball(0.0, 0.0)
+            .robot(Team::Blue, 1, theirs * (3.5 - 0.09 - 0.15), 0.3) // body 0.15 m in front of the area
+            .robot(Team::Yellow, 1, theirs * 4.2, 0.0);              // in its own area: not an attacker
+        ref.update(s.at(7.0).truth, {});
+        QCOMPARE(ref.foulCount(Team::Blue, FoulKind::AttackerNearDefenseArea), 0); // grace
+        hold(ref, s, 8.01, 8.03);
+        QCOMPARE(ref.foulCount(Team::Blue, FoulKind::AttackerNearDefenseArea), 1); // once while it lasts
+        QCOMPARE(ref.foulCount(Team::Yellow, FoulKind::AttackerNearDefenseArea), 0);
+        // Off the corner (3.5, 1.0) diagonally: centre 0.21·√2 = 0.297 m away, body 0.207 m: fine,
+        // although both 0.21 m offsets lie inside a square 0.2 + 0.09 m band.
+        s.robot(Team::Blue, 1, theirs * (3.5 - 0.21), 1.0 + 0.21);
+        hold(ref, s, 8.04, 8.1);
+        QCOMPARE(ref.foulCount(Team::Blue, FoulKind::AttackerNearDefenseArea), 1);
+        s.robot(Team::Blue, 1, theirs * (3.5 - 0.17), 1.0 + 0.17); // 0.240 − 0.09 = 0.150 m
+        ref.update(s.at(8.11).truth, {});
+        QCOMPARE(ref.foulCount(Team::Blue, FoulKind::AttackerNearDefenseArea), 2);
+        // Behind the goal line, beside the goal: 0.1 m past the line at y = 0.5.
+        s.robot(Team::Blue, 1, 0.0, 2.0).robot(Team::Yellow, 1, -theirs * (4.5 + 0.1), 0.5);
+        ref.update(s.at(8.12).truth, {});
+        QCOMPARE(ref.foulCount(Team::Yellow, FoulKind::AttackerNearDefenseArea), 1);
+    }
+
+    void attackerNearTheDefenseAreaAtAFreeKick()
+    {
+        Scene s;
+        SimReferee ref = running(s, Team::Blue);
+        const double yellowAttacks = ref.state().blueTeamOnPositiveHalf.value_or(false) ? 1.0 : -1.0;
+        s.ball(1.2, 3.03);
+        ref.update(s.at(6.0).truth, {});
+        s.ball(1.2, 2.8);
+        hold(ref, s, 6.01, 8.05);
+        QCOMPARE(ref.state().command, Command::DirectFreeYellow);
+        const double issued = ref.state().commandTime_s;
+        s.robot(Team::Yellow, 1, yellowAttacks * (3.5 - 0.09 - 0.1), -0.5); // body 0.1 m from blue's area
+        hold(ref, s, issued + 1.0, issued + 1.9);
+        QCOMPARE(ref.foulCount(Team::Yellow, FoulKind::AttackerNearDefenseArea), 0); // grace
+        hold(ref, s, issued + 2.01, issued + 2.05);
+        QCOMPARE(ref.foulCount(Team::Yellow, FoulKind::AttackerNearDefenseArea), 1);
+        QCOMPARE(ref.foulCount(Team::Blue, FoulKind::AttackerNearDefenseArea), 0);
+    }
+
     void collisionsAboveOnePointFiveAlongTheLine()
     {
         const RobotId b{Team::Blue, 1}, y{Team::Yellow, 1};
