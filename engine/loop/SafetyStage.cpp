@@ -55,13 +55,32 @@ int SafetyStage::apply(std::vector<MotionCommand> &commands, const Input &in) co
     const auto braking = [](const MotionCommand &c) {
         return c.plan && c.plan->state == motion::TrajectoryPlanner::State::Braking;
     };
-    if (motion::CollisionGuard(guardParams).apply(bodies) > 0)
+    const motion::CollisionGuard guard(guardParams);
+    if (m_config.guardSparesTeammates && m_config.avoidTeammates) {
+        // Each of ours against the others only; pairs of ours are resolved below.
+        std::vector<motion::CollisionGuard::Body> adjusted = bodies;
+        for (std::size_t i = 0; i < bodies.size(); ++i) {
+            if (!driven[i])
+                continue;
+            std::vector<motion::CollisionGuard::Body> alone{bodies[i]};
+            for (std::size_t j = 0; j < bodies.size(); ++j)
+                if (!driven[j])
+                    alone.push_back(bodies[j]);
+            guard.apply(alone);
+            adjusted[i] = alone.front();
+        }
+        bodies = adjusted;
+    } else {
+        guard.apply(bodies);
+    }
+    {
         for (std::size_t i = 0; i < bodies.size(); ++i)
             if (driven[i] && bodies[i].velocity_mps != *driven[i]->fieldVelocity_mps &&
                 !(m_config.guardSparesBraking && braking(*driven[i]))) {
                 driven[i]->fieldVelocity_mps = bodies[i].velocity_mps;
                 ++changed;
             }
+    }
 
     // Avoidance over a short window, every command of ours at once.
     if (m_config.avoidTeammates || m_config.avoidOthers) {

@@ -32,13 +32,17 @@ public:
         // A planned robot that is braking (nothing free) keeps its braking
         // command: the guard does not bend it.
         bool guardSparesBraking = false;
+        // The guard leaves pairs of ours to the reciprocal avoidance (with
+        // avoidTeammates): each of ours gives way only to the others.
+        bool guardSparesTeammates = false;
         // After the guard: pairs of ours whose predicted gap over the window
         // would drop below the margin share the smallest change that keeps
-        // it (bench_motion --reciprocal 1) …
-        bool avoidTeammates = false;
+        // it (bench_motion --reciprocal 0|1) …
+        bool avoidTeammates = true;
         // … and ours take the nearest command that keeps clear of everyone
-        // else, who may be blind (bench_motion --avoid-others 1).
-        bool avoidOthers = false;
+        // else, who may be blind (--avoid-others 0|1). Both on: the crowd
+        // crossing's contact episodes 15 → 4 (seeds 1–100), 24 → 4 (101–200).
+        bool avoidOthers = true;
         motion::ReciprocalAvoidance::Params avoidance; // radius, speed and acceleration set per frame
     };
 

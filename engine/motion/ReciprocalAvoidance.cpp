@@ -31,10 +31,10 @@ Eigen::Vector2d ReciprocalAvoidance::clampSpeed(const Eigen::Vector2d &v) const
 }
 
 std::vector<Eigen::Vector2d> ReciprocalAvoidance::predict(const Body &body, const Eigen::Vector2d &command_mps,
-                                                          bool tail) const
+                                                          bool tail, double window_s) const
 {
     const double dt = m_params.step_s;
-    const int window = std::max(1, static_cast<int>(std::lround(m_params.window_s / dt)));
+    const int window = std::max(1, static_cast<int>(std::lround((window_s > 0.0 ? window_s : m_params.window_s) / dt)));
     const int steps = window + (tail ? static_cast<int>(std::lround(m_params.tail_s / dt)) : 0);
     std::vector<Eigen::Vector2d> out;
     out.reserve(static_cast<size_t>(steps) + 1);
@@ -79,7 +79,7 @@ std::vector<ReciprocalAvoidance::Neighbour> ReciprocalAvoidance::neighbours(cons
 {
     const double R = m_params.robotRadius_m;
     // What the pair could close at most over the longest check, to skip far ones.
-    const double span_s = m_params.window_s + (m_params.brakingTail ? m_params.tail_s : 0.0);
+    const double span_s = std::max(othersWindow(), m_params.window_s + (m_params.brakingTail ? m_params.tail_s : 0.0));
     std::vector<Neighbour> out;
     for (size_t j = 0; j < bodies.size(); ++j) {
         if (j == i)
@@ -88,13 +88,13 @@ std::vector<ReciprocalAvoidance::Neighbour> ReciprocalAvoidance::neighbours(cons
         Neighbour n;
         n.driven = o.driven;
         const double now = (o.position_m - bodies[i].position_m).norm() - 2.0 * R;
-        n.required_m = std::min(m_params.margin_m, now - kHoldTolerance_m);
+        n.required_m = std::min(o.driven ? m_params.margin_m : othersMargin(), now - kHoldTolerance_m);
         const double reach = (std::max(m_params.maxSpeed_mps, bodies[i].velocity_mps.norm()) +
                               std::max({o.velocity_mps.norm(), o.command_mps.norm(), o.driven ? m_params.maxSpeed_mps : 0.0})) *
                              span_s;
         if (now - n.required_m > reach)
             continue;
-        n.path = o.driven ? predict(o, o.command_mps, m_params.brakingTail) : predict(o, o.velocity_mps, false);
+        n.path = o.driven ? predict(o, o.command_mps, m_params.brakingTail) : predict(o, o.velocity_mps, false, othersWindow());
         out.push_back(std::move(n));
     }
     return out;
@@ -104,9 +104,7 @@ double ReciprocalAvoidance::slackTo(const std::vector<Neighbour> &neighbours, co
                                     const Eigen::Vector2d &c) const
 {
     const std::vector<Eigen::Vector2d> withTail = predict(body, c, m_params.brakingTail);
-    const size_t window = static_cast<size_t>(std::max(1L, std::lround(m_params.window_s / m_params.step_s)));
-    const std::vector<Eigen::Vector2d> windowOnly(withTail.begin(),
-                                                  withTail.begin() + static_cast<long>(std::min(withTail.size(), window + 1)));
+    const std::vector<Eigen::Vector2d> windowOnly = predict(body, c, false, othersWindow());
     double slack = std::numeric_limits<double>::infinity();
     for (const Neighbour &n : neighbours)
         slack = std::min(slack, minimumGap(n.driven ? withTail : windowOnly, n.path, m_params.robotRadius_m) - n.required_m);
@@ -120,11 +118,29 @@ bool ReciprocalAvoidance::resolvePair(std::vector<Body> &bodies, size_t i, size_
     const double now = (b.position_m - a.position_m).norm() - 2.0 * R;
     const double required = std::min(m_params.margin_m, now - kHoldTolerance_m);
     const bool tail = m_params.brakingTail;
-    const auto slackOf = [&](const Eigen::Vector2d &ca, const Eigen::Vector2d &cb) {
+    const auto pairSlack = [&](const Eigen::Vector2d &ca, const Eigen::Vector2d &cb) {
         return minimumGap(predict(a, ca, tail), predict(b, cb, tail), R) - required;
     };
-    if (slackOf(a.command_mps, b.command_mps) >= 0.0)
+    if (pairSlack(a.command_mps, b.command_mps) >= 0.0)
         return false;
+    // The others (not ours) near each of the two, when they count too.
+    std::vector<Neighbour> aroundA, aroundB;
+    if (m_params.others && m_params.pairsSeeOthers) {
+        for (auto &n : neighbours(bodies, i))
+            if (!n.driven)
+                aroundA.push_back(std::move(n));
+        for (auto &n : neighbours(bodies, j))
+            if (!n.driven)
+                aroundB.push_back(std::move(n));
+    }
+    const auto slackOf = [&](const Eigen::Vector2d &ca, const Eigen::Vector2d &cb) {
+        double s = pairSlack(ca, cb);
+        if (!aroundA.empty())
+            s = std::min(s, slackTo(aroundA, a, ca));
+        if (!aroundB.empty())
+            s = std::min(s, slackTo(aroundB, b, cb));
+        return s;
+    };
     // Candidate changes of the relative command b − a, ring by ring, the
     // directions counted from the current relative command (frame-invariant).
     const Eigen::Vector2d relative = b.command_mps - a.command_mps;

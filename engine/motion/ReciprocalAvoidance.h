@@ -41,6 +41,12 @@ public:
         bool teammates = true;         // pairs of ours, reciprocally
         bool others = false;           // ours against everyone else, full responsibility
         bool fallbackBrake = false;    // nothing admissible against the others: brake (else most clearance)
+        // With `others`: a pair of ours chooses its change also by the
+        // clearance each keeps from the others over the window.
+        bool pairsSeeOthers = false;
+        // Against the others: the margin and window when ≥ 0 (else margin_m, window_s).
+        double othersMargin_m = -1.0;
+        double othersWindow_s = -1.0;
         int passes = 3;                // rounds over our pairs (one resolution may break another)
         int directions = 16;           // candidate changes per ring, evenly round
         double ringStep_mps = 0.1;     // rings of candidate changes …
@@ -64,7 +70,8 @@ public:
     // Positions every step_s from now over the window (driven: towards
     // `command`, then to rest over the tail when `tail`); the others at
     // constant velocity.
-    std::vector<Eigen::Vector2d> predict(const Body &body, const Eigen::Vector2d &command_mps, bool tail) const;
+    std::vector<Eigen::Vector2d> predict(const Body &body, const Eigen::Vector2d &command_mps, bool tail,
+                                         double window_s = 0.0) const; // 0: Params::window_s
     // The smallest centre distance − 2R of two sampled motions (same steps;
     // the shorter held at its last point), exact between steps for straight segments.
     static double minimumGap(const std::vector<Eigen::Vector2d> &a, const std::vector<Eigen::Vector2d> &b,
@@ -72,6 +79,8 @@ public:
 
 private:
     Eigen::Vector2d clampSpeed(const Eigen::Vector2d &v) const;
+    double othersMargin() const { return m_params.othersMargin_m >= 0.0 ? m_params.othersMargin_m : m_params.margin_m; }
+    double othersWindow() const { return m_params.othersWindow_s > 0.0 ? m_params.othersWindow_s : m_params.window_s; }
     // Pair i, j of ours: search half changes; true if changed.
     bool resolvePair(std::vector<Body> &bodies, size_t i, size_t j) const;
     // Ours i against everyone: the nearest admissible command; true if changed.

@@ -18,7 +18,8 @@
 //   --tracking-margin G --max-tracking-margin M --priority 0|1 --fallback-window S --fallback-gain M
 //   --contact-guard 0|1.
 //   The safety stage's (loop::SafetyStage::Config): --reciprocal 0|1 --avoid-others 0|1 --avoid-window S
-//   --avoid-margin M --braking-tail 0|1 --fallback-brake 0|1 --guard-margin M --guard-spares-braking 0|1.
+//   --avoid-margin M --braking-tail 0|1 --fallback-brake 0|1 --guard-margin M --guard-spares-braking 0|1
+//   --pairs-see-others 0|1 --others-margin M --others-window S --guard-spares-teammates 0|1.
 #include "../common/CrowdCrossing.h"
 #include "BenchTimer.h"
 
@@ -181,6 +182,14 @@ int main(int argc, char **argv)
             safety.avoidance.fallbackBrake = std::atoi(argv[++i]) != 0;
         else if (std::strcmp(argv[i], "--guard-margin") == 0 && i + 1 < argc)
             safety.guardMargin_m = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--pairs-see-others") == 0 && i + 1 < argc)
+            safety.avoidance.pairsSeeOthers = std::atoi(argv[++i]) != 0;
+        else if (std::strcmp(argv[i], "--others-margin") == 0 && i + 1 < argc)
+            safety.avoidance.othersMargin_m = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--others-window") == 0 && i + 1 < argc)
+            safety.avoidance.othersWindow_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--guard-spares-teammates") == 0 && i + 1 < argc)
+            safety.guardSparesTeammates = std::atoi(argv[++i]) != 0;
         else if (std::strcmp(argv[i], "--guard-spares-braking") == 0 && i + 1 < argc)
             safety.guardSparesBraking = std::atoi(argv[++i]) != 0;
     }
