@@ -30,8 +30,10 @@ public:
         // radius is the world's).
         double guardMargin_m = motion::CollisionGuard::Params{}.margin_m;
         // A planned robot that is braking (nothing free) keeps its braking
-        // command: the guard does not bend it.
-        bool guardSparesBraking = false;
+        // command: the guard does not bend it (the avoidance below still
+        // checks it). With the avoidance: no robot stuck on 200 seeds of the
+        // crowd crossing, which it had without (bench_motion --guard-spares-braking 0|1).
+        bool guardSparesBraking = true;
         // The guard leaves pairs of ours to the reciprocal avoidance (with
         // avoidTeammates): each of ours gives way only to the others.
         bool guardSparesTeammates = false;
