@@ -27,6 +27,15 @@ std::vector<std::uint8_t> summarize(const std::vector<std::uint8_t> &table)
 }
 } // namespace
 
+std::vector<std::uint32_t> ColorLut::bitsOf(const std::uint8_t *coarse)
+{
+    std::vector<std::uint32_t> bits(kCoarseCells / 32, 0u);
+    for (std::uint32_t i = 0; i < kCoarseCells; ++i)
+        if (coarse[i])
+            bits[i >> 5] |= 1u << (i & 31);
+    return bits;
+}
+
 void ColorLut::compile(const ColorThresholds &thresholds)
 {
     if (thresholds.classes.size() > std::size_t(ColorThresholds::kMaxClasses))
@@ -44,6 +53,8 @@ void ColorLut::compile(const ColorThresholds &thresholds)
     m_yuyv.clear();
     m_bgrCoarse.clear();
     m_yuyvCoarse.clear();
+    m_bgrBits.clear();
+    m_yuyvBits.clear();
 }
 
 std::uint8_t ColorLut::labelOfYCrCb(std::uint8_t y, std::uint8_t cr, std::uint8_t cb) const
@@ -86,6 +97,7 @@ void ColorLut::buildBgr() const
             out[i] = labelOfYCrCb(q[i][0], q[i][1], q[i][2]);
     }
     m_bgrCoarse = summarize(m_bgr);
+    m_bgrBits = bitsOf(m_bgrCoarse.data());
 }
 
 void ColorLut::buildYuyv() const
@@ -113,6 +125,7 @@ void ColorLut::buildYuyv() const
         }
     }
     m_yuyvCoarse = summarize(m_yuyv);
+    m_yuyvBits = bitsOf(m_yuyvCoarse.data());
 }
 
 } // namespace ssl::vision

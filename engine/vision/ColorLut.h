@@ -54,6 +54,18 @@ public:
         table(format);
         return format == ImageFormat::Yuyv ? m_yuyvCoarse.data() : m_bgrCoarse.data();
     }
+    // The coarse table as one bit per cell (4 KB, stays in L1 beside the
+    // frame's rows): bit i (word i >> 5, bit i & 31) is set when cell i is
+    // not 0, i.e. some colour of it may have a class. The sparse probe's
+    // vector path reads it (ColorSegmenter::encodeSparse).
+    const std::uint32_t *coarseBits(ImageFormat format) const
+    {
+        table(format);
+        return format == ImageFormat::Yuyv ? m_yuyvBits.data() : m_bgrBits.data();
+    }
+    // The bit form of any 2^15-entry coarse table.
+    static std::vector<std::uint32_t> bitsOf(const std::uint8_t *coarse);
+
     static std::uint32_t coarseIndex(std::uint32_t a, std::uint32_t b, std::uint32_t c)
     {
         return ((a >> 3) << 10) | ((b >> 3) << 5) | (c >> 3);
@@ -72,6 +84,7 @@ private:
     int m_classCount = 0;
     mutable std::vector<std::uint8_t> m_bgr, m_yuyv; // empty until first use
     mutable std::vector<std::uint8_t> m_bgrCoarse, m_yuyvCoarse;
+    mutable std::vector<std::uint32_t> m_bgrBits, m_yuyvBits;
 };
 
 } // namespace ssl::vision

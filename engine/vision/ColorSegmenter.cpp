@@ -1,5 +1,7 @@
 #include "vision/ColorSegmenter.h"
 
+#include "vision/LatticeProbe.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -89,6 +91,9 @@ struct Folded
     std::uint8_t c(std::uint8_t v) const { return ce[v]; }
 };
 
+static_assert(ColorSegmenter::kTileWidth == LatticeProbe::kTileWidth
+                  && GainFoldedLut::kBitWords == std::size_t(LatticeProbe::kBitWords),
+              "the vector probe's tiles and bit tables are the segmenter's");
 static_assert(ColorSegmenter::kTileWidth == BrightnessModel::kTileWidth
                   && ColorSegmenter::kTileHeight == BrightnessModel::kTileHeight,
               "the gain is constant over a segmenter tile");
@@ -228,14 +233,28 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
     const int w = image.cols, h = image.rows;
     const int tw = (w + kTw - 1) / kTw, th = (h + kTh - 1) / kTh;
     // Pass 1: the 2-pixel lattice (in YUYV the first pixel of every second pair is on it).
-    thread_local std::vector<std::uint8_t> hit, mark;
+    thread_local std::vector<std::uint8_t> hit, mark, maybe;
     hit.assign(std::size_t(tw) * std::size_t(th), 0);
+    // BGR with a bit table for every tile (no gain, or the gain folded in): the
+    // vector probe rules out most tiles, the loop below looks only at the rest.
+    const bool vector = format == ImageFormat::Bgr && !std::is_same_v<M, Scaled> && LatticeProbe::vectorised();
+    const int fullTiles = w / kTw;
+    maybe.assign(std::size_t(tw), 1);
     for (int y = 0; y < h; y += 2) {
         const std::uint8_t *p = image.ptr<std::uint8_t>(y);
         std::uint8_t *row = hit.data() + std::size_t(y / kTh) * std::size_t(tw);
         m.row(y);
+        if (vector) {
+            if constexpr (M::kFolded)
+                LatticeProbe::maybeBgr(p, fullTiles, m.f.bits(0), m.levels, maybe.data());
+            else
+                LatticeProbe::maybeBgr(p, fullTiles, lut.coarseBits(format), nullptr, maybe.data());
+        }
         // Per tile: its gain once, then its lattice pixels OR-ed (no branch per pixel).
+        // A tile hit on an earlier row is not looked at again.
         for (int tx = 0; tx < tw; ++tx) {
+            if (row[tx] || !maybe[std::size_t(tx)])
+                continue;
             const int x0 = tx * kTw, x1 = std::min(w, x0 + kTw);
             m.tile(x0);
             std::uint8_t any = 0;

@@ -2,6 +2,7 @@
 
 #include "vision/ColorSegmenter.h"
 #include "vision/FieldBlob.h"
+#include "vision/LatticeProbe.h"
 #include "vision/PatchCentroid.h"
 #include "vision/PatternIdentifier.h"
 #include "vision/RegionFinder.h"
@@ -96,6 +97,7 @@ void VisionPipeline::applyOnline(const OnlineColorUpdate::Step &step)
                 m_thresholds.brightness = next.brightness;
                 m_gainWidth = m_gainHeight = 0;
                 m_foldedYuyv.clear();
+                m_foldedBgr.clear();
             }
             const ImageFormat format = m_lastFormat == ImageFormat::BayerBg ? ImageFormat::Bgr : m_lastFormat;
             m_pending = std::async(std::launch::async, [next = std::move(next), format] {
@@ -111,6 +113,7 @@ void VisionPipeline::applyOnline(const OnlineColorUpdate::Step &step)
         m_thresholds.brightness = next.brightness;
         m_gainWidth = m_gainHeight = 0;
         m_foldedYuyv.clear();
+        m_foldedBgr.clear();
     }
 }
 
@@ -132,6 +135,7 @@ void VisionPipeline::resolveClasses(bool warn)
     m_gainWidth = m_gainHeight = 0; // the brightness tiles follow the thresholds
     m_gain = {};
     m_foldedYuyv.clear();
+    m_foldedBgr.clear();
     m_ball = m_thresholds.indexOf(classnames::ball());
     m_blue = m_thresholds.indexOf(classnames::blue());
     m_yellow = m_thresholds.indexOf(classnames::yellow());
@@ -180,6 +184,7 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         m_gainWidth = input->cols;
         m_gainHeight = input->rows;
         m_foldedYuyv.clear();
+        m_foldedBgr.clear();
     }
     const BrightnessModel::Tiles *gain = m_gain.empty() ? nullptr : &m_gain;
     const GainFoldedLut *folded = nullptr;
@@ -187,6 +192,10 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         if (m_foldedYuyv.empty())
             m_foldedYuyv.build(m_lut, fmt, m_gain); // once per thresholds and image size
         folded = &m_foldedYuyv;
+    } else if (gain && m_config.sparseSegmentation && LatticeProbe::vectorised()) {
+        if (m_foldedBgr.empty())
+            m_foldedBgr.build(m_lut, fmt, m_gain);
+        folded = &m_foldedBgr;
     }
 
     const auto t1 = Clock::now();

@@ -8,7 +8,8 @@
 // Frames: the synthetic camera (camera 0 of the thesis pair, noise, lighting
 // gradient, vignetting, lens distortion) at 780 × 580 and 1280 × 1024 with
 // 12 robots + ball (about half of them in this camera's view). Also our
-// pipeline on YUYV and Bayer input.
+// pipeline on YUYV and Bayer input, and on BGR with the sparse probe's vector
+// path (LatticeProbe, AVX2 when the CPU has it) forbidden ("portable").
 // Usage: bench_vision [--smoke] [--dump DIR]
 //   --dump DIR: also write each case's frames (DIR/<case>/frame_NNN.ppm, RGB)
 //   and its thresholds (DIR/<case>/thresholds.json), to time another
@@ -19,6 +20,7 @@
 #include "sim/camera/PixelFormatConverter.h"
 #include "sim/camera/SyntheticCamera.h"
 #include "vision/AutoColorCalibrator.h"
+#include "vision/LatticeProbe.h"
 #include "vision/PatternIdentifier.h"
 #include "sim/camera/SimCameraBridge.h"
 #include "sim/SyntheticScene.h"
@@ -206,10 +208,11 @@ int main(int argc, char **argv)
                 "thresholds\n(their green class fires on the carpet's texture); hard, auto: the same frames, thresholds from\n"
                 "AutoColorCalibrator on 30 frames of another scene\n",
                 frames, reps);
-    std::printf("CPU: %s; load average at start %.2f\n", cpuModel().c_str(), loadAverage());
-    std::printf("%-16s %9s %8s %8s %7s %8s %8s %8s %8s %8s %7s %8s %8s %6s   robots (ours/baseline)\n", "frames", "baseline",
-                "dense", "sparse", "ratio", "segment", "regions", "identify", "yuyv", "bayer", "blobs", "rejected",
-                "dropped", "tiles");
+    std::printf("CPU: %s; load average at start %.2f; sparse probe: %s\n", cpuModel().c_str(), loadAverage(),
+                LatticeProbe::vectorised() ? "AVX2" : "portable (no AVX2)");
+    std::printf("%-16s %9s %8s %8s %8s %7s %8s %8s %8s %8s %8s %8s %7s %8s %8s %6s   robots (ours/baseline)\n", "frames",
+                "baseline", "dense", "sparse", "portable", "ratio", "segment", "regions", "seg+reg", "identify", "yuyv",
+                "bayer", "blobs", "rejected", "dropped", "tiles");
     const std::vector<Case> cases = {{"clean 780x580", 780, 580, cleanRealism()},
                                      {"clean 1280x1024", 1280, 1024, cleanRealism()},
                                      {"hard 780x580", 780, 580, sim::CameraRealism::hard(12, 1)},
@@ -270,7 +273,7 @@ int main(int argc, char **argv)
         ThesisBaseline baseline(thresholds, calib);
 
         std::size_t robotsOurs = 0, robotsBase = 0;
-        std::vector<double> tOurs, tDense, tBase, tYuyv, tBayer, tSeg, tReg, tId;
+        std::vector<double> tOurs, tPortable, tDense, tBase, tYuyv, tBayer, tSeg, tReg, tSegReg, tId;
         double blobs = 0, rejected = 0, dropped = 0, tiles = 0;
         for (int f = 0; f < frames; ++f) {
             tBase.push_back(medianMs(reps, [&] { robotsBase += baseline.process(bgr[std::size_t(f)]); }));
@@ -282,12 +285,18 @@ int main(int argc, char **argv)
                 robotsOurs += r.detections.robots.size();
                 tSeg.push_back(r.timings.segment_ms);
                 tReg.push_back(r.timings.regions_ms);
+                tSegReg.push_back(r.timings.segment_ms + r.timings.regions_ms);
                 tId.push_back(r.timings.identify_ms);
                 blobs += r.work.blobs;
                 rejected += r.work.rejectedByArea;
                 dropped += r.work.droppedByCap;
                 tiles += r.work.tilesSegmented;
             }));
+            const bool vectorOn = LatticeProbe::setVectorEnabled(false);
+            tPortable.push_back(medianMs(reps, [&] {
+                g_sink = g_sink + ours.process(bgr[std::size_t(f)], ImageFormat::Bgr, 0, 0.0).detections.robots.size();
+            }));
+            LatticeProbe::setVectorEnabled(vectorOn);
             tYuyv.push_back(medianMs(reps, [&] {
                 g_sink = g_sink + ours.process(yuyv[std::size_t(f)], ImageFormat::Yuyv, 0, 0.0).detections.robots.size();
             }));
@@ -297,8 +306,10 @@ int main(int argc, char **argv)
         }
         const double n = double(frames * reps);
         const double b = median(tBase), o = median(tOurs);
-        std::printf("%-16s %9.3f %8.3f %8.3f %6.1fx %8.3f %8.3f %8.3f %8.3f %8.3f %7.0f %8.0f %8.0f %6.0f   %.1f / %.1f\n",
-                    cs.name, b, median(tDense), o, b / o, median(tSeg), median(tReg), median(tId), median(tYuyv),
+        std::printf("%-16s %9.3f %8.3f %8.3f %8.3f %6.1fx %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %7.0f %8.0f %8.0f %6.0f   "
+                    "%.1f / %.1f\n",
+                    cs.name, b, median(tDense), o, median(tPortable), b / o, median(tSeg), median(tReg), median(tSegReg),
+                    median(tId), median(tYuyv),
                     median(tBayer), blobs / n, rejected / n, dropped / n, tiles / n, double(robotsOurs) / n,
                     double(robotsBase) / n);
     }
