@@ -1,5 +1,6 @@
 #include "vision/ColorSegmenter.h"
 
+#include "vision/GainProbeBits.h"
 #include "vision/LatticeProbe.h"
 
 #include <opencv2/imgproc.hpp>
@@ -92,7 +93,7 @@ struct Folded
 };
 
 static_assert(ColorSegmenter::kTileWidth == LatticeProbe::kTileWidth
-                  && GainFoldedLut::kBitWords == std::size_t(LatticeProbe::kBitWords),
+                  && GainProbeBits::kWords == LatticeProbe::kBitWords,
               "the vector probe's tiles and bit tables are the segmenter's");
 static_assert(ColorSegmenter::kTileWidth == BrightnessModel::kTileWidth
                   && ColorSegmenter::kTileHeight == BrightnessModel::kTileHeight,
@@ -224,8 +225,21 @@ void encodeDense(const cv::Mat &image, ImageFormat format, const ColorLut &lut, 
 }
 
 // m classifies the lattice and the borders, full the marked tiles at full resolution.
+// The probe bits are usable with the tiles they were built from and for this format.
+bool usable(const GainProbeBits *bits, ImageFormat format, const BrightnessModel::Tiles &gain)
+{
+    if (!bits || bits->empty())
+        return false;
+    if (bits->format() != format || bits->levels() != int(gain.scale.size()))
+        throw std::invalid_argument("ColorSegmenter: gain probe bits are for another format or other tiles");
+    return true;
+}
+
+// m classifies the lattice and the borders, full the marked tiles at full
+// resolution; with the gain, gainBits (may be null) are the vector probe's tables.
 template <class M, class F>
-int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out, M m, F full)
+int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out, M m, F full,
+                     const GainProbeBits *gainBits = nullptr)
 {
     constexpr int kTw = ColorSegmenter::kTileWidth, kTh = ColorSegmenter::kTileHeight;
     const std::uint8_t *table = lut.table(format);
@@ -237,7 +251,8 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
     hit.assign(std::size_t(tw) * std::size_t(th), 0);
     // BGR with a bit table for every tile (no gain, or the gain folded in): the
     // vector probe rules out most tiles, the loop below looks only at the rest.
-    const bool vector = format == ImageFormat::Bgr && !std::is_same_v<M, Scaled> && LatticeProbe::vectorised();
+    constexpr bool kPlain = std::is_same_v<M, Plain>;
+    const bool vector = format == ImageFormat::Bgr && (kPlain || gainBits) && LatticeProbe::vectorised();
     const int fullTiles = w / kTw;
     maybe.assign(std::size_t(tw), 1);
     for (int y = 0; y < h; y += 2) {
@@ -245,10 +260,10 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
         std::uint8_t *row = hit.data() + std::size_t(y / kTh) * std::size_t(tw);
         m.row(y);
         if (vector) {
-            if constexpr (M::kFolded)
-                LatticeProbe::maybeBgr(p, fullTiles, m.f.bits(0), m.levels, maybe.data());
-            else
+            if constexpr (kPlain)
                 LatticeProbe::maybeBgr(p, fullTiles, lut.coarseBits(format), nullptr, maybe.data());
+            else
+                LatticeProbe::maybeBgr(p, fullTiles, gainBits->bits(), m.levels, maybe.data());
         }
         // Per tile: its gain once, then its lattice pixels OR-ed (no branch per pixel).
         // A tile hit on an earlier row is not looked at again.
@@ -401,14 +416,15 @@ void ColorSegmenter::encode(const cv::Mat &image, ImageFormat format, const Colo
 }
 
 int ColorSegmenter::encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
-                                 const Gain *gain, const GainFoldedLut *folded)
+                                 const Gain *gain, const GainFoldedLut *folded, const GainProbeBits *probeBits)
 {
     checkInput(image, format);
     checkGain(image, gain);
+    const GainProbeBits *bits = gain && !gain->empty() && usable(probeBits, format, *gain) ? probeBits : nullptr;
     if (gain && !gain->empty() && usable(folded, format, *gain))
-        return encodeSparseWith(image, format, lut, out, Folded{*gain, *folded}, Scaled{*gain});
+        return encodeSparseWith(image, format, lut, out, Folded{*gain, *folded}, Scaled{*gain}, bits);
     if (gain && !gain->empty())
-        return encodeSparseWith(image, format, lut, out, Scaled{*gain}, Scaled{*gain});
+        return encodeSparseWith(image, format, lut, out, Scaled{*gain}, Scaled{*gain}, bits);
     return encodeSparseWith(image, format, lut, out, Plain{}, Plain{});
 }
 

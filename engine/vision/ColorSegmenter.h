@@ -3,6 +3,7 @@
 #include "vision/BrightnessModel.h"
 #include "vision/ColorLut.h"
 #include "vision/GainFoldedLut.h"
+#include "vision/GainProbeBits.h"
 #include "vision/ImageFormat.h"
 #include "vision/RunLengthImage.h"
 
@@ -39,9 +40,14 @@ public:
     // encoded whole, its runs equal to encode()'s; a region with none
     // (smaller than ~2.9 px across, below any marker's size) can be missed.
     // Returns the number of tiles encoded at full resolution (of tileCount()).
+    // On BGR input the first pass takes LatticeProbe's vector path when the
+    // CPU has AVX2: without a gain by itself, with one when given the gain's
+    // GainProbeBits (same tiles and format, else std::invalid_argument). The
+    // runs and the tile count are the same with and without it.
     static constexpr int kTileWidth = 16, kTileHeight = 8;
     static int encodeSparse(const cv::Mat &image, ImageFormat format, const ColorLut &lut, RunLengthImage &out,
-                            const Gain *gain = nullptr, const GainFoldedLut *folded = nullptr);
+                            const Gain *gain = nullptr, const GainFoldedLut *folded = nullptr,
+                            const GainProbeBits *probeBits = nullptr);
     static int tileCount(const cv::Mat &image)
     {
         return ((image.cols + kTileWidth - 1) / kTileWidth) * ((image.rows + kTileHeight - 1) / kTileHeight);

@@ -54,12 +54,6 @@ void GainFoldedLut::build(const ColorLut &lut, ImageFormat format, const Brightn
                         out[(a << 10) | (b << 5) | c] = first;
                 }
     }
-    m_bits.clear();
-    m_bits.reserve(std::size_t(m_levels) * kBitWords);
-    for (int l = 0; l < m_levels; ++l) {
-        const std::vector<std::uint32_t> b = ColorLut::bitsOf(coarse(l));
-        m_bits.insert(m_bits.end(), b.begin(), b.end());
-    }
 }
 
 } // namespace ssl::vision

@@ -27,7 +27,7 @@ public:
     // all scaled; YUYV: Y scaled, U and V about 128). Builds the table of
     // `lut` for the format if it was not built yet.
     void build(const ColorLut &lut, ImageFormat format, const BrightnessModel::Tiles &tiles);
-    void clear() { m_cells.clear(); m_bits.clear(); m_levels = 0; }
+    void clear() { m_cells.clear(); m_levels = 0; }
     bool empty() const { return m_cells.empty(); }
     ImageFormat format() const { return m_format; }
     int levels() const { return m_levels; }
@@ -38,16 +38,10 @@ public:
         return m_cells.data() + std::size_t(level) * kCells;
     }
 
-    // The same as one bit per cell (ColorLut::coarseBits): set unless the
-    // folded cell is 0 (no colour of it has a class at that level).
-    const std::uint32_t *bits(int level) const { return m_bits.data() + std::size_t(level) * kBitWords; }
-
     static constexpr std::size_t kCells = std::size_t(1) << 15;
-    static constexpr std::size_t kBitWords = kCells / 32;
 
 private:
     std::vector<std::uint8_t> m_cells; // levels × kCells
-    std::vector<std::uint32_t> m_bits; // levels × kBitWords
     int m_levels = 0;
     ImageFormat m_format = ImageFormat::Bgr;
 };

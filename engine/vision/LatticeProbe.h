@@ -9,7 +9,7 @@ namespace ssl::vision {
 // threshold pass). For one row and each full tile of kTileWidth pixels it
 // says whether one of the tile's 8 lattice pixels (every second pixel from
 // the tile's first) lies in a coarse cell whose bit is set
-// (ColorLut::coarseBits, GainFoldedLut::bits). A clear bit means no colour of
+// (ColorLut::coarseBits, GainProbeBits). A clear bit means no colour of
 // the cell has a class, so a tile without a set bit has no coloured lattice
 // pixel; the segmenter classifies the others exactly, and its hit tiles are
 // those of the portable loop, bit for bit.

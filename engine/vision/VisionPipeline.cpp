@@ -97,7 +97,7 @@ void VisionPipeline::applyOnline(const OnlineColorUpdate::Step &step)
                 m_thresholds.brightness = next.brightness;
                 m_gainWidth = m_gainHeight = 0;
                 m_foldedYuyv.clear();
-                m_foldedBgr.clear();
+                m_probeBitsBgr.clear();
             }
             const ImageFormat format = m_lastFormat == ImageFormat::BayerBg ? ImageFormat::Bgr : m_lastFormat;
             m_pending = std::async(std::launch::async, [next = std::move(next), format] {
@@ -113,7 +113,7 @@ void VisionPipeline::applyOnline(const OnlineColorUpdate::Step &step)
         m_thresholds.brightness = next.brightness;
         m_gainWidth = m_gainHeight = 0;
         m_foldedYuyv.clear();
-        m_foldedBgr.clear();
+        m_probeBitsBgr.clear();
     }
 }
 
@@ -135,7 +135,7 @@ void VisionPipeline::resolveClasses(bool warn)
     m_gainWidth = m_gainHeight = 0; // the brightness tiles follow the thresholds
     m_gain = {};
     m_foldedYuyv.clear();
-    m_foldedBgr.clear();
+    m_probeBitsBgr.clear();
     m_ball = m_thresholds.indexOf(classnames::ball());
     m_blue = m_thresholds.indexOf(classnames::blue());
     m_yellow = m_thresholds.indexOf(classnames::yellow());
@@ -184,7 +184,7 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         m_gainWidth = input->cols;
         m_gainHeight = input->rows;
         m_foldedYuyv.clear();
-        m_foldedBgr.clear();
+        m_probeBitsBgr.clear();
     }
     const BrightnessModel::Tiles *gain = m_gain.empty() ? nullptr : &m_gain;
     const GainFoldedLut *folded = nullptr;
@@ -192,10 +192,12 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         if (m_foldedYuyv.empty())
             m_foldedYuyv.build(m_lut, fmt, m_gain); // once per thresholds and image size
         folded = &m_foldedYuyv;
-    } else if (gain && m_config.sparseSegmentation && LatticeProbe::vectorised()) {
-        if (m_foldedBgr.empty())
-            m_foldedBgr.build(m_lut, fmt, m_gain);
-        folded = &m_foldedBgr;
+    }
+    const GainProbeBits *probeBits = nullptr;
+    if (gain && fmt == ImageFormat::Bgr && m_config.sparseSegmentation && LatticeProbe::vectorised()) {
+        if (m_probeBitsBgr.empty())
+            m_probeBitsBgr.build(m_lut, fmt, m_gain); // < 1 ms, once per thresholds, gain and image size
+        probeBits = &m_probeBitsBgr;
     }
 
     const auto t1 = Clock::now();
@@ -207,7 +209,7 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         if (m_config.keepLabels)
             result.labels = m_labels.clone();
     } else if (m_config.sparseSegmentation) {
-        result.work.tilesSegmented = ColorSegmenter::encodeSparse(*input, fmt, m_lut, m_runs, gain, folded);
+        result.work.tilesSegmented = ColorSegmenter::encodeSparse(*input, fmt, m_lut, m_runs, gain, folded, probeBits);
         result.work.tilesTotal = ColorSegmenter::tileCount(*input);
     } else {
         ColorSegmenter::encode(*input, fmt, m_lut, m_runs, gain, folded);

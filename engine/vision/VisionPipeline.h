@@ -4,6 +4,7 @@
 #include "vision/ColorLut.h"
 #include "vision/ColorThresholds.h"
 #include "vision/GainFoldedLut.h"
+#include "vision/GainProbeBits.h"
 #include "vision/ImageFormat.h"
 #include "vision/OnlineColorUpdate.h"
 #include "vision/RunLengthImage.h"
@@ -81,12 +82,13 @@ private:
     ColorLut m_lut;
     BrightnessModel::Tiles m_gain; // m_thresholds.brightness for the last image size (empty: identity)
     int m_gainWidth = 0, m_gainHeight = 0;
-    // m_lut with m_gain folded in, per input format (empty until needed). YUYV: it makes the
-    // probe ~10 % cheaper (README, issue 17). BGR: only for the vector probe's bit tables
-    // (LatticeProbe); the scalar BGR probe is ~8 % dearer with it (27 folded 32 KB tables miss
-    // L1 where three 256-byte scale tables and the one coarse table do not), so without AVX2
-    // it is not built.
-    GainFoldedLut m_foldedYuyv, m_foldedBgr;
+    // m_lut with m_gain folded in, for YUYV input only (empty until needed): measured with
+    // auto-calibrated thresholds (README, issue 17), it makes the YUYV probe ~10 % cheaper
+    // and the BGR one ~8 % dearer (27 folded 32 KB tables miss L1 where BGR's three 256-byte
+    // scale tables and the one coarse table do not).
+    GainFoldedLut m_foldedYuyv;
+    // For BGR input with a gain, the vector probe's bit tables (only when LatticeProbe is vectorised).
+    GainProbeBits m_probeBitsBgr;
     RunLengthImage m_runs;
     cv::Mat m_bgr;    // demosaic buffer
     cv::Mat m_labels; // morphology / mask view buffer

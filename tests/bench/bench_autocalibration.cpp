@@ -4,7 +4,8 @@
 // frames of one scene, then vision with the thresholds it made on other
 // frames, measured against the ground truth. Not timed (accuracy only); the
 // stage times are printed for reference.
-// Usage: bench_autocalibration [--smoke] [--thesis] [--plain-centroids] [--no-brightness] [--misses] [--frames N] [--variants a,b,..] [--seeds a,b,..]
+// Usage: bench_autocalibration [--smoke] [--thesis] [--plain-centroids] [--no-brightness] [--misses] [--portable] [--frames N] [--variants a,b,..] [--seeds a,b,..]
+// --portable: the sparse probe without its vector path (LatticeProbe); the accuracy must not change.
 // --no-brightness: one box per class for the whole image (no BrightnessModel).
 // --misses: one line per robot not identified (camera, pixel, id, the blobs around it by class and area).
 // --daylight: CameraRealism::daylight on too, the evaluation frames --interval S seconds apart (default 0.8)
@@ -14,6 +15,7 @@
 
 #include "core/RobotPattern.h"
 #include "vision/BrightnessModel.h"
+#include "vision/LatticeProbe.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -52,6 +54,8 @@ int main(int argc, char **argv)
             misses = true;
         else if (std::strcmp(argv[i], "--plain-centroids") == 0)
             plainCentroids = true;
+        else if (std::strcmp(argv[i], "--portable") == 0)
+            vision::LatticeProbe::setVectorEnabled(false);
         else if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc)
             frames = std::atoi(argv[++i]);
         else if (std::strcmp(argv[i], "--variants") == 0 && i + 1 < argc)

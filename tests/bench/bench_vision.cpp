@@ -20,6 +20,7 @@
 #include "sim/camera/PixelFormatConverter.h"
 #include "sim/camera/SyntheticCamera.h"
 #include "vision/AutoColorCalibrator.h"
+#include "vision/GainProbeBits.h"
 #include "vision/LatticeProbe.h"
 #include "vision/PatternIdentifier.h"
 #include "sim/camera/SimCameraBridge.h"
@@ -271,6 +272,16 @@ int main(int argc, char **argv)
         ours.warmUp(ImageFormat::Yuyv);
         dense.warmUp(ImageFormat::Bgr);
         ThesisBaseline baseline(thresholds, calib);
+        double foldMs = 0.0; // what the pipeline spends once per thresholds and image size on the vector probe's tables
+        int foldLevels = 0;
+        if (!thresholds.brightness.isIdentity()) {
+            const ColorLut lut(thresholds);
+            lut.table(ImageFormat::Bgr);
+            const BrightnessModel::Tiles gainTiles = thresholds.brightness.tiles(cs.width, cs.height);
+            GainProbeBits bits;
+            foldMs = medianMs(5, [&] { bits.build(lut, ImageFormat::Bgr, gainTiles); });
+            foldLevels = bits.levels();
+        }
 
         std::size_t robotsOurs = 0, robotsBase = 0;
         std::vector<double> tOurs, tPortable, tDense, tBase, tYuyv, tBayer, tSeg, tReg, tSegReg, tId;
@@ -312,6 +323,9 @@ int main(int argc, char **argv)
                     median(tId), median(tYuyv),
                     median(tBayer), blobs / n, rejected / n, dropped / n, tiles / n, double(robotsOurs) / n,
                     double(robotsBase) / n);
+        if (foldLevels > 0)
+            std::printf("%-16s (once per thresholds, gain and image size: the vector probe's bits for %d gain levels, %.2f ms)\n",
+                        "", foldLevels, foldMs);
     }
     std::printf("load average at end %.2f\n", loadAverage());
     return 0;

@@ -9,6 +9,7 @@
 #include "vision/ColorLut.h"
 #include "vision/ColorSegmenter.h"
 #include "vision/GainFoldedLut.h"
+#include "vision/GainProbeBits.h"
 #include "vision/LatticeProbe.h"
 #include "vision/RegionFinder.h"
 #include "vision/ThresholdsFile.h"
@@ -123,6 +124,45 @@ private Q_SLOTS:
         }
     }
 
+    // GainProbeBits (intervals dilated per axis) against a second method: the
+    // cells of GainFoldedLut (each cell's normalised box checked cell by
+    // cell) that are not 0, for every gain level, BGR and YUYV.
+    void gainBitsAreTheFoldedCellsThatMayHaveAClass()
+    {
+        const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
+        const ColorLut lut(t);
+        const BrightnessModel model
+            = BrightnessModel::fromCoefficients({{1.0, 0.2, 0.1, -0.25, 0.0, -0.15, 0.0, 0.0, 0.0, 0.0}}, 780, 580);
+        const BrightnessModel::Tiles tiles = model.tiles(780, 580);
+        QVERIFY(tiles.scale.size() > 40);
+        for (ImageFormat format : {ImageFormat::Bgr, ImageFormat::Yuyv}) {
+            GainProbeBits bits;
+            bits.build(lut, format, tiles);
+            GainFoldedLut folded;
+            folded.build(lut, format, tiles);
+            QCOMPARE(bits.levels(), folded.levels());
+            long set = 0;
+            for (int l = 0; l < bits.levels(); ++l) {
+                const std::vector<std::uint32_t> want = ColorLut::bitsOf(folded.coarse(l));
+                QVERIFY2(std::equal(want.begin(), want.end(), bits.bits(l)), qPrintable(QString::number(l)));
+                for (std::uint32_t w : want)
+                    set += __builtin_popcount(w);
+            }
+            // Neither empty nor full: some cells can be coloured, not all.
+            const long cells = long(bits.levels()) * (1 << 15);
+            qInfo("%s: %ld of %ld cells may be coloured", format == ImageFormat::Bgr ? "BGR" : "YUYV", set, cells);
+            QVERIFY(set > 0 && set < cells);
+        }
+        // Bits for other tiles are refused, not misread.
+        GainProbeBits bgr;
+        bgr.build(lut, ImageFormat::Bgr, tiles);
+        const BrightnessModel::Tiles other = BrightnessModel::fromCoefficients({{1.0, 0.05}}, 780, 580).tiles(780, 580);
+        RunLengthImage r;
+        const cv::Mat img(580, 780, CV_8UC3, cv::Scalar(40, 120, 40));
+        QVERIFY_EXCEPTION_THROWN(ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, r, &other, nullptr, &bgr),
+                                 std::invalid_argument);
+    }
+
     // The segmenter with and without the vector path: the same runs and
     // tiles on hard frames (shipped thresholds, whose green fires on the
     // carpet), with the gain folded in, at a width that is a multiple of the
@@ -137,6 +177,8 @@ private Q_SLOTS:
         const BrightnessModel model
             = BrightnessModel::fromCoefficients({{1.0, 0.2, 0.1, -0.25, 0.0, -0.15, 0.0, 0.0, 0.0, 0.0}}, 780, 580);
         const BrightnessModel::Tiles tiles = model.tiles(780, 580);
+        GainProbeBits bits;
+        bits.build(lut, ImageFormat::Bgr, tiles);
         GainFoldedLut folded;
         folded.build(lut, ImageFormat::Bgr, tiles);
         long runs = 0;
@@ -144,14 +186,16 @@ private Q_SLOTS:
             const cv::Mat full = hard.next(std::uint64_t(f)).image;
             for (const cv::Mat &img : {full, cv::Mat(full(cv::Rect(0, 0, 768, 580)).clone())}) {
                 const bool gainFits = img.cols == 780;
-                for (int withGain = 0; withGain <= (gainFits ? 1 : 0); ++withGain) {
+                // No gain; the gain with its probe bits; the gain folded in too.
+                for (int withGain = 0; withGain <= (gainFits ? 2 : 0); ++withGain) {
                     RunLengthImage a, b, dense;
                     const BrightnessModel::Tiles *g = withGain ? &tiles : nullptr;
-                    const GainFoldedLut *fl = withGain ? &folded : nullptr;
+                    const GainFoldedLut *fl = withGain == 2 ? &folded : nullptr;
+                    const GainProbeBits *pb = withGain ? &bits : nullptr;
                     const bool was = LatticeProbe::setVectorEnabled(true);
-                    const int ta = ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, a, g, fl);
+                    const int ta = ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, a, g, fl, pb);
                     LatticeProbe::setVectorEnabled(false);
-                    const int tb = ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, b, g, fl);
+                    const int tb = ColorSegmenter::encodeSparse(img, ImageFormat::Bgr, lut, b, g, fl, pb);
                     LatticeProbe::setVectorEnabled(was);
                     QCOMPARE(ta, tb);
                     QVERIFY(sameRuns(a, b));
