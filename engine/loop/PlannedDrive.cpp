@@ -123,9 +123,31 @@ std::optional<Eigen::Vector2d> PlannedDrive::nearestFree(const motion::ObstacleS
 
 double PlannedDrive::defenseAreaMargin(const World &w) const
 {
-    // The rules' 0.2 m from the defense areas holds in STOP (and free
-    // kicks); while running, touching them is the foul: a small margin.
-    return w.mode == GameMode::Stopped ? m_config.stopDefenseAreaMargin_m : m_config.defenseAreaMargin_m;
+    // The rules' 0.2 m from the defense areas holds in STOP and free kicks
+    // until the ball is in play; while running, touching them is the foul: a small margin.
+    return w.mode == GameMode::Stopped || m_freeKickPending ? m_config.stopDefenseAreaMargin_m
+                                                            : m_config.defenseAreaMargin_m;
+}
+
+void PlannedDrive::followFreeKick(const World &w)
+{
+    using Command = net::RefereeState::Command;
+    const auto c = w.referee ? w.referee->command : Command::Halt;
+    const bool freeKick = c == Command::DirectFreeBlue || c == Command::DirectFreeYellow ||
+                          c == Command::IndirectFreeBlue || c == Command::IndirectFreeYellow;
+    if (!freeKick || !w.tracked.ball) {
+        m_freeKickCounter.reset();
+        m_freeKickPending = false;
+        return;
+    }
+    const Eigen::Vector2d ball = w.tracked.ball->position_m;
+    if (m_freeKickCounter != w.referee->commandCounter) {
+        m_freeKickCounter = w.referee->commandCounter;
+        m_freeKickBall_m = ball;
+        m_freeKickPending = true;
+    } else if ((ball - m_freeKickBall_m).norm() > kFreeKickTaken_m) {
+        m_freeKickPending = false; // taken: running play from here on
+    }
 }
 
 bool PlannedDrive::inDefenseArea(const World &w, const Eigen::Vector2d &p, double goalSign) const
@@ -261,6 +283,7 @@ bool PlannedDrive::inStopBallPath(const motion::BallKeepOut &keepOut, const Eige
 std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
 {
     const World &w = *in.world;
+    followFreeKick(w);
     std::vector<Result> results(in.goals.size());
     // The ball's velocity smoothed over frames (for its path under STOP).
     const Eigen::Vector2d ballVelocity = w.predicted.ball ? w.predicted.ball->velocity_mps : Eigen::Vector2d::Zero();

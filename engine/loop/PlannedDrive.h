@@ -79,7 +79,7 @@ public:
         double ballVelocitySmoothing = 0.15;
         double stopBallPathMinSpeed_mps = 0.1;
         double defenseAreaMargin_m = 0.05;        // around both defense areas while the game runs …
-        double stopDefenseAreaMargin_m = 0.2;     // … and in STOP around theirs (SSL rules; ours keeps the first)
+        double stopDefenseAreaMargin_m = 0.2;     // … and in STOP and free kicks not yet taken around theirs (SSL rules; ours keeps the first)
         std::uint32_t seed = 1;                   // each robot's planner: seed + team·16 + id
         // The command's last check when nothing free was found (braking, or
         // evading on the least bad candidate): if speeding to the command and
@@ -185,6 +185,13 @@ private:
     std::map<RobotId, LastPlan> m_lastPlans;         // every robot's plan of the last frame
     std::map<RobotId, double> m_trackingError_m;     // smoothed |position − last plan's|
     Eigen::Vector2d m_ballVelocity_mps = Eigen::Vector2d::Zero(); // smoothed
+    // A free kick not yet taken (the rules' 0.2 m from the opponents' area
+    // holds until the ball moves): its command counter and where the ball was.
+    static constexpr double kFreeKickTaken_m = 0.05;
+    std::optional<std::uint32_t> m_freeKickCounter;
+    Eigen::Vector2d m_freeKickBall_m = Eigen::Vector2d::Zero();
+    bool m_freeKickPending = false;
+    void followFreeKick(const World &w);
 };
 
 } // namespace ssl::loop

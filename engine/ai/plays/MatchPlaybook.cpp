@@ -172,6 +172,7 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
         formation(v, c, 0.0);
         goalieOrder(v, false, false, &c);
         keepOffBall(v, c);
+        leaveTheirDefenseArea(v, c);
         // The rule's 1.5 m/s with a margin: the firmware's speed loop overshoots a little.
         for (RobotOrder &o : m_orders)
             o.maxSpeed_mps = std::min(o.maxSpeed_mps.value_or(kStopSpeed_mps), kStopSpeed_mps);
@@ -226,6 +227,7 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
         setPieceKicker(v, true, false);
         formation(v, rule, 0.0, m_kicker);
         goalieOrder(v, false, false);
+        leaveTheirDefenseArea(v, rule);
         break;
     case PlayKind::FreeKickTheirs: {
         PlayGeometry::Constraints c = rule;
@@ -233,6 +235,7 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
         formation(v, c, kRuleClearance_m);
         goalieOrder(v, false, false, &c);
         keepOffBall(v, c);
+        leaveTheirDefenseArea(v, c);
         break;
     }
     case PlayKind::PlacementOurs:
@@ -352,6 +355,21 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         escape(id, false);
     if (m_goalie)
         escape(*m_goalie, true);
+}
+
+void MatchPlaybook::leaveTheirDefenseArea(const MatchView &v, const PlayGeometry::Constraints &c)
+{
+    const PlayGeometry g(v);
+    const double band = v.robot.radius_m + PlayGeometry::kTheirDefenseAreaDistance_m;
+    for (RobotId id : m_field) {
+        const auto *me = v.robotState(id);
+        RobotOrder *o = orderOf(id);
+        if (!me || !o || !v.inDefenseArea(me->position_m, false, band))
+            continue;
+        const Role role = o->role;
+        *o = GoToPose::order(id, g.legalise(me->position_m, c), me->orientation_rad, kRuleClearance_m);
+        o->role = role;
+    }
 }
 
 void MatchPlaybook::goalieOrder(const MatchView &v, bool onLine, bool mayClear, const PlayGeometry::Constraints *c)

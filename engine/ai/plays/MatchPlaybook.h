@@ -97,6 +97,11 @@ private:
     // out, to a point the ball rule allows, on a line that never comes
     // closer to the ball's way (inside the walls, apart from teammates).
     void keepOffBall(const MatchView &v, const PlayGeometry::Constraints &c);
+    // STOP and free kicks (rules: ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA): a robot
+    // within 0.2 m of the opponents' defense area first leaves it the nearest
+    // way, whatever its spot (a formation spot across the area would take it
+    // through, past the 2 s the rule allows).
+    void leaveTheirDefenseArea(const MatchView &v, const PlayGeometry::Constraints &c);
     // The rolling ball's way until it rests (BallRollout), empty when it is (nearly) still.
     std::vector<Eigen::Vector2d> rollout(const MatchView &v) const;
     RobotOrder attackerOrder(const MatchView &v, const tracking::TrackedRobot &me, const std::vector<RobotId> &supporters);

@@ -40,6 +40,8 @@ public:
         bool insideField = true;                         // else inside the walls (the run-off), kWallMargin_m clear
     };
     static constexpr double kWallMargin_m = 0.05;
+    // The rules' distance (body) from the opponents' defense area in STOP and free kicks.
+    static constexpr double kTheirDefenseAreaDistance_m = 0.2;
     // … and on the way there at least this (the planner's margin round our area).
     static constexpr double kOwnDefenseAreaPassMargin_m = 0.05;
 

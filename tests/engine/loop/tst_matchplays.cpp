@@ -187,6 +187,55 @@ private Q_SLOTS:
         }
     }
 
+    // STOP and free kicks (ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA): two of ours caught
+    // in their defense area (Division A: x ≥ 4.2 m, |y| ≤ 1.8 m; running play
+    // took them there, a3 of the matches: at their goal line) are out of its
+    // 0.2 m band (body, to the area's rectangle) within the rules' 2 s and stay
+    // out while the ball has not moved.
+    void outOfTheirDefenseAreaWithinTheGrace_data()
+    {
+        QTest::addColumn<Command>("command");
+        QTest::newRow("STOP") << Command::Stop;
+        QTest::newRow("DIRECT_FREE_BLUE") << Command::DirectFreeBlue;
+        QTest::newRow("DIRECT_FREE_YELLOW") << Command::DirectFreeYellow;
+    }
+    void outOfTheirDefenseAreaWithinTheGrace()
+    {
+        QFETCH(Command, command);
+        const FieldGeometry field = FieldGeometry::divisionA();
+        std::vector<MatchRig::Robot> robots = sixAside(4.0 / 3.0);
+        robots[2].position_m = {5.95, 0.55}; // blue 1: at their goal line, in front of the goal
+        robots[4].position_m = {4.4, 1.6};   // blue 2: just inside the area's corner
+        const Eigen::Vector2d ball(3.0, 3.0);
+        MatchRig rig(robots, ball, loop::Playbook::Station, field);
+        rig.engine->runFor(0.2);
+        rig.referee(command);
+        const double start = rig.time();
+        const auto areaGap = [](const Eigen::Vector2d &p) {
+            const double dx = p.x() < 4.2 ? 4.2 - p.x() : p.x() > 6.0 ? p.x() - 6.0 : 0.0;
+            const double dy = std::max(0.0, std::abs(p.y()) - 1.8);
+            return std::hypot(dx, dy) - R;
+        };
+        double closest = 1e9;
+        QString who;
+        rig.runUntil(4.0, [&] {
+            if (rig.time() - start < 2.0 || (rig.ball().head<2>() - ball).norm() > 0.05)
+                return false;
+            for (const auto &r : rig.session->truth().robots)
+                if (r.robot.team == Team::Blue && areaGap(r.position_m) < closest) {
+                    closest = areaGap(r.position_m);
+                    who = QStringLiteral("blue%1 at (%2, %3), %4 s")
+                              .arg(r.robot.id)
+                              .arg(r.position_m.x(), 0, 'f', 3)
+                              .arg(r.position_m.y(), 0, 'f', 3)
+                              .arg(rig.time() - start, 0, 'f', 2);
+                }
+            return false;
+        });
+        qInfo("closest to their defense area after 2 s: %.3f m (%s)", closest, qPrintable(who));
+        QVERIFY2(closest >= 0.2, qPrintable(who));
+    }
+
     // Our ball placement: the ball ends within 0.15 m of the designated
     // position, at rest, and every robot of ours leaves it 0.5 m (the rule's
     // distance before the game goes on).
