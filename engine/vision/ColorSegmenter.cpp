@@ -224,7 +224,6 @@ void encodeDense(const cv::Mat &image, ImageFormat format, const ColorLut &lut, 
     out.rowBegin[std::size_t(image.rows)] = static_cast<int>(out.runs.size());
 }
 
-// m classifies the lattice and the borders, full the marked tiles at full resolution.
 // The probe bits are usable with the tiles they were built from and for this format.
 bool usable(const GainProbeBits *bits, ImageFormat format, const BrightnessModel::Tiles &gain)
 {
@@ -249,8 +248,9 @@ int encodeSparseWith(const cv::Mat &image, ImageFormat format, const ColorLut &l
     // Pass 1: the 2-pixel lattice (in YUYV the first pixel of every second pair is on it).
     thread_local std::vector<std::uint8_t> hit, mark, maybe;
     hit.assign(std::size_t(tw) * std::size_t(th), 0);
-    // BGR with a bit table for every tile (no gain, or the gain folded in): the
-    // vector probe rules out most tiles, the loop below looks only at the rest.
+    // BGR with a bit table for every tile (no gain: the coarse table's bits; a
+    // gain: GainProbeBits): the vector probe rules out most tiles, the loop
+    // below looks only at the rest.
     constexpr bool kPlain = std::is_same_v<M, Plain>;
     const bool vector = format == ImageFormat::Bgr && (kPlain || gainBits) && LatticeProbe::vectorised();
     const int fullTiles = w / kTw;
