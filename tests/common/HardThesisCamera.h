@@ -4,7 +4,8 @@
 // (carpet variant, camera seed: white balance, colour cast, carpet texture,
 // marker paint, strong vignetting) or any other realism, and a scene of the
 // twelve SSL robots and a ball. Shared by vision_tst_boundedcost,
-// vision_tst_autocolorcalibrator, widgets_tst_visionpanelautocalibration,
+// vision_tst_latticeprobe, vision_tst_autocolorcalibrator,
+// widgets_tst_visionpanelautocalibration,
 // app_tst_visioncalibratecommand and (the rig alone) vision_tst_framesources,
 // vision_tst_patternidentifier and widgets_tst_visionpanel.
 #include "core/FieldGeometry.h"
