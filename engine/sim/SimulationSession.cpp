@@ -103,6 +103,16 @@ void SimulationSession::produceFrames()
     ++m_frameNumber;
 }
 
+bool SimulationSession::setCameraExposure(int cameraId, double factor)
+{
+    for (SyntheticCamera &c : m_cameras)
+        if (c.cameraId() == cameraId) {
+            c.setExposure(factor);
+            return true;
+        }
+    return false;
+}
+
 void SimulationSession::placeRobot(RobotId id, const Eigen::Vector2d &position, double orientation)
 {
     m_world->placeRobot(id, position, orientation);

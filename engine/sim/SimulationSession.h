@@ -82,6 +82,8 @@ public:
     QString sourceName() const override { return QStringLiteral("simulator"); }
     std::vector<DetectionFrame> takeDetections() override;
     std::vector<CameraFrame> takeCameraFrames();
+    // A rendering camera's exposure factor (SyntheticCamera::setExposure) from the next frame on; false: no such camera.
+    bool setCameraExposure(int cameraId, double factor);
 
     // CommandSink
     QString sinkName() const override { return QStringLiteral("simulator radio"); }

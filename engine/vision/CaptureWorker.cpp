@@ -69,6 +69,12 @@ CaptureWorker::Status CaptureWorker::status() const
     return m_status;
 }
 
+void CaptureWorker::requestExposure(double factor)
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_exposureRequest = factor;
+}
+
 void CaptureWorker::setError(const QString &message, Status::State state)
 {
     qCWarning(lcVision).noquote() << message;
@@ -109,6 +115,17 @@ void CaptureWorker::run()
             if (hadError)
                 ++m_status.reconnects;
             m_status.state = Status::State::Running;
+        }
+        std::optional<double> exposure;
+        {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            exposure.swap(m_exposureRequest);
+        }
+        if (exposure) {
+            QString why;
+            const bool ok = m_source->setExposure(*exposure, why);
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_status.exposureError = ok ? QString() : why;
         }
         Frame frame;
         const FrameSource::Grab g = m_source->grab(frame, error);

@@ -39,6 +39,7 @@ public:
         std::uint64_t reconnects = 0; // successful reopenings after an error
         double fps = 0.0;             // capture rate (smoothed)
         double nextRetry_s = 0.0;     // current back-off
+        QString exposureError;        // the source refused an exposure (FrameSource::setExposure)
     };
 
     CaptureWorker(std::unique_ptr<FrameSource> source, const Options &options);
@@ -54,6 +55,8 @@ public:
     // Waits up to timeout_s for a frame (tests and the CLI).
     std::optional<Frame> waitLatest(double timeout_s);
     Status status() const;
+    // Asks the source (on the capture thread, before its next grab) for this exposure factor.
+    void requestExposure(double factor);
     QString sourceName() const { return m_name; }
 
 private:
@@ -71,6 +74,7 @@ private:
     mutable std::mutex m_mutex;
     std::condition_variable m_cv;
     std::optional<Frame> m_slot;
+    std::optional<double> m_exposureRequest;
     Status m_status;
 };
 

@@ -17,6 +17,9 @@ struct Frame
     int cameraId = 0;
     std::uint64_t frameNumber = 0;
     double captureTime_s = 0.0;
+    // The camera's exposure this frame was taken with, as a factor of the one it
+    // opened with (FrameSource::setExposure; 1 for sources that cannot set it).
+    double exposure = 1.0;
 };
 
 } // namespace ssl::vision

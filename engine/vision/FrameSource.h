@@ -27,6 +27,17 @@ public:
     virtual bool open(QString &error) = 0;
     virtual void close() = 0;
     virtual Grab grab(Frame &out, QString &error) = 0;
+    // The auto-exposure loop (ExposureControl): the exposure as a factor of
+    // the one the source opened with, for the frames from now on (a frame
+    // says in Frame::exposure which it was taken with). False, with the
+    // reason in `error`, for a source that cannot (a file, a backend without
+    // the control); the default.
+    virtual bool setExposure(double factor, QString &error)
+    {
+        (void)factor;
+        error = QStringLiteral("%1: cannot set its exposure (not a camera with exposure control)").arg(name());
+        return false;
+    }
 };
 
 } // namespace ssl::vision

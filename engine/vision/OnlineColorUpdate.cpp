@@ -123,10 +123,12 @@ double OnlineColorUpdate::shareInside(const std::vector<Ycc> &carpet, const std:
 OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, ImageFormat format,
                                                      const BrightnessModel::Tiles *gain,
                                                      const DetectionFrame &d, const CameraCalibration &cal,
-                                                     const VisionConfig &config) const
+                                                     const VisionConfig &config, double exposure) const
 {
     Samples s;
     s.gain = std::pow(1.0 + BrightnessModel::kLevelStep, m_gainLevel);
+    s.exposure = exposure;
+    s.raw.exposure = exposure;
     s.width = image.cols;
     s.height = image.rows;
     if (!cal.isValid() || image.empty())
@@ -220,13 +222,18 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
     // The pixels as the segmenter sees them (normalised), then YCrCb exactly as the look-up table was made.
     const int n = int(where.size());
     cv::Mat ycc;
+    // Raw (not normalised): luma per pixel, and the brightest channel per pixel.
+    std::vector<double> rawY(static_cast<std::size_t>(n)), rawMax(static_cast<std::size_t>(n));
     if (format == ImageFormat::Yuyv) {
-        cv::Mat pairs(1, 2 * n, CV_8UC2), bgr;
+        cv::Mat pairs(1, 2 * n, CV_8UC2), bgr, rawPairs(1, 2 * n, CV_8UC2), rawBgr;
         auto *o = pairs.ptr<std::uint8_t>(0);
+        auto *ro = rawPairs.ptr<std::uint8_t>(0);
         for (int i = 0; i < n; ++i) {
             const cv::Point &p = where[std::size_t(i)];
             const std::uint8_t *row = image.ptr<std::uint8_t>(p.y);
             std::uint8_t Y = row[2 * p.x], U = row[4 * (p.x / 2) + 1], V = row[4 * (p.x / 2) + 3];
+            ro[4 * i + 0] = Y, ro[4 * i + 1] = U, ro[4 * i + 2] = Y, ro[4 * i + 3] = V;
+            rawY[std::size_t(i)] = Y;
             if (gain) {
                 const std::uint8_t *sc = gain->scaleAt(p.x, p.y), *ce = gain->centredAt(p.x, p.y);
                 Y = sc[Y], U = ce[U], V = ce[V];
@@ -235,6 +242,11 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
         }
         cv::cvtColor(pairs, bgr, cv::COLOR_YUV2BGR_YUYV);
         cv::cvtColor(bgr, ycc, cv::COLOR_BGR2YCrCb);
+        cv::cvtColor(rawPairs, rawBgr, cv::COLOR_YUV2BGR_YUYV);
+        for (int i = 0; i < n; ++i) {
+            const cv::Vec3b v = rawBgr.at<cv::Vec3b>(0, 2 * i);
+            rawMax[std::size_t(i)] = std::max({v[0], v[1], v[2]});
+        }
         // Every second pixel is the one sampled (the pair's first).
         cv::Mat firsts(1, n, CV_8UC3);
         for (int i = 0; i < n; ++i)
@@ -245,6 +257,8 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
         for (int i = 0; i < n; ++i) {
             const cv::Point &p = where[std::size_t(i)];
             const cv::Vec3b v = image.at<cv::Vec3b>(p.y, p.x);
+            rawY[std::size_t(i)] = 0.114 * v[0] + 0.587 * v[1] + 0.299 * v[2]; // BT.601, as BGR2YCrCb
+            rawMax[std::size_t(i)] = std::max({v[0], v[1], v[2]});
             if (gain) {
                 const std::uint8_t *sc = gain->scaleAt(p.x, p.y);
                 px.at<cv::Vec3b>(0, i) = cv::Vec3b(sc[v[0]], sc[v[1]], sc[v[2]]);
@@ -254,28 +268,48 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
         }
         cv::cvtColor(px, ycc, cv::COLOR_BGR2YCrCb);
     }
-    std::vector<std::vector<double>> channels(3 * s.dots.size());
+    std::vector<std::vector<double>> channels(3 * s.dots.size()), peaks(s.dots.size());
+    std::vector<double> carpetY;
     for (int i = 0; i < n; ++i) {
         const cv::Vec3b v = ycc.at<cv::Vec3b>(0, i);
         const int dot = whose[std::size_t(i)];
         if (dot < 0) {
             s.carpet.push_back({{v[0], v[1], v[2]}});
+            carpetY.push_back(rawY[std::size_t(i)]);
             continue;
         }
         for (std::size_t ch = 0; ch < 3; ++ch)
             channels[3 * std::size_t(dot) + ch].push_back(v[int(ch)]);
+        peaks[std::size_t(dot)].push_back(rawMax[std::size_t(i)]);
     }
     for (std::size_t k = 0; k < s.dots.size(); ++k)
         for (std::size_t ch = 0; ch < 3; ++ch)
             s.dots[k].median[ch] = median(channels[3 * k + ch]);
+    // The exposure loop's measure: the carpet's median raw luma, and the dots' brightest channel
+    // (per dot its median, then the kPeakQuantile over the dots: the brightest markers, not one speck).
+    s.raw.carpetSamples = int(carpetY.size());
+    if (!carpetY.empty())
+        s.raw.carpetY = median(carpetY);
+    std::vector<double> dotPeaks;
+    for (auto &p : peaks)
+        if (!p.empty())
+            dotPeaks.push_back(median(p));
+    s.raw.peakDots = int(dotPeaks.size());
+    if (!dotPeaks.empty()) {
+        const auto q = dotPeaks.begin()
+            + std::ptrdiff_t(std::min(dotPeaks.size() - 1, std::size_t(ExposureControl::kPeakQuantile * double(dotPeaks.size()))));
+        std::nth_element(dotPeaks.begin(), q, dotPeaks.end());
+        s.raw.peak = *q;
+    }
     return s;
 }
 
-OnlineColorUpdate::Step OnlineColorUpdate::step(Samples samples)
+OnlineColorUpdate::Step OnlineColorUpdate::step(Samples samples, double nextExposure)
 {
     Step out;
     if (m_status.classes.size() != m_base.classes.size())
         return out;
+    m_exposureNow = nextExposure > 0.0 ? nextExposure : samples.exposure;
     m_window.push_back(std::move(samples));
     while (int(m_window.size()) > kWindow)
         m_window.pop_front();
@@ -288,7 +322,7 @@ OnlineColorUpdate::Step OnlineColorUpdate::step(Samples samples)
     auto poolCarpet = [&] {
         carpet.clear();
         for (const Samples &s : m_window) {
-            const double ratio = s.gain / gainNow;
+            const double ratio = s.gain / gainNow * (m_exposureNow / s.exposure);
             for (const Ycc &c : s.carpet)
                 carpet.push_back(std::abs(ratio - 1.0) < 1e-9 ? c : rescale(c, ratio));
         }
@@ -327,7 +361,7 @@ OnlineColorUpdate::Step OnlineColorUpdate::step(Samples samples)
     // reference (what it would read had nothing drifted: now minus the class's offset).
     std::vector<std::vector<std::array<double, 3>>> shifts(m_base.classes.size()), readings(m_base.classes.size());
     for (const Samples &s : m_window) {
-        const double ratio = s.gain / gainNow;
+        const double ratio = s.gain / gainNow * (m_exposureNow / s.exposure);
         for (const Dot &d : s.dots) {
             if (d.classIndex < 0 || std::size_t(d.classIndex) >= m_base.classes.size())
                 continue;
@@ -438,10 +472,20 @@ OnlineColorUpdate::Step OnlineColorUpdate::frame(const cv::Mat &image, ImageForm
                                                  const BrightnessModel::Tiles *gain, const DetectionFrame &d,
                                                  const CameraCalibration &calibration, const VisionConfig &config)
 {
-    Step out;
+    std::optional<Samples> s = due(image, format, gain, d, calibration, config);
+    return s ? step(std::move(*s)) : Step{};
+}
+
+std::optional<OnlineColorUpdate::Samples> OnlineColorUpdate::due(const cv::Mat &image, ImageFormat format,
+                                                                 const BrightnessModel::Tiles *gain,
+                                                                 const DetectionFrame &d,
+                                                                 const CameraCalibration &calibration,
+                                                                 const VisionConfig &config, double exposure)
+{
+    std::optional<Samples> out;
     const int every = std::max(1, config.onlineUpdateEvery_frames);
     if (++m_frames % std::uint64_t(every) == 0)
-        out = step(sample(image, format, gain, d, calibration, config));
+        out = sample(image, format, gain, d, calibration, config, exposure);
     m_lastBall.reset();
     if (d.balls.size() == 1)
         m_lastBall = d.balls.front();

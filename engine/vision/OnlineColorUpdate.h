@@ -4,6 +4,7 @@
 #include "vision/BrightnessModel.h"
 #include "vision/CameraCalibration.h"
 #include "vision/ColorThresholds.h"
+#include "vision/ExposureControl.h"
 #include "vision/ImageFormat.h"
 #include "vision/OnlineUpdateStatus.h"
 #include "vision/VisionConfig.h"
@@ -80,7 +81,10 @@ public:
         std::vector<Dot> dots;
         std::vector<Ycc> carpet;
         double gain = 1.0; // the overall factor they were normalised with
+        double exposure = 1.0; // the camera's exposure factor the frame was taken with
         int width = 0, height = 0;
+        // The same places raw, as the camera delivered them (ExposureControl's measure).
+        ExposureControl::Measure raw;
     };
     struct Step
     {
@@ -102,12 +106,22 @@ public:
     // thresholds are current().
     Step frame(const cv::Mat &image, ImageFormat format, const BrightnessModel::Tiles *gain,
                const DetectionFrame &detections, const CameraCalibration &calibration, const VisionConfig &config);
+    // frame()'s first half: counts the frame and keeps the ball; on every
+    // `every`-th frame the samples (taken at camera exposure `exposure`),
+    // else nothing. step() them (after the exposure loop chose its next value).
+    std::optional<Samples> due(const cv::Mat &image, ImageFormat format, const BrightnessModel::Tiles *gain,
+                               const DetectionFrame &detections, const CameraCalibration &calibration,
+                               const VisionConfig &config, double exposure = 1.0);
 
     // The two halves, public for tests: what one frame gives, and one step from a sampled frame.
     Samples sample(const cv::Mat &image, ImageFormat format, const BrightnessModel::Tiles *gain,
                    const DetectionFrame &detections, const CameraCalibration &calibration,
-                   const VisionConfig &config) const;
-    Step step(Samples samples);
+                   const VisionConfig &config, double exposure = 1.0) const;
+    // `nextExposure`: the camera exposure the next frames will be taken with
+    // (the auto-exposure loop's; ≤ 0: the samples' own). The window's samples
+    // are rescaled to it as to the gain, so the gain and boxes are chosen
+    // for the frames to come.
+    Step step(Samples samples, double nextExposure = 0.0);
 
     const OnlineUpdateStatus &status() const { return m_status; }
     OnlineUpdateStatus &status() { return m_status; }
@@ -135,6 +149,7 @@ private:
     std::map<std::uint32_t, std::array<double, 3>> m_reference;
     std::optional<double> m_referenceCarpetY;
     int m_gainLevel = 0; // overall gain = (1 + kLevelStep)^level
+    double m_exposureNow = 1.0; // the camera exposure the current gain and boxes are for
     std::deque<Samples> m_window;
     std::uint64_t m_frames = 0;
     std::optional<BallDetection> m_lastBall; // the previous frame's (for a ball seen twice)

@@ -21,13 +21,25 @@ public:
     bool open(QString &error) override;
     void close() override { m_capture.release(); }
     Grab grab(Frame &out, QString &error) override;
+    // A live camera: the first call switches the camera's own auto exposure
+    // off and reads its exposure (CAP_PROP_EXPOSURE) as factor 1; each call
+    // then sets that × factor. Where the backend has no exposure control, the
+    // same with the sensor gain (CAP_PROP_GAIN, taken as linear); neither,
+    // or a file or stream: false with the reason.
+    bool setExposure(double factor, QString &error) override;
 
 private:
+    // Which property carries the exposure, found on the first setExposure.
+    enum class ExposureKnob { Unknown, Exposure, Gain, None };
     QString m_spec;
     int m_cameraId;
     bool m_live = false;
     cv::VideoCapture m_capture;
     std::uint64_t m_next = 0;
+    ExposureKnob m_knob = ExposureKnob::Unknown;
+    double m_baseValue = 0.0; // the knob's value at factor 1
+    double m_exposure = 1.0;  // the factor set last (Frame::exposure)
+    QString m_knobError;
     QElapsedTimer m_clock;
 };
 

@@ -62,6 +62,13 @@ struct VisionConfig
     // (deterministic: tests, benchmarks) instead of on a worker thread
     // (a live camera: no stall, the new table from the first frame after it is ready).
     bool onlineUpdateBlocking = false;
+    // Auto exposure (ExposureControl): on the online update's samples (every
+    // onlineUpdateEvery_frames frames, with or without the update itself), ask
+    // the camera for the exposure that keeps the carpet as bright as when the
+    // thresholds were set and the markers below 255 — so the hall's light
+    // does not clip the markers. Needs a source that can set its exposure
+    // (FrameSource::setExposure). Off by default.
+    bool autoExposure = false;
 };
 
 } // namespace ssl::vision

@@ -51,6 +51,7 @@ VisionPipeline::VisionPipeline(int cameraId, const ColorThresholds &thresholds, 
     : m_cameraId(cameraId), m_calibration(calibration), m_config(config)
 {
     m_online.status().enabled = config.onlineColorUpdate;
+    m_exposure.status().enabled = config.autoExposure;
     setThresholds(thresholds);
 }
 
@@ -67,6 +68,11 @@ void VisionPipeline::setConfig(const VisionConfig &config)
         m_online.status().enabled = config.onlineColorUpdate;
         m_online.reset(m_thresholds);
     }
+    if (config.autoExposure != m_config.autoExposure) {
+        // On: from the carpet as it is now; off: the camera back to its own exposure (factor 1).
+        m_exposure = ExposureControl();
+        m_exposure.status().enabled = config.autoExposure;
+    }
     m_config = config;
     m_footprints.clear();
 }
@@ -77,6 +83,7 @@ void VisionPipeline::setThresholds(const ColorThresholds &thresholds)
     m_lut.compile(thresholds);
     resolveClasses();
     m_online.reset(thresholds);
+    m_exposure.reset();
 }
 
 void VisionPipeline::applyOnline(const OnlineColorUpdate::Step &step)
@@ -150,7 +157,7 @@ void VisionPipeline::warmUp(ImageFormat format)
 }
 
 VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, std::uint32_t frameNumber,
-                                     double captureTime_s)
+                                     double captureTime_s, double exposure)
 {
     if (m_pending.valid() && m_pending.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
         Compiled c = m_pending.get();
@@ -160,7 +167,7 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         if (c.online)
             m_online.status().rebuild_ms += c.build_ms;
         else
-            m_online.reset(m_thresholds);
+            m_online.reset(m_thresholds), m_exposure.reset();
     }
     m_lastFormat = format;
     const auto t0 = Clock::now();
@@ -221,15 +228,25 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
     identify(result.blobs, d, result.work);
     m_frame = nullptr;
     result.timings.identify_ms = msSince(t3);
-    if (m_config.onlineColorUpdate) {
-        // While a rebuilt table is on its way, no new step (it would start from the old boxes).
+    if (m_config.onlineColorUpdate || m_config.autoExposure) {
         const auto t4 = Clock::now();
-        OnlineUpdateStatus &st = m_online.status();
-        if (!m_pending.valid())
-            applyOnline(m_online.frame(*input, fmt, gain, d, m_calibration, m_config));
-        st.frame_ms = msSince(t4);
-        st.meanPerFrame_ms += (st.frame_ms - st.meanPerFrame_ms) / double(++st.frames);
-        result.online = st;
+        // One sample for both: the exposure loop first (its next exposure is what
+        // the colour update's step prepares the gain and boxes for).
+        std::optional<OnlineColorUpdate::Samples> s = m_online.due(*input, fmt, gain, d, m_calibration, m_config, exposure);
+        double next = exposure;
+        if (s && m_config.autoExposure)
+            next = m_exposure.update(s->raw);
+        // While a rebuilt table is on its way, no colour step (it would start from the old boxes).
+        if (s && m_config.onlineColorUpdate && !m_pending.valid())
+            applyOnline(m_online.step(std::move(*s), m_config.autoExposure ? next : 0.0));
+        if (m_config.onlineColorUpdate) {
+            OnlineUpdateStatus &st = m_online.status();
+            st.frame_ms = msSince(t4);
+            st.meanPerFrame_ms += (st.frame_ms - st.meanPerFrame_ms) / double(++st.frames);
+            result.online = st;
+        }
+        if (m_config.autoExposure)
+            result.exposure = m_exposure.status();
     }
     result.timings.total_ms = msSince(t0);
     d.sentTime_s = captureTime_s + 1e-3 * result.timings.total_ms;

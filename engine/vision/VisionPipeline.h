@@ -3,6 +3,7 @@
 #include "vision/CameraCalibration.h"
 #include "vision/ColorLut.h"
 #include "vision/ColorThresholds.h"
+#include "vision/ExposureControl.h"
 #include "vision/GainFoldedLut.h"
 #include "vision/ImageFormat.h"
 #include "vision/OnlineColorUpdate.h"
@@ -45,6 +46,11 @@ public:
     const ColorThresholds &thresholds() const { return m_thresholds; }
     // The online colour update (VisionConfig::onlineColorUpdate) and what it has done.
     const OnlineUpdateStatus &onlineStatus() const { return m_online.status(); }
+    // The auto-exposure loop (VisionConfig::autoExposure): the exposure factor to
+    // set on the camera for the next frames is exposureStatus().exposure (1 when off).
+    const ExposureStatus &exposureStatus() const { return m_exposure.status(); }
+    // The camera cannot take the exposure it was asked for (FrameSource::setExposure failed).
+    void setExposureUnsupported(const QString &why) { m_exposure.setUnsupported(why); }
     void setCalibration(const CameraCalibration &calibration)
     {
         m_calibration = calibration;
@@ -58,9 +64,11 @@ public:
     // Builds the look-up table for a format now instead of on the first frame (≈ 40 ms).
     void warmUp(ImageFormat format);
 
-    // Processes one frame. Throws std::invalid_argument for an image that
+    // Processes one frame, taken with the camera's exposure factor `exposure`
+    // (Frame::exposure). Throws std::invalid_argument for an image that
     // does not match its format (type, even width for YUYV, even size for Bayer).
-    VisionResult process(const cv::Mat &image, ImageFormat format, std::uint32_t frameNumber, double captureTime_s);
+    VisionResult process(const cv::Mat &image, ImageFormat format, std::uint32_t frameNumber, double captureTime_s,
+                         double exposure = 1.0);
 
 private:
     void resolveClasses(bool warn = true); // warn: about classes identification needs and lacks
@@ -104,6 +112,7 @@ private:
     std::future<Compiled> m_pending;
     ImageFormat m_lastFormat = ImageFormat::Bgr;
     OnlineColorUpdate m_online;
+    ExposureControl m_exposure;
     int m_ball = -1, m_blue = -1, m_yellow = -1, m_pink = -1, m_green = -1, m_purple = -1;
 };
 

@@ -2,6 +2,7 @@
 
 #include "core/DetectionFrame.h"
 #include "vision/Blob.h"
+#include "vision/ExposureStatus.h"
 #include "vision/OnlineUpdateStatus.h"
 
 #include <opencv2/core.hpp>
@@ -40,6 +41,7 @@ struct VisionResult
     std::vector<Blob> blobs;  // every blob within its class's area limits
     int runs = 0;             // run-length segments in the frame
     WorkCounters work;
+    ExposureStatus exposure;   // VisionConfig::autoExposure: the exposure asked for (enabled false when off)
     OnlineUpdateStatus online; // VisionConfig::onlineColorUpdate: what it has done (enabled false when off)
     cv::Mat labels;           // CV_8U class index + 1 per pixel, when VisionConfig::keepLabels
 };

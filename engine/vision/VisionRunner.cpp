@@ -32,6 +32,9 @@ struct VisionRunner::Camera
     // The last processed frame, under m_latestMutex.
     std::optional<VisionResult> last;
     Frame lastFrame;
+    // Auto exposure: the factor last asked of the source (it starts at its own, 1), and whether it refused.
+    double exposure = 1.0;
+    bool exposureRefused = false;
 };
 
 VisionRunner::VisionRunner(const ColorThresholds &thresholds, const VisionConfig &config)
@@ -158,7 +161,7 @@ VisionRunner::Step VisionRunner::step()
         for (Grabbed &g : grabbed[i]) {
             try {
                 g.result = p.process(g.frame.image, g.frame.format, static_cast<std::uint32_t>(g.frame.frameNumber),
-                                     g.frame.captureTime_s);
+                                     g.frame.captureTime_s, g.frame.exposure);
             } catch (const std::exception &e) {
                 g.error = QString::fromUtf8(e.what());
             }
@@ -198,6 +201,34 @@ VisionRunner::Step VisionRunner::step()
             out.cameras.push_back({id, g.frame, *g.result, g.grabbedUnix_s});
         }
     }
+    // Auto exposure: what the pipeline asks for goes to the camera for its next frames
+    // (back to its own when switched off); a source that cannot is told once.
+    for (std::size_t i = 0; i < m_cameras.size(); ++i) {
+        Camera &c = *m_cameras[i];
+        if (c.worker && !c.exposureRefused) {
+            const QString why = c.worker->status().exposureError;
+            if (!why.isEmpty()) {
+                c.exposureRefused = true;
+                c.pipeline->setExposureUnsupported(why);
+                out.events.push_back({c.pipeline->cameraId(), Event::Kind::ExposureRefused, why, true});
+            }
+        }
+        const ExposureStatus &st = c.pipeline->exposureStatus();
+        const double wanted = st.enabled ? st.exposure : 1.0;
+        if (wanted == c.exposure || c.exposureRefused)
+            continue;
+        c.exposure = wanted;
+        if (c.worker) {
+            c.worker->requestExposure(wanted);
+            continue;
+        }
+        QString why;
+        if (!c.source->setExposure(wanted, why)) {
+            c.exposureRefused = true;
+            c.pipeline->setExposureUnsupported(why);
+            out.events.push_back({c.pipeline->cameraId(), Event::Kind::ExposureRefused, why, c.source->isLive()});
+        }
+    }
     {
         std::lock_guard<std::mutex> lock(m_latestMutex);
         for (std::size_t i = 0; i < grabbed.size(); ++i) {
@@ -230,6 +261,9 @@ void VisionRunner::setThresholds(const ColorThresholds &thresholds, bool inBackg
 
 void VisionRunner::setConfig(const VisionConfig &config)
 {
+    if (config.autoExposure != m_config.autoExposure)
+        for (auto &c : m_cameras)
+            c->exposureRefused = false; // switched again: ask again (and say again if it cannot)
     m_config = config;
     for (auto &c : m_cameras)
         c->pipeline->setConfig(config);

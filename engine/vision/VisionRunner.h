@@ -54,6 +54,7 @@ public:
             GrabError,    // the source reported an error (message)
             End,          // a finite source has no more frames
             ProcessError, // the pipeline rejected the frame (message)
+            ExposureRefused, // VisionConfig::autoExposure, and the source cannot set its exposure (message; once)
         };
         int cameraId = 0;
         Kind kind = Kind::GrabError;

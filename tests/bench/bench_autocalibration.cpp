@@ -10,6 +10,8 @@
 // --daylight: CameraRealism::daylight on too, the evaluation frames --interval S seconds apart (default 0.8)
 //   so that they span minutes of the drift; --online N: the online colour update every N frames
 //   (VisionConfig::onlineColorUpdate; the extra columns give its cost per frame and what it did).
+// --auto-exposure: the station's exposure loop steers each synthetic camera's exposure
+//   (VisionConfig::autoExposure, on the online update's samples: every --online N frames, 30 without it).
 #include "sim/camera/AutoCalibrationTrial.h"
 
 #include "core/RobotPattern.h"
@@ -31,7 +33,8 @@ using namespace ssl;
 
 int main(int argc, char **argv)
 {
-    bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false, withDaylight = false;
+    bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false, withDaylight = false,
+         autoExposure = false;
     int frames = 300, online = 0;
     double interval_s = 0.8;
     std::vector<int> variants{0, 1, 2, 3, 4}, seeds{11, 12, 13, 14};
@@ -60,6 +63,8 @@ int main(int argc, char **argv)
             seeds = list(argv[++i]);
         else if (std::strcmp(argv[i], "--daylight") == 0)
             withDaylight = true;
+        else if (std::strcmp(argv[i], "--auto-exposure") == 0)
+            autoExposure = true;
         else if (std::strcmp(argv[i], "--online") == 0 && i + 1 < argc)
             online = std::atoi(argv[++i]);
         else if (std::strcmp(argv[i], "--interval") == 0 && i + 1 < argc)
@@ -74,6 +79,8 @@ int main(int argc, char **argv)
                 "evaluation frames per setting%s\n",
                 thesis ? "thesis" : "SSL", withDaylight ? " + daylight" : "", thesis ? 3 * frames : frames,
                 online > 0 ? ", online colour update on" : "");
+    if (autoExposure)
+        std::printf("auto exposure on\n");
     if (withDaylight)
         std::printf("evaluation frames %.2f s apart (%.0f s of daylight)\n", interval_s, interval_s * (thesis ? 3 * frames : frames));
     std::printf("%-8s %-6s %10s %9s %9s %9s %9s %9s %8s %8s %8s  warnings\n", "carpet", "seed", "robot-frm", "id %",
@@ -95,7 +102,8 @@ int main(int argc, char **argv)
                 o.evaluationInterval_s = interval_s;
             }
             o.onlineColorUpdate = online > 0;
-            o.onlineUpdateEvery_frames = std::max(1, online);
+            o.onlineUpdateEvery_frames = online > 0 ? online : 30;
+            o.autoExposure = autoExposure;
             if (misses)
                 o.onFrame = [](const sim::CameraFrame &f, const vision::VisionResult &r, const vision::ColorThresholds &t) {
                     constexpr double kEdge_px = 30.0, kNear_px = 22.0;
@@ -174,6 +182,13 @@ int main(int argc, char **argv)
                                 st.refused, st.shrunk, st.starved, 100.0 * st.maxCarpetShare, out.onlineMedian_ms,
                                 out.onlineMax_ms, st.meanPerFrame_ms);
                 }
+            if (autoExposure)
+                for (const auto &c : out.cameras)
+                    std::printf("    camera %d exposure: %d updates, %d moves (%d for the markers' headroom, %d at a limit), "
+                                "exposure %.3f–%.3f, last %.3f (carpet %.1f, reference %.1f, peak %.0f)\n",
+                                c.cameraId, c.exposure.updates, c.exposure.moves, c.exposure.headroomMoves, c.exposure.atLimit,
+                                c.minExposure, c.maxExposure, c.exposure.exposure, c.exposure.carpetY,
+                                c.exposure.referenceCarpetY, c.exposure.peak);
             if (std::getenv("SSL_BENCH_VERBOSE"))
                 for (const auto &c : out.cameras)
                 {

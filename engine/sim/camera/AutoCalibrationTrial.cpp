@@ -46,6 +46,7 @@ AutoCalibrationTrial::Outcome AutoCalibrationTrial::run(const Options &o)
     evalConfig.onlineColorUpdate = o.onlineColorUpdate;
     evalConfig.onlineUpdateEvery_frames = o.onlineUpdateEvery_frames;
     evalConfig.onlineUpdateBlocking = true;
+    evalConfig.autoExposure = o.autoExposure;
 
     std::vector<vision::AutoColorCalibrator> calibrators;
     for (const SyntheticCamera &c : cams) {
@@ -98,6 +99,11 @@ AutoCalibrationTrial::Outcome AutoCalibrationTrial::run(const Options &o)
             eval.add(r.detections, frame.truth);
             if (o.onFrame)
                 o.onFrame(frame, r, pipelines[i].thresholds());
+            if (o.autoExposure) {
+                cams[i].setExposure(r.exposure.exposure);
+                out.cameras[i].minExposure = std::min(out.cameras[i].minExposure, cams[i].exposure());
+                out.cameras[i].maxExposure = std::max(out.cameras[i].maxExposure, cams[i].exposure());
+            }
             if (o.onlineColorUpdate)
                 online.push_back(r.online.frame_ms);
             segment.push_back(r.timings.segment_ms);
@@ -108,7 +114,7 @@ AutoCalibrationTrial::Outcome AutoCalibrationTrial::run(const Options &o)
     }
     out.accuracy = eval.summary();
     for (std::size_t i = 0; i < cams.size(); ++i)
-        out.cameras[i].online = pipelines[i].onlineStatus();
+        out.cameras[i].online = pipelines[i].onlineStatus(), out.cameras[i].exposure = pipelines[i].exposureStatus();
     out.onlineMedian_ms = AccuracyEvaluator::quantile(online, 0.5);
     out.onlineMax_ms = online.empty() ? 0.0 : *std::max_element(online.begin(), online.end());
     out.segmentMedian_ms = AccuracyEvaluator::quantile(segment, 0.5);

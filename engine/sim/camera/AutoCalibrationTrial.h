@@ -44,6 +44,9 @@ public:
         // VisionConfig::onlineColorUpdate of the evaluation (blocking rebuilds: deterministic).
         bool onlineColorUpdate = false;
         int onlineUpdateEvery_frames = 30;
+        // VisionConfig::autoExposure of the evaluation: each camera's exposure is
+        // set to what its pipeline asks for after every frame (the next frame has it).
+        bool autoExposure = false;
         bool refineThesisPatches = true; // VisionConfig::refineThesisPatches of the evaluation
         bool brightnessModel = true;     // AutoColorCalibrator::Options::brightnessModel
         // Called for every evaluation frame (diagnostics: where and why ids are
@@ -56,6 +59,8 @@ public:
         int cameraId = 0;
         vision::AutoCalibrationReport report;
         vision::OnlineUpdateStatus online; // after the last evaluation frame
+        vision::ExposureStatus exposure;   // after the last evaluation frame
+        double minExposure = 1.0, maxExposure = 1.0; // the range the camera was set to
     };
     struct Outcome
     {

@@ -18,6 +18,7 @@ struct CameraFrame
     int cameraId = 0;
     std::uint64_t frameNumber = 0;
     double captureTime_s = 0.0;       // world time at mid-exposure
+    double exposure = 1.0;            // SyntheticCamera::setExposure's factor it was taken with
     // Every robot and ball whose centre projects inside the image (occluded
     // ones included and flagged), robots first.
     std::vector<ObjectTruth> truth;

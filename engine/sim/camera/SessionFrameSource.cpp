@@ -43,8 +43,18 @@ vision::FrameSource::Grab SessionFrameSource::grab(vision::Frame &out, QString &
     out.cameraId = f.cameraId;
     out.frameNumber = f.frameNumber;
     out.captureTime_s = f.captureTime_s;
+    out.exposure = f.exposure;
     m_lastTruth = std::move(f.truth);
     return Grab::Frame;
+}
+
+bool SessionFrameSource::setExposure(double factor, QString &error)
+{
+    std::lock_guard<std::mutex> lock(m_feed->mutex);
+    if (m_feed->session->setCameraExposure(m_cameraId, factor))
+        return true;
+    error = QStringLiteral("%1: the simulation renders no such camera").arg(name());
+    return false;
 }
 
 } // namespace ssl::sim

@@ -678,12 +678,14 @@ CameraFrame SyntheticCamera::renderImpl(const WorldTruth &world, std::uint64_t f
                 t.occluded = true;
         }
     }
-    // The hall's daylight at this moment: on the light, so before the sensor's noise.
-    if (m_options.realism.daylight.effective() > 0.0) {
-        const cv::Vec3f g = daylightGain(m_options.realism, world.time_s);
+    // The hall's daylight at this moment and the exposure: on the light, so before the
+    // sensor's noise and the clip at 255 (cv::multiply saturates).
+    if (m_options.realism.daylight.effective() > 0.0 || m_exposure != 1.0) {
+        const cv::Vec3f g = daylightGain(m_options.realism, world.time_s) * float(m_exposure);
         cv::multiply(bgr, cv::Scalar(g[0], g[1], g[2]), bgr);
     }
     addNoise(bgr, frameNumber);
+    frame.exposure = m_exposure;
 
     frame.format = useCache ? m_options.format : PixelFormat::Bgr;
     frame.image = frame.format == PixelFormat::Bgr ? bgr : PixelFormatConverter::fromBgr(bgr, frame.format);
@@ -734,6 +736,11 @@ cv::Vec3f SyntheticCamera::daylightGain(const CameraRealism &re, double t_s)
     for (int c = 0; c < 3; ++c)
         g[c] = float(level * (1.0 + s * CameraRealism::kDaylightCastSpread * d.cast[c] * wave));
     return g;
+}
+
+void SyntheticCamera::setExposure(double factor)
+{
+    m_exposure = std::isfinite(factor) ? std::clamp(factor, kMinExposure, kMaxExposure) : 1.0;
 }
 
 CameraFrame SyntheticCamera::render(const WorldTruth &world, std::uint64_t frameNumber)

@@ -63,6 +63,18 @@ public:
     // Its light level alone (the cast's mean over the channels excluded).
     static double daylightLevel(const CameraRealism &realism, double t_s);
 
+    // The camera's exposure as a factor of its nominal one (what an
+    // auto-exposure loop controls; 1 by default): it multiplies the light on
+    // the sensor, so it acts with the daylight before the sensor's noise and
+    // before the 255 clip — a shorter exposure brings a clipping marker back,
+    // a longer one lifts a dark frame out of the noise. Clamped to
+    // [kMinExposure, kMaxExposure]. The scene itself is rendered in 8 bits at
+    // nominal light (the brightest marker channel 240–250), so below 1 it
+    // cannot recover what already clips at nominal light (no marker does).
+    static constexpr double kMinExposure = 0.05, kMaxExposure = 20.0;
+    void setExposure(double factor);
+    double exposure() const { return m_exposure; }
+
     int cameraId() const { return m_id; }
     const CameraModel &model() const { return m_model; }
     const Options &options() const { return m_options; }
@@ -108,6 +120,7 @@ private:
     std::vector<cv::Mat> m_noisePositive, m_noiseNegative; // noise bank (see addNoise)
     std::vector<cv::Vec4f> m_accumulator; // per-ROI premultiplied colour + alpha
     std::uint64_t m_nextFrame = 0;
+    double m_exposure = 1.0;
 };
 
 } // namespace ssl::sim

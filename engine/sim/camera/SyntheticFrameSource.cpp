@@ -33,6 +33,7 @@ vision::FrameSource::Grab SyntheticFrameSource::grab(vision::Frame &out, QString
         out.cameraId = f.cameraId;
         out.frameNumber = f.frameNumber;
         out.captureTime_s = f.captureTime_s;
+        out.exposure = f.exposure;
         m_lastTruth = std::move(f.truth);
     } catch (const std::exception &e) {
         error = QStringLiteral("%1: %2").arg(name(), QString::fromUtf8(e.what()));

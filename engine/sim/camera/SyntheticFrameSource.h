@@ -25,6 +25,12 @@ public:
     bool open(QString &) override { return true; }
     void close() override {}
     Grab grab(vision::Frame &out, QString &error) override;
+    // SyntheticCamera::setExposure from the next grab on.
+    bool setExposure(double factor, QString &) override
+    {
+        m_camera.setExposure(factor);
+        return true;
+    }
 
     const SyntheticCamera &camera() const { return m_camera; }
     // What the last grabbed frame really shows (vision frames carry no truth:

@@ -1,0 +1,70 @@
+#include "vision/ExposureControl.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ssl::vision {
+
+ExposureControl::ExposureControl(double minExposure, double maxExposure)
+    : m_min(std::min(minExposure, maxExposure)), m_max(std::max(minExposure, maxExposure))
+{
+    m_status.exposure = std::clamp(1.0, m_min, m_max);
+}
+
+void ExposureControl::reset()
+{
+    m_status.referenceCarpetY = 0.0;
+    m_status.target = m_status.exposure;
+}
+
+void ExposureControl::setUnsupported(const QString &why)
+{
+    m_status.supported = false;
+    m_status.message = why;
+}
+
+double ExposureControl::update(const Measure &m)
+{
+    ExposureStatus &st = m_status;
+    ++st.updates;
+    st.frameExposure = m.exposure;
+    st.carpetY = m.carpetY;
+    st.peak = m.peakDots >= kMinPeakDots ? m.peak : 0.0;
+    if (m.carpetSamples < kMinCarpetSamples || !(m.carpetY > 0.0) || !(m.exposure > 0.0))
+        return st.exposure;
+    if (!(st.referenceCarpetY > 0.0)) {
+        // The carpet as the thresholds were made to see it: the level it is kept at.
+        st.referenceCarpetY = m.carpetY;
+        st.target = st.exposure;
+        return st.exposure;
+    }
+    if (!st.supported) // nothing the camera can do; keep measuring for the status line
+        return st.exposure;
+    // The exposure that would have shown the carpet at its reference in this frame's light.
+    double target = m.exposure * st.referenceCarpetY / m.carpetY;
+    bool headroom = false;
+    if (st.peak > 0.0) {
+        // …unless the markers' brightest channel would then come closer to 255 than the ceiling.
+        // A clipped reading (255) understates the excess: the next step cuts further.
+        const double peakLimit = m.exposure * kPeakCeiling / st.peak;
+        if (peakLimit < target)
+            target = peakLimit, headroom = true;
+    }
+    st.target = target;
+    const double error = std::log(target / st.exposure);
+    if (std::abs(error) < kDeadband)
+        return st.exposure;
+    const double step = std::clamp(kSmoothing * error, -kMaxStep, kMaxStep);
+    const double wanted = st.exposure * std::exp(step);
+    const double next = std::clamp(wanted, m_min, m_max);
+    if (next != wanted)
+        ++st.atLimit;
+    if (next != st.exposure) {
+        st.exposure = next;
+        ++st.moves;
+        st.headroomMoves += headroom;
+    }
+    return st.exposure;
+}
+
+} // namespace ssl::vision
