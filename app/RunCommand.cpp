@@ -411,6 +411,9 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         {"vision-latency-ms", "Capture → detection delay of the simulated vision (e.g. 150 as in the thesis).", "MS"},
         {"online-update", "sim-frames and camera sources: slow online colour update every N frames (1-100000):\n"
                           "the classes and the overall brightness follow daylight, never onto the carpet.", "N"},
+        {"auto-exposure", "sim-frames and camera sources: the station steers the camera's exposure so the carpet\n"
+                          "stays as bright as when the thresholds were set and the markers below 255\n"
+                          "(a camera whose backend cannot set it: a warning, and it runs on unchanged)."},
         {"json", "Print one JSON object instead of text."},
         {"vision-stamps", "ssl-vision sources: convert (default) the sender's t_capture to our clock with the\n"
                           "estimated per-camera offset, or trust them as our clock (a synchronised machine).",
@@ -475,9 +478,14 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         if (source == QLatin1String("sim") || source.startsWith(QLatin1String("ssl-vision")) || source.startsWith(QLatin1String("log:")))
             return usage(QStringLiteral("--online-update needs a source that runs our vision (sim-frames or camera:SPEC)"));
     }
+    const bool autoExposure = p.isSet("auto-exposure");
+    if (autoExposure
+        && (source == QLatin1String("sim") || source.startsWith(QLatin1String("ssl-vision")) || source.startsWith(QLatin1String("log:"))))
+        return usage(QStringLiteral("--auto-exposure needs a source that runs our vision (sim-frames or camera:SPEC)"));
     if (!simulated) {
         loop::PortFactory::SourceOptions options;
         options.onlineUpdateEvery_frames = onlineEvery;
+        options.autoExposure = autoExposure;
         options.calibrationPath = p.value("calib");
         options.thresholdsPath = p.value("thresholds");
         options.trustVisionStamps = stamps == QLatin1String("trust");
@@ -542,6 +550,7 @@ int RunCommand::run(const QStringList &args, QTextStream &out, QTextStream &err)
         visionConfig.onlineColorUpdate = onlineEvery > 0;
         if (onlineEvery > 0)
             visionConfig.onlineUpdateEvery_frames = onlineEvery;
+        visionConfig.autoExposure = autoExposure;
         engine.setSource(std::make_shared<loop::SimulatedVisionSource>(session, *th.thresholds, visionConfig));
     }
     for (const Goal &g : goals)

@@ -189,6 +189,10 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         {"quiet", "No per-frame JSON lines (with --json only the summary): for running as a service."},
         {"online-update", "Slow online colour update every N frames (1-100000; overrides the config): the\n"
                           "classes and the overall brightness follow daylight, never onto the carpet.", "N"},
+        {"auto-exposure", "Steer the camera's exposure so the carpet stays as bright as when the thresholds\n"
+                          "were set and the markers below 255 (overrides the config; sim or a camera that\n"
+                          "lets OpenCV set CAP_PROP_EXPOSURE or CAP_PROP_GAIN; measured every --online-update\n"
+                          "N frames, default 30)."},
     });
     const QString me = QStringLiteral("ssl-station vision: ");
     if (!p.parse(args)) {
@@ -243,6 +247,8 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         // Offline (not publishing): rebuild tables on this thread, so a run is repeatable.
         config.onlineUpdateBlocking = !p.isSet("publish");
     }
+    if (p.isSet("auto-exposure"))
+        config.autoExposure = true;
     const auto res = QRegularExpression(QStringLiteral(R"(^(\d{1,5})x(\d{1,5})$)")).match(p.value("resolution"));
     if (!res.hasMatch())
         return usage(QStringLiteral("--resolution must look like 780x580"));
@@ -475,6 +481,7 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
     const auto paceStart = std::chrono::steady_clock::now();
     std::vector<double> total, segment, regions, identify;
     std::map<int, OnlineUpdateStatus> online; // per camera, the last frame's (--online-update)
+    std::map<int, ExposureStatus> exposure;   // per camera, the last frame's (--auto-exposure)
     std::int64_t cameraFrames = 0, robots = 0, balls = 0, mergedRobots = 0, mergedBalls = 0, badFrames = 0;
     long long frame = 0;
     QString lastError;
@@ -488,6 +495,10 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
         for (const VisionRunner::Event &e : step.events) {
             if (e.kind == VisionRunner::Event::Kind::ProcessError)
                 return failure(QStringLiteral("%1: %2").arg(source, e.message));
+            if (e.kind == VisionRunner::Event::Kind::ExposureRefused) {
+                err << me << "auto exposure: " << e.message << "\n"; // it goes on with the exposure the camera has
+                continue;
+            }
             if (e.kind != VisionRunner::Event::Kind::GrabError)
                 continue;
             err << me << e.message << "\n";
@@ -503,6 +514,8 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
             ++cameraFrames;
             if (r.online.enabled)
                 online[cr.cameraId] = r.online;
+            if (r.exposure.enabled)
+                exposure[cr.cameraId] = r.exposure;
             // A service runs for hours: timings and accuracy are kept for the
             // first kMaxStatsCameraFrames only, so memory stays bounded.
             if (cameraFrames <= kMaxStatsCameraFrames) {
@@ -591,6 +604,21 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
     }
     if (config.onlineColorUpdate)
         summary.insert(QStringLiteral("online_update"), onlineJson);
+    if (config.autoExposure) {
+        QJsonArray exposureJson;
+        for (const auto &[id, st] : exposure)
+            exposureJson.append(QJsonObject{{"camera", id},
+                                            {"exposure", st.exposure},
+                                            {"updates", st.updates},
+                                            {"moves", st.moves},
+                                            {"headroom_moves", st.headroomMoves},
+                                            {"at_limit", st.atLimit},
+                                            {"carpet_luma", st.carpetY},
+                                            {"reference_carpet_luma", st.referenceCarpetY},
+                                            {"supported", st.supported},
+                                            {"message", st.message}});
+        summary.insert(QStringLiteral("auto_exposure"), exposureJson);
+    }
     if (!lastError.isEmpty())
         summary.insert(QStringLiteral("last_error"), lastError);
     if (publisher) {
@@ -622,6 +650,15 @@ int VisionCommand::run(const QStringList &args, QTextStream &out, QTextStream &e
                        .arg(100.0 * a["id_accuracy"].toDouble(), 0, 'f', 3)
                        .arg(a["phantoms"].toInt());
         }
+        for (const auto &[id, st] : exposure)
+            out << QStringLiteral("  camera %1 auto exposure: %2 (%3 updates, %4 moves, carpet %5 for %6)%7\n")
+                       .arg(id)
+                       .arg(st.exposure, 0, 'f', 3)
+                       .arg(st.updates)
+                       .arg(st.moves)
+                       .arg(st.carpetY, 0, 'f', 1)
+                       .arg(st.referenceCarpetY, 0, 'f', 1)
+                       .arg(st.supported ? QString() : QStringLiteral(": ") + st.message);
         for (const auto &[id, st] : online)
             out << QStringLiteral("  camera %1 online colour update: %2 updates, gain %3, classes moved up to %4 levels, "
                                   "%5 steps refused (carpet), %6 ms per frame\n")

@@ -139,6 +139,7 @@ std::optional<PortFactory::BuiltSource> PortFactory::createSource(const QString 
         config.onlineColorUpdate = options.onlineUpdateEvery_frames > 0;
         if (config.onlineColorUpdate)
             config.onlineUpdateEvery_frames = options.onlineUpdateEvery_frames;
+        config.autoExposure = options.autoExposure;
         vision->addCamera(std::move(frames), vision::VisionPipeline(id, *th.thresholds, *calib.calibration, config));
         b.vision = vision;
         b.source = vision;

@@ -50,6 +50,8 @@ public:
         bool trustVisionStamps = false;
         // camera: VisionConfig::onlineColorUpdate every this many frames (0: off).
         int onlineUpdateEvery_frames = 0;
+        // camera: VisionConfig::autoExposure (the station steers the camera's exposure).
+        bool autoExposure = false;
     };
     struct BuiltSource
     {

@@ -14,6 +14,7 @@ ExposureControl::ExposureControl(double minExposure, double maxExposure)
 void ExposureControl::reset()
 {
     m_status.referenceCarpetY = 0.0;
+    m_status.referencePeak = 0.0;
     m_status.target = m_status.exposure;
 }
 
@@ -35,18 +36,24 @@ double ExposureControl::update(const Measure &m)
     if (!(st.referenceCarpetY > 0.0)) {
         // The carpet as the thresholds were made to see it: the level it is kept at.
         st.referenceCarpetY = m.carpetY;
+        st.referencePeak = st.peak;
         st.target = st.exposure;
         return st.exposure;
     }
+    if (!(st.referencePeak > 0.0) && st.peak > 0.0) // the first frame with enough robots in view
+        st.referencePeak = st.peak * st.referenceCarpetY / m.carpetY;
     if (!st.supported) // nothing the camera can do; keep measuring for the status line
         return st.exposure;
     // The exposure that would have shown the carpet at its reference in this frame's light.
     double target = m.exposure * st.referenceCarpetY / m.carpetY;
     bool headroom = false;
     if (st.peak > 0.0) {
-        // …unless the markers' brightest channel would then come closer to 255 than the ceiling.
-        // A clipped reading (255) understates the excess: the next step cuts further.
-        const double peakLimit = m.exposure * kPeakCeiling / st.peak;
+        // …unless the markers' brightest channel would then come closer to 255 than the
+        // ceiling — or, where they were above it already when the thresholds were set
+        // (what the classes were made from), brighter than then. A clipped reading (255)
+        // understates the excess: the next step cuts further.
+        const double ceiling = std::max(kPeakCeiling, st.referencePeak);
+        const double peakLimit = m.exposure * ceiling / st.peak;
         if (peakLimit < target)
             target = peakLimit, headroom = true;
     }

@@ -13,8 +13,9 @@ namespace ssl::vision {
 // robot and ball, and the brightest channel of the identified robots' dots),
 // it steers the camera's exposure — a factor on the exposure the camera had
 // when the thresholds were set — so that the carpet stays at the brightness
-// it had then, and the markers' brightest channel keeps kPeakCeiling of
-// headroom below 255. The colour classes follow what is left with the online
+// it had then, and the markers' brightest channel stays below kPeakCeiling
+// (or, if it was above that when the thresholds were set, below what it was
+// then: a camera whose markers clip at calibration was calibrated on that). The colour classes follow what is left with the online
 // update.
 //
 // Every measurement names the exposure its frame was taken with, so the

@@ -13,6 +13,7 @@ struct ExposureStatus
     double frameExposure = 1.0;  // factor the last measured frame was taken with
     double target = 1.0;         // where the last step was heading
     double referenceCarpetY = 0.0; // the carpet's median luma when the thresholds were set (0: not yet)
+    double referencePeak = 0.0;  // the dots' brightest channel then (0: too few dots yet)
     double carpetY = 0.0;        // last measured (raw levels)
     double peak = 0.0;           // last measured dots' brightest channel (raw levels; 0: too few dots)
     int updates = 0;             // measures taken

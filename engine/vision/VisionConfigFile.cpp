@@ -15,7 +15,8 @@ const QStringList kKeys{QStringLiteral("format"),           QStringLiteral("vers
                         QStringLiteral("thesis_front_max_m"), QStringLiteral("marker_tolerance_m"),
                         QStringLiteral("min_area_ratio"),   QStringLiteral("max_area_ratio"),
                         QStringLiteral("duplicate_distance_m"), QStringLiteral("morphology"),
-                        QStringLiteral("online_color_update"), QStringLiteral("online_update_every_frames")};
+                        QStringLiteral("online_color_update"), QStringLiteral("online_update_every_frames"),
+                        QStringLiteral("auto_exposure")};
 constexpr int kMaxOnlineEvery_frames = 100000;
 
 void readTeam(StrictJson &json, const QJsonObject &teams, const QString &name, PatternScheme &scheme, int &thesisId)
@@ -70,6 +71,8 @@ VisionConfigLoad VisionConfigFile::parse(const QByteArray &text, const QString &
     if (root.contains(QStringLiteral("online_update_every_frames")))
         c.onlineUpdateEvery_frames =
             json.integer(root, QString(), QStringLiteral("online_update_every_frames"), 1, kMaxOnlineEvery_frames);
+    if (root.contains(QStringLiteral("auto_exposure")))
+        c.autoExposure = json.boolean(root, QString(), QStringLiteral("auto_exposure"));
     if (!json.ok())
         return {std::nullopt, json.error()};
     return {c, QString()};
@@ -94,7 +97,8 @@ QByteArray VisionConfigFile::serialize(const VisionConfig &c)
                            {"duplicate_distance_m", c.duplicateDistance_m},
                            {"morphology", c.morphology},
                            {"online_color_update", c.onlineColorUpdate},
-                           {"online_update_every_frames", c.onlineUpdateEvery_frames}};
+                           {"online_update_every_frames", c.onlineUpdateEvery_frames},
+                           {"auto_exposure", c.autoExposure}};
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

@@ -26,6 +26,8 @@ std::vector<DetectionFrame> VisionDetectionSource::takeDetections()
     for (const VisionRunner::Event &e : step.events)
         if (e.kind == VisionRunner::Event::Kind::ProcessError)
             qCWarning(lcVision) << "camera" << e.cameraId << ": frame skipped:" << e.message;
+        else if (e.kind == VisionRunner::Event::Kind::ExposureRefused)
+            qCWarning(lcVision).noquote() << "auto exposure:" << e.message;
     std::vector<DetectionFrame> out;
     out.reserve(step.cameras.size());
     for (VisionRunner::CameraResult &c : step.cameras)

@@ -10,9 +10,11 @@
 // --daylight: CameraRealism::daylight on too, the evaluation frames --interval S seconds apart (default 0.8)
 //   so that they span minutes of the drift; --online N: the online colour update every N frames
 //   (VisionConfig::onlineColorUpdate; the extra columns give its cost per frame and what it did).
+// --trace N: every N-th evaluation frame per camera, the light, the exposure loop and the online update's state.
 // --auto-exposure: the station's exposure loop steers each synthetic camera's exposure
 //   (VisionConfig::autoExposure, on the online update's samples: every --online N frames, 30 without it).
 #include "sim/camera/AutoCalibrationTrial.h"
+#include "sim/camera/SyntheticCamera.h"
 
 #include "core/RobotPattern.h"
 #include "vision/BrightnessModel.h"
@@ -35,7 +37,7 @@ int main(int argc, char **argv)
 {
     bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false, withDaylight = false,
          autoExposure = false;
-    int frames = 300, online = 0;
+    int frames = 300, online = 0, trace = 0;
     double interval_s = 0.8;
     std::vector<int> variants{0, 1, 2, 3, 4}, seeds{11, 12, 13, 14};
     auto list = [](const char *s) {
@@ -63,6 +65,8 @@ int main(int argc, char **argv)
             seeds = list(argv[++i]);
         else if (std::strcmp(argv[i], "--daylight") == 0)
             withDaylight = true;
+        else if (std::strcmp(argv[i], "--trace") == 0 && i + 1 < argc)
+            trace = std::atoi(argv[++i]);
         else if (std::strcmp(argv[i], "--auto-exposure") == 0)
             autoExposure = true;
         else if (std::strcmp(argv[i], "--online") == 0 && i + 1 < argc)
@@ -104,6 +108,22 @@ int main(int argc, char **argv)
             o.onlineColorUpdate = online > 0;
             o.onlineUpdateEvery_frames = online > 0 ? online : 30;
             o.autoExposure = autoExposure;
+            if (trace > 0)
+                o.onFrame = [trace, realism = o.realism, n = 0](const sim::CameraFrame &f, const vision::VisionResult &r,
+                                                               const vision::ColorThresholds &) mutable {
+                    if (n++ % (2 * trace) >= 2)
+                        return;
+                    const cv::Vec3f g = sim::SyntheticCamera::daylightGain(realism, f.captureTime_s);
+                    QString classes;
+                    for (const auto &c : r.online.classes)
+                        classes += QStringLiteral(" %1(%2,%3,%4 w%5)").arg(c.name.left(2)).arg(c.offset[0]).arg(c.offset[1])
+                                       .arg(c.offset[2]).arg(c.widened);
+                    std::printf("TRACE t %6.1f cam %d light %.3f (B %.3f G %.3f R %.3f) exposure %.3f carpet %.1f/%.1f peak %.0f "
+                                "gain %.3f robots %zu%s\n",
+                                f.captureTime_s, f.cameraId, sim::SyntheticCamera::daylightLevel(realism, f.captureTime_s), g[0],
+                                g[1], g[2], f.exposure, r.exposure.carpetY, r.exposure.referenceCarpetY, r.exposure.peak,
+                                r.online.gain, r.detections.robots.size(), qPrintable(classes));
+                };
             if (misses)
                 o.onFrame = [](const sim::CameraFrame &f, const vision::VisionResult &r, const vision::ColorThresholds &t) {
                     constexpr double kEdge_px = 30.0, kNear_px = 22.0;

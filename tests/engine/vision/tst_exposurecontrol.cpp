@@ -179,6 +179,16 @@ private Q_SLOTS:
         }
         QVERIFY(std::abs(std::log(d.exposure() * 1.2)) < ExposureControl::kDeadband);
         QCOMPARE(d.status().headroomMoves, 0);
+        // A camera whose markers clipped already when the thresholds were set
+        // (reference peak 255, cast 1.1 from the start): the classes were made
+        // on that, so the carpet alone decides — 1 / 1.2 — and the peak, 255
+        // then as now, never binds.
+        ExposureControl clipped;
+        clipped.update(measure(1.0, 1.0, 1.1));
+        QCOMPARE(clipped.status().referencePeak, 255.0);
+        follow(clipped, 1.2, 30, 1, 1.1);
+        QVERIFY(std::abs(std::log(clipped.exposure() * 1.2)) < ExposureControl::kDeadband);
+        QCOMPARE(clipped.status().headroomMoves, 0);
     }
 
     void noiseInsideTheDeadBandMovesNothing()

@@ -25,6 +25,7 @@ private Q_SLOTS:
         // The built-in file has no online-update keys: off, as the struct.
         QVERIFY(!l.config->onlineColorUpdate);
         QCOMPARE(l.config->onlineUpdateEvery_frames, d.onlineUpdateEvery_frames);
+        QVERIFY(!l.config->autoExposure); // nor the auto-exposure key
     }
 
     void roundTrip()
@@ -36,6 +37,7 @@ private Q_SLOTS:
         c.morphology = true;
         c.onlineColorUpdate = true;
         c.onlineUpdateEvery_frames = 12;
+        c.autoExposure = true;
         const VisionConfigLoad l = VisionConfigFile::parse(VisionConfigFile::serialize(c), QStringLiteral("v.json"));
         QVERIFY2(l.config, qPrintable(l.error));
         QVERIFY(l.config->blueScheme == PatternScheme::Thesis);
@@ -45,6 +47,7 @@ private Q_SLOTS:
         QVERIFY(l.config->morphology);
         QVERIFY(l.config->onlineColorUpdate);
         QCOMPARE(l.config->onlineUpdateEvery_frames, 12);
+        QVERIFY(l.config->autoExposure);
     }
 
     void errors_data()
@@ -61,6 +64,8 @@ private Q_SLOTS:
                                      << "online_color_update: must be true or false";
         QTest::newRow("online every") << QByteArray("\"morphology\": false") << QByteArray("\"morphology\": false, \"online_update_every_frames\": 0")
                                       << "online_update_every_frames: 0 is out of range";
+        QTest::newRow("exposure bool") << QByteArray("\"morphology\": false") << QByteArray("\"morphology\": false, \"auto_exposure\": \"yes\"")
+                                       << "auto_exposure: must be true or false";
         QTest::newRow("unknown") << QByteArray("\"morphology\": false") << QByteArray("\"morphology\": false, \"x\": 1") << "x: unknown key";
     }
     void errors()
