@@ -384,6 +384,24 @@ void EngineController::setOnlineColorUpdate(bool on)
     });
 }
 
+void EngineController::setAutoExposure(bool on)
+{
+    auto apply = [on](vision::VisionRunner &runner) {
+        vision::VisionConfig c = runner.config();
+        c.autoExposure = on;
+        runner.setConfig(c);
+    };
+    auto vision = m_vision;
+    if (vision) {
+        post([vision, apply](loop::Engine &) { apply(vision->runner()); });
+        return;
+    }
+    post([apply](loop::Engine &e) {
+        if (auto *v = dynamic_cast<vision::VisionDetectionSource *>(e.source()))
+            apply(v->runner());
+    });
+}
+
 void EngineController::setOurTeam(Team team)
 {
     m_ourTeam = team;

@@ -86,6 +86,8 @@ public:
     void setVisionConfig(const vision::VisionConfig &config);
     // VisionConfig::onlineColorUpdate alone, on the running vision's config (the camera panel's box).
     void setOnlineColorUpdate(bool on);
+    // VisionConfig::autoExposure alone, the same way (the camera panel's "Auto exposure" box).
+    void setAutoExposure(bool on);
     // A camera's new calibration (the camera panel's fit) for its pipeline,
     // queued onto the engine thread and used from the camera's next frame;
     // an unknown camera or a source without vision is reported by message().

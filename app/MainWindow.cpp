@@ -714,6 +714,7 @@ void MainWindow::buildCameraDock()
     addDockWidget(Qt::RightDockWidgetArea, m_cameraDock);
     connect(m_cameraTuning, &widgets::CameraTuningPanel::thresholdsChanged, m_engine, &EngineController::setThresholds);
     connect(m_cameraTuning, &widgets::CameraTuningPanel::onlineColorUpdateChanged, m_engine, &EngineController::setOnlineColorUpdate);
+    connect(m_cameraTuning, &widgets::CameraTuningPanel::autoExposureChanged, m_engine, &EngineController::setAutoExposure);
     // Loaded or saved by the panel's own buttons: remembered as the file in use.
     connect(m_cameraTuning, &widgets::CameraTuningPanel::thresholdsChanged, this, [this] {
         const QString path = m_cameraTuning->thresholdsPath();

@@ -30,6 +30,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <atomic>
+
 using namespace ssl;
 using namespace ssl::vision;
 using namespace ssl::widgets;
@@ -279,6 +281,64 @@ private Q_SLOTS:
                                  5000);
         panel.onlineUpdateBox()->click();
         QVERIFY(!driver.pipeline().config().onlineColorUpdate);
+    }
+
+    void autoExposureBoxSteersTheCamera()
+    {
+        // The "auto exposure" box switches VisionConfig::autoExposure of the
+        // running pipeline; the exposure it asks for reaches the synthetic
+        // camera on its capture thread (the frames come back with it), and
+        // when the hall gets 30 % brighter the exposure comes down toward
+        // 1 / 1.3 (the carpet's light also carries the daylight's cast: the
+        // exposure must at least fall below 1 / 1.15).
+        const FieldGeometry field = FieldGeometry::divisionB();
+        const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field);
+        sim::SyntheticCamera::Options so;
+        so.field = field;
+        so.realism.sensorNoise = sim::RealismKnob::on();
+        so.realism.daylight = sim::RealismKnob::on();
+        so.realism.seed = 4;
+        double bright_s = 0.0;
+        for (double t = 0.0; t < 600.0 && bright_s == 0.0; t += 0.5)
+            if (sim::SyntheticCamera::daylightLevel(so.realism, t) > 1.3)
+                bright_s = t;
+        QVERIFY(bright_s > 0.0);
+        auto scene = std::make_shared<sim::SyntheticScene>(field, sim::SyntheticScene::twelveRobots(), true, 6);
+        const sim::WorldTruth world = scene->next();
+        auto bright = std::make_shared<std::atomic<bool>>(false);
+        const ColorThresholds t = *ThresholdsFile::load(ThresholdsFile::defaultPath()).thresholds;
+        CameraTuningPanel panel;
+        VisionConfig config;
+        config.onlineUpdateEvery_frames = 2; // a measure every other frame
+        VisionPipeline pipeline(0, t, sim::SimCameraBridge::calibrationOf(0, rig.camera(0)), config);
+        VisionPanelDriver driver(&panel,
+                                 std::make_unique<sim::SyntheticFrameSource>(
+                                     sim::SyntheticCamera(0, rig.camera(0), so),
+                                     [world, bright, bright_s](std::uint64_t) {
+                                         sim::WorldTruth w = world;
+                                         w.time_s = *bright ? bright_s : 0.0;
+                                         return w;
+                                     },
+                                     0, 30.0),
+                                 std::move(pipeline));
+        bool shown = false;
+        QTRY_VERIFY_WITH_TIMEOUT(shown = shown || driver.tick(), 5000);
+        QVERIFY(!driver.pipeline().config().autoExposure);
+        QVERIFY(!panel.cameraText().contains(QLatin1String("auto exposure")));
+        QSignalSpy spy(&panel, &CameraTuningPanel::autoExposureChanged);
+        panel.autoExposureBox()->click();
+        QCOMPARE(spy.count(), 1);
+        QVERIFY(driver.pipeline().config().autoExposure);
+        // The first measure is the reference (light 1): nothing moves.
+        QTRY_VERIFY_WITH_TIMEOUT((driver.tick(), driver.pipeline().exposureStatus().referenceCarpetY > 0.0), 5000);
+        QCOMPARE(driver.pipeline().exposureStatus().exposure, 1.0);
+        QTRY_VERIFY_WITH_TIMEOUT((driver.tick(), panel.cameraText().contains(QStringLiteral("auto exposure: ×1.000"))), 5000);
+        *bright = true;
+        QTRY_VERIFY_WITH_TIMEOUT((driver.tick(), driver.pipeline().exposureStatus().frameExposure < 1.0 / 1.15), 10000);
+        QVERIFY(driver.pipeline().exposureStatus().exposure >= 1.0 / 1.3 / 1.1); // never far past the light
+        panel.autoExposureBox()->click();
+        QVERIFY(!driver.pipeline().config().autoExposure);
+        QCOMPARE(driver.pipeline().exposureStatus().exposure, 1.0); // off: the camera back to its own
     }
 
     void driverOnTheSyntheticCamera()

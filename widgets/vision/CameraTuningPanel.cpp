@@ -241,6 +241,14 @@ void CameraTuningPanel::buildUi()
         m_onlineTouched = true;
         Q_EMIT onlineColorUpdateChanged(on);
     });
+    m_exposureBox = new QCheckBox(tr("Auto exposure"), this);
+    m_exposureBox->setObjectName(QStringLiteral("autoExposure"));
+    m_exposureBox->setToolTip(tr("The station steers the camera's exposure so the carpet stays as bright as when the colours "
+                                 "were calibrated and the markers below 255 (a camera that cannot set it says so below)"));
+    connect(m_exposureBox, &QCheckBox::toggled, this, [this](bool on) {
+        m_exposureTouched = true;
+        Q_EMIT autoExposureChanged(on);
+    });
     auto *autoGrid = twoColumns();
     addPair(autoGrid, 0, m_autoButton, m_autoPattern);
     addPair(autoGrid, 1, m_applyAuto, m_discardAuto);
@@ -266,7 +274,11 @@ void CameraTuningPanel::buildUi()
     side->addSpacing(8);
     side->addLayout(autoGrid);
     side->addWidget(m_autoLabel);
-    side->addWidget(m_onlineBox);
+    auto *daylight = new QHBoxLayout;
+    daylight->addWidget(m_onlineBox);
+    daylight->addWidget(m_exposureBox);
+    daylight->addStretch(1);
+    side->addLayout(daylight);
     side->addSpacing(8);
     side->addWidget(m_calibBox);
     side->addWidget(m_fieldPoint);
@@ -495,6 +507,17 @@ void CameraTuningPanel::showSnapshot(const VisionSnapshot &snapshot)
                     .arg(o.maxOffset())
                     .arg(o.refused)
                     .arg(o.meanPerFrame_ms, 0, 'f', 3);
+    const ExposureStatus &x = snapshot.result.exposure;
+    if (x.enabled)
+        text += x.supported ? tr("\nauto exposure: ×%1 (carpet %2 for %3)")
+                                  .arg(x.exposure, 0, 'f', 3)
+                                  .arg(x.carpetY, 0, 'f', 0)
+                                  .arg(x.referenceCarpetY, 0, 'f', 0)
+                            : tr("\nauto exposure: %1").arg(x.message);
+    if (!m_exposureTouched && m_exposureBox->isChecked() != x.enabled) {
+        const QSignalBlocker block(m_exposureBox);
+        m_exposureBox->setChecked(x.enabled);
+    }
     if (!m_onlineTouched && m_onlineBox->isChecked() != o.enabled) {
         // The engine's state (a vision config file may switch it on) until the operator clicks.
         const QSignalBlocker block(m_onlineBox);

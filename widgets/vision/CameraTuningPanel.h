@@ -127,6 +127,7 @@ public:
 
     CameraImageView *view() const { return m_view; }
     QCheckBox *onlineUpdateBox() const { return m_onlineBox; }
+    QCheckBox *autoExposureBox() const { return m_exposureBox; }
     QSlider *slider(int channel, bool high) const { return m_sliders[std::size_t(2 * channel + (high ? 1 : 0))]; }
 
 public Q_SLOTS:
@@ -139,6 +140,8 @@ Q_SIGNALS:
     void calibrationChanged(int cameraId, const ssl::vision::CameraCalibration &calibration);
     // The "follow daylight" box: VisionConfig::onlineColorUpdate of the running pipelines.
     void onlineColorUpdateChanged(bool on);
+    // The "auto exposure" box: VisionConfig::autoExposure of the running pipelines.
+    void autoExposureChanged(bool on);
 
 private:
     void buildUi();
@@ -187,6 +190,8 @@ private:
     QLabel *m_autoLabel = nullptr;
     QCheckBox *m_onlineBox = nullptr;
     bool m_onlineTouched = false;
+    QCheckBox *m_exposureBox = nullptr;
+    bool m_exposureTouched = false;
 };
 
 } // namespace ssl::widgets

@@ -24,6 +24,11 @@ VisionPanelDriver::VisionPanelDriver(CameraTuningPanel *panel, std::unique_ptr<F
         c.onlineColorUpdate = on;
         m_runner->setConfig(c);
     });
+    connect(m_panel, &CameraTuningPanel::autoExposureChanged, this, [this](bool on) {
+        VisionConfig c = m_runner->config();
+        c.autoExposure = on;
+        m_runner->setConfig(c);
+    });
     connect(&m_timer, &QTimer::timeout, this, [this] { tick(); });
 }
 
