@@ -47,12 +47,14 @@ double ExposureControl::update(const Measure &m)
     // The exposure that would have shown the carpet at its reference in this frame's light.
     double target = m.exposure * st.referenceCarpetY / m.carpetY;
     bool headroom = false;
-    if (st.peak > 0.0) {
-        // …unless the markers' brightest channel would then come closer to 255 than the
-        // ceiling — or, where they were above it already when the thresholds were set
-        // (what the classes were made from), brighter than then. A clipped reading (255)
-        // understates the excess: the next step cuts further.
-        const double ceiling = std::max(kPeakCeiling, st.referencePeak);
+    // …unless the markers' brightest channel would then come closer to 255 than the
+    // ceiling — or, where they were above it already when the thresholds were set
+    // (what the classes were made from), brighter than then. A clipped reading (255)
+    // understates the excess: the next step cuts further. Where they clipped already
+    // then, a reading of 255 says nothing (the classes were made on clipped dots):
+    // the carpet alone decides.
+    const double ceiling = std::max(kPeakCeiling, st.referencePeak);
+    if (st.peak > 0.0 && ceiling < kClipped) {
         const double peakLimit = m.exposure * ceiling / st.peak;
         if (peakLimit < target)
             target = peakLimit, headroom = true;

@@ -32,6 +32,7 @@ public:
     static constexpr double kDeadband = 0.01;  // |ln(target / now)| below this: no change (noise)
     static constexpr double kPeakCeiling = 250.0; // levels: the dots' brightest channel (90 %) kept below
     static constexpr double kPeakQuantile = 0.9;
+    static constexpr double kClipped = 254.0; // a peak this high is (nearly) clipped: no headroom to measure
     static constexpr int kMinCarpetSamples = 200;
     static constexpr int kMinPeakDots = 8;
     static constexpr double kDefaultMin = 0.25, kDefaultMax = 4.0; // of the exposure at calibration

@@ -125,7 +125,10 @@ int main(int argc, char **argv)
                                 r.online.gain, r.detections.robots.size(), qPrintable(classes));
                 };
             if (misses)
-                o.onFrame = [](const sim::CameraFrame &f, const vision::VisionResult &r, const vision::ColorThresholds &t) {
+                o.onFrame = [traced = o.onFrame](const sim::CameraFrame &f, const vision::VisionResult &r,
+                                                 const vision::ColorThresholds &t) {
+                    if (traced)
+                        traced(f, r, t);
                     constexpr double kEdge_px = 30.0, kNear_px = 22.0;
                     for (const sim::ObjectTruth &tr : f.truth) {
                         if (tr.kind != sim::ObjectTruth::Kind::Robot || tr.occluded || tr.pixel.x() < kEdge_px

@@ -182,13 +182,20 @@ private Q_SLOTS:
         // A camera whose markers clipped already when the thresholds were set
         // (reference peak 255, cast 1.1 from the start): the classes were made
         // on that, so the carpet alone decides — 1 / 1.2 — and the peak, 255
-        // then as now, never binds.
+        // then as now, never binds (not even against going brighter: in the
+        // dark, light 0.8, the exposure rises to 1 / 0.8 although every
+        // reading on the way says 255).
         ExposureControl clipped;
         clipped.update(measure(1.0, 1.0, 1.1));
         QCOMPARE(clipped.status().referencePeak, 255.0);
         follow(clipped, 1.2, 30, 1, 1.1);
         QVERIFY(std::abs(std::log(clipped.exposure() * 1.2)) < ExposureControl::kDeadband);
         QCOMPARE(clipped.status().headroomMoves, 0);
+        ExposureControl dark;
+        dark.update(measure(1.0, 1.0, 1.1));
+        follow(dark, 0.8, 30, 1, 1.1);
+        QVERIFY(std::abs(std::log(dark.exposure() * 0.8)) < ExposureControl::kDeadband);
+        QCOMPARE(dark.status().headroomMoves, 0);
     }
 
     void noiseInsideTheDeadBandMovesNothing()
