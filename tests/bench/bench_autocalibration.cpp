@@ -168,6 +168,12 @@ int main(int argc, char **argv)
                         for (auto &values : ch)
                             std::nth_element(values.begin(), values.begin() + 4, values.end());
                         blobs += QStringLiteral(" | centre YCrCb %1/%2/%3").arg(ch[0][4]).arg(ch[1][4]).arg(ch[2][4]);
+                        // The boxes in use: the team's and the two marker classes.
+                        for (const auto &k : t.classes)
+                            if (k.name == (tr.robot.team == Team::Blue ? QStringLiteral("blue") : QStringLiteral("yellow"))
+                                || k.name == QLatin1String("pink") || k.name == QLatin1String("green"))
+                                blobs += QStringLiteral(" | %1 %2-%3/%4-%5/%6-%7").arg(k.name).arg(k.low[0]).arg(k.high[0])
+                                             .arg(k.low[1]).arg(k.high[1]).arg(k.low[2]).arg(k.high[2]);
                         const auto cc = RobotPattern::sslCornerColors(tr.robot.id);
                         QString want;
                         for (auto c : cc)

@@ -5,10 +5,16 @@
 // vision runs over minutes of frame time while the hall's light level and
 // colour drift. The carpet a class holds is measured on the bare field
 // rendered at the same moment (every pixel, not the update's own samples).
-// `--long`: 3× the frames.
+// With auto exposure (ExposureControl) the synthetic camera's exposure is the
+// pipeline's. CI runs the drift's first 48 s (the light from 1 to its
+// brightest, 1.38, where a fixed exposure clips the markers); `--long` runs
+// the README's 4-minute drifts (300 frames 0.8 s apart, ~2–8 minutes each on
+// a shared machine: the look-up table rebuilds), as bench_autocalibration
+// --daylight --online 2 [--auto-exposure] does.
 #include "../../common/HardThesisCamera.h"
 
 #include "sim/camera/AutoCalibrationTrial.h"
+#include "sim/camera/SimCameraBridge.h"
 #include "vision/ColorLut.h"
 #include "vision/OnlineColorUpdate.h"
 #include "vision/VisionPipeline.h"
@@ -24,7 +30,7 @@ using namespace ssl;
 using namespace ssl::vision;
 
 namespace {
-int g_scale = 1;
+bool g_long = false;
 
 // Share of the bare field's pixels (carpet, lines, goals, surround) that a class's box holds,
 // as the segmenter classifies them (brightness-normalised), per class.
@@ -55,7 +61,8 @@ struct DriftRun
 };
 
 // One trial over the drift; every checkEvery-th frame of each camera, the bare field at that moment.
-DriftRun driftRun(const sim::CameraRealism &realism, std::uint64_t seed, bool online, int frames, double interval_s)
+DriftRun driftRun(const sim::CameraRealism &realism, std::uint64_t seed, bool online, int frames, double interval_s,
+                  bool autoExposure = false)
 {
     const FieldGeometry field = FieldGeometry::divisionB();
     const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field);
@@ -71,6 +78,7 @@ DriftRun driftRun(const sim::CameraRealism &realism, std::uint64_t seed, bool on
     o.evaluationInterval_s = interval_s;
     o.onlineColorUpdate = online;
     o.onlineUpdateEvery_frames = 2;
+    o.autoExposure = autoExposure;
     o.onFrame = [&](const sim::CameraFrame &f, const VisionResult &res, const ColorThresholds &t) {
         constexpr double kEdge_px = 30.0;
         auto &bin = run.bins[int(f.captureTime_s / 20.0)];
@@ -121,6 +129,9 @@ void report(const char *what, const DriftRun &r, const sim::CameraRealism &reali
               "rebuilds %.0f ms;%s",
               c.cameraId, st.updates, st.boxMoves, st.gainMoves, st.gain, st.refused, st.shrunk, st.starved,
               st.rebuild_ms, qPrintable(moves));
+        if (c.exposure.enabled)
+            qInfo("  camera %d exposure: %d moves (%d for headroom), %.3f–%.3f, last %.3f", c.cameraId, c.exposure.moves,
+                  c.exposure.headroomMoves, c.minExposure, c.maxExposure, c.exposure.exposure);
     }
 }
 
@@ -202,6 +213,60 @@ private Q_SLOTS:
         QCOMPARE(sim::SyntheticCamera::daylightGain(sim::CameraRealism::hard(7, 1), tMax), cv::Vec3f(1.f, 1.f, 1.f));
     }
 
+    void exposureActsBeforeTheClipAndTheNoise()
+    {
+        // SyntheticCamera::setExposure multiplies the light on the sensor: half
+        // the exposure halves every channel's mean (the bare field, no pixel
+        // near 255), the sensor noise added after it keeps its size (noise
+        // scaled with the exposure would halve too), and a double exposure
+        // clips at 255 what was above 127.5 (a pixel above 140 at exposure 1 is
+        // above 128 before its noise, σ 3, at 4σ; doubled it clips, and the noise
+        // added after the clip leaves it within 12 of 255).
+        sim::CameraRealism r;
+        r.sensorNoise = sim::RealismKnob::on();
+        testing::HardThesisCamera cam(r, 3);
+        sim::WorldTruth w;
+        const cv::Mat one = cam.camera.render(w, 1).image;
+        cam.camera.setExposure(0.5);
+        const sim::CameraFrame halfFrame = cam.camera.render(w, 1);
+        QCOMPARE(halfFrame.exposure, 0.5);
+        const cv::Mat half = halfFrame.image;
+        const cv::Scalar m1 = cv::mean(one), mh = cv::mean(half);
+        for (int c = 0; c < 3; ++c)
+            QVERIFY2(std::abs(mh[c] / m1[c] - 0.5) < 0.01 + 0.6 / m1[c],
+                     qPrintable(QStringLiteral("channel %1: %2").arg(c).arg(mh[c] / m1[c])));
+        // The noise: another frame number (other noise) minus this one, at each exposure.
+        auto noiseSigma = [&](double e) {
+            cam.camera.setExposure(e);
+            cv::Mat a, b, d;
+            cam.camera.render(w, 1).image.convertTo(a, CV_32F);
+            cam.camera.render(w, 2).image.convertTo(b, CV_32F);
+            cv::Scalar mean, sd;
+            d = a - b;
+            cv::meanStdDev(d.reshape(1), mean, sd);
+            return sd[0];
+        };
+        const double s1 = noiseSigma(1.0), sh = noiseSigma(0.5);
+        QVERIFY2(s1 > 1.0 && std::abs(sh / s1 - 1.0) < 0.1, qPrintable(QStringLiteral("%1 vs %2").arg(sh).arg(s1)));
+        cam.camera.setExposure(2.0);
+        const cv::Mat twice = cam.camera.render(w, 1).image;
+        double maxBright = 0.0;
+        int clipped = 0, above = 0;
+        for (int y = 0; y < one.rows; y += 3)
+            for (int x = 0; x < one.cols; x += 3)
+                for (int c = 0; c < 3; ++c) {
+                    const int v = one.at<cv::Vec3b>(y, x)[c], t = twice.at<cv::Vec3b>(y, x)[c];
+                    maxBright = std::max(maxBright, double(t));
+                    if (v > 140)
+                        ++above, clipped += t >= 243;
+                }
+        QVERIFY(maxBright <= 255.0);
+        QVERIFY(above > 0);
+        QCOMPARE(clipped, above);
+        cam.camera.setExposure(std::nan(""));
+        QCOMPARE(cam.camera.exposure(), 1.0); // nonsense is the nominal exposure
+    }
+
     void stepTowardTheSamplesButNotOntoTheCarpet()
     {
         // One green box Cr 80–110; the carpet sits at Cr 113, just outside it.
@@ -278,26 +343,42 @@ private Q_SLOTS:
     void idsThroughTheDaylightDrift_data()
     {
         // strength: of CameraRealism::daylight (0.5: light 0.8–1.2, 1: 0.6–1.4).
-        // minOn: the 99.9 % at half strength; at full strength the dots
-        // clip above ~1.25 × the light and drown in noise near 0.7 × (README:
-        // 97.7 % measured; not the target).
+        // exposure: the station's auto exposure on too. frames: 0.8 s apart.
+        // maxOff: ids with the update off must be below this (the drift
+        // matters); minOn: the update (and exposure) on must reach this.
+        // Without auto exposure, at full strength the markers' dominant
+        // channel clips above ~1.25 × the light (README: 98.14 % / 97.33 %
+        // over 4 minutes); with it, the 99.9 %.
         QTest::addColumn<int>("variant");
         QTest::addColumn<int>("seed");
         QTest::addColumn<double>("strength");
+        QTest::addColumn<bool>("exposure");
+        QTest::addColumn<int>("frames");
+        QTest::addColumn<double>("maxOff");
         QTest::addColumn<double>("minOn");
-        QTest::newRow("carpet 3, camera seed 101, daylight 0.5") << 3 << 101 << 0.5 << 0.999;
-        QTest::newRow("carpet 0, camera seed 303, daylight 1") << 0 << 303 << 1.0 << 0.97;
+        if (!g_long) {
+            // Seed 303's light rises from 1 to 1.38 in the first 40 s.
+            QTest::newRow("carpet 0, camera seed 303, daylight 1, first 48 s, auto exposure")
+                << 0 << 303 << 1.0 << true << 60 << 0.99 << 0.999;
+            return;
+        }
+        QTest::newRow("carpet 3, camera seed 101, daylight 0.5") << 3 << 101 << 0.5 << false << 300 << 0.99 << 0.999;
+        QTest::newRow("carpet 0, camera seed 303, daylight 1") << 0 << 303 << 1.0 << false << 300 << 0.99 << 0.97;
+        QTest::newRow("carpet 0, camera seed 303, daylight 1, auto exposure") << 0 << 303 << 1.0 << true << 300 << 0.99 << 0.999;
+        QTest::newRow("carpet 3, camera seed 101, daylight 1, auto exposure") << 3 << 101 << 1.0 << true << 300 << 0.99 << 0.999;
     }
     void idsThroughTheDaylightDrift()
     {
         QFETCH(int, variant);
         QFETCH(int, seed);
         QFETCH(double, strength);
+        QFETCH(bool, exposure);
+        QFETCH(int, frames);
+        QFETCH(double, maxOff);
         QFETCH(double, minOn);
         sim::CameraRealism r = sim::CameraRealism::hard(std::uint64_t(seed), variant);
         r.daylight = sim::RealismKnob::on(strength);
         constexpr double kInterval_s = 0.8;
-        const int frames = 300 * g_scale;
         const auto [lo, hi] = levelRange(r, frames * kInterval_s);
         qInfo("light level over the %.0f s: %.2f–%.2f", frames * kInterval_s, lo, hi);
         QVERIFY2(lo < 1.0 - 0.5 * strength * sim::CameraRealism::kDaylightLevelSpread
@@ -305,13 +386,13 @@ private Q_SLOTS:
                  "the drift must be strong enough to test anything");
         const DriftRun off = driftRun(r, std::uint64_t(seed), false, frames, kInterval_s);
         report("update off", off, r);
-        const DriftRun on = driftRun(r, std::uint64_t(seed), true, frames, kInterval_s);
-        report("update on", on, r);
+        const DriftRun on = driftRun(r, std::uint64_t(seed), true, frames, kInterval_s, exposure);
+        report(exposure ? "update and auto exposure on" : "update on", on, r);
         QVERIFY(off.outcome.calibrated && on.outcome.calibrated);
-        QVERIFY(on.outcome.accuracy.robotFrames > 2000);
+        QVERIFY(on.outcome.accuracy.robotFrames > 6 * frames);
         // Off: the calibrated boxes lose robots as the light drifts (without the
         // drift these settings give 100 %, tst_autocolorcalibrator).
-        QVERIFY2(off.outcome.accuracy.idAccuracy < 0.99, qPrintable(QString::number(100.0 * off.outcome.accuracy.idAccuracy)));
+        QVERIFY2(off.outcome.accuracy.idAccuracy < maxOff, qPrintable(QString::number(100.0 * off.outcome.accuracy.idAccuracy)));
         QVERIFY(on.outcome.accuracy.idAccuracy > off.outcome.accuracy.idAccuracy);
         QVERIFY2(on.outcome.accuracy.idAccuracy >= minOn, qPrintable(QString::number(100.0 * on.outcome.accuracy.idAccuracy)));
         QVERIFY(on.outcome.accuracy.robotPositionMedian_mm <= 1.0);
@@ -323,6 +404,12 @@ private Q_SLOTS:
             QVERIFY(c.online.enabled);
             QVERIFY(c.online.updates >= frames / 2 - 1);
             QVERIFY(c.online.maxOffset() <= OnlineColorUpdate::kMaxOffset);
+            QCOMPARE(c.exposure.enabled, exposure);
+            if (exposure) {
+                // It did follow the light down (the light rose above 1.25 in every row).
+                QVERIFY2(c.minExposure < 1.0 / 1.2, qPrintable(QString::number(c.minExposure)));
+                QVERIFY(c.minExposure >= ExposureControl::kDefaultMin && c.maxExposure <= ExposureControl::kDefaultMax);
+            }
         }
     }
 
@@ -345,7 +432,7 @@ private Q_SLOTS:
         config.onlineUpdateEvery_frames = 2;
         config.onlineUpdateBlocking = true;
         VisionPipeline p(cam.cameraId, *rep.thresholds, cam.calibration(), config);
-        const int frames = 200 * g_scale;
+        const int frames = g_long ? 600 : 200;
         double worstGain = 0.0;
         for (int f = 0; f < frames; ++f) {
             sim::WorldTruth w;
@@ -377,6 +464,71 @@ private Q_SLOTS:
             QCOMPARE(p.thresholds().classes[k].high, rep.thresholds->classes[k].high);
         }
     }
+
+    void exposureFollowsTheLightOnTheBareField()
+    {
+        // The same bare field under the drift, with the auto exposure on: the
+        // camera's exposure is what the pipeline asked for after the frame
+        // before. The exposure must cancel the carpet's light. If the light
+        // changes by at most r (ln) between two measures (2 frames, 2.4 s), a
+        // loop that closes a fraction α (kSmoothing) of the gap at each measure
+        // lags by g with g = (1 − α) g + r, i.e. r / α, plus its dead band: on
+        // no frame may |ln(exposure × light)| exceed r / α + kDeadband (r from
+        // the renderer's light, not the loop). The online gain takes the
+        // residual: within that plus one of its levels. No class moves.
+        sim::CameraRealism r = sim::CameraRealism::hard(202, 4);
+        r.daylight = sim::RealismKnob::on();
+        testing::HardThesisCamera cam(r, 203);
+        AutoColorCalibrator::Options co;
+        AutoColorCalibrator cal(cam.calibration(), co);
+        for (int f = 0; f < 30; ++f)
+            QVERIFY(cal.addFrame(cam.camera.render(cam.scene.next(f / 60.0), std::uint64_t(f)).image));
+        const AutoCalibrationReport rep = cal.calibrate();
+        QVERIFY(rep.thresholds);
+        VisionConfig config;
+        config.onlineColorUpdate = true;
+        config.autoExposure = true;
+        config.onlineUpdateEvery_frames = 2;
+        config.onlineUpdateBlocking = true;
+        VisionPipeline p(cam.cameraId, *rep.thresholds, cam.calibration(), config);
+        const int frames = g_long ? 600 : 200;
+        double worst = 0.0, worstGain = 0.0, lo = 10.0, hi = 0.0, rate = 0.0, previous = 0.0;
+        int measures = 0;
+        for (int f = 0; f < frames; ++f) {
+            sim::WorldTruth w;
+            w.time_s = 1.2 * f;
+            const sim::CameraFrame frame = cam.camera.render(w, std::uint64_t(100 + f));
+            const VisionResult res = sim::SimCameraBridge::process(p, frame);
+            QVERIFY(res.exposure.enabled);
+            if (res.exposure.updates != measures) // a measured frame: it knows the exposure the frame had
+                QCOMPARE(res.exposure.frameExposure, frame.exposure);
+            measures = res.exposure.updates;
+            cam.camera.setExposure(res.exposure.exposure);
+            for (const auto &c : res.online.classes)
+                QVERIFY2(c.offset == (std::array<int, 3>{{0, 0, 0}}), qPrintable(c.name));
+            QVERIFY(res.exposure.exposure >= ExposureControl::kDefaultMin && res.exposure.exposure <= ExposureControl::kDefaultMax);
+            if (f > 20) {
+                const cv::Vec3f g = sim::SyntheticCamera::daylightGain(r, w.time_s);
+                const double light = 0.114 * g[0] + 0.587 * g[1] + 0.299 * g[2];
+                worst = std::max(worst, std::abs(std::log(frame.exposure * light)));
+                if (f % 2 == 0 && previous > 0.0)
+                    rate = std::max(rate, std::abs(std::log(light / previous)));
+                if (f % 2 == 0)
+                    previous = light;
+                worstGain = std::max(worstGain, std::abs(std::log(res.online.gain)));
+                lo = std::min(lo, light), hi = std::max(hi, light);
+            }
+        }
+        const double bound = rate / ExposureControl::kSmoothing + ExposureControl::kDeadband;
+        qInfo("light %.3f–%.3f, at most %.4f (ln) between measures; worst |ln(exposure × light)| %.4f (bound %.4f), "
+              "worst |ln online gain| %.4f; exposure moves %d",
+              lo, hi, rate, worst, bound, worstGain, p.exposureStatus().moves);
+        QVERIFY(hi / lo > 1.5); // a drift worth following
+        QVERIFY2(worst <= bound, qPrintable(QString::number(worst)));
+        QVERIFY2(worstGain <= bound + std::log(1.0 + BrightnessModel::kLevelStep), qPrintable(QString::number(worstGain)));
+        QCOMPARE(p.onlineStatus().boxMoves, 0);
+        QVERIFY(p.exposureStatus().moves > 10);
+    }
 };
 
 int main(int argc, char **argv)
@@ -384,7 +536,7 @@ int main(int argc, char **argv)
     std::vector<char *> args;
     for (int i = 0; i < argc; ++i) {
         if (std::strcmp(argv[i], "--long") == 0)
-            g_scale = 3;
+            g_long = true;
         else
             args.push_back(argv[i]);
     }
