@@ -113,6 +113,16 @@ bool SimulationSession::setCameraExposure(int cameraId, double factor)
     return false;
 }
 
+bool SimulationSession::setCameraWhiteBalance(int cameraId, double blue, double red)
+{
+    for (SyntheticCamera &c : m_cameras)
+        if (c.cameraId() == cameraId) {
+            c.setWhiteBalance(blue, red);
+            return true;
+        }
+    return false;
+}
+
 void SimulationSession::placeRobot(RobotId id, const Eigen::Vector2d &position, double orientation)
 {
     m_world->placeRobot(id, position, orientation);

@@ -84,6 +84,7 @@ public:
     std::vector<CameraFrame> takeCameraFrames();
     // A rendering camera's exposure factor (SyntheticCamera::setExposure) from the next frame on; false: no such camera.
     bool setCameraExposure(int cameraId, double factor);
+    bool setCameraWhiteBalance(int cameraId, double blue, double red); // SyntheticCamera::setWhiteBalance
 
     // CommandSink
     QString sinkName() const override { return QStringLiteral("simulator radio"); }

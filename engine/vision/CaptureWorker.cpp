@@ -75,6 +75,12 @@ void CaptureWorker::requestExposure(double factor)
     m_exposureRequest = factor;
 }
 
+void CaptureWorker::requestWhiteBalance(double blue, double red)
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_balanceRequest = std::make_pair(blue, red);
+}
+
 void CaptureWorker::setError(const QString &message, Status::State state)
 {
     qCWarning(lcVision).noquote() << message;
@@ -117,9 +123,17 @@ void CaptureWorker::run()
             m_status.state = Status::State::Running;
         }
         std::optional<double> exposure;
+        std::optional<std::pair<double, double>> balance;
         {
             std::lock_guard<std::mutex> lock(m_mutex);
             exposure.swap(m_exposureRequest);
+            balance.swap(m_balanceRequest);
+        }
+        if (balance) {
+            QString why;
+            const bool ok = m_source->setWhiteBalance(balance->first, balance->second, why);
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_status.balanceError = ok ? QString() : why;
         }
         if (exposure) {
             QString why;

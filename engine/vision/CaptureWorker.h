@@ -40,6 +40,7 @@ public:
         double fps = 0.0;             // capture rate (smoothed)
         double nextRetry_s = 0.0;     // current back-off
         QString exposureError;        // the source refused an exposure (FrameSource::setExposure)
+        QString balanceError;         // … or a white balance (FrameSource::setWhiteBalance)
     };
 
     CaptureWorker(std::unique_ptr<FrameSource> source, const Options &options);
@@ -57,6 +58,7 @@ public:
     Status status() const;
     // Asks the source (on the capture thread, before its next grab) for this exposure factor.
     void requestExposure(double factor);
+    void requestWhiteBalance(double blue, double red);
     QString sourceName() const { return m_name; }
 
 private:
@@ -75,6 +77,7 @@ private:
     std::condition_variable m_cv;
     std::optional<Frame> m_slot;
     std::optional<double> m_exposureRequest;
+    std::optional<std::pair<double, double>> m_balanceRequest;
     Status m_status;
 };
 

@@ -15,13 +15,43 @@ void ExposureControl::reset()
 {
     m_status.referenceCarpetY = 0.0;
     m_status.referencePeak = 0.0;
+    m_status.referenceBgr = {{0.0, 0.0, 0.0}};
     m_status.target = m_status.exposure;
+}
+
+void ExposureControl::setBalanceUnsupported(const QString &why)
+{
+    m_status.balanceSupported = false;
+    m_status.balanceMessage = why;
 }
 
 void ExposureControl::setUnsupported(const QString &why)
 {
     m_status.supported = false;
     m_status.message = why;
+}
+
+void ExposureControl::updateBalance(const Measure &m)
+{
+    ExposureStatus &st = m_status;
+    const auto &ref = st.referenceBgr, &now = m.carpetBgr;
+    if (!st.balanceSupported || !(ref[0] > 0.0 && ref[1] > 0.0 && ref[2] > 0.0)
+        || !(now[0] > 0.0 && now[1] > 0.0 && now[2] > 0.0))
+        return;
+    bool moved = false;
+    for (std::size_t k = 0; k < 2; ++k) {
+        const std::size_t ch = k == 0 ? 0 : 2; // blue, red (BGR order) against green
+        // The gain that would have given this frame's carpet the reference's channel ratio.
+        const double target = m.balance[k] * (ref[ch] / ref[1]) / (now[ch] / now[1]);
+        const double error = std::log(target / st.balance[k]);
+        if (std::abs(error) < kDeadband)
+            continue;
+        const double next = std::clamp(st.balance[k] * std::exp(std::clamp(kSmoothing * error, -kMaxStep, kMaxStep)),
+                                       1.0 / kMaxBalance, kMaxBalance);
+        if (next != st.balance[k])
+            st.balance[k] = next, moved = true;
+    }
+    st.balanceMoves += moved;
 }
 
 double ExposureControl::update(const Measure &m)
@@ -37,9 +67,11 @@ double ExposureControl::update(const Measure &m)
         // The carpet as the thresholds were made to see it: the level it is kept at.
         st.referenceCarpetY = m.carpetY;
         st.referencePeak = st.peak;
+        st.referenceBgr = m.carpetBgr;
         st.target = st.exposure;
         return st.exposure;
     }
+    updateBalance(m);
     if (!(st.referencePeak > 0.0) && st.peak > 0.0) // the first frame with enough robots in view
         st.referencePeak = st.peak * st.referenceCarpetY / m.carpetY;
     if (!st.supported) // nothing the camera can do; keep measuring for the status line

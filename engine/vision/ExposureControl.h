@@ -2,6 +2,8 @@
 
 #include "vision/ExposureStatus.h"
 
+#include <array>
+
 namespace ssl::vision {
 
 // The station's auto-exposure loop (issue 17, following daylight): ssl-vision
@@ -24,6 +26,13 @@ namespace ssl::vision {
 // way toward the target (log scale, at most kMaxStep a step, nothing inside
 // kDeadband) and, with a linear camera, never overshoots however late the
 // frames reflect it. Within [minExposure, maxExposure] always.
+//
+// The hall's light also changes colour (daylight against the hall's lamps):
+// the same loop steers the camera's white balance — its blue and red gains
+// against green, as cameras set it — so the carpet's blue/green and red/green
+// stay what they were when the thresholds were set (within ±kMaxBalance).
+// Without it a colour cast pushes some robots' dominant channel into the clip
+// and not others', and their colours drift apart where one box cannot follow.
 class ExposureControl
 {
 public:
@@ -36,6 +45,7 @@ public:
     static constexpr int kMinCarpetSamples = 200;
     static constexpr int kMinPeakDots = 8;
     static constexpr double kDefaultMin = 0.25, kDefaultMax = 4.0; // of the exposure at calibration
+    static constexpr double kMaxBalance = 1.25; // white balance gains within [1 / this, this]
 
     // One sampled frame, raw (before the brightness model): what the camera delivered.
     struct Measure
@@ -45,6 +55,8 @@ public:
         double peak = 0.0;     // kPeakQuantile of the dots' brightest channel (levels)
         int peakDots = 0;
         double exposure = 1.0; // the exposure factor this frame was taken with
+        std::array<double, 3> carpetBgr{{0.0, 0.0, 0.0}}; // the carpet's median per channel (levels)
+        std::array<double, 2> balance{{1.0, 1.0}};        // blue and red gains this frame was taken with
     };
 
     explicit ExposureControl(double minExposure = kDefaultMin, double maxExposure = kDefaultMax);
@@ -57,11 +69,17 @@ public:
     double exposure() const { return m_status.exposure; }
     // The camera could not take it (no exposure control): the loop stays where the frames are.
     void setUnsupported(const QString &why);
+    // The camera cannot set its white balance: the exposure goes on alone.
+    void setBalanceUnsupported(const QString &why);
+    // Blue and red gains to set now ({1, 1} before the first step).
+    const std::array<double, 2> &balance() const { return m_status.balance; }
 
     const ExposureStatus &status() const { return m_status; }
     ExposureStatus &status() { return m_status; }
 
 private:
+    void updateBalance(const Measure &m);
+
     double m_min, m_max;
     ExposureStatus m_status;
 };

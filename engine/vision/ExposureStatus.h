@@ -2,6 +2,8 @@
 
 #include <QString>
 
+#include <array>
+
 namespace ssl::vision {
 
 // What the auto-exposure loop (ExposureControl, issue 17) is doing: the
@@ -22,6 +24,12 @@ struct ExposureStatus
     int atLimit = 0;             // steps cut by the exposure limits
     bool supported = true;       // false: the camera cannot set its exposure (message says why)
     QString message;
+    // White balance: blue and red gains against green (1: the camera's own).
+    std::array<double, 2> balance{{1.0, 1.0}};
+    std::array<double, 3> referenceBgr{{0.0, 0.0, 0.0}}; // the carpet per channel when the thresholds were set
+    int balanceMoves = 0;
+    bool balanceSupported = true;
+    QString balanceMessage;
 };
 
 } // namespace ssl::vision

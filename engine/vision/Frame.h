@@ -20,6 +20,8 @@ struct Frame
     // The camera's exposure this frame was taken with, as a factor of the one it
     // opened with (FrameSource::setExposure; 1 for sources that cannot set it).
     double exposure = 1.0;
+    // Its white balance: blue and red gains (FrameSource::setWhiteBalance; 1 = the camera's own).
+    double balanceBlue = 1.0, balanceRed = 1.0;
 };
 
 } // namespace ssl::vision

@@ -38,6 +38,14 @@ public:
         error = QStringLiteral("%1: cannot set its exposure (not a camera with exposure control)").arg(name());
         return false;
     }
+    // The same for the white balance: blue and red gains against green, as
+    // factors of the ones the source opened with (Frame::balanceBlue/Red).
+    virtual bool setWhiteBalance(double blue, double red, QString &error)
+    {
+        (void)blue, (void)red;
+        error = QStringLiteral("%1: cannot set its white balance").arg(name());
+        return false;
+    }
 };
 
 } // namespace ssl::vision

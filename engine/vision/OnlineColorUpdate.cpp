@@ -123,12 +123,14 @@ double OnlineColorUpdate::shareInside(const std::vector<Ycc> &carpet, const std:
 OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, ImageFormat format,
                                                      const BrightnessModel::Tiles *gain,
                                                      const DetectionFrame &d, const CameraCalibration &cal,
-                                                     const VisionConfig &config, double exposure) const
+                                                     const VisionConfig &config, double exposure,
+                                                     const std::array<double, 2> &balance) const
 {
     Samples s;
     s.gain = std::pow(1.0 + BrightnessModel::kLevelStep, m_gainLevel);
     s.exposure = exposure;
     s.raw.exposure = exposure;
+    s.raw.balance = balance;
     s.width = image.cols;
     s.height = image.rows;
     if (!cal.isValid() || image.empty())
@@ -224,8 +226,9 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
     cv::Mat ycc;
     // Raw (not normalised): luma per pixel, and the brightest channel per pixel.
     std::vector<double> rawY(static_cast<std::size_t>(n)), rawMax(static_cast<std::size_t>(n));
+    std::vector<cv::Vec3b> rawBgr(static_cast<std::size_t>(n));
     if (format == ImageFormat::Yuyv) {
-        cv::Mat pairs(1, 2 * n, CV_8UC2), bgr, rawPairs(1, 2 * n, CV_8UC2), rawBgr;
+        cv::Mat pairs(1, 2 * n, CV_8UC2), bgr, rawPairs(1, 2 * n, CV_8UC2), rawPairsBgr;
         auto *o = pairs.ptr<std::uint8_t>(0);
         auto *ro = rawPairs.ptr<std::uint8_t>(0);
         for (int i = 0; i < n; ++i) {
@@ -242,10 +245,11 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
         }
         cv::cvtColor(pairs, bgr, cv::COLOR_YUV2BGR_YUYV);
         cv::cvtColor(bgr, ycc, cv::COLOR_BGR2YCrCb);
-        cv::cvtColor(rawPairs, rawBgr, cv::COLOR_YUV2BGR_YUYV);
+        cv::cvtColor(rawPairs, rawPairsBgr, cv::COLOR_YUV2BGR_YUYV);
         for (int i = 0; i < n; ++i) {
-            const cv::Vec3b v = rawBgr.at<cv::Vec3b>(0, 2 * i);
+            const cv::Vec3b v = rawPairsBgr.at<cv::Vec3b>(0, 2 * i);
             rawMax[std::size_t(i)] = std::max({v[0], v[1], v[2]});
+            rawBgr[std::size_t(i)] = v;
         }
         // Every second pixel is the one sampled (the pair's first).
         cv::Mat firsts(1, n, CV_8UC3);
@@ -259,6 +263,7 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
             const cv::Vec3b v = image.at<cv::Vec3b>(p.y, p.x);
             rawY[std::size_t(i)] = 0.114 * v[0] + 0.587 * v[1] + 0.299 * v[2]; // BT.601, as BGR2YCrCb
             rawMax[std::size_t(i)] = std::max({v[0], v[1], v[2]});
+            rawBgr[std::size_t(i)] = v;
             if (gain) {
                 const std::uint8_t *sc = gain->scaleAt(p.x, p.y);
                 px.at<cv::Vec3b>(0, i) = cv::Vec3b(sc[v[0]], sc[v[1]], sc[v[2]]);
@@ -269,13 +274,16 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
         cv::cvtColor(px, ycc, cv::COLOR_BGR2YCrCb);
     }
     std::vector<std::vector<double>> channels(3 * s.dots.size()), peaks(s.dots.size());
-    std::vector<double> carpetY;
+    std::vector<double> carpetY, carpetB, carpetG, carpetR;
     for (int i = 0; i < n; ++i) {
         const cv::Vec3b v = ycc.at<cv::Vec3b>(0, i);
         const int dot = whose[std::size_t(i)];
         if (dot < 0) {
             s.carpet.push_back({{v[0], v[1], v[2]}});
             carpetY.push_back(rawY[std::size_t(i)]);
+            carpetB.push_back(rawBgr[std::size_t(i)][0]);
+            carpetG.push_back(rawBgr[std::size_t(i)][1]);
+            carpetR.push_back(rawBgr[std::size_t(i)][2]);
             continue;
         }
         for (std::size_t ch = 0; ch < 3; ++ch)
@@ -288,8 +296,10 @@ OnlineColorUpdate::Samples OnlineColorUpdate::sample(const cv::Mat &image, Image
     // The exposure loop's measure: the carpet's median raw luma, and the dots' brightest channel
     // (per dot its median, then the kPeakQuantile over the dots: the brightest markers, not one speck).
     s.raw.carpetSamples = int(carpetY.size());
-    if (!carpetY.empty())
+    if (!carpetY.empty()) {
         s.raw.carpetY = median(carpetY);
+        s.raw.carpetBgr = {{median(carpetB), median(carpetG), median(carpetR)}};
+    }
     std::vector<double> dotPeaks;
     for (auto &p : peaks)
         if (!p.empty())
@@ -480,12 +490,13 @@ std::optional<OnlineColorUpdate::Samples> OnlineColorUpdate::due(const cv::Mat &
                                                                  const BrightnessModel::Tiles *gain,
                                                                  const DetectionFrame &d,
                                                                  const CameraCalibration &calibration,
-                                                                 const VisionConfig &config, double exposure)
+                                                                 const VisionConfig &config, double exposure,
+                                                                 const std::array<double, 2> &balance)
 {
     std::optional<Samples> out;
     const int every = std::max(1, config.onlineUpdateEvery_frames);
     if (++m_frames % std::uint64_t(every) == 0)
-        out = sample(image, format, gain, d, calibration, config, exposure);
+        out = sample(image, format, gain, d, calibration, config, exposure, balance);
     m_lastBall.reset();
     if (d.balls.size() == 1)
         m_lastBall = d.balls.front();

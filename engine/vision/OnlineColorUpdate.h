@@ -107,16 +107,19 @@ public:
     Step frame(const cv::Mat &image, ImageFormat format, const BrightnessModel::Tiles *gain,
                const DetectionFrame &detections, const CameraCalibration &calibration, const VisionConfig &config);
     // frame()'s first half: counts the frame and keeps the ball; on every
-    // `every`-th frame the samples (taken at camera exposure `exposure`),
+    // `every`-th frame the samples (taken at camera exposure `exposure` and
+    // white balance `balance`, blue and red gains),
     // else nothing. step() them (after the exposure loop chose its next value).
     std::optional<Samples> due(const cv::Mat &image, ImageFormat format, const BrightnessModel::Tiles *gain,
                                const DetectionFrame &detections, const CameraCalibration &calibration,
-                               const VisionConfig &config, double exposure = 1.0);
+                               const VisionConfig &config, double exposure = 1.0,
+                               const std::array<double, 2> &balance = {{1.0, 1.0}});
 
     // The two halves, public for tests: what one frame gives, and one step from a sampled frame.
     Samples sample(const cv::Mat &image, ImageFormat format, const BrightnessModel::Tiles *gain,
                    const DetectionFrame &detections, const CameraCalibration &calibration,
-                   const VisionConfig &config, double exposure = 1.0) const;
+                   const VisionConfig &config, double exposure = 1.0,
+                   const std::array<double, 2> &balance = {{1.0, 1.0}}) const;
     // `nextExposure`: the camera exposure the next frames will be taken with
     // (the auto-exposure loop's; ≤ 0: the samples' own). The window's samples
     // are rescaled to it as to the gain, so the gain and boxes are chosen

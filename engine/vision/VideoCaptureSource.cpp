@@ -38,6 +38,8 @@ bool VideoCaptureSource::open(QString &error)
     }
     m_knob = ExposureKnob::Unknown; // a reopened camera is asked again
     m_exposure = 1.0;
+    m_balanceProbed = false;
+    m_balanceBlue = m_balanceRed = 1.0;
     if (!ok || !m_capture.isOpened()) {
         const bool isPath = !m_live && !m_spec.contains(QLatin1Char('%'));
         error = isPath && !QFileInfo::exists(m_spec) ? QStringLiteral("%1: no such file").arg(m_spec)
@@ -81,6 +83,8 @@ FrameSource::Grab VideoCaptureSource::grab(Frame &out, QString &error)
     out.cameraId = m_cameraId;
     out.frameNumber = m_next++;
     out.exposure = m_exposure;
+    out.balanceBlue = m_balanceBlue;
+    out.balanceRed = m_balanceRed;
     const double pos_ms = m_live ? 0.0 : m_capture.get(cv::CAP_PROP_POS_MSEC);
     out.captureTime_s = m_live || !(pos_ms > 0.0) ? 1e-9 * double(m_clock.nsecsElapsed()) : 1e-3 * pos_ms;
     return Grab::Frame;
@@ -137,6 +141,43 @@ bool VideoCaptureSource::setExposure(double factor, QString &error)
         return false;
     }
     m_exposure = factor;
+    return true;
+}
+
+bool VideoCaptureSource::setWhiteBalance(double blue, double red, QString &error)
+{
+    if (!m_live || !m_capture.isOpened()) {
+        error = QStringLiteral("%1: %2").arg(m_spec, m_live ? QStringLiteral("not open")
+                                                            : QStringLiteral("a file or image sequence has no white balance to set"));
+        return false;
+    }
+    const QString backend = QString::fromStdString(m_capture.getBackendName());
+    try {
+        if (!m_balanceProbed) {
+            m_balanceProbed = true;
+            m_capture.set(cv::CAP_PROP_AUTO_WB, 0.0); // the camera's own would fight the station's
+            const double b = m_capture.get(cv::CAP_PROP_WHITE_BALANCE_BLUE_U), r = m_capture.get(cv::CAP_PROP_WHITE_BALANCE_RED_V);
+            if (b > 0.0 && r > 0.0 && m_capture.set(cv::CAP_PROP_WHITE_BALANCE_BLUE_U, b)
+                && m_capture.set(cv::CAP_PROP_WHITE_BALANCE_RED_V, r))
+                m_baseBlue = b, m_baseRed = r;
+        }
+        if (!(m_baseBlue > 0.0)) {
+            error = QStringLiteral("%1: the %2 backend does not let this camera's white balance be set "
+                                   "(CAP_PROP_WHITE_BALANCE_BLUE_U / _RED_V); auto exposure sets the exposure alone")
+                        .arg(m_spec, backend.isEmpty() ? QStringLiteral("video") : backend);
+            return false;
+        }
+        if (!m_capture.set(cv::CAP_PROP_WHITE_BALANCE_BLUE_U, m_baseBlue * blue)
+            || !m_capture.set(cv::CAP_PROP_WHITE_BALANCE_RED_V, m_baseRed * red)) {
+            error = QStringLiteral("%1: the %2 backend refused the white balance %3 / %4")
+                        .arg(m_spec, backend).arg(m_baseBlue * blue).arg(m_baseRed * red);
+            return false;
+        }
+    } catch (const cv::Exception &e) {
+        error = QStringLiteral("%1: %2").arg(m_spec, QString::fromStdString(e.msg));
+        return false;
+    }
+    m_balanceBlue = blue, m_balanceRed = red;
     return true;
 }
 

@@ -27,6 +27,10 @@ public:
     // same with the sensor gain (CAP_PROP_GAIN, taken as linear); neither,
     // or a file or stream: false with the reason.
     bool setExposure(double factor, QString &error) override;
+    // The same with the white balance: the camera's auto white balance off
+    // (CAP_PROP_AUTO_WB), CAP_PROP_WHITE_BALANCE_BLUE_U / _RED_V as read then
+    // × the factors; false with the reason where the backend has neither.
+    bool setWhiteBalance(double blue, double red, QString &error) override;
 
 private:
     // Which property carries the exposure, found on the first setExposure.
@@ -40,6 +44,9 @@ private:
     double m_baseValue = 0.0; // the knob's value at factor 1
     double m_exposure = 1.0;  // the factor set last (Frame::exposure)
     QString m_knobError;
+    bool m_balanceProbed = false;
+    double m_baseBlue = 0.0, m_baseRed = 0.0; // 0: not settable
+    double m_balanceBlue = 1.0, m_balanceRed = 1.0;
     QElapsedTimer m_clock;
 };
 

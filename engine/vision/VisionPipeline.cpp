@@ -157,7 +157,7 @@ void VisionPipeline::warmUp(ImageFormat format)
 }
 
 VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, std::uint32_t frameNumber,
-                                     double captureTime_s, double exposure)
+                                     double captureTime_s, double exposure, const std::array<double, 2> &balance)
 {
     if (m_pending.valid() && m_pending.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
         Compiled c = m_pending.get();
@@ -232,7 +232,7 @@ VisionResult VisionPipeline::process(const cv::Mat &image, ImageFormat format, s
         const auto t4 = Clock::now();
         // One sample for both: the exposure loop first (its next exposure is what
         // the colour update's step prepares the gain and boxes for).
-        std::optional<OnlineColorUpdate::Samples> s = m_online.due(*input, fmt, gain, d, m_calibration, m_config, exposure);
+        std::optional<OnlineColorUpdate::Samples> s = m_online.due(*input, fmt, gain, d, m_calibration, m_config, exposure, balance);
         double next = exposure;
         if (s && m_config.autoExposure)
             next = m_exposure.update(s->raw);

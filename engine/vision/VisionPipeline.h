@@ -51,6 +51,7 @@ public:
     const ExposureStatus &exposureStatus() const { return m_exposure.status(); }
     // The camera cannot take the exposure it was asked for (FrameSource::setExposure failed).
     void setExposureUnsupported(const QString &why) { m_exposure.setUnsupported(why); }
+    void setBalanceUnsupported(const QString &why) { m_exposure.setBalanceUnsupported(why); }
     void setCalibration(const CameraCalibration &calibration)
     {
         m_calibration = calibration;
@@ -65,10 +66,10 @@ public:
     void warmUp(ImageFormat format);
 
     // Processes one frame, taken with the camera's exposure factor `exposure`
-    // (Frame::exposure). Throws std::invalid_argument for an image that
+    // (Frame::exposure) and white balance `balance` (blue, red). Throws std::invalid_argument for an image that
     // does not match its format (type, even width for YUYV, even size for Bayer).
     VisionResult process(const cv::Mat &image, ImageFormat format, std::uint32_t frameNumber, double captureTime_s,
-                         double exposure = 1.0);
+                         double exposure = 1.0, const std::array<double, 2> &balance = {{1.0, 1.0}});
 
 private:
     void resolveClasses(bool warn = true); // warn: about classes identification needs and lacks

@@ -35,6 +35,8 @@ struct VisionRunner::Camera
     // Auto exposure: the factor last asked of the source (it starts at its own, 1), and whether it refused.
     double exposure = 1.0;
     bool exposureRefused = false;
+    std::array<double, 2> balance{{1.0, 1.0}};
+    bool balanceRefused = false;
 };
 
 VisionRunner::VisionRunner(const ColorThresholds &thresholds, const VisionConfig &config)
@@ -161,7 +163,7 @@ VisionRunner::Step VisionRunner::step()
         for (Grabbed &g : grabbed[i]) {
             try {
                 g.result = p.process(g.frame.image, g.frame.format, static_cast<std::uint32_t>(g.frame.frameNumber),
-                                     g.frame.captureTime_s, g.frame.exposure);
+                                     g.frame.captureTime_s, g.frame.exposure, {{g.frame.balanceBlue, g.frame.balanceRed}});
             } catch (const std::exception &e) {
                 g.error = QString::fromUtf8(e.what());
             }
@@ -214,6 +216,26 @@ VisionRunner::Step VisionRunner::step()
             }
         }
         const ExposureStatus &st = c.pipeline->exposureStatus();
+        const std::array<double, 2> balance = st.enabled ? st.balance : std::array<double, 2>{{1.0, 1.0}};
+        if (balance != c.balance && !c.balanceRefused) {
+            c.balance = balance;
+            QString why;
+            if (c.worker) {
+                c.worker->requestWhiteBalance(balance[0], balance[1]);
+            } else if (!c.source->setWhiteBalance(balance[0], balance[1], why)) {
+                c.balanceRefused = true;
+                c.pipeline->setBalanceUnsupported(why);
+                out.events.push_back({c.pipeline->cameraId(), Event::Kind::ExposureRefused, why, c.source->isLive()});
+            }
+        }
+        if (c.worker && !c.balanceRefused) {
+            const QString why = c.worker->status().balanceError;
+            if (!why.isEmpty()) {
+                c.balanceRefused = true;
+                c.pipeline->setBalanceUnsupported(why);
+                out.events.push_back({c.pipeline->cameraId(), Event::Kind::ExposureRefused, why, true});
+            }
+        }
         const double wanted = st.enabled ? st.exposure : 1.0;
         if (wanted == c.exposure || c.exposureRefused)
             continue;
@@ -263,7 +285,7 @@ void VisionRunner::setConfig(const VisionConfig &config)
 {
     if (config.autoExposure != m_config.autoExposure)
         for (auto &c : m_cameras)
-            c->exposureRefused = false; // switched again: ask again (and say again if it cannot)
+            c->exposureRefused = c->balanceRefused = false; // switched again: ask again (and say again if it cannot)
     m_config = config;
     for (auto &c : m_cameras)
         c->pipeline->setConfig(config);

@@ -214,10 +214,12 @@ int main(int argc, char **argv)
             if (autoExposure)
                 for (const auto &c : out.cameras)
                     std::printf("    camera %d exposure: %d updates, %d moves (%d for the markers' headroom, %d at a limit), "
-                                "exposure %.3f–%.3f, last %.3f (carpet %.1f, reference %.1f, peak %.0f)\n",
+                                "exposure %.3f–%.3f, last %.3f (carpet %.1f, reference %.1f, peak %.0f), white balance %d moves, "
+                                "last blue %.3f red %.3f\n",
                                 c.cameraId, c.exposure.updates, c.exposure.moves, c.exposure.headroomMoves, c.exposure.atLimit,
                                 c.minExposure, c.maxExposure, c.exposure.exposure, c.exposure.carpetY,
-                                c.exposure.referenceCarpetY, c.exposure.peak);
+                                c.exposure.referenceCarpetY, c.exposure.peak, c.exposure.balanceMoves, c.exposure.balance[0],
+                                c.exposure.balance[1]);
             if (std::getenv("SSL_BENCH_VERBOSE"))
                 for (const auto &c : out.cameras)
                 {

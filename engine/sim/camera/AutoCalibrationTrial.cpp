@@ -101,6 +101,7 @@ AutoCalibrationTrial::Outcome AutoCalibrationTrial::run(const Options &o)
                 o.onFrame(frame, r, pipelines[i].thresholds());
             if (o.autoExposure) {
                 cams[i].setExposure(r.exposure.exposure);
+                cams[i].setWhiteBalance(r.exposure.balance[0], r.exposure.balance[1]);
                 out.cameras[i].minExposure = std::min(out.cameras[i].minExposure, cams[i].exposure());
                 out.cameras[i].maxExposure = std::max(out.cameras[i].maxExposure, cams[i].exposure());
             }

@@ -44,8 +44,19 @@ vision::FrameSource::Grab SessionFrameSource::grab(vision::Frame &out, QString &
     out.frameNumber = f.frameNumber;
     out.captureTime_s = f.captureTime_s;
     out.exposure = f.exposure;
+    out.balanceBlue = f.balanceBlue;
+    out.balanceRed = f.balanceRed;
     m_lastTruth = std::move(f.truth);
     return Grab::Frame;
+}
+
+bool SessionFrameSource::setWhiteBalance(double blue, double red, QString &error)
+{
+    std::lock_guard<std::mutex> lock(m_feed->mutex);
+    if (m_feed->session->setCameraWhiteBalance(m_cameraId, blue, red))
+        return true;
+    error = QStringLiteral("%1: the simulation renders no such camera").arg(name());
+    return false;
 }
 
 bool SessionFrameSource::setExposure(double factor, QString &error)

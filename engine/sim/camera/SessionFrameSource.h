@@ -33,6 +33,7 @@ public:
     Grab grab(vision::Frame &out, QString &error) override;
     // The session's camera renders with this exposure from its next frame (SyntheticCamera::setExposure).
     bool setExposure(double factor, QString &error) override;
+    bool setWhiteBalance(double blue, double red, QString &error) override;
     // What the last grabbed frame really shows (ground truth stays on the simulator's side).
     const std::vector<ObjectTruth> &lastTruth() const { return m_lastTruth; }
 

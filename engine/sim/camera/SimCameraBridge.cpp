@@ -26,7 +26,7 @@ vision::CameraCalibration SimCameraBridge::calibrationOf(int cameraId, const Cam
 vision::VisionResult SimCameraBridge::process(vision::VisionPipeline &pipeline, const CameraFrame &frame)
 {
     return pipeline.process(frame.image, formatOf(frame.format), static_cast<std::uint32_t>(frame.frameNumber),
-                            frame.captureTime_s, frame.exposure);
+                            frame.captureTime_s, frame.exposure, {{frame.balanceBlue, frame.balanceRed}});
 }
 
 } // namespace ssl::sim

@@ -680,12 +680,14 @@ CameraFrame SyntheticCamera::renderImpl(const WorldTruth &world, std::uint64_t f
     }
     // The hall's daylight at this moment and the exposure: on the light, so before the
     // sensor's noise and the clip at 255 (cv::multiply saturates).
-    if (m_options.realism.daylight.effective() > 0.0 || m_exposure != 1.0) {
+    if (m_options.realism.daylight.effective() > 0.0 || m_exposure != 1.0 || m_balanceBlue != 1.0 || m_balanceRed != 1.0) {
         const cv::Vec3f g = daylightGain(m_options.realism, world.time_s) * float(m_exposure);
-        cv::multiply(bgr, cv::Scalar(g[0], g[1], g[2]), bgr);
+        cv::multiply(bgr, cv::Scalar(g[0] * m_balanceBlue, g[1], g[2] * m_balanceRed), bgr);
     }
     addNoise(bgr, frameNumber);
     frame.exposure = m_exposure;
+    frame.balanceBlue = m_balanceBlue;
+    frame.balanceRed = m_balanceRed;
 
     frame.format = useCache ? m_options.format : PixelFormat::Bgr;
     frame.image = frame.format == PixelFormat::Bgr ? bgr : PixelFormatConverter::fromBgr(bgr, frame.format);
@@ -741,6 +743,12 @@ cv::Vec3f SyntheticCamera::daylightGain(const CameraRealism &re, double t_s)
 void SyntheticCamera::setExposure(double factor)
 {
     m_exposure = std::isfinite(factor) ? std::clamp(factor, kMinExposure, kMaxExposure) : 1.0;
+}
+
+void SyntheticCamera::setWhiteBalance(double blue, double red)
+{
+    m_balanceBlue = std::isfinite(blue) ? std::clamp(blue, kMinBalance, kMaxBalance) : 1.0;
+    m_balanceRed = std::isfinite(red) ? std::clamp(red, kMinBalance, kMaxBalance) : 1.0;
 }
 
 CameraFrame SyntheticCamera::render(const WorldTruth &world, std::uint64_t frameNumber)

@@ -74,6 +74,12 @@ public:
     static constexpr double kMinExposure = 0.05, kMaxExposure = 20.0;
     void setExposure(double factor);
     double exposure() const { return m_exposure; }
+    // White balance: gains on the blue and red channels, the same way (before
+    // the clip and the noise); within [kMinBalance, kMaxBalance], 1 by default.
+    static constexpr double kMinBalance = 0.5, kMaxBalance = 2.0;
+    void setWhiteBalance(double blue, double red);
+    double balanceBlue() const { return m_balanceBlue; }
+    double balanceRed() const { return m_balanceRed; }
 
     int cameraId() const { return m_id; }
     const CameraModel &model() const { return m_model; }
@@ -121,6 +127,7 @@ private:
     std::vector<cv::Vec4f> m_accumulator; // per-ROI premultiplied colour + alpha
     std::uint64_t m_nextFrame = 0;
     double m_exposure = 1.0;
+    double m_balanceBlue = 1.0, m_balanceRed = 1.0;
 };
 
 } // namespace ssl::sim

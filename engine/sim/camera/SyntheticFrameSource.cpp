@@ -34,6 +34,8 @@ vision::FrameSource::Grab SyntheticFrameSource::grab(vision::Frame &out, QString
         out.frameNumber = f.frameNumber;
         out.captureTime_s = f.captureTime_s;
         out.exposure = f.exposure;
+        out.balanceBlue = f.balanceBlue;
+        out.balanceRed = f.balanceRed;
         m_lastTruth = std::move(f.truth);
     } catch (const std::exception &e) {
         error = QStringLiteral("%1: %2").arg(name(), QString::fromUtf8(e.what()));

@@ -31,6 +31,11 @@ public:
         m_camera.setExposure(factor);
         return true;
     }
+    bool setWhiteBalance(double blue, double red, QString &) override
+    {
+        m_camera.setWhiteBalance(blue, red);
+        return true;
+    }
 
     const SyntheticCamera &camera() const { return m_camera; }
     // What the last grabbed frame really shows (vision frames carry no truth:

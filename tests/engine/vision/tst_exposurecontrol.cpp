@@ -209,6 +209,57 @@ private Q_SLOTS:
         QCOMPARE(c.exposure(), 1.0);
     }
 
+    void whiteBalanceCancelsTheLightsColour()
+    {
+        // The carpet reads B, G, R = 80, 100, 120 × light × cast × exposure ×
+        // the camera's blue and red gains. Reference without a cast; then the
+        // light turns bluish-red: cast (0.9, 1, 1.1). The blue gain must come to
+        // 1 / 0.9 (ln 0.10536): half the way each measure, ln 0.05268, 0.07902,
+        // 0.09219, 0.09877, then the rest (0.0066) is inside the dead band.
+        // The red one to 1 / 1.1 (ln −0.09531): −0.04766, −0.07148, −0.08339,
+        // −0.08935, rest 0.006. The exposure stays (the carpet's luma the
+        // camera's balance restores is the reference's within 1 %).
+        auto carpet = [](double e, const std::array<double, 2> &wb, double castB, double castR) {
+            ExposureControl::Measure m;
+            m.carpetBgr = {{80.0 * castB * e * wb[0], 100.0 * e, 120.0 * castR * e * wb[1]}};
+            m.carpetY = 0.114 * m.carpetBgr[0] + 0.587 * m.carpetBgr[1] + 0.299 * m.carpetBgr[2];
+            m.carpetSamples = 1000;
+            m.exposure = e;
+            m.balance = wb;
+            return m;
+        };
+        ExposureControl c;
+        c.update(carpet(1.0, {{1.0, 1.0}}, 1.0, 1.0));
+        QCOMPARE(c.status().referenceBgr[2], 120.0);
+        std::vector<std::array<double, 2>> seen;
+        for (int k = 0; k < 8; ++k) {
+            c.update(carpet(c.exposure(), c.balance(), 0.9, 1.1));
+            seen.push_back(c.balance());
+        }
+        const double blue[] = {0.05268, 0.07902, 0.09219, 0.09877}, red[] = {-0.04766, -0.07148, -0.08339, -0.08935};
+        for (std::size_t k = 0; k < 4; ++k) {
+            QVERIFY2(std::abs(std::log(seen[k][0]) - blue[k]) < 2e-5, qPrintable(QString::number(std::log(seen[k][0]))));
+            QVERIFY2(std::abs(std::log(seen[k][1]) - red[k]) < 2e-5, qPrintable(QString::number(std::log(seen[k][1]))));
+        }
+        QCOMPARE(seen.back(), seen[3]);
+        QCOMPARE(c.status().balanceMoves, 4);
+        QVERIFY(std::abs(std::log(c.exposure())) < 0.02);
+        // A cast beyond the camera's range: the gains stop at kMaxBalance.
+        ExposureControl strong;
+        strong.update(carpet(1.0, {{1.0, 1.0}}, 1.0, 1.0));
+        for (int k = 0; k < 20; ++k)
+            strong.update(carpet(strong.exposure(), strong.balance(), 0.6, 1.6));
+        QCOMPARE(strong.balance()[0], ExposureControl::kMaxBalance);
+        QCOMPARE(strong.balance()[1], 1.0 / ExposureControl::kMaxBalance);
+        // A camera without white balance: the gains stay 1.
+        ExposureControl none;
+        none.update(carpet(1.0, {{1.0, 1.0}}, 1.0, 1.0));
+        none.setBalanceUnsupported(QStringLiteral("no white balance"));
+        for (int k = 0; k < 5; ++k)
+            none.update(carpet(none.exposure(), none.balance(), 0.9, 1.1));
+        QCOMPARE(none.balance(), (std::array<double, 2>{{1.0, 1.0}}));
+    }
+
     void aCameraThatCannotSetItStaysPut()
     {
         ExposureControl c;
