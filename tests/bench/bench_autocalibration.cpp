@@ -11,6 +11,8 @@
 //   so that they span minutes of the drift; --online N: the online colour update every N frames
 //   (VisionConfig::onlineColorUpdate; the extra columns give its cost per frame and what it did).
 // --trace N: every N-th evaluation frame per camera, the light, the exposure loop and the online update's state.
+// --classes-fixed: with --online N and --auto-exposure, the exposure loop measures every N frames but the
+//   colour classes do not move (the online update's boxes and gain off).
 // --auto-exposure: the station's exposure loop steers each synthetic camera's exposure
 //   (VisionConfig::autoExposure, on the online update's samples: every --online N frames, 30 without it).
 #include "sim/camera/AutoCalibrationTrial.h"
@@ -36,7 +38,7 @@ using namespace ssl;
 int main(int argc, char **argv)
 {
     bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false, withDaylight = false,
-         autoExposure = false;
+         autoExposure = false, classesFixed = false;
     int frames = 300, online = 0, trace = 0;
     double interval_s = 0.8;
     std::vector<int> variants{0, 1, 2, 3, 4}, seeds{11, 12, 13, 14};
@@ -67,6 +69,8 @@ int main(int argc, char **argv)
             withDaylight = true;
         else if (std::strcmp(argv[i], "--trace") == 0 && i + 1 < argc)
             trace = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--classes-fixed") == 0)
+            classesFixed = true;
         else if (std::strcmp(argv[i], "--auto-exposure") == 0)
             autoExposure = true;
         else if (std::strcmp(argv[i], "--online") == 0 && i + 1 < argc)
@@ -105,7 +109,7 @@ int main(int argc, char **argv)
                 o.realism.daylight = sim::RealismKnob::on();
                 o.evaluationInterval_s = interval_s;
             }
-            o.onlineColorUpdate = online > 0;
+            o.onlineColorUpdate = online > 0 && !classesFixed;
             o.onlineUpdateEvery_frames = online > 0 ? online : 30;
             o.autoExposure = autoExposure;
             if (trace > 0)
