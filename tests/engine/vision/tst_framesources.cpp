@@ -68,6 +68,12 @@ private Q_SLOTS:
             QVERIFY(cv::mean(f.image(cv::Rect(14 + 5 * k, 44, 12, 12)))[0] > 240.0);
         }
         QCOMPARE(source.grab(f, error), FrameSource::Grab::End);
+        // Auto exposure on a file: refused with the reason, and frames keep factor 1.
+        QVERIFY(!source.setExposure(0.8, error));
+        QVERIFY2(error.contains(path) && error.contains(QStringLiteral("no exposure")), qPrintable(error));
+        QVERIFY(!source.setWhiteBalance(1.1, 0.9, error));
+        QVERIFY2(error.contains(QStringLiteral("no white balance")), qPrintable(error));
+        QCOMPARE(f.exposure, 1.0);
 
         // Through the capture thread: a file waits for its reader, so nothing is dropped.
         CaptureWorker worker(FrameSourceFactory::create(path));
@@ -104,6 +110,9 @@ private Q_SLOTS:
         QCOMPARE(source->grab(f, error), FrameSource::Grab::Error);
         QVERIFY(error.contains(QStringLiteral("f9.png")));
         QCOMPARE(source->grab(f, error), FrameSource::Grab::End);
+        // An image folder cannot set an exposure: FrameSource's default says so by name.
+        QVERIFY(!source->setExposure(1.2, error));
+        QVERIFY2(error.contains(source->name()) && error.contains(QStringLiteral("exposure")), qPrintable(error));
         ImageFolderSource missing(dir.filePath(QStringLiteral("nothing")));
         QVERIFY(!missing.open(error));
         QVERIFY(error.contains(QStringLiteral("no such folder")));
@@ -126,6 +135,57 @@ private Q_SLOTS:
         QCOMPARE(s.nextRetry_s, 0.04); // doubled up to the cap
         worker.stop();
         QVERIFY(worker.status().state == CaptureWorker::Status::State::Stopped);
+    }
+
+    void exposureRefusedIsSaidOnce()
+    {
+        // Auto exposure on a camera that cannot set it (the synthetic camera
+        // behind FrameSource's default): once the loop has a reference and the
+        // light changes it asks, the runner reports ExposureRefused once (both
+        // refusals: exposure and white balance), and the pipeline stops asking.
+        struct Fixed : FrameSource
+        {
+            explicit Fixed(sim::SyntheticFrameSource s) : inner(std::move(s)) {}
+            sim::SyntheticFrameSource inner;
+            QString name() const override { return QStringLiteral("fixed camera"); }
+            bool isLive() const override { return true; }
+            bool open(QString &e) override { return inner.open(e); }
+            void close() override {}
+            Grab grab(Frame &out, QString &e) override { return inner.grab(out, e); }
+        };
+        const FieldGeometry field = FieldGeometry::divisionB();
+        const sim::CameraRig rig = testing::HardThesisCamera::thesisRig(field);
+        sim::SyntheticCamera::Options so;
+        so.field = field;
+        so.realism.daylight = sim::RealismKnob::on();
+        so.realism.seed = 4;
+        const ThresholdsLoad th = ThresholdsFile::load(ThresholdsFile::defaultPath());
+        QVERIFY(th.thresholds);
+        VisionConfig config;
+        config.autoExposure = true;
+        config.onlineUpdateEvery_frames = 1;
+        VisionRunner runner(*th.thresholds, config);
+        const auto &cam = rig.cameras().front();
+        // 20 s of daylight between frames: the light moves at once.
+        auto source = std::make_unique<Fixed>(sim::SyntheticFrameSource(sim::SyntheticCamera(cam.id, cam.model, so),
+                                                                                  [](std::uint64_t n) {
+                                                                                      sim::WorldTruth w;
+                                                                                      w.time_s = 20.0 * double(n);
+                                                                                      return w;
+                                                                                  }));
+        QVERIFY(runner.addCamera(cam.id, std::move(source), sim::SimCameraBridge::calibrationOf(cam.id, cam.model),
+                                 VisionRunner::Capture::Inline));
+        int refused = 0;
+        QString message;
+        for (int k = 0; k < 10; ++k)
+            for (const auto &e : runner.step().events)
+                if (e.kind == VisionRunner::Event::Kind::ExposureRefused)
+                    ++refused, message = e.message;
+        QVERIFY(refused >= 1 && refused <= 2);
+        QVERIFY2(message.contains(QStringLiteral("fixed camera")), qPrintable(message));
+        const ExposureStatus &st = runner.pipeline(cam.id)->exposureStatus();
+        QVERIFY(!st.supported || !st.balanceSupported);
+        QVERIFY(st.updates >= 9);
     }
 
     void syntheticCameraThroughTheDetectionSource()
