@@ -361,6 +361,8 @@ private Q_SLOTS:
             // Seed 303's light rises from 1 to 1.38 in the first 40 s.
             QTest::newRow("carpet 0, camera seed 303, daylight 1, first 48 s, auto exposure")
                 << 0 << 303 << 1.0 << true << true << 60 << 0.99 << 0.999;
+            QTest::newRow("carpet 0, camera seed 303, daylight 1, first 48 s, auto exposure alone")
+                << 0 << 303 << 1.0 << true << false << 60 << 0.99 << 0.999;
             return;
         }
         // README: with auto exposure and the colour update both on, seed 303's
