@@ -117,6 +117,28 @@ private Q_SLOTS:
         QVERIFY(!run({"--source", "sim", "--frames", "2", "--json", "--quiet"}).out.contains("online_update"));
     }
 
+    void autoExposureInTheSummary()
+    {
+        // 20 frames per camera measured every 5th (the online update's interval):
+        // 4 measures, the first the reference; the sim's light does not change,
+        // so the exposure stays at 1 (inside the dead band).
+        const Run r = run({"--source", "sim", "--frames", "20", "--seed", "3", "--online-update", "5", "--auto-exposure",
+                           "--json", "--quiet"});
+        QCOMPARE(r.code, 0);
+        const QJsonObject summary = lines(r.out).back()["summary"].toObject();
+        const QJsonArray exposure = summary["auto_exposure"].toArray();
+        QCOMPARE(exposure.size(), 2);
+        for (const QJsonValue &v : exposure) {
+            const QJsonObject c = v.toObject();
+            QCOMPARE(c["updates"].toInt(), 4);
+            QCOMPARE(c["moves"].toInt(), 0);
+            QCOMPARE(c["exposure"].toDouble(), 1.0);
+            QVERIFY(c["supported"].toBool());
+            QVERIFY(c["reference_carpet_luma"].toDouble() > 0.0);
+        }
+        QVERIFY(!run({"--source", "sim", "--frames", "2", "--json", "--quiet"}).out.contains("auto_exposure"));
+    }
+
     void errors()
     {
         QTemporaryDir dir;
