@@ -4,16 +4,24 @@
 // frames of one scene, then vision with the thresholds it made on other
 // frames, measured against the ground truth. Not timed (accuracy only); the
 // stage times are printed for reference.
-// Usage: bench_autocalibration [--smoke] [--thesis] [--plain-centroids] [--no-brightness] [--misses] [--frames N] [--variants a,b,..] [--seeds a,b,..]
+// Usage: bench_autocalibration [--smoke] [--thesis] [--plain-centroids] [--no-brightness] [--misses] [--portable] [--frames N] [--variants a,b,..] [--seeds a,b,..]
+// --portable: the sparse probe without its vector path (LatticeProbe); the accuracy must not change.
 // --no-brightness: one box per class for the whole image (no BrightnessModel).
 // --misses: one line per robot not identified (camera, pixel, id, the blobs around it by class and area).
 // --daylight: CameraRealism::daylight on too, the evaluation frames --interval S seconds apart (default 0.8)
 //   so that they span minutes of the drift; --online N: the online colour update every N frames
 //   (VisionConfig::onlineColorUpdate; the extra columns give its cost per frame and what it did).
+// --trace N: every N-th evaluation frame per camera, the light, the exposure loop and the online update's state.
+// --classes-fixed: with --online N and --auto-exposure, the exposure loop measures every N frames but the
+//   colour classes do not move (the online update's boxes and gain off).
+// --auto-exposure: the station's exposure loop steers each synthetic camera's exposure
+//   (VisionConfig::autoExposure, on the online update's samples: every --online N frames, 30 without it).
 #include "sim/camera/AutoCalibrationTrial.h"
+#include "sim/camera/SyntheticCamera.h"
 
 #include "core/RobotPattern.h"
 #include "vision/BrightnessModel.h"
+#include "vision/LatticeProbe.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -31,8 +39,9 @@ using namespace ssl;
 
 int main(int argc, char **argv)
 {
-    bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false, withDaylight = false;
-    int frames = 300, online = 0;
+    bool smoke = false, thesis = false, plainCentroids = false, misses = false, flat = false, withDaylight = false,
+         autoExposure = false, classesFixed = false;
+    int frames = 300, online = 0, trace = 0;
     double interval_s = 0.8;
     std::vector<int> variants{0, 1, 2, 3, 4}, seeds{11, 12, 13, 14};
     auto list = [](const char *s) {
@@ -52,6 +61,8 @@ int main(int argc, char **argv)
             misses = true;
         else if (std::strcmp(argv[i], "--plain-centroids") == 0)
             plainCentroids = true;
+        else if (std::strcmp(argv[i], "--portable") == 0)
+            vision::LatticeProbe::setVectorEnabled(false);
         else if (std::strcmp(argv[i], "--frames") == 0 && i + 1 < argc)
             frames = std::atoi(argv[++i]);
         else if (std::strcmp(argv[i], "--variants") == 0 && i + 1 < argc)
@@ -60,6 +71,12 @@ int main(int argc, char **argv)
             seeds = list(argv[++i]);
         else if (std::strcmp(argv[i], "--daylight") == 0)
             withDaylight = true;
+        else if (std::strcmp(argv[i], "--trace") == 0 && i + 1 < argc)
+            trace = std::atoi(argv[++i]);
+        else if (std::strcmp(argv[i], "--classes-fixed") == 0)
+            classesFixed = true;
+        else if (std::strcmp(argv[i], "--auto-exposure") == 0)
+            autoExposure = true;
         else if (std::strcmp(argv[i], "--online") == 0 && i + 1 < argc)
             online = std::atoi(argv[++i]);
         else if (std::strcmp(argv[i], "--interval") == 0 && i + 1 < argc)
@@ -74,6 +91,8 @@ int main(int argc, char **argv)
                 "evaluation frames per setting%s\n",
                 thesis ? "thesis" : "SSL", withDaylight ? " + daylight" : "", thesis ? 3 * frames : frames,
                 online > 0 ? ", online colour update on" : "");
+    if (autoExposure)
+        std::printf("auto exposure on\n");
     if (withDaylight)
         std::printf("evaluation frames %.2f s apart (%.0f s of daylight)\n", interval_s, interval_s * (thesis ? 3 * frames : frames));
     std::printf("%-8s %-6s %10s %9s %9s %9s %9s %9s %8s %8s %8s  warnings\n", "carpet", "seed", "robot-frm", "id %",
@@ -94,10 +113,30 @@ int main(int argc, char **argv)
                 o.realism.daylight = sim::RealismKnob::on();
                 o.evaluationInterval_s = interval_s;
             }
-            o.onlineColorUpdate = online > 0;
-            o.onlineUpdateEvery_frames = std::max(1, online);
+            o.onlineColorUpdate = online > 0 && !classesFixed;
+            o.onlineUpdateEvery_frames = online > 0 ? online : 30;
+            o.autoExposure = autoExposure;
+            if (trace > 0)
+                o.onFrame = [trace, realism = o.realism, n = 0](const sim::CameraFrame &f, const vision::VisionResult &r,
+                                                               const vision::ColorThresholds &) mutable {
+                    if (n++ % (2 * trace) >= 2)
+                        return;
+                    const cv::Vec3f g = sim::SyntheticCamera::daylightGain(realism, f.captureTime_s);
+                    QString classes;
+                    for (const auto &c : r.online.classes)
+                        classes += QStringLiteral(" %1(%2,%3,%4 w%5)").arg(c.name.left(2)).arg(c.offset[0]).arg(c.offset[1])
+                                       .arg(c.offset[2]).arg(c.widened);
+                    std::printf("TRACE t %6.1f cam %d light %.3f (B %.3f G %.3f R %.3f) exposure %.3f carpet %.1f/%.1f peak %.0f "
+                                "gain %.3f robots %zu%s\n",
+                                f.captureTime_s, f.cameraId, sim::SyntheticCamera::daylightLevel(realism, f.captureTime_s), g[0],
+                                g[1], g[2], f.exposure, r.exposure.carpetY, r.exposure.referenceCarpetY, r.exposure.peak,
+                                r.online.gain, r.detections.robots.size(), qPrintable(classes));
+                };
             if (misses)
-                o.onFrame = [](const sim::CameraFrame &f, const vision::VisionResult &r, const vision::ColorThresholds &t) {
+                o.onFrame = [traced = o.onFrame](const sim::CameraFrame &f, const vision::VisionResult &r,
+                                                 const vision::ColorThresholds &t) {
+                    if (traced)
+                        traced(f, r, t);
                     constexpr double kEdge_px = 30.0, kNear_px = 22.0;
                     for (const sim::ObjectTruth &tr : f.truth) {
                         if (tr.kind != sim::ObjectTruth::Kind::Robot || tr.occluded || tr.pixel.x() < kEdge_px
@@ -137,6 +176,12 @@ int main(int argc, char **argv)
                         for (auto &values : ch)
                             std::nth_element(values.begin(), values.begin() + 4, values.end());
                         blobs += QStringLiteral(" | centre YCrCb %1/%2/%3").arg(ch[0][4]).arg(ch[1][4]).arg(ch[2][4]);
+                        // The boxes in use: the team's and the two marker classes.
+                        for (const auto &k : t.classes)
+                            if (k.name == (tr.robot.team == Team::Blue ? QStringLiteral("blue") : QStringLiteral("yellow"))
+                                || k.name == QLatin1String("pink") || k.name == QLatin1String("green"))
+                                blobs += QStringLiteral(" | %1 %2-%3/%4-%5/%6-%7").arg(k.name).arg(k.low[0]).arg(k.high[0])
+                                             .arg(k.low[1]).arg(k.high[1]).arg(k.low[2]).arg(k.high[2]);
                         const auto cc = RobotPattern::sslCornerColors(tr.robot.id);
                         QString want;
                         for (auto c : cc)
@@ -174,6 +219,15 @@ int main(int argc, char **argv)
                                 st.refused, st.shrunk, st.starved, 100.0 * st.maxCarpetShare, out.onlineMedian_ms,
                                 out.onlineMax_ms, st.meanPerFrame_ms);
                 }
+            if (autoExposure)
+                for (const auto &c : out.cameras)
+                    std::printf("    camera %d exposure: %d updates, %d moves (%d for the markers' headroom, %d at a limit), "
+                                "exposure %.3f–%.3f, last %.3f (carpet %.1f, reference %.1f, peak %.0f), white balance %d moves, "
+                                "last blue %.3f red %.3f\n",
+                                c.cameraId, c.exposure.updates, c.exposure.moves, c.exposure.headroomMoves, c.exposure.atLimit,
+                                c.minExposure, c.maxExposure, c.exposure.exposure, c.exposure.carpetY,
+                                c.exposure.referenceCarpetY, c.exposure.peak, c.exposure.balanceMoves, c.exposure.balance[0],
+                                c.exposure.balance[1]);
             if (std::getenv("SSL_BENCH_VERBOSE"))
                 for (const auto &c : out.cameras)
                 {
