@@ -23,10 +23,14 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
     // Never with the body in a goal or at its posts (between its walls, past
     // the goal line, with the planner's clearance): a placer allowed in the
     // defense areas would drive in and stick there.
+    // In the goal's mouth, clear of its posts, the body may come up to the
+    // goal line (a ball resting on the line is fetched facing the goal).
     const double goalBody = view.robot.radius_m + kGoalBodyClearance_m;
     const auto outOfGoals = [&](const Eigen::Vector2d &p) {
         return std::abs(p.x()) < f.halfLength() - goalBody ||
-               std::abs(p.y()) > 0.5 * f.goalWidth_m + f.goalWallThickness_m + goalBody;
+               std::abs(p.y()) > 0.5 * f.goalWidth_m + f.goalWallThickness_m + goalBody ||
+               (std::abs(p.y()) < 0.5 * f.goalWidth_m - goalBody &&
+                std::abs(p.x()) < f.halfLength() - view.robot.radius_m - kGoalLineClearance_m);
     };
     const auto areaFree = [&](const Eigen::Vector2d &p) {
         return outOfGoals(p) &&

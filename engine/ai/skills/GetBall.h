@@ -28,6 +28,7 @@ public:
     // little — a behind point the planner refuses is a robot waiting forever.
     static constexpr double kAreaBodyClearance_m = 0.08;
     static constexpr double kGoalBodyClearance_m = 0.04; // from the goal's walls (the planner keeps 0.02 m)
+    static constexpr double kGoalLineClearance_m = 0.005; // … and from the goal line in its mouth
     // … and from the wall (the safety stage's boundary guard lets the body
     // come up to 0.015 m of it): a ball resting at the wall is held with the
     // robot's centre 0.116 m out straight on, so within ~30° of straight on.

@@ -261,6 +261,8 @@ private Q_SLOTS:
                                                                       << Eigen::Vector2d(4.3, -2.8);
         QTest::newRow("out of their defense area") << Eigen::Vector2d(3.8, -0.7) << Eigen::Vector2d(2.4, -0.8);
         QTest::newRow("out of our defense area") << Eigen::Vector2d(-3.9, 0.6) << Eigen::Vector2d(-2.4, 0.8);
+        // b5 of the matches: on our goal line between the posts (not over it: no goal).
+        QTest::newRow("on our goal line") << Eigen::Vector2d(-4.49, -0.38) << Eigen::Vector2d(0.38, -2.8);
     }
     void ourBallPlacement()
     {
