@@ -366,11 +366,12 @@ void EngineController::setVisionConfig(const vision::VisionConfig &config)
     });
 }
 
-void EngineController::setOnlineColorUpdate(bool on)
+template <class F>
+void EngineController::editVisionConfig(F edit)
 {
-    auto apply = [on](vision::VisionRunner &runner) {
+    auto apply = [edit](vision::VisionRunner &runner) {
         vision::VisionConfig c = runner.config();
-        c.onlineColorUpdate = on;
+        edit(c);
         runner.setConfig(c);
     };
     auto vision = m_vision;
@@ -384,22 +385,14 @@ void EngineController::setOnlineColorUpdate(bool on)
     });
 }
 
+void EngineController::setOnlineColorUpdate(bool on)
+{
+    editVisionConfig([on](vision::VisionConfig &c) { c.onlineColorUpdate = on; });
+}
+
 void EngineController::setAutoExposure(bool on)
 {
-    auto apply = [on](vision::VisionRunner &runner) {
-        vision::VisionConfig c = runner.config();
-        c.autoExposure = on;
-        runner.setConfig(c);
-    };
-    auto vision = m_vision;
-    if (vision) {
-        post([vision, apply](loop::Engine &) { apply(vision->runner()); });
-        return;
-    }
-    post([apply](loop::Engine &e) {
-        if (auto *v = dynamic_cast<vision::VisionDetectionSource *>(e.source()))
-            apply(v->runner());
-    });
+    editVisionConfig([on](vision::VisionConfig &c) { c.autoExposure = on; });
 }
 
 void EngineController::setOurTeam(Team team)

@@ -167,6 +167,10 @@ private:
     template <class F>
     void blocking(F &&f) const;
     void install(QThread *thread, loop::Engine *engine);
+    // Changes the running vision's config on the engine thread (the window's
+    // own vision, else the engine's vision source; nothing without either).
+    template <class F>
+    void editVisionConfig(F edit);
 
     QThread *m_thread = nullptr;
     loop::Engine *m_engine = nullptr;
