@@ -3,6 +3,7 @@
 // thresholds whose green class fires on the carpet's texture), and a frame
 // sprinkled with hundreds of marker-sized dots is capped, with the drop counted.
 #include "../../common/HardThesisCamera.h"
+#include "../../common/SameRuns.h"
 #include "vision/BrightnessModel.h"
 #include "vision/ColorSegmenter.h"
 #include "vision/GainFoldedLut.h"
@@ -49,16 +50,7 @@ cv::Mat labelsOf(const RunLengthImage &r)
     return out;
 }
 
-bool sameRuns(const RunLengthImage &a, const RunLengthImage &b)
-{
-    if (a.runs.size() != b.runs.size() || a.rowBegin != b.rowBegin)
-        return false;
-    for (std::size_t i = 0; i < a.runs.size(); ++i)
-        if (a.runs[i].y != b.runs[i].y || a.runs[i].x0 != b.runs[i].x0 || a.runs[i].x1 != b.runs[i].x1
-            || a.runs[i].label != b.runs[i].label)
-            return false;
-    return true;
-}
+using ssl::testing::sameRuns;
 
 // A strong brightness model: gains from about 0.3 (a dark corner) to 1.1 over 780 × 580.
 BrightnessModel strongVignetting()

@@ -5,6 +5,7 @@
 // same runs and tiles with the vector path as without it, on hard frames,
 // with and without a brightness gain folded in.
 #include "../../common/HardThesisCamera.h"
+#include "../../common/SameRuns.h"
 #include "vision/BrightnessModel.h"
 #include "vision/ColorLut.h"
 #include "vision/ColorSegmenter.h"
@@ -43,16 +44,7 @@ std::vector<std::uint8_t> expectedMaybe(const std::vector<std::uint8_t> &row, in
     return out;
 }
 
-bool sameRuns(const RunLengthImage &a, const RunLengthImage &b)
-{
-    if (a.runs.size() != b.runs.size() || a.rowBegin != b.rowBegin)
-        return false;
-    for (std::size_t i = 0; i < a.runs.size(); ++i)
-        if (a.runs[i].y != b.runs[i].y || a.runs[i].x0 != b.runs[i].x0 || a.runs[i].x1 != b.runs[i].x1
-            || a.runs[i].label != b.runs[i].label)
-            return false;
-    return true;
-}
+using ssl::testing::sameRuns;
 
 // Both paths of the probe on one row, against the contract.
 void checkRow(const std::vector<std::uint8_t> &row, int tiles, const std::vector<std::uint32_t> &bits,
