@@ -82,6 +82,7 @@ QList<QCommandLineOption> SimServe::options()
                                       "(default 3; 0: it rolls from the kick on).", "MPS2"},
         {"ball-floor-bounce", "Realism: ball restitution on the floor [0–1] (default 0.5).", "E"},
         {"ball-wall-bounce", "Realism: ball restitution on the walls [0–1] (default 0.6).", "E"},
+        {"ball-goal-bounce", "Realism: ball restitution on the goals' (foam) walls [0–1] (default 0.2).", "E"},
         {"kick-noise", "Realism: σ of the kicked ball's speed [m/s] (default 0).", "MPS"},
         {"dribbler-max-accel", "Realism: dribbler strength, the largest acceleration a held ball follows\n"
                                "[m/s²] (default: unlimited).", "MPS2"},
@@ -117,6 +118,7 @@ bool SimServe::applyRealism(const QCommandLineParser &p, sim::Scenario &s, QStri
         number(p, "ball-sliding-deceleration", 0, 50, 1, [&](double v) { s.ballPhysics.slidingDeceleration_mps2 = v; }, error) &&
         number(p, "ball-floor-bounce", 0, 1, 1, [&](double v) { s.ballPhysics.floorRestitution = v; }, error) &&
         number(p, "ball-wall-bounce", 0, 1, 1, [&](double v) { s.ballPhysics.wallRestitution = v; }, error) &&
+        number(p, "ball-goal-bounce", 0, 1, 1, [&](double v) { s.ballPhysics.goalRestitution = v; }, error) &&
         number(p, "kick-noise", 0, 10, 1, [&](double v) { s.body.kickSpeedNoise_mps = v; }, error) &&
         number(p, "dribbler-max-accel", 0, 1000, 1, [&](double v) { s.body.dribblerMaxAcceleration_mps2 = v; }, error);
     if (!ok)

@@ -1,5 +1,6 @@
 #include "loop/Match.h"
 
+#include "core/Angle.h"
 #include "loop/Engine.h"
 #include "net/RefereePublisher.h"
 #include "sim/SimulationFanOut.h"
@@ -75,6 +76,9 @@ void Match::update()
     m_referee.update(truth, events);
     if (const auto where = m_referee.takeBallRelocation())
         m_session->placeBall(*where);
+    if (m_referee.takeHalfTimeSwap())
+        for (const sim::RobotTruth &r : truth.robots)
+            m_session->placeRobot(r.robot, -r.position_m, wrapAngle(r.orientation_rad + kPi));
     m_stats.update(truth, events, m_referee);
     apply(m_host);
     if (m_opponent)

@@ -123,10 +123,10 @@ std::optional<Eigen::Vector2d> PlannedDrive::nearestFree(const motion::ObstacleS
 
 double PlannedDrive::defenseAreaMargin(const World &w) const
 {
-    // The rules' 0.2 m from the defense areas holds in STOP and free kicks
-    // until the ball is in play; while running, touching them is the foul: a small margin.
+    // Theirs: the rules' 0.2 m holds in STOP and free kicks until the ball
+    // is in play; while running, touching the ball partly inside is the foul.
     return w.mode == GameMode::Stopped || m_freeKickPending ? m_config.stopDefenseAreaMargin_m
-                                                            : m_config.defenseAreaMargin_m;
+                                                            : m_config.theirDefenseAreaMargin_m;
 }
 
 void PlannedDrive::followFreeKick(const World &w)

@@ -78,8 +78,12 @@ public:
         double stopBallPathMargin_m = 0.02;
         double ballVelocitySmoothing = 0.15;
         double stopBallPathMinSpeed_mps = 0.1;
-        double defenseAreaMargin_m = 0.05;        // around both defense areas while the game runs …
-        double stopDefenseAreaMargin_m = 0.2;     // … and in STOP and free kicks not yet taken around theirs (SSL rules; ours keeps the first)
+        double defenseAreaMargin_m = 0.05;        // around our defense area (a defender touching the ball partly in it fouls) …
+        // … around theirs while the game runs: only touching the ball with
+        // the body partly inside fouls, so the body may come to the line (the
+        // planner's safety margin off it): a ball resting 3 cm outside is taken …
+        double theirDefenseAreaMargin_m = 0.0;
+        double stopDefenseAreaMargin_m = 0.2;     // … and in STOP and free kicks not yet taken (SSL rules)
         std::uint32_t seed = 1;                   // each robot's planner: seed + team·16 + id
         // The command's last check when nothing free was found (braking, or
         // evading on the least bad candidate): if speeding to the command and

@@ -177,7 +177,7 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
     if (in.ok() && root.contains("ball_physics")) {
         const QJsonObject b = in.object(root, {}, "ball_physics");
         in.allowOnly(b, "ball_physics", {"rolling_deceleration_mps2", "sliding_deceleration_mps2", "floor_restitution",
-                                         "wall_restitution"});
+                                         "wall_restitution", "goal_restitution"});
         if (b.contains("rolling_deceleration_mps2"))
             s.ballPhysics.rollingDeceleration_mps2 = in.number(b, "ball_physics", "rolling_deceleration_mps2", 0.0, 20.0);
         if (b.contains("sliding_deceleration_mps2"))
@@ -186,6 +186,8 @@ ScenarioLoad ScenarioFile::parse(const QByteArray &text, const QString &sourceNa
             s.ballPhysics.floorRestitution = in.number(b, "ball_physics", "floor_restitution", 0.0, 1.0);
         if (b.contains("wall_restitution"))
             s.ballPhysics.wallRestitution = in.number(b, "ball_physics", "wall_restitution", 0.0, 1.0);
+        if (b.contains("goal_restitution"))
+            s.ballPhysics.goalRestitution = in.number(b, "ball_physics", "goal_restitution", 0.0, 1.0);
     }
     if (in.ok() && root.contains("command_link")) {
         const QJsonObject c = in.object(root, {}, "command_link");

@@ -1,5 +1,7 @@
 #include "sim/SimBall.h"
 
+#include "sim/GoalWalls.h"
+
 #include <cmath>
 
 namespace ssl::sim {
@@ -70,7 +72,7 @@ void SimBall::roll(double dt)
     m_rolling = v;
 }
 
-void SimBall::step(double dt, double wallX, double wallY)
+void SimBall::step(double dt, double wallX, double wallY, const GoalWalls *goals)
 {
     if (m_position.z() > kRadius_m + 1e-9 || m_velocity.z() > 0.0) {
         // In the air: ballistic; the spin stays as it was.
@@ -105,6 +107,13 @@ void SimBall::step(double dt, double wallX, double wallY)
         if (m_velocity.y() * m_position.y() > 0.0) {
             m_velocity.y() = -m_velocity.y() * m_params.wallRestitution;
             m_rolling.y() = -m_rolling.y() * m_params.wallRestitution;
+        }
+    }
+    if (goals && m_position.z() - kRadius_m < goals->height_m()) {
+        Eigen::Vector2d p = m_position.head<2>(), v = m_velocity.head<2>();
+        if (goals->push(p, kRadius_m, m_params.goalRestitution, {&v, &m_rolling})) {
+            m_position.head<2>() = p;
+            m_velocity.head<2>() = v;
         }
     }
 }

@@ -3,6 +3,10 @@
 #include "sim/WorldTruth.h"
 
 namespace ssl::sim {
+class GoalWalls;
+}
+
+namespace ssl::sim {
 
 // A 43 mm, 46 g golf ball: slides after a kick, then rolls with a constant
 // rolling-friction deceleration, flies ballistically when chipped, bounces
@@ -32,6 +36,9 @@ public:
     static constexpr double kRollingSpeedFraction = 5.0 / 7.0;
     static constexpr double kFloorRestitution = 0.5;
     static constexpr double kWallRestitution = 0.6;
+    // The goals' inner walls are covered with foam (rules 2.1.3: "energy
+    // absorbing material … to lessen the speed of deflections").
+    static constexpr double kGoalRestitution = 0.2;
 
     // Realism knobs (scenario "ball_physics"; `sim --serve --ball-*`): the defaults are the constants above.
     struct Params
@@ -40,6 +47,7 @@ public:
         double slidingDeceleration_mps2 = kSlidingDeceleration_mps2; // kinetic friction while sliding, μs g [m/s²]; 0: no sliding phase
         double floorRestitution = kFloorRestitution;                 // bounce after a chip [0–1]
         double wallRestitution = kWallRestitution;                   // bounce off the field walls [0–1]
+        double goalRestitution = kGoalRestitution;                   // bounce off the goals' walls [0–1]
     };
     void setParams(const Params &params) { m_params = params; }
     const Params &params() const { return m_params; }
@@ -48,7 +56,8 @@ public:
     void place(const Eigen::Vector3d &position, const Eigen::Vector3d &velocity = Eigen::Vector3d::Zero());
     // Kicked: the velocity without any spin, so it slides first.
     void kick(const Eigen::Vector3d &velocity);
-    void step(double dt, double wallX, double wallY);
+    // goals: their walls stop the ball below their height (none: the boundary walls only).
+    void step(double dt, double wallX, double wallY, const GoalWalls *goals = nullptr);
 
     const Eigen::Vector3d &position() const { return m_position; }
     const Eigen::Vector3d &velocity() const { return m_velocity; }

@@ -63,6 +63,7 @@ bool SimRealism::validate(const SimRealism &r, QString *error)
     inRange("ball sliding deceleration", r.ball.slidingDeceleration_mps2, 0.0, kMaxSlidingDeceleration_mps2, "m/s²", 1.0);
     inRange("ball floor bounce", r.ball.floorRestitution, 0.0, 1.0, "", 1.0);
     inRange("ball wall bounce", r.ball.wallRestitution, 0.0, 1.0, "", 1.0);
+    inRange("ball goal bounce", r.ball.goalRestitution, 0.0, 1.0, "", 1.0);
     inRange("kick speed noise", r.kickSpeedNoise_mps, 0.0, kMaxKickNoise_mps, "m/s", 1.0);
     if (!(std::isinf(r.dribblerMaxAcceleration_mps2) && r.dribblerMaxAcceleration_mps2 > 0.0)) // ∞: glued
         inRange("dribbler strength", r.dribblerMaxAcceleration_mps2, 0.0, kMaxDribbler_mps2, "m/s²", 1.0);

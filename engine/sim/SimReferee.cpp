@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ssl::sim {
 
@@ -115,6 +116,11 @@ int SimReferee::foulCount(Team team, FoulKind kind) const
 {
     return static_cast<int>(std::count_if(m_fouls.begin(), m_fouls.end(),
                                           [&](const RefereeFoul &f) { return f.team == team && f.kind == kind; }));
+}
+
+bool SimReferee::takeHalfTimeSwap()
+{
+    return std::exchange(m_halfTimeSwap, false);
 }
 
 std::optional<Eigen::Vector2d> SimReferee::takeBallRelocation()
@@ -364,6 +370,7 @@ void SimReferee::setStage(Stage stage, double now_s)
         m_state.stageTimeLeft_s = m_config.halfTimeBreak_s;
         issue(Command::Halt, now_s);
         m_phase = Phase::HalfTime;
+        m_halfTimeSwap = m_automatic;
         break;
     case Stage::NormalSecondHalfPre:
     case Stage::NormalSecondHalf:

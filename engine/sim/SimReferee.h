@@ -149,6 +149,12 @@ public:
     // Where the referee wants the ball put now (a failed placement, or
     // teamsPlaceBall off); taken once, the caller moves the simulator's ball.
     std::optional<Eigen::Vector2d> takeBallRelocation();
+    // True once when the half-time break begins: at a field the teams'
+    // handlers carry their robots to the other half during the break (the
+    // simulator has no hands, so the match mirrors every robot through the
+    // centre spot); without it a goalie would start the second half deep in
+    // what is now the opponents' defense area, with STOP's 2 s to leave it.
+    bool takeHalfTimeSwap();
 
     // The rules' geometry, for the tests and the AI's reading of them.
     // Which half (sign of x) the team's goal is on now.
@@ -206,6 +212,7 @@ private:
     std::optional<Restart> m_pending;
     std::optional<Eigen::Vector2d> m_kickSpot;    // AwaitingKick: where the ball was when it was called
     std::optional<Eigen::Vector2d> m_relocation;
+    bool m_halfTimeSwap = false;
     std::optional<RobotId> m_lastTouch;
     Eigen::Vector2d m_progressAnchor = Eigen::Vector2d::Zero();
     double m_progressSince_s = 0.0;

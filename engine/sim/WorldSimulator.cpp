@@ -75,6 +75,7 @@ private:
 
 WorldSimulator::WorldSimulator(const WorldSimulatorConfig &config)
     : m_config(config)
+    , m_goals(config.field)
     , m_radio(config.radio, config.seed)
     , m_rng(config.seed ^ 0x6b69636bull)
     , m_stationFrames(std::make_unique<StationFrames>(*this))
@@ -199,7 +200,7 @@ void WorldSimulator::step()
             }
             m_ballTouching[i] = touching || kicked;
         }
-        m_ball.step(dt, m_config.field.wallX(), m_config.field.wallY());
+        m_ball.step(dt, m_config.field.wallX(), m_config.field.wallY(), &m_goals);
     }
     ++m_steps;
 }
@@ -273,6 +274,12 @@ void WorldSimulator::collideWalls(SimRobot &r)
             v.y() = -e * v.y();
             hit = true;
         }
+    }
+    // The goals' walls are higher than a robot: they stop it like the boundary does.
+    Eigen::Vector2d pushed = p;
+    if (m_goals.push(pushed, r.body().radius_m, e, {&v})) {
+        hit = hit || (pushed - p).norm() > 1e-9;
+        p = pushed;
     }
     m_wallCollisions += hit ? 1 : 0;
     r.setPosition(p);

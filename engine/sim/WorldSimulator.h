@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/FieldGeometry.h"
+#include "sim/GoalWalls.h"
 #include "sim/RadioLinkModel.h"
 #include "sim/RobotPhysicsParams.h"
 #include "sim/SimBall.h"
@@ -72,7 +73,11 @@ public:
     void setRobotBody(RobotId id, const RobotPhysicsParams &body);
     const RobotPhysicsParams &bodyOf(RobotId id) const;
     // The field's walls move with it (robots and ball outside are pushed in by the walls).
-    void setField(const FieldGeometry &field) { m_config.field = field; }
+    void setField(const FieldGeometry &field)
+    {
+        m_config.field = field;
+        m_goals = GoalWalls(field);
+    }
 
     // Throws std::invalid_argument for a duplicate id, an id outside 0–15, or
     // more than kMaxRobotsPerTeam robots in a team.
@@ -122,6 +127,7 @@ private:
     WorldSimulatorConfig m_config;
     std::map<RobotId, RobotPhysicsParams> m_bodies; // per robot, from setRobotBody
     std::vector<std::unique_ptr<SimRobot>> m_robots;
+    GoalWalls m_goals; // the field's two goals
     SimBall m_ball;
     bool m_hasBall = false;
     std::uint64_t m_steps = 0;

@@ -44,6 +44,7 @@ void MatchPlaybook::clear()
     m_lastKick_s = -1e9;
     m_place = PlacePhase::Fetch;
     m_passTo.reset();
+    m_decidedBy.reset();
 }
 
 RobotOrder *MatchPlaybook::orderOf(RobotId id)
@@ -94,6 +95,7 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
         m_kicker.reset();
         m_place = PlacePhase::Fetch;
         m_passTo.reset();
+        m_decidedBy.reset();
         for (auto &[id, s] : m_skills) {
             s.kick.reset();
             s.pass.reset();
@@ -576,13 +578,17 @@ RobotOrder MatchPlaybook::attackerOrder(const MatchView &v, const tracking::Trac
     const tracking::TrackedBall *b = v.ball();
     const Eigen::Vector2d ball = b->position_m;
     // Decide again only while not yet at the ball (so the aim does not jump while it turns).
-    const bool handling = s.pass.firing() || s.shoot.firing() ||
-                          BallContact::atKicker(v.robot, me.position_m, me.orientation_rad, ball, 0.05);
+    const bool firing = s.pass.firing() || s.shoot.firing();
+    const bool atBall = BallContact::atKicker(v.robot, me.position_m, me.orientation_rad, ball, 0.05);
+    const bool ownDecision = m_decidedBy && *m_decidedBy == me.robot;
+    const bool handling = firing || (atBall && ownDecision && v.time_s - m_decidedAt_s < kDecisionKeep_s);
     const GoalWindow w = GoalWindow::largest(v, ball, true, me.robot);
     const double toGoal = (v.theirGoal() - ball).norm();
     const bool shotOpen = w.width_m > 0.2 && toGoal < 0.6 * v.field->length_m;
     if (!handling) {
         m_passTo.reset();
+        m_decidedBy = me.robot;
+        m_decidedAt_s = v.time_s;
         if (!shotOpen) {
             double best = -1e9;
             for (RobotId id : mates) {
@@ -656,7 +662,8 @@ void MatchPlaybook::running(const MatchView &v)
             continue;
         const Role role = slots[static_cast<size_t>(j)].role;
         if (role == Role::Attacker && b) {
-            const bool ballInArea = v.inDefenseArea(ball, true, v.robot.radius_m) || v.inDefenseArea(ball, false, v.robot.radius_m);
+            const bool ballInArea = v.inDefenseArea(ball, true, v.robot.radius_m) ||
+                                    v.inDefenseArea(ball, false, GetBall::theirAreaUnreachable_m(v.robot));
             if (ballInArea) {
                 // Not ours to reach (the goalie's, or in theirs): wait next to it, outside.
                 PlayGeometry::Constraints c;

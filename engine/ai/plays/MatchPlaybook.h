@@ -44,6 +44,7 @@ public:
     static constexpr double kFastBall_mps = 1.0;
     static constexpr double kRollingBall_mps = 0.2; // STOP and their free kicks keep clear of its rollout
     static constexpr double kStopSpeed_mps = 1.3; // STOP: the rule's 1.5 m/s less the planner's 0.2 m/s margin
+    static constexpr double kDecisionKeep_s = 2.0;
     static constexpr double kSpotGap_m = 2.0 * RobotSpec::kSslRadius_m + 0.1; // between two robots' spots
     // Closer than this to the ball (or its way) where the rule keeps 0.5 m, a
     // robot first gets straight out to the nearest legal point: the planner's
@@ -121,8 +122,13 @@ private:
     PlacePhase m_place = PlacePhase::Fetch;
     double m_placeSince_s = 0.0;
     Eigen::Vector2d m_placeHeading = Eigen::Vector2d::UnitX();
-    // The attacker's choice (kept while it handles the ball).
+    // The attacker's choice (kept while it handles the ball): who made it
+    // and when. Another attacker (the receiver of that very pass) decides
+    // afresh, and so does one that has held the ball kDecisionKeep_s without
+    // getting it away (the lane it chose has closed).
     std::optional<RobotId> m_passTo;
+    std::optional<RobotId> m_decidedBy;
+    double m_decidedAt_s = 0.0;
 };
 
 } // namespace ssl::ai

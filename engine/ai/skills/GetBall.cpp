@@ -15,6 +15,7 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
 {
     const double contact = BallContact::contactDistance(view.robot);
     const double body = view.robot.radius_m + kAreaBodyClearance_m;
+    const double theirBody = view.robot.radius_m + kTheirAreaBodyClearance_m;
     const FieldGeometry &f = *view.field;
     // How far inside the walls (less the clearance) the body is; < 0: beyond.
     const auto wallRoom = [&](const Eigen::Vector2d &p) {
@@ -33,15 +34,23 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
                 std::abs(p.x()) < f.halfLength() - view.robot.radius_m - kGoalLineClearance_m);
     };
     const auto areaFree = [&](const Eigen::Vector2d &p) {
+        if (placer)
+            if (const auto in = inGoalRoom(view, ball, p))
+                return *in >= 0.0; // fetching it out of the goal it lies in
         return outOfGoals(p) &&
-               (placer || (!view.inDefenseArea(p, false, body) && (goalie || !view.inDefenseArea(p, true, body))));
+               (placer || (!view.inDefenseArea(p, false, theirBody) && (goalie || !view.inDefenseArea(p, true, body))));
     };
     // The worse of the behind point and the holding point.
     const auto room = [&](const Eigen::Vector2d &dir) {
         const Eigen::Vector2d behind = ball - dir * (contact + kApproachGap_m), hold = ball - dir * contact;
         if (!areaFree(behind) || !areaFree(hold))
             return -1e9;
-        return std::min(wallRoom(behind), wallRoom(hold));
+        double r = std::min(wallRoom(behind), wallRoom(hold));
+        if (placer)
+            for (const Eigen::Vector2d &p : {behind, hold})
+                if (const auto in = inGoalRoom(view, ball, p))
+                    r = std::min(r, *in);
+        return r;
     };
     if (room(wanted) >= 0.0)
         return wanted;
@@ -72,6 +81,24 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
                 best = d, bestRoom = r;
         }
     return best;
+}
+
+double GetBall::theirAreaUnreachable_m(const RobotSpec &robot)
+{
+    // Held straight from outside, the body's edge is contact − radius beyond
+    // the ball's centre; 5 mm more for the tracked ball's noise.
+    return kTheirAreaBodyClearance_m + robot.radius_m - BallContact::contactDistance(robot) + 0.005;
+}
+
+std::optional<double> GetBall::inGoalRoom(const MatchView &view, const Eigen::Vector2d &ball, const Eigen::Vector2d &p)
+{
+    const FieldGeometry &f = *view.field;
+    const double line = f.halfLength(), halfWidth = 0.5 * f.goalWidth_m;
+    const bool ballIn = std::abs(ball.x()) > line && std::abs(ball.x()) < line + f.goalDepth_m && std::abs(ball.y()) < halfWidth;
+    if (!ballIn || p.x() * ball.x() <= 0.0 || std::abs(p.x()) < line - view.robot.radius_m - kGoalLineClearance_m)
+        return std::nullopt; // the body is clear of the goal line: the field's rules apply
+    const double body = view.robot.radius_m + kInGoalClearance_m;
+    return std::min(line + f.goalDepth_m - body - std::abs(p.x()), halfWidth - body - std::abs(p.y()));
 }
 
 RobotOrder GetBall::step(const MatchView &view, const tracking::TrackedRobot &me, const Eigen::Vector2d &ball,
@@ -116,6 +143,17 @@ RobotOrder GetBall::step(const MatchView &view, const tracking::TrackedRobot &me
         const double wx = view.field->wallX() - view.robot.radius_m - kWallClearance_m;
         const double wy = view.field->wallY() - view.robot.radius_m - kWallClearance_m;
         o.target_m = {std::clamp(o.target_m.x(), -wx, wx), std::clamp(o.target_m.y(), -wy, wy)};
+        // Nor closer to a goal's inner walls than the planner lets it (a ball
+        // fetched out of a goal): a refused target is moved away by the planner.
+        const FieldGeometry &f = *view.field;
+        if (std::abs(ball.x()) > f.halfLength() && std::abs(ball.y()) < 0.5 * f.goalWidth_m) {
+            const double body = view.robot.radius_m + kInGoalTargetClearance_m;
+            const double gx = f.halfLength() + f.goalDepth_m - body, gy = 0.5 * f.goalWidth_m - body;
+            if (std::abs(o.target_m.x()) > gx)
+                o.target_m.x() = std::copysign(gx, o.target_m.x());
+            if (std::abs(o.target_m.x()) > f.halfLength() - body && std::abs(o.target_m.y()) > gy)
+                o.target_m.y() = std::copysign(gy, o.target_m.y());
+        }
         o.heading_rad = facing;
         o.maxSpeed_mps = kCaptureSpeed_mps;
         o.dribbler_rpm = TurnWithBall::kDribbler_rpm;

@@ -27,8 +27,19 @@ public:
     // planner's margin round the areas (0.05 m) plus its safety margin and a
     // little — a behind point the planner refuses is a robot waiting forever.
     static constexpr double kAreaBodyClearance_m = 0.08;
+    // Theirs while the game runs: the planner lets the body come to its line
+    // (PlannedDrive's theirDefenseAreaMargin_m 0), less its safety margin and a little.
+    static constexpr double kTheirAreaBodyClearance_m = 0.03;
+    // A ball this close to their area (or in it) cannot be held from outside it.
+    static double theirAreaUnreachable_m(const RobotSpec &robot);
     static constexpr double kGoalBodyClearance_m = 0.04; // from the goal's walls (the planner keeps 0.02 m)
     static constexpr double kGoalLineClearance_m = 0.005; // … and from the goal line in its mouth
+    // A ball inside a goal (after a slow goal: the foam stops it) is fetched
+    // from inside: the placer's body may then enter that goal, this clear of
+    // its inner walls. Held at the back wall the body is 0.026 m off it, and
+    // the tracked ball wanders ±5 mm: more would refuse that ball.
+    static constexpr double kInGoalClearance_m = 0.01;
+    static constexpr double kInGoalTargetClearance_m = 0.022; // capture target: the planner's 0.02 m and a little
     // … and from the wall (the safety stage's boundary guard lets the body
     // come up to 0.015 m of it): a ball resting at the wall is held with the
     // robot's centre 0.116 m out straight on, so within ~30° of straight on.
@@ -48,6 +59,10 @@ public:
     // direction that works.
     static Eigen::Vector2d feasibleDirection(const MatchView &view, const Eigen::Vector2d &ball_m,
                                              const Eigen::Vector2d &wanted, bool goalie, bool placer = false);
+    // How far the body at p is inside the goal the ball lies in, clear of its
+    // inner walls by kInGoalClearance_m (< 0: beyond one); nullopt when the
+    // ball is not inside a goal or p is not behind that goal's line.
+    static std::optional<double> inGoalRoom(const MatchView &view, const Eigen::Vector2d &ball_m, const Eigen::Vector2d &p);
 
 private:
     Phase m_phase = Phase::Approach;

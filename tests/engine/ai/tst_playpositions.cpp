@@ -12,6 +12,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace ssl;
@@ -453,6 +454,48 @@ private Q_SLOTS:
         QCOMPARE(off, 2);
         QCOMPARE(on, 4);
         QCOMPARE(orders.front().role, Role::Goalie);
+    }
+
+    // Our attacker, far from their goal, passes; the receiver (now holding the
+    // ball, 4 m from an open goal) shoots. The playbook once kept the pass as
+    // decided while "the attacker" held the ball, so the receiver passed to
+    // itself, turning on the spot with the ball (b3 of the matches: 130 s).
+    void theReceiverOfAPassDecidesAfresh()
+    {
+        const FieldGeometry f = FieldGeometry::divisionB();
+        const double contact = RobotSpec().frontDistance_m + 0.0215;
+        Scene scene(f, 0, {-2.0, 0.0}, FieldSide::Negative); // we attack +x
+        const auto robot = [](int id, const Eigen::Vector2d &p, double heading) {
+            tracking::TrackedRobot r;
+            r.robot = {Team::Blue, id};
+            r.position_m = p;
+            r.orientation_rad = heading;
+            r.visible = true;
+            return r;
+        };
+        // Division B: goalie, attacker, two defenders (3, 4 at our area), two supporters (2, 5).
+        scene.world.robots = {robot(0, {-4.3, 0.0}, 0.0),  robot(1, {-2.0 - contact - 0.3, 0.0}, 0.0),
+                              robot(2, {0.5, 0.8}, M_PI),  robot(3, {-3.3, 0.6}, 0.0),
+                              robot(4, {-3.3, -0.6}, 0.0), robot(5, {-0.5, -2.2}, 0.0)};
+        tracking::TrackedRobot keeper = robot(0, {4.4, 0.0}, M_PI);
+        keeper.robot.team = Team::Yellow;
+        scene.world.robots.push_back(keeper);
+        scene.ref.command = Command::ForceStart;
+        MatchPlaybook book;
+        const auto orderOf = [](const std::vector<RobotOrder> &orders, int id) {
+            return *std::find_if(orders.begin(), orders.end(), [&](const RobotOrder &o) { return o.robot.id == id; });
+        };
+        // 6.5 m from their goal (beyond 0.6 of the field's length), robot 1 on its way to the ball: it will pass.
+        auto orders = book.step(scene.view(0.0), scene.ours());
+        QCOMPARE(orderOf(orders, 1).skill, SkillKind::Pass);
+        // The pass arrives: robot 2 holds the ball facing the other way, robot 1 is far off.
+        scene.world.robots[1].position_m = {-3.0, -2.0};
+        scene.world.robots[2].position_m = {0.5 + contact, 0.8};
+        scene.world.ball->position_m = {0.5, 0.8};
+        for (int k = 1; k <= 20; ++k)
+            orders = book.step(scene.view(0.02 * k), scene.ours());
+        QCOMPARE(orderOf(orders, 2).role, Role::Attacker);
+        QCOMPARE(orderOf(orders, 2).skill, SkillKind::Shoot);
     }
 };
 

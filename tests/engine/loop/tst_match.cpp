@@ -198,6 +198,48 @@ private Q_SLOTS:
         QVERIFY(r.yellow.setPieces.at("kickoff").awarded >= 1);
         QVERIFY(m.match().referee().state().blueTeamOnPositiveHalf.value()); // sides changed
     }
+
+    void robotsChangeHalvesInTheBreak()
+    {
+        // The handlers carry every robot to the other half when the break
+        // begins (mirrored through the centre spot, facing the other way), so
+        // each goalie starts the second half in its own new defense area.
+        MatchRunner::Setup s;
+        s.duration_s = 20.0;
+        s.halfTimeBreak_s = 2.0;
+        s.seed = 2;
+        MatchRunner m(s);
+        using Stage = net::RefereeState::Stage;
+        std::vector<sim::RobotTruth> before;
+        double limit = 40.0;
+        while (m.match().referee().state().stage != Stage::NormalHalfTime && limit > 0.0) {
+            before = m.session().truth().robots;
+            m.runFor(0.01);
+            limit -= 0.01;
+        }
+        QCOMPARE(m.match().referee().state().stage, Stage::NormalHalfTime);
+        const auto after = m.session().truth().robots;
+        QCOMPARE(after.size(), before.size());
+        QVERIFY(!before.empty());
+        for (const auto &b : before) {
+            const auto a = std::find_if(after.begin(), after.end(), [&](const sim::RobotTruth &r) { return r.robot == b.robot; });
+            QVERIFY(a != after.end());
+            // 10 ms at ≤ 3 m/s between the two looks, and a HALT stop.
+            QVERIFY2((a->position_m + b.position_m).norm() < 0.05,
+                     qPrintable(QStringLiteral("%1 (%2, %3) -> (%4, %5)").arg(b.robot.id).arg(b.position_m.x())
+                                    .arg(b.position_m.y()).arg(a->position_m.x()).arg(a->position_m.y())));
+            QVERIFY(std::abs(std::remainder(a->orientation_rad - b.orientation_rad - M_PI, 2.0 * M_PI)) < 0.1);
+        }
+        // The second half begins with each goalie in its own half.
+        while (m.match().referee().state().stage == Stage::NormalHalfTime && limit > 0.0) {
+            m.runFor(0.05);
+            limit -= 0.05;
+        }
+        const auto &ref = m.match().referee();
+        for (const auto &r : m.session().truth().robots)
+            if (r.robot.id == ref.goalkeeper(r.robot.team))
+                QVERIFY2(ref.goalSign(r.robot.team) * r.position_m.x() > 0.0, qPrintable(QString::number(r.position_m.x())));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestMatch)

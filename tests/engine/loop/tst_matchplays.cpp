@@ -263,6 +263,11 @@ private Q_SLOTS:
         QTest::newRow("out of our defense area") << Eigen::Vector2d(-3.9, 0.6) << Eigen::Vector2d(-2.4, 0.8);
         // b5 of the matches: on our goal line between the posts (not over it: no goal).
         QTest::newRow("on our goal line") << Eigen::Vector2d(-4.49, -0.38) << Eigen::Vector2d(0.38, -2.8);
+        // After a goal the ball rests inside the goal (its foam stops it: the back
+        // wall's inner face is 0.18 m behind the line, the sides 0.5 m off the axis),
+        // and the kickoff's spot is the centre.
+        QTest::newRow("inside their goal, at the back wall") << Eigen::Vector2d(4.68 - 0.0215, 0.1) << Eigen::Vector2d(0.0, 0.0);
+        QTest::newRow("inside our goal, near a side wall") << Eigen::Vector2d(-4.6, -0.45) << Eigen::Vector2d(0.0, 0.0);
     }
     void ourBallPlacement()
     {

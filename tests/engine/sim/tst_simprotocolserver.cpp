@@ -213,7 +213,7 @@ private Q_SLOTS:
             "vision": {"latency_ms": 20, "position_noise_mm": 2, "orientation_noise_deg": 0.5, "miss_probability": 0.1,
                        "cameras": 4, "camera_overlap_mm": 250, "jitter_ms": 5, "edge_miss_probability": 0.2,
                        "edge_width_mm": 100, "false_balls_per_s": 3, "camera_noise_mm": [1, 2, 3, 4]},
-            "ball_physics": {"rolling_deceleration_mps2": 0.4, "sliding_deceleration_mps2": 2.5, "floor_restitution": 0.7, "wall_restitution": 0.3},
+            "ball_physics": {"rolling_deceleration_mps2": 0.4, "sliding_deceleration_mps2": 2.5, "floor_restitution": 0.7, "wall_restitution": 0.3, "goal_restitution": 0.1},
             "robot": {"kick_speed_noise_mps": 0.2, "dribbler_max_accel_mps2": 6},
             "command_link": {"blue": {"delay_ms": 30, "loss": 0.1}, "yellow": {"jitter_ms": 4}}})", "k.json");
         QVERIFY2(load.scenario, qPrintable(load.error));
@@ -230,6 +230,7 @@ private Q_SLOTS:
         QCOMPARE(s.ballPhysics.slidingDeceleration_mps2, 2.5);
         QCOMPARE(s.ballPhysics.floorRestitution, 0.7);
         QCOMPARE(s.ballPhysics.wallRestitution, 0.3);
+        QCOMPARE(s.ballPhysics.goalRestitution, 0.1);
         QCOMPARE(s.body.kickSpeedNoise_mps, 0.2);
         QCOMPARE(s.body.dribblerMaxAcceleration_mps2, 6.0);
         QCOMPARE(s.blueLink.delay_s, 0.03);
@@ -237,6 +238,7 @@ private Q_SLOTS:
         QCOMPARE(s.yellowLink.jitter_s, 0.004);
         QCOMPARE(s.yellowLink.delay_s, 0.0);
         QCOMPARE(s.instantiate()->ball().params().wallRestitution, 0.3);
+        QCOMPARE(s.instantiate()->ball().params().goalRestitution, 0.1);
         // Bad values name their path.
         auto error = [](const char *section) {
             return sim::ScenarioFile::parse(QByteArray(R"({"format": "ssl-station scenario", "version": 1, "name": "x",

@@ -562,7 +562,11 @@ private Q_SLOTS:
         }
         QCOMPARE(ref.state().stage, Stage::NormalHalfTime);
         QCOMPARE(ref.state().command, Command::Halt);
+        // The handlers' swap is asked for once, at the break.
+        QVERIFY(ref.takeHalfTimeSwap());
+        QVERIFY(!ref.takeHalfTimeSwap());
         hold(ref, s, 65.5, 71.0); // the 5 s break
+        QVERIFY(!ref.takeHalfTimeSwap());
         QCOMPARE(ref.state().stage, Stage::NormalSecondHalfPre);
         QCOMPARE(ref.state().blueTeamOnPositiveHalf, std::optional<bool>(true));
         QCOMPARE(*ref.state().nextCommand, Command::PrepareKickoffYellow); // the other team kicks off
@@ -592,6 +596,7 @@ private Q_SLOTS:
         QCOMPARE(ref.state().yellow.score, 1);
         ref.setStage(Stage::NormalHalfTime, 21.0);
         QCOMPARE(ref.state().command, Command::Halt);
+        QVERIFY(!ref.takeHalfTimeSwap()); // the operator's own match: nobody is carried
     }
 };
 

@@ -229,7 +229,7 @@ private Q_SLOTS:
     {
         WorldSimulator w(quietRadio());
         const RobotId id{Team::Blue, 0};
-        w.addRobot(id, {4.0, 0.0}, 0.0);
+        w.addRobot(id, {4.0, 1.5}, 0.0); // beside the goal, not into it
         drive(w, id, 2.0, 0.0, 0.0, 1.5);
         const RobotTruth t = w.truth().robots[0];
         QVERIFY(t.position_m.x() <= w.config().field.wallX() - t.radius_m + 1e-9);
@@ -249,10 +249,77 @@ private Q_SLOTS:
         QCOMPARE(w.ball().velocity().norm(), 0.0);
         // Bounce off a wall: the normal component reverses, times the wall restitution.
         WorldSimulator b(quietRadio());
-        b.placeBall({b.config().field.wallX() - 0.1, 0.0, 0.0}, {2.0, 0.0, 0.0});
+        b.placeBall({b.config().field.wallX() - 0.1, 1.5, 0.0}, {2.0, 0.0, 0.0}); // beside the goal
         b.advance(0.1);
         QVERIFY(b.ball().velocity().x() < 0.0);
         QVERIFY(std::abs(-b.ball().velocity().x() - SimBall::kWallRestitution * (2.0 - a * 0.05)) < 0.05);
+    }
+
+    // Division B's goal (rules 2.1.3): 1.0 m wide inside, 0.18 m deep, walls
+    // 0.02 m thick and 0.155 m high behind the goal line at x = 4.5 m.
+    void goalsStopTheBallAndRobots()
+    {
+        const double r = SimBall::kRadius_m, a = SimBall::kRollingDeceleration_mps2;
+        // A shot in: it stops at the back wall's inner face (4.68 m) and comes back
+        // at the goal's (foam) restitution.
+        WorldSimulator shot(quietRadio());
+        shot.placeBall({4.0, 0.2, 0.0}, {2.0, 0.0, 0.0});
+        double deepest = 0.0, reboundFrom = 0.0;
+        bool rebounded = false;
+        for (int k = 0; k < 3000; ++k) {
+            const double before = shot.ball().velocity().x();
+            shot.step();
+            deepest = std::max(deepest, shot.ball().position().x());
+            if (!rebounded && shot.ball().velocity().x() < 0.0) {
+                rebounded = true;
+                reboundFrom = before;
+                QVERIFY(std::abs(-shot.ball().velocity().x() - SimBall::kGoalRestitution * before) < 0.01);
+            }
+        }
+        QVERIFY(rebounded);
+        QVERIFY2(deepest <= 4.68 - r + 1e-3, qPrintable(QString::number(deepest)));
+        // Rolling from 4.0 m at 2 m/s it meets the wall at √(4 − 2a·0.6586) ≈ 1.83 m/s.
+        QVERIFY(std::abs(reboundFrom - std::sqrt(4.0 - 2.0 * a * (4.68 - r - 4.0))) < 0.02);
+        // Back out at 0.2 × 1.83 ≈ 0.37 m/s it rolls v²/(2a) ≈ 0.13 m: it rests inside the goal.
+        const Eigen::Vector3d rest = shot.ball().position();
+        QVERIFY(std::abs(rest.x() - (4.68 - r - std::pow(SimBall::kGoalRestitution * reboundFrom, 2) / (2.0 * a))) < 0.02);
+        QVERIFY(rest.x() > 4.5);
+
+        // A slow ball into a corner of the goal stays in it, between the side walls.
+        WorldSimulator slow(quietRadio());
+        slow.placeBall({4.45, -0.3, 0.0}, {0.6, -0.3, 0.0});
+        slow.advance(4.0);
+        const Eigen::Vector3d in = slow.ball().position();
+        QVERIFY2(in.x() > 4.5 && in.x() <= 4.68 - r + 1e-6 && in.y() >= -0.5 + r - 1e-6,
+                 qPrintable(QStringLiteral("(%1, %2)").arg(in.x()).arg(in.y())));
+        QCOMPARE(slow.ball().velocity().norm(), 0.0);
+
+        // Rolling behind the goal line along the wall towards the goal: it bounces off
+        // the side wall's outer face (y = 0.52 m), never reaching the goal's inside.
+        WorldSimulator past(quietRadio());
+        past.placeBall({4.6, 2.0, 0.0}, {0.0, -2.0, 0.0});
+        double nearest = 9.0;
+        for (int k = 0; k < 2000; ++k) {
+            past.step();
+            nearest = std::min(nearest, past.ball().position().y());
+        }
+        QVERIFY2(nearest >= 0.52 + r - 1e-3, qPrintable(QString::number(nearest)));
+        QVERIFY(past.ball().velocity().y() >= 0.0);
+
+        // A chipped ball over the wall's height is not stopped by it.
+        WorldSimulator over(quietRadio());
+        over.placeBall({4.6, 0.6, 0.3}, {0.0, -2.0, 0.0});
+        over.advance(0.06);
+        QVERIFY(over.ball().position().y() < 0.5);
+
+        // A robot driven into the goal's side from behind the goal line stops at the wall.
+        WorldSimulator w(quietRadio());
+        const RobotId id{Team::Blue, 0};
+        w.addRobot(id, {4.6, 1.2}, 0.0);
+        drive(w, id, 0.0, -1.5, 0.0, 1.5);
+        const RobotTruth t = w.truth().robots[0];
+        QVERIFY2(t.position_m.y() >= 0.52 + t.radius_m - 1e-6, qPrintable(QString::number(t.position_m.y())));
+        QVERIFY(w.wallCollisions() > 0);
     }
 
     void kickedBallSlidesThenRolls()
