@@ -268,6 +268,11 @@ private Q_SLOTS:
         // and the kickoff's spot is the centre.
         QTest::newRow("inside their goal, at the back wall") << Eigen::Vector2d(4.68 - 0.0215, 0.1) << Eigen::Vector2d(0.0, 0.0);
         QTest::newRow("inside our goal, near a side wall") << Eigen::Vector2d(-4.6, -0.45) << Eigen::Vector2d(0.0, 0.0);
+        // a2, a4 of the matches (Division A, scaled): bounced back out of the goal, in front of its line.
+        QTest::newRow("in front of our goal, beside the post") << Eigen::Vector2d(-4.19, -0.6) << Eigen::Vector2d(0.0, 0.0);
+        QTest::newRow("in front of our goal, at the keeper") << Eigen::Vector2d(-4.26, -0.3) << Eigen::Vector2d(0.0, 0.0);
+        // b2: behind the goal line in the corner.
+        QTest::newRow("behind our goal line, in the corner") << Eigen::Vector2d(-4.58, -3.17) << Eigen::Vector2d(-4.3, -2.8);
     }
     void ourBallPlacement()
     {
