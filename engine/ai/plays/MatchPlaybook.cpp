@@ -43,6 +43,7 @@ void MatchPlaybook::clear()
     m_lastKicker.reset();
     m_lastKick_s = -1e9;
     m_place = PlacePhase::Fetch;
+    m_placeDir.reset();
     m_passTo.reset();
     m_decidedBy.reset();
 }
@@ -94,6 +95,7 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
     if (m_selector.changed()) {
         m_kicker.reset();
         m_place = PlacePhase::Fetch;
+        m_placeDir.reset();
         m_passTo.reset();
         m_decidedBy.reset();
         for (auto &[id, s] : m_skills) {
@@ -536,7 +538,8 @@ void MatchPlaybook::placement(const MatchView &v)
         Eigen::Vector2d dir = target - b->position_m;
         if (dir.norm() < 0.05)
             dir = b->position_m - me->position_m;
-        dir = GetBall::feasibleDirection(v, b->position_m, dir.normalized(), m_goalie && placer == *m_goalie, true);
+        dir = GetBall::feasibleDirection(v, b->position_m, dir.normalized(), m_goalie && placer == *m_goalie, true, m_placeDir);
+        m_placeDir = dir;
         *o = s.get.step(v, *me, b->position_m, dir);
         break;
     }

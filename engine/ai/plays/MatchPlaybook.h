@@ -122,6 +122,7 @@ private:
     PlacePhase m_place = PlacePhase::Fetch;
     double m_placeSince_s = 0.0;
     Eigen::Vector2d m_placeHeading = Eigen::Vector2d::UnitX();
+    std::optional<Eigen::Vector2d> m_placeDir; // the fetch's way round the ball, kept while it works
     // The attacker's choice (kept while it handles the ball): who made it
     // and when. Another attacker (the receiver of that very pass) decides
     // afresh, and so does one that has held the ball kDecisionKeep_s without

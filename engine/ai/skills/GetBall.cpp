@@ -11,7 +11,7 @@
 namespace ssl::ai {
 
 Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::Vector2d &ball, const Eigen::Vector2d &wanted,
-                                           bool goalie, bool placer)
+                                           bool goalie, bool placer, const std::optional<Eigen::Vector2d> &kept)
 {
     const double contact = BallContact::contactDistance(view.robot);
     const double body = view.robot.radius_m + kAreaBodyClearance_m;
@@ -54,6 +54,8 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
     };
     if (room(wanted) >= 0.0)
         return wanted;
+    if (kept && room(*kept) >= -kKeepSlack_m)
+        return *kept;
     // A ball at a wall is taken straight on, facing the wall: at an angle the
     // robot's push slides it along the wall to the dribbler's edge, where it
     // is not gripped (the placer then loses it on every pull back).

@@ -57,8 +57,14 @@ public:
     // defense area it may not enter (our goalie: ours; the ball placer:
     // neither, the rules allow both during placement); then the nearest
     // direction that works.
+    // kept: the direction chosen last frame, kept while it still works (to
+    // kKeepSlack_m): at a wall two ways round can both be just feasible, and
+    // the tracked ball's few mm of noise would switch between them every
+    // frame, the robot never settling behind the ball.
     static Eigen::Vector2d feasibleDirection(const MatchView &view, const Eigen::Vector2d &ball_m,
-                                             const Eigen::Vector2d &wanted, bool goalie, bool placer = false);
+                                             const Eigen::Vector2d &wanted, bool goalie, bool placer = false,
+                                             const std::optional<Eigen::Vector2d> &kept = std::nullopt);
+    static constexpr double kKeepSlack_m = 0.01;
     // How far the body at p is inside the goal the ball lies in, clear of its
     // inner walls by kInGoalClearance_m (< 0: beyond one); nullopt when the
     // ball is not inside a goal or p is not behind that goal's line.

@@ -271,6 +271,9 @@ private Q_SLOTS:
         // a2, a4 of the matches (Division A, scaled): bounced back out of the goal, in front of its line.
         QTest::newRow("in front of our goal, beside the post") << Eigen::Vector2d(-4.19, -0.6) << Eigen::Vector2d(0.0, 0.0);
         QTest::newRow("in front of our goal, at the keeper") << Eigen::Vector2d(-4.26, -0.3) << Eigen::Vector2d(0.0, 0.0);
+        // Station against itself, seeds 5 and 8: over the touch line, near and at the wall.
+        QTest::newRow("over the touch line, 3 cm off the wall") << Eigen::Vector2d(-1.85, 3.2484) << Eigen::Vector2d(-1.97, 2.8);
+        QTest::newRow("over the touch line, 0.2 m off the wall") << Eigen::Vector2d(2.49, 3.10) << Eigen::Vector2d(2.48, 2.8);
         // b2: behind the goal line in the corner.
         QTest::newRow("behind our goal line, in the corner") << Eigen::Vector2d(-4.58, -3.17) << Eigen::Vector2d(-4.3, -2.8);
     }
