@@ -1,5 +1,7 @@
 #include "vision/AutoColorCalibrator.h"
 
+#include "vision/ToleranceInterval.h"
+
 #include "core/RobotSpec.h"
 
 #include <Eigen/LU>
@@ -51,6 +53,9 @@ constexpr double kMaxLoss = 0.05;            // a box gives up at most 5 % of it
 constexpr double kLossWeight = 4.0;
 constexpr double kMaxBlobLoss = 0.01;        // … and cuts out at most 1 % of its dots (more than half of a dot's samples) …
 constexpr double kBlobLossWeight = 20.0;     // … each of which costs as much as 20× its share of the foreign samples
+constexpr double kMaxRobotLoss = 0.05;       // … and at most 5 % of one robot's dots of the class (a robot seen on 19 or fewer: none)
+constexpr double kToleranceCoverage = 0.99;  // the box starts as wide as an interval that holds 99 % of the class's pixels …
+constexpr double kToleranceConfidence = 0.95; // … with 95 % confidence, from the dots seen (ToleranceInterval)
 constexpr double kAllowedForeign = 0.001;    // foreign samples inside a box, per own sample …
 constexpr double kAllowedBackground = 2e-5;  // … plus this fraction of the background's (~5 stray pixels a frame)
 constexpr int kFootprintStep_px = 16;
@@ -59,6 +64,8 @@ constexpr double kRimQuantile = 0.3;        // at least this much of the ring �
 constexpr double kDarkTop = 0.7;            // … darker than this × the local carpet's Y …
 constexpr double kDarkRim = 0.6;            // … and than this × the blob's own mean Y: a dot on a robot's top
 constexpr int kMinPatterns = 3;
+constexpr int kRobotIndexBits = 16;          // CandidateBlob::robot: frame << 16 | the centre's index in its frame
+constexpr int kSeedRobot = 1 << 30;          // CandidateBlob::robot of a seed's dots: this + the seed's index
 constexpr int kGainCellsX = 24, kGainCellsY = 18; // the brightness fit's grid (~32 px cells at 780 × 580)
 constexpr int kGainStep_px = 2;
 constexpr int kMinGainCellPixels = 40;             // of the cell's dominant chroma
@@ -126,15 +133,30 @@ int quantileOf(std::vector<int> &v, double q)
 
 // A box from a class's samples, shrunk (greedily, one face at a time, using
 // per-channel histograms) until it holds hardly any foreign samples.
-// `blobOf` gives each own sample's blob: a face move that would cut whole
-// dots out (more than half a blob's samples) costs far more than one that
-// trims pixels off many — marker paint varies per robot, and the few robots
-// whose paint lies at the edge of the class would otherwise be lost on every
-// frame while the box still holds 95 % of the pixels.
-Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf,
-            const std::vector<const std::vector<Sample> *> &foreign, double allowedBackground)
+// The box starts as the samples' percentiles ± a margin, widened to a
+// tolerance interval of the class's dots: their means spread between robots
+// (paint) and over the image (light), and a class seen on few dots has seen
+// little of that spread, so the interval (mean of the dot means ± k · the
+// spread of a pixel, k from the number of dots) is wider the fewer they are.
+// `blobOf` gives each own sample's blob, `groupOf` each blob's robot (-1 for
+// none): a face move that would cut whole dots out (more than half a blob's
+// samples) costs far more than one that trims pixels off many, and may cut
+// out at most 1 % of the class's dots and at most kMaxRobotLoss of any one
+// robot's — marker paint varies per robot, and a robot whose paint lies at
+// the edge of the class would otherwise be lost on every frame while the box
+// still holds 99 % of the dots.
+Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, const std::vector<Eigen::Vector3d> &blobMean,
+            const std::vector<int> &groupOf, const std::vector<const std::vector<Sample> *> &foreign,
+            double allowedBackground)
 {
     Box box;
+    int blobs = 0;
+    for (int b : blobOf)
+        blobs = std::max(blobs, b + 1);
+    std::vector<int> blobTotal(std::size_t(blobs), 0), blobKept(std::size_t(blobs), 0);
+    for (int b : blobOf)
+        ++blobTotal[std::size_t(b)];
+    const double k = ToleranceInterval::factor(blobs, kToleranceCoverage, kToleranceConfidence);
     for (int c = 0; c < 3; ++c) {
         std::vector<int> v(own.size());
         for (std::size_t i = 0; i < own.size(); ++i)
@@ -142,25 +164,67 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf,
         const int margin = c == 0 ? kMarginY_dn : kMarginChroma_dn;
         box.lo[std::size_t(c)] = std::max(0, quantileOf(v, kLowQuantile) - margin);
         box.hi[std::size_t(c)] = std::min(255, quantileOf(v, kHighQuantile) + margin);
+        if (!std::isfinite(k))
+            continue;
+        // Between dots: their whole areas' means (a small or blurred dot far
+        // out in the image is all rim, part robot top); within: the interior
+        // samples about their own dot's mean.
+        std::vector<double> inner(std::size_t(blobs), 0.0);
+        for (std::size_t i = 0; i < own.size(); ++i)
+            inner[std::size_t(blobOf[i])] += channel(own[i], c);
+        double grand = 0.0;
+        for (int b = 0; b < blobs; ++b) {
+            inner[std::size_t(b)] /= std::max(1, blobTotal[std::size_t(b)]);
+            grand += blobMean[std::size_t(b)][c];
+        }
+        grand /= blobs;
+        double between = 0.0, within = 0.0;
+        for (int b = 0; b < blobs; ++b)
+            between += std::pow(blobMean[std::size_t(b)][c] - grand, 2);
+        between /= blobs - 1;
+        for (std::size_t i = 0; i < own.size(); ++i)
+            within += std::pow(channel(own[i], c) - inner[std::size_t(blobOf[i])], 2);
+        within /= std::max<double>(1.0, double(own.size()) - blobs);
+        const double half = k * std::sqrt(between + within);
+        box.lo[std::size_t(c)] = std::clamp(int(std::floor(grand - half)), 0, box.lo[std::size_t(c)]);
+        box.hi[std::size_t(c)] = std::clamp(int(std::ceil(grand + half)), box.hi[std::size_t(c)], 255);
     }
+    // Robots: each blob's dense group index, the group's blob count and allowance.
+    std::vector<int> group(std::size_t(blobs), -1);
+    std::vector<int> groupBlobs;
+    {
+        std::map<int, int> dense;
+        for (int b = 0; b < blobs && b < int(groupOf.size()); ++b)
+            if (groupOf[std::size_t(b)] >= 0) {
+                const auto it = dense.emplace(groupOf[std::size_t(b)], int(dense.size())).first;
+                group[std::size_t(b)] = it->second;
+            }
+        groupBlobs.assign(dense.size(), 0);
+        for (int b = 0; b < blobs; ++b)
+            if (group[std::size_t(b)] >= 0 && blobTotal[std::size_t(b)] > 0)
+                ++groupBlobs[std::size_t(group[std::size_t(b)])];
+    }
+    std::vector<int> groupAllowed(groupBlobs.size());
+    for (std::size_t g = 0; g < groupBlobs.size(); ++g)
+        groupAllowed[g] = int(std::floor(kMaxRobotLoss * groupBlobs[g]));
+
     std::vector<Sample> pos, neg;
     std::vector<int> posBlob;
-    int blobs = 0;
-    for (int b : blobOf)
-        blobs = std::max(blobs, b + 1);
-    std::vector<int> blobTotal(std::size_t(blobs), 0), blobKept(std::size_t(blobs), 0);
-    for (std::size_t i = 0; i < own.size(); ++i) {
-        ++blobTotal[std::size_t(blobOf[i])];
+    for (std::size_t i = 0; i < own.size(); ++i)
         if (box.contains(own[i])) {
             pos.push_back(own[i]);
             posBlob.push_back(blobOf[i]);
             ++blobKept[std::size_t(blobOf[i])];
         }
-    }
     auto isLost = [&](int b, int kept) { return 2 * kept < blobTotal[std::size_t(b)]; };
     int lostBlobs = 0;
+    std::vector<int> groupLost(groupBlobs.size(), 0);
     for (int b = 0; b < blobs; ++b)
-        lostBlobs += blobTotal[std::size_t(b)] > 0 && isLost(b, blobKept[std::size_t(b)]);
+        if (blobTotal[std::size_t(b)] > 0 && isLost(b, blobKept[std::size_t(b)])) {
+            ++lostBlobs;
+            if (group[std::size_t(b)] >= 0)
+                ++groupLost[std::size_t(group[std::size_t(b)])];
+        }
     for (const auto *f : foreign)
         for (const Sample &s : *f)
             if (box.contains(s))
@@ -168,7 +232,7 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf,
     const double total = double(own.size());
     double lost = 0.0;
     const double blobCount = std::max(1, blobs);
-    std::vector<int> kept;
+    std::vector<int> kept, keptGroupLost;
     while (!neg.empty() && double(neg.size()) > kAllowedForeign * double(pos.size()) + allowedBackground) {
         std::array<std::array<int, 256>, 3> hn{};
         std::array<std::array<std::vector<int>, 256>, 3> at; // own samples (indices into pos) per channel value
@@ -186,16 +250,24 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf,
             const int lo = box.lo[std::size_t(c)], hi = box.hi[std::size_t(c)];
             for (const bool low : {true, false}) {
                 kept = blobKept;
+                keptGroupLost = groupLost;
                 int rp = 0, rn = 0, newlyLost = 0;
+                bool robotLost = false;
                 for (int v = low ? lo : hi; low ? v < hi : v > lo; v += low ? 1 : -1) { // the face moves past v
                     for (int i : at[std::size_t(c)][std::size_t(v)]) {
                         const int b = posBlob[std::size_t(i)];
                         const bool was = isLost(b, kept[std::size_t(b)]);
                         --kept[std::size_t(b)];
-                        newlyLost += !was && isLost(b, kept[std::size_t(b)]);
+                        if (!was && isLost(b, kept[std::size_t(b)])) {
+                            ++newlyLost;
+                            const int g = group[std::size_t(b)];
+                            if (g >= 0 && ++keptGroupLost[std::size_t(g)] > groupAllowed[std::size_t(g)])
+                                robotLost = true;
+                        }
                     }
                     rp += int(at[std::size_t(c)][std::size_t(v)].size()), rn += n[std::size_t(v)];
-                    if ((lost + rp) / total > kMaxLoss || double(lostBlobs + newlyLost) / blobCount > kMaxBlobLoss)
+                    if (robotLost || (lost + rp) / total > kMaxLoss
+                        || double(lostBlobs + newlyLost) / blobCount > kMaxBlobLoss)
                         break;
                     const double score = double(rn) / double(neg.size()) - kLossWeight * double(rp) / total
                                          - kBlobLossWeight * double(newlyLost) / blobCount;
@@ -217,7 +289,11 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf,
             const int b = posBlob[i];
             const bool was = isLost(b, blobKept[std::size_t(b)]);
             --blobKept[std::size_t(b)];
-            lostBlobs += !was && isLost(b, blobKept[std::size_t(b)]);
+            if (!was && isLost(b, blobKept[std::size_t(b)])) {
+                ++lostBlobs;
+                if (group[std::size_t(b)] >= 0)
+                    ++groupLost[std::size_t(group[std::size_t(b)])];
+            }
         }
         pos.resize(w), posBlob.resize(w);
         neg.erase(std::remove_if(neg.begin(), neg.end(), [&](const Sample &s) { return !box.contains(s); }), neg.end());
@@ -606,6 +682,9 @@ bool AutoColorCalibrator::addFrame(const cv::Mat &bgr, QString *error)
     }
     assignRoles(blobs, top, ball);
     for (Blob &b : blobs)
+        if (b.robot >= 0)
+            b.robot += m_frames << kRobotIndexBits; // unique over frames
+    for (Blob &b : blobs)
         if (b.role == Role::Ball) {
             // Round and ball-sized on the ball's plane.
             const double foot = bilinear(m_footBall, b.pixel);
@@ -717,9 +796,14 @@ bool AutoColorCalibrator::addSeed(SeedRole role, const Eigen::Vector2d &pixel_px
             if (&b != best && centre && at && std::abs((*at - *centre).norm() - kMarkerRing_m) <= kRingTolerance_m) {
                 seed.markers.push_back(b);
                 seed.markers.back().role = Role::Marker;
+                seed.markers.back().angle_rad = std::atan2(at->y() - centre->y(), at->x() - centre->x());
             }
         }
     }
+    // One robot: its centre and ring dots share an identity of their own.
+    seed.blob.robot = kSeedRobot + int(m_seeds.size());
+    for (Blob &m : seed.markers)
+        m.robot = seed.blob.robot;
     m_seeds.push_back(std::move(seed));
     return true;
 }
@@ -796,8 +880,14 @@ void AutoColorCalibrator::assignRoles(std::vector<CandidateBlob> &blobs, const s
                 || narrowest > kRearGapMax_deg)
                 continue;
             blobs[i].role = Role::Centre;
-            for (const auto &r : ring)
-                blobs[r.second].role = Role::Marker;
+            blobs[i].robot = int(i);
+            for (const auto &r : ring) {
+                Blob &m = blobs[r.second];
+                m.role = Role::Marker;
+                m.robot = int(i);
+                const Eigen::Vector2d d = top[r.second] - top[i];
+                m.angle_rad = std::atan2(d.y(), d.x());
+            }
         }
     } else {
         for (std::size_t i = 0; i < n; ++i) {
@@ -831,6 +921,7 @@ void AutoColorCalibrator::assignRoles(std::vector<CandidateBlob> &blobs, const s
             blobs[j].role = iLarger ? Role::Front : Role::Centre;
             blobs[i].larger = iLarger;
             blobs[j].larger = !iLarger;
+            blobs[i].robot = blobs[j].robot = int(i);
         }
     }
     // The ball: orange-hued, away from every robot.
@@ -1034,6 +1125,52 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         dropOutliers(kv.second);
     rep.balls = int(named[classnames::ball()].size());
 
+    // Which robot each dot is: over frames, a confirmed pattern's team and
+    // its marker colours in order from the front gap (SSL: the robot's id),
+    // or (thesis, one robot a team) its team. -1: no identity (a pattern
+    // with a dot dropped or unnamed).
+    std::map<int, int> robotKey;
+    {
+        struct Seen
+        {
+            int team = -1;
+            std::vector<std::pair<double, bool>> markers; // bearing, pink
+        };
+        std::map<int, Seen> seen;
+        for (const auto &kv : named)
+            for (const Blob *b : kv.second) {
+                if (b->robot < 0)
+                    continue;
+                Seen &r = seen[b->robot];
+                if (kv.first == classnames::blue() || kv.first == classnames::yellow())
+                    r.team = kv.first == classnames::blue() ? 0 : 1;
+                else if (kv.first == classnames::pink() || kv.first == classnames::green())
+                    r.markers.emplace_back(b->angle_rad, kv.first == classnames::pink());
+            }
+        for (auto &[robot, r] : seen) {
+            if (r.team < 0)
+                continue;
+            if (!ssl) {
+                robotKey[robot] = r.team;
+                continue;
+            }
+            if (r.markers.size() != 4)
+                continue;
+            std::sort(r.markers.begin(), r.markers.end());
+            std::size_t front = 0; // the widest gap is the front: from marker `front` to the next
+            double widest = -1.0;
+            for (std::size_t i = 0; i < 4; ++i) {
+                const double g = std::remainder(r.markers[(i + 1) % 4].first - r.markers[i].first - M_PI, 2.0 * M_PI) + M_PI;
+                if (g > widest)
+                    widest = g, front = i;
+            }
+            int bits = 0;
+            for (std::size_t j = 0; j < 4; ++j)
+                bits |= int(r.markers[(front + 1 + j) % 4].second) << j;
+            robotKey[robot] = r.team * 16 + bits;
+        }
+    }
+
     // Samples per class, in priority order (a colour inside two boxes goes to
     // the first): the pattern colours first, the ball last — its samples are
     // fewer, and a box of it that overlaps a team colour must not take that
@@ -1043,6 +1180,8 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
     std::vector<QString> names;
     std::vector<std::vector<Sample>> samples;
     std::vector<std::vector<int>> sampleBlob; // each sample's blob (per class)
+    std::vector<std::vector<int>> blobRobot;  // each blob's robot key (per class), -1 none
+    std::vector<std::vector<Eigen::Vector3d>> blobMeans; // each blob's mean (Y, Cr, Cb) (per class)
     std::vector<std::array<std::int64_t, 9>> regions;
     std::vector<int> blobCount;
     for (const QString &name : order) {
@@ -1059,10 +1198,14 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         }
         names.push_back(name);
         std::vector<Sample> s;
-        std::vector<int> sb;
+        std::vector<int> sb, br;
+        std::vector<Eigen::Vector3d> bm;
         std::array<std::int64_t, 9> r{};
         for (std::size_t bi = 0; bi < it->second.size(); ++bi) {
             const Blob *b = it->second[bi];
+            const auto key = robotKey.find(b->robot);
+            br.push_back(key == robotKey.end() ? -1 : key->second);
+            bm.emplace_back(b->y, b->cr, b->cb);
             s.insert(s.end(), b->samples.begin(), b->samples.end());
             sb.insert(sb.end(), b->samples.size(), int(bi));
             for (std::uint8_t g : b->region)
@@ -1070,6 +1213,8 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         }
         samples.push_back(std::move(s));
         sampleBlob.push_back(std::move(sb));
+        blobRobot.push_back(std::move(br));
+        blobMeans.push_back(std::move(bm));
         regions.push_back(r);
         blobCount.push_back(int(it->second.size()));
     }
@@ -1098,7 +1243,7 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         for (std::size_t j = 0; j < names.size(); ++j)
             if (j != k)
                 foreign.push_back(&samples[j]);
-        boxes.push_back(makeBox(samples[k], sampleBlob[k], foreign, kAllowedBackground * double(m_background.size())));
+        boxes.push_back(makeBox(samples[k], sampleBlob[k], blobMeans[k], blobRobot[k], foreign, kAllowedBackground * double(m_background.size())));
         ColorClass cc;
         cc.name = names[k];
         for (std::size_t ch = 0; ch < 3; ++ch) {

@@ -87,6 +87,8 @@ public:
         double cr = 0, cb = 0, y = 0;    // mean
         Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
         int frame = 0;                   // the frame it was seen in (0-based)
+        int robot = -1;                  // the confirmed pattern it is part of (unique over frames), -1 none
+        double angle_rad = 0.0;          // SSL marker: its bearing from its centre on the top plane
         std::vector<Sample> samples;     // its pixels (at most kMaxSamplesPerBlob)
         std::vector<std::uint8_t> region; // image region of each sample
     };

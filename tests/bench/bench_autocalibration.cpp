@@ -137,7 +137,7 @@ int main(int argc, char **argv)
                                                  const vision::ColorThresholds &t) {
                     if (traced)
                         traced(f, r, t);
-                    constexpr double kEdge_px = 30.0, kNear_px = 22.0;
+                    constexpr double kEdge_px = 2.0, kNear_px = 22.0; // the evaluator counts robots near the edge too
                     for (const sim::ObjectTruth &tr : f.truth) {
                         if (tr.kind != sim::ObjectTruth::Kind::Robot || tr.occluded || tr.pixel.x() < kEdge_px
                             || tr.pixel.y() < kEdge_px || tr.pixel.x() > f.image.cols - kEdge_px
