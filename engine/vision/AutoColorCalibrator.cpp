@@ -147,7 +147,7 @@ int quantileOf(std::vector<int> &v, double q)
 // still holds 99 % of the dots.
 Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, const std::vector<Eigen::Vector3d> &blobMean,
             const std::vector<int> &groupOf, const std::vector<const std::vector<Sample> *> &foreign,
-            double allowedBackground)
+            std::size_t backgroundSets, double allowedBackground)
 {
     Box box;
     int blobs = 0;
@@ -209,6 +209,7 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, cons
         groupAllowed[g] = int(std::floor(kMaxRobotLoss * groupBlobs[g]));
 
     std::vector<Sample> pos, neg;
+    std::vector<bool> negClass; // a sample of another class (else background)
     std::vector<int> posBlob;
     for (std::size_t i = 0; i < own.size(); ++i)
         if (box.contains(own[i])) {
@@ -225,15 +226,23 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, cons
             if (group[std::size_t(b)] >= 0)
                 ++groupLost[std::size_t(group[std::size_t(b)])];
         }
-    for (const auto *f : foreign)
-        for (const Sample &s : *f)
+    for (std::size_t f = 0; f < foreign.size(); ++f)
+        for (const Sample &s : *foreign[f])
             if (box.contains(s))
-                neg.push_back(s);
+                neg.push_back(s), negClass.push_back(f >= backgroundSets);
+    // Stray background pixels are allowed a few a frame; another class's
+    // pixels are not: its samples are few (a ball's ~150), and the
+    // background's allowance would let a class take a tenth of the ball.
+    auto tooMany = [&] {
+        const double classes = double(std::count(negClass.begin(), negClass.end(), true));
+        const double bg = double(neg.size()) - classes, allowed = kAllowedForeign * double(pos.size());
+        return bg > allowed + allowedBackground || classes > allowed;
+    };
     const double total = double(own.size());
     double lost = 0.0;
     const double blobCount = std::max(1, blobs);
     std::vector<int> kept, keptGroupLost;
-    while (!neg.empty() && double(neg.size()) > kAllowedForeign * double(pos.size()) + allowedBackground) {
+    while (!neg.empty() && tooMany()) {
         std::array<std::array<int, 256>, 3> hn{};
         std::array<std::array<std::vector<int>, 256>, 3> at; // own samples (indices into pos) per channel value
         for (std::size_t i = 0; i < pos.size(); ++i)
@@ -296,7 +305,11 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, cons
             }
         }
         pos.resize(w), posBlob.resize(w);
-        neg.erase(std::remove_if(neg.begin(), neg.end(), [&](const Sample &s) { return !box.contains(s); }), neg.end());
+        std::size_t stay = 0;
+        for (std::size_t i = 0; i < neg.size(); ++i)
+            if (box.contains(neg[i]))
+                neg[stay] = neg[i], negClass[stay] = negClass[i], ++stay;
+        neg.resize(stay), negClass.resize(stay);
         lost += double(before - pos.size());
     }
     return box;
@@ -1243,7 +1256,7 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         for (std::size_t j = 0; j < names.size(); ++j)
             if (j != k)
                 foreign.push_back(&samples[j]);
-        boxes.push_back(makeBox(samples[k], sampleBlob[k], blobMeans[k], blobRobot[k], foreign, kAllowedBackground * double(m_background.size())));
+        boxes.push_back(makeBox(samples[k], sampleBlob[k], blobMeans[k], blobRobot[k], foreign, 2, kAllowedBackground * double(m_background.size())));
         ColorClass cc;
         cc.name = names[k];
         for (std::size_t ch = 0; ch < 3; ++ch) {

@@ -7,7 +7,8 @@
 // Usage: bench_autocalibration [--smoke] [--thesis] [--plain-centroids] [--no-brightness] [--misses] [--portable] [--frames N] [--variants a,b,..] [--seeds a,b,..]
 // --portable: the sparse probe without its vector path (LatticeProbe); the accuracy must not change.
 // --no-brightness: one box per class for the whole image (no BrightnessModel).
-// --misses: one line per robot not identified (camera, pixel, id, the blobs around it by class and area).
+// --misses: one line per robot not identified (camera, pixel, id, the blobs around it by class and area) and per
+//   ball not found; near the image's edge too, where the evaluator may not count them.
 // --daylight: CameraRealism::daylight on too, the evaluation frames --interval S seconds apart (default 0.8)
 //   so that they span minutes of the drift; --online N: the online colour update every N frames
 //   (VisionConfig::onlineColorUpdate; the extra columns give its cost per frame and what it did).
@@ -139,6 +140,23 @@ int main(int argc, char **argv)
                         traced(f, r, t);
                     constexpr double kEdge_px = 2.0, kNear_px = 22.0; // the evaluator counts robots near the edge too
                     for (const sim::ObjectTruth &tr : f.truth) {
+                        if (tr.kind == sim::ObjectTruth::Kind::Ball && !tr.occluded && tr.pixel.x() >= kEdge_px
+                            && tr.pixel.y() >= kEdge_px && tr.pixel.x() <= f.image.cols - kEdge_px
+                            && tr.pixel.y() <= f.image.rows - kEdge_px) {
+                            bool found = false;
+                            for (const auto &d : r.detections.balls)
+                                found = found || (d.position_m - tr.position_m).norm() <= 0.08;
+                            QString blobs;
+                            for (const auto &b : r.blobs)
+                                if ((b.centroid - tr.pixel).norm() < kNear_px)
+                                    blobs += QStringLiteral(" %1:%2@%3,%4").arg(t.classes[std::size_t(b.classIndex)].name)
+                                                 .arg(b.area_px).arg(b.centroid.x() - tr.pixel.x(), 0, 'f', 0)
+                                                 .arg(b.centroid.y() - tr.pixel.y(), 0, 'f', 0);
+                            if (!found)
+                                std::printf("MISS cam %d frame %llu px %.0f,%.0f ball |%s\n", f.cameraId,
+                                            (unsigned long long)f.frameNumber, tr.pixel.x(), tr.pixel.y(), qPrintable(blobs));
+                            continue;
+                        }
                         if (tr.kind != sim::ObjectTruth::Kind::Robot || tr.occluded || tr.pixel.x() < kEdge_px
                             || tr.pixel.y() < kEdge_px || tr.pixel.x() > f.image.cols - kEdge_px
                             || tr.pixel.y() > f.image.rows - kEdge_px)
