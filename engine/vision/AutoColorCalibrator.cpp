@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <tuple>
 
@@ -56,6 +57,9 @@ constexpr double kBlobLossWeight = 20.0;     // … each of which costs as much 
 constexpr double kMaxRobotLoss = 0.05;       // … and at most 5 % of one robot's dots of the class (a robot seen on 19 or fewer: none)
 constexpr double kToleranceCoverage = 0.99;  // the box starts as wide as an interval that holds 99 % of the class's pixels …
 constexpr double kToleranceConfidence = 0.95; // … with 95 % confidence, from the dots seen (ToleranceInterval)
+constexpr double kBrightnessWeight = 0.25;   // Y against chroma when a widening meets another class's
+constexpr int kLayerGrid = 8;                // points per channel a widening's layer is judged on …
+constexpr double kRivalShare = 0.3;          // … and it stops where more than this share of them is nearer another class
 constexpr double kAllowedForeign = 0.001;    // foreign samples inside a box, per own sample …
 constexpr double kAllowedBackground = 2e-5;  // … plus this fraction of the background's (~5 stray pixels a frame)
 constexpr int kFootprintStep_px = 16;
@@ -145,27 +149,45 @@ int quantileOf(std::vector<int> &v, double q)
 // robot's — marker paint varies per robot, and a robot whose paint lies at
 // the edge of the class would otherwise be lost on every frame while the box
 // still holds 99 % of the dots.
-Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, const std::vector<Eigen::Vector3d> &blobMean,
-            const std::vector<int> &groupOf, const std::vector<const std::vector<Sample> *> &foreign,
-            std::size_t backgroundSets, double allowedBackground)
+// The samples' percentiles ± a margin: the part of colour space a class has
+// been seen in.
+Box quantileBox(const std::vector<Sample> &own)
 {
     Box box;
-    int blobs = 0;
-    for (int b : blobOf)
-        blobs = std::max(blobs, b + 1);
-    std::vector<int> blobTotal(std::size_t(blobs), 0), blobKept(std::size_t(blobs), 0);
-    for (int b : blobOf)
-        ++blobTotal[std::size_t(b)];
-    const double k = ToleranceInterval::factor(blobs, kToleranceCoverage, kToleranceConfidence);
+    if (own.empty())
+        return box;
+    std::vector<int> v(own.size());
     for (int c = 0; c < 3; ++c) {
-        std::vector<int> v(own.size());
         for (std::size_t i = 0; i < own.size(); ++i)
             v[i] = channel(own[i], c);
         const int margin = c == 0 ? kMarginY_dn : kMarginChroma_dn;
         box.lo[std::size_t(c)] = std::max(0, quantileOf(v, kLowQuantile) - margin);
         box.hi[std::size_t(c)] = std::min(255, quantileOf(v, kHighQuantile) + margin);
-        if (!std::isfinite(k))
-            continue;
+    }
+    return box;
+}
+
+bool intersects(const Box &a, const Box &b)
+{
+    for (std::size_t c = 0; c < 3; ++c)
+        if (a.lo[c] > b.hi[c] || b.lo[c] > a.hi[c] || a.lo[c] > a.hi[c])
+            return false;
+    return true;
+}
+
+// The box a class's dots reach: the percentile box widened to a tolerance
+// interval of the dots (see makeBox).
+Box reachBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, const std::vector<Eigen::Vector3d> &blobMean)
+{
+    Box box = quantileBox(own);
+    int blobs = 0;
+    for (int b : blobOf)
+        blobs = std::max(blobs, b + 1);
+    std::vector<int> blobTotal(std::size_t(blobs), 0);
+    for (int b : blobOf)
+        ++blobTotal[std::size_t(b)];
+    const double k = ToleranceInterval::factor(blobs, kToleranceCoverage, kToleranceConfidence);
+    for (int c = 0; c < 3 && std::isfinite(k); ++c) {
         // Between dots: their whole areas' means (a small or blurred dot far
         // out in the image is all rim, part robot top); within: the interior
         // samples about their own dot's mean.
@@ -189,6 +211,70 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, cons
         box.lo[std::size_t(c)] = std::clamp(int(std::floor(grand - half)), 0, box.lo[std::size_t(c)]);
         box.hi[std::size_t(c)] = std::clamp(int(std::ceil(grand + half)), box.hi[std::size_t(c)], 255);
     }
+    return box;
+}
+
+// Another class's reach, for the widening: its box and mean.
+struct Rival
+{
+    Box reach;
+    Eigen::Vector3d mean;
+};
+
+// Distance in colour with brightness down-weighted: the light over the
+// image moves a dot's Y far more than its chroma.
+double colourDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &b)
+{
+    return std::hypot(kBrightnessWeight * (a[0] - b[0]), a[1] - b[1], a[2] - b[2]);
+}
+
+Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, const std::vector<Eigen::Vector3d> &blobMean,
+            const std::vector<int> &groupOf, const Eigen::Vector3d &mean, const std::vector<Rival> &rivals,
+            const std::vector<const std::vector<Sample> *> &foreign, std::size_t backgroundSets, double allowedBackground)
+{
+    Box box = quantileBox(own);
+    const Box target = reachBox(own, blobOf, blobMean);
+    const std::array<int, 3> tlo = target.lo, thi = target.hi;
+    int blobs = 0;
+    for (int b : blobOf)
+        blobs = std::max(blobs, b + 1);
+    std::vector<int> blobTotal(std::size_t(blobs), 0), blobKept(std::size_t(blobs), 0);
+    for (int b : blobOf)
+        ++blobTotal[std::size_t(b)];
+    // The widening is a guess where the class was not seen, and so is
+    // another class's: where they meet, the other keeps what lies nearer its
+    // mean. A face moves out one value at a time and stops where more than kRivalShare of
+    // the layer it adds inside another class's reach is nearer that class.
+    for (std::size_t c = 0; c < 3; ++c)
+        for (const bool low : {true, false}) {
+            const int to = low ? tlo[c] : thi[c];
+            for (int v = low ? box.lo[c] - 1 : box.hi[c] + 1; low ? v >= to : v <= to; v += low ? -1 : 1) {
+                bool theirs = false;
+                for (const Rival &rival : rivals) {
+                    Box layer = box;
+                    layer.lo[c] = layer.hi[c] = v;
+                    if (!intersects(layer, rival.reach))
+                        continue;
+                    const std::size_t c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+                    const int lo1 = std::max(layer.lo[c1], rival.reach.lo[c1]), hi1 = std::min(layer.hi[c1], rival.reach.hi[c1]);
+                    const int lo2 = std::max(layer.lo[c2], rival.reach.lo[c2]), hi2 = std::min(layer.hi[c2], rival.reach.hi[c2]);
+                    int nearer = 0, all = 0;
+                    for (int i = 0; i < kLayerGrid; ++i)
+                        for (int j = 0; j < kLayerGrid; ++j) {
+                            Eigen::Vector3d p;
+                            p[int(c)] = v;
+                            p[int(c1)] = lo1 + (hi1 - lo1) * (i + 0.5) / kLayerGrid;
+                            p[int(c2)] = lo2 + (hi2 - lo2) * (j + 0.5) / kLayerGrid;
+                            nearer += colourDistance(p, rival.mean) < colourDistance(p, mean);
+                            ++all;
+                        }
+                    theirs = theirs || nearer > kRivalShare * all;
+                }
+                if (theirs)
+                    break;
+                (low ? box.lo : box.hi)[c] = v;
+            }
+        }
     // Robots: each blob's dense group index, the group's blob count and allowance.
     std::vector<int> group(std::size_t(blobs), -1);
     std::vector<int> groupBlobs;
@@ -1251,12 +1337,19 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
     const std::vector<Sample> &background = filtered ? backgroundCopy : m_background;
     ColorThresholds out;
     std::vector<Box> boxes;
+    std::vector<Rival> reach;
+    for (std::size_t k = 0; k < names.size(); ++k)
+        reach.push_back({reachBox(samples[k], sampleBlob[k], blobMeans[k]), statsOf(samples[k]).mean});
     for (std::size_t k = 0; k < names.size(); ++k) {
+        std::vector<Rival> rivals;
+        for (std::size_t j = 0; j < names.size(); ++j)
+            if (j != k)
+                rivals.push_back(reach[j]);
         std::vector<const std::vector<Sample> *> foreign{&background, &notBallSamples};
         for (std::size_t j = 0; j < names.size(); ++j)
             if (j != k)
                 foreign.push_back(&samples[j]);
-        boxes.push_back(makeBox(samples[k], sampleBlob[k], blobMeans[k], blobRobot[k], foreign, 2, kAllowedBackground * double(m_background.size())));
+        boxes.push_back(makeBox(samples[k], sampleBlob[k], blobMeans[k], blobRobot[k], reach[k].mean, rivals, foreign, 2, kAllowedBackground * double(m_background.size())));
         ColorClass cc;
         cc.name = names[k];
         for (std::size_t ch = 0; ch < 3; ++ch) {
