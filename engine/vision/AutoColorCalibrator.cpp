@@ -241,40 +241,6 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, cons
     std::vector<int> blobTotal(std::size_t(blobs), 0), blobKept(std::size_t(blobs), 0);
     for (int b : blobOf)
         ++blobTotal[std::size_t(b)];
-    // The widening is a guess where the class was not seen, and so is
-    // another class's: where they meet, the other keeps what lies nearer its
-    // mean. A face moves out one value at a time and stops where more than kRivalShare of
-    // the layer it adds inside another class's reach is nearer that class.
-    for (std::size_t c = 0; c < 3; ++c)
-        for (const bool low : {true, false}) {
-            const int to = low ? tlo[c] : thi[c];
-            for (int v = low ? box.lo[c] - 1 : box.hi[c] + 1; low ? v >= to : v <= to; v += low ? -1 : 1) {
-                bool theirs = false;
-                for (const Rival &rival : rivals) {
-                    Box layer = box;
-                    layer.lo[c] = layer.hi[c] = v;
-                    if (!intersects(layer, rival.reach))
-                        continue;
-                    const std::size_t c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-                    const int lo1 = std::max(layer.lo[c1], rival.reach.lo[c1]), hi1 = std::min(layer.hi[c1], rival.reach.hi[c1]);
-                    const int lo2 = std::max(layer.lo[c2], rival.reach.lo[c2]), hi2 = std::min(layer.hi[c2], rival.reach.hi[c2]);
-                    int nearer = 0, all = 0;
-                    for (int i = 0; i < kLayerGrid; ++i)
-                        for (int j = 0; j < kLayerGrid; ++j) {
-                            Eigen::Vector3d p;
-                            p[int(c)] = v;
-                            p[int(c1)] = lo1 + (hi1 - lo1) * (i + 0.5) / kLayerGrid;
-                            p[int(c2)] = lo2 + (hi2 - lo2) * (j + 0.5) / kLayerGrid;
-                            nearer += colourDistance(p, rival.mean) < colourDistance(p, mean);
-                            ++all;
-                        }
-                    theirs = theirs || nearer > kRivalShare * all;
-                }
-                if (theirs)
-                    break;
-                (low ? box.lo : box.hi)[c] = v;
-            }
-        }
     // Robots: each blob's dense group index, the group's blob count and allowance.
     std::vector<int> group(std::size_t(blobs), -1);
     std::vector<int> groupBlobs;
@@ -319,10 +285,14 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, cons
     // Stray background pixels are allowed a few a frame; another class's
     // pixels are not: its samples are few (a ball's ~150), and the
     // background's allowance would let a class take a tenth of the ball.
+    // Once the background is within its allowance, the moves are judged on
+    // the other classes' samples alone (not to trim more carpet than before).
+    bool onlyClasses = false;
     auto tooMany = [&] {
         const double classes = double(std::count(negClass.begin(), negClass.end(), true));
         const double bg = double(neg.size()) - classes, allowed = kAllowedForeign * double(pos.size());
-        return bg > allowed + allowedBackground || classes > allowed;
+        onlyClasses = bg <= allowed + allowedBackground;
+        return !onlyClasses || classes > allowed;
     };
     const double total = double(own.size());
     double lost = 0.0;
@@ -334,9 +304,14 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, cons
         for (std::size_t i = 0; i < pos.size(); ++i)
             for (int c = 0; c < 3; ++c)
                 at[std::size_t(c)][std::size_t(channel(pos[i], c))].push_back(int(i));
-        for (const Sample &s : neg)
+        double counted = 0.0;
+        for (std::size_t i = 0; i < neg.size(); ++i) {
+            if (onlyClasses && !negClass[i])
+                continue;
+            ++counted;
             for (int c = 0; c < 3; ++c)
-                ++hn[std::size_t(c)][std::size_t(channel(s, c))];
+                ++hn[std::size_t(c)][std::size_t(channel(neg[i], c))];
+        }
         double best = 0.0;
         int bestC = -1, bestTo = 0;
         bool bestLow = true;
@@ -364,7 +339,7 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, cons
                     if (robotLost || (lost + rp) / total > kMaxLoss
                         || double(lostBlobs + newlyLost) / blobCount > kMaxBlobLoss)
                         break;
-                    const double score = double(rn) / double(neg.size()) - kLossWeight * double(rp) / total
+                    const double score = double(rn) / counted - kLossWeight * double(rp) / total
                                          - kBlobLossWeight * double(newlyLost) / blobCount;
                     if (score > best)
                         best = score, bestC = c, bestTo = low ? v + 1 : v - 1, bestLow = low;
@@ -398,6 +373,49 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, cons
         neg.resize(stay), negClass.resize(stay);
         lost += double(before - pos.size());
     }
+    // Then the widening, after the shrinking (which must not pay for it in
+    // what the class was seen in): a guess where the class was not seen. A
+    // face moves out one value at a time and stops at the first layer that
+    // holds a foreign sample, or where more than kRivalShare of the layer
+    // inside another class's reach is nearer that class (whose guess it is
+    // as much).
+    std::vector<Sample> outside; // foreign samples the widening could take
+    for (const auto *f : foreign)
+        for (const Sample &s : *f)
+            if (target.contains(s) && !box.contains(s))
+                outside.push_back(s);
+    for (std::size_t c = 0; c < 3; ++c)
+        for (const bool low : {true, false}) {
+            const int to = low ? tlo[c] : thi[c];
+            for (int v = low ? box.lo[c] - 1 : box.hi[c] + 1; low ? v >= to : v <= to; v += low ? -1 : 1) {
+                Box layer0 = box;
+                layer0.lo[c] = layer0.hi[c] = v;
+                bool theirs = std::any_of(outside.begin(), outside.end(), [&](const Sample &s) { return layer0.contains(s); });
+                for (const Rival &rival : rivals) {
+                    Box layer = box;
+                    layer.lo[c] = layer.hi[c] = v;
+                    if (!intersects(layer, rival.reach))
+                        continue;
+                    const std::size_t c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+                    const int lo1 = std::max(layer.lo[c1], rival.reach.lo[c1]), hi1 = std::min(layer.hi[c1], rival.reach.hi[c1]);
+                    const int lo2 = std::max(layer.lo[c2], rival.reach.lo[c2]), hi2 = std::min(layer.hi[c2], rival.reach.hi[c2]);
+                    int nearer = 0, all = 0;
+                    for (int i = 0; i < kLayerGrid; ++i)
+                        for (int j = 0; j < kLayerGrid; ++j) {
+                            Eigen::Vector3d p;
+                            p[int(c)] = v;
+                            p[int(c1)] = lo1 + (hi1 - lo1) * (i + 0.5) / kLayerGrid;
+                            p[int(c2)] = lo2 + (hi2 - lo2) * (j + 0.5) / kLayerGrid;
+                            nearer += colourDistance(p, rival.mean) < colourDistance(p, mean);
+                            ++all;
+                        }
+                    theirs = theirs || nearer > kRivalShare * all;
+                }
+                if (theirs)
+                    break;
+                (low ? box.lo : box.hi)[c] = v;
+            }
+        }
     return box;
 }
 
@@ -1349,7 +1367,7 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         for (std::size_t j = 0; j < names.size(); ++j)
             if (j != k)
                 foreign.push_back(&samples[j]);
-        boxes.push_back(makeBox(samples[k], sampleBlob[k], blobMeans[k], blobRobot[k], reach[k].mean, rivals, foreign, 2, kAllowedBackground * double(m_background.size())));
+        boxes.push_back(makeBox(samples[k], sampleBlob[k], blobMeans[k], blobRobot[k], reach[k].mean, rivals, foreign, foreign.size(), kAllowedBackground * double(m_background.size())));
         ColorClass cc;
         cc.name = names[k];
         for (std::size_t ch = 0; ch < 3; ++ch) {
