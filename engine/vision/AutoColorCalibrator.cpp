@@ -42,6 +42,7 @@ constexpr double kBallClearance_m = 0.15;    // a ball candidate this far from e
 constexpr double kMinBallRatio = 0.4, kMaxBallRatio = 2.0;
 constexpr double kBallHue_dn = 10.0;
 constexpr std::size_t kMaxLoose = 20000;    // blobs with no role kept for seeds to recruit
+constexpr double kMinSeedCentreRatio = 0.5; // a robot seed's blob: at least half a centre dot's area there
 constexpr double kSeedChroma_dn = 15.0;      // a seed recruits blobs this close to its chroma
 constexpr int kMinBallBlobs = 3;             // the ball's colour cluster: at least this many frames' candidates …
 constexpr double kMinBallShare = 0.2;        // … and this share of them         // orange: Cr above and Cb below grey by this much
@@ -829,16 +830,17 @@ bool AutoColorCalibrator::addFrame(const cv::Mat &bgr, QString *error)
                 m_background.push_back({row[x][0], row[x][1], row[x][2]}), ++taken;
     }
     for (std::size_t i = 0; i < blobs.size(); ++i) {
+        if (blobs[i].role != Role::None)
+            continue;
         // Dots on a robot top whose pattern was not confirmed (a dot missed,
         // cut by the edge) are no negatives: only what lies on the carpet.
-        if (blobs[i].role != Role::None || blobs[i].onTop)
-            continue;
+        // Both are kept for seeds.
         bool nearRobot = false;
         for (const Eigen::Vector2d &r : robots)
             nearRobot = nearRobot || (r - top[i]).norm() < kBallClearance_m;
         Loose loose;
         loose.bgBegin = loose.bgEnd = m_background.size();
-        if (!nearRobot && m_background.size() < kMaxBackground) {
+        if (!nearRobot && !blobs[i].onTop && m_background.size() < kMaxBackground) {
             m_background.insert(m_background.end(), blobs[i].samples.begin(), blobs[i].samples.end());
             loose.bgEnd = m_background.size();
         }
@@ -892,6 +894,11 @@ bool AutoColorCalibrator::addSeed(SeedRole role, const Eigen::Vector2d &pixel_px
         if (ball) {
             const double ratio = bilinear(m_footBall, b.pixel) * b.area_px / (M_PI * std::pow(height, 2));
             if (ratio < kMinBallRatio || ratio > kMaxBallRatio)
+                continue;
+        } else {
+            // A centre dot's size, not a speck of the top's rim.
+            const double ratio = bilinear(m_footTop, b.pixel) * b.area_px / (M_PI * std::pow(RobotPattern::kSslCenterDotRadius_m, 2));
+            if (ratio < kMinSeedCentreRatio)
                 continue;
         }
         best = &b, bestD = d;

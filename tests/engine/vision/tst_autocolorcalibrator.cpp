@@ -13,6 +13,7 @@
 #include "vision/VisionPipeline.h"
 #include "vision/AutoColorCalibrator.h"
 
+#include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
 #include <QtTest>
@@ -208,6 +209,103 @@ private Q_SLOTS:
         QVERIFY(ballFrames >= 10);
         QVERIFY2(2 * foundA < ballFrames, qPrintable(QString::number(foundA)));
         QVERIFY2(foundB >= 0.95 * ballFrames, qPrintable(QString::number(foundB)));
+    }
+
+    void robotSeedRecoversATeamWhosePatternsAreNeverConfirmed()
+    {
+        // Calibration frames in which every yellow robot has lost its
+        // front-left marker dot (painted over with its top's colour in the
+        // image, as a worn-off or taped-over dot looks): three dots on its
+        // ring, so no yellow pattern is confirmed and the automatic pass has
+        // no yellow class. One click on a yellow robot's centre in the last
+        // frame seeds it: its centre dot, its ring dots and the unconfirmed
+        // dots of its colour on robot tops in every frame. Vision then runs
+        // on ordinary frames (every dot there).
+        testing::HardThesisCamera cam(61, 2, 62);
+        const CameraCalibration calibration = cam.calibration();
+        const VisionConfig config = sim::AutoCalibrationTrial::visionConfig(PatternScheme::SslStandard);
+        AutoColorCalibrator plain(calibration, {}), seeded(calibration, {});
+        Eigen::Vector2d click(-1, -1);
+        int yellowPlaced = 0;
+        auto pixelOf = [&](const sim::RobotTruth &r, double x_m, double y_m) {
+            const Eigen::Vector2d at = r.position_m + Eigen::Rotation2Dd(r.orientation_rad) * Eigen::Vector2d(x_m, y_m);
+            return calibration.fieldToPixel(Eigen::Vector3d(at.x(), at.y(), config.robotHeight_m));
+        };
+        for (int f = 0; f < 20; ++f) {
+            const sim::WorldTruth w = cam.scene.next();
+            sim::CameraFrame frame = cam.camera.render(w, std::uint64_t(f));
+            for (const sim::RobotTruth &r : w.robots) {
+                if (r.robot.team != Team::Yellow)
+                    continue;
+                const auto dot = pixelOf(r, RobotPattern::kSslFrontDotX_m, RobotPattern::kSslFrontDotY_m);
+                const auto top = pixelOf(r, 0.045, 0.0); // in the front gap: bare top
+                const auto centre = pixelOf(r, 0.0, 0.0);
+                if (!dot || !top || !centre || top->x() < 0 || top->y() < 0 || top->x() >= frame.image.cols
+                    || top->y() >= frame.image.rows)
+                    continue;
+                const double radius_px = RobotPattern::kSslMarkerDotRadius_m / std::sqrt(calibration.pixelFootprint_m2(*centre, config.robotHeight_m));
+                const cv::Vec3b topColour = frame.image.at<cv::Vec3b>(int(top->y()), int(top->x()));
+                cv::circle(frame.image, cv::Point(int(std::lround(dot->x())), int(std::lround(dot->y()))),
+                           int(std::ceil(radius_px + 1.5)), cv::Scalar(topColour[0], topColour[1], topColour[2]), cv::FILLED);
+                ++yellowPlaced;
+            }
+            QVERIFY(plain.addFrame(frame.image));
+            QVERIFY(seeded.addFrame(frame.image));
+            for (const sim::ObjectTruth &t : frame.truth)
+                if (t.kind == sim::ObjectTruth::Kind::Robot && t.robot.team == Team::Yellow && !t.occluded && t.pixel.x() > 30
+                    && t.pixel.y() > 30 && t.pixel.x() < frame.image.cols - 30 && t.pixel.y() < frame.image.rows - 30)
+                    click = t.pixel;
+        }
+        QVERIFY(yellowPlaced >= 20); // yellow robots with a dot painted over, over all frames
+        QVERIFY(click.x() >= 0.0);
+        QString error;
+        QVERIFY2(seeded.addSeed(AutoColorCalibrator::SeedRole::Robot, click + Eigen::Vector2d(0.5, -0.5), &error),
+                 qPrintable(error));
+        const AutoCalibrationReport a = plain.calibrate(), b = seeded.calibrate();
+        QVERIFY2(a.thresholds, qPrintable(a.error));
+        QVERIFY2(b.thresholds, qPrintable(b.error));
+        QVERIFY(a.thresholds->find(classnames::blue()));
+        QVERIFY2(!a.thresholds->find(classnames::yellow()), "the automatic pass found yellow: the scene does not test the seed");
+        QCOMPARE(b.seeds, 1);
+        QVERIFY(b.thresholds->find(classnames::yellow()));
+        // Vision with each on ordinary frames (robots anywhere): a robot in
+        // view (its whole top 30 px inside), not occluded, is identified when
+        // a detection of its team and id is within 30 mm of it.
+        VisionPipeline pa(0, *a.thresholds, calibration, config), pb(0, *b.thresholds, calibration, config);
+        std::array<int, 2> seen{{0, 0}}, foundA{{0, 0}}, foundB{{0, 0}};
+        int phantomsB = 0;
+        for (int f = 0; f < 40; ++f) {
+            const sim::CameraFrame frame = cam.next(std::uint64_t(1000 + f));
+            const auto ra = sim::SimCameraBridge::process(pa, frame), rb = sim::SimCameraBridge::process(pb, frame);
+            for (const sim::ObjectTruth &t : frame.truth) {
+                if (t.kind != sim::ObjectTruth::Kind::Robot || t.occluded || t.pixel.x() < 30 || t.pixel.y() < 30
+                    || t.pixel.x() > frame.image.cols - 30 || t.pixel.y() > frame.image.rows - 30)
+                    continue;
+                const std::size_t team = t.robot.team == Team::Yellow ? 1 : 0;
+                ++seen[team];
+                auto found = [&](const VisionResult &r) {
+                    for (const auto &d : r.detections.robots)
+                        if (d.robot == t.robot && (d.position_m - t.position_m).norm() < 0.03)
+                            return 1;
+                    return 0;
+                };
+                foundA[team] += found(ra);
+                foundB[team] += found(rb);
+            }
+            for (const auto &d : rb.detections.robots) {
+                bool near = false;
+                for (const sim::ObjectTruth &t : frame.truth)
+                    near = near || (t.kind == sim::ObjectTruth::Kind::Robot && (t.position_m - d.position_m).norm() < 0.15);
+                phantomsB += !near;
+            }
+        }
+        qInfo("yellow identified: %d/%d without the seed, %d/%d with it; blue %d/%d and %d/%d; phantoms with it %d",
+              foundA[1], seen[1], foundB[1], seen[1], foundA[0], seen[0], foundB[0], seen[0], phantomsB);
+        QVERIFY(seen[1] >= 50 && seen[0] >= 50);
+        QCOMPARE(foundA[1], 0);
+        QVERIFY2(foundB[1] >= 0.99 * seen[1], qPrintable(QString::number(foundB[1])));
+        QVERIFY2(foundB[0] >= 0.99 * seen[0], qPrintable(QString::number(foundB[0])));
+        QCOMPARE(phantomsB, 0);
     }
 
     void boxesHoldTheMarkerColoursAndNotTheCarpet()
