@@ -1374,7 +1374,7 @@ AutoCalibrationReport AutoColorCalibrator::calibrate() const
         for (std::size_t j = 0; j < names.size(); ++j)
             if (j != k)
                 foreign.push_back(&samples[j]);
-        boxes.push_back(makeBox(samples[k], sampleBlob[k], blobMeans[k], blobRobot[k], reach[k].mean, rivals, foreign, foreign.size(), kAllowedBackground * double(m_background.size())));
+        boxes.push_back(makeBox(samples[k], sampleBlob[k], blobMeans[k], blobRobot[k], reach[k].mean, rivals, foreign, 2, kAllowedBackground * double(m_background.size())));
         ColorClass cc;
         cc.name = names[k];
         for (std::size_t ch = 0; ch < 3; ++ch) {
