@@ -377,21 +377,39 @@ Box makeBox(const std::vector<Sample> &own, const std::vector<int> &blobOf, cons
     // Then the widening, after the shrinking (which must not pay for it in
     // what the class was seen in): a guess where the class was not seen. A
     // face moves out one value at a time and stops at the first layer that
-    // holds a foreign sample, or where more than kRivalShare of the layer
+    // holds another class's sample or has a background one within the
+    // margins around it, or where more than kRivalShare of the layer
     // inside another class's reach is nearer that class (whose guess it is
     // as much).
-    std::vector<Sample> outside; // foreign samples the widening could take
-    for (const auto *f : foreign)
-        for (const Sample &s : *f)
-            if (target.contains(s) && !box.contains(s))
-                outside.push_back(s);
+    // It keeps the percentile box's margin clear of them too: the carpet
+    // and the tops seen at calibration are not all the light will show.
+    Box ahead = target;
+    for (std::size_t c = 0; c < 3; ++c) {
+        const int m = c == 0 ? kMarginY_dn : kMarginChroma_dn;
+        ahead.lo[c] = std::max(0, ahead.lo[c] - m), ahead.hi[c] = std::min(255, ahead.hi[c] + m);
+    }
+    std::vector<Sample> outside, outsideClasses; // background / other classes' samples the widening could take or come near
+    for (std::size_t f = 0; f < foreign.size(); ++f)
+        for (const Sample &s : *foreign[f])
+            if (ahead.contains(s) && !box.contains(s))
+                (f < backgroundSets ? outside : outsideClasses).push_back(s);
     for (std::size_t c = 0; c < 3; ++c)
         for (const bool low : {true, false}) {
             const int to = low ? tlo[c] : thi[c];
             for (int v = low ? box.lo[c] - 1 : box.hi[c] + 1; low ? v >= to : v <= to; v += low ? -1 : 1) {
-                Box layer0 = box;
-                layer0.lo[c] = layer0.hi[c] = v;
-                bool theirs = std::any_of(outside.begin(), outside.end(), [&](const Sample &s) { return layer0.contains(s); });
+                Box layer0 = box; // the layer and the margin around it
+                for (std::size_t ch = 0; ch < 3; ++ch) {
+                    const int m = ch == 0 ? kMarginY_dn : kMarginChroma_dn;
+                    if (ch == c)
+                        layer0.lo[c] = low ? v - m : v, layer0.hi[c] = low ? v : v + m;
+                    else
+                        layer0.lo[ch] -= m, layer0.hi[ch] += m;
+                }
+                Box bare = box;
+                bare.lo[c] = bare.hi[c] = v;
+                bool theirs = std::any_of(outside.begin(), outside.end(), [&](const Sample &s) { return layer0.contains(s); })
+                              || std::any_of(outsideClasses.begin(), outsideClasses.end(),
+                                             [&](const Sample &s) { return bare.contains(s); });
                 for (const Rival &rival : rivals) {
                     Box layer = box;
                     layer.lo[c] = layer.hi[c] = v;
