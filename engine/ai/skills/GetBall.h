@@ -32,7 +32,9 @@ public:
     static constexpr double kTheirAreaBodyClearance_m = 0.03;
     // A ball this close to their area (or in it) cannot be held from outside it.
     static double theirAreaUnreachable_m(const RobotSpec &robot);
-    static constexpr double kGoalBodyClearance_m = 0.04; // from the goal's walls (the planner keeps 0.02 m)
+    // From the goal's walls (the planner keeps 0.02 m): a ball resting against
+    // a post's front face is held straight on with the body 0.0245 m from it.
+    static constexpr double kGoalBodyClearance_m = 0.022;
     static constexpr double kGoalLineClearance_m = 0.005; // … and from the goal line in its mouth
     // A ball inside a goal (after a slow goal: the foam stops it) is fetched
     // from inside: the placer's body may then enter that goal, this clear of

@@ -19,6 +19,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -158,6 +159,27 @@ private Q_SLOTS:
         for (const double d : {contact, contact + GetBall::kApproachGap_m})
             QVERIFY2(!inGoal(ball - dir * d), qPrintable(QStringLiteral("(%1, %2)").arg((ball - dir * d).x()).arg((ball - dir * d).y())));
         QVERIFY(dir.dot(wanted) > 0.0);
+    }
+
+    // b3 of the matches: the ball at rest against the front face of our goal's
+    // post (x = −4.5 m, y from −0.5 to −0.52 m), 2 cm in front of the line.
+    // Taken straight on (facing the goal line) the body is 0.0245 m from the
+    // post: the goalie may clear it that way; before, every way was refused
+    // and it stood beside the ball for 100 s.
+    void ballAgainstThePostIsTakenStraightOn()
+    {
+        View s;
+        MatchView v = s.view();
+        const Eigen::Vector2d ball(-4.48, -0.51);
+        const double contact = BallContact::contactDistance(v.robot), R = v.robot.radius_m;
+        const Eigen::Vector2d dir = GetBall::feasibleDirection(v, ball, Eigen::Vector2d(1.0, 0.3).normalized(), true);
+        for (const double d : {contact, contact + GetBall::kApproachGap_m}) {
+            const Eigen::Vector2d p = ball - dir * d;
+            // Body to the post box x ≤ −4.5, −0.52 ≤ y ≤ −0.5, by hand: at least the planner's 0.02 m.
+            const double dx = std::max(0.0, p.x() + 4.5), dy = std::max({0.0, -0.52 - p.y(), p.y() + 0.5});
+            QVERIFY2(std::hypot(dx, dy) - R >= 0.02, qPrintable(QStringLiteral("(%1, %2)").arg(p.x()).arg(p.y())));
+            QVERIFY(p.x() > -4.5 + R); // not over the goal line
+        }
     }
 
     // The smoothed velocity of a ball rolling at 2.5 m/s seen with 2 mm of
