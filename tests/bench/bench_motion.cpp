@@ -43,6 +43,9 @@ struct Totals
     // Opponent contacts certain since the opponent's last turn (less one
     // frame to see it): no planner that does not foresee turns avoids them.
     int unavoidable = 0;
+    // Opponent episodes one held command would have escaped from 0.1 / 0.2 /
+    // 0.3 / 0.5 s before (testing::escapeExisted): avoidable by a witness.
+    int escapable[4] = {0, 0, 0, 0};
     double maxContactSpeed = 0.0;
     std::vector<double> allArrived, closest, tracking;
     void add(const testing::CrowdResult &r)
@@ -65,6 +68,8 @@ struct Totals
             hitWhilePassing += k[0] == 'h';
             ranInto += k[0] == 'r';
             unavoidable += unavoidableAfterTurn(c) ? 1 : 0;
+            for (int e = 0; e < 4; ++e)
+                escapable[e] += c.other.team != c.ours.team && c.escape[e] ? 1 : 0;
         }
     }
     // An episode's start: with a teammate; ours standing (< 0.15 m/s) and run
@@ -207,12 +212,16 @@ int main(int argc, char **argv)
     const auto printContacts = [trace](const testing::CrowdResult &r) {
         for (const auto &c : r.contacts)
             std::printf("    contact t %.2f s: ours %d (%s, |v| %.2f, closing %.2f m/s) with %s %d (|v| %.2f, closing %.2f m/s,"
-                        " turned %.2f s before): %s; certain %s s before%s\n",
+                        " turned %.2f s before): %s; certain %s s before%s; an escape from 0.1/0.2/0.3/0.5 s before: %s\n",
                         c.time_s, c.ours.id, c.oursState, c.oursVelocity_mps.norm(), c.oursClosing_mps,
                         c.other.team == Team::Blue ? "ours" : "opponent", c.other.id, c.otherVelocity_mps.norm(),
                         c.otherClosing_mps, c.sinceOtherTurned_s, Totals::classify(c),
                         c.other.team == c.ours.team ? "(not checked)" : std::to_string(c.certainFor_s).substr(0, 5).c_str(),
-                        Totals::unavoidableAfterTurn(c) ? " (unavoidable since its turn)" : "");
+                        Totals::unavoidableAfterTurn(c) ? " (unavoidable since its turn)" : "",
+                        c.other.team == c.ours.team ? "(not checked)"
+                                                    : (std::string(c.escape[0] ? "y" : "n") + (c.escape[1] ? "y" : "n") +
+                                                       (c.escape[2] ? "y" : "n") + (c.escape[3] ? "y" : "n"))
+                                                          .c_str());
         if (trace)
             for (const auto &c : r.contacts)
                 std::printf("    trace t %.2f s ours %d other %s %d:\n%s", c.time_s, c.ours.id,
@@ -255,8 +264,10 @@ int main(int argc, char **argv)
                                   std::pair<const char *, const Totals &>{"go-to-point + guard", thesis}})
         if (!(plannedOnly && &t == &thesis) && !(!withBefore && &t == &plannedBefore))
             std::printf("  %-20s episodes: %d with a teammate, %d ours standing and rammed, %d hit while passing (ours not"
-                        " closing in), %d ours closing in; %d certain since the opponent turned (at 5 m/s^2, one frame to see it)\n",
-                        name, t.teammate, t.rammedStanding, t.hitWhilePassing, t.ranInto, t.unavoidable);
+                        " closing in), %d ours closing in; %d certain since the opponent turned (at 5 m/s^2, one frame to see it);"
+                        " opponent episodes with an escape (one held command, 4 m/s^2) from 0.1 / 0.2 / 0.3 / 0.5 s before: %d / %d / %d / %d\n",
+                        name, t.teammate, t.rammedStanding, t.hitWhilePassing, t.ranInto, t.unavoidable, t.escapable[0],
+                        t.escapable[1], t.escapable[2], t.escapable[3]);
     if (!planned.allArrived.empty() && !thesis.allArrived.empty())
         std::printf("  planned / go-to-point, median time until all arrived: %.2f\n",
                     percentile(planned.allArrived, 0.5) / percentile(thesis.allArrived, 0.5));

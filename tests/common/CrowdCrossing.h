@@ -38,6 +38,11 @@ struct CrowdContact
     // With an opponent: how long before the contact it was already certain
     // whatever ours did (certainContactFor(); 0: not even one step before).
     double certainFor_s = 0.0;
+    // With an opponent: whether one held command would have escaped it from
+    // kEscapeLeads_s before (escapeExisted(): 4 m/s², 3 m/s, everyone else on
+    // their true paths).
+    static constexpr double kEscapeLeads_s[] = {0.1, 0.2, 0.3, 0.5};
+    bool escape[4] = {false, false, false, false};
     std::string trace; // the frames before (see CrowdFrame): what each planned, predicted and did
 };
 
@@ -176,6 +181,64 @@ inline double certainContactFor(const std::vector<CrowdTruthStep> &history, size
         certain = static_cast<double>(back) * dt;
     }
     return certain;
+}
+
+// The other half of the oracle: a witness that a contact of robot `ours`
+// (starting at history[contact]) could have been avoided from `lead_s`
+// before it. From ours' true state then, a robot that holds one velocity
+// command u (reached at |a| ≤ a, |u| ≤ vMax; rings of kRing_mps × 32
+// directions, u = 0 first) is checked against everyone else where they truly
+// were up to the contact and at their velocity just before it afterwards
+// (they drive on as if nothing had happened: the opponents are blind, our
+// others keep their own paths), until `after_s` past the contact: a gap ≥ 0
+// (sampled every physics step, kSlack_m to spare for what lies between) is
+// an escape. True: some command escapes (the contact was ours to avoid);
+// false: none of these does (not a proof — certainContactFor() is).
+inline constexpr double kEscapeAcceleration_mps2 = 4.0; // the drive's (TrajectoryLimits), not the harder braking
+inline constexpr double kEscapeSpeed_mps = 3.0;
+inline bool escapeExisted(const std::vector<CrowdTruthStep> &history, size_t contact, size_t ours, double lead_s,
+                          double R, double a, double vMax, double after_s = 0.5)
+{
+    constexpr double kRing_mps = 0.25, kSlack_m = 0.002;
+    constexpr int kDirections = 32;
+    if (history.size() < 2 || contact < 1 || contact >= history.size())
+        return false;
+    const double dt = history[1].time_s - history[0].time_s;
+    const auto back = static_cast<size_t>(std::lround(lead_s / dt));
+    if (back >= contact)
+        return false;
+    const size_t from = contact - back;
+    const CrowdTruthStep &last = history[contact - 1];
+    const size_t steps = back + static_cast<size_t>(std::lround(after_s / dt));
+    const size_t bodies = history[from].position_m.size();
+    std::vector<std::vector<Eigen::Vector2d>> others(steps + 1, std::vector<Eigen::Vector2d>(bodies));
+    for (size_t k = 0; k <= steps; ++k)
+        for (size_t j = 0; j < bodies; ++j)
+            others[k][j] = from + k < contact ? history[from + k].position_m[j]
+                                              : Eigen::Vector2d(last.position_m[j] + last.velocity_mps[j] *
+                                                                                       (double(from + k - (contact - 1)) * dt));
+    const auto escapes = [&](const Eigen::Vector2d &u) {
+        Eigen::Vector2d p = history[from].position_m[ours], v = history[from].velocity_mps[ours];
+        for (size_t k = 1; k <= steps; ++k) {
+            Eigen::Vector2d dv = u - v;
+            if (dv.norm() > a * dt)
+                dv *= a * dt / dv.norm();
+            const Eigen::Vector2d next = v + dv;
+            p += 0.5 * (v + next) * dt;
+            v = next;
+            for (size_t j = 0; j < bodies; ++j)
+                if (j != ours && (others[k][j] - p).norm() < 2.0 * R + kSlack_m)
+                    return false;
+        }
+        return true;
+    };
+    if (escapes(Eigen::Vector2d::Zero()))
+        return true;
+    for (double s = kRing_mps; s <= vMax + 1e-9; s += kRing_mps)
+        for (int d = 0; d < kDirections; ++d)
+            if (escapes(s * Eigen::Vector2d(std::cos(2.0 * kPi * d / kDirections), std::sin(2.0 * kPi * d / kDirections))))
+                return true;
+    return false;
 }
 
 struct CrowdResult
@@ -350,6 +413,10 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
                                             opponents.push_back(q);
                                     c.certainFor_s = certainContactFor(history, history.size() - 1, aOurs ? i : j, opponents, R,
                                                                        proofAcceleration_mps2);
+                                    for (size_t e = 0; e < 4; ++e)
+                                        c.escape[e] = escapeExisted(history, history.size() - 1, aOurs ? i : j,
+                                                                    CrowdContact::kEscapeLeads_s[e], R, kEscapeAcceleration_mps2,
+                                                                    kEscapeSpeed_mps);
                                 }
                                 {
                                     std::deque<CrowdFrame> pick;
