@@ -62,15 +62,15 @@ std::vector<Eigen::Vector2d> ReciprocalAvoidance::predict(const Body &body, cons
 }
 
 double ReciprocalAvoidance::minimumGap(const std::vector<Eigen::Vector2d> &a, const std::vector<Eigen::Vector2d> &b,
-                                       double robotRadius_m)
+                                       double robotRadius_m, double growth_m)
 {
     const size_t n = std::max(a.size(), b.size());
     if (a.empty() || b.empty())
         return std::numeric_limits<double>::infinity();
     const auto at = [](const std::vector<Eigen::Vector2d> &x, size_t k) { return x[std::min(k, x.size() - 1)]; };
     double best = (at(b, 0) - at(a, 0)).norm();
-    for (size_t k = 1; k < n; ++k)
-        best = std::min(best, segmentDistance(at(b, k - 1) - at(a, k - 1), at(b, k) - at(a, k)));
+    for (size_t k = 1; k < n; ++k) // the segment's closest point counted at its end's (larger) growth
+        best = std::min(best, segmentDistance(at(b, k - 1) - at(a, k - 1), at(b, k) - at(a, k)) - growth_m * double(k));
     return best - 2.0 * robotRadius_m;
 }
 
@@ -87,6 +87,7 @@ std::vector<ReciprocalAvoidance::Neighbour> ReciprocalAvoidance::neighbours(cons
         const Body &o = bodies[j];
         Neighbour n;
         n.driven = o.driven;
+        n.growth_m = o.driven ? 0.0 : m_params.othersGrowth_mps * m_params.step_s;
         const double now = (o.position_m - bodies[i].position_m).norm() - 2.0 * R;
         n.required_m = std::min(o.driven ? m_params.margin_m : othersMargin(), now - kHoldTolerance_m);
         const double reach = (std::max(m_params.maxSpeed_mps, bodies[i].velocity_mps.norm()) +
@@ -107,7 +108,8 @@ double ReciprocalAvoidance::slackTo(const std::vector<Neighbour> &neighbours, co
     const std::vector<Eigen::Vector2d> windowOnly = predict(body, c, false, othersWindow());
     double slack = std::numeric_limits<double>::infinity();
     for (const Neighbour &n : neighbours)
-        slack = std::min(slack, minimumGap(n.driven ? withTail : windowOnly, n.path, m_params.robotRadius_m) - n.required_m);
+        slack = std::min(slack, minimumGap(n.driven ? withTail : windowOnly, n.path, m_params.robotRadius_m, n.growth_m) -
+                                      n.required_m);
     return slack;
 }
 

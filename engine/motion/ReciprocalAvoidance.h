@@ -47,6 +47,10 @@ public:
         // Against the others: the margin and window when ≥ 0 (else margin_m, window_s).
         double othersMargin_m = -1.0;
         double othersWindow_s = -1.0;
+        // Against the others: the gap kept grows by this much per second of
+        // prediction (their constant velocity is wrong by more the further
+        // ahead: turns, bumps into each other).
+        double othersGrowth_mps = 0.0;
         int passes = 3;                // rounds over our pairs (one resolution may break another)
         int directions = 16;           // candidate changes per ring, evenly round
         double ringStep_mps = 0.1;     // rings of candidate changes …
@@ -74,8 +78,10 @@ public:
                                          double window_s = 0.0) const; // 0: Params::window_s
     // The smallest centre distance − 2R of two sampled motions (same steps;
     // the shorter held at its last point), exact between steps for straight segments.
+    // With growth_m > 0: the gap at step k counts growth_m·k less (a gap
+    // required to grow by growth_m per step).
     static double minimumGap(const std::vector<Eigen::Vector2d> &a, const std::vector<Eigen::Vector2d> &b,
-                             double robotRadius_m);
+                             double robotRadius_m, double growth_m = 0.0);
 
 private:
     Eigen::Vector2d clampSpeed(const Eigen::Vector2d &v) const;
@@ -91,6 +97,7 @@ private:
         std::vector<Eigen::Vector2d> path;
         double required_m = 0.0; // the gap to keep (less when already closer)
         bool driven = false;     // ours: checked with the braking tail when set
+        double growth_m = 0.0;   // the required gap's growth per step
     };
     std::vector<Neighbour> neighbours(const std::vector<Body> &bodies, size_t i) const;
     // The smallest gap − required to all of them when `body` is commanded c (≥ 0: admissible).

@@ -19,7 +19,7 @@
 //   --contact-guard 0|1.
 //   The safety stage's (loop::SafetyStage::Config): --reciprocal 0|1 --avoid-others 0|1 --avoid-window S
 //   --avoid-margin M --braking-tail 0|1 --fallback-brake 0|1 --guard-margin M --guard-spares-braking 0|1
-//   --pairs-see-others 0|1 --others-margin M --others-window S --guard-spares-teammates 0|1.
+//   --pairs-see-others 0|1 --others-margin M --others-window S --others-growth G --guard-spares-teammates 0|1.
 #include "../common/CrowdCrossing.h"
 #include "BenchTimer.h"
 
@@ -47,7 +47,7 @@ struct Totals
     // 0.3 / 0.5 s before (testing::escapeExisted): avoidable by a witness.
     int escapable[4] = {0, 0, 0, 0};
     double maxContactSpeed = 0.0;
-    std::vector<double> allArrived, closest, tracking;
+    std::vector<double> allArrived, closest, tracking, safety_us;
     void add(const testing::CrowdResult &r)
     {
         contacts += r.ourContacts;
@@ -61,6 +61,7 @@ struct Totals
         stuckOver2s += r.longestStuck_s > 2.0 ? 1 : 0;
         closest.push_back(r.minClearance_m);
         tracking.push_back(r.planTrackingP99_m);
+        safety_us.insert(safety_us.end(), r.safety_us.begin(), r.safety_us.end());
         for (const auto &c : r.contacts) {
             const char *k = classify(c);
             teammate += k[0] == 't';
@@ -191,6 +192,8 @@ int main(int argc, char **argv)
             safety.avoidance.pairsSeeOthers = std::atoi(argv[++i]) != 0;
         else if (std::strcmp(argv[i], "--others-margin") == 0 && i + 1 < argc)
             safety.avoidance.othersMargin_m = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--others-growth") == 0 && i + 1 < argc)
+            safety.avoidance.othersGrowth_mps = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--others-window") == 0 && i + 1 < argc)
             safety.avoidance.othersWindow_s = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--guard-spares-teammates") == 0 && i + 1 < argc)
@@ -268,6 +271,10 @@ int main(int argc, char **argv)
                         " opponent episodes with an escape (one held command, 4 m/s^2) from 0.1 / 0.2 / 0.3 / 0.5 s before: %d / %d / %d / %d\n",
                         name, t.teammate, t.rammedStanding, t.hitWhilePassing, t.ranInto, t.unavoidable, t.escapable[0],
                         t.escapable[1], t.escapable[2], t.escapable[3]);
+    std::printf("  planned: the safety stage (collision guard + avoidance, %d of ours) per frame, wall clock: median %.1f us,"
+                " p99 %.1f us, max %.0f us (%zu frames)\n",
+                robots, percentile(planned.safety_us, 0.5), percentile(planned.safety_us, 0.99),
+                percentile(planned.safety_us, 1.0), planned.safety_us.size());
     if (!planned.allArrived.empty() && !thesis.allArrived.empty())
         std::printf("  planned / go-to-point, median time until all arrived: %.2f\n",
                     percentile(planned.allArrived, 0.5) / percentile(thesis.allArrived, 0.5));

@@ -254,6 +254,7 @@ struct CrowdResult
     double planTrackingP99_m = 0.0; // |planned position − true position| one lookahead later, p99 (planned mode)
     std::vector<CrowdContact> contacts; // every contact episode's start
     double opponentPeakAcceleration_mps2 = 0.0; // |Δv| over one 60 Hz frame / the frame, the fastest opponent
+    std::vector<double> safety_us; // the safety stage per frame (guard + avoidance), wall clock
 };
 
 inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode mode, double duration_s,
@@ -442,6 +443,7 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
         if (!snap || snap->cycle == lastCycle)
             continue;
         lastCycle = snap->cycle;
+        out.safety_us.push_back(snap->timings.safety_us);
         // Plan tracking: where the plan put each robot one frame ahead vs where it was.
         for (auto it = pendingPlans.begin(); it != pendingPlans.end();) {
             if (it->first > t.time_s + 1e-9) {
