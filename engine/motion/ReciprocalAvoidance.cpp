@@ -77,9 +77,16 @@ double ReciprocalAvoidance::minimumGap(const std::vector<Eigen::Vector2d> &a, co
 std::vector<ReciprocalAvoidance::Neighbour> ReciprocalAvoidance::neighbours(const std::vector<Body> &bodies,
                                                                            size_t i) const
 {
-    const double R = m_params.robotRadius_m;
+    const double R = m_params.robotRadius_m, dt = m_params.step_s;
+    const Body &me = bodies[i];
     // What the pair could close at most over the longest check, to skip far ones.
     const double span_s = std::max(othersWindow(), m_params.window_s + (m_params.brakingTail ? m_params.tail_s : 0.0));
+    // Where body i can be t after now under any command: within
+    // min(s·t, |v|·t + ½·a·t²) of where it is (its speed never above s).
+    const double speed = me.velocity_mps.norm(), topSpeed = std::max(m_params.maxSpeed_mps, speed);
+    const auto reachOf = [&](double t) {
+        return std::min(topSpeed * t, speed * t + 0.5 * m_params.acceleration_mps2 * t * t);
+    };
     std::vector<Neighbour> out;
     for (size_t j = 0; j < bodies.size(); ++j) {
         if (j == i)
@@ -87,29 +94,53 @@ std::vector<ReciprocalAvoidance::Neighbour> ReciprocalAvoidance::neighbours(cons
         const Body &o = bodies[j];
         Neighbour n;
         n.driven = o.driven;
-        n.growth_m = o.driven ? 0.0 : m_params.othersGrowth_mps * m_params.step_s;
-        const double now = (o.position_m - bodies[i].position_m).norm() - 2.0 * R;
+        n.growth_m = o.driven ? 0.0 : m_params.othersGrowth_mps * dt;
+        const double now = (o.position_m - me.position_m).norm() - 2.0 * R;
         n.required_m = std::min(o.driven ? m_params.margin_m : othersMargin(), now - kHoldTolerance_m);
-        const double reach = (std::max(m_params.maxSpeed_mps, bodies[i].velocity_mps.norm()) +
-                              std::max({o.velocity_mps.norm(), o.command_mps.norm(), o.driven ? m_params.maxSpeed_mps : 0.0})) *
-                             span_s;
-        if (now - n.required_m > reach)
+        const double otherTop = std::max({o.velocity_mps.norm(), o.command_mps.norm(), o.driven ? m_params.maxSpeed_mps : 0.0});
+        if (now - n.required_m > (topSpeed + otherTop) * span_s)
             continue;
         n.path = o.driven ? predict(o, o.command_mps, m_params.brakingTail) : predict(o, o.velocity_mps, false, othersWindow());
+        // A lower bound of the gap any command of body i leaves to this path
+        // (step by step; between steps the two relative positions lie at most
+        // half a step's relative travel from one of them): far enough, it
+        // never counts and is not checked candidate by candidate.
+        double bound = std::numeric_limits<double>::infinity();
+        for (size_t k = 0; k < n.path.size(); ++k)
+            bound = std::min(bound, (n.path[k] - me.position_m).norm() - reachOf(double(k) * dt) - n.growth_m * double(k));
+        bound -= 2.0 * R + 0.5 * (topSpeed + otherTop) * dt + n.growth_m; // a segment counts its end's growth
+        if (bound > n.required_m)
+            continue;
+        n.bound_m = bound - n.required_m;
         out.push_back(std::move(n));
     }
+    // The likeliest to fail a candidate first (slackTo stops at its floor).
+    std::stable_sort(out.begin(), out.end(), [](const Neighbour &a, const Neighbour &b) { return a.bound_m < b.bound_m; });
     return out;
 }
 
 double ReciprocalAvoidance::slackTo(const std::vector<Neighbour> &neighbours, const Body &body,
-                                    const Eigen::Vector2d &c) const
+                                    const Eigen::Vector2d &c, double floor) const
 {
-    const std::vector<Eigen::Vector2d> withTail = predict(body, c, m_params.brakingTail);
-    const std::vector<Eigen::Vector2d> windowOnly = predict(body, c, false, othersWindow());
-    double slack = std::numeric_limits<double>::infinity();
+    bool anyDriven = false, anyOther = false;
     for (const Neighbour &n : neighbours)
-        slack = std::min(slack, minimumGap(n.driven ? withTail : windowOnly, n.path, m_params.robotRadius_m, n.growth_m) -
-                                      n.required_m);
+        (n.driven ? anyDriven : anyOther) = true;
+    // Ours are checked over the window (and the tail), the others over their
+    // window: one prediction when the two are the same.
+    const bool same = !m_params.brakingTail && othersWindow() == m_params.window_s;
+    std::vector<Eigen::Vector2d> withTail, windowOnly;
+    if (anyDriven || (same && anyOther))
+        withTail = predict(body, c, m_params.brakingTail);
+    if (anyOther && !same)
+        windowOnly = predict(body, c, false, othersWindow());
+    const std::vector<Eigen::Vector2d> &others = same ? withTail : windowOnly;
+    double slack = std::numeric_limits<double>::infinity();
+    for (const Neighbour &n : neighbours) {
+        slack = std::min(slack, minimumGap(n.driven ? withTail : others, n.path, m_params.robotRadius_m, n.growth_m) -
+                                    n.required_m);
+        if (slack <= floor)
+            break;
+    }
     return slack;
 }
 
@@ -186,7 +217,9 @@ bool ReciprocalAvoidance::resolveAgainstAll(std::vector<Body> &bodies, size_t i)
 {
     const Eigen::Vector2d wanted = bodies[i].command_mps;
     const std::vector<Neighbour> around = neighbours(bodies, i);
-    const auto slack = [&](const Eigen::Vector2d &c) { return slackTo(around, bodies[i], c); };
+    const auto slack = [&](const Eigen::Vector2d &c, double floor = -std::numeric_limits<double>::infinity()) {
+        return slackTo(around, bodies[i], c, floor);
+    };
     if (slack(wanted) >= 0.0)
         return false;
     const double base = std::atan2(wanted.y(), wanted.x());
@@ -199,7 +232,9 @@ bool ReciprocalAvoidance::resolveAgainstAll(std::vector<Body> &bodies, size_t i)
             const double th = base + 2.0 * kPi * d / m_params.directions;
             const Eigen::Vector2d c =
                 clampSpeed(wanted + r * m_params.ringStep_mps * Eigen::Vector2d(std::cos(th), std::sin(th)));
-            const double s = slack(c);
+            // Only a candidate better than the ring's best so far counts, and
+            // (inadmissible) only one better than the best ring so far.
+            const double s = slack(c, std::max(ringSlack, std::min(bestSlack, 0.0) - 1e-12));
             if (s > ringSlack) {
                 ringSlack = s;
                 ringBest = c;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 namespace ssl::motion {
@@ -98,10 +99,14 @@ private:
         double required_m = 0.0; // the gap to keep (less when already closer)
         bool driven = false;     // ours: checked with the braking tail when set
         double growth_m = 0.0;   // the required gap's growth per step
+        double bound_m = 0.0;    // a lower bound of the gap − required under any command (the closest first)
     };
     std::vector<Neighbour> neighbours(const std::vector<Body> &bodies, size_t i) const;
-    // The smallest gap − required to all of them when `body` is commanded c (≥ 0: admissible).
-    double slackTo(const std::vector<Neighbour> &neighbours, const Body &body, const Eigen::Vector2d &c) const;
+    // The smallest gap − required to all of them when `body` is commanded c
+    // (≥ 0: admissible); once it is ≤ floor, some value ≤ floor (the search
+    // only wants candidates better than floor).
+    double slackTo(const std::vector<Neighbour> &neighbours, const Body &body, const Eigen::Vector2d &c,
+                   double floor = -std::numeric_limits<double>::infinity()) const;
 
     Params m_params;
 };
