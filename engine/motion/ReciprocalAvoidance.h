@@ -50,8 +50,10 @@ public:
         double othersWindow_s = -1.0;
         // Against the others: the gap kept grows by this much per second of
         // prediction (their constant velocity is wrong by more the further
-        // ahead: turns, bumps into each other).
-        double othersGrowth_mps = 0.0;
+        // ahead: turns, bumps into each other; 0.05 m at the window's end).
+        // The crowd crossing's contact episodes 6 → 0 (seeds 1–100), 3 → 0
+        // (101–200); bench_motion --others-growth.
+        double othersGrowth_mps = 0.1;
         int passes = 3;                // rounds over our pairs (one resolution may break another)
         int directions = 16;           // candidate changes per ring, evenly round
         double ringStep_mps = 0.1;     // rings of candidate changes …

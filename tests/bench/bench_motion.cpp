@@ -47,7 +47,7 @@ struct Totals
     // 0.3 / 0.5 s before (testing::escapeExisted): avoidable by a witness.
     int escapable[4] = {0, 0, 0, 0};
     double maxContactSpeed = 0.0;
-    std::vector<double> allArrived, closest, tracking, safety_us;
+    std::vector<double> allArrived, closest, tracking, safety_us, avoidanceCpu_us;
     void add(const testing::CrowdResult &r)
     {
         contacts += r.ourContacts;
@@ -62,6 +62,7 @@ struct Totals
         closest.push_back(r.minClearance_m);
         tracking.push_back(r.planTrackingP99_m);
         safety_us.insert(safety_us.end(), r.safety_us.begin(), r.safety_us.end());
+        avoidanceCpu_us.insert(avoidanceCpu_us.end(), r.avoidanceCpu_us.begin(), r.avoidanceCpu_us.end());
         for (const auto &c : r.contacts) {
             const char *k = classify(c);
             teammate += k[0] == 't';
@@ -275,6 +276,10 @@ int main(int argc, char **argv)
                 " p99 %.1f us, max %.0f us (%zu frames)\n",
                 robots, percentile(planned.safety_us, 0.5), percentile(planned.safety_us, 0.99),
                 percentile(planned.safety_us, 1.0), planned.safety_us.size());
+    std::printf("  planned: the avoidance alone on the same frames (testing::CrowdResult::avoidanceCpu_us), this thread's CPU:"
+                " median %.1f us, p99 %.1f us, max %.0f us\n",
+                percentile(planned.avoidanceCpu_us, 0.5), percentile(planned.avoidanceCpu_us, 0.99),
+                percentile(planned.avoidanceCpu_us, 1.0));
     if (!planned.allArrived.empty() && !thesis.allArrived.empty())
         std::printf("  planned / go-to-point, median time until all arrived: %.2f\n",
                     percentile(planned.allArrived, 0.5) / percentile(thesis.allArrived, 0.5));

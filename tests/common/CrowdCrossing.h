@@ -7,6 +7,7 @@
 // straight through the simulator's radio; the station never commands them.
 // Shared by loop_tst_plannedmotion (short) and bench_motion (100 seeds).
 #include "core/Angle.h"
+#include "core/ThreadCpuClock.h"
 #include "loop/Engine.h"
 #include "sim/ScenarioFile.h"
 #include "sim/SimulationSession.h"
@@ -255,6 +256,11 @@ struct CrowdResult
     std::vector<CrowdContact> contacts; // every contact episode's start
     double opponentPeakAcceleration_mps2 = 0.0; // |Δv| over one 60 Hz frame / the frame, the fastest opponent
     std::vector<double> safety_us; // the safety stage per frame (guard + avoidance), wall clock
+    // The avoidance (motion::ReciprocalAvoidance, the safety stage's
+    // settings) run again per frame on the snapshot's predicted robots, ours
+    // commanded at their plan's mean velocity over its first sample: this
+    // thread's CPU time, whatever the machine's load.
+    std::vector<double> avoidanceCpu_us;
 };
 
 inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode mode, double duration_s,
@@ -444,6 +450,31 @@ inline CrowdResult runCrowdCrossing(int n, std::uint32_t seed, loop::MotionMode 
             continue;
         lastCycle = snap->cycle;
         out.safety_us.push_back(snap->timings.safety_us);
+        {
+            const loop::SafetyStage::Config sc = safety ? *safety : loop::SafetyStage::Config{};
+            motion::ReciprocalAvoidance::Params p = sc.avoidance;
+            p.robotRadius_m = R;
+            p.maxSpeed_mps = config.trajectoryLimits.maxSpeed_mps;
+            p.acceleration_mps2 = config.trajectoryLimits.maxDeceleration_mps2;
+            p.teammates = sc.avoidTeammates;
+            p.others = sc.avoidOthers;
+            std::vector<motion::ReciprocalAvoidance::Body> bodies;
+            for (const auto &r : snap->predicted.robots) {
+                motion::ReciprocalAvoidance::Body b;
+                b.position_m = r.position_m;
+                b.velocity_mps = r.velocity_mps;
+                const auto *st = snap->robot(r.robot);
+                if (st) { // arrived or not, ours are commanded (holding: at rest)
+                    if (st->plan && st->plan->trajectory_m.size() > 1 && !st->arrived)
+                        b.command_mps = (st->plan->trajectory_m[1] - st->plan->trajectory_m[0]) / loop::PlanStatus::kSample_s;
+                    b.driven = true;
+                }
+                bodies.push_back(b);
+            }
+            const double cpu0 = threadCpuTime_us();
+            motion::ReciprocalAvoidance(p).apply(bodies);
+            out.avoidanceCpu_us.push_back(threadCpuTime_us() - cpu0);
+        }
         // Plan tracking: where the plan put each robot one frame ahead vs where it was.
         for (auto it = pendingPlans.begin(); it != pendingPlans.end();) {
             if (it->first > t.time_s + 1e-9) {

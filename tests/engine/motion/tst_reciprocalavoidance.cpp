@@ -7,7 +7,10 @@
 
 #include <QtTest>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
+#include <optional>
 
 using namespace ssl::motion;
 
@@ -21,8 +24,19 @@ constexpr double kAccel = 5.0;    // the plant's (and the avoidance's) accelerat
 
 struct Robot
 {
+    Robot(const Eigen::Vector2d &p_, const Eigen::Vector2d &v_, const Eigen::Vector2d &goal_, bool ours_ = true,
+          std::optional<Eigen::Vector2d> drive_ = std::nullopt, double turn_radps_ = 0.0)
+        : p(p_), v(v_), goal(goal_), ours(ours_), drive(drive_), turn_radps(turn_radps_)
+    {
+    }
     Eigen::Vector2d p, v, goal;
     bool ours = true;
+    // Not ours, blind: drives towards this velocity at kAccel (none: keeps v),
+    // turned by turn_radps every second.
+    std::optional<Eigen::Vector2d> drive;
+    double turn_radps = 0.0;
+    double turnAt_s = -1.0; // then drive turns by turnBy_rad at once (a blind robot's new heading)
+    double turnBy_rad = 0.0;
 };
 
 // Drive at `speed` towards the goal, slowing as √(2 a d) to stop on it —
@@ -39,8 +53,10 @@ Eigen::Vector2d wanted(const Robot &r, double speed)
 // Runs the robots for `duration`: commands once per frame (through the
 // avoidance when `avoid`), the plant every millisecond; returns the closest
 // centre distance of any pair with one of ours in it, every millisecond.
-double run(std::vector<Robot> &robots, double speed, double duration, bool avoid, const ReciprocalAvoidance::Params &params)
+double run(std::vector<Robot> &robots, double speed, double duration, bool avoid, const ReciprocalAvoidance::Params &params,
+           int delayFrames = 0)
 {
+    std::vector<std::vector<Eigen::Vector2d>> sent; // the commands of the last frames, oldest first
     const ReciprocalAvoidance avoidance(params);
     std::vector<Eigen::Vector2d> command(robots.size(), Eigen::Vector2d::Zero());
     double closest = 1e9;
@@ -58,8 +74,29 @@ double run(std::vector<Robot> &robots, double speed, double duration, bool avoid
         }
         if (avoid)
             avoidance.apply(bodies);
-        for (size_t i = 0; i < robots.size(); ++i)
-            command[i] = robots[i].ours ? bodies[i].command_mps : robots[i].v;
+        for (size_t i = 0; i < robots.size(); ++i) {
+            Robot &r = robots[i];
+            if (r.drive && r.turn_radps != 0.0)
+                r.drive = Eigen::Rotation2Dd(r.turn_radps * kFrame_s) * *r.drive;
+            if (r.drive && r.turnAt_s >= 0.0 && f * kFrame_s >= r.turnAt_s) {
+                r.drive = Eigen::Rotation2Dd(r.turnBy_rad) * *r.drive;
+                r.turnAt_s = -1.0;
+            }
+            command[i] = r.ours ? bodies[i].command_mps : r.drive ? *r.drive : r.v;
+        }
+        // Ours' commands take effect delayFrames later (the radio, the firmware).
+        sent.push_back(command);
+        if (static_cast<int>(sent.size()) > delayFrames) {
+            const std::vector<Eigen::Vector2d> &due = sent.front();
+            for (size_t i = 0; i < robots.size(); ++i)
+                if (robots[i].ours)
+                    command[i] = due[i];
+            sent.erase(sent.begin());
+        } else {
+            for (size_t i = 0; i < robots.size(); ++i)
+                if (robots[i].ours)
+                    command[i] = robots[i].v;
+        }
         for (int s = 0; s < perFrame; ++s) {
             for (size_t i = 0; i < robots.size(); ++i) {
                 Robot &r = robots[i];
@@ -164,6 +201,47 @@ private Q_SLOTS:
             else
                 QVERIFY2(closest < 2.0 * kR, qPrintable(QString::number(closest, 'f', 4)));
         }
+    }
+    void opponentTurningIntoOursAlongsideDoesNotTouch()
+    {
+        // Ours stands (braking in a crowd); a blind opponent passes at
+        // 0.8 m/s, its straight path 0.03 m clear of ours, and right beside
+        // it (after 0.75 s, x = −0.6 + 0.8·0.75 = 0) turns 90° into it. Ours'
+        // commands take effect two frames (33 ms) late. From the turn the
+        // opponent's speed towards ours grows at 5 m/s² to 0.8 m/s; ours, T
+        // late (the delay plus the frame to see the turn, ≈ 0.05 s), matches
+        // it about T later, having lost ≈ 0.8 m/s · T ≈ 0.04 m of gap: more
+        // than the 0.03 m it had. Kept at 0.02 m growing 0.1 m/s of
+        // prediction (0.05 m at 0.3 s), ours has stepped further off while the
+        // opponent came, and is not touched; at a fixed 0.02 m (before) it is.
+        // Closest centre distance every millisecond in the plant (its own
+        // model, not the avoidance's).
+        for (const double growth : {ReciprocalAvoidance::Params{}.othersGrowth_mps, 0.0}) {
+            ReciprocalAvoidance::Params params;
+            params.others = true;
+            params.othersGrowth_mps = growth;
+            std::vector<Robot> r{{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}},
+                                 {{-0.6, 2.0 * kR + 0.03}, {0.8, 0.0}, {0.0, 0.0}, false, Eigen::Vector2d(0.8, 0.0)}};
+            r[1].turnAt_s = 0.75;
+            r[1].turnBy_rad = -0.5 * M_PI;
+            const double closest = run(r, 2.0, 2.0, true, params, 2);
+            if (growth > 0.0)
+                QVERIFY2(closest >= 2.0 * kR, qPrintable(QString::number(closest, 'f', 4)));
+            else
+                QVERIFY2(closest < 2.0 * kR, qPrintable(QString::number(closest, 'f', 4)));
+        }
+        QCOMPARE(ReciprocalAvoidance::Params{}.othersGrowth_mps, 0.1);
+    }
+
+    void gapGrowsWithThePrediction()
+    {
+        // Two paths 0.30 m apart (centres), parallel, 4 steps: the gap is
+        // 0.30 − 0.18 = 0.12 m; required to grow 0.01 m per step, the last
+        // step counts 0.04 m less: 0.08 m.
+        const std::vector<Eigen::Vector2d> a{{0, 0}, {0.1, 0}, {0.2, 0}, {0.3, 0}, {0.4, 0}};
+        const std::vector<Eigen::Vector2d> b{{0, 0.3}, {0.1, 0.3}, {0.2, 0.3}, {0.3, 0.3}, {0.4, 0.3}};
+        QVERIFY(std::abs(ReciprocalAvoidance::minimumGap(a, b, kR) - 0.12) < 1e-12);
+        QVERIFY(std::abs(ReciprocalAvoidance::minimumGap(a, b, kR, 0.01) - 0.08) < 1e-12);
     }
 };
 
