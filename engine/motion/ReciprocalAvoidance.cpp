@@ -22,6 +22,25 @@ double segmentDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
     return (a + s * e).norm();
 }
 
+// The smallest (centre distance − 2R − required) of two sampled motions,
+// the required gap growing from required0 by growth_m per step but never
+// above what the pair has now (less the tolerance): a pair already close
+// (a robot standing by an opponent) holds its gap, it is not pushed apart.
+double slackBetween(const std::vector<Eigen::Vector2d> &a, const std::vector<Eigen::Vector2d> &b, double R,
+                    double required0, double growth_m)
+{
+    if (a.empty() || b.empty())
+        return std::numeric_limits<double>::infinity();
+    const auto at = [](const std::vector<Eigen::Vector2d> &x, size_t k) { return x[std::min(k, x.size() - 1)]; };
+    const double cap = std::max(required0, (b.front() - a.front()).norm() - 2.0 * R - kHoldTolerance_m);
+    const size_t n = std::max(a.size(), b.size());
+    double best = (b.front() - a.front()).norm() - 2.0 * R - required0;
+    for (size_t k = 1; k < n; ++k)
+        best = std::min(best, segmentDistance(at(b, k - 1) - at(a, k - 1), at(b, k) - at(a, k)) - 2.0 * R -
+                                  std::min(required0 + growth_m * double(k), cap));
+    return best;
+}
+
 } // namespace
 
 Eigen::Vector2d ReciprocalAvoidance::clampSpeed(const Eigen::Vector2d &v) const
@@ -94,7 +113,7 @@ std::vector<ReciprocalAvoidance::Neighbour> ReciprocalAvoidance::neighbours(cons
         const Body &o = bodies[j];
         Neighbour n;
         n.driven = o.driven;
-        n.growth_m = o.driven ? 0.0 : m_params.othersGrowth_mps * dt;
+        n.growth_m = o.driven ? 0.0 : m_params.othersGrowth * o.velocity_mps.norm() * dt;
         const double now = (o.position_m - me.position_m).norm() - 2.0 * R;
         n.required_m = std::min(o.driven ? m_params.margin_m : othersMargin(), now - kHoldTolerance_m);
         const double otherTop = std::max({o.velocity_mps.norm(), o.command_mps.norm(), o.driven ? m_params.maxSpeed_mps : 0.0});
@@ -136,8 +155,8 @@ double ReciprocalAvoidance::slackTo(const std::vector<Neighbour> &neighbours, co
     const std::vector<Eigen::Vector2d> &others = same ? withTail : windowOnly;
     double slack = std::numeric_limits<double>::infinity();
     for (const Neighbour &n : neighbours) {
-        slack = std::min(slack, minimumGap(n.driven ? withTail : others, n.path, m_params.robotRadius_m, n.growth_m) -
-                                    n.required_m);
+        slack = std::min(slack, slackBetween(n.driven ? withTail : others, n.path, m_params.robotRadius_m, n.required_m,
+                                             n.growth_m));
         if (slack <= floor)
             break;
     }

@@ -48,12 +48,14 @@ public:
         // Against the others: the margin and window when ≥ 0 (else margin_m, window_s).
         double othersMargin_m = -1.0;
         double othersWindow_s = -1.0;
-        // Against the others: the gap kept grows by this much per second of
-        // prediction (their constant velocity is wrong by more the further
-        // ahead: turns, bumps into each other; 0.05 m at the window's end).
-        // The crowd crossing's contact episodes 6 → 0 (seeds 1–100), 3 → 0
-        // (101–200); bench_motion --others-growth.
-        double othersGrowth_mps = 0.1;
+        // Against the others: the gap kept grows with the prediction by this
+        // share of the other's travel (their constant velocity is wrong by
+        // more the further and faster they go: turns, bumps into each other;
+        // an eighth is 0.1 m/s at 0.8 m/s, 0.03 m after 0.3 s), never above
+        // the gap the pair has now (a robot by a standing one keeps its
+        // place). The crowd crossing's contact episodes 6 → 0 (seeds 1–100),
+        // 3 → 0 (101–200); bench_motion --others-growth.
+        double othersGrowth = 0.125;
         int passes = 3;                // rounds over our pairs (one resolution may break another)
         int directions = 16;           // candidate changes per ring, evenly round
         double ringStep_mps = 0.1;     // rings of candidate changes …

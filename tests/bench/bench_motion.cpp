@@ -194,7 +194,7 @@ int main(int argc, char **argv)
         else if (std::strcmp(argv[i], "--others-margin") == 0 && i + 1 < argc)
             safety.avoidance.othersMargin_m = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--others-growth") == 0 && i + 1 < argc)
-            safety.avoidance.othersGrowth_mps = std::atof(argv[++i]);
+            safety.avoidance.othersGrowth = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--others-window") == 0 && i + 1 < argc)
             safety.avoidance.othersWindow_s = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--guard-spares-teammates") == 0 && i + 1 < argc)

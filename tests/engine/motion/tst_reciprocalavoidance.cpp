@@ -211,15 +211,16 @@ private Q_SLOTS:
         // opponent's speed towards ours grows at 5 m/s² to 0.8 m/s; ours, T
         // late (the delay plus the frame to see the turn, ≈ 0.05 s), matches
         // it about T later, having lost ≈ 0.8 m/s · T ≈ 0.04 m of gap: more
-        // than the 0.03 m it had. Kept at 0.02 m growing 0.1 m/s of
-        // prediction (0.05 m at 0.3 s), ours has stepped further off while the
-        // opponent came, and is not touched; at a fixed 0.02 m (before) it is.
+        // than the 0.03 m it had. Kept at 0.02 m growing by an eighth of the
+        // opponent's travel (0.1 m/s: 0.05 m at 0.3 s), ours has stepped
+        // further off while the opponent came, and is not touched; at a fixed
+        // 0.02 m (before) it is.
         // Closest centre distance every millisecond in the plant (its own
         // model, not the avoidance's).
-        for (const double growth : {ReciprocalAvoidance::Params{}.othersGrowth_mps, 0.0}) {
+        for (const double growth : {ReciprocalAvoidance::Params{}.othersGrowth, 0.0}) {
             ReciprocalAvoidance::Params params;
             params.others = true;
-            params.othersGrowth_mps = growth;
+            params.othersGrowth = growth;
             std::vector<Robot> r{{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}},
                                  {{-0.6, 2.0 * kR + 0.03}, {0.8, 0.0}, {0.0, 0.0}, false, Eigen::Vector2d(0.8, 0.0)}};
             r[1].turnAt_s = 0.75;
@@ -230,7 +231,7 @@ private Q_SLOTS:
             else
                 QVERIFY2(closest < 2.0 * kR, qPrintable(QString::number(closest, 'f', 4)));
         }
-        QCOMPARE(ReciprocalAvoidance::Params{}.othersGrowth_mps, 0.1);
+        QCOMPARE(ReciprocalAvoidance::Params{}.othersGrowth, 0.125);
     }
 
     void gapGrowsWithThePrediction()
