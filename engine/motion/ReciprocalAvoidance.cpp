@@ -12,6 +12,9 @@ constexpr double kPi = 3.14159265358979323846;
 // A pair already closer than the margin may not get closer than it is (less
 // this, so a pair holding its gap is admissible).
 constexpr double kHoldTolerance_m = 1e-4;
+// Slower others (standing, nudged) keep the plain margin: their prediction
+// is not the turn of a robot under way, and a robot next to one keeps its place.
+constexpr double kGrowthFromSpeed_mps = 0.3;
 
 // Distance from the origin to the segment a → b.
 double segmentDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
@@ -113,7 +116,8 @@ std::vector<ReciprocalAvoidance::Neighbour> ReciprocalAvoidance::neighbours(cons
         const Body &o = bodies[j];
         Neighbour n;
         n.driven = o.driven;
-        n.growth_m = o.driven ? 0.0 : m_params.othersGrowth * o.velocity_mps.norm() * dt;
+        n.growth_m = o.driven || o.velocity_mps.norm() < kGrowthFromSpeed_mps ? 0.0
+                                                                              : m_params.othersGrowth * o.velocity_mps.norm() * dt;
         const double now = (o.position_m - me.position_m).norm() - 2.0 * R;
         n.required_m = std::min(o.driven ? m_params.margin_m : othersMargin(), now - kHoldTolerance_m);
         const double otherTop = std::max({o.velocity_mps.norm(), o.command_mps.norm(), o.driven ? m_params.maxSpeed_mps : 0.0});
