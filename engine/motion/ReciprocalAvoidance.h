@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 namespace ssl::motion {
@@ -47,6 +48,14 @@ public:
         // Against the others: the margin and window when ≥ 0 (else margin_m, window_s).
         double othersMargin_m = -1.0;
         double othersWindow_s = -1.0;
+        // Against the others: the gap kept grows with the prediction by this
+        // share of the other's travel (their constant velocity is wrong by
+        // more the further and faster they go: turns, bumps into each other;
+        // an eighth is 0.1 m/s at 0.8 m/s, 0.03 m after 0.3 s), never above
+        // the gap the pair has now (a robot by a standing one keeps its
+        // place). The crowd crossing's contact episodes 6 → 0 (seeds 1–100),
+        // 3 → 0 (101–200); bench_motion --others-growth.
+        double othersGrowth = 0.125;
         int passes = 3;                // rounds over our pairs (one resolution may break another)
         int directions = 16;           // candidate changes per ring, evenly round
         double ringStep_mps = 0.1;     // rings of candidate changes …
@@ -74,8 +83,10 @@ public:
                                          double window_s = 0.0) const; // 0: Params::window_s
     // The smallest centre distance − 2R of two sampled motions (same steps;
     // the shorter held at its last point), exact between steps for straight segments.
+    // With growth_m > 0: the gap at step k counts growth_m·k less (a gap
+    // required to grow by growth_m per step).
     static double minimumGap(const std::vector<Eigen::Vector2d> &a, const std::vector<Eigen::Vector2d> &b,
-                             double robotRadius_m);
+                             double robotRadius_m, double growth_m = 0.0);
 
 private:
     Eigen::Vector2d clampSpeed(const Eigen::Vector2d &v) const;
@@ -91,10 +102,15 @@ private:
         std::vector<Eigen::Vector2d> path;
         double required_m = 0.0; // the gap to keep (less when already closer)
         bool driven = false;     // ours: checked with the braking tail when set
+        double growth_m = 0.0;   // the required gap's growth per step
+        double bound_m = 0.0;    // a lower bound of the gap − required under any command (the closest first)
     };
     std::vector<Neighbour> neighbours(const std::vector<Body> &bodies, size_t i) const;
-    // The smallest gap − required to all of them when `body` is commanded c (≥ 0: admissible).
-    double slackTo(const std::vector<Neighbour> &neighbours, const Body &body, const Eigen::Vector2d &c) const;
+    // The smallest gap − required to all of them when `body` is commanded c
+    // (≥ 0: admissible); once it is ≤ floor, some value ≤ floor (the search
+    // only wants candidates better than floor).
+    double slackTo(const std::vector<Neighbour> &neighbours, const Body &body, const Eigen::Vector2d &c,
+                   double floor = -std::numeric_limits<double>::infinity()) const;
 
     Params m_params;
 };

@@ -19,7 +19,7 @@
 //   --contact-guard 0|1.
 //   The safety stage's (loop::SafetyStage::Config): --reciprocal 0|1 --avoid-others 0|1 --avoid-window S
 //   --avoid-margin M --braking-tail 0|1 --fallback-brake 0|1 --guard-margin M --guard-spares-braking 0|1
-//   --pairs-see-others 0|1 --others-margin M --others-window S --guard-spares-teammates 0|1.
+//   --pairs-see-others 0|1 --others-margin M --others-window S --others-growth G --guard-spares-teammates 0|1.
 #include "../common/CrowdCrossing.h"
 #include "BenchTimer.h"
 
@@ -43,8 +43,11 @@ struct Totals
     // Opponent contacts certain since the opponent's last turn (less one
     // frame to see it): no planner that does not foresee turns avoids them.
     int unavoidable = 0;
+    // Opponent episodes one held command would have escaped from 0.1 / 0.2 /
+    // 0.3 / 0.5 s before (testing::escapeExisted): avoidable by a witness.
+    int escapable[4] = {0, 0, 0, 0};
     double maxContactSpeed = 0.0;
-    std::vector<double> allArrived, closest, tracking;
+    std::vector<double> allArrived, closest, tracking, safety_us, avoidanceCpu_us;
     void add(const testing::CrowdResult &r)
     {
         contacts += r.ourContacts;
@@ -58,6 +61,8 @@ struct Totals
         stuckOver2s += r.longestStuck_s > 2.0 ? 1 : 0;
         closest.push_back(r.minClearance_m);
         tracking.push_back(r.planTrackingP99_m);
+        safety_us.insert(safety_us.end(), r.safety_us.begin(), r.safety_us.end());
+        avoidanceCpu_us.insert(avoidanceCpu_us.end(), r.avoidanceCpu_us.begin(), r.avoidanceCpu_us.end());
         for (const auto &c : r.contacts) {
             const char *k = classify(c);
             teammate += k[0] == 't';
@@ -65,6 +70,8 @@ struct Totals
             hitWhilePassing += k[0] == 'h';
             ranInto += k[0] == 'r';
             unavoidable += unavoidableAfterTurn(c) ? 1 : 0;
+            for (int e = 0; e < 4; ++e)
+                escapable[e] += c.other.team != c.ours.team && c.escape[e] ? 1 : 0;
         }
     }
     // An episode's start: with a teammate; ours standing (< 0.15 m/s) and run
@@ -186,6 +193,8 @@ int main(int argc, char **argv)
             safety.avoidance.pairsSeeOthers = std::atoi(argv[++i]) != 0;
         else if (std::strcmp(argv[i], "--others-margin") == 0 && i + 1 < argc)
             safety.avoidance.othersMargin_m = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--others-growth") == 0 && i + 1 < argc)
+            safety.avoidance.othersGrowth = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--others-window") == 0 && i + 1 < argc)
             safety.avoidance.othersWindow_s = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--guard-spares-teammates") == 0 && i + 1 < argc)
@@ -207,12 +216,16 @@ int main(int argc, char **argv)
     const auto printContacts = [trace](const testing::CrowdResult &r) {
         for (const auto &c : r.contacts)
             std::printf("    contact t %.2f s: ours %d (%s, |v| %.2f, closing %.2f m/s) with %s %d (|v| %.2f, closing %.2f m/s,"
-                        " turned %.2f s before): %s; certain %s s before%s\n",
+                        " turned %.2f s before): %s; certain %s s before%s; an escape from 0.1/0.2/0.3/0.5 s before: %s\n",
                         c.time_s, c.ours.id, c.oursState, c.oursVelocity_mps.norm(), c.oursClosing_mps,
                         c.other.team == Team::Blue ? "ours" : "opponent", c.other.id, c.otherVelocity_mps.norm(),
                         c.otherClosing_mps, c.sinceOtherTurned_s, Totals::classify(c),
                         c.other.team == c.ours.team ? "(not checked)" : std::to_string(c.certainFor_s).substr(0, 5).c_str(),
-                        Totals::unavoidableAfterTurn(c) ? " (unavoidable since its turn)" : "");
+                        Totals::unavoidableAfterTurn(c) ? " (unavoidable since its turn)" : "",
+                        c.other.team == c.ours.team ? "(not checked)"
+                                                    : (std::string(c.escape[0] ? "y" : "n") + (c.escape[1] ? "y" : "n") +
+                                                       (c.escape[2] ? "y" : "n") + (c.escape[3] ? "y" : "n"))
+                                                          .c_str());
         if (trace)
             for (const auto &c : r.contacts)
                 std::printf("    trace t %.2f s ours %d other %s %d:\n%s", c.time_s, c.ours.id,
@@ -255,8 +268,18 @@ int main(int argc, char **argv)
                                   std::pair<const char *, const Totals &>{"go-to-point + guard", thesis}})
         if (!(plannedOnly && &t == &thesis) && !(!withBefore && &t == &plannedBefore))
             std::printf("  %-20s episodes: %d with a teammate, %d ours standing and rammed, %d hit while passing (ours not"
-                        " closing in), %d ours closing in; %d certain since the opponent turned (at 5 m/s^2, one frame to see it)\n",
-                        name, t.teammate, t.rammedStanding, t.hitWhilePassing, t.ranInto, t.unavoidable);
+                        " closing in), %d ours closing in; %d certain since the opponent turned (at 5 m/s^2, one frame to see it);"
+                        " opponent episodes with an escape (one held command, 4 m/s^2) from 0.1 / 0.2 / 0.3 / 0.5 s before: %d / %d / %d / %d\n",
+                        name, t.teammate, t.rammedStanding, t.hitWhilePassing, t.ranInto, t.unavoidable, t.escapable[0],
+                        t.escapable[1], t.escapable[2], t.escapable[3]);
+    std::printf("  planned: the safety stage (collision guard + avoidance, %d of ours) per frame, wall clock: median %.1f us,"
+                " p99 %.1f us, max %.0f us (%zu frames)\n",
+                robots, percentile(planned.safety_us, 0.5), percentile(planned.safety_us, 0.99),
+                percentile(planned.safety_us, 1.0), planned.safety_us.size());
+    std::printf("  planned: the avoidance alone on the same frames (testing::CrowdResult::avoidanceCpu_us), this thread's CPU:"
+                " median %.1f us, p99 %.1f us, max %.0f us\n",
+                percentile(planned.avoidanceCpu_us, 0.5), percentile(planned.avoidanceCpu_us, 0.99),
+                percentile(planned.avoidanceCpu_us, 1.0));
     if (!planned.allArrived.empty() && !thesis.allArrived.empty())
         std::printf("  planned / go-to-point, median time until all arrived: %.2f\n",
                     percentile(planned.allArrived, 0.5) / percentile(thesis.allArrived, 0.5));
