@@ -249,6 +249,10 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
         PlayGeometry::Constraints c = rule;
         if (v.referee && v.referee->designatedPosition_m)
             c.path = {*v.referee->designatedPosition_m};
+        // The rule's 0.5 m from the ball's way (BOT_INTERFERED_PLACEMENT) with
+        // room to spare: the way moves with the ball, and a robot hovering at
+        // the edge of it for 2 s is a foul (5 in 10 matches at the plain 0.5 m).
+        c.ballDistance_m = kPlacementWayDistance_m;
         formation(v, c, kRuleClearance_m);
         goalieOrder(v, false, false, &c);
         keepOffBall(v, c);

@@ -45,6 +45,7 @@ public:
     static constexpr double kRollingBall_mps = 0.2; // STOP and their free kicks keep clear of its rollout
     static constexpr double kStopSpeed_mps = 1.3; // STOP: the rule's 1.5 m/s less the planner's 0.2 m/s margin
     static constexpr double kDecisionKeep_s = 2.0;
+    static constexpr double kPlacementWayDistance_m = 0.65; // body to their placement's way (the rule: 0.5 m)
     static constexpr double kSpotGap_m = 2.0 * RobotSpec::kSslRadius_m + 0.1; // between two robots' spots
     // Closer than this to the ball (or its way) where the rule keeps 0.5 m, a
     // robot first gets straight out to the nearest legal point: the planner's
