@@ -632,7 +632,7 @@ private Q_SLOTS:
             s.robots.clear();
             sim::SimProtocolServer::Options o;
             Rig rig(s);
-            rig.server->world().placeBall({s.field.wallX() - 0.2, 0.0, 0.0}, {1.0, 0.0, 0.0});
+            rig.server->world().placeBall({s.field.wallX() - 0.2, 1.5, 0.0}, {1.0, 0.0, 0.0}); // beside the goal
             rig.run(0.5);
             return -rig.server->truth().ball->velocity_mps.x();
         };
@@ -752,7 +752,7 @@ private Q_SLOTS:
         sslsim::SimulatorCommand t;
         sslsim::TeleportBall *b = t.mutable_control()->mutable_teleport_ball();
         b->set_x(2.0f);
-        b->set_y(0.0f);
+        b->set_y(1.2f); // beside the goal (its walls would stop it first)
         b->set_vx(2.0f);
         b->set_vy(0.0f);
         QVERIFY(r.ParseFromString(rig.request(rig.server->controlPort(), t).toStdString()));
