@@ -37,6 +37,16 @@ void script(MatchRunner &m)
     m.engine(Team::Blue).setIntent(GoToIntent{{Team::Blue, 1}, {{-1.0, 0.6}, 0.0}});
     m.runFor(1.0);
 }
+// A whole match of 20 s (two halves of 10 s, a 2 s break) with the real playbooks.
+MatchRunner::Setup shortMatch(std::uint64_t seed)
+{
+    MatchRunner::Setup s;
+    s.duration_s = 20.0;
+    s.halfTimeBreak_s = 2.0;
+    s.seed = seed;
+    return s;
+}
+
 } // namespace
 
 class TestMatch : public QObject
@@ -177,11 +187,7 @@ private Q_SLOTS:
     {
         // A whole (short) match with the real playbooks: it ends, and the referee's
         // counts and the statistics agree with each other.
-        MatchRunner::Setup s;
-        s.duration_s = 20.0;
-        s.halfTimeBreak_s = 2.0;
-        s.seed = 3;
-        MatchRunner m(s);
+        MatchRunner m(shortMatch(3));
         const MatchResult r = m.run();
         QVERIFY(r.finished);
         QCOMPARE(m.match().referee().state().stage, net::RefereeState::Stage::PostGame);
@@ -204,11 +210,7 @@ private Q_SLOTS:
         // The handlers carry every robot to the other half when the break
         // begins (mirrored through the centre spot, facing the other way), so
         // each goalie starts the second half in its own new defense area.
-        MatchRunner::Setup s;
-        s.duration_s = 20.0;
-        s.halfTimeBreak_s = 2.0;
-        s.seed = 2;
-        MatchRunner m(s);
+        MatchRunner m(shortMatch(2));
         using Stage = net::RefereeState::Stage;
         std::vector<sim::RobotTruth> before;
         double limit = 40.0;
