@@ -24,9 +24,14 @@ RobotOrder Receive::step(const MatchView &view, const tracking::TrackedRobot &me
         const double lateral = std::abs(rel.x() * dir.y() - rel.y() * dir.x());
         onPath = p0 + dir * along;
         oldBallTime = path.timeAt(along);
-        oldOnPath = along > contact && lateral < kKeepLateral_m && std::isfinite(oldBallTime);
-        oldInTime = oldOnPath &&
-                    ReachTime::exact(me.position_m, me.velocity_mps, onPath + dir * contact, view.limits) <= oldBallTime;
+        // Kept until the ball is there (along 0: the ball touches the front).
+        oldOnPath = along > 0.0 && lateral < kKeepLateral_m && std::isfinite(oldBallTime);
+        // Already on its spot (it may overshoot it by a few cm while
+        // braking, which makes the exact reach time "late"): the ball meets
+        // it there anyway, so it holds instead of running to a later point.
+        const Eigen::Vector2d spot = onPath + dir * contact;
+        oldInTime = oldOnPath && ((me.position_m - spot).norm() < kOnSpot_m ||
+                                  ReachTime::exact(me.position_m, me.velocity_mps, spot, view.limits) <= oldBallTime);
     }
     // A new point only when it is clearly earlier, or the old one is lost.
     Intercept::Solution s = Intercept::solve(view, me, path);

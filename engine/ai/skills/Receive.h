@@ -22,6 +22,7 @@ public:
     static constexpr double kAbsorbBackoff_m = 0.05;
     static constexpr double kKeepLateral_m = 0.3; // the old point is off the new path by less than this
     static constexpr double kSwitchEarlier_s = 0.3; // a new point must meet the ball this much sooner
+    static constexpr double kOnSpot_m = 0.1; // a robot this near its point is there (kept even if braking makes it late)
 
     RobotOrder step(const MatchView &view, const tracking::TrackedRobot &me, const BallPath &path);
     void reset() { m_point.reset(); }

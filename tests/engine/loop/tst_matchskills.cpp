@@ -58,11 +58,9 @@ private Q_SLOTS:
         rig.session->placeBall({-2.0, 0.0}, {2.5, 0.0});
         const double start = rig.time();
         const bool caught = rig.runUntil(5.0, [&] { return rig.holds(kBlue1); });
-        // Known bug (session 11): since their defense area's running-play
-        // margin is 0 (PlannedDrive::Config::theirDefenseAreaMargin_m), the
-        // receiver, late on the path, races the ball to the area's edge and
-        // loses it there; at 0.05 m it caught it at (3.19, 0) after 2.93 s.
-        QEXPECT_FAIL("", "receiver loses the ball at their defense area's edge (margin 0)", Abort);
+        // The robot reaches its spot early and overshoots it a little while
+        // braking; it must hold there (the ball meets it anyway), not run
+        // to ever later points and lose the ball at their defense area.
         QVERIFY2(caught, qPrintable(QStringLiteral("ball at (%1, %2)").arg(rig.ball().x()).arg(rig.ball().y())));
         const double t = rig.time() - start;
         qInfo("caught after %.2f s at (%.2f, %.2f)", t, rig.ball().x(), rig.ball().y());
