@@ -1,6 +1,8 @@
 #include "core/FieldGeometry.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ssl {
 
@@ -57,6 +59,30 @@ FieldGeometry FieldGeometry::byName(const QString &name, bool *ok)
 bool FieldGeometry::insideWalls(const Eigen::Vector2d &p, double margin) const
 {
     return std::abs(p.x()) <= wallX() - margin && std::abs(p.y()) <= wallY() - margin;
+}
+
+std::array<FieldGeometry::Box, 3> FieldGeometry::goalWalls(double goalSign) const
+{
+    const double line = halfLength(), g = 0.5 * goalWidth_m, d = goalDepth_m, t = goalWallThickness_m;
+    // x from the goal line outwards, mirrored for the negative goal.
+    const auto box = [&](double x0, double x1, double y0, double y1) {
+        const double a = goalSign * x0, b = goalSign * x1;
+        return Box{Eigen::Vector2d(std::min(a, b), y0), Eigen::Vector2d(std::max(a, b), y1)};
+    };
+    return {box(line + d, line + d + t, -g - t, g + t), // back
+            box(line, line + d + t, g, g + t),          // sides
+            box(line, line + d + t, -g - t, -g)};
+}
+
+double FieldGeometry::goalWallDistance(const Eigen::Vector2d &p) const
+{
+    double best = std::numeric_limits<double>::infinity();
+    if (!hasGoalWalls())
+        return best;
+    for (const double sign : {1.0, -1.0})
+        for (const Box &b : goalWalls(sign))
+            best = std::min(best, (p - p.cwiseMax(b.min_m).cwiseMin(b.max_m)).norm());
+    return best;
 }
 
 std::vector<FieldGeometry::Segment> FieldGeometry::lineSegments() const

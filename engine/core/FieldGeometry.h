@@ -4,6 +4,7 @@
 
 #include <QString>
 
+#include <array>
 #include <vector>
 
 namespace ssl {
@@ -40,6 +41,20 @@ struct FieldGeometry
     double wallX() const { return halfLength() + boundaryWidth_m; }
     double wallY() const { return halfWidth() + boundaryWidth_m; }
     bool insideWalls(const Eigen::Vector2d &p, double margin = 0.0) const;
+
+    // A goal's walls from above (rules 2.1.3): its back wall and two side
+    // walls, goalWallThickness_m thick, enclosing goalWidth_m × goalDepth_m
+    // behind the goal line on the side goalSign (+1: the positive goal).
+    // Empty boxes when the field has no goal depth or walls.
+    struct Box
+    {
+        Eigen::Vector2d min_m = Eigen::Vector2d::Zero();
+        Eigen::Vector2d max_m = Eigen::Vector2d::Zero();
+    };
+    bool hasGoalWalls() const { return goalWallThickness_m > 0.0 && goalDepth_m > 0.0 && goalWidth_m > 0.0; }
+    std::array<Box, 3> goalWalls(double goalSign) const; // back, then the two sides
+    // From p to the nearest wall of either goal (0 inside one).
+    double goalWallDistance(const Eigen::Vector2d &p) const;
 
     // Painted markings, centre lines of the paint (width lineWidth_m).
     struct Segment

@@ -105,15 +105,9 @@ void ObstacleSet::addField(const FieldGeometry &f, const FieldOptions &o)
             const double inner = side * (hl - f.defenseAreaDepth_m - m), outer = side * (hl + m);
             addRectangle({{std::min(inner, outer), -halfDefense - m}, {std::max(inner, outer), halfDefense + m}});
         }
-        if (o.goalWalls) {
-            const double g = 0.5 * f.goalWidth_m, t = f.goalWallThickness_m, d = f.goalDepth_m;
-            auto box = [&](double x0, double x1, double y0, double y1) {
-                addRectangle({{std::min(side * x0, side * x1), y0}, {std::max(side * x0, side * x1), y1}});
-            };
-            box(hl, hl + d + t, g, g + t);           // side walls
-            box(hl, hl + d + t, -g - t, -g);
-            box(hl + d, hl + d + t, -g - t, g + t);   // back wall
-        }
+        if (o.goalWalls && f.hasGoalWalls())
+            for (const FieldGeometry::Box &b : f.goalWalls(side))
+                addRectangle({b.min_m, b.max_m});
     }
     if (o.boundary) {
         const double runOff = o.runOff_m < 0.0 ? f.boundaryWidth_m : o.runOff_m;

@@ -7,20 +7,11 @@ namespace ssl::sim {
 
 GoalWalls::GoalWalls(const FieldGeometry &field) : m_height_m(field.goalHeight_m)
 {
-    const double line = field.halfLength(), halfWidth = 0.5 * field.goalWidth_m;
-    const double depth = field.goalDepth_m, t = field.goalWallThickness_m;
-    if (t <= 0.0 || depth <= 0.0 || halfWidth <= 0.0)
+    if (!field.hasGoalWalls())
         return;
-    for (const double s : {1.0, -1.0}) {
-        // x from the goal line outwards, mirrored for the negative goal.
-        const auto box = [&](double x0, double x1, double y0, double y1) {
-            const double a = s * x0, b = s * x1;
-            m_boxes.push_back({Eigen::Vector2d(std::min(a, b), y0), Eigen::Vector2d(std::max(a, b), y1)});
-        };
-        box(line + depth, line + depth + t, -halfWidth - t, halfWidth + t); // back
-        box(line, line + depth + t, halfWidth, halfWidth + t);              // sides
-        box(line, line + depth + t, -halfWidth - t, -halfWidth);
-    }
+    for (const double s : {1.0, -1.0})
+        for (const Box &b : field.goalWalls(s))
+            m_boxes.push_back(b);
 }
 
 std::optional<GoalWalls::Contact> GoalWalls::contact(const Box &box, const Eigen::Vector2d &c, double r) const

@@ -9,10 +9,8 @@
 
 namespace ssl::sim {
 
-// The two goals' walls as the simulator's bodies see them from above: each
-// goal is a back wall and two side walls, goalWallThickness_m thick and
-// goalHeight_m high, enclosing goalWidth_m × goalDepth_m behind the goal line
-// (SSL rules 2.1.3; grSim builds the same). A ball shot in stops inside, a
+// The two goals' walls (FieldGeometry::goalWalls, goalHeight_m high) as the
+// simulator's bodies meet them (grSim builds the same). A ball shot in stops inside, a
 // ball rolling past the goal outside the field bounces off its outer face,
 // and robots cannot drive through them.
 class GoalWalls
@@ -20,10 +18,7 @@ class GoalWalls
 public:
     explicit GoalWalls(const FieldGeometry &field);
 
-    struct Box
-    {
-        Eigen::Vector2d min_m, max_m;
-    };
+    using Box = FieldGeometry::Box;
     struct Contact
     {
         Eigen::Vector2d normal; // out of the wall, towards the circle's centre

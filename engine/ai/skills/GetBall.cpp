@@ -26,19 +26,9 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
     // defense areas would drive in and stick there.
     // In the goal's mouth, clear of its posts, the body may come up to the
     // goal line (a ball resting on the line is fetched facing the goal).
-    // The body's distance to the walls of the goal on its side (the goal's
-    // walls as boxes: its sides from the goal line, its back).
     const double line = f.halfLength(), halfWidth = 0.5 * f.goalWidth_m;
     const double back = line + f.goalDepth_m, outer = back + f.goalWallThickness_m;
-    const auto goalGap = [&](const Eigen::Vector2d &p) {
-        const double ax = std::abs(p.x()), ay = std::abs(p.y());
-        const auto box = [&](double x0, double x1, double y0, double y1) {
-            return std::hypot(std::max({x0 - ax, 0.0, ax - x1}), std::max({y0 - ay, 0.0, ay - y1}));
-        };
-        return std::min(box(line, outer, halfWidth, halfWidth + f.goalWallThickness_m),
-                        box(back, outer, 0.0, halfWidth + f.goalWallThickness_m)) -
-               view.robot.radius_m;
-    };
+    const auto goalGap = [&](const Eigen::Vector2d &p) { return f.goalWallDistance(p) - view.robot.radius_m; };
     const auto outOfGoals = [&](const Eigen::Vector2d &p) {
         const bool mouth = std::abs(p.y()) < halfWidth && std::abs(p.x()) <= outer;
         return goalGap(p) >= kGoalBodyClearance_m &&
