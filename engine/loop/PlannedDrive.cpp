@@ -160,7 +160,25 @@ bool PlannedDrive::inDefenseArea(const World &w, const Eigen::Vector2d &p, doubl
            std::abs(p.y()) < 0.5 * f.defenseAreaWidth_m + m;
 }
 
-motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie, bool inOwnArea, bool inTheirArea) const
+std::optional<double> PlannedDrive::shrunkTheirAreaMargin(const World &w, const Eigen::Vector2d &p) const
+{
+    const double goalSign = -w.ourGoalSign();
+    if (!inDefenseArea(w, p, goalSign))
+        return std::nullopt;
+    // Per axis, the centre's distance to the area (the obstacle is the area
+    // grown by the margin as a box: the robot clears it when one axis does).
+    const FieldGeometry &f = w.field;
+    const double x = goalSign * p.x(), line = f.halfLength();
+    const double dx = std::max({line - f.defenseAreaDepth_m - x, 0.0, x - line});
+    const double dy = std::max(std::abs(p.y()) - 0.5 * f.defenseAreaWidth_m, 0.0);
+    const double m = std::max(dx, dy) - m_config.planner.robotRadius_m - m_config.planner.safetyMargin_m - kShrinkSlack_m;
+    if (m <= 0.0)
+        return std::nullopt; // the body is at the area: it drives out across it
+    return m;
+}
+
+motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie, bool inOwnArea, bool inTheirArea,
+                                                std::optional<double> theirAreaMargin_m) const
 {
     const World &w = *in.world;
     motion::ObstacleSet o;
@@ -173,7 +191,7 @@ motion::ObstacleSet PlannedDrive::baseObstacles(const Input &in, bool goalie, bo
     fo.ownDefenseArea = !goalie && !inOwnArea;
     fo.opponentDefenseArea = !inTheirArea;
     fo.ownGoalSign = w.ourGoalSign();
-    fo.defenseAreaMargin_m = defenseAreaMargin(w);
+    fo.defenseAreaMargin_m = theirAreaMargin_m.value_or(defenseAreaMargin(w));
     // The rules' 0.2 m in STOP is from the opponents' area; ours only must
     // not be entered (a robot escaping the ball beside it may pass close).
     fo.ownDefenseAreaMargin_m = m_config.defenseAreaMargin_m;
@@ -333,11 +351,18 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
         const bool goalie = isGoalie(g);
         // (A robot allowed in both is planned as one already inside both.)
         const bool inOwnArea = g.mayEnterDefenseAreas || (!goalie && inDefenseArea(w, me->position_m, w.ourGoalSign()));
-        const bool inTheirArea = g.mayEnterDefenseAreas || inDefenseArea(w, me->position_m, -w.ourGoalSign());
+        // In STOP's band round their area but not at it: the area stays an
+        // obstacle, shrunk to clear the robot (it used to be dropped, and a
+        // robot pushed into the band on a detour then drove into the area).
+        const std::optional<double> shrunk =
+            g.mayEnterDefenseAreas ? std::nullopt : shrunkTheirAreaMargin(w, me->position_m);
+        const bool inTheirArea =
+            g.mayEnterDefenseAreas || (!shrunk && inDefenseArea(w, me->position_m, -w.ourGoalSign()));
         std::optional<motion::ObstacleSet> inArea;
-        std::optional<motion::ObstacleSet> &base = inOwnArea || inTheirArea ? inArea : goalie ? goalieSet : fieldPlayers;
+        std::optional<motion::ObstacleSet> &base =
+            inOwnArea || inTheirArea || shrunk ? inArea : goalie ? goalieSet : fieldPlayers;
         if (!base)
-            base = baseObstacles(in, goalie, inOwnArea, inTheirArea);
+            base = baseObstacles(in, goalie, inOwnArea, inTheirArea, shrunk);
         motion::ObstacleSet o = *base;
         if (g.avoidBall && w.predicted.ball)
             o.addCircle({w.predicted.ball->position_m, std::max(m_config.ballAvoidRadius_m, g.ballClearance_m - radius), std::nullopt});

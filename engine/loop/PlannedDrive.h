@@ -161,13 +161,20 @@ public:
     static constexpr double kCircleTolerance_m = 0.01; // BallKeepOut's band on its circle
     static constexpr double kLastPlanFresh_s = 0.2;     // a plan older than this is not followed any more
     static constexpr double kTrackingSmoothing = 0.2;   // share of the new tracking error per frame
+    static constexpr double kShrinkSlack_m = 0.005;     // shrunkTheirAreaMargin leaves the robot this far clear
 
 private:
     motion::TrajectoryPlanner &plannerFor(RobotId robot);
-    motion::ObstacleSet baseObstacles(const Input &in, bool goalie, bool inOwnArea = false, bool inTheirArea = false) const;
+    // theirAreaMargin_m: their area's margin instead of defenseAreaMargin(w).
+    motion::ObstacleSet baseObstacles(const Input &in, bool goalie, bool inOwnArea = false, bool inTheirArea = false,
+                                      std::optional<double> theirAreaMargin_m = std::nullopt) const;
     double defenseAreaMargin(const World &w) const;
     // p inside the defense area at goalSign's end, grown by the obstacle's margin and our radius.
     bool inDefenseArea(const World &w, const Eigen::Vector2d &p, double goalSign) const;
+    // A robot at p inside their area's margin but with its body still
+    // outside the area (STOP's 0.2 m band): the margin that just clears it
+    // (it may not go deeper while it gets out). Unset otherwise.
+    std::optional<double> shrunkTheirAreaMargin(const World &w, const Eigen::Vector2d &p) const;
     // Config::commandCheck on a plan that is not free (see there).
     void checkCommand(motion::TrajectoryPlanner::Plan &plan, const motion::ObstacleSet &obstacles,
                       const tracking::TrackedRobot &me, const motion::TrajectoryLimits &limits) const;

@@ -279,14 +279,21 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         return;
     const PlayGeometry g(v);
     const double wanted = c.ballDistance_m + PlayGeometry::kBallMargin_m;
-    // Where our robots are and where those already sent out go: two robots
-    // getting out the same way would block each other (the later one brakes
-    // behind the first, still too close).
+    const double escapeGap = c.ballDistance_m + kEscapeMargin_m;
+    // Where the robots that must get out are, and where those already sent
+    // out go: two robots getting out the same way would block each other
+    // (the later one brakes behind the first, still too close). A teammate
+    // that is already clear is not a spot taken: it makes way (below).
+    const auto mustEscape = [&](RobotId id) {
+        const auto *me = v.robotState(id);
+        return me && g.ballGap(me->position_m, c) < escapeGap;
+    };
     std::vector<std::pair<RobotId, Eigen::Vector2d>> taken;
     if (v.world)
         for (const auto &r : v.world->robots)
-            if (v.isOurs(r.robot))
+            if (v.isOurs(r.robot) && (mustEscape(r.robot) || (m_goalie && r.robot == *m_goalie)))
                 taken.push_back({r.robot, r.position_m});
+    std::vector<EscapeWay> ways;
     const auto unclaimed = [&](RobotId id, const Eigen::Vector2d &q) {
         for (const auto &[other, at] : taken)
             if (other != id && (q - at).norm() < kSpotGap_m)
@@ -300,7 +307,7 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
             return;
         const Eigen::Vector2d p = me->position_m;
         const double gap0 = g.ballGap(p, c);
-        if (gap0 >= kEscapeGap_m)
+        if (gap0 >= escapeGap)
             return;
         PlayGeometry::Constraints out;
         out.ball = c.ball;
@@ -355,6 +362,7 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         if (!to)
             to = g.legalise(p, out);
         taken.push_back({id, *to});
+        ways.push_back({id, p, *to});
         const Role role = o->role;
         *o = GoToPose::order(id, *to, me->orientation_rad, kRuleClearance_m);
         o->role = role;
@@ -363,6 +371,38 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         escape(id, false);
     if (m_goalie)
         escape(*m_goalie, true);
+    makeWay(v, c, ways);
+}
+
+void MatchPlaybook::makeWay(const MatchView &v, const PlayGeometry::Constraints &c, const std::vector<EscapeWay> &ways)
+{
+    const PlayGeometry g(v);
+    for (RobotId id : m_field) {
+        RobotOrder *o = orderOf(id);
+        if (!o || std::any_of(ways.begin(), ways.end(), [&](const EscapeWay &w) { return w.robot == id; }))
+            continue;
+        Eigen::Vector2d target = o->target_m;
+        for (const EscapeWay &w : ways) {
+            const Eigen::Vector2d line = w.to_m - w.from_m;
+            const double length = line.norm();
+            if (length < 1e-6)
+                continue;
+            const Eigen::Vector2d d = line / length;
+            // A spot on the way out, or within a spot's gap past its end:
+            // moved on along the way to a spot's gap past the end (the
+            // escaper then follows it out instead of braking behind it).
+            const Eigen::Vector2d rel = target - w.from_m;
+            const double along = rel.dot(d), lateral = std::abs(rel.x() * d.y() - rel.y() * d.x());
+            if (along < 0.0 || along >= length + kSpotGap_m || lateral >= kSpotGap_m)
+                continue;
+            target += d * (length + kSpotGap_m - along);
+        }
+        if ((target - o->target_m).norm() < 1e-9)
+            continue;
+        const Role role = o->role;
+        *o = GoToPose::order(id, g.legalise(target, c), o->heading_rad, kRuleClearance_m);
+        o->role = role;
+    }
 }
 
 void MatchPlaybook::leaveTheirDefenseArea(const MatchView &v, const PlayGeometry::Constraints &c)

@@ -47,10 +47,13 @@ public:
     static constexpr double kDecisionKeep_s = 2.0;
     static constexpr double kPlacementWayDistance_m = 0.65; // body to their placement's way (the rule: 0.5 m)
     static constexpr double kSpotGap_m = 2.0 * RobotSpec::kSslRadius_m + 0.1; // between two robots' spots
-    // Closer than this to the ball (or its way) where the rule keeps 0.5 m, a
-    // robot first gets straight out to the nearest legal point: the planner's
-    // keep-out circle (0.55 m) would otherwise leave it braking where it is.
-    static constexpr double kEscapeGap_m = 0.57;
+    // Closer than the distance kept from the ball (or its way: 0.5 m by the
+    // rule, more at their placement) plus this, a robot first gets straight
+    // out to the nearest legal point: the planner's keep-out circle (0.05 m
+    // more) would otherwise leave it braking where it is, and a robot just
+    // outside it would be sent round by the nearest legal spot, which can
+    // lie across the ball's way.
+    static constexpr double kEscapeMargin_m = 0.07;
     static constexpr int kEscapeDirections = 24;
     static constexpr double kEscapeStep_m = 0.03, kEscapeReach_m = 1.5;
 
@@ -95,10 +98,19 @@ private:
     void setPieceKicker(const MatchView &v, bool kick, bool penalty);
     void placement(const MatchView &v);
     void goalieOrder(const MatchView &v, bool onLine, bool mayClear, const PlayGeometry::Constraints *c = nullptr);
-    // Robots within kEscapeGap_m of the ball and c.path first get straight
+    // Robots within c.ballDistance_m + kEscapeMargin_m of the ball and c.path first get straight
     // out, to a point the ball rule allows, on a line that never comes
     // closer to the ball's way (inside the walls, apart from teammates).
     void keepOffBall(const MatchView &v, const PlayGeometry::Constraints &c);
+    // Teammates already clear whose spots lie on such a way out move on
+    // along it, past its end: a robot getting out behind a teammate
+    // standing in its way brakes there, still too close (STOP_DISTANCE).
+    struct EscapeWay
+    {
+        RobotId robot;
+        Eigen::Vector2d from_m, to_m;
+    };
+    void makeWay(const MatchView &v, const PlayGeometry::Constraints &c, const std::vector<EscapeWay> &ways);
     // STOP and free kicks (rules: ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA): a robot
     // within 0.2 m of the opponents' defense area first leaves it the nearest
     // way, whatever its spot (a formation spot across the area would take it

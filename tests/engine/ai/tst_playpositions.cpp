@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 using namespace ssl;
 using namespace ssl::ai;
@@ -195,7 +196,13 @@ private Q_SLOTS:
             // Always inside the field lines (the goalie's centre: it may touch its goal line) —
             // but a robot too close to the ball gets out first, into the run-off if that is the
             // way out (robotsNearTheBallGetStraightOut): inside the walls.
-            const bool escaping = (scene.world.robot(o.robot)->position_m - ball).norm() - R < MatchPlaybook::kEscapeGap_m;
+            // (At their placement: near the ball's way, kept kPlacementWayDistance_m.)
+            const Eigen::Vector2d at = scene.world.robot(o.robot)->position_m;
+            const Eigen::Vector2d way = designated - ball;
+            const double u = std::clamp((at - ball).dot(way) / way.squaredNorm(), 0.0, 1.0);
+            const bool escaping = (at - ball).norm() - R < 0.5 + MatchPlaybook::kEscapeMargin_m ||
+                                  (play == PlayKind::PlacementTheirs &&
+                                   (at - (ball + u * way)).norm() - R < MatchPlaybook::kPlacementWayDistance_m + MatchPlaybook::kEscapeMargin_m);
             const double lineX = escaping ? f.halfLength() + f.boundaryWidth_m : f.halfLength();
             const double lineY = escaping ? f.halfWidth() + f.boundaryWidth_m : f.halfWidth();
             QVERIFY2(std::abs(p.x()) <= lineX - (goalie ? 0.0 : R) + 1e-9 && std::abs(p.y()) <= lineY - R + 1e-9,
@@ -431,6 +438,52 @@ private Q_SLOTS:
             }
         }
         QVERIFY(escaping >= 1); // blue1 at least
+    }
+
+    // STOP with the ball just out over our goal line beside our defense
+    // area (b3 of the matches): blue1 between the ball and the area's
+    // corner gets out along the area's edge, but teammates already clear
+    // stand on that way, 0.75 m from the ball. They move on along it,
+    // past its end (else blue1 brakes behind them, still too close, and
+    // fouls when the grace ends).
+    void aTeammateOnTheWayOutMakesWay()
+    {
+        const FieldGeometry f = FieldGeometry::divisionB();
+        const Eigen::Vector2d ball(-4.704, 1.551);
+        Scene scene(f, 6, ball, FieldSide::Negative);
+        const std::map<int, Eigen::Vector2d> at{{0, {-4.313, -0.458}}, {1, {-4.466, 1.280}}, {2, {0.584, -0.600}},
+                                                {3, {-3.994, 1.653}}, {4, {-3.684, 1.523}}, {5, {-3.960, 1.397}}};
+        for (auto &r : scene.world.robots)
+            if (r.robot.team == Team::Blue)
+                r.position_m = at.at(r.robot.id);
+        scene.ref.command = Command::Stop;
+        scene.ref.commandCounter = 1;
+        MatchPlaybook book;
+        std::vector<RobotOrder> orders;
+        for (int k = 0; k < 3; ++k)
+            orders = book.step(scene.view(0.1 * k), scene.ours());
+        const RobotOrder *out = nullptr;
+        for (const RobotOrder &o : orders)
+            if (o.robot == RobotId{Team::Blue, 1})
+                out = &o;
+        QVERIFY(out);
+        const Eigen::Vector2d from = at.at(1), to = out->target_m;
+        QVERIFY2((to - ball).norm() - R >= 0.5, qPrintable(QStringLiteral("to (%1, %2)").arg(to.x()).arg(to.y())));
+        // Nobody's spot on blue1's way: bodies pass (2R) with the planner's 0.02 m.
+        for (const RobotOrder &o : orders) {
+            if (o.robot == out->robot)
+                continue;
+            const double d = segmentDistance(o.target_m, from, to);
+            QVERIFY2(d >= 2.0 * R + 0.02, qPrintable(QStringLiteral("blue%1's spot (%2, %3) is %4 m from blue1's way to (%5, %6)")
+                                                           .arg(o.robot.id)
+                                                           .arg(o.target_m.x())
+                                                           .arg(o.target_m.y())
+                                                           .arg(d)
+                                                           .arg(to.x())
+                                                           .arg(to.y())));
+            // …and still by the rule.
+            QVERIFY((o.target_m - ball).norm() - R >= 0.5);
+        }
     }
 
     // Yellow cards: more robots than max_allowed_bots — the extra ones leave

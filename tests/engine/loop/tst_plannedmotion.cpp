@@ -249,6 +249,44 @@ private Q_SLOTS:
         QVERIFY(rig.engine->snapshot()->robot(kBlue1)->goalBlocked);
     }
 
+    // STOP (rules: 0.2 m from their defense area): a robot already inside
+    // that band, 0.1 m from the area's front, heads for a spot beside the
+    // area; the straight way cuts the area's corner. The area must stay an
+    // obstacle while the robot gets out (it used to be dropped as for a
+    // robot inside the area, and the robot drove through the corner).
+    void inStopsBandRoundTheirAreaItGoesNoCloser()
+    {
+        sim::Scenario s = testbed();
+        const FieldGeometry f = s.field;
+        const double R = RobotSpec::kSslRadius_m, areaX = f.halfLength() - f.defenseAreaDepth_m, areaY = 0.5 * f.defenseAreaWidth_m;
+        const Eigen::Vector2d start(areaX - R - 0.1, 0.3), goal(areaX + 0.3, areaY + R + 0.25);
+        s.robots = {{kBlue1, start, 0.0}};
+        s.ball = Eigen::Vector2d(-1.5, -1.0);
+        Rig rig(s);
+        net::RefereeState stop;
+        stop.command = net::RefereeState::Command::Stop;
+        stop.commandCounter = 1;
+        stop.stage = net::RefereeState::Stage::NormalFirstHalf;
+        rig.engine->applyReferee(stop);
+        QCOMPARE(rig.engine->mode(), GameMode::Stopped);
+        rig.engine->setIntent(GoToIntent{kBlue1, {goal, std::nullopt}});
+        // The body's distance to the area (x from areaX to the goal line, |y| ≤ areaY).
+        const auto gap = [&](const Eigen::Vector2d &p) {
+            const double dx = std::max({areaX - p.x(), 0.0, p.x() - f.halfLength()}), dy = std::max(std::abs(p.y()) - areaY, 0.0);
+            return std::hypot(dx, dy) - R;
+        };
+        double closest = 1e9;
+        for (int i = 0; i < 600; ++i) {
+            rig.engine->runFor(0.01);
+            closest = std::min(closest, gap(rig.truth(kBlue1).position_m));
+        }
+        const Eigen::Vector2d end = rig.truth(kBlue1).position_m;
+        qInfo("closest %.3f m to the area, end (%.3f, %.3f)", closest, end.x(), end.y());
+        // No closer than at the start, less the planner's slack and tracking (2.5 cm).
+        QVERIFY2(closest >= 0.1 - 0.025, qPrintable(QString::number(closest)));
+        QVERIFY2((end - goal).norm() < 0.05, qPrintable(QStringLiteral("(%1, %2)").arg(end.x()).arg(end.y())));
+    }
+
     // Boxed in by a ring of opponents too tight to pass: the planner brakes
     // and the robot stays inside without touching any of them.
     void brakesWhenBoxedIn()
