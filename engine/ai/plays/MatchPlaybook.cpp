@@ -37,6 +37,7 @@ void MatchPlaybook::clear()
 {
     m_selector.clear();
     m_roles.clear();
+    m_supportSpots.clear();
     m_skills.clear();
     m_orders.clear();
     m_kicker.reset();
@@ -462,20 +463,23 @@ void MatchPlaybook::formation(const MatchView &v, const PlayGeometry::Constraint
                                                                        : Eigen::Vector2d(v.ourGoalSign(), 0.0);
     if (n > nd) {
         targets.push_back(ball + toGoal * (c.ballDistance_m + v.robot.radius_m + 0.2));
-        slots.push_back({Role::Defender, 1.0});
+        slots.push_back({Role::Defender, 1.0, std::nullopt});
     }
     for (const auto &p : g.defenders(nd, ball)) {
         targets.push_back(p);
-        slots.push_back({Role::Defender, 1.0});
+        slots.push_back({Role::Defender, 1.0, std::nullopt});
     }
     const int ns = n - static_cast<int>(targets.size());
-    for (const auto &p : g.supporters(ns, ball, ownHalfSpots, RobotId{v.ourTeam, -1})) {
+    m_supportSpots = g.supporters(ns, ball, ownHalfSpots, RobotId{v.ourTeam, -1}, m_supportSpots);
+    for (const auto &p : m_supportSpots) {
         targets.push_back(p);
-        slots.push_back({Role::Supporter, 1.0});
+        slots.push_back({Role::Supporter, 1.0, std::nullopt});
     }
     // Legal, and apart: two robots never get the same spot (the rules' edges pull them together).
-    for (size_t k = 0; k < targets.size(); ++k)
+    for (size_t k = 0; k < targets.size(); ++k) {
         targets[k] = g.legaliseApart(targets[k], c, targets.data(), k, kSpotGap_m);
+        slots[k].place_m = targets[k];
+    }
     Eigen::MatrixXd cost(n, static_cast<int>(slots.size()));
     for (int i = 0; i < n; ++i) {
         const auto *r = v.robotState(robots[static_cast<size_t>(i)]);
@@ -679,12 +683,15 @@ void MatchPlaybook::running(const MatchView &v)
     // Slots: the attacker (time to the ball on its path), defenders, supporters.
     const int nd = n >= 8 ? 3 : n >= 4 ? 2 : n >= 2 ? 1 : 0;
     const int ns = n - 1 - nd;
-    std::vector<RoleAssigner::Slot> slots{{Role::Attacker, 2.0}};
+    std::vector<RoleAssigner::Slot> slots{{Role::Attacker, 2.0, std::nullopt}};
     std::vector<Eigen::Vector2d> targets{ball};
     for (const auto &p : g.defenders(nd, ball))
-        slots.push_back({Role::Defender, 1.0}), targets.push_back(p);
-    for (const auto &p : g.supporters(ns, ball, false, RobotId{v.ourTeam, -1}))
-        slots.push_back({Role::Supporter, 1.0}), targets.push_back(g.legalise(p, {}));
+        slots.push_back({Role::Defender, 1.0, p}), targets.push_back(p);
+    m_supportSpots = g.supporters(ns, ball, false, RobotId{v.ourTeam, -1}, m_supportSpots);
+    for (const auto &p : m_supportSpots) {
+        targets.push_back(g.legalise(p, {}));
+        slots.push_back({Role::Supporter, 1.0, targets.back()});
+    }
     Eigen::MatrixXd cost(n, static_cast<int>(slots.size()));
     for (int i = 0; i < n; ++i) {
         const RobotId id = m_field[static_cast<size_t>(i)];

@@ -143,6 +143,7 @@ private:
     std::optional<RobotId> m_passTo;
     std::optional<RobotId> m_decidedBy;
     double m_decidedAt_s = 0.0;
+    std::vector<Eigen::Vector2d> m_supportSpots; // last frame's supporter spots (PlayGeometry::supporters keeps them)
 };
 
 } // namespace ssl::ai

@@ -228,7 +228,8 @@ std::vector<Eigen::Vector2d> PlayGeometry::defenders(int n, const Eigen::Vector2
     return out;
 }
 
-std::vector<Eigen::Vector2d> PlayGeometry::supporters(int n, const Eigen::Vector2d &ball, bool ownHalf, RobotId passer) const
+std::vector<Eigen::Vector2d> PlayGeometry::supporters(int n, const Eigen::Vector2d &ball, bool ownHalf, RobotId passer,
+                                                      const std::vector<Eigen::Vector2d> &kept) const
 {
     std::vector<Eigen::Vector2d> out;
     if (n <= 0)
@@ -253,6 +254,9 @@ std::vector<Eigen::Vector2d> PlayGeometry::supporters(int n, const Eigen::Vector
             const double d = (p - ball).norm();
             score -= d < 1.2 ? 2.0 : 0.0;
             score -= 0.1 * d;
+            for (const Eigen::Vector2d &q : kept)
+                if ((q - p).norm() < 1e-6)
+                    score += kKeepSpotScore;
             cand[static_cast<size_t>(m++)] = {-score, p};
         }
     std::sort(cand.begin(), cand.begin() + m, [](const auto &x, const auto &y) { return x.first < y.first; });

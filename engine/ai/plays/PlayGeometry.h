@@ -67,7 +67,12 @@ public:
     std::vector<Eigen::Vector2d> defenders(int n, const Eigen::Vector2d &ball_m) const;
     // Supporter spots: n points in the half we attack (or, ownHalf, in ours)
     // spread across the field, those with an open lane from the ball first.
-    std::vector<Eigen::Vector2d> supporters(int n, const Eigen::Vector2d &ball_m, bool ownHalf, RobotId passer) const;
+    // Spots in `kept` (last frame's) score kKeepSpotScore more: the ranking
+    // moves with the ball and the opponents, and robots sent to a new spot
+    // every few frames cross the field (and their defense area's band) for nothing.
+    static constexpr double kKeepSpotScore = 1.0;
+    std::vector<Eigen::Vector2d> supporters(int n, const Eigen::Vector2d &ball_m, bool ownHalf, RobotId passer,
+                                            const std::vector<Eigen::Vector2d> &kept = {}) const;
     // The point of the grown defense-area rectangle on the ray from the goal centre towards `towards`.
     Eigen::Vector2d defenseEdge(const Eigen::Vector2d &towards_m, double grow_m) const;
 

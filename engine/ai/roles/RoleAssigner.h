@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <map>
+#include <optional>
 #include <vector>
 
 namespace ssl::ai {
@@ -17,16 +18,23 @@ namespace ssl::ai {
 // better by more than kSwitchMargin_s for that robot's slot (its cost is
 // reduced by that much, times the slot's weight; two robots swapping need
 // twice that), so two robots about equally far do not swap every frame on
-// vision noise.
+// vision noise. For slots with a place (supporters, defenders) the bonus
+// holds only for a slot near the place the robot had.
 class RoleAssigner
 {
 public:
     static constexpr double kSwitchMargin_s = 0.4;
 
+    // Same role, and a slot with a place: the robot keeps its bonus only
+    // for a slot whose place is within this of the one it had (several
+    // supporters share a role; without it they swap places freely).
+    static constexpr double kSamePlace_m = 0.3;
+
     struct Slot
     {
         Role role = Role::None;
         double weight = 1.0; // the attacker's time counts more than a supporter's
+        std::optional<Eigen::Vector2d> place_m; // where the slot is (unset: anywhere, e.g. the ball)
     };
 
     // cost(i, j): robot i to slot j. Returns the role index per robot
@@ -38,7 +46,12 @@ public:
     void clear() { m_last.clear(); }
 
 private:
-    std::map<RobotId, Role> m_last;
+    struct Held
+    {
+        Role role = Role::None;
+        std::optional<Eigen::Vector2d> place_m;
+    };
+    std::map<RobotId, Held> m_last;
 };
 
 } // namespace ssl::ai

@@ -26,8 +26,8 @@ private Q_SLOTS:
             std::vector<RobotId> ids;
             for (int i = 0; i < robots; ++i)
                 ids.push_back({Team::Blue, i});
-            std::vector<RoleAssigner::Slot> slots(slotsN, {Role::Supporter, 1.0});
-            slots[0] = {Role::Attacker, 2.0};
+            std::vector<RoleAssigner::Slot> slots(slotsN, {Role::Supporter, 1.0, std::nullopt});
+            slots[0] = {Role::Attacker, 2.0, std::nullopt};
             Eigen::MatrixXd cost(robots, slotsN);
             for (int i = 0; i < robots; ++i)
                 for (int j = 0; j < slotsN; ++j)
@@ -59,7 +59,7 @@ private Q_SLOTS:
         std::mt19937 rng(11);
         std::normal_distribution<double> noise(0.0, 0.1);
         const std::vector<RobotId> ids{{Team::Blue, 1}, {Team::Blue, 2}};
-        const std::vector<RoleAssigner::Slot> slots{{Role::Attacker, 2.0}, {Role::Supporter, 1.0}};
+        const std::vector<RoleAssigner::Slot> slots{{Role::Attacker, 2.0, std::nullopt}, {Role::Supporter, 1.0, std::nullopt}};
         RoleAssigner a;
         int switches = 0;
         int lastAttacker = -1;
@@ -92,7 +92,7 @@ private Q_SLOTS:
     void switchesWhenClearlyBetter()
     {
         const std::vector<RobotId> ids{{Team::Blue, 1}, {Team::Blue, 2}};
-        const std::vector<RoleAssigner::Slot> slots{{Role::Attacker, 1.0}, {Role::Supporter, 1.0}};
+        const std::vector<RoleAssigner::Slot> slots{{Role::Attacker, 1.0, std::nullopt}, {Role::Supporter, 1.0, std::nullopt}};
         RoleAssigner a;
         Eigen::MatrixXd cost(2, 2);
         cost << 1.0, 1.0, 1.2, 1.0;
@@ -111,11 +111,39 @@ private Q_SLOTS:
     void fewerRobotsFillThePrioritySlots()
     {
         const std::vector<RobotId> ids{{Team::Blue, 3}};
-        const std::vector<RoleAssigner::Slot> slots{{Role::Attacker, 1.0}, {Role::Defender, 1.0}, {Role::Supporter, 1.0}};
+        const std::vector<RoleAssigner::Slot> slots{{Role::Attacker, 1.0, std::nullopt}, {Role::Defender, 1.0, std::nullopt}, {Role::Supporter, 1.0, std::nullopt}};
         Eigen::MatrixXd cost(1, 3);
         cost << 5.0, 0.1, 0.1;
         RoleAssigner a;
         QCOMPARE(a.assign(ids, slots, cost)[0], 0);
+    }
+
+    // Two supporters share a role: the hysteresis holds for a place, not
+    // just the role. A at P1 (1.0 s) and B at P2 (1.0 s) as assigned; then
+    // noise makes the swap 0.3 s cheaper overall (2.0 s against 2.3 s) —
+    // within twice the margin (0.8 s), so each keeps its place. By role
+    // alone both would get the bonus on both slots and swap.
+    void supportersKeepTheirPlaces()
+    {
+        const std::vector<RobotId> ids{{Team::Blue, 1}, {Team::Blue, 2}};
+        const Eigen::Vector2d p1(1.0, 1.0), p2(1.0, -1.0);
+        const std::vector<RoleAssigner::Slot> slots{{Role::Supporter, 1.0, p1}, {Role::Supporter, 1.0, p2}};
+        RoleAssigner a;
+        Eigen::MatrixXd cost(2, 2);
+        cost << 1.0, 1.1, 1.1, 1.0;
+        QCOMPARE(a.assign(ids, slots, cost), (std::vector<int>{0, 1}));
+        cost << 1.15, 1.0, 1.0, 1.15;
+        QCOMPARE(a.assign(ids, slots, cost), (std::vector<int>{0, 1}));
+        // The same slots listed the other way round: the places decide, not the order.
+        const std::vector<RoleAssigner::Slot> swapped{slots[1], slots[0]};
+        Eigen::MatrixXd costSwapped(2, 2);
+        costSwapped << 1.0, 1.15, 1.15, 1.0;
+        QCOMPARE(a.assign(ids, swapped, costSwapped), (std::vector<int>{1, 0}));
+        // A place that moved by more than kSamePlace_m is a new one: no bonus, the cheaper way wins.
+        const std::vector<RoleAssigner::Slot> moved{{Role::Supporter, 1.0, p1 + Eigen::Vector2d(0.5, 0.0)},
+                                                    {Role::Supporter, 1.0, p2 + Eigen::Vector2d(0.5, 0.0)}};
+        cost << 1.15, 1.0, 1.0, 1.15;
+        QCOMPARE(a.assign(ids, moved, cost), (std::vector<int>{1, 0}));
     }
 };
 
