@@ -30,18 +30,37 @@ double segmentDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
 // above what the pair has now (less the tolerance): a pair already close
 // (a robot standing by an opponent) holds its gap, it is not pushed apart.
 double slackBetween(const std::vector<Eigen::Vector2d> &a, const std::vector<Eigen::Vector2d> &b, double R,
-                    double required0, double growth_m)
+                    double required0, double growth_m, bool capped = true)
 {
     if (a.empty() || b.empty())
         return std::numeric_limits<double>::infinity();
     const auto at = [](const std::vector<Eigen::Vector2d> &x, size_t k) { return x[std::min(k, x.size() - 1)]; };
-    const double cap = std::max(required0, (b.front() - a.front()).norm() - 2.0 * R - kHoldTolerance_m);
+    const double cap = capped ? std::max(required0, (b.front() - a.front()).norm() - 2.0 * R - kHoldTolerance_m)
+                              : std::numeric_limits<double>::infinity();
     const size_t n = std::max(a.size(), b.size());
     double best = (b.front() - a.front()).norm() - 2.0 * R - required0;
     for (size_t k = 1; k < n; ++k)
         best = std::min(best, segmentDistance(at(b, k - 1) - at(a, k - 1), at(b, k) - at(a, k)) - 2.0 * R -
                                   std::min(required0 + growth_m * double(k), cap));
     return best;
+}
+
+// How far two sampled motions come below the required gap (as slackBetween:
+// growing, capped at what the pair has now), summed over the steps after now.
+double depthBetween(const std::vector<Eigen::Vector2d> &a, const std::vector<Eigen::Vector2d> &b, double R,
+                    double required0, double growth_m, bool capped = true)
+{
+    if (a.empty() || b.empty())
+        return 0.0;
+    const auto at = [](const std::vector<Eigen::Vector2d> &x, size_t k) { return x[std::min(k, x.size() - 1)]; };
+    const double cap = capped ? std::max(required0, (b.front() - a.front()).norm() - 2.0 * R - kHoldTolerance_m)
+                              : std::numeric_limits<double>::infinity();
+    const size_t n = std::max(a.size(), b.size());
+    double depth = 0.0;
+    for (size_t k = 1; k < n; ++k)
+        depth += std::max(0.0, std::min(required0 + growth_m * double(k), cap) + 2.0 * R -
+                                   segmentDistance(at(b, k - 1) - at(a, k - 1), at(b, k) - at(a, k)));
+    return depth;
 }
 
 } // namespace
@@ -97,12 +116,13 @@ double ReciprocalAvoidance::minimumGap(const std::vector<Eigen::Vector2d> &a, co
 }
 
 std::vector<ReciprocalAvoidance::Neighbour> ReciprocalAvoidance::neighbours(const std::vector<Body> &bodies,
-                                                                           size_t i) const
+                                                                           size_t i, double window_s) const
 {
     const double R = m_params.robotRadius_m, dt = m_params.step_s;
     const Body &me = bodies[i];
     // What the pair could close at most over the longest check, to skip far ones.
-    const double span_s = std::max(othersWindow(), m_params.window_s + (m_params.brakingTail ? m_params.tail_s : 0.0));
+    const double span_s = window_s > 0.0 ? window_s
+                                         : std::max(othersWindow(), m_params.window_s + (m_params.brakingTail ? m_params.tail_s : 0.0));
     // Where body i can be t after now under any command: within
     // min(s·t, |v|·t + ½·a·t²) of where it is (its speed never above s).
     const double speed = me.velocity_mps.norm(), topSpeed = std::max(m_params.maxSpeed_mps, speed);
@@ -118,12 +138,16 @@ std::vector<ReciprocalAvoidance::Neighbour> ReciprocalAvoidance::neighbours(cons
         n.driven = o.driven;
         n.growth_m = o.driven || o.velocity_mps.norm() < kGrowthFromSpeed_mps ? 0.0
                                                                               : m_params.othersGrowth * o.velocity_mps.norm() * dt;
+        n.capped = m_params.othersGrowthCapped || n.growth_m <= 0.0;
         const double now = (o.position_m - me.position_m).norm() - 2.0 * R;
         n.required_m = std::min(o.driven ? m_params.margin_m : othersMargin(), now - kHoldTolerance_m);
         const double otherTop = std::max({o.velocity_mps.norm(), o.command_mps.norm(), o.driven ? m_params.maxSpeed_mps : 0.0});
         if (now - n.required_m > (topSpeed + otherTop) * span_s)
             continue;
-        n.path = o.driven ? predict(o, o.command_mps, m_params.brakingTail) : predict(o, o.velocity_mps, false, othersWindow());
+        if (window_s > 0.0)
+            n.path = predict(o, o.command_mps, false, window_s);
+        else
+            n.path = o.driven ? predict(o, o.command_mps, m_params.brakingTail) : predict(o, o.velocity_mps, false, othersWindow());
         // A lower bound of the gap any command of body i leaves to this path
         // (step by step; between steps the two relative positions lie at most
         // half a step's relative travel from one of them): far enough, it
@@ -160,11 +184,34 @@ double ReciprocalAvoidance::slackTo(const std::vector<Neighbour> &neighbours, co
     double slack = std::numeric_limits<double>::infinity();
     for (const Neighbour &n : neighbours) {
         slack = std::min(slack, slackBetween(n.driven ? withTail : others, n.path, m_params.robotRadius_m, n.required_m,
-                                             n.growth_m));
+                                             n.growth_m, n.capped));
         if (slack <= floor)
             break;
     }
     return slack;
+}
+
+double ReciprocalAvoidance::slackOver(const std::vector<Neighbour> &neighbours, const Body &body,
+                                      const Eigen::Vector2d &c, double window_s, double floor) const
+{
+    const std::vector<Eigen::Vector2d> path = predict(body, c, false, window_s);
+    double slack = std::numeric_limits<double>::infinity();
+    for (const Neighbour &n : neighbours) {
+        slack = std::min(slack, slackBetween(path, n.path, m_params.robotRadius_m, n.required_m, n.growth_m, n.capped));
+        if (slack <= floor)
+            break;
+    }
+    return slack;
+}
+
+double ReciprocalAvoidance::depthTo(const std::vector<Neighbour> &neighbours, const Body &body, const Eigen::Vector2d &c,
+                                    double window_s) const
+{
+    const std::vector<Eigen::Vector2d> path = predict(body, c, false, window_s);
+    double depth = 0.0;
+    for (const Neighbour &n : neighbours)
+        depth += depthBetween(path, n.path, m_params.robotRadius_m, n.required_m, n.growth_m, n.capped);
+    return depth;
 }
 
 bool ReciprocalAvoidance::resolvePair(std::vector<Body> &bodies, size_t i, size_t j) const
@@ -246,15 +293,48 @@ bool ReciprocalAvoidance::resolveAgainstAll(std::vector<Body> &bodies, size_t i)
     if (slack(wanted) >= 0.0)
         return false;
     const double base = std::atan2(wanted.y(), wanted.x());
+    const auto candidate = [&](int r, int d) -> Eigen::Vector2d {
+        if (r == 0)
+            return Eigen::Vector2d::Zero();
+        const double th = base + 2.0 * kPi * d / m_params.directions;
+        return clampSpeed(wanted + r * m_params.ringStep_mps * Eigen::Vector2d(std::cos(th), std::sin(th)));
+    };
+    // Looking further when the command must change: the nearest candidate
+    // that keeps the gap over the longer window too (and the window's).
+    if (m_params.changeWindow_s > othersWindow()) {
+        const std::vector<Neighbour> far = neighbours(bodies, i, m_params.changeWindow_s);
+        const auto farSlack = [&](const Eigen::Vector2d &c, double floor) {
+            const double s = slack(c, floor);
+            return s <= floor ? s : std::min(s, slackOver(far, bodies[i], c, m_params.changeWindow_s, floor));
+        };
+        for (int r = 1; r <= m_params.rings; ++r) {
+            double ringSlack = -std::numeric_limits<double>::infinity();
+            Eigen::Vector2d ringBest = Eigen::Vector2d::Zero();
+            for (int d = 0; d < m_params.directions; ++d) {
+                const Eigen::Vector2d c = candidate(r, d);
+                const double s = farSlack(c, std::max(ringSlack, -1e-12));
+                if (s > ringSlack) {
+                    ringSlack = s;
+                    ringBest = c;
+                }
+            }
+            if (ringSlack >= m_params.changeBuffer_m) {
+                bodies[i].command_mps = ringBest;
+                return true;
+            }
+        }
+    }
     Eigen::Vector2d best = Eigen::Vector2d::Zero();
     double bestSlack = slack(best);
+    // With a buffer: the first admissible ring is remembered, the search goes
+    // on for one keeping the buffer.
+    bool admissible = false;
+    Eigen::Vector2d firstAdmissible = Eigen::Vector2d::Zero();
     for (int r = 1; r <= m_params.rings; ++r) {
         double ringSlack = -std::numeric_limits<double>::infinity();
         Eigen::Vector2d ringBest = Eigen::Vector2d::Zero();
         for (int d = 0; d < m_params.directions; ++d) {
-            const double th = base + 2.0 * kPi * d / m_params.directions;
-            const Eigen::Vector2d c =
-                clampSpeed(wanted + r * m_params.ringStep_mps * Eigen::Vector2d(std::cos(th), std::sin(th)));
+            const Eigen::Vector2d c = candidate(r, d);
             // Only a candidate better than the ring's best so far counts, and
             // (inadmissible) only one better than the best ring so far.
             const double s = slack(c, std::max(ringSlack, std::min(bestSlack, 0.0) - 1e-12));
@@ -263,7 +343,11 @@ bool ReciprocalAvoidance::resolveAgainstAll(std::vector<Body> &bodies, size_t i)
                 ringBest = c;
             }
         }
-        if (ringSlack >= 0.0) {
+        if (ringSlack >= 0.0 && !admissible) {
+            admissible = true;
+            firstAdmissible = ringBest;
+        }
+        if (ringSlack >= m_params.changeBuffer_m) {
             bodies[i].command_mps = ringBest;
             return true;
         }
@@ -271,6 +355,32 @@ bool ReciprocalAvoidance::resolveAgainstAll(std::vector<Body> &bodies, size_t i)
             bestSlack = ringSlack;
             best = ringBest;
         }
+    }
+    if (admissible) {
+        bodies[i].command_mps = firstAdmissible;
+        return true;
+    }
+    if (m_params.fallbackByDepth && !m_params.fallbackBrake) {
+        // Nothing keeps the gap: the command that comes least below it, summed
+        // over the steps (what no command can change in the first steps is the
+        // same for all; what differs is how soon and how far it gets out).
+        const double window = fallbackWindow();
+        const std::vector<Neighbour> near = window == othersWindow() && !m_params.brakingTail &&
+                                                    othersWindow() == m_params.window_s
+                                                ? around
+                                                : neighbours(bodies, i, window);
+        const auto depthOf = [&](const Eigen::Vector2d &c) { return depthTo(near, bodies[i], c, window); };
+        best = Eigen::Vector2d::Zero();
+        double bestDepth = depthOf(best);
+        for (int r = 1; r <= m_params.rings; ++r)
+            for (int d = 0; d < m_params.directions; ++d) {
+                const Eigen::Vector2d c = candidate(r, d);
+                const double depth = depthOf(c);
+                if (depth < bestDepth) {
+                    bestDepth = depth;
+                    best = c;
+                }
+            }
     }
     bodies[i].command_mps = m_params.fallbackBrake ? Eigen::Vector2d::Zero() : best;
     return true;

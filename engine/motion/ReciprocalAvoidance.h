@@ -56,6 +56,21 @@ public:
         // place). The crowd crossing's contact episodes 6 → 0 (seeds 1–100),
         // 3 → 0 (101–200); bench_motion --others-growth.
         double othersGrowth = 0.125;
+        // … capped at the gap the pair has now (false: a pair closer than the
+        // grown gap must open it over the window).
+        bool othersGrowthCapped = true;
+        // Nothing admissible against everyone: the command coming least below
+        // the gap, summed over the steps of fallbackWindow_s (≤ 0: the others'
+        // window), instead of the one whose smallest gap is largest.
+        bool fallbackByDepth = false;
+        // When the requested command must change: the nearest candidate that
+        // keeps the gap over this longer window too (everyone at their
+        // commands, no tail), when one does; else as before.
+        double changeWindow_s = 0.0;
+        // … and keeping at least this much more than the gap (else the
+        // nearest keeping the gap).
+        double changeBuffer_m = 0.0;
+        double fallbackWindow_s = -1.0;
         int passes = 3;                // rounds over our pairs (one resolution may break another)
         int directions = 16;           // candidate changes per ring, evenly round
         double ringStep_mps = 0.1;     // rings of candidate changes …
@@ -92,6 +107,7 @@ private:
     Eigen::Vector2d clampSpeed(const Eigen::Vector2d &v) const;
     double othersMargin() const { return m_params.othersMargin_m >= 0.0 ? m_params.othersMargin_m : m_params.margin_m; }
     double othersWindow() const { return m_params.othersWindow_s > 0.0 ? m_params.othersWindow_s : m_params.window_s; }
+    double fallbackWindow() const { return m_params.fallbackWindow_s > 0.0 ? m_params.fallbackWindow_s : othersWindow(); }
     // Pair i, j of ours: search half changes; true if changed.
     bool resolvePair(std::vector<Body> &bodies, size_t i, size_t j) const;
     // Ours i against everyone: the nearest admissible command; true if changed.
@@ -103,9 +119,17 @@ private:
         double required_m = 0.0; // the gap to keep (less when already closer)
         bool driven = false;     // ours: checked with the braking tail when set
         double growth_m = 0.0;   // the required gap's growth per step
+        bool capped = true;      // … never above the gap now
         double bound_m = 0.0;    // a lower bound of the gap − required under any command (the closest first)
     };
-    std::vector<Neighbour> neighbours(const std::vector<Body> &bodies, size_t i) const;
+    // window_s > 0: everyone (ours too, at their commands) over that window, no tail.
+    std::vector<Neighbour> neighbours(const std::vector<Body> &bodies, size_t i, double window_s = 0.0) const;
+    // The smallest gap − required over window_s (as slackTo; one prediction for all).
+    double slackOver(const std::vector<Neighbour> &neighbours, const Body &body, const Eigen::Vector2d &c,
+                     double window_s, double floor) const;
+    // The summed depth below the required gap over window_s (see Params::fallbackByDepth).
+    double depthTo(const std::vector<Neighbour> &neighbours, const Body &body, const Eigen::Vector2d &c,
+                   double window_s) const;
     // The smallest gap − required to all of them when `body` is commanded c
     // (≥ 0: admissible); once it is ≤ floor, some value ≤ floor (the search
     // only wants candidates better than floor).

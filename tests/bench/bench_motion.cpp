@@ -19,7 +19,9 @@
 //   --contact-guard 0|1.
 //   The safety stage's (loop::SafetyStage::Config): --reciprocal 0|1 --avoid-others 0|1 --avoid-window S
 //   --avoid-margin M --braking-tail 0|1 --fallback-brake 0|1 --guard-margin M --guard-spares-braking 0|1
-//   --pairs-see-others 0|1 --others-margin M --others-window S --others-growth G --guard-spares-teammates 0|1.
+//   --pairs-see-others 0|1 --others-margin M --others-window S --others-growth G --guard-spares-teammates 0|1
+//   --growth-capped 0|1 --change-window S --change-buffer M --fallback-depth 0|1 --avoid-fallback-window S.
+//   --opponent-speed V: the opponents' speed (default 0.8 m/s; faster, a harder crowd with more contacts).
 #include "../common/CrowdCrossing.h"
 #include "BenchTimer.h"
 
@@ -106,6 +108,7 @@ int main(int argc, char **argv)
     loop::PlannedDrive::Config tuned;
     loop::SafetyStage::Config safety;
     int robots = 11, seeds = 100, firstSeed = 1;
+    double opponentSpeed = 0.8; // --opponent-speed: a harder crowd (more contacts to tell variants apart)
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--smoke") == 0)
             smoke = true;
@@ -197,6 +200,18 @@ int main(int argc, char **argv)
             safety.avoidance.othersGrowth = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--others-window") == 0 && i + 1 < argc)
             safety.avoidance.othersWindow_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--opponent-speed") == 0 && i + 1 < argc)
+            opponentSpeed = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--fallback-depth") == 0 && i + 1 < argc)
+            safety.avoidance.fallbackByDepth = std::atoi(argv[++i]) != 0;
+        else if (std::strcmp(argv[i], "--growth-capped") == 0 && i + 1 < argc)
+            safety.avoidance.othersGrowthCapped = std::atoi(argv[++i]) != 0;
+        else if (std::strcmp(argv[i], "--change-window") == 0 && i + 1 < argc)
+            safety.avoidance.changeWindow_s = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--change-buffer") == 0 && i + 1 < argc)
+            safety.avoidance.changeBuffer_m = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--avoid-fallback-window") == 0 && i + 1 < argc)
+            safety.avoidance.fallbackWindow_s = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--guard-spares-teammates") == 0 && i + 1 < argc)
             safety.guardSparesTeammates = std::atoi(argv[++i]) != 0;
         else if (std::strcmp(argv[i], "--guard-spares-braking") == 0 && i + 1 < argc)
@@ -207,8 +222,8 @@ int main(int argc, char **argv)
         seeds = 1;
     }
     std::printf("CPU: %s\n", cpuModel().c_str());
-    std::printf("\n1 crowd crossing: %d of ours through %d wandering opponents (0.8 m/s), %d seeds, 12 s each\n", robots,
-                robots, seeds);
+    std::printf("\n1 crowd crossing: %d of ours through %d wandering opponents (%.1f m/s), %d seeds, 12 s each\n", robots,
+                robots, opponentSpeed, seeds);
     // The planner as it was before the stops round the robot when braking
     // would be hit (--before): the same settings otherwise.
     loop::PlannedDrive::Config before = tuned;
@@ -234,11 +249,11 @@ int main(int argc, char **argv)
     Totals planned, plannedBefore, thesis;
     for (int seed = firstSeed; seed < firstSeed + seeds && !trackingOnly; ++seed) {
         const auto p = testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned, 12.0,
-                                                 0.8, 0.0, &tuned, 5.0, &safety);
+                                                 opponentSpeed, 0.0, &tuned, 5.0, &safety);
         planned.add(p);
         if (withBefore) {
             const auto b = testing::runCrowdCrossing(robots, static_cast<std::uint32_t>(seed), loop::MotionMode::Planned,
-                                                     12.0, 0.8, 0.0, &before, 5.0, &safety);
+                                                     12.0, opponentSpeed, 0.0, &before, 5.0, &safety);
             plannedBefore.add(b);
             if (verbose)
                 std::printf("  seed %3d before:  contacts %d (%d episodes), all at %.2f s, stuck %.2f s, closest %.3f m\n", seed,

@@ -234,6 +234,32 @@ private Q_SLOTS:
         QCOMPARE(ReciprocalAvoidance::Params{}.othersGrowth, 0.125);
     }
 
+    void uncappedGrowthOpensTheGapAlongsideAMovingOpponent()
+    {
+        // Ours drives at 0.8 m/s alongside a blind opponent doing the same,
+        // 0.03 m apart. With the growth capped at the gap the pair has now
+        // (the default) ours keeps the 0.03 m it has — too little to answer
+        // the opponent's turn into it (opponentTurningIntoOursAlongside…).
+        // Uncapped (Params::othersGrowthCapped = false) the gap required at
+        // the window's end is the margin plus an eighth of the opponent's
+        // travel, 0.02 + 0.125·0.8·0.3 = 0.05 m, so ours opens it to that.
+        for (const bool capped : {true, false}) {
+            ReciprocalAvoidance::Params params;
+            params.others = true;
+            params.othersGrowthCapped = capped;
+            std::vector<Robot> r{{{0.0, 0.0}, {0.8, 0.0}, {20.0, 0.0}},
+                                 {{0.0, 2.0 * kR + 0.03}, {0.8, 0.0}, {0.0, 0.0}, false, Eigen::Vector2d(0.8, 0.0)}};
+            const double closest = run(r, 0.8, 1.5, true, params);
+            const double gap = (r[1].p - r[0].p).norm() - 2.0 * kR;
+            if (capped) {
+                QVERIFY2(std::abs(gap - 0.03) < 0.002, qPrintable(QString::number(gap, 'f', 4)));
+            } else {
+                QVERIFY2(gap > 0.05 - 0.002, qPrintable(QString::number(gap, 'f', 4)));
+                QVERIFY2(closest >= 2.0 * kR + 0.03 - 0.002, qPrintable(QString::number(closest, 'f', 4)));
+            }
+        }
+    }
+
     void gapGrowsWithThePrediction()
     {
         // Two paths 0.30 m apart (centres), parallel, 4 steps: the gap is
