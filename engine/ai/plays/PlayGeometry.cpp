@@ -244,7 +244,13 @@ std::vector<Eigen::Vector2d> PlayGeometry::supporters(int n, const Eigen::Vector
         for (int j = 0; j < kRows; ++j) {
             const double fx = ownHalf ? 0.25 + 0.22 * i : 0.12 + 0.26 * i; // share of the half length
             const double fy = -0.8 + 0.4 * j;                              // share of the half width
-            const Eigen::Vector2d p(m_view.attackSign() * a * fx * f.halfLength(), fy * f.halfWidth());
+            // Not at their defense area's front (Division A's deepest column
+            // would be 0.27 m from it): a supporter passing by in STOP on a
+            // detour would be in the rules' 0.2 m band.
+            const double x = ownHalf ? fx * f.halfLength()
+                                     : std::min(fx * f.halfLength(), f.halfLength() - f.defenseAreaDepth_m -
+                                                                         m_view.robot.radius_m - kSupporterAreaGap_m);
+            const Eigen::Vector2d p(m_view.attackSign() * a * x, fy * f.halfWidth());
             double score = 0.0;
             // Open lane from the ball, open shot, not too near the ball, spread out.
             if (GoalWindow::lineFree(m_view, ball, p, 0.25, passer, passer))

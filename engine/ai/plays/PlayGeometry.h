@@ -71,6 +71,7 @@ public:
     // moves with the ball and the opponents, and robots sent to a new spot
     // every few frames cross the field (and their defense area's band) for nothing.
     static constexpr double kKeepSpotScore = 1.0;
+    static constexpr double kSupporterAreaGap_m = 0.5; // a supporter spot's body to their defense area's front
     std::vector<Eigen::Vector2d> supporters(int n, const Eigen::Vector2d &ball_m, bool ownHalf, RobotId passer,
                                             const std::vector<Eigen::Vector2d> &kept = {}) const;
     // The point of the grown defense-area rectangle on the ray from the goal centre towards `towards`.
