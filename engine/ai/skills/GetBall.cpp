@@ -157,6 +157,12 @@ RobotOrder GetBall::step(const MatchView &view, const tracking::TrackedRobot &me
             if (std::abs(o.target_m.x()) > f.halfLength() - body && std::abs(o.target_m.y()) > gy)
                 o.target_m.y() = std::copysign(gy, o.target_m.y());
         }
+        // Nor within the planner's clearance of a goal's walls from outside
+        // (a ball in front of a post): the planner refuses such a target and
+        // the robot waits behind the ball for good. Back along the way, at
+        // most the 3 cm "into the ball" (the front still touches it).
+        for (int k = 0; k < kPostBackSteps && f.goalWallDistance(o.target_m) < view.robot.radius_m + kGoalBodyClearance_m; ++k)
+            o.target_m -= dir * kPostBackStep_m;
         o.heading_rad = facing;
         o.maxSpeed_mps = kCaptureSpeed_mps;
         o.dribbler_rpm = TurnWithBall::kDribbler_rpm;

@@ -35,6 +35,8 @@ public:
     // From the goal's walls (the planner keeps 0.02 m): a ball resting against
     // a post's front face is held straight on with the body 0.0245 m from it.
     static constexpr double kGoalBodyClearance_m = 0.022;
+    static constexpr double kPostBackStep_m = 0.005; // capture target pulled back off a goal wall …
+    static constexpr int kPostBackSteps = 6;         // … by at most 3 cm
     static constexpr double kGoalLineClearance_m = 0.005; // … and from the goal line in its mouth
     // A ball inside a goal (after a slow goal: the foam stops it) is fetched
     // from inside: the placer's body may then enter that goal, this clear of

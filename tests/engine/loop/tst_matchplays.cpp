@@ -276,6 +276,9 @@ private Q_SLOTS:
         QTest::newRow("over the touch line, 0.2 m off the wall") << Eigen::Vector2d(2.49, 3.10) << Eigen::Vector2d(2.48, 2.8);
         // b2: behind the goal line in the corner.
         QTest::newRow("behind our goal line, in the corner") << Eigen::Vector2d(-4.58, -3.17) << Eigen::Vector2d(-4.3, -2.8);
+        // b2 (session 12): in their defense area, 1.5 cm in front of their goal's post: the
+        // capture target (3 cm into the ball) lay within the planner's clearance of the post.
+        QTest::newRow("at their post, in their area") << Eigen::Vector2d(4.463, 0.501) << Eigen::Vector2d(4.3, 2.8);
     }
     void ourBallPlacement()
     {
