@@ -45,7 +45,8 @@ struct FieldGeometry
     // A goal's walls from above (rules 2.1.3): its back wall and two side
     // walls, goalWallThickness_m thick, enclosing goalWidth_m × goalDepth_m
     // behind the goal line on the side goalSign (+1: the positive goal).
-    // Empty boxes when the field has no goal depth or walls.
+    // Without goal depth or wall thickness the boxes are degenerate: check
+    // hasGoalWalls() (goalWallDistance() is then infinite).
     struct Box
     {
         Eigen::Vector2d min_m = Eigen::Vector2d::Zero();
