@@ -251,6 +251,23 @@ bool SimReferee::ballAt(const WorldTruth &truth, const Eigen::Vector2d &p) const
            truth.ball->velocity_mps.head<2>().norm() <= m_config.placementBallSpeed_mps;
 }
 
+bool SimReferee::outOfReach(const WorldTruth &truth) const
+{
+    if (!truth.ball)
+        return false;
+    const FieldGeometry &f = m_config.field;
+    if (!f.hasGoalWalls())
+        return false;
+    const Eigen::Vector2d b = truth.ball->position_m.head<2>();
+    const double backFace = f.halfLength() + f.goalDepth_m + f.goalWallThickness_m;
+    const double slot = f.wallX() - backFace;
+    double robot = 2.0 * RobotSpec::kSslRadius_m;
+    for (const RobotTruth &r : truth.robots)
+        robot = std::min(robot, 2.0 * r.radius_m);
+    return slot < robot && std::abs(b.x()) > backFace &&
+           std::abs(b.y()) < 0.5 * f.goalWidth_m + f.goalWallThickness_m + SimRefereeConfig::kBehindGoalReach_m;
+}
+
 bool SimReferee::placementNeeded(const WorldTruth &truth, const Eigen::Vector2d &p) const
 {
     if (!truth.ball)
@@ -644,7 +661,7 @@ void SimReferee::update(const WorldTruth &truth, const std::vector<SimEvent> &ev
         if (m_pending && elapsed >= m_config.stopHold_s) {
             const auto &pos = m_pending->position_m;
             if (pos && placementNeeded(truth, *pos)) {
-                if (m_config.teamsPlaceBall) {
+                if (m_config.teamsPlaceBall && !outOfReach(truth)) {
                     issue(placementCommand(m_pending->team), now);
                     m_phase = Phase::Placing;
                     m_state.designatedPosition_m = *pos;

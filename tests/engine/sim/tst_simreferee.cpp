@@ -262,6 +262,41 @@ private Q_SLOTS:
         QCOMPARE(*ref.state().yellow.fouls, 1);
     }
 
+    // A ball behind a goal, in the 0.10 m slot between its back wall's outer
+    // face (x = 4.5 + 0.18 + 0.02 = 4.70) and the field wall (4.80): no robot
+    // (0.18 m) reaches it, so no team is told to place it — the referee puts
+    // it on the free kick's spot itself, as a human referee would (b6 of
+    // the matches: a 30 s placement nobody could do, then a foul).
+    void aBallNoRobotReachesIsPlacedByTheReferee()
+    {
+        Scene s;
+        SimReferee ref = running(s, Team::Blue);
+        s.ball(4.6, 0.8); // out over the goal line beside the goal
+        ref.update(s.at(6.0).truth, {});
+        QCOMPARE(ref.state().command, Command::Stop);
+        s.ball(4.75, 0.28); // rolled round into the slot behind the goal
+        hold(ref, s, 6.01, 8.05);
+        QCOMPARE(ref.state().command, Command::Stop); // no BALL_PLACEMENT
+        QVERIFY(ref.placements().empty());
+        const auto where = ref.takeBallRelocation();
+        QVERIFY(where);
+        QVERIFY(std::abs(where->x()) < 4.5 && std::abs(where->y()) < 3.0); // in the field
+        s.ball(where->x(), where->y()); // the simulator did it
+        hold(ref, s, 8.06, 10.2);
+        QVERIFY(ref.state().command == Command::DirectFreeBlue || ref.state().command == Command::DirectFreeYellow);
+        QCOMPARE(ref.foulCount(Team::Blue, FoulKind::BallPlacementFailure) + ref.foulCount(Team::Yellow, FoulKind::BallPlacementFailure), 0);
+
+        // The same ball beside the slot's end (|y| 0.6: the side wall's outer face is at 0.52):
+        // a robot reaches it from the side, so the team places it.
+        Scene side;
+        SimReferee ref2 = running(side, Team::Blue);
+        side.ball(4.6, 0.8);
+        ref2.update(side.at(6.0).truth, {});
+        side.ball(4.75, 0.6);
+        hold(ref2, side, 6.01, 8.05);
+        QVERIFY(ref2.state().command == Command::BallPlacementBlue || ref2.state().command == Command::BallPlacementYellow);
+    }
+
     // SSL rules: no placement for a ball at rest in the field within 1 m of
     // the position and 0.7 m clear of the defense areas (a ball back off the wall).
     void noPlacementForABallRestingNearItsSpot()
