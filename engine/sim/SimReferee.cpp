@@ -259,7 +259,7 @@ bool SimReferee::outOfReach(const WorldTruth &truth) const
     if (!f.hasGoalWalls())
         return false;
     const Eigen::Vector2d b = truth.ball->position_m.head<2>();
-    const double backFace = f.halfLength() + f.goalDepth_m + f.goalWallThickness_m;
+    const double backFace = f.goalWalls(1.0)[0].max_m.x(); // the back wall's outer face
     const double slot = f.wallX() - backFace;
     double robot = 2.0 * RobotSpec::kSslRadius_m;
     for (const RobotTruth &r : truth.robots)

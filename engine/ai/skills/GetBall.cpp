@@ -27,7 +27,7 @@ Eigen::Vector2d GetBall::feasibleDirection(const MatchView &view, const Eigen::V
     // In the goal's mouth, clear of its posts, the body may come up to the
     // goal line (a ball resting on the line is fetched facing the goal).
     const double line = f.halfLength(), halfWidth = 0.5 * f.goalWidth_m;
-    const double back = line + f.goalDepth_m, outer = back + f.goalWallThickness_m;
+    const double outer = f.goalWalls(1.0)[0].max_m.x(); // the back wall's outer face
     const auto goalGap = [&](const Eigen::Vector2d &p) { return f.goalWallDistance(p) - view.robot.radius_m; };
     const auto outOfGoals = [&](const Eigen::Vector2d &p) {
         const bool mouth = std::abs(p.y()) < halfWidth && std::abs(p.x()) <= outer;
