@@ -318,10 +318,27 @@ std::vector<PlannedDrive::Result> PlannedDrive::plan(const Input &in)
         const auto it = m_brakingFrames.find(g.robot);
         return m_config.stuckPriorityFrames > 0 && it != m_brakingFrames.end() && it->second >= m_config.stuckPriorityFrames;
     };
+    // How far inside STOP's circle (or the rolling ball's way) a robot is
+    // (0: not inside).
+    const auto escapeDepth = [&](const Goal &g) {
+        const auto *r = w.predicted.robot(g.robot);
+        if (!m_config.escapersFirst || !in.keepOut || !r)
+            return 0.0;
+        if (!in.keepOut->inside(r->position_m) && !inStopBallPath(*in.keepOut, r->position_m))
+            return 0.0;
+        return std::max(1e-9, in.keepOut->radius() - (r->position_m - in.keepOut->ball()).norm());
+    };
+    std::vector<double> depth(in.goals.size());
+    for (size_t i = 0; i < depth.size(); ++i)
+        depth[i] = escapeDepth(in.goals[i]);
     std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
         const Goal &ga = in.goals[a], &gb = in.goals[b];
         if (isGoalie(ga) != isGoalie(gb))
             return isGoalie(ga);
+        if ((depth[a] > 0.0) != (depth[b] > 0.0))
+            return depth[a] > 0.0;
+        if (depth[a] != depth[b])
+            return depth[a] > depth[b];
         if (isStuck(ga) != isStuck(gb))
             return isStuck(ga);
         if (m_config.priorityOrder == 1) {

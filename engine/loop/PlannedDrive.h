@@ -96,6 +96,12 @@ public:
         // in a row is planned before our others, so they go round it
         // (0: off, the default — measured no better: --stuck-frames 30).
         int stuckPriorityFrames = 0;
+        // STOP: robots too close to the ball (inside its circle or on its way
+        // as it rolls) are planned right after the goalie, the nearest
+        // first, so the others see their ways out as trajectories and keep
+        // clear of them (planned later, an escaper met teammates still
+        // standing where it had to go and braked until STOP's grace ran out).
+        bool escapersFirst = true;
     };
     struct Goal
     {

@@ -15,6 +15,12 @@ constexpr double kDeeperTolerance_m = 1e-6;
 // How much deeper than its best a robot may get into something moving it
 // started in, while it gets away (about the planner's safety margin).
 constexpr double kEscapeSlack_m = 0.02;
+// … and into a still circle (the ball's keep-out): a robot deep inside it,
+// the ball a hand's width off, can rarely get out without passing a few mm
+// closer first (round the ball, along a wall); refusing that left it braking
+// where it stood until STOP's grace ran out. MatchPlaybook::kEscapeDip_m
+// lets the escape lines it is sent along dip as much.
+constexpr double kStillEscapeSlack_m = 0.01;
 constexpr int kMaxSteps = 400; // check times per trajectory (the step grows for longer horizons)
 constexpr int kMaxRelevant = 64;
 constexpr double kMaxRelativeSpeed_mps = 8.0; // two robots at full speed head-on, with room
@@ -172,6 +178,8 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
     // moving, but not from within the margin into touching it.
     const double contact = -m_contactMargin_m;
     const auto allowedFrom = [&](Kind kind, double c) {
+        if (kind == Kind::Circle)
+            return c - kStillEscapeSlack_m;
         if (!movesTowards(kind))
             return c;
         return c >= contact ? std::min(c, std::max(c - kEscapeSlack_m, contact)) : c - kEscapeSlack_m;

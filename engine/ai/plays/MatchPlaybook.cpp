@@ -176,8 +176,8 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
         c.path = rollout(v);
         formation(v, c, 0.0);
         goalieOrder(v, false, false, &c);
-        keepOffBall(v, c);
         leaveTheirDefenseArea(v, c);
+        keepOffBall(v, c); // last: its ways out end out of their area's band too
         // The rule's 1.5 m/s with a margin: the firmware's speed loop overshoots a little.
         for (RobotOrder &o : m_orders)
             o.maxSpeed_mps = std::min(o.maxSpeed_mps.value_or(kStopSpeed_mps), kStopSpeed_mps);
@@ -239,8 +239,8 @@ const std::vector<RobotOrder> &MatchPlaybook::step(const MatchView &v, const std
         c.path = rollout(v);
         formation(v, c, kRuleClearance_m);
         goalieOrder(v, false, false, &c);
-        keepOffBall(v, c);
         leaveTheirDefenseArea(v, c);
+        keepOffBall(v, c); // last: its ways out end out of their area's band too
         break;
     }
     case PlayKind::PlacementOurs:
@@ -315,14 +315,25 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         out.ballDistance_m = c.ballDistance_m;
         out.path = c.path;
         out.ownDefenseAreaAllowed = goalie;
+        out.ownDefenseAreaMargin_m = PlayGeometry::kOwnDefenseAreaPassMargin_m;
         // Straight lines out in every direction: the shortest one that never
-        // comes closer to the ball's way than the robot is now (the planner
-        // lets it leave its keep-out circle only so), inside the field lines
+        // comes closer to the ball's way than the robot is now, but for
+        // kEscapeDip_m (the planner lets it leave its keep-out circle only
+        // so), ending as close to our area as the planner passes it by (there
+        // is no rule to stand off our own area; a robot at its corner with
+        // the ball rolling at it has no other way out), inside the field lines
         // if it can, else in the run-off (a robot between the ball and the
         // wall gets out along the wall). Boxed in (every such line meets a
         // wall or a defense area first): the line that comes least closer on
         // its way, then the shortest — the planner finds the curve round.
-        const Eigen::Vector2d radial = g.awayFromBall(p, c);
+        // The body's distance to their area now (per axis, as the area test
+        // grows it): a robot already in the area's band may pass on through
+        // it as far from the area as it is (it ends out of the band).
+        const FieldGeometry &f = *v.field;
+        const double ax = v.attackSign() * p.x();
+        const double areaGap = std::max({f.halfLength() - f.defenseAreaDepth_m - ax, std::abs(p.y()) - 0.5 * f.defenseAreaWidth_m,
+                                         0.0}) - v.robot.radius_m;
+        const double passTheirs = std::clamp(areaGap - 1e-3, 0.0, PlayGeometry::kTheirDefenseAreaDistance_m);
         std::optional<Eigen::Vector2d> to;
         double bestLength = 1e9, bestMinGap = -1e9;
         bool monotone = false;
@@ -331,12 +342,10 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
             PlayGeometry::Constraints walls = out;
             walls.ball.reset();
             walls.ownDefenseAreaMargin_m = PlayGeometry::kOwnDefenseAreaPassMargin_m; // may pass close by ours
+            walls.theirDefenseAreaDistance_m = passTheirs; // … and through their band, no closer than now
             for (int k = 0; k < kEscapeDirections; ++k) {
                 const double a = 2.0 * kPi * k / kEscapeDirections;
                 const Eigen::Vector2d d(std::cos(a), std::sin(a));
-                // Moving off the nearest point of its way keeps the gap; towards
-                // it, the line comes closer (how much is the line's min gap).
-                const bool towards = d.dot(radial) < 0.0;
                 double minGap = gap0;
                 for (double t = kEscapeStep_m; t <= kEscapeReach_m && !(monotone && t >= bestLength); t += kEscapeStep_m) {
                     const Eigen::Vector2d q = p + d * t;
@@ -348,7 +357,7 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
                         continue;
                     if (!g.legal(q, out) || !unclaimed(id, q))
                         continue; // farther along the same line (past a teammate's spot, out of a band)
-                    const bool m = !towards && minGap >= gap0 - 1e-9;
+                    const bool m = minGap >= gap0 - kEscapeDip_m;
                     const bool better = m ? (!monotone || t < bestLength)
                                           : (!monotone && (minGap > bestMinGap + 1e-9 ||
                                                            (minGap > bestMinGap - 1e-9 && t < bestLength)));

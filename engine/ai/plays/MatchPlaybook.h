@@ -56,6 +56,10 @@ public:
     static constexpr double kEscapeMargin_m = 0.07;
     static constexpr int kEscapeDirections = 24;
     static constexpr double kEscapeStep_m = 0.03, kEscapeReach_m = 1.5;
+    // An escape line may pass this much closer to the ball's way than the
+    // robot is (round a ball beside it, along a wall) and still count as
+    // keeping its distance: the planner lets it (ObstacleSet's still-circle slack).
+    static constexpr double kEscapeDip_m = 0.01;
 
     explicit MatchPlaybook(Style style = Style::Station) : m_style(style) {}
     void setStyle(Style style)
@@ -114,7 +118,9 @@ private:
     // STOP and free kicks (rules: ATTACKER_TOO_CLOSE_TO_DEFENSE_AREA): a robot
     // within 0.2 m of the opponents' defense area first leaves it the nearest
     // way, whatever its spot (a formation spot across the area would take it
-    // through, past the 2 s the rule allows).
+    // through, past the 2 s the rule allows). Before keepOffBall: a robot
+    // also too close to the ball gets its way out instead (the nearest
+    // legal point can lie past the ball: a3's robot braked, boxed in).
     void leaveTheirDefenseArea(const MatchView &v, const PlayGeometry::Constraints &c);
     // The rolling ball's way until it rests (BallRollout), empty when it is (nearly) still.
     std::vector<Eigen::Vector2d> rollout(const MatchView &v) const;

@@ -183,7 +183,7 @@ bool PlayGeometry::legal(const Eigen::Vector2d &p, const Constraints &c, double 
         return false;
     if (!c.ownDefenseAreaAllowed && m_view.inDefenseArea(p, true, R + c.ownDefenseAreaMargin_m - slack))
         return false;
-    if (m_view.inDefenseArea(p, false, R + kTheirDefenseAreaDistance_m - slack))
+    if (m_view.inDefenseArea(p, false, R + c.theirDefenseAreaDistance_m - slack))
         return false;
     if (c.ball && ballGap(p, c) < c.ballDistance_m - slack)
         return false;

@@ -37,6 +37,9 @@ public:
         // Body this far from our defense area (the rules ask 0.2 m only from
         // the opponents'; ours gets it too, as a place to stand) …
         double ownDefenseAreaMargin_m = 0.2;
+        // Body this far from theirs (the rules' distance, kTheirDefenseAreaDistance_m; a way out for a
+        // robot already closer may keep only what it has).
+        double theirDefenseAreaDistance_m = 0.2;
         bool insideField = true;                         // else inside the walls (the run-off), kWallMargin_m clear
     };
     static constexpr double kWallMargin_m = 0.05;

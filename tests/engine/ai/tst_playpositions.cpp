@@ -386,6 +386,15 @@ private Q_SLOTS:
         // keeping its distance meets the wall or the area: the one coming least closer (1 cm).
         QTest::newRow("behind our goal line, beside the goal") << Eigen::Vector2d(-6.096, 2.296) << still
                                                                << Eigen::Vector2d(-6.163, 2.127) << Command::Stop << true << true;
+        // Division A, the ball rolled out over their goal line beside their
+        // area and came to rest against the robot standing there (a3 of the
+        // matches, mirrored): the area above, the wall behind, the ball below.
+        // The way out passes the ball along the area's side, a few mm closer
+        // at first (within the dip the planner allows), and ends out of
+        // the area's 0.2 m band; straight lines that keep the distance
+        // exactly all meet the wall or the band.
+        QTest::newRow("behind their goal line, beside their area, the ball against it")
+            << Eigen::Vector2d(6.093, 2.160) << still << Eigen::Vector2d(6.101, 2.056) << Command::Stop << false << true;
     }
     void robotsNearTheBallGetStraightOut()
     {
@@ -429,12 +438,14 @@ private Q_SLOTS:
             QVERIFY2(std::abs(to.x()) <= f.halfLength() + f.boundaryWidth_m - R &&
                          std::abs(to.y()) <= f.halfWidth() + f.boundaryWidth_m - R,
                      qPrintable(who));
+            // Our area: no rule keeps robots off it, the planner's margin (0.05 m) does.
             if (o.role != Role::Goalie)
-                QVERIFY2(!nearDefenseArea(f, to, -1.0, R + 0.2), qPrintable(who));
+                QVERIFY2(!nearDefenseArea(f, to, -1.0, R + PlayGeometry::kOwnDefenseAreaPassMargin_m), qPrintable(who));
             QVERIFY2(!nearDefenseArea(f, to, 1.0, R + 0.2), qPrintable(who));
             for (int k = 1; k <= 200 && !(boxed && o.robot.id == 1); ++k) {
                 const Eigen::Vector2d q = from + (to - from) * (k / 200.0);
-                QVERIFY2(way(q) >= gap0 - 1e-6, qPrintable(who + QStringLiteral(": closer to the ball on the way")));
+                QVERIFY2(way(q) >= gap0 - MatchPlaybook::kEscapeDip_m - 1e-6,
+                         qPrintable(who + QStringLiteral(": closer to the ball on the way")));
             }
         }
         QVERIFY(escaping >= 1); // blue1 at least

@@ -446,6 +446,21 @@ private Q_SLOTS:
         const PlannedTrajectory back(Trajectory2D({0.2, 0.0}, {0, 0}, {1.5, 0.0}, TrajectoryLimits{}), 1.0,
                                      Trajectory2D({1.5, 0.0}, {0, 0}, {0.45, 0.0}, TrajectoryLimits{}));
         QVERIFY(o.firstCollision(back, 0.1, 4.0, 0.01));
+        // The way out may pass round the ball up to 1 cm closer than it
+        // started (a robot beside the ball, the way past it): 4 mm closer
+        // is let through, 3.6 cm is not.
+        const auto closest = [](const PlannedTrajectory &t) {
+            double d = 1e9;
+            for (double s = 0.0; s <= t.totalTime(); s += 1e-3)
+                d = std::min(d, t.position(s).norm());
+            return d;
+        };
+        const PlannedTrajectory round(Trajectory2D({0.2, 0.0}, {0, 0}, {-0.1, 1.5}, TrajectoryLimits{}));
+        const PlannedTrajectory past(Trajectory2D({0.2, 0.0}, {0, 0}, {-0.5, 1.0}, TrajectoryLimits{}));
+        QVERIFY2(closest(round) > 0.19 && closest(round) < 0.2 - 1e-3, qPrintable(QString::number(closest(round))));
+        QVERIFY2(closest(past) < 0.18, qPrintable(QString::number(closest(past))));
+        QVERIFY(!o.firstCollision(round, 0.1, 2.0, 0.01));
+        QVERIFY(o.firstCollision(past, 0.1, 2.0, 0.01));
     }
 
     void pushedByAnOpponentGetsAway()
