@@ -336,9 +336,20 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         const double passTheirs = std::clamp(areaGap - 1e-3, 0.0, PlayGeometry::kTheirDefenseAreaDistance_m);
         std::optional<Eigen::Vector2d> to;
         double bestLength = 1e9, bestMinGap = -1e9;
-        bool monotone = false;
-        for (const bool insideField : {true, false}) {
-            out.insideField = insideField;
+        bool monotone = false, throughOurArea = false;
+        // Last, for a robot at our area's corner with the ball rolling at
+        // it and teammates on the way along the edge (a2, b2, b3): through
+        // our own area, which no rule keeps a robot out of while it does not
+        // touch the ball — taken only if that line keeps its distance.
+        struct Pass
+        {
+            bool insideField, ourArea;
+        };
+        for (const Pass pass : {Pass{true, false}, Pass{false, false}, Pass{false, true}}) {
+            if (pass.ourArea && goalie)
+                break;
+            out.insideField = pass.insideField;
+            out.ownDefenseAreaAllowed = goalie || pass.ourArea;
             PlayGeometry::Constraints walls = out;
             walls.ball.reset();
             walls.ownDefenseAreaMargin_m = PlayGeometry::kOwnDefenseAreaPassMargin_m; // may pass close by ours
@@ -358,24 +369,29 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
                     if (!g.legal(q, out) || !unclaimed(id, q))
                         continue; // farther along the same line (past a teammate's spot, out of a band)
                     const bool m = minGap >= gap0 - kEscapeDip_m;
+                    if (pass.ourArea && !m)
+                        break;
                     const bool better = m ? (!monotone || t < bestLength)
                                           : (!monotone && (minGap > bestMinGap + 1e-9 ||
                                                            (minGap > bestMinGap - 1e-9 && t < bestLength)));
                     if (better)
-                        to = q, bestLength = t, bestMinGap = minGap, monotone = m;
+                        to = q, bestLength = t, bestMinGap = minGap, monotone = m, throughOurArea = pass.ourArea;
                     break;
                 }
             }
             if (monotone)
                 break;
         }
-        if (!to)
+        if (!to) {
+            out.ownDefenseAreaAllowed = goalie;
             to = g.legalise(p, out);
+        }
         taken.push_back({id, *to});
         ways.push_back({id, p, *to});
         const Role role = o->role;
         *o = GoToPose::order(id, *to, me->orientation_rad, kRuleClearance_m);
         o->role = role;
+        o->mayEnterDefenseAreas = throughOurArea;
     };
     for (RobotId id : m_field)
         escape(id, false);
