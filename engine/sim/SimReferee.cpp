@@ -1,5 +1,6 @@
 #include "sim/SimReferee.h"
 
+#include "core/Angle.h"
 #include "core/RobotSpec.h"
 
 #include <algorithm>
@@ -256,16 +257,20 @@ bool SimReferee::outOfReach(const WorldTruth &truth) const
     if (!truth.ball)
         return false;
     const FieldGeometry &f = m_config.field;
-    if (!f.hasGoalWalls())
-        return false;
     const Eigen::Vector2d b = truth.ball->position_m.head<2>();
-    const double backFace = f.goalWalls(1.0)[0].max_m.x(); // the back wall's outer face
-    const double slot = f.wallX() - backFace;
-    double robot = 2.0 * RobotSpec::kSslRadius_m;
+    // The smallest robot on the field (the standard one if none is).
+    RobotSpec robot;
     for (const RobotTruth &r : truth.robots)
-        robot = std::min(robot, 2.0 * r.radius_m);
-    return slot < robot && std::abs(b.x()) > backFace &&
-           std::abs(b.y()) < 0.5 * f.goalWidth_m + f.goalWallThickness_m + SimRefereeConfig::kBehindGoalReach_m;
+        robot.radius_m = std::min(robot.radius_m, r.radius_m);
+    const double contact = robot.frontDistance_m + truth.ball->radius_m;
+    const double clear = robot.radius_m + SimRefereeConfig::kReachClearance_m;
+    for (int k = 0; k < SimRefereeConfig::kReachDirections; ++k) {
+        const double a = 2.0 * kPi * k / SimRefereeConfig::kReachDirections;
+        const Eigen::Vector2d at = b - contact * Eigen::Vector2d(std::cos(a), std::sin(a));
+        if (f.insideWalls(at, clear) && f.goalWallDistance(at) >= clear)
+            return false;
+    }
+    return true;
 }
 
 bool SimReferee::placementNeeded(const WorldTruth &truth, const Eigen::Vector2d &p) const
@@ -661,7 +666,7 @@ void SimReferee::update(const WorldTruth &truth, const std::vector<SimEvent> &ev
         if (m_pending && elapsed >= m_config.stopHold_s) {
             const auto &pos = m_pending->position_m;
             if (pos && placementNeeded(truth, *pos)) {
-                if (m_config.teamsPlaceBall && !outOfReach(truth)) {
+                if (m_config.teamsPlaceBall && !outOfReach(truth) && m_pending->kind != RestartKind::ForceStart) {
                     issue(placementCommand(m_pending->team), now);
                     m_phase = Phase::Placing;
                     m_state.designatedPosition_m = *pos;
@@ -712,7 +717,16 @@ void SimReferee::update(const WorldTruth &truth, const std::vector<SimEvent> &ev
             m_progressAnchor = truth.ball->position_m.head<2>();
             m_progressSince_s = now;
         } else if (now - m_progressSince_s >= m_config.noProgress_s) {
-            stopFor({RestartKind::ForceStart, Team::Blue, std::nullopt}, now);
+            // NO_PROGRESS_IN_GAME. A ball stuck at a defense area (9 mm in
+            // front of theirs, where neither team may take it: b4 forced
+            // start after forced start for 90 s) is first put where a free
+            // kick could be taken — by the referee, as no team was awarded
+            // anything.
+            const Eigen::Vector2d b = truth.ball->position_m.head<2>();
+            const Eigen::Vector2d legal = legalFreeKickPosition(b);
+            stopFor({RestartKind::ForceStart, Team::Blue,
+                     (legal - b).norm() > SimRefereeConfig::kInPlayDistance_m ? std::optional<Eigen::Vector2d>(legal) : std::nullopt},
+                    now);
         }
         break;
     default:

@@ -40,12 +40,15 @@ struct SimRefereeConfig
     // the designated position and this clear of both defense areas.
     static constexpr double kNoPlacementDistance_m = 1.0;
     static constexpr double kNoPlacementAreaClearance_m = 0.7;
-    // A ball in the slot between a goal's back wall and the field wall,
-    // narrower than a robot, is out of every robot's reach: the referee
-    // places it by hand, as a human referee would (no team gets a
-    // placement it cannot do). "Behind the goal": within this of its
-    // outer side faces along the goal line.
-    static constexpr double kBehindGoalReach_m = 0.02;
+    // A ball no robot can take on its dribbler is out of reach: the referee
+    // places it by hand, as a human referee would (no team gets a placement
+    // it cannot do). Reachable: some way round the ball puts a robot, its
+    // front at the ball, this clear of the field wall and the goals' walls
+    // (what a planner keeps). Out of reach: the slot between a goal's back
+    // wall and the field wall, the pocket between a goal's side wall and
+    // the field wall (b9 of the matches), a corner of the walls.
+    static constexpr double kReachClearance_m = 0.02;
+    static constexpr int kReachDirections = 72;
 
     FieldGeometry field = FieldGeometry::divisionB();
     double halfDuration_s = 300.0;   // stage time of each half
@@ -204,7 +207,7 @@ private:
     // The ball must be placed at p before the restart (SSL rules: not when it
     // rests in the field within 1 m of p and 0.7 m clear of the defense areas).
     bool placementNeeded(const WorldTruth &truth, const Eigen::Vector2d &p) const;
-    bool outOfReach(const WorldTruth &truth) const; // the ball behind a goal, in a slot no robot fits
+    bool outOfReach(const WorldTruth &truth) const; // no robot can take the ball on its dribbler
     static Command placementCommand(Team t);
     static Team other(Team t) { return t == Team::Blue ? Team::Yellow : Team::Blue; }
     net::RefereeTeamInfo &info(Team t) { return t == Team::Blue ? m_state.blue : m_state.yellow; }

@@ -295,6 +295,29 @@ private Q_SLOTS:
         side.ball(4.75, 0.6);
         hold(ref2, side, 6.01, 8.05);
         QVERIFY(ref2.state().command == Command::BallPlacementBlue || ref2.state().command == Command::BallPlacementYellow);
+
+        // In the pocket between the goal's side wall (outer face y = 0.52)
+        // and the field wall, 1.4 cm and 2.5 cm off them (b9 of the
+        // matches: a 30 s placement nobody could do): every way round puts a
+        // robot with its front at the ball into one of the walls.
+        Scene pocket;
+        SimReferee ref3 = running(pocket, Team::Blue);
+        pocket.ball(4.6, 0.8);
+        ref3.update(pocket.at(6.0).truth, {});
+        pocket.ball(4.775, 0.534);
+        hold(ref3, pocket, 6.01, 8.05);
+        QCOMPARE(ref3.state().command, Command::Stop);
+        QVERIFY(ref3.placements().empty());
+        QVERIFY(ref3.takeBallRelocation());
+        // In a corner of the field wall: the same.
+        Scene corner;
+        SimReferee ref4 = running(corner, Team::Blue);
+        corner.ball(4.6, 2.9);
+        ref4.update(corner.at(6.0).truth, {});
+        corner.ball(4.78, 3.28);
+        hold(ref4, corner, 6.01, 8.05);
+        QCOMPARE(ref4.state().command, Command::Stop);
+        QVERIFY(ref4.takeBallRelocation());
     }
 
     // SSL rules: no placement for a ball at rest in the field within 1 m of
@@ -573,6 +596,26 @@ private Q_SLOTS:
         QCOMPARE(ref.state().command, Command::Stop);
         hold(ref, s, 15.6, 17.6);
         QCOMPARE(ref.state().command, Command::ForceStart);
+        QVERIFY(!ref.takeBallRelocation()); // a ball in open field stays where it is
+
+        // Stuck 9 mm in front of a defense area (x = 3.5 in division B; b4 of
+        // the matches): no team may take it there, so the referee puts it
+        // 1 m off the area itself before the forced start — no team is told
+        // to place it.
+        s.ball(-3.491, 0.62);
+        hold(ref, s, 17.7, 27.8);
+        QCOMPARE(ref.state().command, Command::Stop);
+        hold(ref, s, 27.9, 30.0);
+        QCOMPARE(ref.state().command, Command::Stop); // no BALL_PLACEMENT
+        const auto where = ref.takeBallRelocation();
+        QVERIFY(where);
+        // 1 m off the area (x ∈ [−4.5, −3.5], |y| ≤ 1), at least as a box grown by 1 m.
+        const double off = std::max(where->x() + 3.5, std::abs(where->y()) - 1.0);
+        QVERIFY2(off >= 1.0 - 1e-9, qPrintable(QStringLiteral("(%1, %2)").arg(where->x()).arg(where->y())));
+        s.ball(where->x(), where->y()); // the simulator did it
+        hold(ref, s, 30.01, 32.2);
+        QCOMPARE(ref.state().command, Command::ForceStart);
+        QVERIFY(ref.placements().empty());
     }
 
     void ballSpeed()
