@@ -15,7 +15,8 @@ constexpr double kDeeperTolerance_m = 1e-6;
 // How much deeper than its best a robot may get into something moving it
 // started in, while it gets away (about the planner's safety margin).
 constexpr double kEscapeSlack_m = 0.02;
-// … and into a still circle (the ball's keep-out): a robot deep inside it,
+// … and into a still circle (the ball's keep-out; not one swept along a
+// rolling ball's way, which comes at the robot): a robot deep inside it,
 // the ball a hand's width off, can rarely get out without passing a few mm
 // closer first (round the ball, along a wall); refusing that left it braking
 // where it stood until STOP's grace ran out. MatchPlaybook::kEscapeDip_m
@@ -177,8 +178,8 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
     // How deep it may get from clearance c: a little deeper into something
     // moving, but not from within the margin into touching it.
     const double contact = -m_contactMargin_m;
-    const auto allowedFrom = [&](Kind kind, double c) {
-        if (kind == Kind::Circle)
+    const auto allowedFrom = [&](Kind kind, int index, double c) {
+        if (kind == Kind::Circle && !m_circles[static_cast<size_t>(index)].to_m)
             return c - kStillEscapeSlack_m;
         if (!movesTowards(kind))
             return c;
@@ -188,7 +189,7 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
         for (int i = 0; i < count; ++i) {
             const double c = clearance(kind, i, p0, 0.0, r);
             if (c < 0.0)
-                escapes.push_back({kind, i, allowedFrom(kind, c)});
+                escapes.push_back({kind, i, allowedFrom(kind, i, c)});
         }
     };
     noteStart(Kind::MovingCircle, static_cast<int>(m_moving.size()));
@@ -264,7 +265,7 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
             const double c = clearance(e.kind, e.index, p, t, r);
             if (c < e.allowed - kDeeperTolerance_m)
                 return Hit{t, e.kind, e.index};
-            e.allowed = c >= 0.0 ? 0.0 : std::max(e.allowed, allowedFrom(e.kind, c));
+            e.allowed = c >= 0.0 ? 0.0 : std::max(e.allowed, allowedFrom(e.kind, e.index, c));
         }
         for (int m = 0; m < moving.count(m_moving.size()); ++m) {
             const int i = moving.at(m);

@@ -207,8 +207,10 @@ private Q_SLOTS:
             const double lineY = escaping ? f.halfWidth() + f.boundaryWidth_m : f.halfWidth();
             QVERIFY2(std::abs(p.x()) <= lineX - (goalie ? 0.0 : R) + 1e-9 && std::abs(p.y()) <= lineY - R + 1e-9,
                      qPrintable(who));
-            // Only the goalie in our defense area; nobody in theirs.
-            if (!goalie && !(play == PlayKind::PlacementOurs && kicker))
+            // Only the goalie in our defense area — and a robot too close to the
+            // ball whose only way out crosses it (told so: the planner opens it) —;
+            // nobody in theirs.
+            if (!goalie && !(play == PlayKind::PlacementOurs && kicker) && !(escaping && o.mayEnterDefenseAreas))
                 QVERIFY2(!nearDefenseArea(f, p, s, R), qPrintable(who));
             if (!(play == PlayKind::PlacementOurs && kicker) && !(play == PlayKind::FreeKickOurs && kicker))
                 QVERIFY2(!nearDefenseArea(f, p, -s, R + (play == PlayKind::FreeKickOurs || play == PlayKind::FreeKickTheirs ? 0.2 : 0.0)), qPrintable(who));
