@@ -15,13 +15,16 @@ constexpr double kDeeperTolerance_m = 1e-6;
 // How much deeper than its best a robot may get into something moving it
 // started in, while it gets away (about the planner's safety margin).
 constexpr double kEscapeSlack_m = 0.02;
-// … and into a still circle (the ball's keep-out; not one swept along a
-// rolling ball's way, which comes at the robot): a robot deep inside it,
-// the ball a hand's width off, can rarely get out without passing a few mm
-// closer first (round the ball, along a wall); refusing that left it braking
-// where it stood until STOP's grace ran out. MatchPlaybook::kEscapeDip_m
-// lets the escape lines it is sent along dip as much.
-constexpr double kStillEscapeSlack_m = 0.01;
+// … and into a circle (the ball's keep-out) it starts more than
+// kDeepInCircle_m inside — past the keep-out's margin, already breaking the
+// rule's distance: there the way out often passes round the ball a few mm
+// closer first (along a wall, past a ball rolled up against it), and
+// refusing that left a3's robot braking where it stood until STOP's grace
+// ran out. Nearer the edge a robot never gets deeper: backing off a ball
+// rolling at it, 1 cm per frame would add up (loop_tst_enginestop).
+// MatchPlaybook::kEscapeDip_m lets the escape lines dip as much.
+constexpr double kCircleEscapeSlack_m = 0.01;
+constexpr double kDeepInCircle_m = 0.05;
 constexpr int kMaxSteps = 400; // check times per trajectory (the step grows for longer horizons)
 constexpr int kMaxRelevant = 64;
 constexpr double kMaxRelativeSpeed_mps = 8.0; // two robots at full speed head-on, with room
@@ -178,9 +181,9 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
     // How deep it may get from clearance c: a little deeper into something
     // moving, but not from within the margin into touching it.
     const double contact = -m_contactMargin_m;
-    const auto allowedFrom = [&](Kind kind, int index, double c) {
-        if (kind == Kind::Circle && !m_circles[static_cast<size_t>(index)].to_m)
-            return c - kStillEscapeSlack_m;
+    const auto allowedFrom = [&](Kind kind, double c) {
+        if (kind == Kind::Circle && c < -kDeepInCircle_m)
+            return c - kCircleEscapeSlack_m;
         if (!movesTowards(kind))
             return c;
         return c >= contact ? std::min(c, std::max(c - kEscapeSlack_m, contact)) : c - kEscapeSlack_m;
@@ -189,7 +192,7 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
         for (int i = 0; i < count; ++i) {
             const double c = clearance(kind, i, p0, 0.0, r);
             if (c < 0.0)
-                escapes.push_back({kind, i, allowedFrom(kind, i, c)});
+                escapes.push_back({kind, i, allowedFrom(kind, c)});
         }
     };
     noteStart(Kind::MovingCircle, static_cast<int>(m_moving.size()));
@@ -265,7 +268,7 @@ std::optional<ObstacleSet::Hit> ObstacleSet::firstCollision(const PlannedTraject
             const double c = clearance(e.kind, e.index, p, t, r);
             if (c < e.allowed - kDeeperTolerance_m)
                 return Hit{t, e.kind, e.index};
-            e.allowed = c >= 0.0 ? 0.0 : std::max(e.allowed, allowedFrom(e.kind, e.index, c));
+            e.allowed = c >= 0.0 ? 0.0 : std::max(e.allowed, allowedFrom(e.kind, c));
         }
         for (int m = 0; m < moving.count(m_moving.size()); ++m) {
             const int i = moving.at(m);

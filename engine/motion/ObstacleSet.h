@@ -27,8 +27,8 @@ namespace ssl::motion {
 // A robot that starts inside an obstacle may leave it: inside one, only
 // getting deeper than it has been counts as a collision — for a moving one
 // (an opponent pushing it) more than 2 cm deeper, as it must speed up before
-// it gets away, for a still circle (the ball's) 1 cm, as the way out often
-// passes round it — and once out, any entry does.
+// it gets away, for a circle (the ball's) it starts more than 5 cm inside
+// 1 cm, as the way out often passes round it — and once out, any entry does.
 class ObstacleSet
 {
 public:
