@@ -345,8 +345,12 @@ void MatchPlaybook::keepOffBall(const MatchView &v, const PlayGeometry::Constrai
         {
             bool insideField, ourArea;
         };
+        // Not at their placement: their placer may fetch the ball out of our
+        // area, and ours crossing it hopped between ways in front of it as
+        // the ball moved (b3: four interference fouls in one match).
+        const bool ourAreaOpen = !goalie && play() != PlayKind::PlacementTheirs;
         for (const Pass pass : {Pass{true, false}, Pass{false, false}, Pass{false, true}}) {
-            if (pass.ourArea && goalie)
+            if (pass.ourArea && !ourAreaOpen)
                 break;
             out.insideField = pass.insideField;
             out.ownDefenseAreaAllowed = goalie || pass.ourArea;
