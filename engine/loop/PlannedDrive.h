@@ -83,7 +83,10 @@ public:
         // the body partly inside fouls, so the body may come to the line (the
         // planner's safety margin off it): a ball resting 3 cm outside is taken …
         double theirDefenseAreaMargin_m = 0.0;
-        double stopDefenseAreaMargin_m = 0.2;     // … and in STOP and free kicks not yet taken (SSL rules)
+        // … and in STOP and free kicks not yet taken: the rules' 0.2 m and 2 cm
+        // for tracking (b8: a robot standing at the edge overshot by 3 cm while
+        // braking, 0.19 m from the area as the grace ended).
+        double stopDefenseAreaMargin_m = 0.22;
         std::uint32_t seed = 1;                   // each robot's planner: seed + team·16 + id
         // The command's last check when nothing free was found (braking, or
         // evading on the least bad candidate): if speeding to the command and
