@@ -286,38 +286,36 @@ private Q_SLOTS:
         QVERIFY(ref.state().command == Command::DirectFreeBlue || ref.state().command == Command::DirectFreeYellow);
         QCOMPARE(ref.foulCount(Team::Blue, FoulKind::BallPlacementFailure) + ref.foulCount(Team::Yellow, FoulKind::BallPlacementFailure), 0);
 
+        // The ball goes out at `out` and comes to rest at `rest`: the
+        // command 2 s later, and whether the referee moved the ball itself.
+        struct After
+        {
+            Command command;
+            bool teamPlacements, relocated;
+        };
+        const auto after = [](const Eigen::Vector2d &out, const Eigen::Vector2d &rest) {
+            Scene scene;
+            SimReferee r = running(scene, Team::Blue);
+            scene.ball(out.x(), out.y());
+            r.update(scene.at(6.0).truth, {});
+            scene.ball(rest.x(), rest.y());
+            hold(r, scene, 6.01, 8.05);
+            return After{r.state().command, !r.placements().empty(), r.takeBallRelocation().has_value()};
+        };
         // The same ball beside the slot's end (|y| 0.6: the side wall's outer face is at 0.52):
         // a robot reaches it from the side, so the team places it.
-        Scene side;
-        SimReferee ref2 = running(side, Team::Blue);
-        side.ball(4.6, 0.8);
-        ref2.update(side.at(6.0).truth, {});
-        side.ball(4.75, 0.6);
-        hold(ref2, side, 6.01, 8.05);
-        QVERIFY(ref2.state().command == Command::BallPlacementBlue || ref2.state().command == Command::BallPlacementYellow);
-
+        const After side = after({4.6, 0.8}, {4.75, 0.6});
+        QVERIFY(side.command == Command::BallPlacementBlue || side.command == Command::BallPlacementYellow);
         // In the pocket between the goal's side wall (outer face y = 0.52)
         // and the field wall, 1.4 cm and 2.5 cm off them (b9 of the
         // matches: a 30 s placement nobody could do): every way round puts a
-        // robot with its front at the ball into one of the walls.
-        Scene pocket;
-        SimReferee ref3 = running(pocket, Team::Blue);
-        pocket.ball(4.6, 0.8);
-        ref3.update(pocket.at(6.0).truth, {});
-        pocket.ball(4.775, 0.534);
-        hold(ref3, pocket, 6.01, 8.05);
-        QCOMPARE(ref3.state().command, Command::Stop);
-        QVERIFY(ref3.placements().empty());
-        QVERIFY(ref3.takeBallRelocation());
-        // In a corner of the field wall: the same.
-        Scene corner;
-        SimReferee ref4 = running(corner, Team::Blue);
-        corner.ball(4.6, 2.9);
-        ref4.update(corner.at(6.0).truth, {});
-        corner.ball(4.78, 3.28);
-        hold(ref4, corner, 6.01, 8.05);
-        QCOMPARE(ref4.state().command, Command::Stop);
-        QVERIFY(ref4.takeBallRelocation());
+        // robot with its front at the ball into one of the walls. In a
+        // corner of the field wall the same.
+        for (const After &a : {after({4.6, 0.8}, {4.775, 0.534}), after({4.6, 2.9}, {4.78, 3.28})}) {
+            QCOMPARE(a.command, Command::Stop);
+            QVERIFY(!a.teamPlacements);
+            QVERIFY(a.relocated);
+        }
     }
 
     // SSL rules: no placement for a ball at rest in the field within 1 m of
