@@ -58,7 +58,8 @@ public:
     static constexpr double kEscapeStep_m = 0.03, kEscapeReach_m = 1.5;
     // An escape line may pass this much closer to the ball's way than the
     // robot is (round a ball beside it, along a wall) and still count as
-    // keeping its distance: the planner lets it (ObstacleSet's still-circle slack).
+    // keeping its distance: the planner lets a robot that deep in the ball's
+    // circle dip as much (ObstacleSet's circle slack).
     static constexpr double kEscapeDip_m = 0.01;
 
     explicit MatchPlaybook(Style style = Style::Station) : m_style(style) {}
